@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.25)
+project(fracaleido VERSION 0.1.0 DESCRIPTION "Keyframe animation of kaleidoscopic IFS fractals" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(FRACALEIDO_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
+option(FRACALEIDO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FRACALEIDO_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+# Warnings as an INTERFACE target every project target links (vk-bootstrap's habit).
+add_library(fracaleido_warnings INTERFACE)
+target_compile_options(fracaleido_warnings INTERFACE
+  -Wall -Wextra -Wconversion -Wsign-conversion -Wshadow -Wnon-virtual-dtor
+  $<$<BOOL:${FRACALEIDO_WERROR}>:-Werror>)
+
+if(FRACALEIDO_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(tools/cmake/Dependencies.cmake)
+
+add_subdirectory(shaders)
+add_subdirectory(engine)
+if(EXISTS ${PROJECT_SOURCE_DIR}/app/CMakeLists.txt)
+  add_subdirectory(app)
+endif()
+
+if(FRACALEIDO_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

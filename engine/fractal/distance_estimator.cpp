@@ -1,0 +1,67 @@
+#include "fractal/distance_estimator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+
+namespace fracaleido::fractal {
+
+DistanceEstimator::DistanceEstimator(FractalParams params) : params_(std::move(params)) {
+  rotations_.reserve(params_.operators.size());
+  for (const Operator& op : params_.operators) {
+    if (const auto* rotation = std::get_if<Rotation>(&op))
+      rotations_.push_back(rotationMatrix(rotation->axis, rotation->angleDegrees));
+    else
+      rotations_.emplace_back(1.0f);
+  }
+}
+
+float DistanceEstimator::operator()(glm::vec3 p) const {
+  const glm::vec3 p0 = p;
+  const glm::vec3 offset = params_.offsetIsPosition ? p0 : params_.offset;
+  const float absScale = std::abs(params_.scale);
+  float dr = 1.0f;
+  for (int i = 0; i < params_.iterations; ++i) {
+    for (size_t k = 0; k < params_.operators.size(); ++k) {
+      const Operator& op = params_.operators[k];
+      if (std::holds_alternative<Rotation>(op))
+        p = rotations_[k] * p;  // same matrix as apply(Rotation), computed once
+      else
+        apply(op, p, dr);
+    }
+    p = p * params_.scale + offset;
+    dr = dr * absScale + 1.0f;
+  }
+  return glm::length(p) / std::abs(dr);
+}
+
+glm::vec3 DistanceEstimator::normal(glm::vec3 p, float h) const {
+  const DistanceEstimator& de = *this;
+  const glm::vec3 g{de(p + glm::vec3(h, 0, 0)) - de(p - glm::vec3(h, 0, 0)),
+                    de(p + glm::vec3(0, h, 0)) - de(p - glm::vec3(0, h, 0)),
+                    de(p + glm::vec3(0, 0, h)) - de(p - glm::vec3(0, 0, h))};
+  const float len = glm::length(g);
+  return len > 0.0f ? g / len : glm::vec3(0.0f);
+}
+
+MarchResult march(const DistanceEstimator& de, glm::vec3 origin, glm::vec3 direction, const MarchSettings& s) {
+  MarchResult result;
+  float t = 0.0f;
+  for (int step = 0; step < s.maxSteps; ++step) {
+    const float dist = de(origin + t * direction);
+    result.steps = step + 1;
+    if (dist < t * s.coneFactor) {
+      result.hit = true;
+      result.t = t;
+      return result;
+    }
+    t += dist;
+    if (t > s.maxDistance) break;
+  }
+  result.t = t;
+  return result;
+}
+
+float normalStep(float t, float coneFactor) { return std::max(0.5f * t * coneFactor, 1e-6f); }
+
+}  // namespace fracaleido::fractal

@@ -1,0 +1,57 @@
+#pragma once
+// The seed's distance estimator and ray march on the CPU: the oracle the GPU is tested
+// against, and the tool `validate` uses to look along camera paths.
+#include <vector>
+
+#include <glm/mat3x3.hpp>
+#include <glm/vec3.hpp>
+
+#include "fractal/operators.h"
+
+namespace fracaleido::fractal {
+
+struct FractalParams {
+  int iterations = 25;
+  float scale = 2.0f;
+  bool offsetIsPosition = false;  // the original's Julia/Mandelbrot switch: offset = the point p0
+  glm::vec3 offset{-1, -1, -1};
+  std::vector<Operator> operators;
+};
+
+class DistanceEstimator {
+ public:
+  explicit DistanceEstimator(FractalParams params);
+
+  // p0 = p; dr = 1; per iteration: the operators in order, then p = p*scale + offset,
+  // dr = dr*|scale| + 1; DE = length(p) / |dr|.
+  float operator()(glm::vec3 p) const;
+
+  // Central differences of the DE with step h (6 evaluations), normalised.
+  glm::vec3 normal(glm::vec3 p, float h) const;
+
+  const FractalParams& params() const { return params_; }
+
+ private:
+  FractalParams params_;
+  std::vector<glm::mat3> rotations_;  // one per operator (identity where not a rotation)
+};
+
+struct MarchSettings {
+  int maxSteps = 200;
+  float maxDistance = 29.0f;
+  float coneFactor = 0.001f;  // pixel_angle / detail: a hit is dist < t * coneFactor
+};
+
+struct MarchResult {
+  bool hit = false;
+  float t = 0;    // ray parameter at the hit (or where the march stopped)
+  int steps = 0;  // DE evaluations taken by the march
+};
+
+// Sphere tracing from t = 0, exactly the stop rules of ../shared/design.md.
+MarchResult march(const DistanceEstimator& de, glm::vec3 origin, glm::vec3 direction, const MarchSettings& s);
+
+// The normal-difference step at a hit: half the hit threshold there, never below 1e-6.
+float normalStep(float t, float coneFactor);
+
+}  // namespace fracaleido::fractal

@@ -1,0 +1,2 @@
+add_library(fracaleido_scene STATIC camera.cpp)
+target_link_libraries(fracaleido_scene PUBLIC fracaleido_core fracaleido_fractal PRIVATE fracaleido_warnings)

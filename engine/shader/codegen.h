@@ -1,0 +1,39 @@
+#pragma once
+// Shader generation: a pure function from an operator stack to GLSL text. Templates live in
+// shaders/ (embedded in the binary); lines of the form
+//   //@include "file"        are replaced by that file (with #line directives, so compiler
+//                            messages name the template file and line), and
+//   //@inject NAME           are replaced by generated code (OPERATOR_FUNCTIONS, OPERATOR_CALLS).
+// Operator *parameters* are not in the text: they live in the uniform block, so animating
+// a timeline never regenerates or recompiles a shader.
+#include <span>
+#include <string>
+
+#include "fractal/operators.h"
+
+namespace fracaleido::shader {
+
+struct ShaderSource {
+  std::string name;  // the template's file name, e.g. "march.comp"
+  std::string text;  // complete GLSL, ready for the compiler
+};
+
+// The march pass: G-buffer (hit distance, depth, steps, normal, albedo) for one tile.
+ShaderSource generateMarchShader(std::span<const fractal::OperatorKind> stack);
+// The shade pass: Phong over the G-buffer.
+ShaderSource generateShadeShader();
+// A test/diagnostic kernel: the distance estimator and orbit-trap weights at given points.
+ShaderSource generateDistanceProbeShader(std::span<const fractal::OperatorKind> stack);
+
+// Any template from shaders/ with includes resolved and the given injections applied
+// (exposed for tests). Unknown includes or injections are InternalErrors.
+struct Injection {
+  std::string name;
+  std::string code;
+};
+ShaderSource expandTemplate(const std::string& templateName, std::span<const Injection> injections);
+
+// The generated call sequence for a stack: "plane_fold(p, dr, u.operatorData[0], ...);" per operator.
+std::string operatorCalls(std::span<const fractal::OperatorKind> stack);
+
+}  // namespace fracaleido::shader

@@ -1,0 +1,24 @@
+# GoogleTest suites, one folder per engine module, fixtures beside them.
+# Tests that need a Vulkan device carry the label "gpu" (they run on lavapipe in CI).
+set(FRACALEIDO_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR})
+
+function(fracaleido_test name)
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main fracaleido_warnings)
+  target_compile_definitions(${name} PRIVATE
+    FRACALEIDO_TEST_DATA="${FRACALEIDO_TEST_DATA}"
+    FRACALEIDO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    FRACALEIDO_BINARY="${PROJECT_BINARY_DIR}/app/fracaleido")
+  set(_labels unit)
+  if(ARG_LABEL)
+    set(_labels ${ARG_LABEL})
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS "${_labels}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+foreach(suite core fractal timeline shader output gpu cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
+    add_subdirectory(${suite})
+  endif()
+endforeach()

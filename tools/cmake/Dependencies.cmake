@@ -1,0 +1,25 @@
+# Every third-party package, found once, with the workarounds ../shared/notes/stack.md measured.
+find_package(Threads REQUIRED)
+find_package(glm CONFIG REQUIRED)
+find_package(Vulkan REQUIRED)
+find_package(glslang CONFIG REQUIRED)
+find_package(yaml-cpp CONFIG REQUIRED)          # target: yaml-cpp (0.7 has no namespace)
+find_package(fmt CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED PATHS /usr/share/cmake)
+find_package(OpenImageIO CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+# OCIO's CMake config is installed where find_package does not look and computes a wrong prefix.
+pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)
+
+# OpenImageIO 2.4.7 lists /usr/include/opencv4 as an include dir even without OpenCV; that
+# non-existent path makes the generate step fail. Remove it.
+get_target_property(_oiio_includes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
+if(_oiio_includes)
+  list(FILTER _oiio_includes EXCLUDE REGEX "opencv4")
+  set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_oiio_includes}")
+endif()
+
+if(FRACALEIDO_BUILD_TESTS)
+  find_package(GTest CONFIG REQUIRED)
+  include(GoogleTest)
+endif()
