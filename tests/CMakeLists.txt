@@ -17,7 +17,7 @@ function(fracaleido_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${_labels}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(suite core fractal timeline shader output gpu cli)
+foreach(suite core fractal scene timeline shader output gpu cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
     add_subdirectory(${suite})
   endif()

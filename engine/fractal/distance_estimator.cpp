@@ -16,19 +16,23 @@ DistanceEstimator::DistanceEstimator(FractalParams params) : params_(std::move(p
   }
 }
 
+void DistanceEstimator::applyOperators(glm::vec3& p, float& dr) const {
+  for (size_t k = 0; k < params_.operators.size(); ++k) {
+    const Operator& op = params_.operators[k];
+    if (std::holds_alternative<Rotation>(op))
+      p = rotations_[k] * p;  // same matrix as apply(Rotation), computed once
+    else
+      apply(op, p, dr);
+  }
+}
+
 float DistanceEstimator::operator()(glm::vec3 p) const {
   const glm::vec3 p0 = p;
   const glm::vec3 offset = params_.offsetIsPosition ? p0 : params_.offset;
   const float absScale = std::abs(params_.scale);
   float dr = 1.0f;
   for (int i = 0; i < params_.iterations; ++i) {
-    for (size_t k = 0; k < params_.operators.size(); ++k) {
-      const Operator& op = params_.operators[k];
-      if (std::holds_alternative<Rotation>(op))
-        p = rotations_[k] * p;  // same matrix as apply(Rotation), computed once
-      else
-        apply(op, p, dr);
-    }
+    applyOperators(p, dr);
     p = p * params_.scale + offset;
     dr = dr * absScale + 1.0f;
   }
@@ -42,6 +46,23 @@ glm::vec3 DistanceEstimator::normal(glm::vec3 p, float h) const {
                     de(p + glm::vec3(0, 0, h)) - de(p - glm::vec3(0, 0, h))};
   const float len = glm::length(g);
   return len > 0.0f ? g / len : glm::vec3(0.0f);
+}
+
+glm::vec3 DistanceEstimator::orbitTrapWeights(glm::vec3 hit) const {
+  const glm::vec3 equal(0.57735027f);  // the origin has no direction: equal weights
+  glm::vec3 q = glm::abs(hit * 0.8f);
+  const float r = glm::length(q);
+  if (r == 0.0f) return equal;
+  q /= r;
+  const float theta = std::acos(std::clamp(q.z, -1.0f, 1.0f));
+  float phi = std::atan2(q.y, q.x);
+  if (phi < 0.0f) phi += 6.28318530718f;
+  glm::vec3 p(phi, theta, r);
+  float dr = 1.0f;
+  for (int i = 0; i < 8; ++i) applyOperators(p, dr);
+  const glm::vec3 w = glm::abs(p);
+  const float len = glm::length(w);
+  return len > 0.0f ? w / len : equal;
 }
 
 MarchResult march(const DistanceEstimator& de, glm::vec3 origin, glm::vec3 direction, const MarchSettings& s) {

@@ -29,9 +29,16 @@ class DistanceEstimator {
   // Central differences of the DE with step h (6 evaluations), normalised.
   glm::vec3 normal(glm::vec3 p, float h) const;
 
+  // The original shader's orbit-trap weights w at a hit point (unit length, components >= 0):
+  // q = |hit*0.8| in spherical coordinates (phi, theta, r), the operator stack applied 8 times
+  // without the scale/offset step, w = normalize(|p|). Albedo = w.x*c1 + w.y*c2 + w.z*c3.
+  glm::vec3 orbitTrapWeights(glm::vec3 hit) const;
+
   const FractalParams& params() const { return params_; }
 
  private:
+  void applyOperators(glm::vec3& p, float& dr) const;
+
   FractalParams params_;
   std::vector<glm::mat3> rotations_;  // one per operator (identity where not a rotation)
 };

@@ -22,7 +22,8 @@ struct CameraBasis {
 // Requires position != lookAt and up not parallel to the view axis (the timeline checks).
 CameraBasis cameraBasis(const CameraState& camera, glm::ivec2 resolution);
 
-// Unit direction of the ray through the centre of pixel (x, y) offset by subpixel (0.5, 0.5 = centre).
+// Unit direction of the ray through image position (px, py) in pixel units; the centre of
+// pixel (x, y) is (x + 0.5, y + 0.5).
 glm::vec3 primaryRay(const CameraBasis& basis, glm::ivec2 resolution, float px, float py);
 
 // Angular size of one pixel: 2 tan(fov/2) / height.

@@ -4,3 +4,8 @@ target_link_libraries(fracaleido_shader
   PUBLIC fracaleido_core fracaleido_fractal
   PRIVATE fracaleido_shaders_embedded glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
           fracaleido_warnings)
+
+# glslang is built without RTTI, so UBSan's vptr check cannot see its classes' type info.
+if(FRACALEIDO_SANITIZE)
+  set_source_files_properties(compiler.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+endif()

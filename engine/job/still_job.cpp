@@ -1,0 +1,95 @@
+#include "job/still_job.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "core/errors.h"
+#include "core/version.h"
+#include "gpu/context.h"
+#include "gpu/device_selection.h"
+#include "output/image_writer.h"
+#include "render/frame_renderer.h"
+#include "shader/compiler.h"
+#include "timeline/timeline.h"
+
+namespace fracaleido::job {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Everything about `-o` that can be refused before any work: the format and the folder.
+void checkOutputPath(const std::filesystem::path& output) {
+  if (!output::imageFormatForPath(output))
+    throw UsageError("-o", "unsupported output extension '" + output.extension().string() +
+                               "' (expected .exr, .png, .tif or .jpg)");
+  const std::filesystem::path folder = output.parent_path();
+  if (!folder.empty() && !std::filesystem::is_directory(folder))
+    throw UsageError("-o", "the folder '" + folder.string() + "' does not exist");
+}
+
+}  // namespace
+
+std::optional<double> parseTimeFlag(const std::string& text) { return timeline::parseTimeSeconds(text); }
+
+StillResult renderStill(const StillRequest& request) {
+  const Clock::time_point start = Clock::now();
+  // Bad input first, all of it, before a device is touched or a file is written.
+  timeline::Timeline timeline = timeline::loadTimelineFile(request.timeline);
+  if (request.resolution) timeline.output.resolution.value = *request.resolution;
+  checkOutputPath(request.output);
+
+  StillResult result;
+  if (request.frame) {
+    const int last = timeline::frameCount(timeline) - 1;
+    if (*request.frame > last)
+      throw UsageError("--frame", "frame " + std::to_string(*request.frame) +
+                                      " is past the last frame of the timeline (" + std::to_string(last) + ")");
+    result.timeSeconds = timeline::frameTime(timeline, *request.frame);
+  } else {
+    result.timeSeconds = *request.timeSeconds;
+  }
+  const scene::FrameState state = timeline::evaluate(timeline, result.timeSeconds);
+  result.frame = request.frame.value_or(state.frame);
+  result.resolution = state.resolution;
+
+  gpu::Context context(gpu::ContextOptions{request.device.device, request.device.validation});
+  const shader::ShaderCompiler compiler;
+  render::FrameRenderer renderer(context, compiler, timeline::operatorStack(timeline), state.resolution);
+  const Clock::time_point renderStart = Clock::now();
+  const FrameBuffers frame = renderer.render(state);
+  result.renderSeconds = secondsSince(renderStart);
+
+  output::ImageWriteSettings settings;
+  settings.backgroundLinear = state.background;
+  settings.metadata = {kVersion, timeline.contentHash, timeline.displayPath, result.frame, result.timeSeconds};
+  output::writeImage(request.output, frame, settings);
+  result.totalSeconds = secondsSince(start);
+  return result;
+}
+
+ValidationSummary validateTimelineFile(const std::filesystem::path& path) {
+  const timeline::Timeline timeline = timeline::loadTimelineFile(path);
+  timeline::validateTimeline(timeline);
+  ValidationSummary summary;
+  summary.frames = timeline::frameCount(timeline);
+  summary.operators = static_cast<int>(timeline.fractal.operators.size());
+  summary.durationSeconds = summary.frames / timeline.output.fps.value;
+  return summary;
+}
+
+std::vector<std::string> describeDevices() {
+  const std::vector<gpu::DeviceInfo> devices = gpu::listDevices();
+  // Which one an automatic choice takes: the same selection the renderer uses.
+  const int chosen = devices.empty() ? -1 : devices[gpu::selectDevice(devices, "")].index;
+  std::vector<std::string> lines;
+  for (const gpu::DeviceInfo& d : devices)
+    lines.push_back(std::to_string(d.index) + ": " + d.name + " [" + d.type + ", Vulkan " + d.apiVersion + ", " +
+                    d.driver + "]" + (d.index == chosen ? " (default)" : ""));
+  return lines;
+}
+
+}  // namespace fracaleido::job

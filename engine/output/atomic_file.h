@@ -1,0 +1,45 @@
+#pragma once
+// Write-then-rename, so nothing half-written ever carries a final name (design.md, "Output
+// contract"). The temporary file sits in the same folder as the final one (a rename across
+// file systems is not atomic) and keeps its extension, so a writer that picks the format by
+// extension still works and `--resume` can recognise leftovers:
+//   out/f_0012.exr  ->  out/f_0012.tmp-k3x9q2.exr
+#include <filesystem>
+#include <string>
+
+namespace fracaleido::output {
+
+class AtomicFile {
+ public:
+  // Creates an empty, uniquely named temporary file beside finalPath (so a missing or
+  // unwritable folder fails here, before any work). Throws Failure naming the path and the
+  // system's reason.
+  explicit AtomicFile(std::filesystem::path finalPath);
+  // Removes the temporary file unless commit() succeeded.
+  ~AtomicFile();
+
+  AtomicFile(AtomicFile&& other) noexcept;
+  AtomicFile& operator=(AtomicFile&& other) noexcept;
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  const std::filesystem::path& finalPath() const { return finalPath_; }
+  // Where to write the content. Valid until commit() or destruction.
+  const std::filesystem::path& tempPath() const { return tempPath_; }
+
+  // Flushes the temporary file to disk and renames it onto finalPath, atomically replacing
+  // an existing file. Throws Failure on error (the temporary file is then still removed by the
+  // destructor). Call at most once.
+  void commit();
+
+ private:
+  void removeTemp() noexcept;
+
+  std::filesystem::path finalPath_;
+  std::filesystem::path tempPath_;  // empty once committed or moved from
+};
+
+// "f_0012.exr" -> "f_0012.tmp-<suffix>.exr" (exposed for tests and for --resume's cleanup).
+std::filesystem::path temporarySibling(const std::filesystem::path& finalPath, const std::string& suffix);
+
+}  // namespace fracaleido::output

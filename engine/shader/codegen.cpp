@@ -1,0 +1,149 @@
+#include "shader/codegen.h"
+
+#include <set>
+#include <sstream>
+
+#include "core/errors.h"
+#include "embedded_shaders.h"
+
+namespace fracaleido::shader {
+namespace {
+
+constexpr std::string_view kIncludeDirective = "//@include";
+constexpr std::string_view kInjectDirective = "//@inject";
+constexpr std::string_view kLineExtension = "#extension GL_GOOGLE_cpp_style_line_directive";
+constexpr int kMaxIncludeDepth = 8;
+
+std::string_view trim(std::string_view s) {
+  const size_t first = s.find_first_not_of(" \t\r");
+  if (first == std::string_view::npos) return {};
+  const size_t last = s.find_last_not_of(" \t\r");
+  return s.substr(first, last - first + 1);
+}
+
+std::string lineDirective(int line, std::string_view file) {
+  return "#line " + std::to_string(line) + " \"" + std::string(file) + "\"\n";
+}
+
+// Expands one file's text into `out`. `fileName` is what #line directives call it.
+class Expander {
+ public:
+  Expander(std::string rootName, std::span<const Injection> injections)
+      : rootName_(std::move(rootName)), injections_(injections) {}
+
+  void expand(std::string_view text, std::string_view fileName, int depth, std::string& out) {
+    if (depth > kMaxIncludeDepth)
+      throw InternalError("shader template '" + rootName_ + "': includes nested deeper than " +
+                          std::to_string(kMaxIncludeDepth) + " (a cycle?) at '" + std::string(fileName) + "'");
+    std::istringstream lines{std::string(text)};
+    std::string line;
+    int lineNumber = 0;
+    while (std::getline(lines, line)) {
+      ++lineNumber;
+      const std::string_view directive = trim(line);
+      if (directive.starts_with(kIncludeDirective)) {
+        const std::string name = quotedName(directive.substr(kIncludeDirective.size()), fileName, lineNumber);
+        const auto included = embedded::shaderFile(name);
+        if (!included)
+          throw InternalError("shader template '" + std::string(fileName) + "' line " + std::to_string(lineNumber) +
+                              ": includes unknown file '" + name + "'");
+        out += lineDirective(1, name);
+        expand(*included, name, depth + 1, out);
+        out += lineDirective(lineNumber + 1, fileName);
+      } else if (directive.starts_with(kInjectDirective)) {
+        const std::string name{trim(directive.substr(kInjectDirective.size()))};
+        const Injection* injection = find(name);
+        if (!injection)
+          throw InternalError("shader template '" + std::string(fileName) + "' line " + std::to_string(lineNumber) +
+                              ": nothing to inject for '" + name + "'");
+        used_.insert(name);
+        const std::string generatedName = "generated " + name;
+        out += lineDirective(1, generatedName);
+        expand(injection->code, generatedName, depth + 1, out);
+        out += lineDirective(lineNumber + 1, fileName);
+      } else if (directive.starts_with("//@")) {
+        throw InternalError("shader template '" + std::string(fileName) + "' line " + std::to_string(lineNumber) +
+                            ": unknown directive '" + std::string(directive) + "'");
+      } else {
+        out += line;
+        out += '\n';
+        // Name the root file as soon as #line may carry a file name.
+        if (directive.starts_with(kLineExtension)) out += lineDirective(lineNumber + 1, fileName);
+      }
+    }
+  }
+
+  void checkAllInjectionsUsed() const {
+    for (const Injection& injection : injections_)
+      if (!used_.contains(injection.name))
+        throw InternalError("shader template '" + rootName_ + "' has no '//@inject " + injection.name + "' marker");
+  }
+
+ private:
+  std::string quotedName(std::string_view rest, std::string_view fileName, int lineNumber) const {
+    const std::string_view quoted = trim(rest);
+    if (quoted.size() < 2 || quoted.front() != '"' || quoted.back() != '"')
+      throw InternalError("shader template '" + std::string(fileName) + "' line " + std::to_string(lineNumber) +
+                          ": expected //@include \"file\"");
+    return std::string(quoted.substr(1, quoted.size() - 2));
+  }
+
+  const Injection* find(const std::string& name) const {
+    for (const Injection& injection : injections_)
+      if (injection.name == name) return &injection;
+    return nullptr;
+  }
+
+  std::string rootName_;
+  std::span<const Injection> injections_;
+  std::set<std::string> used_;
+};
+
+// The GLSL function of each distinct operator in the stack, in a fixed order.
+std::string operatorFunctions(std::span<const fractal::OperatorKind> stack) {
+  const std::set<fractal::OperatorKind> kinds(stack.begin(), stack.end());
+  std::string code;
+  for (fractal::OperatorKind kind : kinds)
+    code += "//@include \"fractal/" + std::string(fractal::operatorName(kind)) + ".glsl\"\n";
+  return code;
+}
+
+std::vector<Injection> operatorInjections(std::span<const fractal::OperatorKind> stack) {
+  return {{"OPERATOR_FUNCTIONS", operatorFunctions(stack)}, {"OPERATOR_CALLS", operatorCalls(stack)}};
+}
+
+}  // namespace
+
+std::string operatorCalls(std::span<const fractal::OperatorKind> stack) {
+  if (stack.empty()) return "// (no operators)\n";
+  std::string code;
+  for (size_t i = 0; i < stack.size(); ++i) {
+    const size_t slot = i * fractal::kOperatorSlots;
+    code += std::string(fractal::operatorName(stack[i])) + "(p, dr";
+    for (size_t k = 0; k < fractal::kOperatorSlots; ++k) code += ", u.operatorData[" + std::to_string(slot + k) + "]";
+    code += ");\n";
+  }
+  return code;
+}
+
+ShaderSource expandTemplate(const std::string& templateName, std::span<const Injection> injections) {
+  const auto text = embedded::shaderFile(templateName);
+  if (!text) throw InternalError("unknown shader template '" + templateName + "'");
+  Expander expander(templateName, injections);
+  ShaderSource source{templateName, {}};
+  expander.expand(*text, templateName, 0, source.text);
+  expander.checkAllInjectionsUsed();
+  return source;
+}
+
+ShaderSource generateMarchShader(std::span<const fractal::OperatorKind> stack) {
+  return expandTemplate("march.comp", operatorInjections(stack));
+}
+
+ShaderSource generateShadeShader() { return expandTemplate("shade.comp", {}); }
+
+ShaderSource generateDistanceProbeShader(std::span<const fractal::OperatorKind> stack) {
+  return expandTemplate("distance_probe.comp", operatorInjections(stack));
+}
+
+}  // namespace fracaleido::shader

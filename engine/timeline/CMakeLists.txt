@@ -1,0 +1,5 @@
+add_library(fracaleido_timeline STATIC parse.cpp yaml_reader.cpp text.cpp evaluate.cpp)
+# fracaleido_shader_abi (header only): FRAC_MAX_OPERATORS, the one bound on the operator count.
+target_link_libraries(fracaleido_timeline
+  PUBLIC fracaleido_core fracaleido_scene fracaleido_fractal
+  PRIVATE yaml-cpp fracaleido_shader_abi fracaleido_warnings)

@@ -1,0 +1,143 @@
+// Timeline -> FrameState at a time: every Param asked for its value at t, defaults already
+// resolved by the parser, colours decoded, directions normalised, per-time checks made.
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+#include <variant>
+
+#include <glm/geometric.hpp>
+
+#include "core/color_math.h"
+#include "timeline/text.h"
+#include "timeline/timeline.h"
+
+namespace fracaleido::timeline {
+
+using detail::formatVector;
+
+// `auto` max distance: the original program's rule.
+constexpr float kAutoMaxDistanceMargin = 25.0f;
+
+// Below this length a view direction or a cross product counts as zero: the camera basis
+// (scene/camera.cpp) would normalise a vector of (almost) no length into NaN.
+constexpr double kDegenerateLength = 1e-6;
+
+int frameCount(const Timeline& timeline) {
+  if (timeline.output.frames) return timeline.output.frames->value;
+  // The parser checked that this is 1..kMaxFrames.
+  return static_cast<int>(std::lround(timeline.output.durationSeconds.value * timeline.output.fps.value));
+}
+
+double frameTime(const Timeline& timeline, int frame) { return frame / timeline.output.fps.value; }
+
+std::vector<fractal::OperatorKind> operatorStack(const Timeline& timeline) {
+  std::vector<fractal::OperatorKind> kinds;
+  for (const OperatorItem& item : timeline.fractal.operators) kinds.push_back(item.kind());
+  return kinds;
+}
+
+// The frame showing time t. The 1e-9 keeps frameTime(f) in frame f despite rounding
+// (frame 3 at 30 fps is 0.1 s, and 0.1 * 30 is 2.9999999999999996).
+static int frameAt(const Timeline& timeline, double t) {
+  const double frame = std::floor(t * timeline.output.fps.value + 1e-9);
+  const int last = frameCount(timeline) - 1;
+  if (!(frame >= 0)) return 0;  // also NaN
+  return frame >= last ? last : static_cast<int>(frame);
+}
+
+static glm::vec3 unit(glm::vec3 v) { return glm::vec3(glm::normalize(glm::dvec3(v))); }
+
+static fractal::Operator evaluateOperator(const OperatorItem& item, double t) {
+  return std::visit(
+      [t](const auto& p) -> fractal::Operator {
+        using P = std::decay_t<decltype(p)>;
+        if constexpr (std::is_same_v<P, PlaneFoldParams>) {
+          return fractal::PlaneFold{unit(p.normal.at(t))};
+        } else if constexpr (std::is_same_v<P, RotationParams>) {
+          return fractal::Rotation{unit(p.axis.at(t)), p.angleDegrees.at(t)};
+        } else if constexpr (std::is_same_v<P, BoxFoldParams>) {
+          return fractal::BoxFold{p.limit.at(t)};
+        } else {
+          return fractal::SphereFold{p.minRadius2.at(t), p.fixedRadius2.at(t)};
+        }
+      },
+      item.params);
+}
+
+static fractal::FractalParams evaluateFractal(const FractalSettings& f, double t) {
+  fractal::FractalParams params;
+  params.iterations = f.iterations.at(t);
+  params.scale = f.scale.at(t);
+  params.offsetIsPosition = f.offsetIsPosition;
+  params.offset = f.offset.at(t);
+  for (const OperatorItem& item : f.operators) params.operators.push_back(evaluateOperator(item, t));
+  return params;
+}
+
+// The camera checks that need evaluated values: with tracks, position and look_at can meet
+// (or up line up with the view) at one time only.
+static scene::CameraState evaluateCamera(const CameraSettings& c, double t) {
+  scene::CameraState camera;
+  camera.position = c.position.at(t);
+  camera.lookAt = c.lookAt.at(t);
+  const glm::dvec3 view = glm::dvec3(camera.lookAt) - glm::dvec3(camera.position);
+  if (glm::length(view) < kDegenerateLength)
+    throw InputError(c.position.loc, "camera.position",
+                     "must differ from camera.look_at, both are " + formatVector(camera.position));
+  const glm::dvec3 up = glm::dvec3(c.up.at(t));
+  const glm::dvec3 forward = glm::normalize(view), upUnit = glm::normalize(up);
+  if (glm::length(glm::cross(forward, upUnit)) < kDegenerateLength)
+    throw InputError(c.up.loc, "camera.up",
+                     "must not be parallel to the view direction " + formatVector(glm::vec3(forward)) +
+                         " (from position to look_at), got " + formatVector(c.up.at(t)) +
+                         (c.up.defaulted ? " (the default)" : ""));
+  camera.up = glm::vec3(upUnit);
+  camera.fovDegrees = c.fovDegrees.at(t);
+  camera.rollDegrees = c.rollDegrees.at(t);
+  return camera;
+}
+
+scene::FrameState evaluate(const Timeline& timeline, double t) {
+  scene::FrameState s;
+  s.timeSeconds = t;
+  s.frame = frameAt(timeline, t);
+  s.resolution = timeline.output.resolution.value;
+  s.fractal = evaluateFractal(timeline.fractal, t);
+  s.camera = evaluateCamera(timeline.camera, t);
+
+  const RenderSettings& r = timeline.render;
+  s.march.maxSteps = r.maxSteps.at(t);
+  s.march.maxDistance =
+      r.maxDistance ? r.maxDistance->at(t) : glm::length(s.camera.position) + kAutoMaxDistanceMargin;
+  s.march.detail = r.detail.at(t);
+  s.march.samples = r.samples.at(t);
+
+  const LightSettings& l = timeline.light;
+  s.light.direction = unit(l.direction.at(t));
+  s.light.color = srgbToLinear(l.color.at(t));
+  s.light.intensity = l.intensity.at(t);
+
+  const ShadingSettings& sh = timeline.shading;
+  s.shading = {sh.ambient.at(t), sh.diffuse.at(t), sh.specular.at(t), sh.shininess.at(t)};
+
+  const ColoringSettings& c = timeline.coloring;
+  s.coloring.mode = c.mode.at(t);
+  for (size_t i = 0; i < 3; ++i) s.coloring.colors[i] = srgbToLinear(c.colors[i].at(t));
+  s.coloring.solid = srgbToLinear(c.color.at(t));
+
+  const AoSettings& ao = timeline.ao;
+  s.ao = {ao.enabled.at(t), ao.radius.at(t), ao.directions.at(t), ao.steps.at(t), ao.strength.at(t)};
+
+  s.background = srgbToLinear(timeline.background.at(t));
+  s.exposure = timeline.colorManagement.exposure.at(t);
+  return s;
+}
+
+void validateTimeline(const Timeline& timeline) {
+  // Every frame, not a sample of them: a track can make a value bad at a single frame. A
+  // timeline has at most kMaxFrames frames; a million static frames validate in about 0.2 s.
+  const int frames = frameCount(timeline);
+  for (int frame = 0; frame < frames; ++frame) evaluate(timeline, frameTime(timeline, frame));
+}
+
+}  // namespace fracaleido::timeline

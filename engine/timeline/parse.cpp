@@ -1,0 +1,563 @@
+// YAML text -> Timeline: one reader per section of the timeline contract (design.md), each
+// walking its map in document order so the first error in the file is the one reported.
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <optional>
+#include <sstream>
+
+#include <glm/geometric.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "core/hash.h"
+#include "core/suggest.h"
+#include "shaders/shared/frame_abi.h"
+#include "timeline/text.h"
+#include "timeline/timeline.h"
+#include "timeline/yaml_reader.h"
+
+namespace fracaleido::timeline {
+
+using namespace detail;
+
+namespace {
+
+constexpr int kMaxResolution = 16384;
+constexpr size_t kMaxOperators = FRAC_MAX_OPERATORS;
+
+// The keys each map may hold, in the order the documentation lists them.
+constexpr std::string_view kTopKeys[] = {"version", "output",   "render", "fractal",    "camera",          "light",
+                                         "shading", "coloring", "ao",     "background", "color_management"};
+constexpr std::string_view kOutputKeys[] = {"resolution", "fps", "duration", "frames"};
+constexpr std::string_view kRenderKeys[] = {"max_steps", "max_distance", "detail", "samples"};
+constexpr std::string_view kFractalKeys[] = {"iterations", "scale", "offset", "operators"};
+constexpr std::string_view kCameraKeys[] = {"position", "look_at", "up", "fov", "roll"};
+constexpr std::string_view kLightKeys[] = {"direction", "color", "intensity"};
+constexpr std::string_view kShadingKeys[] = {"ambient", "diffuse", "specular", "shininess"};
+constexpr std::string_view kColoringKeys[] = {"mode", "colors", "color"};
+constexpr std::string_view kAoKeys[] = {"enabled", "mode", "radius", "directions", "steps", "strength"};
+constexpr std::string_view kColorManagementKeys[] = {"config", "display", "view", "exposure"};
+
+constexpr std::string_view kPlaneFoldKeys[] = {"normal"};
+constexpr std::string_view kRotationKeys[] = {"axis", "angle"};
+constexpr std::string_view kBoxFoldKeys[] = {"limit"};
+constexpr std::string_view kSphereFoldKeys[] = {"min_radius2", "fixed_radius2"};
+// Indexed by fractal::OperatorKind.
+constexpr std::span<const std::string_view> kOperatorKeys[] = {kPlaneFoldKeys, kRotationKeys, kBoxFoldKeys,
+                                                              kSphereFoldKeys};
+
+// The words of the enumerations, in the order messages list them, and what they mean.
+constexpr std::string_view kColoringModes[] = {"orbit_trap", "solid"};
+constexpr scene::ColoringMode kColoringModeValues[] = {scene::ColoringMode::OrbitTrap, scene::ColoringMode::Solid};
+constexpr std::string_view kAoModes[] = {"hbao", "de"};
+constexpr AoMode kAoModeValues[] = {AoMode::Hbao, AoMode::De};
+
+}  // namespace
+
+// A value written in the file.
+template <class T>
+static Param<T> given(T value, const Field& field) {
+  return Param<T>(std::move(value), field.loc);
+}
+
+// Points every default of a section at the section's map, so a message about a default value
+// (say camera.up parallel to the view) still names a line; given values overwrite this.
+template <class... P>
+static void locateDefaults(const FileLoc& loc, P&... params) {
+  ((params.loc = loc), ...);
+}
+
+static bool contains(std::span<const std::string_view> names, std::string_view name) {
+  for (std::string_view n : names)
+    if (n == name) return true;
+  return false;
+}
+
+// Normalised in double, so tiny but non-zero vectors (1e-30) do not underflow to NaN.
+static glm::vec3 normalized(glm::vec3 v) {
+  const glm::dvec3 d(v);
+  return glm::vec3(d / glm::length(d));
+}
+
+static glm::vec3 readDirection(const Field& field) { return normalized(readNonZeroVec3(field)); }
+
+// ---------------------------------------------------------------------------------------------
+// YAML document
+
+// yaml-cpp reports a tab in indentation as "illegal map value" or "end of map not found";
+// a user cannot see the tab, so say it.
+static std::string tabHint(std::string_view text, int zeroBasedLine) {
+  size_t begin = 0;
+  for (int line = 0; line < zeroBasedLine && begin != std::string_view::npos; ++line) {
+    begin = text.find('\n', begin);
+    if (begin != std::string_view::npos) ++begin;
+  }
+  if (begin == std::string_view::npos) return "";
+  for (size_t i = begin; i < text.size() && (text[i] == ' ' || text[i] == '\t'); ++i)
+    if (text[i] == '\t') return " (this line is indented with a tab; YAML needs spaces)";
+  return "";
+}
+
+static YAML::Node loadDocument(std::string_view text, const std::string& displayPath) {
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(std::string(text));
+  } catch (const YAML::Exception& e) {
+    FileLoc loc{displayPath};
+    if (e.mark.line >= 0) loc = FileLoc{displayPath, e.mark.line + 1, e.mark.column + 1};
+    throw InputError(loc, "", e.msg + (e.mark.line >= 0 ? tabHint(text, e.mark.line) : ""));
+  }
+  if (documents.empty()) return YAML::Node();
+  if (documents.size() > 1) {
+    // An empty second document (a trailing '---') is a null node, which locate() would not
+    // place: use its mark directly.
+    const YAML::Mark mark = documents[1].Mark();
+    const FileLoc loc = mark.line >= 0 ? FileLoc{displayPath, mark.line + 1, mark.column + 1} : FileLoc{displayPath};
+    fail(loc, "", "expected one YAML document, found a second one (after '---')");
+  }
+  return documents[0];
+}
+
+// ---------------------------------------------------------------------------------------------
+// Sections
+
+static void failBothLengths(const Field& second, std::string_view firstKey, const FileLoc& firstLoc) {
+  fail(second, "give either duration or frames, not both (" + std::string(firstKey) + " is set at line " +
+                   std::to_string(firstLoc.line) + ")");
+}
+
+static double readFps(const Field& field) {
+  const double fps = readNumber(field);
+  if (!(fps > 0 && fps <= 1000)) fail(field, "must be greater than 0 and at most 1000, got " + field.node.Scalar());
+  return fps;
+}
+
+static OutputSettings readOutput(const Field& map) {
+  OutputSettings output;
+  locateDefaults(map.loc, output.resolution, output.fps, output.durationSeconds);
+  std::optional<FileLoc> durationLoc, framesLoc;
+  forEachEntry(map, kOutputKeys, [&](std::string_view key, const Field& value) {
+    if (key == "resolution") {
+      output.resolution = given(readResolution(value, kMaxResolution), value);
+    } else if (key == "fps") {
+      output.fps = given(readFps(value), value);
+    } else if (key == "duration") {
+      if (framesLoc) failBothLengths(value, "frames", *framesLoc);
+      output.durationSeconds = given(readDurationSeconds(value), value);
+      durationLoc = value.loc;
+    } else if (key == "frames") {
+      if (durationLoc) failBothLengths(value, "duration", *durationLoc);
+      output.frames = given(readInteger(value, 1, kMaxFrames), value);
+      framesLoc = value.loc;
+    }
+  });
+  if (!output.frames) {
+    // Known only once fps is read too (it may come after duration).
+    const double seconds = output.durationSeconds.value, fps = output.fps.value;
+    const double frames = std::round(seconds * fps);
+    const std::string said = formatNumber(seconds) + "s at " + formatNumber(fps) + " fps is ";
+    if (frames < 1) fail(output.durationSeconds.loc, "output.duration", said + "0 frames (at least 1 is needed)");
+    if (frames > kMaxFrames)
+      fail(output.durationSeconds.loc, "output.duration",
+           said + formatNumber(frames) + " frames (at most " + std::to_string(kMaxFrames) + ")");
+  }
+  return output;
+}
+
+static RenderSettings readRender(const Field& map) {
+  RenderSettings render;
+  locateDefaults(map.loc, render.maxSteps, render.detail, render.samples);
+  forEachEntry(map, kRenderKeys, [&](std::string_view key, const Field& value) {
+    if (key == "max_steps") {
+      render.maxSteps = given(readInteger(value, 1, 100000), value);
+    } else if (key == "max_distance") {
+      if (isWord(value, "auto")) {
+        render.maxDistance.reset();
+        return;
+      }
+      if (!isNumberScalar(value))
+        fail(value, "expected a number or 'auto', got " + describe(value.node) + suggestWord(value, "auto"));
+      const double distance = readNumber(value);
+      checkGreater(value, distance, 0);
+      render.maxDistance = given(static_cast<float>(distance), value);
+    } else if (key == "detail") {
+      const double detail = readNumber(value);
+      checkGreater(value, detail, 0);
+      render.detail = given(static_cast<float>(detail), value);
+    } else if (key == "samples") {
+      render.samples = given(readInteger(value, 1, 64), value);
+    }
+  });
+  return render;
+}
+
+static PlaneFoldParams readPlaneFold(const Field& map) {
+  PlaneFoldParams fold;
+  bool hasNormal = false;
+  forEachEntry(map, kPlaneFoldKeys, [&](std::string_view, const Field& value) {
+    fold.normal = given(readDirection(value), value);
+    hasNormal = true;
+  });
+  if (!hasNormal) failMissingKey(map, "normal");
+  return fold;
+}
+
+static RotationParams readRotation(const Field& map) {
+  RotationParams rotation;
+  bool hasAxis = false, hasAngle = false;
+  forEachEntry(map, kRotationKeys, [&](std::string_view key, const Field& value) {
+    if (key == "axis") {
+      rotation.axis = given(readDirection(value), value);
+      hasAxis = true;
+    } else {
+      rotation.angleDegrees = given(static_cast<float>(readNumber(value)), value);
+      hasAngle = true;
+    }
+  });
+  if (!hasAxis) failMissingKey(map, "axis");
+  if (!hasAngle) failMissingKey(map, "angle");
+  return rotation;
+}
+
+static BoxFoldParams readBoxFold(const Field& map) {
+  BoxFoldParams fold;
+  locateDefaults(map.loc, fold.limit);
+  forEachEntry(map, kBoxFoldKeys, [&](std::string_view, const Field& value) {
+    const double limit = readNumber(value);
+    checkGreater(value, limit, 0);
+    fold.limit = given(static_cast<float>(limit), value);
+  });
+  return fold;
+}
+
+// 0 < min_radius2 <= fixed_radius2, reported at whichever of the two is written later (so,
+// with both written, as soon as the second is read: still in document order).
+static void checkSphereFoldRadii(const SphereFoldParams& fold, const std::string& path, bool minIsLater) {
+  if (fold.minRadius2.value <= fold.fixedRadius2.value) return;
+  const auto described = [](const Param<float>& p) {
+    return formatNumber(p.value) + (p.defaulted ? ", the default" : "");
+  };
+  if (minIsLater)
+    fail(fold.minRadius2.loc, childPath(path, "min_radius2"),
+         "must be at most fixed_radius2 (" + described(fold.fixedRadius2) + "), got " +
+             formatNumber(fold.minRadius2.value));
+  fail(fold.fixedRadius2.loc, childPath(path, "fixed_radius2"),
+       "must be at least min_radius2 (" + described(fold.minRadius2) + "), got " +
+           formatNumber(fold.fixedRadius2.value));
+}
+
+static SphereFoldParams readSphereFold(const Field& map) {
+  SphereFoldParams fold;
+  locateDefaults(map.loc, fold.minRadius2, fold.fixedRadius2);
+  forEachEntry(map, kSphereFoldKeys, [&](std::string_view key, const Field& value) {
+    const double radius2 = readNumber(value);
+    checkGreater(value, radius2, 0);
+    const bool isMin = key == "min_radius2";
+    (isMin ? fold.minRadius2 : fold.fixedRadius2) = given(static_cast<float>(radius2), value);
+    if (!fold.minRadius2.defaulted && !fold.fixedRadius2.defaulted) checkSphereFoldRadii(fold, map.path, isMin);
+  });
+  // One of them written, the other a default: located at the written one.
+  if (fold.minRadius2.defaulted != fold.fixedRadius2.defaulted)
+    checkSphereFoldRadii(fold, map.path, !fold.minRadius2.defaulted);
+  return fold;
+}
+
+static const std::string kOperatorForm = "a map with one operator name as its key (plane_fold: {...})";
+
+// An item of fractal.operators: a map with exactly one key, the operator's name. The item's
+// shape is checked before its parameters: a second key is most often a parameter that lost
+// its indentation, and that is the message the user needs.
+static OperatorItem readOperator(const Field& item) {
+  const YAML::Node& node = item.node;
+  if (node.IsScalar() && fractal::operatorFromName(node.Scalar()))
+    fail(item, "expected a map with one operator name as its key (" + node.Scalar() + ": {...}), got '" +
+                   node.Scalar() + "'");
+  if (!node.IsMap()) fail(item, "expected " + kOperatorForm + ", got " + describe(node));
+  if (node.size() == 0) fail(item, "expected " + kOperatorForm + ", got an empty map");
+
+  auto entry = node.begin();
+  const FileLoc nameLoc = locate(entry->first, item.loc);
+  if (!entry->first.IsScalar()) fail(nameLoc, item.path, "expected an operator name, got " + describe(entry->first));
+  const std::string name = entry->first.Scalar();
+  const std::optional<fractal::OperatorKind> kind = fractal::operatorFromName(name);
+  if (!kind) {
+    std::string hint = didYouMean(name, fractal::kOperatorNames);
+    if (hint.empty()) hint = " (expected " + quotedAlternatives(fractal::kOperatorNames) + ")";
+    fail(nameLoc, item.path, "unknown operator '" + name + "'" + hint);
+  }
+  const Field body{entry->second, childPath(item.path, name), locate(entry->second, nameLoc)};
+
+  if (++entry != node.end()) {
+    const FileLoc secondLoc = locate(entry->first, item.loc);
+    const std::string second = entry->first.IsScalar() ? entry->first.Scalar() : describe(entry->first);
+    if (second == name)
+      fail(secondLoc, body.path, "duplicate key '" + name + "' (first defined at line " + std::to_string(nameLoc.line) + ")");
+    if (contains(kOperatorKeys[static_cast<size_t>(*kind)], second))
+      fail(secondLoc, childPath(item.path, second),
+           "'" + second + "' is a parameter of " + name + ": indent it under '" + name + "'");
+    fail(secondLoc, item.path,
+         "expected one operator per item, got a second key '" + second + "' (start each operator with its own '- ')");
+  }
+
+  OperatorItem op{PlaneFoldParams{}, item.loc};
+  switch (*kind) {
+    case fractal::OperatorKind::PlaneFold:
+      op.params = readPlaneFold(body);
+      break;
+    case fractal::OperatorKind::Rotation:
+      op.params = readRotation(body);
+      break;
+    case fractal::OperatorKind::BoxFold:
+      op.params = readBoxFold(body);
+      break;
+    case fractal::OperatorKind::SphereFold:
+      op.params = readSphereFold(body);
+      break;
+  }
+  return op;
+}
+
+static std::vector<OperatorItem> readOperators(const Field& field) {
+  if (!field.node.IsSequence()) fail(field, "expected a sequence of operators, got " + describe(field.node));
+  // The count first: it is a fact about the whole list, which starts before any item.
+  const size_t count = field.node.size();
+  if (count < 1 || count > kMaxOperators)
+    fail(field, "expected 1 to " + std::to_string(kMaxOperators) + " operators, got " + std::to_string(count));
+  std::vector<OperatorItem> operators;
+  for (size_t i = 0; i < count; ++i) operators.push_back(readOperator(element(field, i)));
+  return operators;
+}
+
+static FractalSettings readFractal(const Field& map) {
+  FractalSettings fractal;
+  locateDefaults(map.loc, fractal.iterations, fractal.scale, fractal.offset);
+  bool hasOperators = false;
+  forEachEntry(map, kFractalKeys, [&](std::string_view key, const Field& value) {
+    if (key == "iterations") {
+      fractal.iterations = given(readInteger(value, 1, 1000), value);
+    } else if (key == "scale") {
+      const double scale = readNumber(value);
+      checkNonZero(value, scale);
+      fractal.scale = given(static_cast<float>(scale), value);
+    } else if (key == "offset") {
+      fractal.offsetIsPosition = isWord(value, "position");
+      if (fractal.offsetIsPosition) {
+        fractal.offset.loc = value.loc;
+        fractal.offset.defaulted = false;
+      } else if (value.node.IsSequence()) {
+        fractal.offset = given(readVec3(value), value);
+      } else {
+        fail(value, "expected 3 numbers [x, y, z] or 'position', got " + describe(value.node) +
+                        suggestWord(value, "position"));
+      }
+    } else if (key == "operators") {
+      fractal.operators = readOperators(value);
+      hasOperators = true;
+    }
+  });
+  if (!hasOperators) failMissingKey(map, "operators");
+  return fractal;
+}
+
+static CameraSettings readCamera(const Field& map) {
+  CameraSettings camera;
+  locateDefaults(map.loc, camera.lookAt, camera.up, camera.fovDegrees, camera.rollDegrees);
+  bool hasPosition = false;
+  forEachEntry(map, kCameraKeys, [&](std::string_view key, const Field& value) {
+    if (key == "position") {
+      camera.position = given(readVec3(value), value);
+      hasPosition = true;
+    } else if (key == "look_at") {
+      camera.lookAt = given(readVec3(value), value);
+    } else if (key == "up") {
+      // Kept as written; evaluate() normalises it once the view direction is known.
+      camera.up = given(readNonZeroVec3(value), value);
+    } else if (key == "fov") {
+      const double fov = readNumber(value);
+      checkBetweenExclusive(value, fov, 0, 180);
+      camera.fovDegrees = given(static_cast<float>(fov), value);
+    } else if (key == "roll") {
+      camera.rollDegrees = given(static_cast<float>(readNumber(value)), value);
+    }
+  });
+  if (!hasPosition) failMissingKey(map, "position");
+  return camera;
+}
+
+static LightSettings readLight(const Field& map) {
+  LightSettings light;
+  locateDefaults(map.loc, light.direction, light.color, light.intensity);
+  forEachEntry(map, kLightKeys, [&](std::string_view key, const Field& value) {
+    if (key == "direction") {
+      light.direction = given(readDirection(value), value);
+    } else if (key == "color") {
+      light.color = given(readColor(value), value);
+    } else if (key == "intensity") {
+      const double intensity = readNumber(value);
+      checkAtLeast(value, intensity, 0);
+      light.intensity = given(static_cast<float>(intensity), value);
+    }
+  });
+  return light;
+}
+
+static ShadingSettings readShading(const Field& map) {
+  ShadingSettings shading;
+  locateDefaults(map.loc, shading.ambient, shading.diffuse, shading.specular, shading.shininess);
+  forEachEntry(map, kShadingKeys, [&](std::string_view key, const Field& value) {
+    const double number = readNumber(value);
+    if (key == "shininess") {
+      checkGreater(value, number, 0);
+      shading.shininess = given(static_cast<float>(number), value);
+      return;
+    }
+    checkAtLeast(value, number, 0);
+    Param<float>& target = key == "ambient" ? shading.ambient : key == "diffuse" ? shading.diffuse : shading.specular;
+    target = given(static_cast<float>(number), value);
+  });
+  return shading;
+}
+
+static ColoringSettings readColoring(const Field& map) {
+  ColoringSettings coloring;
+  locateDefaults(map.loc, coloring.mode, coloring.colors[0], coloring.colors[1], coloring.colors[2], coloring.color);
+  forEachEntry(map, kColoringKeys, [&](std::string_view key, const Field& value) {
+    if (key == "mode") {
+      coloring.mode = given(kColoringModeValues[readChoice(value, kColoringModes)], value);
+    } else if (key == "colors") {
+      requireSequence(value, 3, "3 colours [[r, g, b], [r, g, b], [r, g, b]]");
+      for (size_t i = 0; i < 3; ++i) {
+        const Field colour = element(value, i);
+        coloring.colors[i] = given(readColor(colour), colour);
+      }
+    } else if (key == "color") {
+      coloring.color = given(readColor(value), value);
+    }
+  });
+  return coloring;
+}
+
+static AoSettings readAo(const Field& map) {
+  AoSettings ao;
+  locateDefaults(map.loc, ao.enabled, ao.mode, ao.radius, ao.directions, ao.steps, ao.strength);
+  forEachEntry(map, kAoKeys, [&](std::string_view key, const Field& value) {
+    if (key == "enabled") {
+      ao.enabled = given(readBool(value), value);
+    } else if (key == "mode") {
+      ao.mode = given(kAoModeValues[readChoice(value, kAoModes)], value);
+    } else if (key == "radius") {
+      const double radius = readNumber(value);
+      checkGreater(value, radius, 0);
+      ao.radius = given(static_cast<float>(radius), value);
+    } else if (key == "directions") {
+      ao.directions = given(readInteger(value, 1, 32), value);
+    } else if (key == "steps") {
+      ao.steps = given(readInteger(value, 1, 32), value);
+    } else if (key == "strength") {
+      const double strength = readNumber(value);
+      checkAtLeast(value, strength, 0);
+      ao.strength = given(static_cast<float>(strength), value);
+    }
+  });
+  return ao;
+}
+
+static ColorManagementSettings readColorManagement(const Field& map) {
+  ColorManagementSettings cm;
+  locateDefaults(map.loc, cm.config, cm.display, cm.view, cm.exposure);
+  forEachEntry(map, kColorManagementKeys, [&](std::string_view key, const Field& value) {
+    if (key == "exposure") {
+      cm.exposure = given(static_cast<float>(readNumber(value)), value);
+      return;
+    }
+    Param<std::string>& target = key == "config" ? cm.config : key == "display" ? cm.display : cm.view;
+    target = given(readString(value), value);
+  });
+  return cm;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The whole file
+
+// `version` is read before anything else wherever it is written: a file for another version
+// may use keys this one does not know, and "unsupported version" is the useful message then.
+static std::optional<int> readVersionFirst(const Field& top) {
+  for (const auto& entry : top.node) {
+    if (!entry.first.IsScalar() || entry.first.Scalar() != "version") continue;
+    const Field value{entry.second, "version", locate(entry.second, locate(entry.first, top.loc))};
+    if (readIntegral(value) != 1)
+      fail(value, "unsupported version " + value.node.Scalar() + " (this Fracaleido reads version 1)");
+    return 1;
+  }
+  return std::nullopt;
+}
+
+static void readTimeline(const Field& top, Timeline& timeline) {
+  if (top.node.IsNull())
+    fail(top, "expected a timeline (a map that starts with 'version: 1'), got an empty document");
+  if (!top.node.IsMap())
+    fail(top, "expected a timeline (a map that starts with 'version: 1'), got " + describe(top.node));
+  const std::optional<int> version = readVersionFirst(top);
+
+  // Every section is read exactly once: from its value if written, else from an empty node
+  // (all defaults, located at the root map). `version` is already read; `section` skips it.
+  bool seen[std::size(kTopKeys)] = {};
+  const auto section = [&](std::string_view key, const Field& value) {
+    if (key == "output") timeline.output = readOutput(value);
+    else if (key == "render") timeline.render = readRender(value);
+    else if (key == "fractal") timeline.fractal = readFractal(value);
+    else if (key == "camera") timeline.camera = readCamera(value);
+    else if (key == "light") timeline.light = readLight(value);
+    else if (key == "shading") timeline.shading = readShading(value);
+    else if (key == "coloring") timeline.coloring = readColoring(value);
+    else if (key == "ao") timeline.ao = readAo(value);
+    else if (key == "color_management") timeline.colorManagement = readColorManagement(value);
+    else if (key == "background") timeline.background = given(readColor(value), value);
+  };
+  forEachEntry(top, kTopKeys, [&](std::string_view key, const Field& value) {
+    for (size_t i = 0; i < std::size(kTopKeys); ++i)
+      if (kTopKeys[i] == key) seen[i] = true;
+    section(key, value);
+  });
+  if (!version) failMissingKey(top, "version");
+  for (std::string_view required : {"fractal", "camera"})
+    for (size_t i = 0; i < std::size(kTopKeys); ++i)
+      if (kTopKeys[i] == required && !seen[i]) failMissingKey(top, required);
+
+  timeline.version = *version;
+  for (size_t i = 0; i < std::size(kTopKeys); ++i) {
+    if (seen[i]) continue;
+    if (kTopKeys[i] == "background") locateDefaults(top.loc, timeline.background);
+    else section(kTopKeys[i], Field{YAML::Node(), std::string(kTopKeys[i]), top.loc});
+  }
+}
+
+Timeline parseTimeline(std::string_view yamlText, const std::string& displayPath) {
+  Timeline timeline;
+  timeline.displayPath = displayPath;
+  timeline.contentHash = toHex(fnv1a64(yamlText));
+  const YAML::Node root = loadDocument(yamlText, displayPath);
+  const FileLoc start{displayPath, 1, 1};
+  readTimeline(Field{root, "", locate(root, start)}, timeline);
+  return timeline;
+}
+
+Timeline loadTimelineFile(const std::filesystem::path& path) {
+  const std::string display = path.string();
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(FileLoc{display}, "", "cannot read file: it is a directory");
+  errno = 0;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    const int error = errno;
+    throw InputError(FileLoc{display}, "", "cannot read file: " + std::string(error ? std::strerror(error) : "open failed"));
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(FileLoc{display}, "", "cannot read file: read error");
+  return parseTimeline(text.str(), display);
+}
+
+}  // namespace fracaleido::timeline

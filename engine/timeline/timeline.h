@@ -1,0 +1,196 @@
+#pragma once
+// engine/timeline: YAML text -> a typed Timeline in which every value keeps the file:line:column
+// it was written at -> scene::FrameState at a time. The format is docs/timeline-format.md; the
+// contract is design.md, "The timeline contract". yaml-cpp stays inside this module's .cpp files.
+//
+// Every user error is a core InputError whose what() reads "PATH:LINE:COL: error: KEY: message"
+// (1-based; KEY is the dotted path such as "fractal.operators[2].plane_fold.normal").
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "core/errors.h"
+#include "fractal/operators.h"
+#include "scene/frame_state.h"
+
+namespace fracaleido::timeline {
+
+// One value of the timeline and where it came from.
+//
+// Today a value is static. Keyframe tracks (the timeline-engine issue) will add an optional
+// track here, and at() will evaluate it; every consumer already asks for the value by time,
+// so adding tracks changes this struct and its reader, not the callers.
+template <class T>
+struct Param {
+  Param() = default;
+  explicit Param(T defaultValue) : value(std::move(defaultValue)) {}
+  Param(T writtenValue, FileLoc where) : value(std::move(writtenValue)), loc(std::move(where)), defaulted(false) {}
+
+  T value{};
+  // Where the value is written. For a default: the map it would be written in (the file's
+  // root map when the whole section is absent), so a message about it still points somewhere.
+  FileLoc loc;
+  bool defaulted = true;  // not written in the file: `value` is the documented default
+
+  // The value at timeSeconds. (Track evaluation goes here.)
+  T at(double /*timeSeconds*/) const { return value; }
+};
+
+// The most frames one timeline may have (about 9 hours at 30 fps): keeps frame numbers in an
+// int and `validate`, which evaluates every frame, quick.
+inline constexpr int kMaxFrames = 1'000'000;
+
+struct OutputSettings {
+  Param<glm::ivec2> resolution{{1280, 720}};  // pixels, each 1..16384; --resolution replaces it
+  Param<double> fps{30};                       // 0 < fps <= 1000
+  Param<double> durationSeconds{8};            // > 0; not used when `frames` is given
+  std::optional<Param<int>> frames;            // >= 1; given instead of duration, never with it
+};
+
+struct RenderSettings {
+  Param<int> maxSteps{200};  // 1..100000
+  // nullopt is `auto`: |camera position| + 25, resolved at each time (the original's rule).
+  std::optional<Param<float>> maxDistance;
+  Param<float> detail{1.0f};  // > 0; higher = finer (the hit threshold is pixel_angle / detail)
+  Param<int> samples{1};      // 1..64 per pixel
+};
+
+// Operator parameters as authored. Directions are stored normalised (normalised on load).
+struct PlaneFoldParams {
+  Param<glm::vec3> normal;  // required, unit
+};
+struct RotationParams {
+  Param<glm::vec3> axis;      // required, unit
+  Param<float> angleDegrees;  // required; counter-clockwise about axis (right-hand rule)
+};
+struct BoxFoldParams {
+  Param<float> limit{1.0f};  // > 0
+};
+struct SphereFoldParams {
+  Param<float> minRadius2{0.25f};   // SQUARED radius, 0 < min_radius2 <= fixed_radius2
+  Param<float> fixedRadius2{1.0f};  // SQUARED radius
+};
+
+struct OperatorItem {
+  // The alternatives are in fractal::OperatorKind order, so index() is the kind.
+  std::variant<PlaneFoldParams, RotationParams, BoxFoldParams, SphereFoldParams> params;
+  FileLoc loc;  // the item in fractal.operators
+
+  fractal::OperatorKind kind() const { return static_cast<fractal::OperatorKind>(params.index()); }
+};
+
+struct FractalSettings {
+  Param<int> iterations{25};  // 1..1000
+  Param<float> scale{2.0f};   // non-zero
+  Param<glm::vec3> offset{{-1, -1, -1}};
+  bool offsetIsPosition = false;        // `offset: position`: the point being estimated (Julia/Mandelbrot switch)
+  std::vector<OperatorItem> operators;  // required, 1..FRAC_MAX_OPERATORS, applied in this order
+};
+
+struct CameraSettings {
+  Param<glm::vec3> position;        // required
+  Param<glm::vec3> lookAt{{0, 0, 0}};
+  Param<glm::vec3> up{{0, 1, 0}};   // non-zero, not parallel to the view direction (checked per time)
+  Param<float> fovDegrees{60.0f};   // vertical, 0 < fov < 180
+  Param<float> rollDegrees{0.0f};   // about the view axis, counter-clockwise as seen by the camera
+};
+
+struct LightSettings {
+  Param<glm::vec3> direction{{-0.57735027f, -0.57735027f, -0.57735027f}};  // unit; the way light travels
+  Param<glm::vec3> color{{1, 1, 1}};  // sRGB-encoded 0..1, as authored
+  Param<float> intensity{1.0f};       // >= 0
+};
+
+struct ShadingSettings {
+  Param<float> ambient{0.2f};   // >= 0
+  Param<float> diffuse{0.8f};   // >= 0
+  Param<float> specular{0.0f};  // >= 0
+  Param<float> shininess{4.0f};  // > 0 (Phong exponent)
+};
+
+struct ColoringSettings {
+  Param<scene::ColoringMode> mode{scene::ColoringMode::OrbitTrap};
+  // sRGB-encoded 0..1, as authored: the orbit-trap colours c1, c2, c3.
+  std::array<Param<glm::vec3>, 3> colors{Param<glm::vec3>{{1, 0.3f, 0.1f}}, Param<glm::vec3>{{0.2f, 0.8f, 0.3f}},
+                                         Param<glm::vec3>{{0.1f, 0.3f, 1}}};
+  Param<glm::vec3> color{{0.8f, 0.8f, 0.8f}};  // sRGB: the solid colour (`mode: solid`)
+};
+
+// scene::AoState has no mode yet: the render module reads it from here.
+enum class AoMode { Hbao, De };
+
+struct AoSettings {
+  Param<bool> enabled{true};
+  Param<AoMode> mode{AoMode::Hbao};
+  Param<float> radius{0.1f};   // > 0, world units
+  Param<int> directions{8};    // 1..32
+  Param<int> steps{6};         // 1..32
+  Param<float> strength{1.0f};  // >= 0
+};
+
+// Names for the color module (engine/color decides what they mean; nothing is checked here
+// beyond "a non-empty string").
+struct ColorManagementSettings {
+  Param<std::string> config{"builtin"};
+  Param<std::string> display{"sRGB"};
+  Param<std::string> view{"Standard"};
+  Param<float> exposure{0.0f};  // stops
+};
+
+struct Timeline {
+  std::string displayPath;  // as given to parseTimeline; starts every message
+  std::string contentHash;  // fnv1a64 of the YAML text as 16 hex digits, for output metadata
+  int version = 1;
+
+  OutputSettings output;
+  RenderSettings render;
+  FractalSettings fractal;
+  CameraSettings camera;
+  LightSettings light;
+  ShadingSettings shading;
+  ColoringSettings coloring;
+  AoSettings ao;
+  Param<glm::vec3> background{{0, 0, 0}};  // sRGB-encoded 0..1, as authored
+  ColorManagementSettings colorManagement;
+};
+
+// Parses and checks everything that does not depend on time; the first problem in document
+// order is thrown as an InputError (a YAML syntax error first of all, then `version`).
+Timeline parseTimeline(std::string_view yamlText, const std::string& displayPath);
+
+// Reads the file and parses it with path.string() as the display path. A file that cannot be
+// read throws InputError(FileLoc{path}, "", "cannot read file: <reason>").
+Timeline loadTimelineFile(const std::filesystem::path& path);
+
+// output.frames, or round(duration * fps): `duration: 2s` at 24 fps is 48 frames (0..47).
+int frameCount(const Timeline& timeline);
+
+// The time frame `frame` shows: frame / fps (not clamped).
+double frameTime(const Timeline& timeline, int frame);
+
+// Which operators, in order: fixed for a timeline (changing it recompiles the shader).
+std::vector<fractal::OperatorKind> operatorStack(const Timeline& timeline);
+
+// Every field of the FrameState at timeSeconds: frame = floor(t * fps + 1e-9) clamped to the
+// timeline's frames; max_distance resolved; colours decoded sRGB -> linear; directions
+// normalised. Throws InputError for problems of the evaluated values: camera position equal
+// to look_at (at camera.position), up parallel to the view direction (at camera.up).
+scene::FrameState evaluate(const Timeline& timeline, double timeSeconds);
+
+// evaluate() at every frame time, so `fracaleido validate` reports problems that only appear
+// at some times. Throws the first InputError.
+void validateTimeline(const Timeline& timeline);
+
+// "2.5s" or "2.5" -> 2.5 seconds. nullopt for anything else: negative, not finite, a space
+// before the unit ("1.5 s"), another unit, garbage. Used by --time and by YAML time values.
+std::optional<double> parseTimeSeconds(std::string_view text);
+
+}  // namespace fracaleido::timeline

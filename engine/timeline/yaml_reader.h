@@ -1,0 +1,86 @@
+#pragma once
+// Typed reads from yaml-cpp nodes, each failing with an InputError that names the file
+// position, the dotted key path, what was expected and what was found. Internal to
+// engine/timeline (the only place yaml-cpp is seen).
+#include <functional>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "core/errors.h"
+
+namespace fracaleido::timeline::detail {
+
+// One value being read: its node, its dotted path for messages ("camera.fov"), and where it
+// is. An empty value (`fov:` with nothing after it) has no useful mark of its own in
+// yaml-cpp 0.7 (it points at the next line), so it is located at its key.
+struct Field {
+  YAML::Node node;
+  std::string path;
+  FileLoc loc;
+};
+
+// The 1-based location of node, or fallback (same file) where yaml-cpp has no mark for it.
+FileLoc locate(const YAML::Node& node, const FileLoc& fallback);
+
+[[noreturn]] void fail(const FileLoc& loc, const std::string& path, const std::string& message);
+[[noreturn]] void fail(const Field& field, const std::string& message);
+
+// What a node is, for "got ...": "a sequence", "a map", "an empty value", "the string \"60\""
+// (quoted), "'abc'" (plain), or the number as written ("190").
+std::string describe(const YAML::Node& node);
+
+std::string childPath(const std::string& parent, std::string_view key);
+std::string indexPath(const std::string& parent, size_t index);
+
+// Walks a map in document order and calls visit(key, value) for each entry, after checking
+// that the key is a plain name, one of validKeys (else "unknown key (did you mean ...?)") and
+// not a repeat of an earlier key (yaml-cpp 0.7 keeps both entries of a duplicate key; we
+// reject it). An empty value (`light:`) is an empty map: every key takes its default.
+using EntryVisitor = std::function<void(std::string_view key, const Field& value)>;
+void forEachEntry(const Field& map, std::span<const std::string_view> validKeys, const EntryVisitor& visit);
+
+// "missing required key 'position'", located at the map that lacks it.
+[[noreturn]] void failMissingKey(const Field& map, std::string_view key);
+
+// The n-th item of a sequence field, as its own field ("camera.position[1]"). index < size.
+Field element(const Field& sequence, size_t index);
+
+// Fails unless field is a sequence of exactly `count` items; `form` is how the message writes
+// the expected value ("3 numbers [x, y, z]": "expected 3 numbers [x, y, z], got 2").
+void requireSequence(const Field& field, size_t count, const std::string& form);
+
+// For values that are a number (or vector) or a keyword, like `max_distance: auto`.
+bool isWord(const Field& field, std::string_view word);  // a scalar spelling exactly `word`
+bool isNumberScalar(const Field& field);                 // a plain scalar that reads as a number
+// " (did you mean 'auto'?)" when field is a scalar close to word, else "".
+std::string suggestWord(const Field& field, std::string_view word);
+
+// Scalars. Numbers are plain YAML decimals (a quoted "60" is a string) and finite.
+double readNumber(const Field& field);
+double readIntegral(const Field& field);                // a number with no fraction (2, 2.0, 1e3)
+int readInteger(const Field& field, int min, int max);  // also range-checked: "must be between"
+bool readBool(const Field& field);                      // true or false
+std::string readString(const Field& field);             // any scalar; not empty
+// One of names (e.g. "orbit_trap", "solid"), as its index; a typo gets a suggestion.
+size_t readChoice(const Field& field, std::span<const std::string_view> names);
+// Seconds: 8s or 8 (> 0).
+double readDurationSeconds(const Field& field);
+
+// Range checks on a number already read from field; messages echo the number as written.
+void checkGreater(const Field& field, double value, double bound);            // value > bound
+void checkAtLeast(const Field& field, double value, double bound);            // value >= bound
+void checkBetweenExclusive(const Field& field, double value, double lo, double hi);
+void checkNonZero(const Field& field, double value);
+
+// Sequences of numbers: [x, y, z], [r, g, b] in 0..1 (sRGB as authored), [width, height].
+glm::vec3 readVec3(const Field& field);
+glm::vec3 readNonZeroVec3(const Field& field);  // also "must be a non-zero vector"
+glm::vec3 readColor(const Field& field);
+glm::ivec2 readResolution(const Field& field, int maxSide);
+
+}  // namespace fracaleido::timeline::detail

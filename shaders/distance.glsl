@@ -1,0 +1,49 @@
+// The seed's distance estimator and orbit trap, with the operator stack injected.
+// Needs the uniform block `u` (FrameUniforms) declared before this file is included.
+// CPU twin: engine/fractal/distance_estimator.cpp.
+
+//@inject OPERATOR_FUNCTIONS
+
+// p0 = p; dr = 1; per iteration: the operators in order, then p = p*scale + offset and
+// dr = dr*|scale| + 1; DE = length(p) / |dr|.
+float distanceEstimate(vec3 p) {
+  vec3 offset = u.flags.x != 0 ? p : u.fractal.xyz;  // `offset: position` uses p0
+  float scale = u.fractal.w;
+  float absScale = abs(scale);
+  float dr = 1.0;
+  for (int i = 0; i < u.sizes.w; ++i) {
+    //@inject OPERATOR_CALLS
+    p = p * scale + offset;
+    dr = dr * absScale + 1.0;
+  }
+  return length(p) / abs(dr);
+}
+
+// The original shader's orbit trap: spherical coordinates of |hit * 0.8| put through the
+// operator stack 8 times (no scale/offset step), weights = normalize(|p|).
+vec3 orbitTrapWeights(vec3 hit) {
+  vec3 q = abs(hit * 0.8);
+  float r = length(q);
+  if (r == 0.0) return vec3(0.57735027);  // the origin has no direction; equal weights
+  q /= r;
+  float theta = acos(clamp(q.z, -1.0, 1.0));
+  float phi = atan(q.y, q.x);
+  if (phi < 0.0) phi += 6.28318530718;
+  vec3 p = vec3(phi, theta, r);
+  float dr = 1.0;
+  for (int i = 0; i < 8; ++i) {
+    //@inject OPERATOR_CALLS
+  }
+  vec3 w = abs(p);
+  float len = length(w);
+  return len > 0.0 ? w / len : vec3(0.57735027);
+}
+
+// Central differences with step h (6 evaluations), as the CPU reference.
+vec3 surfaceNormal(vec3 p, float h) {
+  vec3 g = vec3(distanceEstimate(p + vec3(h, 0, 0)) - distanceEstimate(p - vec3(h, 0, 0)),
+                distanceEstimate(p + vec3(0, h, 0)) - distanceEstimate(p - vec3(0, h, 0)),
+                distanceEstimate(p + vec3(0, 0, h)) - distanceEstimate(p - vec3(0, 0, h)));
+  float len = length(g);
+  return len > 0.0 ? g / len : vec3(0.0);
+}

@@ -1,0 +1,1 @@
+fracaleido_test(fractal_tests SOURCES operators_test.cpp distance_estimator_test.cpp LIBS fracaleido_fractal)

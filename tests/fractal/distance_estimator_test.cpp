@@ -1,0 +1,125 @@
+#include "fractal/distance_estimator.h"
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+namespace fracaleido::fractal {
+namespace {
+
+FractalParams devilsHedron(int iterations = 12) {
+  FractalParams params;
+  params.iterations = iterations;
+  params.scale = 2;
+  params.offset = {-1, -1, -1};
+  params.operators = {PlaneFold{glm::normalize(glm::vec3(0.71f, 0.71f, 0))},
+                      PlaneFold{glm::normalize(glm::vec3(0.71f, 0, 0.71f))},
+                      PlaneFold{glm::normalize(glm::vec3(0, 0.71f, 0.71f))}, SphereFold{0.25f, 1.0f}};
+  return params;
+}
+
+}  // namespace
+
+TEST(DistanceEstimator, FollowsTheSeedLoopByHand) {
+  // One iteration, scale 3, offset (1,0,0), no operators: p = 3p + o, dr = 3 + 1.
+  FractalParams params;
+  params.iterations = 1;
+  params.scale = 3;
+  params.offset = {1, 0, 0};
+  const DistanceEstimator de(params);
+  EXPECT_FLOAT_EQ(de({1, 2, 2}), glm::length(glm::vec3(4, 6, 6)) / 4.0f);
+  // Negative scale: dr uses |scale|.
+  params.scale = -3;
+  EXPECT_FLOAT_EQ(DistanceEstimator(params)({1, 2, 2}), glm::length(glm::vec3(-2, -6, -6)) / 4.0f);
+}
+
+TEST(DistanceEstimator, OffsetPositionUsesTheEstimatedPoint) {
+  FractalParams params;
+  params.iterations = 2;
+  params.scale = 2;
+  params.offsetIsPosition = true;
+  const DistanceEstimator de(params);
+  // p1 = 2p + p = 3p, p2 = 2 p1 + p = 7p; dr: 1 -> 3 -> 7.
+  const glm::vec3 p(0.5f, -1, 2);
+  EXPECT_FLOAT_EQ(de(p), glm::length(7.0f * p) / 7.0f);
+}
+
+TEST(DistanceEstimator, SphereFoldFeedsTheDerivative) {
+  FractalParams params;
+  params.iterations = 1;
+  params.scale = 2;
+  params.offset = {0, 0, 0};
+  params.operators = {SphereFold{0.25f, 1.0f}};
+  const DistanceEstimator de(params);
+  // |p|^2 = 0.01 < 0.25: p *= 4, dr = 4; then p *= 2, dr = 4*2 + 1.
+  EXPECT_FLOAT_EQ(de({0.1f, 0, 0}), 0.8f / 9.0f);
+}
+
+TEST(DistanceEstimator, DevilsHedronEstimateIsConservativeAndLinearFarAway) {
+  const DistanceEstimator de(devilsHedron());
+  // dr grows like 2 * 2^n while |p| grows like 2^n |p0|, so far away the estimate is about
+  // half the distance: a lower bound (never overshoots the surface), growing linearly.
+  const float at20 = de({0, 0, 20});
+  const float at40 = de({0, 0, 40});
+  EXPECT_GT(at20, 8.0f);
+  EXPECT_LT(at20, 20.0f);
+  EXPECT_NEAR(at40 / at20, 2.0f, 0.1f);
+  EXPECT_LT(de({0, 0, 5}), at20);
+}
+
+TEST(March, HitsAPointFractalExactlyWhereTheConeSaysSo) {
+  // Zero iterations: DE = |p|, a single point at the origin.
+  FractalParams params;
+  params.iterations = 0;
+  const DistanceEstimator de(params);
+  const MarchResult result = march(de, {0, 0, 5}, {0, 0, -1}, {100, 30, 0.01f});
+  ASSERT_TRUE(result.hit);
+  EXPECT_FLOAT_EQ(result.t, 5.0f);  // one step of exactly 5, then DE 0 < 5*0.01
+  EXPECT_EQ(result.steps, 2);
+}
+
+TEST(March, MissesBeyondMaxDistanceOrWhenStepsRunOut) {
+  FractalParams params;
+  params.iterations = 0;
+  const DistanceEstimator de(params);
+  const MarchResult away = march(de, {0, 0, 5}, {0, 0, 1}, {100, 30, 0.01f});
+  EXPECT_FALSE(away.hit);
+  EXPECT_GT(away.t, 30.0f);
+  const MarchResult grazing = march(de, {0, 0.1f, 5}, {0, 0, -1}, {3, 30, 1e-6f});
+  EXPECT_FALSE(grazing.hit);
+  EXPECT_EQ(grazing.steps, 3);
+}
+
+TEST(March, DevilsHedronIsHitFromTheFrontAndNormalFacesTheCamera) {
+  const DistanceEstimator de(devilsHedron());
+  const MarchResult result = march(de, {0, 0, 3.2f}, {0, 0, -1}, {200, 28.2f, 0.001f});
+  ASSERT_TRUE(result.hit);
+  EXPECT_GT(result.t, 1.0f);
+  EXPECT_LT(result.t, 3.2f);
+  const glm::vec3 n = de.normal(glm::vec3(0, 0, 3.2f - result.t), normalStep(result.t, 0.001f));
+  EXPECT_NEAR(glm::length(n), 1.0f, 1e-5f);
+  EXPECT_GT(n.z, 0.0f);
+}
+
+TEST(OrbitTrap, WeightsAreUnitAndNonNegative) {
+  const DistanceEstimator de(devilsHedron());
+  for (glm::vec3 p : {glm::vec3(0.3f, -0.2f, 0.9f), glm::vec3(-1, 0.5f, 0.25f), glm::vec3(0, 0, 1)}) {
+    const glm::vec3 w = de.orbitTrapWeights(p);
+    EXPECT_NEAR(glm::length(w), 1.0f, 1e-5f);
+    EXPECT_GE(w.x, 0.0f);
+    EXPECT_GE(w.y, 0.0f);
+    EXPECT_GE(w.z, 0.0f);
+  }
+  EXPECT_EQ(de.orbitTrapWeights({0, 0, 0}), glm::vec3(0.57735027f));
+}
+
+TEST(OrbitTrap, WithoutOperatorsIsTheSphericalCoordinates) {
+  FractalParams params;
+  const DistanceEstimator de(params);
+  // hit (0, 0, 1.25): q = (0, 0, 1), r = 1, theta = 0, phi = 0 -> p = (0, 0, 1).
+  const glm::vec3 w = de.orbitTrapWeights({0, 0, 1.25f});
+  EXPECT_NEAR(w.x, 0, 1e-6f);
+  EXPECT_NEAR(w.y, 0, 1e-6f);
+  EXPECT_NEAR(w.z, 1, 1e-6f);
+}
+
+}  // namespace fracaleido::fractal

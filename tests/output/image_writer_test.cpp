@@ -1,0 +1,384 @@
+#include "output/image_writer.h"
+
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+
+#include <unistd.h>
+
+#include "core/color_math.h"
+#include "core/errors.h"
+#include "scratch_dir.h"
+
+namespace fracaleido::output {
+namespace {
+
+namespace fs = std::filesystem;
+using OIIO::TypeDesc;
+using testing::ScratchDir;
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+constexpr int kWidth = 7;
+constexpr int kHeight = 5;
+
+// A 7x5 frame with a known pattern: pixels where (x + y) % 3 == 0 miss (A = 0, Z = +inf,
+// N = 0); the others hit with coverage 1, except every 4th pixel at 0.5 (edge antialiasing).
+bool isMiss(int x, int y) { return (x + y) % 3 == 0; }
+float coverageAt(int x, int y) {
+  if (isMiss(x, y)) return 0.0f;
+  return (x + kWidth * y) % 4 == 0 ? 0.5f : 1.0f;
+}
+
+FrameBuffers patternFrame() {
+  FrameBuffers frame;
+  frame.width = kWidth;
+  frame.height = kHeight;
+  for (int y = 0; y < kHeight; ++y) {
+    for (int x = 0; x < kWidth; ++x) {
+      const float a = coverageAt(x, y);
+      // Unpremultiplied colour, some of it above 1 (scene-linear highlights).
+      const float r = static_cast<float>(x) / 4.0f, g = static_cast<float>(y) / 3.0f, b = 0.25f;
+      frame.rgba.insert(frame.rgba.end(), {r * a, g * a, b * a, a});
+      const bool miss = isMiss(x, y);
+      frame.depth.push_back(miss ? kInf : 1.0f + static_cast<float>(x) + 0.125f * static_cast<float>(y));
+      const float nx = static_cast<float>(x - 3), ny = static_cast<float>(y - 2), nz = 2.0f;
+      const float len = std::sqrt(nx * nx + ny * ny + nz * nz);
+      if (miss) frame.normal.insert(frame.normal.end(), {0.0f, 0.0f, 0.0f});
+      else frame.normal.insert(frame.normal.end(), {nx / len, ny / len, nz / len});
+      frame.steps.push_back(static_cast<float>(miss ? 200 : 10 * x + y));
+    }
+  }
+  return frame;
+}
+
+ImageWriteSettings testSettings() {
+  ImageWriteSettings settings;
+  settings.backgroundLinear = {0.05f, 0.2f, 0.6f};
+  settings.metadata.toolVersion = "9.8.7";
+  settings.metadata.timelineHash = "0123456789abcdef";
+  settings.metadata.timelinePath = "timelines/devils_hedron.yaml";
+  settings.metadata.frame = 12;
+  settings.metadata.timeSeconds = 0.5;
+  return settings;
+}
+
+// What a display-referred pixel should hold: composite over the background, sRGB-encode.
+float expectedDisplay(const FrameBuffers& frame, size_t pixel, int channel, glm::vec3 background) {
+  const float a = frame.rgba[4 * pixel + 3];
+  const float linear = frame.rgba[4 * pixel + size_t(channel)] + (1.0f - a) * background[channel];
+  return std::clamp(linearToSrgb(linear), 0.0f, 1.0f);
+}
+
+struct ReadBack {
+  OIIO::ImageSpec spec;
+  std::vector<float> pixels;  // as float, whatever the file's format (uint8 -> 0..1)
+};
+
+ReadBack readImage(const fs::path& path) {
+  auto in = OIIO::ImageInput::open(path.string());
+  EXPECT_TRUE(in) << OIIO::geterror();
+  if (!in) return {};
+  ReadBack result{in->spec(), {}};
+  result.pixels.resize(result.spec.image_pixels() * size_t(result.spec.nchannels));
+  EXPECT_TRUE(in->read_image(0, 0, 0, result.spec.nchannels, TypeDesc::FLOAT, result.pixels.data()))
+      << in->geterror();
+  return result;
+}
+
+void writeText(const fs::path& file, const std::string& text) {
+  std::ofstream out(file, std::ios::trunc);
+  out << text;
+}
+
+// ---- Extensions ---------------------------------------------------------------------------
+
+TEST(ImageFormatForPath, ByExtensionCaseInsensitive) {
+  EXPECT_EQ(imageFormatForPath("a/f_0001.exr"), ImageFormat::Exr);
+  EXPECT_EQ(imageFormatForPath("F.EXR"), ImageFormat::Exr);
+  EXPECT_EQ(imageFormatForPath("still.png"), ImageFormat::Png);
+  EXPECT_EQ(imageFormatForPath("still.Tif"), ImageFormat::Tiff);
+  EXPECT_EQ(imageFormatForPath("still.tiff"), ImageFormat::Tiff);
+  EXPECT_EQ(imageFormatForPath("still.jpg"), ImageFormat::Jpeg);
+  EXPECT_EQ(imageFormatForPath("still.JPEG"), ImageFormat::Jpeg);
+  EXPECT_EQ(imageFormatForPath("still.bmp"), std::nullopt);
+  EXPECT_EQ(imageFormatForPath("film.mp4"), std::nullopt);
+  EXPECT_EQ(imageFormatForPath("noextension"), std::nullopt);
+  EXPECT_EQ(imageFormatForPath("exr"), std::nullopt);
+}
+
+TEST(WriteImage, UnsupportedExtensionIsAUsageErrorAndWritesNothing) {
+  ScratchDir dir;
+  try {
+    writeImage(dir / "still.bmp", patternFrame(), testSettings());
+    FAIL() << "expected UsageError";
+  } catch (const UsageError& error) {
+    EXPECT_EQ(error.flag(), "-o");
+    EXPECT_STREQ(error.what(), "fracaleido: error: -o: unsupported output extension '.bmp' (expected .exr, .png, .tif or .jpg)");
+  }
+  EXPECT_TRUE(dir.names().empty());
+  EXPECT_THROW(writeImage(dir / "still", patternFrame(), testSettings()), UsageError);
+}
+
+TEST(WriteImage, MismatchedBuffersAreAnInternalError) {
+  ScratchDir dir;
+  FrameBuffers frame = patternFrame();
+  frame.depth.pop_back();
+  EXPECT_THROW(writeImage(dir / "f.exr", frame, testSettings()), InternalError);
+  EXPECT_TRUE(dir.names().empty());
+}
+
+// ---- EXR ------------------------------------------------------------------------------
+
+class ExrTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    writeImage(path_, frame_, testSettings());
+    image_ = readImage(path_);
+  }
+  float at(size_t pixel, int channel) const { return image_.pixels[pixel * 9 + size_t(channel)]; }
+
+  ScratchDir dir_;
+  fs::path path_ = dir_ / "f_0012.exr";
+  FrameBuffers frame_ = patternFrame();
+  ReadBack image_;
+};
+
+TEST_F(ExrTest, ChannelsNamesFormatsAndOrder) {
+  const OIIO::ImageSpec& spec = image_.spec;
+  EXPECT_EQ(spec.width, kWidth);
+  EXPECT_EQ(spec.height, kHeight);
+  ASSERT_EQ(spec.nchannels, 9);
+  const std::vector<std::string> names(spec.channelnames.begin(), spec.channelnames.end());
+  // The order OIIO reads an EXR back in (OpenEXR itself stores channels sorted by name).
+  EXPECT_EQ(names, (std::vector<std::string>{"R", "G", "B", "A", "Z", "steps", "N.X", "N.Y", "N.Z"}));
+  const TypeDesc h = TypeDesc::HALF, f = TypeDesc::FLOAT;
+  const TypeDesc expected[9] = {h, h, h, h, f, f, h, h, h};
+  for (int c = 0; c < 9; ++c) EXPECT_EQ(spec.channelformat(c), expected[c]) << names[size_t(c)];
+  EXPECT_EQ(spec.alpha_channel, 3);
+  EXPECT_EQ(spec.z_channel, 4);
+  EXPECT_EQ(spec.get_string_attribute("compression"), "zip");
+}
+
+TEST_F(ExrTest, ValuesRoundTripWithinHalfPrecision) {
+  for (size_t i = 0; i < frame_.pixelCount(); ++i) {
+    const auto halfTolerance = [](float v) { return std::max(1e-3f * std::abs(v), 1e-6f); };
+    for (int c = 0; c < 4; ++c) {
+      const float v = frame_.rgba[4 * i + size_t(c)];
+      EXPECT_NEAR(at(i, c), v, halfTolerance(v)) << "pixel " << i << " channel " << c;
+    }
+    for (int c = 0; c < 3; ++c) {
+      const float v = frame_.normal[3 * i + size_t(c)];
+      EXPECT_NEAR(at(i, 6 + c), v, halfTolerance(v)) << "pixel " << i << " normal " << c;
+    }
+    EXPECT_EQ(at(i, 5), frame_.steps[i]) << "steps are float: exact";
+  }
+}
+
+TEST_F(ExrTest, DepthIsExactFloatAndInfiniteOnMisses) {
+  for (int y = 0; y < kHeight; ++y) {
+    for (int x = 0; x < kWidth; ++x) {
+      const size_t i = size_t(y * kWidth + x);
+      if (isMiss(x, y)) {
+        EXPECT_EQ(at(i, 4), kInf) << x << "," << y;
+        EXPECT_EQ(at(i, 3), 0.0f) << "alpha 0 on a miss";
+        EXPECT_EQ(at(i, 0), 0.0f) << "the background is not in the EXR";
+      } else {
+        EXPECT_EQ(at(i, 4), frame_.depth[i]) << x << "," << y;
+      }
+    }
+  }
+}
+
+TEST_F(ExrTest, Metadata) {
+  const OIIO::ImageSpec& spec = image_.spec;
+  EXPECT_EQ(spec.get_string_attribute("fracaleido:colorSpace"), "lin_rec709");
+  EXPECT_EQ(spec.get_string_attribute("fracaleido:version"), "9.8.7");
+  EXPECT_EQ(spec.get_string_attribute("fracaleido:timelineHash"), "0123456789abcdef");
+  EXPECT_EQ(spec.get_string_attribute("fracaleido:timeline"), "timelines/devils_hedron.yaml");
+  EXPECT_EQ(spec.get_int_attribute("fracaleido:frame", -1), 12);
+  EXPECT_DOUBLE_EQ(spec.get_float_attribute("fracaleido:timeSeconds", -1.0f), 0.5);
+  EXPECT_EQ(spec.get_string_attribute("Software"), "Fracaleido 9.8.7");
+
+  const OIIO::ParamValue* chroma = spec.find_attribute("chromaticities");
+  ASSERT_NE(chroma, nullptr);
+  ASSERT_EQ(chroma->type(), TypeDesc(TypeDesc::FLOAT, 8));
+  const float* values = static_cast<const float*>(chroma->data());
+  const float rec709[8] = {0.64f, 0.33f, 0.30f, 0.60f, 0.15f, 0.06f, 0.3127f, 0.3290f};
+  for (int k = 0; k < 8; ++k) EXPECT_FLOAT_EQ(values[k], rec709[k]) << k;
+}
+
+TEST_F(ExrTest, NoTemporaryFilesAreLeft) { EXPECT_EQ(dir_.names(), std::vector<std::string>{"f_0012.exr"}); }
+
+TEST_F(ExrTest, ReplacesAnExistingFile) {
+  FrameBuffers other = patternFrame();
+  for (float& v : other.steps) v = 7.0f;
+  writeImage(path_, other, testSettings());
+  const ReadBack replaced = readImage(path_);
+  ASSERT_EQ(replaced.pixels.size(), image_.pixels.size());
+  EXPECT_EQ(replaced.pixels[5], 7.0f);
+  EXPECT_EQ(dir_.names(), std::vector<std::string>{"f_0012.exr"});
+}
+
+// ---- PNG / TIFF / JPEG -----------------------------------------------------------------------
+
+TEST(WritePng, CompositeOverBackgroundSrgbEncodedToOneCodeValue) {
+  ScratchDir dir;
+  const FrameBuffers frame = patternFrame();
+  const ImageWriteSettings settings = testSettings();
+  writeImage(dir / "still.png", frame, settings);
+
+  const ReadBack image = readImage(dir / "still.png");
+  ASSERT_EQ(image.spec.nchannels, 3);
+  EXPECT_EQ(image.spec.format, TypeDesc::UINT8);
+  EXPECT_EQ(image.spec.alpha_channel, -1);
+  for (size_t i = 0; i < frame.pixelCount(); ++i) {
+    for (int c = 0; c < 3; ++c) {
+      const float expected = expectedDisplay(frame, i, c, settings.backgroundLinear) * 255.0f;
+      EXPECT_NEAR(image.pixels[3 * i + size_t(c)] * 255.0f, expected, 1.0f) << "pixel " << i << " channel " << c;
+    }
+  }
+  EXPECT_EQ(dir.names(), std::vector<std::string>{"still.png"});
+}
+
+TEST(WritePng, ExactCodesAreNotDithered) {
+  // A miss over a background that encodes to exact codes (0 and 1) must stay exact.
+  ScratchDir dir;
+  FrameBuffers frame = patternFrame();
+  for (float& v : frame.rgba) v = 0.0f;
+  ImageWriteSettings settings = testSettings();
+  settings.backgroundLinear = {0.0f, 1.0f, 0.0f};
+  writeImage(dir / "flat.png", frame, settings);
+  const ReadBack image = readImage(dir / "flat.png");
+  for (size_t i = 0; i < frame.pixelCount(); ++i) {
+    EXPECT_EQ(image.pixels[3 * i + 0], 0.0f);
+    EXPECT_EQ(image.pixels[3 * i + 1], 1.0f);
+    EXPECT_EQ(image.pixels[3 * i + 2], 0.0f);
+  }
+}
+
+TEST(WritePng, DitherAveragesToTheExactValue) {
+  // A flat mid-grey that falls between two codes: the 4x4 dither's mean over a full tile is
+  // the exact value to within 1/32 of a code.
+  ScratchDir dir;
+  FrameBuffers frame;
+  frame.width = 8;
+  frame.height = 8;
+  frame.rgba.assign(4 * 64, 0.0f);
+  ImageWriteSettings settings = testSettings();
+  settings.backgroundLinear = glm::vec3(0.2f);
+  writeImage(dir / "grey.png", frame, settings);
+  const ReadBack image = readImage(dir / "grey.png");
+  double sum = 0;
+  for (size_t i = 0; i < 64; ++i) sum += image.pixels[3 * i] * 255.0;
+  EXPECT_NEAR(sum / 64.0, linearToSrgb(0.2f) * 255.0, 1.0 / 32.0);
+}
+
+TEST(WritePng, MetadataAsText) {
+  ScratchDir dir;
+  writeImage(dir / "still.png", patternFrame(), testSettings());
+  const ReadBack image = readImage(dir / "still.png");
+  EXPECT_EQ(image.spec.get_string_attribute("fracaleido:timelineHash"), "0123456789abcdef");
+  EXPECT_EQ(image.spec.get_string_attribute("fracaleido:timeline"), "timelines/devils_hedron.yaml");
+  EXPECT_EQ(image.spec.get_string_attribute("fracaleido:version"), "9.8.7");
+  EXPECT_EQ(image.spec.get_string_attribute("fracaleido:frame"), "12");
+  EXPECT_EQ(image.spec.get_string_attribute("fracaleido:timeSeconds"), "0.5");
+  EXPECT_EQ(image.spec.get_string_attribute("fracaleido:colorSpace"), "sRGB");
+  EXPECT_EQ(image.spec.get_string_attribute("Software"), "Fracaleido 9.8.7");
+  EXPECT_EQ(image.spec.get_string_attribute("oiio:ColorSpace"), "sRGB");
+}
+
+TEST(WriteTiff, SixteenBitRgbRoundedToNearest) {
+  ScratchDir dir;
+  const FrameBuffers frame = patternFrame();
+  const ImageWriteSettings settings = testSettings();
+  writeImage(dir / "still.tif", frame, settings);
+
+  const ReadBack image = readImage(dir / "still.tif");
+  ASSERT_EQ(image.spec.nchannels, 3);
+  EXPECT_EQ(image.spec.format, TypeDesc::UINT16);
+  for (size_t i = 0; i < frame.pixelCount(); ++i) {
+    for (int c = 0; c < 3; ++c) {
+      const float expected = expectedDisplay(frame, i, c, settings.backgroundLinear) * 65535.0f;
+      EXPECT_NEAR(image.pixels[3 * i + size_t(c)] * 65535.0f, expected, 1.0f) << "pixel " << i << " channel " << c;
+    }
+  }
+  EXPECT_EQ(image.spec.get_string_attribute("Software"), "Fracaleido 9.8.7");
+  const std::string description = image.spec.get_string_attribute("ImageDescription");
+  EXPECT_NE(description.find("0123456789abcdef"), std::string::npos) << description;
+  EXPECT_NE(description.find("frame 12"), std::string::npos) << description;
+  EXPECT_EQ(dir.names(), std::vector<std::string>{"still.tif"});
+}
+
+TEST(WriteJpeg, EightBitRgbCloseToTheComposite) {
+  // JPEG is lossy: a smooth frame (one colour, full coverage) keeps its value closely.
+  ScratchDir dir;
+  FrameBuffers frame;
+  frame.width = 16;
+  frame.height = 16;
+  for (int i = 0; i < 256; ++i) frame.rgba.insert(frame.rgba.end(), {0.4f, 0.1f, 0.02f, 1.0f});
+  const ImageWriteSettings settings = testSettings();
+  writeImage(dir / "still.jpg", frame, settings);
+
+  const ReadBack image = readImage(dir / "still.jpg");
+  ASSERT_EQ(image.spec.nchannels, 3);
+  EXPECT_EQ(image.spec.format, TypeDesc::UINT8);
+  for (size_t i = 0; i < frame.pixelCount(); ++i) {
+    for (int c = 0; c < 3; ++c) {
+      const float expected = expectedDisplay(frame, i, c, settings.backgroundLinear) * 255.0f;
+      EXPECT_NEAR(image.pixels[3 * i + size_t(c)] * 255.0f, expected, 3.0f) << "pixel " << i << " channel " << c;
+    }
+  }
+  EXPECT_NE(image.spec.get_string_attribute("ImageDescription").find("0123456789abcdef"), std::string::npos);
+  EXPECT_EQ(dir.names(), std::vector<std::string>{"still.jpg"});
+}
+
+TEST(WriteImage, ReplacesAnExistingNonImageFile) {
+  ScratchDir dir;
+  writeText(dir / "still.png", "an old file that is not a PNG");
+  writeImage(dir / "still.png", patternFrame(), testSettings());
+  const ReadBack image = readImage(dir / "still.png");
+  EXPECT_EQ(image.spec.width, kWidth);
+  EXPECT_EQ(dir.names(), std::vector<std::string>{"still.png"});
+}
+
+// ---- Failures leave nothing behind ---------------------------------------------------------
+
+TEST(WriteImage, MissingFolderIsAFailureAndLeavesNothing) {
+  ScratchDir dir;
+  for (const char* name : {"f.exr", "f.png", "f.tif", "f.jpg"}) {
+    try {
+      writeImage(dir / "missing" / name, patternFrame(), testSettings());
+      FAIL() << "expected Failure for " << name;
+    } catch (const Failure& error) {
+      EXPECT_NE(std::string(error.what()).find((dir / "missing" / name).string()), std::string::npos) << error.what();
+    }
+  }
+  EXPECT_TRUE(dir.names().empty());
+}
+
+TEST(WriteImage, FolderThatIsAFileIsAFailureAndLeavesNothing) {
+  ScratchDir dir;
+  writeText(dir / "plain", "x");
+  EXPECT_THROW(writeImage(dir / "plain" / "f.exr", patternFrame(), testSettings()), Failure);
+  EXPECT_EQ(dir.names(), std::vector<std::string>{"plain"});
+}
+
+TEST(WriteImage, ReadOnlyFolderIsAFailureAndLeavesNothing) {
+  ScratchDir dir;
+  const fs::path readOnly = dir / "read-only";
+  fs::create_directories(readOnly);
+  fs::permissions(readOnly, fs::perms::owner_read | fs::perms::owner_exec);
+  const bool stillWritable = ::access(readOnly.c_str(), W_OK) == 0;  // e.g. running as root
+  if (!stillWritable) {
+    EXPECT_THROW(writeImage(readOnly / "f.png", patternFrame(), testSettings()), Failure);
+    EXPECT_TRUE(fs::is_empty(readOnly));
+  }
+  fs::permissions(readOnly, fs::perms::owner_all);
+  if (stillWritable) GTEST_SKIP() << "permissions do not restrict this user (root?)";
+}
+
+}  // namespace
+}  // namespace fracaleido::output

@@ -1,0 +1,90 @@
+#include "shader/codegen.h"
+
+#include <gtest/gtest.h>
+
+#include "core/errors.h"
+#include "shader/compiler.h"
+
+namespace fracaleido::shader {
+namespace {
+
+using fractal::OperatorKind;
+
+constexpr OperatorKind kDevilsHedron[] = {OperatorKind::PlaneFold, OperatorKind::PlaneFold, OperatorKind::PlaneFold,
+                                          OperatorKind::SphereFold};
+
+size_t countOf(const std::string& text, const std::string& needle) {
+  size_t count = 0;
+  for (size_t at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1)) ++count;
+  return count;
+}
+
+}  // namespace
+
+TEST(Codegen, OperatorCallsNameEachOperatorsUniformSlots) {
+  const OperatorKind stack[] = {OperatorKind::PlaneFold, OperatorKind::Rotation};
+  EXPECT_EQ(operatorCalls(stack),
+            "plane_fold(p, dr, u.operatorData[0], u.operatorData[1], u.operatorData[2]);\n"
+            "rotation(p, dr, u.operatorData[3], u.operatorData[4], u.operatorData[5]);\n");
+  EXPECT_EQ(operatorCalls({}), "// (no operators)\n");
+}
+
+TEST(Codegen, MarchShaderHoldsEachUsedOperatorOnceAndCallsTheStackInOrder) {
+  const ShaderSource source = generateMarchShader(kDevilsHedron);
+  EXPECT_EQ(source.name, "march.comp");
+  EXPECT_TRUE(source.text.starts_with("#version 450\n"));
+  EXPECT_EQ(countOf(source.text, "void plane_fold("), 1u);
+  EXPECT_EQ(countOf(source.text, "void sphere_fold("), 1u);
+  EXPECT_EQ(countOf(source.text, "void rotation("), 0u);
+  EXPECT_EQ(countOf(source.text, "void box_fold("), 0u);
+  // Once in the distance estimator, once in the orbit trap.
+  EXPECT_EQ(countOf(source.text, "sphere_fold(p, dr, u.operatorData[9], u.operatorData[10], u.operatorData[11]);"), 2u);
+  const size_t first = source.text.find("plane_fold(p, dr, u.operatorData[0]");
+  const size_t last = source.text.find("sphere_fold(p, dr, u.operatorData[9]");
+  ASSERT_NE(first, std::string::npos);
+  EXPECT_LT(first, last);
+  EXPECT_EQ(source.text.find("//@"), std::string::npos) << "a directive was left unexpanded";
+}
+
+TEST(Codegen, IncludesCarryLineDirectivesNamingTheTemplateFiles) {
+  const ShaderSource source = generateMarchShader(kDevilsHedron);
+  EXPECT_NE(source.text.find("#line 1 \"shared/frame_abi.h\"\n"), std::string::npos);
+  EXPECT_NE(source.text.find("#line 1 \"distance.glsl\"\n"), std::string::npos);
+  EXPECT_NE(source.text.find("#line 1 \"fractal/plane_fold.glsl\"\n"), std::string::npos);
+  EXPECT_NE(source.text.find("#line 1 \"generated OPERATOR_CALLS\"\n"), std::string::npos);
+  EXPECT_NE(source.text.find("#line 3 \"march.comp\"\n"), std::string::npos);
+}
+
+TEST(Codegen, TextDependsOnlyOnTheOperatorKinds) {
+  EXPECT_EQ(generateMarchShader(kDevilsHedron).text, generateMarchShader(kDevilsHedron).text);
+  const OperatorKind other[] = {OperatorKind::SphereFold, OperatorKind::PlaneFold};
+  EXPECT_NE(generateMarchShader(kDevilsHedron).text, generateMarchShader(other).text);
+}
+
+TEST(Codegen, UnknownTemplatesAndUnusedInjectionsAreInternalErrors) {
+  EXPECT_THROW(expandTemplate("nope.comp", {}), InternalError);
+  const Injection stray[] = {{"NOT_A_MARKER", "x"}};
+  EXPECT_THROW(expandTemplate("shade.comp", stray), InternalError);
+  // march.comp needs its injections.
+  EXPECT_THROW(expandTemplate("march.comp", {}), InternalError);
+}
+
+// Every generated shader must compile: a GLSL error reaching a user would be a bug.
+TEST(Codegen, EveryOperatorAndTemplateCompilesToSpirv) {
+  const ShaderCompiler compiler(std::nullopt);
+  for (OperatorKind kind : {OperatorKind::PlaneFold, OperatorKind::Rotation, OperatorKind::BoxFold,
+                            OperatorKind::SphereFold}) {
+    const OperatorKind stack[] = {kind};
+    for (const ShaderSource& source : {generateMarchShader(stack), generateDistanceProbeShader(stack)}) {
+      const CompiledShader compiled = compiler.compile(source);
+      ASSERT_FALSE(compiled.spirv.empty()) << source.name;
+      EXPECT_EQ(compiled.spirv[0], 0x07230203u);
+    }
+  }
+  EXPECT_EQ(compiler.compile(generateShadeShader()).spirv.at(0), 0x07230203u);
+  const OperatorKind mixed[] = {OperatorKind::BoxFold, OperatorKind::SphereFold, OperatorKind::Rotation,
+                                OperatorKind::PlaneFold, OperatorKind::BoxFold};
+  EXPECT_FALSE(compiler.compile(generateMarchShader(mixed)).spirv.empty());
+}
+
+}  // namespace fracaleido::shader

@@ -1,0 +1,107 @@
+// Timeline -> FrameState: frames and times, the per-time checks, validate.
+#include <cmath>
+#include <functional>
+#include <variant>
+
+#include <gtest/gtest.h>
+
+#include "timeline/timeline.h"
+
+namespace fracaleido::timeline {
+namespace {
+
+Timeline withOutput(const std::string& output) {
+  return parseTimeline("version: 1\noutput: " + output +
+                           "\nfractal: {operators: [box_fold: {}]}\ncamera: {position: [0, 0, 4]}\n",
+                       "t.yaml");
+}
+
+std::string errorOf(const std::function<void()>& run) {
+  try {
+    run();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(TimelineFrames, DurationTwoSecondsAt24FpsIs48Frames) {
+  const Timeline t = withOutput("{fps: 24, duration: 2s}");
+  EXPECT_EQ(frameCount(t), 48);
+  EXPECT_DOUBLE_EQ(frameTime(t, 36), 1.5);
+  EXPECT_EQ(evaluate(t, 1.5).frame, 36);
+  EXPECT_EQ(evaluate(t, 1.5).timeSeconds, 1.5);
+}
+
+TEST(TimelineFrames, DurationWithoutUnitAndFractionalFps) {
+  EXPECT_EQ(frameCount(withOutput("{fps: 24, duration: 2}")), 48);
+  EXPECT_EQ(frameCount(withOutput("{fps: 29.97, duration: 10s}")), 300);  // 299.7 rounds to 300
+  EXPECT_EQ(frameCount(withOutput("{fps: 24, frames: 7}")), 7);
+  EXPECT_EQ(frameCount(withOutput("{resolution: [64, 64]}")), 240);  // defaults: 8 s at 30 fps
+}
+
+TEST(TimelineFrames, EveryFrameTimeEvaluatesToItsOwnFrame) {
+  // 0.1 * 30 is 2.9999999999999996 in doubles: the frame must still be 3.
+  const Timeline t = withOutput("{fps: 30, duration: 10s}");
+  for (int f = 0; f < frameCount(t); ++f) ASSERT_EQ(evaluate(t, frameTime(t, f)).frame, f) << "frame " << f;
+}
+
+TEST(TimelineFrames, FrameIsClampedToTheTimeline) {
+  const Timeline t = withOutput("{fps: 24, duration: 2s}");
+  EXPECT_EQ(evaluate(t, 100.0).frame, 47);
+  EXPECT_EQ(evaluate(t, 2.0).frame, 47);
+  EXPECT_EQ(evaluate(t, -1.0).frame, 0);
+  EXPECT_EQ(evaluate(t, std::nan("")).frame, 0);
+  EXPECT_EQ(evaluate(t, 1.0 / 24 - 1e-6).frame, 0);  // just before frame 1 shows
+}
+
+TEST(TimelineEvaluate, OperatorsComeOutInOrderWithUnitDirections) {
+  const Timeline t = parseTimeline(
+      "version: 1\nfractal:\n  operators:\n    - rotation: {axis: [0, 0, 2], angle: 90}\n"
+      "    - plane_fold: {normal: [1e-30, 0, 0]}\n    - box_fold: {limit: 2}\n"
+      "camera: {position: [0, 0, 4], up: [0, 3, 0]}\nlight: {direction: [0, 0, -3]}\n",
+      "t.yaml");
+  const scene::FrameState s = evaluate(t, 0);
+  ASSERT_EQ(s.fractal.operators.size(), 3u);
+  const auto& rotation = std::get<fractal::Rotation>(s.fractal.operators[0]);
+  EXPECT_EQ(rotation.axis, glm::vec3(0, 0, 1));
+  EXPECT_EQ(rotation.angleDegrees, 90.0f);
+  // A tiny non-zero normal is normalised without underflow.
+  EXPECT_EQ(std::get<fractal::PlaneFold>(s.fractal.operators[1]).normal, glm::vec3(1, 0, 0));
+  EXPECT_EQ(std::get<fractal::BoxFold>(s.fractal.operators[2]).limit, 2.0f);
+  EXPECT_EQ(s.camera.up, glm::vec3(0, 1, 0));
+  EXPECT_EQ(s.light.direction, glm::vec3(0, 0, -1));
+  EXPECT_EQ(operatorStack(t), (std::vector<fractal::OperatorKind>{fractal::OperatorKind::Rotation,
+                                                                 fractal::OperatorKind::PlaneFold,
+                                                                 fractal::OperatorKind::BoxFold}));
+}
+
+TEST(TimelineEvaluate, CameraAtLookAtNamesCameraPosition) {
+  const Timeline t = parseTimeline(
+      "version: 1\nfractal: {operators: [box_fold: {}]}\ncamera:\n  position: [1, 2, 3]\n  look_at: [1, 2, 3]\n",
+      "t.yaml");
+  const std::string expected = "t.yaml:4:13: error: camera.position: must differ from camera.look_at, both are [1, 2, 3]";
+  EXPECT_EQ(errorOf([&] { evaluate(t, 0); }), expected);
+  EXPECT_EQ(errorOf([&] { validateTimeline(t); }), expected);
+}
+
+TEST(TimelineEvaluate, UpParallelToTheViewNamesCameraUp) {
+  const Timeline given = parseTimeline(
+      "version: 1\nfractal: {operators: [box_fold: {}]}\ncamera:\n  position: [0, 0, 4]\n  up: [0, 0, -2]\n", "t.yaml");
+  EXPECT_EQ(errorOf([&] { evaluate(given, 0); }),
+            "t.yaml:5:7: error: camera.up: must not be parallel to the view direction [0, 0, -1] (from position to "
+            "look_at), got [0, 0, -2]");
+  // The default up: located at the camera map, and said to be the default.
+  const Timeline defaulted =
+      parseTimeline("version: 1\nfractal: {operators: [box_fold: {}]}\ncamera: {position: [0, -3, 0]}\n", "t.yaml");
+  EXPECT_EQ(errorOf([&] { validateTimeline(defaulted); }),
+            "t.yaml:3:9: error: camera.up: must not be parallel to the view direction [0, 1, 0] (from position to "
+            "look_at), got [0, 1, 0] (the default)");
+}
+
+TEST(TimelineEvaluate, ValidateAcceptsAGoodTimeline) {
+  EXPECT_EQ(errorOf([&] { validateTimeline(withOutput("{fps: 24, duration: 2s}")); }), "(no error)");
+}
+
+}  // namespace
+}  // namespace fracaleido::timeline

@@ -1,0 +1,17 @@
+# Moonflake, from the seed: the Koch snowflake given a body by a sphere fold, with a tiny
+# version of itself at the end.
+version: 1
+output: {resolution: [1280, 720], fps: 30, frames: 1}
+render: {max_steps: 200, max_distance: auto, detail: 1.0}
+fractal:
+  iterations: 25
+  scale: 2.5
+  offset: [-2, -1, 0]
+  operators:
+    - plane_fold: {normal: [0.71, -0.71, 0]}
+    - plane_fold: {normal: [0.71, 0, -0.71]}
+    - plane_fold: {normal: [0, 0.71, -0.71]}
+    - sphere_fold: {min_radius2: 0.25, fixed_radius2: 1.0}
+camera: {position: [2.58, 1.95, 2.03], look_at: [0.7, 0.62, 0.36], up: [0, 0, 1], fov: 46}
+light: {direction: [-1, -1, -1]}
+coloring: {mode: orbit_trap}   # the seed's colouring
