@@ -28,9 +28,7 @@ include(tools/cmake/Dependencies.cmake)
 
 add_subdirectory(shaders)
 add_subdirectory(engine)
-if(EXISTS ${PROJECT_SOURCE_DIR}/app/CMakeLists.txt)
-  add_subdirectory(app)
-endif()
+add_subdirectory(app)
 
 if(FRACALEIDO_BUILD_TESTS)
   enable_testing()

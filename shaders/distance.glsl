@@ -26,7 +26,8 @@ vec3 orbitTrapWeights(vec3 hit) {
   float r = length(q);
   if (r == 0.0) return vec3(0.57735027);  // the origin has no direction; equal weights
   q /= r;
-  float theta = acos(clamp(q.z, -1.0, 1.0));
+  // theta = acos(q.z), written with atan: lavapipe's acos is only good to ~1.6e-4.
+  float theta = atan(length(q.xy), q.z);
   float phi = atan(q.y, q.x);
   if (phi < 0.0) phi += 6.28318530718;
   vec3 p = vec3(phi, theta, r);

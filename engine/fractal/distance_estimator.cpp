@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 
 namespace fracaleido::fractal {
 
@@ -54,7 +55,8 @@ glm::vec3 DistanceEstimator::orbitTrapWeights(glm::vec3 hit) const {
   const float r = glm::length(q);
   if (r == 0.0f) return equal;
   q /= r;
-  const float theta = std::acos(std::clamp(q.z, -1.0f, 1.0f));
+  // theta = acos(q.z), in the atan form the GPU uses (better conditioned near the poles).
+  const float theta = std::atan2(glm::length(glm::vec2(q.x, q.y)), q.z);
   float phi = std::atan2(q.y, q.x);
   if (phi < 0.0f) phi += 6.28318530718f;
   glm::vec3 p(phi, theta, r);

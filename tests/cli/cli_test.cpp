@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <vector>
 
 #include "run_command.h"
 
@@ -23,8 +24,9 @@ TEST(Cli, VersionAndHelpExitZero) {
 }
 
 TEST(Cli, UsageErrorsExitTwoWithOurPrefix) {
-  for (const std::string arguments : {"", "render-all", "still", "still " + kTiny + " --time 0",
-                                      "still " + kTiny + " -o x.png --bogus"}) {
+  const std::vector<std::string> commandLines = {"", "render-all", "still", "still " + kTiny + " --time 0",
+                                                 "still " + kTiny + " -o x.png --bogus"};
+  for (const std::string& arguments : commandLines) {
     const CommandResult result = runFracaleido(arguments);
     EXPECT_EQ(result.exitCode, 2) << arguments;
     EXPECT_TRUE(result.err.starts_with("fracaleido: error: ")) << arguments << ": " << result.err;
@@ -60,7 +62,9 @@ TEST(Cli, BadFlagValuesNameTheFlag) {
   for (const Case& c : cases) {
     const CommandResult result = runFracaleido("still " + kTiny + " " + c.arguments + out);
     EXPECT_EQ(result.exitCode, 2) << c.arguments << ": " << result.err;
-    if (!c.message.empty()) EXPECT_EQ(result.err, c.message) << c.arguments;
+    if (!c.message.empty()) {
+      EXPECT_EQ(result.err, c.message) << c.arguments;
+    }
     EXPECT_EQ(fileCount(dir.path()), 0u) << c.arguments;
   }
   const CommandResult device = runFracaleido("still " + kTiny + " --time 0 --device nosuchgpu" + out);

@@ -87,8 +87,8 @@ TEST_P(ShippedTimeline, ValidatesAndRendersAtLowResolution) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Timelines, ShippedTimeline, ::testing::ValuesIn(shippedTimelines()),
-                         [](const auto& info) {
-                           std::string name = info.param.stem().string();
+                         [](const ::testing::TestParamInfo<std::filesystem::path>& param) {
+                           std::string name = param.param.stem().string();
                            for (char& c : name)
                              if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                            return name;

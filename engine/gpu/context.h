@@ -1,0 +1,97 @@
+#pragma once
+// The Vulkan context: instance, one physical device chosen by ContextOptions::device, a
+// logical device with one compute queue, and the factories for the objects in resources.h.
+// Headless and compute-only; needs Vulkan 1.2 or newer (lavapipe reports 1.3). This module
+// knows nothing about fractals.
+//
+// Errors: a --device that matches nothing is a UsageError; no device, a driver that fails
+// or a VkResult error is a Failure that names the work, the Vulkan call and the VkResult
+// ("Vulkan error while creating a 1048576-byte buffer: vkAllocateMemory returned
+// VK_ERROR_OUT_OF_DEVICE_MEMORY"); misuse of this API (wrong binding count, push constant
+// size) is an InternalError. A moved-from Context may only be destroyed or assigned to.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "gpu/resources.h"
+
+namespace fracaleido::gpu {
+
+struct DeviceInfo {
+  int index = 0;           // position in the Vulkan enumeration: what --device 0 names
+  std::string name;        // "llvmpipe (LLVM 15.0.6, 256 bits)"
+  std::string type;        // "discrete", "integrated", "virtual", "cpu" or "other"
+  std::string apiVersion;  // "1.3.230"
+  std::string driver;      // driver name and info, e.g. "llvmpipe Mesa 22.3.6 (LLVM 15.0.6)"
+};
+
+// Every physical device the Vulkan loader reports, in enumeration order. Failure when no
+// Vulkan instance can be created (no loader or no driver).
+std::vector<DeviceInfo> listDevices();
+
+struct ContextOptions {
+  // "" = automatic: a discrete GPU, else integrated, else virtual, else CPU (lavapipe).
+  // Otherwise an index ("0") or a case-insensitive substring of the device name.
+  std::string device;
+  // VK_LAYER_KHRONOS_validation with a debug messenger. Also on when the environment has
+  // FRACALEIDO_VULKAN_VALIDATION=1. When the layer is not installed, a warning goes to stderr
+  // and the context is created without it.
+  bool validation = false;
+};
+
+// Messages from the validation layer (also printed to stderr), counted by severity.
+struct ValidationCounts {
+  int errors = 0;
+  int warnings = 0;
+};
+
+// Counters of work done through this context: timing-free evidence for tests (for example
+// that a second frame created no pipelines) and for diagnostics.
+struct ContextStats {
+  uint64_t pipelinesCreated = 0;
+  uint64_t submissions = 0;
+  uint64_t dispatches = 0;
+};
+
+struct DeviceLimits {
+  uint32_t maxPushConstantBytes = 0;     // 128 on lavapipe
+  uint64_t maxStorageBufferBytes = 0;    // 128 MiB on lavapipe
+  uint32_t maxImageDimension2D = 0;      // 16384 on lavapipe
+  uint32_t maxWorkGroupCount[3] = {0, 0, 0};
+};
+
+class Context {
+ public:
+  explicit Context(const ContextOptions& options = {});
+  ~Context();
+  Context(Context&&) noexcept;
+  Context& operator=(Context&&) noexcept;
+
+  const DeviceInfo& device() const;
+  const DeviceLimits& limits() const;
+  bool validationEnabled() const;  // the layer was requested and is active
+  ValidationCounts validationCounts() const;
+  ContextStats stats() const;
+
+  Buffer createBuffer(size_t bytes, BufferUsage usage);
+  // RGBA32F, usable as a storage image and as a copy source; in the GENERAL layout.
+  Image createImage(uint32_t width, uint32_t height);
+  Pipeline createPipeline(const PipelineDesc& desc);
+  // One resource per binding of `pipeline`, in binding order, of the matching kind.
+  BindGroup createBindGroup(const Pipeline& pipeline, std::span<const Resource> resources);
+
+  // Records commands with `record`, submits them to the queue and waits for them to finish
+  // (a fence): one bounded piece of work. `what` names it in error messages.
+  void submit(std::string_view what, const std::function<void(Commands&)>& record);
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace fracaleido::gpu

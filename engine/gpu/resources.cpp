@@ -1,0 +1,269 @@
+// Buffers, images, compute pipelines, bind groups and the commands that use them.
+#include <algorithm>
+
+#include "gpu/vulkan_objects.h"
+
+namespace fracaleido::gpu {
+namespace {
+
+vk::DescriptorType descriptorType(BindingKind kind) {
+  switch (kind) {
+    case BindingKind::UniformBuffer: return vk::DescriptorType::eUniformBuffer;
+    case BindingKind::StorageBuffer: return vk::DescriptorType::eStorageBuffer;
+    case BindingKind::StorageImage: return vk::DescriptorType::eStorageImage;
+  }
+  throw InternalError("unknown gpu::BindingKind");
+}
+
+const char* kindName(BindingKind kind) {
+  switch (kind) {
+    case BindingKind::UniformBuffer: return "a uniform buffer";
+    case BindingKind::StorageBuffer: return "a storage buffer";
+    case BindingKind::StorageImage: return "a storage image";
+  }
+  return "?";
+}
+
+vk::BufferUsageFlags usageFlags(BufferUsage usage) {
+  switch (usage) {
+    case BufferUsage::Uniform: return vk::BufferUsageFlagBits::eUniformBuffer;
+    case BufferUsage::Storage: return vk::BufferUsageFlagBits::eStorageBuffer;
+    case BufferUsage::Readback: return vk::BufferUsageFlagBits::eTransferDst;
+  }
+  throw InternalError("unknown gpu::BufferUsage");
+}
+
+const vk::ImageSubresourceRange kColorRange(vk::ImageAspectFlagBits::eColor, 0, 1, 0, 1);
+
+// A layout change of a whole colour image, also ordering the given accesses.
+vk::ImageMemoryBarrier layoutBarrier(vk::Image image, vk::ImageLayout from, vk::ImageLayout to, vk::AccessFlags srcAccess,
+                                     vk::AccessFlags dstAccess) {
+  return vk::ImageMemoryBarrier(srcAccess, dstAccess, from, to, VK_QUEUE_FAMILY_IGNORED, VK_QUEUE_FAMILY_IGNORED, image,
+                                kColorRange);
+}
+
+}  // namespace
+
+// --- the move-only PIMPL shells -----------------------------------------------------------
+#define FRACALEIDO_GPU_PIMPL(Type)                                   \
+  Type::Type() = default;                                            \
+  Type::~Type() = default;                                           \
+  Type::Type(Type&&) noexcept = default;                             \
+  Type& Type::operator=(Type&&) noexcept = default;                  \
+  Type::Type(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+FRACALEIDO_GPU_PIMPL(Buffer)
+FRACALEIDO_GPU_PIMPL(Image)
+FRACALEIDO_GPU_PIMPL(Pipeline)
+FRACALEIDO_GPU_PIMPL(BindGroup)
+#undef FRACALEIDO_GPU_PIMPL
+
+size_t Buffer::size() const { return impl_->size; }
+std::span<std::byte> Buffer::bytes() { return {impl_->mapped, impl_->size}; }
+std::span<const std::byte> Buffer::bytes() const { return {impl_->mapped, impl_->size}; }
+
+uint32_t Image::width() const { return impl_->width; }
+uint32_t Image::height() const { return impl_->height; }
+size_t Image::byteSize() const { return size_t{impl_->width} * impl_->height * 4 * sizeof(float); }
+
+const std::string& Pipeline::name() const { return impl_->name; }
+
+// --- factories --------------------------------------------------------------------------
+Buffer Context::createBuffer(size_t bytes, BufferUsage usage) {
+  if (bytes == 0) throw InternalError("gpu::Context::createBuffer: a buffer needs at least one byte");
+  return guarded("creating a " + std::to_string(bytes) + "-byte buffer", [&] {
+    Impl& ctx = *impl_;
+    vk::raii::Buffer buffer(ctx.device, vk::BufferCreateInfo({}, bytes, usageFlags(usage), vk::SharingMode::eExclusive));
+    const vk::MemoryRequirements needs = buffer.getMemoryRequirements();
+    // Host-cached memory makes reading results back fast on GPUs whose host-visible memory is
+    // otherwise write-combined; lavapipe has one type with every flag.
+    const vk::MemoryPropertyFlags preferred =
+        usage == BufferUsage::Readback ? vk::MemoryPropertyFlagBits::eHostCached : vk::MemoryPropertyFlags{};
+    const uint32_t type = findMemoryType(
+        ctx.memory, needs.memoryTypeBits,
+        vk::MemoryPropertyFlagBits::eHostVisible | vk::MemoryPropertyFlagBits::eHostCoherent, preferred);
+    vk::raii::DeviceMemory memory(ctx.device, vk::MemoryAllocateInfo(needs.size, type));
+    buffer.bindMemory(*memory, 0);
+    auto* mapped = static_cast<std::byte*>(memory.mapMemory(0, VK_WHOLE_SIZE));
+    return Buffer(std::make_unique<Buffer::Impl>(Buffer::Impl{std::move(memory), std::move(buffer), mapped, bytes, usage}));
+  });
+}
+
+Image Context::createImage(uint32_t width, uint32_t height) {
+  if (width == 0 || height == 0 || width > impl_->limits.maxImageDimension2D ||
+      height > impl_->limits.maxImageDimension2D)
+    throw Failure("cannot create a " + std::to_string(width) + "x" + std::to_string(height) + " image on " +
+                  impl_->info.name + ": each side must be 1.." + std::to_string(impl_->limits.maxImageDimension2D));
+  return guarded("creating a " + std::to_string(width) + "x" + std::to_string(height) + " image", [&] {
+    Impl& ctx = *impl_;
+    const vk::Format format = vk::Format::eR32G32B32A32Sfloat;
+    const vk::ImageCreateInfo info({}, vk::ImageType::e2D, format, vk::Extent3D(width, height, 1), 1, 1,
+                                   vk::SampleCountFlagBits::e1, vk::ImageTiling::eOptimal,
+                                   vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferSrc,
+                                   vk::SharingMode::eExclusive, {}, vk::ImageLayout::eUndefined);
+    vk::raii::Image image(ctx.device, info);
+    const vk::MemoryRequirements needs = image.getMemoryRequirements();
+    const uint32_t type =
+        findMemoryType(ctx.memory, needs.memoryTypeBits, {}, vk::MemoryPropertyFlagBits::eDeviceLocal);
+    vk::raii::DeviceMemory memory(ctx.device, vk::MemoryAllocateInfo(needs.size, type));
+    image.bindMemory(*memory, 0);
+    vk::raii::ImageView view(ctx.device,
+                             vk::ImageViewCreateInfo({}, *image, vk::ImageViewType::e2D, format, {}, kColorRange));
+    // Images live in GENERAL (storage images need it); move there once, here.
+    ctx.submit([&](const vk::raii::CommandBuffer& cb) {
+      cb.pipelineBarrier(vk::PipelineStageFlagBits::eTopOfPipe, vk::PipelineStageFlagBits::eComputeShader, {}, {}, {},
+                         layoutBarrier(*image, vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral, {},
+                                       vk::AccessFlagBits::eShaderRead | vk::AccessFlagBits::eShaderWrite));
+    });
+    return Image(std::make_unique<Image::Impl>(
+        Image::Impl{std::move(memory), std::move(image), std::move(view), width, height}));
+  });
+}
+
+Pipeline Context::createPipeline(const PipelineDesc& desc) {
+  if (desc.pushConstantBytes > impl_->limits.maxPushConstantBytes || desc.pushConstantBytes % 4 != 0)
+    throw InternalError("pipeline '" + desc.name + "': " + std::to_string(desc.pushConstantBytes) +
+                        " bytes of push constants (must be a multiple of 4, at most " +
+                        std::to_string(impl_->limits.maxPushConstantBytes) + " on this device)");
+  if (desc.spirv.empty()) throw InternalError("pipeline '" + desc.name + "': no SPIR-V");
+  return guarded("creating compute pipeline '" + desc.name + "'", [&] {
+    Impl& ctx = *impl_;
+    std::vector<vk::DescriptorSetLayoutBinding> bindings;
+    for (size_t i = 0; i < desc.bindings.size(); ++i)
+      bindings.emplace_back(static_cast<uint32_t>(i), descriptorType(desc.bindings[i]), 1,
+                            vk::ShaderStageFlagBits::eCompute);
+    vk::raii::DescriptorSetLayout setLayout(ctx.device, vk::DescriptorSetLayoutCreateInfo({}, bindings));
+
+    const vk::PushConstantRange pushRange(vk::ShaderStageFlagBits::eCompute, 0, desc.pushConstantBytes);
+    const vk::DescriptorSetLayout setLayoutHandle = *setLayout;
+    vk::PipelineLayoutCreateInfo layoutInfo({}, setLayoutHandle);
+    if (desc.pushConstantBytes > 0) layoutInfo.setPushConstantRanges(pushRange);
+    vk::raii::PipelineLayout layout(ctx.device, layoutInfo);
+
+    const vk::raii::ShaderModule module(ctx.device, vk::ShaderModuleCreateInfo({}, desc.spirv.size_bytes(),
+                                                                                desc.spirv.data()));
+    const vk::PipelineShaderStageCreateInfo stage({}, vk::ShaderStageFlagBits::eCompute, *module, "main");
+    vk::raii::Pipeline pipeline(ctx.device, nullptr, vk::ComputePipelineCreateInfo({}, stage, *layout));
+    ++ctx.stats.pipelinesCreated;
+    return Pipeline(std::make_unique<Pipeline::Impl>(Pipeline::Impl{desc.name, desc.bindings, desc.pushConstantBytes,
+                                                                    std::move(setLayout), std::move(layout),
+                                                                    std::move(pipeline)}));
+  });
+}
+
+BindGroup Context::createBindGroup(const Pipeline& pipeline, std::span<const Resource> resources) {
+  const Pipeline::Impl& p = pipeline.impl();
+  if (resources.size() != p.bindings.size())
+    throw InternalError("pipeline '" + p.name + "' has " + std::to_string(p.bindings.size()) + " bindings, given " +
+                        std::to_string(resources.size()) + " resources");
+  for (size_t i = 0; i < resources.size(); ++i) {
+    const bool isImage = std::holds_alternative<const Image*>(resources[i]);
+    const bool wantsImage = p.bindings[i] == BindingKind::StorageImage;
+    const bool isNull = isImage ? std::get<const Image*>(resources[i]) == nullptr
+                                : std::get<const Buffer*>(resources[i]) == nullptr;
+    if (isImage != wantsImage || isNull)
+      throw InternalError("pipeline '" + p.name + "' binding " + std::to_string(i) + " needs " +
+                          kindName(p.bindings[i]));
+  }
+  return guarded("creating the bindings of pipeline '" + p.name + "'", [&] {
+    Impl& ctx = *impl_;
+    std::vector<vk::DescriptorPoolSize> sizes;
+    for (BindingKind kind : p.bindings) {
+      const vk::DescriptorType type = descriptorType(kind);
+      auto it = std::find_if(sizes.begin(), sizes.end(), [&](const auto& s) { return s.type == type; });
+      if (it == sizes.end())
+        sizes.emplace_back(type, 1);
+      else
+        ++it->descriptorCount;
+    }
+    // FreeDescriptorSet: vk::raii::DescriptorSet frees itself on destruction.
+    vk::raii::DescriptorPool pool(
+        ctx.device, vk::DescriptorPoolCreateInfo(vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, 1, sizes));
+    const vk::DescriptorSetLayout layout = *p.setLayout;
+    vk::raii::DescriptorSets sets(ctx.device, vk::DescriptorSetAllocateInfo(*pool, layout));
+    vk::raii::DescriptorSet set = std::move(sets.front());
+
+    // Sized up front: the writes point into these vectors.
+    std::vector<vk::DescriptorBufferInfo> bufferInfos(resources.size());
+    std::vector<vk::DescriptorImageInfo> imageInfos(resources.size());
+    std::vector<vk::WriteDescriptorSet> writes;
+    for (size_t i = 0; i < resources.size(); ++i) {
+      vk::WriteDescriptorSet write(*set, static_cast<uint32_t>(i), 0, 1, descriptorType(p.bindings[i]));
+      if (const auto* image = std::get_if<const Image*>(&resources[i])) {
+        imageInfos[i] = vk::DescriptorImageInfo({}, *(*image)->impl().view, vk::ImageLayout::eGeneral);
+        write.setPImageInfo(&imageInfos[i]);
+      } else {
+        const Buffer* buffer = std::get<const Buffer*>(resources[i]);
+        bufferInfos[i] = vk::DescriptorBufferInfo(*buffer->impl().buffer, 0, buffer->size());
+        write.setPBufferInfo(&bufferInfos[i]);
+      }
+      writes.push_back(write);
+    }
+    ctx.device.updateDescriptorSets(writes, {});
+    return BindGroup(std::make_unique<BindGroup::Impl>(BindGroup::Impl{&p, std::move(pool), std::move(set)}));
+  });
+}
+
+// --- commands ---------------------------------------------------------------------------
+void Commands::dispatch(const Pipeline& pipeline, const BindGroup& group, WorkGroups groups,
+                        std::span<const std::byte> push) {
+  const Pipeline::Impl& p = pipeline.impl();
+  if (group.impl().pipeline != &p)
+    throw InternalError("dispatch of pipeline '" + p.name + "' with bindings made for another pipeline");
+  if (push.size() != p.pushConstantBytes)
+    throw InternalError("dispatch of pipeline '" + p.name + "' with " + std::to_string(push.size()) +
+                        " bytes of push constants, expected " + std::to_string(p.pushConstantBytes));
+  const uint32_t counts[3] = {groups.x, groups.y, groups.z};
+  for (int i = 0; i < 3; ++i)
+    if (counts[i] > impl_->limits.maxWorkGroupCount[i])
+      throw InternalError("dispatch of pipeline '" + p.name + "': " + std::to_string(counts[i]) +
+                          " workgroups exceed the device limit " + std::to_string(impl_->limits.maxWorkGroupCount[i]));
+  const vk::raii::CommandBuffer& cb = impl_->commandBuffer;
+  cb.bindPipeline(vk::PipelineBindPoint::eCompute, *p.pipeline);
+  const vk::DescriptorSet set = *group.impl().set;
+  cb.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *p.layout, 0, set, {});
+  if (!push.empty())
+    cb.pushConstants<std::byte>(*p.layout, vk::ShaderStageFlagBits::eCompute, 0,
+                                vk::ArrayProxy<const std::byte>(static_cast<uint32_t>(push.size()), push.data()));
+  cb.dispatch(groups.x, groups.y, groups.z);
+  ++impl_->stats.dispatches;
+}
+
+void Commands::computeBarrier() {
+  const vk::MemoryBarrier barrier(vk::AccessFlagBits::eShaderWrite,
+                                  vk::AccessFlagBits::eShaderRead | vk::AccessFlagBits::eShaderWrite);
+  impl_->commandBuffer.pipelineBarrier(vk::PipelineStageFlagBits::eComputeShader,
+                                       vk::PipelineStageFlagBits::eComputeShader, {}, barrier, {}, {});
+}
+
+void Commands::hostReadBarrier() {
+  const vk::MemoryBarrier barrier(vk::AccessFlagBits::eShaderWrite, vk::AccessFlagBits::eHostRead);
+  impl_->commandBuffer.pipelineBarrier(vk::PipelineStageFlagBits::eComputeShader, vk::PipelineStageFlagBits::eHost, {},
+                                       barrier, {}, {});
+}
+
+void Commands::copyImageToBuffer(const Image& image, const Buffer& buffer) {
+  const Image::Impl& img = image.impl();
+  const Buffer::Impl& buf = buffer.impl();
+  if (buf.usage != BufferUsage::Readback || buf.size < image.byteSize())
+    throw InternalError("copyImageToBuffer needs a Readback buffer of at least " + std::to_string(image.byteSize()) +
+                        " bytes");
+  const vk::raii::CommandBuffer& cb = impl_->commandBuffer;
+  using Stage = vk::PipelineStageFlagBits;
+  using Access = vk::AccessFlagBits;
+  // TRANSFER_SRC_OPTIMAL for the copy only (copying from GENERAL draws performance warnings),
+  // then back to GENERAL so the next pass finds the image as it left it.
+  cb.pipelineBarrier(Stage::eComputeShader, Stage::eTransfer, {}, {}, {},
+                     layoutBarrier(*img.image, vk::ImageLayout::eGeneral, vk::ImageLayout::eTransferSrcOptimal,
+                                   Access::eShaderWrite, Access::eTransferRead));
+  const vk::BufferImageCopy region(0, 0, 0, vk::ImageSubresourceLayers(vk::ImageAspectFlagBits::eColor, 0, 0, 1),
+                                   vk::Offset3D(0, 0, 0), vk::Extent3D(img.width, img.height, 1));
+  cb.copyImageToBuffer(*img.image, vk::ImageLayout::eTransferSrcOptimal, *buf.buffer, region);
+  const vk::BufferMemoryBarrier toHost(Access::eTransferWrite, Access::eHostRead, VK_QUEUE_FAMILY_IGNORED,
+                                       VK_QUEUE_FAMILY_IGNORED, *buf.buffer, 0, VK_WHOLE_SIZE);
+  const vk::ImageMemoryBarrier back =
+      layoutBarrier(*img.image, vk::ImageLayout::eTransferSrcOptimal, vk::ImageLayout::eGeneral, Access::eTransferRead,
+                    Access::eShaderRead | Access::eShaderWrite);
+  cb.pipelineBarrier(Stage::eTransfer, Stage::eComputeShader | Stage::eHost, {}, {}, toHost, back);
+}
+
+}  // namespace fracaleido::gpu

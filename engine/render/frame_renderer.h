@@ -1,0 +1,66 @@
+#pragma once
+// One frame on the GPU: march (G-buffer) -> shade (Phong) -> read back into FrameBuffers.
+// The operator stack and the resolution are fixed per renderer: the shaders are compiled and
+// the images allocated once, in the constructor; every number of a FrameState (operator
+// parameters included) goes through the uniform buffer, so a new frame never recompiles.
+#include <memory>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+#include "core/frame_buffers.h"
+#include "fractal/operators.h"
+#include "gpu/context.h"
+#include "scene/frame_state.h"
+#include "shader/compiler.h"
+
+namespace fracaleido::render {
+
+struct RendererOptions {
+  // Edge of the march pass's square tiles, in pixels. Each tile is its own submission, so a
+  // huge frame is many bounded pieces of work and never one dispatch that holds the queue for
+  // minutes: a 512x512 Devils Hedron tile is ~0.25 s on lavapipe, a tile of surface at 200
+  // steps ~1.5 s. Smaller tiles cost more: lavapipe spends ~4 ms per march submission (we
+  // measured 1280x720 at ~1.15 s with 256-pixel tiles, ~1.0 s with 512).
+  int tileSize = 512;
+};
+
+// Wall-clock seconds of the last render(), for progress output and benchmarks.
+struct RenderTimings {
+  double marchSeconds = 0;    // all march tiles
+  double shadeSeconds = 0;    // shade pass and the copies to host memory
+  double readbackSeconds = 0; // host memory -> FrameBuffers
+  int tiles = 0;
+};
+
+class FrameRenderer {
+ public:
+  // `context` and `compiler` must outlive the renderer. Compiles march.comp for `stack` and
+  // shade.comp (through the compiler's SPIR-V cache) and allocates the images.
+  FrameRenderer(gpu::Context& context, const shader::ShaderCompiler& compiler, std::vector<fractal::OperatorKind> stack,
+                glm::ivec2 resolution, RendererOptions options = {});
+  ~FrameRenderer();
+  FrameRenderer(FrameRenderer&&) noexcept;
+  FrameRenderer& operator=(FrameRenderer&&) noexcept;
+
+  // `frame` must have this renderer's resolution and operator kinds in this order
+  // (InternalError otherwise). Blocks until the frame is in host memory.
+  FrameBuffers render(const scene::FrameState& frame);
+
+  // Runs each pipeline once on one pixel: lavapipe compiles a shader to machine code at its
+  // first dispatch (0.1-0.2 s), so call this before timing frames. Optional.
+  void warmUp();
+
+  // How many shaders this renderer has compiled (or loaded from the SPIR-V cache): 2, all in
+  // the constructor. Timing-free evidence that frames do not recompile.
+  int shaderCompiles() const;
+  const RenderTimings& lastTimings() const;
+  glm::ivec2 resolution() const;
+  const std::vector<fractal::OperatorKind>& stack() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace fracaleido::render

@@ -1,0 +1,79 @@
+#include "render/uniforms.h"
+
+#include <cstddef>
+#include <glm/geometric.hpp>
+
+#include "core/errors.h"
+#include "scene/camera.h"
+
+namespace fracaleido::render {
+namespace {
+
+using abi::FrameUniforms;
+
+// std140 gives every vec4/ivec4 member (and array element) a 16-byte slot in declaration
+// order; the C++ struct must put each member at the same offset (shaders/shared/frame_abi.h).
+constexpr size_t slot(size_t n) { return 16 * n; }
+static_assert(offsetof(FrameUniforms, cameraPosition) == slot(0));
+static_assert(offsetof(FrameUniforms, cameraForward) == slot(1));
+static_assert(offsetof(FrameUniforms, cameraRight) == slot(2));
+static_assert(offsetof(FrameUniforms, cameraUp) == slot(3));
+static_assert(offsetof(FrameUniforms, march) == slot(4));
+static_assert(offsetof(FrameUniforms, sizes) == slot(5));
+static_assert(offsetof(FrameUniforms, fractal) == slot(6));
+static_assert(offsetof(FrameUniforms, flags) == slot(7));
+static_assert(offsetof(FrameUniforms, lightDirection) == slot(8));
+static_assert(offsetof(FrameUniforms, lightColor) == slot(9));
+static_assert(offsetof(FrameUniforms, shading) == slot(10));
+static_assert(offsetof(FrameUniforms, albedo) == slot(11));
+static_assert(offsetof(FrameUniforms, trapColors) == slot(12));
+static_assert(offsetof(FrameUniforms, operatorData) == slot(15));
+static_assert(sizeof(FrameUniforms::operatorData) == slot(FRAC_MAX_OPERATORS * FRAC_OPERATOR_SLOTS));
+static_assert(sizeof(glm::vec4) == 16 && sizeof(glm::ivec4) == 16);
+static_assert(FRAC_OPERATOR_SLOTS == fractal::kOperatorSlots, "fractal::pack and the shader ABI disagree");
+// Vulkan guarantees 16 KiB of uniform block (maxUniformBufferRange); stay within it.
+static_assert(sizeof(FrameUniforms) <= 16384);
+
+glm::vec4 vec4(glm::vec3 xyz, float w) { return {xyz, w}; }
+
+}  // namespace
+
+abi::FrameUniforms packFrameUniforms(const scene::FrameState& frame) {
+  const auto& operators = frame.fractal.operators;
+  if (operators.size() > FRAC_MAX_OPERATORS)
+    throw InternalError("the operator stack has " + std::to_string(operators.size()) + " operators; the renderer holds " +
+                        std::to_string(FRAC_MAX_OPERATORS) + " (the timeline should have rejected this)");
+
+  const scene::CameraBasis basis = scene::cameraBasis(frame.camera, frame.resolution);
+  const float maxDistance =
+      frame.march.maxDistance > 0 ? frame.march.maxDistance : glm::length(frame.camera.position) + 25.0f;
+
+  FrameUniforms u{};
+  u.cameraPosition = vec4(basis.position, 0);
+  u.cameraForward = vec4(basis.forward, basis.tanHalfFov);
+  u.cameraRight = vec4(basis.right, basis.aspect);
+  u.cameraUp = vec4(basis.up, 0);
+  u.march = {scene::coneFactor(basis, frame.resolution.y, frame.march.detail), maxDistance, 0, 0};
+  u.sizes = {frame.resolution.x, frame.resolution.y, frame.march.maxSteps, frame.fractal.iterations};
+  u.fractal = vec4(frame.fractal.offset, frame.fractal.scale);
+  u.flags = {frame.fractal.offsetIsPosition ? 1 : 0, frame.coloring.mode == scene::ColoringMode::OrbitTrap ? 1 : 0, 0,
+             0};
+  u.lightDirection = vec4(frame.light.direction, frame.light.intensity);
+  u.lightColor = vec4(frame.light.color, 0);
+  u.shading = {frame.shading.ambient, frame.shading.diffuse, frame.shading.specular, frame.shading.shininess};
+  u.albedo = vec4(frame.coloring.solid, 0);
+  for (size_t i = 0; i < 3; ++i) u.trapColors[i] = vec4(frame.coloring.colors[i], 0);
+  for (size_t k = 0; k < operators.size(); ++k) {
+    const fractal::PackedOperator packed = fractal::pack(operators[k]);
+    for (size_t s = 0; s < packed.size(); ++s) u.operatorData[k * FRAC_OPERATOR_SLOTS + s] = packed[s];
+  }
+  return u;
+}
+
+std::vector<fractal::OperatorKind> operatorStack(const fractal::FractalParams& params) {
+  std::vector<fractal::OperatorKind> stack;
+  for (const fractal::Operator& op : params.operators) stack.push_back(fractal::kindOf(op));
+  return stack;
+}
+
+}  // namespace fracaleido::render

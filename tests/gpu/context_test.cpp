@@ -1,0 +1,219 @@
+// The Vulkan context on the real driver (lavapipe here): devices, selection, validation,
+// and the resource/command API on a tiny shader.
+#include "gpu/context.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <optional>
+
+#include "core/errors.h"
+#include "gpu/device_selection.h"
+#include "gpu_test_support.h"
+
+namespace fracaleido::gpu {
+namespace {
+
+using testing::GpuTest;
+
+std::vector<uint32_t> compileGlsl(const std::string& name, const std::string& text) {
+  return testing::sharedCompiler().compile({name, text}).spirv;
+}
+
+// Writes (x, y, 0, 1) * scale to an image and x + y to a buffer, for a size.xy region.
+const char* kFillShader = R"(#version 450
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(std140, binding = 0) uniform Params { vec4 scale; };
+layout(binding = 1, rgba32f) uniform writeonly image2D outImage;
+layout(std430, binding = 2) writeonly buffer Values { vec4 values[]; };
+layout(push_constant) uniform Push { ivec4 size; };
+void main() {
+  ivec2 p = ivec2(gl_GlobalInvocationID.xy);
+  if (any(greaterThanEqual(p, size.xy))) return;
+  imageStore(outImage, p, vec4(p, 0.0, 1.0) * scale);
+  values[p.y * size.x + p.x] = vec4(float(p.x + p.y));
+}
+)";
+
+const std::vector<BindingKind> kFillBindings = {BindingKind::UniformBuffer, BindingKind::StorageImage,
+                                                BindingKind::StorageBuffer};
+
+}  // namespace
+
+TEST(GpuDevices, ListDevicesFindsLavapipe) {
+  const std::vector<DeviceInfo> devices = listDevices();
+  ASSERT_FALSE(devices.empty());
+  const auto lavapipe = std::find_if(devices.begin(), devices.end(),
+                                     [](const DeviceInfo& d) { return d.name.find("llvmpipe") != std::string::npos; });
+  ASSERT_NE(lavapipe, devices.end()) << describeDevices(devices);
+  EXPECT_EQ(lavapipe->type, "cpu");
+  EXPECT_TRUE(lavapipe->apiVersion.starts_with("1.")) << lavapipe->apiVersion;
+  EXPECT_NE(lavapipe->driver.find("llvmpipe"), std::string::npos) << lavapipe->driver;
+  for (size_t i = 0; i < devices.size(); ++i) EXPECT_EQ(devices[i].index, static_cast<int>(i));
+}
+
+TEST_F(GpuTest, ValidationLayerIsActive) {
+  // The brief of these tests: run with VK_LAYER_KHRONOS_validation on (Debian: vulkan-validationlayers).
+  EXPECT_TRUE(context().validationEnabled());
+}
+
+TEST(GpuValidation, ErrorsAreCounted) {
+  // A pipeline layout that contradicts its shader (binding 2 is a storage buffer there) is a
+  // validation error; the counter must see it, or the zero checks of the other tests mean nothing.
+  Context context(ContextOptions{.device = "", .validation = true});
+  if (!context.validationEnabled()) GTEST_SKIP() << "VK_LAYER_KHRONOS_validation is not installed";
+  const std::vector<uint32_t> spirv = compileGlsl("fill.comp", kFillShader);
+  const std::vector<BindingKind> wrong = {BindingKind::UniformBuffer, BindingKind::StorageImage,
+                                          BindingKind::UniformBuffer};
+  std::cerr << "(a validation error is expected next)\n";
+  const Pipeline pipeline = context.createPipeline({"fill.comp", spirv, wrong, sizeof(glm::ivec4)});
+  EXPECT_GE(context.validationCounts().errors, 1);
+}
+
+TEST(GpuValidation, MissingLayerIsAWarningNotAnError) {
+  // VK_LAYER_PATH replaces the loader's search path for explicit layers: nothing is found there.
+  const char* previous = std::getenv("VK_LAYER_PATH");
+  const std::string saved = previous ? previous : "";
+  setenv("VK_LAYER_PATH", "/nonexistent-fracaleido-layers", 1);
+  ::testing::internal::CaptureStderr();
+  std::optional<Context> context;
+  EXPECT_NO_THROW(context.emplace(ContextOptions{.device = "", .validation = true}));
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  if (previous)
+    setenv("VK_LAYER_PATH", saved.c_str(), 1);
+  else
+    unsetenv("VK_LAYER_PATH");
+  ASSERT_TRUE(context.has_value());
+  EXPECT_FALSE(context->validationEnabled());
+  EXPECT_NE(err.find("VK_LAYER_KHRONOS_validation is not installed"), std::string::npos) << err;
+}
+
+TEST(GpuValidation, EnvironmentVariableTurnsItOn) {
+  const char* previous = std::getenv("FRACALEIDO_VULKAN_VALIDATION");
+  const std::optional<std::string> saved = previous ? std::optional<std::string>(previous) : std::nullopt;
+  setenv("FRACALEIDO_VULKAN_VALIDATION", "1", 1);
+  const Context on(ContextOptions{.device = "", .validation = false});
+  setenv("FRACALEIDO_VULKAN_VALIDATION", "0", 1);
+  const Context off(ContextOptions{.device = "", .validation = false});
+  if (saved)
+    setenv("FRACALEIDO_VULKAN_VALIDATION", saved->c_str(), 1);
+  else
+    unsetenv("FRACALEIDO_VULKAN_VALIDATION");
+  EXPECT_TRUE(on.validationEnabled());
+  EXPECT_FALSE(off.validationEnabled());
+}
+
+TEST_F(GpuTest, SelectsByIndexAndByNameSubstring) {
+  const std::vector<DeviceInfo> devices = listDevices();
+  const Context byIndex(ContextOptions{.device = "0", .validation = true});
+  EXPECT_EQ(byIndex.device().index, 0);
+  EXPECT_EQ(byIndex.device().name, devices[0].name);
+
+  const Context byName(ContextOptions{.device = "LLVMPIPE", .validation = true});
+  EXPECT_NE(byName.device().name.find("llvmpipe"), std::string::npos);
+  EXPECT_EQ(byName.device().type, "cpu");
+  EXPECT_EQ(byIndex.validationCounts().errors + byName.validationCounts().errors, 0);
+}
+
+TEST(GpuDevices, UnknownDeviceIsAUsageErrorNamingTheAvailableOnes) {
+  const std::vector<DeviceInfo> devices = listDevices();
+  const std::string expected =
+      "fracaleido: error: --device: no Vulkan device matches 'foo' (available: " + describeDevices(devices) + ")";
+  try {
+    Context context(ContextOptions{.device = "foo"});
+    FAIL() << "no UsageError";
+  } catch (const UsageError& e) {
+    EXPECT_EQ(std::string(e.what()), expected);
+    EXPECT_EQ(e.flag(), "--device");
+  }
+  if (devices.size() == 1 && devices[0].name == "llvmpipe (LLVM 15.0.6, 256 bits)") {  // this project's CI machine
+    EXPECT_EQ(expected, "fracaleido: error: --device: no Vulkan device matches 'foo' "
+                        "(available: 0: llvmpipe (LLVM 15.0.6, 256 bits))");
+  }
+  EXPECT_THROW(Context(ContextOptions{.device = std::to_string(devices.size())}), UsageError);
+}
+
+TEST_F(GpuTest, DispatchWritesImageAndBufferAndCopiesBack) {
+  const glm::ivec4 size(13, 7, 0, 0);  // not a multiple of the 8x8 workgroup
+  const std::vector<uint32_t> spirv = compileGlsl("fill.comp", kFillShader);
+  const uint64_t pipelinesBefore = context().stats().pipelinesCreated;
+  const Pipeline pipeline = context().createPipeline({"fill.comp", spirv, kFillBindings, sizeof(glm::ivec4)});
+  EXPECT_EQ(pipeline.name(), "fill.comp");
+  EXPECT_EQ(context().stats().pipelinesCreated, pipelinesBefore + 1);
+
+  Buffer params = context().createBuffer(sizeof(glm::vec4), BufferUsage::Uniform);
+  const glm::vec4 scale(2, 3, 1, 1);
+  std::memcpy(params.bytes().data(), &scale, sizeof scale);
+  const Image image = context().createImage(13, 7);
+  EXPECT_EQ(image.byteSize(), 13u * 7u * 16u);
+  const Buffer values = context().createBuffer(13 * 7 * sizeof(glm::vec4), BufferUsage::Storage);
+  const Buffer readback = context().createBuffer(image.byteSize(), BufferUsage::Readback);
+  const Resource resources[] = {&params, &image, &values};
+  const BindGroup group = context().createBindGroup(pipeline, resources);
+
+  const uint64_t submissionsBefore = context().stats().submissions;
+  context().submit("test fill", [&](Commands& commands) {
+    commands.dispatch(pipeline, group, {2, 1, 1}, size);
+    commands.hostReadBarrier();
+    commands.copyImageToBuffer(image, readback);
+  });
+  EXPECT_EQ(context().stats().submissions, submissionsBefore + 1);
+
+  const auto* texels = reinterpret_cast<const glm::vec4*>(readback.bytes().data());
+  const auto* sums = reinterpret_cast<const glm::vec4*>(values.bytes().data());
+  for (int y = 0; y < 7; ++y)
+    for (int x = 0; x < 13; ++x) {
+      const size_t i = static_cast<size_t>(y * 13 + x);
+      ASSERT_EQ(texels[i], glm::vec4(2.0f * float(x), 3.0f * float(y), 0, 1)) << x << "," << y;
+      ASSERT_EQ(sums[i].x, float(x + y));
+    }
+}
+
+TEST_F(GpuTest, MisuseIsAnInternalError) {
+  const std::vector<uint32_t> spirv = compileGlsl("fill.comp", kFillShader);
+  EXPECT_THROW(context().createPipeline({"fill.comp", spirv, kFillBindings, 256}), InternalError);  // > 128 bytes
+  EXPECT_THROW(context().createPipeline({"fill.comp", {}, kFillBindings, 16}), InternalError);
+  const Pipeline pipeline = context().createPipeline({"fill.comp", spirv, kFillBindings, sizeof(glm::ivec4)});
+  const Buffer params = context().createBuffer(16, BufferUsage::Uniform);
+  const Image image = context().createImage(4, 4);
+  const Resource tooFew[] = {&params, &image};
+  EXPECT_THROW(context().createBindGroup(pipeline, tooFew), InternalError);
+  const Resource wrongKind[] = {&params, &params, &params};
+  EXPECT_THROW(context().createBindGroup(pipeline, wrongKind), InternalError);
+
+  const Buffer values = context().createBuffer(16 * 16, BufferUsage::Storage);
+  const Resource resources[] = {&params, &image, &values};
+  const BindGroup group = context().createBindGroup(pipeline, resources);
+  const int wrongPush = 0;  // 4 bytes where the pipeline takes 16
+  EXPECT_THROW(context().submit("bad push", [&](Commands& c) { c.dispatch(pipeline, group, {1, 1, 1}, wrongPush); }),
+               InternalError);
+  // A small storage buffer is not a readback target.
+  EXPECT_THROW(context().submit("bad copy", [&](Commands& c) { c.copyImageToBuffer(image, values); }), InternalError);
+  // The context still works after a recording that threw.
+  context().submit("good", [&](Commands& c) { c.dispatch(pipeline, group, {1, 1, 1}, glm::ivec4(4, 4, 0, 0)); });
+}
+
+TEST_F(GpuTest, ImageLargerThanTheDeviceAllowsIsAFailure) {
+  const uint32_t tooBig = context().limits().maxImageDimension2D + 1;
+  EXPECT_THROW(context().createImage(tooBig, 1), Failure);
+  EXPECT_THROW(context().createImage(0, 1), Failure);
+}
+
+TEST(GpuErrors, VulkanErrorIsAFailureNamingTheCallAndTheResult) {
+  // No validation here: the layer would (rightly) flag the oversized allocation itself.
+  Context context(ContextOptions{.device = "", .validation = false});
+  if (context.validationEnabled()) GTEST_SKIP() << "FRACALEIDO_VULKAN_VALIDATION=1 forces the layer on";
+  try {
+    context.createBuffer(size_t{1} << 50, BufferUsage::Storage);  // a petabyte
+    FAIL() << "a 1 PiB buffer was created";
+  } catch (const Failure& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("Vulkan error while creating a 1125899906842624-byte buffer: vk"), std::string::npos)
+        << message;
+    EXPECT_NE(message.find("returned VK_ERROR_OUT_OF_"), std::string::npos) << message;
+    std::cout << "  " << message << "\n";
+  }
+}
+
+}  // namespace fracaleido::gpu

@@ -1,0 +1,211 @@
+// The GPU distance estimator and orbit trap (shaders/distance.glsl with the generated
+// operator calls) against the CPU reference (fractal::DistanceEstimator) at random points.
+#include "render/distance_probe.h"
+
+#include <random>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/constants.hpp>
+
+#include "gpu_test_support.h"
+
+namespace fracaleido::render {
+namespace {
+
+using fractal::FractalParams;
+using fractal::OperatorKind;
+using testing::GpuTest;
+
+constexpr float kRelativeTolerance = 1e-4f;
+// Near a mirror plane (or a fold's threshold) float32 on the two sides can legitimately branch
+// differently, after which the orbits part; such points must stay rare.
+constexpr double kRequiredAgreement = 0.999;
+constexpr int kPoints = 4096;
+// The orbit-trap weights start from theta = acos(q.z), and lavapipe's acos is a polynomial
+// approximation good to ~1.6e-4 (Vulkan allows that; its atan is good to ~3e-6): an empty
+// stack's weights already differ by up to 7e-5. pointsWithStableTrap() keeps points where the
+// stack amplifies an input error at most ~10-fold, hence 10 x 1.6e-4 ~ 2e-3 for random
+// parameters. Fixed cases that amplify less (the empty stack, the Devils Hedron) keep 1e-4.
+constexpr float kTrapTolerance = 1e-4f;
+
+glm::vec3 randomUnit(std::mt19937& rng) {
+  std::normal_distribution<float> normal;
+  glm::vec3 v;
+  do v = {normal(rng), normal(rng), normal(rng)};
+  while (glm::length(v) < 1e-3f);
+  return glm::normalize(v);
+}
+
+float uniform(std::mt19937& rng, float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(rng); }
+
+fractal::Operator randomOperator(OperatorKind kind, std::mt19937& rng) {
+  switch (kind) {
+    case OperatorKind::PlaneFold: return fractal::PlaneFold{randomUnit(rng)};
+    case OperatorKind::Rotation: return fractal::Rotation{randomUnit(rng), uniform(rng, -180, 180)};
+    case OperatorKind::BoxFold: return fractal::BoxFold{uniform(rng, 0.5f, 2.0f)};
+    case OperatorKind::SphereFold: {
+      const float minRadius2 = uniform(rng, 0.05f, 0.5f);
+      return fractal::SphereFold{minRadius2, uniform(rng, minRadius2, 1.5f)};
+    }
+  }
+  return fractal::PlaneFold{};
+}
+
+FractalParams randomParams(std::vector<OperatorKind> stack, std::mt19937& rng) {
+  FractalParams params;
+  params.iterations = std::uniform_int_distribution<int>(6, 16)(rng);
+  const float magnitude = uniform(rng, 1.5f, 3.0f);
+  params.scale = uniform(rng, 0, 1) < 0.2f ? -magnitude : magnitude;
+  params.offsetIsPosition = uniform(rng, 0, 1) < 0.25f;
+  params.offset = {uniform(rng, -1.5f, 1.5f), uniform(rng, -1.5f, 1.5f), uniform(rng, -1.5f, 1.5f)};
+  for (OperatorKind kind : stack) params.operators.push_back(randomOperator(kind, rng));
+  return params;
+}
+
+// Uniform points in [-extent, extent]^3.
+std::vector<glm::vec3> randomPoints(std::mt19937& rng, int count, float extent = 2) {
+  std::vector<glm::vec3> points(static_cast<size_t>(count));
+  for (glm::vec3& p : points) p = {uniform(rng, -extent, extent), uniform(rng, -extent, extent), uniform(rng, -extent, extent)};
+  return points;
+}
+
+// Inside a fractal set the orbit stays bounded and is chaotic: any float32 rounding difference
+// grows by |scale| per iteration until it is O(1). The GPU and CPU agree there only because
+// they round the same way (rotation.glsl is `precise`, so no fused multiply-adds); uniform
+// points test that. Outside the set, where a march evaluates the DE far from the surface, the
+// estimate is well conditioned: uniform candidates in [-3, 3]^3, kept where DE >= 0.01.
+std::vector<glm::vec3> pointsOutsideTheSet(const fractal::DistanceEstimator& de, std::mt19937& rng) {
+  std::vector<glm::vec3> points;
+  for (int candidate = 0; candidate < 10 * kPoints && points.size() < size_t{kPoints}; ++candidate) {
+    const glm::vec3 p = randomPoints(rng, 1, 3.0f).front();
+    if (de(p) >= 0.01f) points.push_back(p);
+  }
+  return points;
+}
+
+// The orbit trap iterates the stack on (phi, theta, r) without the scale step; with sphere
+// inversions that orbit can be chaotic too. Points count where the CPU reference is stable:
+// three nudges of relative size 1e-5 move its weights by at most 1e-4.
+std::vector<glm::vec3> pointsWithStableTrap(const fractal::DistanceEstimator& de, std::mt19937& rng) {
+  std::vector<glm::vec3> points;
+  for (const glm::vec3& p : randomPoints(rng, kPoints)) {
+    const glm::vec3 w = de.orbitTrapWeights(p);
+    bool stable = true;
+    for (int k = 0; k < 3 && stable; ++k)
+      stable = glm::length(de.orbitTrapWeights(p + randomUnit(rng) * (1e-5f * glm::length(p))) - w) <= 1e-4f;
+    if (stable) points.push_back(p);
+  }
+  return points;
+}
+
+std::string describe(const FractalParams& params) {
+  std::string out;
+  for (const auto& op : params.operators) out += std::string(fractal::operatorName(fractal::kindOf(op))) + " ";
+  return out + "scale " + std::to_string(params.scale) + ", " + std::to_string(params.iterations) + " iterations" +
+         (params.offsetIsPosition ? ", offset position" : "");
+}
+
+std::string at(glm::vec3 p) {
+  return "(" + std::to_string(p.x) + ", " + std::to_string(p.y) + ", " + std::to_string(p.z) + ")";
+}
+
+}  // namespace
+
+class DistanceProbe : public GpuTest {
+ protected:
+  // The GPU DE agrees with the CPU DE to relative kRelativeTolerance on kRequiredAgreement of
+  // `points`; returns how many points were compared.
+  void expectDistanceAgrees(const FractalParams& params, const std::vector<glm::vec3>& points) {
+    const std::vector<glm::vec4> gpu = probeDistance(context(), compiler(), params, points);
+    ASSERT_EQ(gpu.size(), points.size());
+    const fractal::DistanceEstimator de(params);
+    size_t agree = 0;
+    std::string example;
+    for (size_t i = 0; i < points.size(); ++i) {
+      const float cpu = de(points[i]);
+      if (std::abs(gpu[i].x - cpu) <= kRelativeTolerance * std::abs(cpu))
+        ++agree;
+      else if (example.empty())
+        example = "e.g. at " + at(points[i]) + ": cpu " + std::to_string(cpu) + ", gpu " + std::to_string(gpu[i].x);
+    }
+    EXPECT_GE(double(agree), kRequiredAgreement * double(points.size())) << describe(params) << "; " << example;
+  }
+
+  // The GPU orbit-trap weights (a unit vector) lie within `tolerance` of the CPU's.
+  void expectTrapAgrees(const FractalParams& params, const std::vector<glm::vec3>& points, float tolerance) {
+    const std::vector<glm::vec4> gpu = probeDistance(context(), compiler(), params, points);
+    ASSERT_EQ(gpu.size(), points.size());
+    const fractal::DistanceEstimator de(params);
+    size_t agree = 0;
+    std::string example;
+    for (size_t i = 0; i < points.size(); ++i) {
+      const glm::vec3 cpu = de.orbitTrapWeights(points[i]);
+      const glm::vec3 weights(gpu[i].y, gpu[i].z, gpu[i].w);
+      if (glm::length(weights - cpu) <= tolerance)
+        ++agree;
+      else if (example.empty())
+        example = "e.g. at " + at(points[i]) + ": cpu " + at(cpu) + ", gpu " + at(weights);
+    }
+    EXPECT_GE(double(agree), kRequiredAgreement * double(points.size())) << describe(params) << "; " << example;
+  }
+};
+
+TEST_F(DistanceProbe, EachOperatorAloneMatchesTheCpuReference) {
+  // Alone, each operator's DE is well conditioned everywhere in the box: every point counts.
+  std::mt19937 rng(7);
+  for (OperatorKind kind : {OperatorKind::PlaneFold, OperatorKind::Rotation, OperatorKind::BoxFold,
+                            OperatorKind::SphereFold}) {
+    for (int trial = 0; trial < 3; ++trial) {
+      const FractalParams params = randomParams({kind}, rng);
+      expectDistanceAgrees(params, randomPoints(rng, kPoints));
+      expectTrapAgrees(params, pointsWithStableTrap(fractal::DistanceEstimator(params), rng), kTrapTolerance);
+    }
+  }
+}
+
+TEST_F(DistanceProbe, DevilsHedronMatchesTheCpuReference) {
+  std::mt19937 rng(1);
+  const std::vector<glm::vec3> points = randomPoints(rng, 4 * kPoints);
+  expectDistanceAgrees(testing::devilsHedronParams(), points);
+  expectTrapAgrees(testing::devilsHedronParams(), points, kRelativeTolerance);
+}
+
+TEST_F(DistanceProbe, RandomStacksMatchTheCpuReference) {
+  std::mt19937 rng(2024);
+  std::uniform_int_distribution<int> length(2, 6), kind(0, 3);
+  int distanceChecked = 0, trapChecked = 0;
+  for (int draw = 0; draw < 40 && (distanceChecked < 10 || trapChecked < 10); ++draw) {
+    std::vector<OperatorKind> stack(static_cast<size_t>(length(rng)));
+    for (OperatorKind& k : stack) k = static_cast<OperatorKind>(kind(rng));
+    const FractalParams params = randomParams(stack, rng);
+    const fractal::DistanceEstimator de(params);
+    // A set that fills the whole box leaves nothing well conditioned to compare: draw again.
+    if (const auto outside = pointsOutsideTheSet(de, rng); outside.size() >= 1024 && distanceChecked < 10) {
+      expectDistanceAgrees(params, outside);
+      expectDistanceAgrees(params, randomPoints(rng, kPoints));
+      ++distanceChecked;
+    }
+    if (const auto stable = pointsWithStableTrap(de, rng); stable.size() >= kPoints / 2 && trapChecked < 10) {
+      expectTrapAgrees(params, stable, kTrapTolerance);
+      ++trapChecked;
+    }
+  }
+  EXPECT_EQ(distanceChecked, 10);
+  EXPECT_EQ(trapChecked, 10);
+}
+
+TEST_F(DistanceProbe, EmptyStackAndNoPoints) {
+  FractalParams params;
+  params.iterations = 3;
+  const std::vector<glm::vec3> points = {{0.5f, -0.25f, 1.0f}, {0, 0, 0}, {-1.5f, 1.25f, 0.125f}};
+  const std::vector<glm::vec4> gpu = probeDistance(context(), compiler(), params, points);
+  const fractal::DistanceEstimator de(params);
+  for (size_t i = 0; i < points.size(); ++i) {
+    EXPECT_NEAR(gpu[i].x, de(points[i]), 1e-5f * de(points[i]));
+    const glm::vec3 w = de.orbitTrapWeights(points[i]);
+    EXPECT_LE(glm::length(glm::vec3(gpu[i].y, gpu[i].z, gpu[i].w) - w), kRelativeTolerance) << at(points[i]);
+  }
+  EXPECT_TRUE(probeDistance(context(), compiler(), params, {}).empty());
+}
+
+}  // namespace fracaleido::render

@@ -1,0 +1,255 @@
+// Whole frames on the GPU against a CPU ray march (fractal::march) over the same rays, and the
+// renderer's promises: tiling does not change the image, new parameters do not recompile.
+#include "render/frame_renderer.h"
+
+#include <cmath>
+#include <cstring>
+#include <iostream>
+
+#include <glm/geometric.hpp>
+
+#include "core/errors.h"
+#include "gpu_test_support.h"
+#include "scene/camera.h"
+
+namespace fracaleido::render {
+namespace {
+
+using testing::frameOf;
+using testing::GpuTest;
+
+// The CPU reference of the march pass, pixel centres (x + 0.5, y + 0.5).
+struct ReferencePixel {
+  bool hit = false;
+  float depth = 0;
+  glm::vec3 normal{0};
+};
+
+std::vector<ReferencePixel> cpuMarch(const scene::FrameState& frame) {
+  const fractal::DistanceEstimator de(frame.fractal);
+  const scene::CameraBasis basis = scene::cameraBasis(frame.camera, frame.resolution);
+  const float cone = scene::coneFactor(basis, frame.resolution.y, frame.march.detail);
+  const fractal::MarchSettings settings{frame.march.maxSteps, frame.march.maxDistance, cone};
+  std::vector<ReferencePixel> pixels;
+  for (int y = 0; y < frame.resolution.y; ++y)
+    for (int x = 0; x < frame.resolution.x; ++x) {
+      const glm::vec3 dir = scene::primaryRay(basis, frame.resolution, float(x) + 0.5f, float(y) + 0.5f);
+      const fractal::MarchResult r = fractal::march(de, basis.position, dir, settings);
+      ReferencePixel p;
+      if (r.hit) {
+        p.hit = true;
+        p.depth = r.t * glm::dot(dir, basis.forward);
+        p.normal = de.normal(basis.position + r.t * dir, fractal::normalStep(r.t, cone));
+      }
+      pixels.push_back(p);
+    }
+  return pixels;
+}
+
+bool gpuHit(const FrameBuffers& f, size_t i) { return f.rgba[4 * i + 3] == 1.0f; }
+glm::vec3 gpuNormal(const FrameBuffers& f, size_t i) {
+  return {f.normal[3 * i], f.normal[3 * i + 1], f.normal[3 * i + 2]};
+}
+
+// The output contract of ../shared/design.md for every pixel: A exactly 1 or 0; a miss has
+// RGB 0, normal 0 and depth +inf; a hit a unit normal and a finite positive depth.
+void expectOutputContract(const FrameBuffers& f, int maxSteps) {
+  ASSERT_EQ(f.rgba.size(), 4 * f.pixelCount());
+  ASSERT_EQ(f.depth.size(), f.pixelCount());
+  ASSERT_EQ(f.normal.size(), 3 * f.pixelCount());
+  ASSERT_EQ(f.steps.size(), f.pixelCount());
+  for (size_t i = 0; i < f.pixelCount(); ++i) {
+    const float alpha = f.rgba[4 * i + 3];
+    ASSERT_TRUE(alpha == 0.0f || alpha == 1.0f) << "pixel " << i << " alpha " << alpha;
+    ASSERT_GE(f.steps[i], 1.0f);
+    ASSERT_LE(f.steps[i], float(maxSteps));
+    if (alpha == 0.0f) {
+      for (int c = 0; c < 3; ++c) ASSERT_EQ(f.rgba[4 * i + size_t(c)], 0.0f) << "pixel " << i;
+      ASSERT_EQ(gpuNormal(f, i), glm::vec3(0)) << "pixel " << i;
+      ASSERT_TRUE(std::isinf(f.depth[i]) && f.depth[i] > 0) << "pixel " << i << " depth " << f.depth[i];
+    } else {
+      ASSERT_NEAR(glm::length(gpuNormal(f, i)), 1.0f, 1e-4f) << "pixel " << i;
+      ASSERT_TRUE(std::isfinite(f.depth[i]) && f.depth[i] > 0) << "pixel " << i << " depth " << f.depth[i];
+      for (int c = 0; c < 3; ++c) ASSERT_GE(f.rgba[4 * i + size_t(c)], 0.0f);
+    }
+  }
+}
+
+struct Comparison {
+  size_t pixels = 0, gpuHits = 0, maskDiffers = 0, bothHit = 0, depthAgrees = 0, normalAgrees = 0;
+  float worstDepthError = 0;
+};
+
+Comparison compare(const FrameBuffers& gpu, const std::vector<ReferencePixel>& cpu) {
+  Comparison c;
+  c.pixels = cpu.size();
+  for (size_t i = 0; i < cpu.size(); ++i) {
+    const bool hit = gpuHit(gpu, i);
+    c.gpuHits += hit;
+    if (hit != cpu[i].hit) ++c.maskDiffers;
+    if (!hit || !cpu[i].hit) continue;
+    ++c.bothHit;
+    const float depthError = std::abs(gpu.depth[i] - cpu[i].depth) / cpu[i].depth;
+    c.worstDepthError = std::max(c.worstDepthError, depthError);
+    c.depthAgrees += depthError <= 1e-3f;
+    c.normalAgrees += glm::dot(gpuNormal(gpu, i), cpu[i].normal) > 0.99f;
+  }
+  return c;
+}
+
+// Hit masks differ on at most 0.1 % of pixels; depths agree to 1e-3 and normals to dot > 0.99
+// on nearly every pixel both hit. A ray that grazes the surface can stop one step apart on the
+// two sides (float32 vs float32 with other rounding), which moves its depth by about one
+// pixel cone (~1 %), so the depth requirement is 99.5 %, not 100 %.
+void expectMatchesCpu(const FrameBuffers& gpu, const scene::FrameState& frame) {
+  const Comparison c = compare(gpu, cpuMarch(frame));
+  const double coverage = double(c.gpuHits) / double(c.pixels);
+  std::cout << "  coverage " << coverage << ", masks differ on " << c.maskDiffers << " of " << c.pixels
+            << ", depth within 1e-3 on " << c.depthAgrees << " of " << c.bothHit << " (worst " << c.worstDepthError
+            << "), normal dot > 0.99 on " << c.normalAgrees << "\n";
+  // A meaningful image: neither empty nor all surface.
+  EXPECT_GT(coverage, 0.05);
+  EXPECT_LT(coverage, 0.95);
+  EXPECT_LE(double(c.maskDiffers), 0.001 * double(c.pixels));
+  EXPECT_GE(double(c.depthAgrees), 0.995 * double(c.bothHit));
+  EXPECT_LT(c.worstDepthError, 0.05f);
+  EXPECT_GE(double(c.normalAgrees), 0.97 * double(c.bothHit));
+}
+
+// The Devils Hedron's plane folds, then a rotation and a box fold before its sphere fold
+// (about 28 % coverage from the test camera; larger box-fold limits swallow the camera).
+fractal::FractalParams rotatedBoxParams() {
+  fractal::FractalParams params = testing::devilsHedronParams();
+  params.operators.insert(params.operators.begin() + 3,
+                          {fractal::Rotation{glm::normalize(glm::vec3(1, 1, 0)), 30.0f}, fractal::BoxFold{0.5f}});
+  return params;
+}
+
+std::vector<fractal::OperatorKind> stackOf(const fractal::FractalParams& params) {
+  std::vector<fractal::OperatorKind> stack;
+  for (const auto& op : params.operators) stack.push_back(fractal::kindOf(op));
+  return stack;
+}
+
+FrameBuffers renderOnce(const scene::FrameState& frame, RendererOptions options = {}) {
+  FrameRenderer renderer(testing::sharedContext(), testing::sharedCompiler(), stackOf(frame.fractal), frame.resolution,
+                         options);
+  return renderer.render(frame);
+}
+
+bool sameBuffers(const FrameBuffers& a, const FrameBuffers& b) {
+  const auto same = [](const std::vector<float>& x, const std::vector<float>& y) {
+    return x.size() == y.size() && std::memcmp(x.data(), y.data(), x.size() * sizeof(float)) == 0;
+  };
+  return a.width == b.width && a.height == b.height && same(a.rgba, b.rgba) && same(a.depth, b.depth) &&
+         same(a.normal, b.normal) && same(a.steps, b.steps);
+}
+
+}  // namespace
+
+TEST_F(GpuTest, DevilsHedronMatchesCpuMarch) {
+  const scene::FrameState frame = frameOf(testing::devilsHedronParams(), {160, 90});
+  const FrameBuffers gpu = renderOnce(frame);
+  expectOutputContract(gpu, frame.march.maxSteps);
+  expectMatchesCpu(gpu, frame);
+}
+
+TEST_F(GpuTest, DevilsHedronSmallFrameMatchesCpuMarch) {
+  const scene::FrameState frame = frameOf(testing::devilsHedronParams(), {64, 36});
+  const FrameBuffers gpu = renderOnce(frame);
+  expectOutputContract(gpu, frame.march.maxSteps);
+  const Comparison c = compare(gpu, cpuMarch(frame));
+  EXPECT_LE(c.maskDiffers, 2u);  // 0.1 % of 2304 pixels
+  EXPECT_GE(double(c.depthAgrees), 0.99 * double(c.bothHit));
+}
+
+TEST_F(GpuTest, RotationAndBoxFoldStackMatchesCpuMarch) {
+  scene::FrameState frame = frameOf(rotatedBoxParams(), {160, 90});
+  frame.coloring.mode = scene::ColoringMode::OrbitTrap;
+  const FrameBuffers gpu = renderOnce(frame);
+  expectOutputContract(gpu, frame.march.maxSteps);
+  expectMatchesCpu(gpu, frame);
+}
+
+TEST_F(GpuTest, SolidColourIsThePhongOfTheSeed) {
+  scene::FrameState frame = frameOf(testing::devilsHedronParams(), {64, 36});
+  frame.coloring.mode = scene::ColoringMode::Solid;
+  frame.coloring.solid = {0.8f, 0.5f, 0.25f};
+  frame.light.direction = glm::normalize(glm::vec3(-1, -1, -1));
+  frame.light.color = {1.0f, 0.9f, 0.8f};
+  frame.light.intensity = 1.5f;
+  frame.shading = {0.2f, 0.8f, 0.0f, 4.0f};
+  const FrameBuffers gpu = renderOnce(frame);
+  size_t hits = 0;
+  for (size_t i = 0; i < gpu.pixelCount(); ++i) {
+    if (!gpuHit(gpu, i)) continue;
+    ++hits;
+    const float lambert = std::max(0.0f, glm::dot(gpuNormal(gpu, i), -frame.light.direction));
+    const glm::vec3 expected =
+        frame.coloring.solid * frame.light.color * frame.light.intensity * (0.2f + 0.8f * lambert);
+    for (int c = 0; c < 3; ++c) ASSERT_NEAR(gpu.rgba[4 * i + size_t(c)], expected[c], 1e-5f) << "pixel " << i;
+  }
+  EXPECT_GT(hits, 100u);
+}
+
+TEST_F(GpuTest, TileSplitGivesTheSameImage) {
+  // 100x60 in 24-pixel tiles: 5 x 3 tiles, the right and bottom ones partial (4 and 12 pixels).
+  const scene::FrameState frame = frameOf(testing::devilsHedronParams(), {100, 60});
+  const FrameBuffers whole = renderOnce(frame, {.tileSize = 256});
+
+  FrameRenderer tiled(context(), compiler(), stackOf(frame.fractal), frame.resolution, {.tileSize = 24});
+  const uint64_t submissionsBefore = context().stats().submissions;
+  const FrameBuffers pieces = tiled.render(frame);
+  EXPECT_EQ(tiled.lastTimings().tiles, 15);
+  EXPECT_EQ(context().stats().submissions - submissionsBefore, 15u + 1u);  // one per tile, then shade + copies
+  EXPECT_TRUE(sameBuffers(whole, pieces));
+}
+
+TEST_F(GpuTest, NewParametersDoNotRecompile) {
+  scene::FrameState frame = frameOf(testing::devilsHedronParams(), {64, 36});
+  const uint64_t pipelinesBefore = context().stats().pipelinesCreated;
+  FrameRenderer renderer(context(), compiler(), stackOf(frame.fractal), frame.resolution);
+  EXPECT_EQ(renderer.shaderCompiles(), 2);  // march and shade, once
+  EXPECT_EQ(context().stats().pipelinesCreated, pipelinesBefore + 2);
+  const FrameBuffers first = renderer.render(frame);
+
+  // Every kind of number changes: operator parameters, scale, offset, camera, colours.
+  frame.fractal.scale = 2.1f;
+  frame.fractal.offset = {-1.1f, -0.9f, -1.0f};
+  std::get<fractal::PlaneFold>(frame.fractal.operators[0]).normal = glm::normalize(glm::vec3(0.6f, 0.8f, 0.1f));
+  std::get<fractal::SphereFold>(frame.fractal.operators[3]) = {0.3f, 1.1f};
+  frame.camera.position = {0.3f, 0.2f, 3.0f};
+  frame.coloring.colors[0] = {0.9f, 0.1f, 0.1f};
+  const FrameBuffers second = renderer.render(frame);
+  EXPECT_EQ(renderer.shaderCompiles(), 2);
+  EXPECT_EQ(context().stats().pipelinesCreated, pipelinesBefore + 2);
+  EXPECT_FALSE(sameBuffers(first, second));
+  // ... and the second frame is exactly what a fresh renderer makes of it: no stale state.
+  EXPECT_TRUE(sameBuffers(second, renderOnce(frame)));
+}
+
+TEST_F(GpuTest, FrameThatDoesNotFitTheRendererIsAnInternalError) {
+  const scene::FrameState frame = frameOf(testing::devilsHedronParams(), {32, 18});
+  FrameRenderer renderer(context(), compiler(), stackOf(frame.fractal), frame.resolution);
+  scene::FrameState otherSize = frame;
+  otherSize.resolution = {64, 36};
+  EXPECT_THROW(renderer.render(otherSize), InternalError);
+  scene::FrameState otherStack = frame;
+  otherStack.fractal.operators.pop_back();
+  EXPECT_THROW(renderer.render(otherStack), InternalError);
+  EXPECT_NO_THROW(renderer.render(frame));
+}
+
+TEST_F(GpuTest, WarmUpThenRender) {
+  const scene::FrameState frame = frameOf(testing::devilsHedronParams(), {320, 180});
+  FrameRenderer renderer(context(), compiler(), stackOf(frame.fractal), frame.resolution);
+  renderer.warmUp();
+  const FrameBuffers first = renderer.render(frame);
+  const RenderTimings t = renderer.lastTimings();
+  std::cout << "  320x180 Devils Hedron after warm-up: march " << t.marchSeconds * 1e3 << " ms (" << t.tiles
+            << " tiles), shade+copy " << t.shadeSeconds * 1e3 << " ms, readback " << t.readbackSeconds * 1e3
+            << " ms\n";
+  EXPECT_TRUE(sameBuffers(first, renderer.render(frame)));  // deterministic
+}
+
+}  // namespace fracaleido::render

@@ -1,0 +1,39 @@
+#include "render/tiles.h"
+
+#include <gtest/gtest.h>
+
+#include "core/errors.h"
+
+namespace fracaleido::render {
+
+TEST(Tiles, CoverTheImageExactlyOnce) {
+  for (const glm::ivec2 resolution : {glm::ivec2(100, 60), glm::ivec2(256, 256), glm::ivec2(1, 1), glm::ivec2(513, 7)}) {
+    for (const int tileSize : {1, 7, 24, 256}) {
+      std::vector<int> covered(static_cast<size_t>(resolution.x * resolution.y), 0);
+      for (const glm::ivec4& t : splitIntoTiles(resolution, tileSize)) {
+        ASSERT_GE(t.z, 1);
+        ASSERT_GE(t.w, 1);
+        ASSERT_LE(t.z, tileSize);
+        ASSERT_LE(t.w, tileSize);
+        for (int y = t.y; y < t.y + t.w; ++y)
+          for (int x = t.x; x < t.x + t.z; ++x) {
+            ASSERT_LT(x, resolution.x);
+            ASSERT_LT(y, resolution.y);
+            ++covered[static_cast<size_t>(y * resolution.x + x)];
+          }
+      }
+      for (int c : covered) ASSERT_EQ(c, 1) << resolution.x << "x" << resolution.y << " tile " << tileSize;
+    }
+  }
+}
+
+TEST(Tiles, EdgeTilesAreSmaller) {
+  const auto tiles = splitIntoTiles({100, 60}, 24);
+  ASSERT_EQ(tiles.size(), 5u * 3u);
+  EXPECT_EQ(tiles.front(), glm::ivec4(0, 0, 24, 24));
+  EXPECT_EQ(tiles[4], glm::ivec4(96, 0, 4, 24));
+  EXPECT_EQ(tiles.back(), glm::ivec4(96, 48, 4, 12));
+  EXPECT_THROW(splitIntoTiles({10, 10}, 0), InternalError);
+}
+
+}  // namespace fracaleido::render
