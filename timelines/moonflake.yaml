@@ -12,6 +12,6 @@ fractal:
     - plane_fold: {normal: [0.71, 0, -0.71]}
     - plane_fold: {normal: [0, 0.71, -0.71]}
     - sphere_fold: {min_radius2: 0.25, fixed_radius2: 1.0}
-camera: {position: [2.58, 1.95, 2.03], look_at: [0.7, 0.62, 0.36], up: [0, 0, 1], fov: 46}
+camera: {position: [2.41, 1.84, 2.06], look_at: [0.72, 0.64, 0.56], up: [0, 0, 1], fov: 46}
 light: {direction: [-1, -1, -1]}
 coloring: {mode: orbit_trap}   # the seed's colouring

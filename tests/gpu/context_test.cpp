@@ -201,9 +201,14 @@ TEST_F(GpuTest, ImageLargerThanTheDeviceAllowsIsAFailure) {
 }
 
 TEST(GpuErrors, VulkanErrorIsAFailureNamingTheCallAndTheResult) {
-  // No validation here: the layer would (rightly) flag the oversized allocation itself.
+  // No validation here: the layer would (rightly) flag the oversized allocation itself. The
+  // suite runs with FRACALEIDO_VULKAN_VALIDATION=1, which forces the layer on: lift it here.
+  const char* forced = std::getenv("FRACALEIDO_VULKAN_VALIDATION");
+  const std::optional<std::string> saved = forced ? std::optional<std::string>(forced) : std::nullopt;
+  ::unsetenv("FRACALEIDO_VULKAN_VALIDATION");
   Context context(ContextOptions{.device = "", .validation = false});
-  if (context.validationEnabled()) GTEST_SKIP() << "FRACALEIDO_VULKAN_VALIDATION=1 forces the layer on";
+  if (saved) ::setenv("FRACALEIDO_VULKAN_VALIDATION", saved->c_str(), 1);
+  ASSERT_FALSE(context.validationEnabled());
   try {
     context.createBuffer(size_t{1} << 50, BufferUsage::Storage);  // a petabyte
     FAIL() << "a 1 PiB buffer was created";
