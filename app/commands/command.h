@@ -1,0 +1,34 @@
+#pragma once
+// One file per subcommand: each adds its options to the CLI11 app and returns the action to
+// run when it was chosen. Actions throw the engine's error kinds; cli.cpp maps them to exit codes.
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+
+#include <glm/vec2.hpp>
+
+namespace fracaleido::cli {
+
+// Runs the parsed command; returns the exit code (0 on success).
+using Action = std::function<int()>;
+
+struct Command {
+  CLI::App* app = nullptr;  // the CLI11 subcommand, to ask whether it was parsed
+  Action action;
+};
+
+Command addStillCommand(CLI::App& app);
+Command addValidateCommand(CLI::App& app);
+Command addDevicesCommand(CLI::App& app);
+
+// Shared option helpers.
+struct DeviceOptions {
+  std::string device;
+  bool validation = false;
+};
+void addDeviceOptions(CLI::App& command, DeviceOptions& options);
+
+// "1280x720" -> (1280, 720); each side 1..16384; UsageError("--resolution", ...) otherwise.
+glm::ivec2 parseResolution(const std::string& text);
+
+}  // namespace fracaleido::cli

@@ -1,0 +1,28 @@
+#include <charconv>
+
+#include "commands/command.h"
+#include "core/errors.h"
+
+namespace fracaleido::cli {
+
+void addDeviceOptions(CLI::App& command, DeviceOptions& options) {
+  command.add_option("--device", options.device, "Vulkan device: an index or part of a name (see `devices`)");
+  command.add_flag("--vulkan-validation", options.validation, "Enable the Vulkan validation layer");
+}
+
+glm::ivec2 parseResolution(const std::string& text) {
+  const auto parseSide = [](std::string_view side, int& value) {
+    const auto [end, ec] = std::from_chars(side.data(), side.data() + side.size(), value);
+    return ec == std::errc() && end == side.data() + side.size();
+  };
+  const size_t x = text.find('x');
+  int w = 0, h = 0;
+  if (x == std::string::npos || !parseSide(std::string_view(text).substr(0, x), w) ||
+      !parseSide(std::string_view(text).substr(x + 1), h))
+    throw UsageError("--resolution", "expected WIDTHxHEIGHT, e.g. 1280x720, got '" + text + "'");
+  if (w < 1 || h < 1 || w > 16384 || h > 16384)
+    throw UsageError("--resolution", "each side must be between 1 and 16384, got '" + text + "'");
+  return {w, h};
+}
+
+}  // namespace fracaleido::cli
