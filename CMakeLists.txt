@@ -12,6 +12,7 @@ endif()
 option(FRACALEIDO_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(FRACALEIDO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FRACALEIDO_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FRACALEIDO_FUZZ "Build only the libFuzzer targets (needs clang)" OFF)
 
 # Warnings as an INTERFACE target every project target links (vk-bootstrap's habit).
 add_library(fracaleido_warnings INTERFACE)
@@ -19,15 +20,23 @@ target_compile_options(fracaleido_warnings INTERFACE
   -Wall -Wextra -Wconversion -Wsign-conversion -Wshadow -Wnon-virtual-dtor
   $<$<BOOL:${FRACALEIDO_WERROR}>:-Werror>)
 
-if(FRACALEIDO_SANITIZE)
+if(FRACALEIDO_SANITIZE OR FRACALEIDO_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(FRACALEIDO_FUZZ)
+  # Coverage instrumentation for every library the fuzz targets link.
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 include(tools/cmake/Dependencies.cmake)
 
 add_subdirectory(shaders)
 add_subdirectory(engine)
+if(FRACALEIDO_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(app)
 
 if(FRACALEIDO_BUILD_TESTS)

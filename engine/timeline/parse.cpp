@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include <glm/geometric.hpp>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include "core/hash.h"
@@ -99,24 +100,56 @@ static std::string tabHint(std::string_view text, int zeroBasedLine) {
   return "";
 }
 
+// Where a second document starts, if the text has one. yaml-cpp 0.7's LoadAll loops forever
+// (allocating without bound) on some malformed inputs: its parser keeps reporting "another
+// document" without consuming anything (found by tests/fuzz/timeline_fuzz). So documents are
+// counted with the parser directly, asking for at most two.
+static std::optional<YAML::Mark> secondDocumentStart(const std::string& text) {
+  // Remembers where a document's content begins (its first node), like Node::Mark() would.
+  struct DocumentStart : YAML::EventHandler {
+    std::optional<YAML::Mark> mark;
+    void at(const YAML::Mark& m) {
+      if (!mark) mark = m;
+    }
+    void OnDocumentStart(const YAML::Mark&) override {}
+    void OnDocumentEnd() override {}
+    void OnNull(const YAML::Mark& m, YAML::anchor_t) override { at(m); }
+    void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { at(m); }
+    void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string&) override { at(m); }
+    void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+      at(m);
+    }
+    void OnSequenceEnd() override {}
+    void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+      at(m);
+    }
+    void OnMapEnd() override {}
+  };
+  std::istringstream input(text);
+  YAML::Parser parser(input);
+  DocumentStart first, second;
+  if (!parser.HandleNextDocument(first)) return std::nullopt;
+  if (!parser.HandleNextDocument(second)) return std::nullopt;
+  return second.mark.value_or(YAML::Mark::null_mark());
+}
+
 static YAML::Node loadDocument(std::string_view text, const std::string& displayPath) {
-  std::vector<YAML::Node> documents;
+  const std::string owned(text);
+  YAML::Node document;
+  std::optional<YAML::Mark> second;
   try {
-    documents = YAML::LoadAll(std::string(text));
+    document = YAML::Load(owned);
+    second = secondDocumentStart(owned);
   } catch (const YAML::Exception& e) {
     FileLoc loc{displayPath};
     if (e.mark.line >= 0) loc = FileLoc{displayPath, e.mark.line + 1, e.mark.column + 1};
     throw InputError(loc, "", e.msg + (e.mark.line >= 0 ? tabHint(text, e.mark.line) : ""));
   }
-  if (documents.empty()) return YAML::Node();
-  if (documents.size() > 1) {
-    // An empty second document (a trailing '---') is a null node, which locate() would not
-    // place: use its mark directly.
-    const YAML::Mark mark = documents[1].Mark();
-    const FileLoc loc = mark.line >= 0 ? FileLoc{displayPath, mark.line + 1, mark.column + 1} : FileLoc{displayPath};
+  if (second) {
+    const FileLoc loc = second->line >= 0 ? FileLoc{displayPath, second->line + 1, second->column + 1} : FileLoc{displayPath};
     fail(loc, "", "expected one YAML document, found a second one (after '---')");
   }
-  return documents[0];
+  return document;
 }
 
 // ---------------------------------------------------------------------------------------------

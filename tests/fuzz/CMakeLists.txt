@@ -1,0 +1,11 @@
+# libFuzzer targets (clang only: configure with CXX=clang++ -DFRACALEIDO_FUZZ=ON).
+# tools/test's "fuzz" phase builds them and runs each for a bounded time on a seed corpus.
+function(fracaleido_fuzzer name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS})
+endfunction()
+
+fracaleido_fuzzer(timeline_fuzz SOURCES timeline_fuzz.cpp LIBS fracaleido_timeline)
