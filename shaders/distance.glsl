@@ -1,22 +1,32 @@
-// The seed's distance estimator and orbit trap, with the operator stack injected.
-// Needs the uniform block `u` (FrameUniforms) declared before this file is included.
+// The seed's distance estimator and orbit trap, the classic traps, with the operator stack
+// injected. Needs the uniform block `u` (FrameUniforms) declared before this file is included.
 // CPU twin: engine/fractal/distance_estimator.cpp.
 
 //@inject OPERATOR_FUNCTIONS
 
 // p0 = p; dr = 1; per iteration: the operators in order, then p = p*scale + offset and
-// dr = dr*|scale| + 1; DE = length(p) / |dr|.
-float distanceEstimate(vec3 p) {
+// dr = dr*|scale| + 1; DE = length(p) / |dr|. Along the way, the classic traps: the smallest
+// distance of the iterates (after each whole iteration) to the origin (x), the plane (y) and
+// the point (z) (fractal::DistanceEstimator::trapDistances). Callers that ignore `trap` pay
+// nothing for it: the driver inlines the function and drops the unused minima.
+float distanceEstimateTrapped(vec3 p, out vec3 trap) {
   vec3 offset = u.flags.x != 0 ? p : u.fractal.xyz;  // `offset: position` uses p0
   float scale = u.fractal.w;
   float absScale = abs(scale);
   float dr = 1.0;
+  trap = vec3(uintBitsToFloat(0x7f800000u));
   for (int i = 0; i < u.sizes.w; ++i) {
     //@inject OPERATOR_CALLS
     p = p * scale + offset;
     dr = dr * absScale + 1.0;
+    trap = min(trap, vec3(length(p), abs(dot(p, u.trapPlane.xyz) - u.trapPlane.w), length(p - u.trapPoint.xyz)));
   }
   return length(p) / abs(dr);
+}
+
+float distanceEstimate(vec3 p) {
+  vec3 unusedTrap;
+  return distanceEstimateTrapped(p, unusedTrap);
 }
 
 // The original shader's orbit trap: spherical coordinates of |hit * 0.8| put through the
@@ -40,11 +50,12 @@ vec3 orbitTrapWeights(vec3 hit) {
   return len > 0.0 ? w / len : vec3(0.57735027);
 }
 
-// Central differences with step h (6 evaluations), as the CPU reference.
-vec3 surfaceNormal(vec3 p, float h) {
+// Central differences of the DE with step h (6 evaluations): xyz the unit normal, as the CPU
+// reference's normal(); w the gradient's length, fractal::gradientLength (DE-based AO needs it).
+vec4 surfaceGradient(vec3 p, float h) {
   vec3 g = vec3(distanceEstimate(p + vec3(h, 0, 0)) - distanceEstimate(p - vec3(h, 0, 0)),
                 distanceEstimate(p + vec3(0, h, 0)) - distanceEstimate(p - vec3(0, h, 0)),
                 distanceEstimate(p + vec3(0, 0, h)) - distanceEstimate(p - vec3(0, 0, h)));
   float len = length(g);
-  return len > 0.0 ? g / len : vec3(0.0);
+  return len > 0.0 ? vec4(g / len, len / (2.0 * h)) : vec4(0.0);
 }

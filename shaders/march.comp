@@ -1,18 +1,33 @@
 #version 450
 #extension GL_GOOGLE_cpp_style_line_directive : require
-// March pass: sphere-trace one ray per pixel of a tile and write the G-buffer.
+// March pass: sphere-trace one ray per pixel of a tile, for one anti-aliasing sample, and
+// write the G-buffer (gbuffer.glsl). In `ao.mode: de` it also writes the AO image: DE-based
+// AO needs the distance estimator, which only the shaders generated for the stack have.
 //@include "shared/frame_abi.h"
 layout(local_size_x = FRAC_WORKGROUP_SIZE, local_size_y = FRAC_WORKGROUP_SIZE) in;
 
 layout(std140, set = 0, binding = 0) uniform FrameBlock { FrameUniforms u; };
-// x: ray distance t at the hit; y: camera-space depth (+inf on a miss); z: steps; w: 1 hit, 0 miss
 layout(set = 0, binding = 1, rgba32f) uniform writeonly image2D gSurface;
-layout(set = 0, binding = 2, rgba32f) uniform writeonly image2D gNormal;  // xyz: world normal
-layout(set = 0, binding = 3, rgba32f) uniform writeonly image2D gAlbedo;  // rgb: linear albedo
-layout(push_constant) uniform TileBlock { TilePush push; };
+layout(set = 0, binding = 2, rgba32f) uniform writeonly image2D gNormal;
+layout(set = 0, binding = 3, rgba32f) uniform writeonly image2D gTrap;
+layout(set = 0, binding = 4, rgba32f) uniform writeonly image2D aoImage;
+layout(push_constant) uniform PassBlock { PassPush push; };
 
+//@include "gbuffer.glsl"
 //@include "distance.glsl"
+//@include "ambient_occlusion_de.glsl"
 //@include "camera.glsl"
+
+// What the colouring needs from the hit point (gbuffer.glsl, gTrap).
+vec3 trapValues(vec3 position) {
+  int mode = u.flags.y;
+  if (mode == FRAC_COLORING_ORBIT_TRAP) return orbitTrapWeights(position);
+  if (mode == FRAC_COLORING_SOLID) return vec3(0.0);
+  vec3 traps;
+  distanceEstimateTrapped(position, traps);
+  float value = mode == FRAC_COLORING_ORIGIN_TRAP ? traps.x : mode == FRAC_COLORING_PLANE_TRAP ? traps.y : traps.z;
+  return vec3(value, 0.0, 0.0);
+}
 
 void main() {
   ivec2 local = ivec2(gl_GlobalInvocationID.xy);
@@ -20,7 +35,7 @@ void main() {
   ivec2 pixel = push.tile.xy + local;
 
   vec3 origin = u.cameraPosition.xyz;
-  vec3 dir = primaryRay(vec2(pixel) + 0.5);
+  vec3 dir = primaryRay(vec2(pixel) + push.jitter.xy);
   float coneFactor = u.march.x;
   float maxDistance = u.march.y;
 
@@ -40,22 +55,23 @@ void main() {
     if (t > maxDistance) break;
   }
 
-  const float inf = uintBitsToFloat(0x7f800000u);
   if (!hit) {
-    imageStore(gSurface, pixel, vec4(t, inf, float(steps), 0.0));
+    imageStore(gSurface, pixel, vec4(t, infinity(), float(steps), 0.0));
     imageStore(gNormal, pixel, vec4(0.0));
-    imageStore(gAlbedo, pixel, vec4(0.0));
+    imageStore(gTrap, pixel, vec4(0.0));
+    if (u.flags.z == FRAC_AO_DE) imageStore(aoImage, pixel, vec4(1.0, infinity(), 0.0, 0.0));
     return;
   }
   vec3 position = origin + t * dir;
   float h = max(0.5 * t * coneFactor, 1e-6);  // fractal::normalStep
-  vec3 n = surfaceNormal(position, h);
-  vec3 albedo = u.albedo.rgb;
-  if (u.flags.y == 1) {
-    vec3 w = orbitTrapWeights(position);
-    albedo = w.x * u.trapColors[0].rgb + w.y * u.trapColors[1].rgb + w.z * u.trapColors[2].rgb;
-  }
-  imageStore(gSurface, pixel, vec4(t, t * dot(dir, u.cameraForward.xyz), float(steps), 1.0));
+  vec4 gradient = surfaceGradient(position, h);
+  vec3 n = gradient.xyz;
+  float depth = t * dot(dir, u.cameraForward.xyz);
+  imageStore(gSurface, pixel, vec4(t, depth, float(steps), 1.0));
   imageStore(gNormal, pixel, vec4(n, 0.0));
-  imageStore(gAlbedo, pixel, vec4(albedo, 0.0));
+  imageStore(gTrap, pixel, vec4(trapValues(position), 0.0));
+  if (u.flags.z == FRAC_AO_DE) {
+    float ao = deAmbientOcclusion(position, n, gradient.w, u.ao.x, u.aoCounts.y, u.ao.y);
+    imageStore(aoImage, pixel, vec4(ao, depth, octEncode(n)));
+  }
 }

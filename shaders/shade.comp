@@ -1,18 +1,37 @@
 #version 450
 #extension GL_GOOGLE_cpp_style_line_directive : require
 // Shade pass: the seed's Phong (not Blinn-Phong) with one directional light and no shadows,
-// over the G-buffer. Output is premultiplied scene-linear RGBA; the background is not in it.
+// over the G-buffer and the AO image, for one anti-aliasing sample, accumulated into the
+// frame's output images. Output colour is premultiplied scene-linear RGBA without the
+// background (the EXR contract); alpha is coverage (times the fog's transmittance).
+//
+// With N samples, the last one (index N - 1) writes the averages. What each output holds:
+//   accColor:   rgb premultiplied colour, a coverage                            (average)
+//   accAlbedo:  rgb albedo (0 on a miss), w AO (1 on a miss)                    (average)
+//   accSurface: x depth of the front-most hit (+inf: none), y march steps (average), zw 0
+//   accNormal:  xyz normal of the front-most hit, w 0
+//   accTrap:    xyz trap values of the front-most hit, w 0
+// Averages for what filters like colour; the front-most sample for what is data (depth,
+// normals, trap values), which an average across a silhouette would turn into nonsense.
 //@include "shared/frame_abi.h"
 layout(local_size_x = FRAC_WORKGROUP_SIZE, local_size_y = FRAC_WORKGROUP_SIZE) in;
 
 layout(std140, set = 0, binding = 0) uniform FrameBlock { FrameUniforms u; };
 layout(set = 0, binding = 1, rgba32f) uniform readonly image2D gSurface;
 layout(set = 0, binding = 2, rgba32f) uniform readonly image2D gNormal;
-layout(set = 0, binding = 3, rgba32f) uniform readonly image2D gAlbedo;
-layout(set = 0, binding = 4, rgba32f) uniform writeonly image2D outColor;
-layout(push_constant) uniform TileBlock { TilePush push; };
+layout(set = 0, binding = 3, rgba32f) uniform readonly image2D gTrap;
+layout(set = 0, binding = 4, rgba32f) uniform readonly image2D aoImage;
+layout(set = 0, binding = 5, rgba32f) uniform image2D accColor;
+layout(set = 0, binding = 6, rgba32f) uniform image2D accAlbedo;
+layout(set = 0, binding = 7, rgba32f) uniform image2D accSurface;
+layout(set = 0, binding = 8, rgba32f) uniform image2D accNormal;
+layout(set = 0, binding = 9, rgba32f) uniform image2D accTrap;
+layout(push_constant) uniform PassBlock { PassPush push; };
 
+//@include "gbuffer.glsl"
 //@include "camera.glsl"
+//@include "palette.glsl"
+//@include "coloring.glsl"
 
 void main() {
   ivec2 local = ivec2(gl_GlobalInvocationID.xy);
@@ -20,18 +39,53 @@ void main() {
   ivec2 pixel = push.tile.xy + local;
 
   vec4 surface = imageLoad(gSurface, pixel);
-  if (surface.w == 0.0) {
-    imageStore(outColor, pixel, vec4(0.0));
-    return;
+  bool hit = surface.w != 0.0;
+  vec4 color = vec4(0.0);
+  vec3 albedo = vec3(0.0);
+  float ao = 1.0;  // 1 = unoccluded
+  vec3 n = vec3(0.0), trap = vec3(0.0);
+  if (hit) {
+    n = imageLoad(gNormal, pixel).xyz;
+    trap = imageLoad(gTrap, pixel).xyz;
+    albedo = albedoFromTrap(trap);
+    if (u.flags.z != FRAC_AO_OFF) ao = imageLoad(aoImage, pixel).x;
+    vec3 rayDir = primaryRay(vec2(pixel) + push.jitter.xy);
+    vec3 toLight = -u.lightDirection.xyz;  // the light travels along lightDirection
+    float diffuse = max(0.0, dot(n, toLight));
+    float specular = pow(max(0.0, dot(reflect(rayDir, n), toLight)), u.shading.w);
+    vec3 light = u.lightColor.rgb * u.lightDirection.w;
+    vec3 rgb = albedo * light * (ao * u.shading.x + u.shading.y * diffuse + u.shading.z * specular);
+    // Fog fades the fractal into whatever lies behind it: colour and coverage alike.
+    float density = u.fog.x * surface.x;
+    float transmittance = u.flags.w != 0 ? exp(-density * density) : 1.0;
+    color = vec4(rgb, 1.0) * transmittance;
   }
-  vec3 n = imageLoad(gNormal, pixel).xyz;
-  vec3 albedo = imageLoad(gAlbedo, pixel).rgb;
-  vec3 rayDir = primaryRay(vec2(pixel) + 0.5);
-  vec3 toLight = -u.lightDirection.xyz;  // the light travels along lightDirection
-  float ao = 1.0;                        // 1 = unoccluded (the AO pass comes with the shading issue)
-  float diffuse = max(0.0, dot(n, toLight));
-  float specular = pow(max(0.0, dot(reflect(rayDir, n), toLight)), u.shading.w);
-  vec3 light = u.lightColor.rgb * u.lightDirection.w;
-  vec3 rgb = albedo * light * (ao * u.shading.x + u.shading.y * diffuse + u.shading.z * specular);
-  imageStore(outColor, pixel, vec4(rgb, 1.0));
+
+  int index = int(push.jitter.z), count = int(push.jitter.w);
+  bool first = index == 0, last = index == count - 1;
+  float depth = hit ? surface.y : infinity();
+  vec4 sumColor = color, sumAlbedo = vec4(albedo, ao), sumSurface = vec4(depth, surface.z, 0.0, 0.0);
+  vec4 closestNormal = vec4(n, 0.0), closestTrap = vec4(trap, 0.0);
+  if (!first) {
+    sumColor += imageLoad(accColor, pixel);
+    sumAlbedo += imageLoad(accAlbedo, pixel);
+    vec4 previous = imageLoad(accSurface, pixel);
+    sumSurface.y += previous.y;
+    if (!(depth < previous.x)) {  // the earlier sample stays the front-most one on a tie
+      sumSurface.x = previous.x;
+      closestNormal = imageLoad(accNormal, pixel);
+      closestTrap = imageLoad(accTrap, pixel);
+    }
+  }
+  if (last && count > 1) {
+    float inverse = 1.0 / float(count);
+    sumColor *= inverse;
+    sumAlbedo *= inverse;
+    sumSurface.y *= inverse;
+  }
+  imageStore(accColor, pixel, sumColor);
+  imageStore(accAlbedo, pixel, sumAlbedo);
+  imageStore(accSurface, pixel, sumSurface);
+  imageStore(accNormal, pixel, closestNormal);
+  imageStore(accTrap, pixel, closestTrap);
 }

@@ -3,9 +3,12 @@
 // run when it was chosen. Actions throw the engine's error kinds; cli.cpp maps them to exit codes.
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include <glm/vec2.hpp>
+
+#include "job/color_setup.h"
 
 namespace fracaleido::cli {
 
@@ -20,6 +23,10 @@ struct Command {
 Command addStillCommand(CLI::App& app);
 Command addValidateCommand(CLI::App& app);
 Command addDevicesCommand(CLI::App& app);
+Command addColorsCommand(CLI::App& app);
+Command addEncodeCommand(CLI::App& app);
+Command addRenderCommand(CLI::App& app);
+Command addEvalCommand(CLI::App& app);
 
 // Shared option helpers.
 struct DeviceOptions {
@@ -27,6 +34,12 @@ struct DeviceOptions {
   bool validation = false;
 };
 void addDeviceOptions(CLI::App& command, DeviceOptions& options);
+
+// --ocio FILE, --display NAME, --view NAME, --look NAME, for every command with
+// display-referred output (docs/color.md).
+void addColorOptions(CLI::App& command, job::ColorRequest& options);
+// --bit-depth 8|16 for PNG and TIFF.
+void addBitDepthOption(CLI::App& command, int& bits);
 
 // "1280x720" -> (1280, 720); each side 1..16384; UsageError("--resolution", ...) otherwise.
 glm::ivec2 parseResolution(const std::string& text);

@@ -10,6 +10,18 @@ void addDeviceOptions(CLI::App& command, DeviceOptions& options) {
   command.add_flag("--vulkan-validation", options.validation, "Enable the Vulkan validation layer");
 }
 
+void addColorOptions(CLI::App& command, job::ColorRequest& options) {
+  command.add_option("--ocio", options.ocio, "OCIO config file (or 'builtin'); beats color_management.config and $OCIO");
+  command.add_option("--display", options.display, "OCIO display for display-referred output (see `colors`)");
+  command.add_option("--view", options.view, "OCIO view of that display (see `colors`)");
+  command.add_option("--look", options.look, "OCIO look applied before the view (see `colors`)");
+}
+
+void addBitDepthOption(CLI::App& command, int& bits) {
+  command.add_option("--bit-depth", bits, "Bits per channel of PNG (8 or 16, default 8) and TIFF (default 16)")
+      ->check(CLI::IsMember({8, 16}));
+}
+
 glm::ivec2 parseResolution(const std::string& text) {
   const auto parseSide = [](std::string_view side, int& value) {
     const auto [end, ec] = std::from_chars(side.data(), side.data() + side.size(), value);

@@ -15,6 +15,8 @@ struct StillOptions {
   std::string output;
   std::string resolution;
   DeviceOptions device;
+  job::ColorRequest color;
+  int bitDepth = 0;
   CLI::Option* timeOption = nullptr;
   CLI::Option* frameOption = nullptr;
 };
@@ -26,6 +28,8 @@ int runStill(const StillOptions& options) {
   request.timeline = options.timeline;
   request.output = options.output;
   request.device = {options.device.device, options.device.validation};
+  request.color = options.color;
+  request.displayBits = options.bitDepth;
   if (timeGiven) {
     request.timeSeconds = job::parseTimeFlag(options.time);
     if (!request.timeSeconds)
@@ -56,6 +60,8 @@ Command addStillCommand(CLI::App& app) {
       ->required();
   command->add_option("--resolution", options->resolution, "Override the timeline's resolution, WIDTHxHEIGHT");
   addDeviceOptions(*command, options->device);
+  addColorOptions(*command, options->color);
+  addBitDepthOption(*command, options->bitDepth);
   return {command, [options] { return runStill(*options); }};
 }
 

@@ -12,6 +12,7 @@ Command addValidateCommand(CLI::App& app) {
   command->add_option("timeline", *timeline, "Timeline YAML file")->required();
   return {command, [timeline] {
             const job::ValidationSummary summary = job::validateTimelineFile(*timeline);
+            for (const std::string& warning : summary.warnings) std::fprintf(stderr, "%s\n", warning.c_str());
             std::printf("%s: ok (%d frame%s, %g s, %d operator%s)\n", timeline->c_str(), summary.frames,
                         summary.frames == 1 ? "" : "s", summary.durationSeconds, summary.operators,
                         summary.operators == 1 ? "" : "s");

@@ -1,2 +1,2 @@
-add_library(fracaleido_fractal STATIC operators.cpp distance_estimator.cpp)
+add_library(fracaleido_fractal STATIC operators.cpp distance_estimator.cpp palette.cpp ambient_occlusion.cpp)
 target_link_libraries(fracaleido_fractal PUBLIC fracaleido_core glm::glm PRIVATE fracaleido_warnings)

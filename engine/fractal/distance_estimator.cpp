@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
@@ -38,6 +39,23 @@ float DistanceEstimator::operator()(glm::vec3 p) const {
     dr = dr * absScale + 1.0f;
   }
   return glm::length(p) / std::abs(dr);
+}
+
+TrapDistances DistanceEstimator::trapDistances(glm::vec3 p, const TrapShapes& shapes) const {
+  const glm::vec3 offset = params_.offsetIsPosition ? p : params_.offset;
+  const float absScale = std::abs(params_.scale);
+  const float inf = std::numeric_limits<float>::infinity();
+  TrapDistances trap{inf, inf, inf};
+  float dr = 1.0f;
+  for (int i = 0; i < params_.iterations; ++i) {
+    applyOperators(p, dr);
+    p = p * params_.scale + offset;
+    dr = dr * absScale + 1.0f;
+    trap.origin = std::min(trap.origin, glm::length(p));
+    trap.plane = std::min(trap.plane, std::abs(glm::dot(p, shapes.planeNormal) - shapes.planeDistance));
+    trap.point = std::min(trap.point, glm::length(p - shapes.point));
+  }
+  return trap;
 }
 
 glm::vec3 DistanceEstimator::normal(glm::vec3 p, float h) const {

@@ -7,6 +7,7 @@
 #include <glm/vec3.hpp>
 
 #include "fractal/operators.h"
+#include "fractal/orbit_traps.h"
 
 namespace fracaleido::fractal {
 
@@ -33,6 +34,10 @@ class DistanceEstimator {
   // q = |hit*0.8| in spherical coordinates (phi, theta, r), the operator stack applied 8 times
   // without the scale/offset step, w = normalize(|p|). Albedo = w.x*c1 + w.y*c2 + w.z*c3.
   glm::vec3 orbitTrapWeights(glm::vec3 hit) const;
+
+  // The classic orbit traps of p's orbit (fractal/orbit_traps.h): the DE loop, keeping the
+  // smallest distance from each iterate to the origin, the plane and the point of `shapes`.
+  TrapDistances trapDistances(glm::vec3 p, const TrapShapes& shapes) const;
 
   const FractalParams& params() const { return params_; }
 

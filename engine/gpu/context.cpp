@@ -223,6 +223,8 @@ Context::Context(const ContextOptions& options) : impl_(std::make_unique<Impl>()
     impl.limits = limitsOf(impl.physicalDevice);
     impl.memory = impl.physicalDevice.getMemoryProperties();
     impl.queueFamily = *computeQueueFamily(impl.physicalDevice);
+    impl.timestampValidBits = impl.physicalDevice.getQueueFamilyProperties()[impl.queueFamily].timestampValidBits;
+    impl.timestampPeriod = impl.physicalDevice.getProperties().limits.timestampPeriod;
 
     const float priority = 1.0f;
     const vk::DeviceQueueCreateInfo queueInfo({}, impl.queueFamily, 1, &priority);
@@ -257,6 +259,7 @@ ValidationCounts Context::validationCounts() const {
   return {impl_->validationErrors.load(), impl_->validationWarnings.load()};
 }
 ContextStats Context::stats() const { return impl_->stats; }
+bool Context::supportsTimestamps() const { return impl_->timestampValidBits > 0; }
 
 void Context::submit(std::string_view what, const std::function<void(Commands&)>& record) {
   guarded(what, [&] {

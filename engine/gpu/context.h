@@ -81,6 +81,10 @@ class Context {
   // RGBA32F, usable as a storage image and as a copy source; in the GENERAL layout.
   Image createImage(uint32_t width, uint32_t height);
   Pipeline createPipeline(const PipelineDesc& desc);
+  // `count` >= 1 timestamp slots. Only when supportsTimestamps() (InternalError otherwise).
+  TimestampPool createTimestampPool(uint32_t count);
+  // The compute queue can write timestamps (timestampValidBits > 0); lavapipe can, at 1 ns.
+  bool supportsTimestamps() const;
   // One resource per binding of `pipeline`, in binding order, of the matching kind.
   BindGroup createBindGroup(const Pipeline& pipeline, std::span<const Resource> resources);
 

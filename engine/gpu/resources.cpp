@@ -29,6 +29,7 @@ vk::BufferUsageFlags usageFlags(BufferUsage usage) {
     case BufferUsage::Uniform: return vk::BufferUsageFlagBits::eUniformBuffer;
     case BufferUsage::Storage: return vk::BufferUsageFlagBits::eStorageBuffer;
     case BufferUsage::Readback: return vk::BufferUsageFlagBits::eTransferDst;
+    case BufferUsage::Upload: return vk::BufferUsageFlagBits::eTransferSrc;
   }
   throw InternalError("unknown gpu::BufferUsage");
 }
@@ -55,6 +56,7 @@ FRACALEIDO_GPU_PIMPL(Buffer)
 FRACALEIDO_GPU_PIMPL(Image)
 FRACALEIDO_GPU_PIMPL(Pipeline)
 FRACALEIDO_GPU_PIMPL(BindGroup)
+FRACALEIDO_GPU_PIMPL(TimestampPool)
 #undef FRACALEIDO_GPU_PIMPL
 
 size_t Buffer::size() const { return impl_->size; }
@@ -66,6 +68,27 @@ uint32_t Image::height() const { return impl_->height; }
 size_t Image::byteSize() const { return size_t{impl_->width} * impl_->height * 4 * sizeof(float); }
 
 const std::string& Pipeline::name() const { return impl_->name; }
+
+uint32_t TimestampPool::count() const { return impl_->count; }
+
+std::vector<double> TimestampPool::readNanoseconds(uint32_t first, uint32_t n) const {
+  if (n == 0) return {};
+  if (first >= impl_->count || n > impl_->count - first)
+    throw InternalError("TimestampPool::readNanoseconds: slots " + std::to_string(first) + ".." +
+                        std::to_string(first + n - 1) + " of a pool of " + std::to_string(impl_->count));
+  return guarded("reading timestamps", [&] {
+    // WAIT: the submission has returned, so this never blocks for long; 64-bit ticks.
+    const auto [result, ticks] = impl_->pool.getResults<uint64_t>(
+        first, n, n * sizeof(uint64_t), sizeof(uint64_t),
+        vk::QueryResultFlagBits::e64 | vk::QueryResultFlagBits::eWait);
+    if (result != vk::Result::eSuccess)
+      throw Failure("Vulkan error while reading timestamps: vkGetQueryPoolResults returned " + resultName(result));
+    std::vector<double> nanoseconds;
+    for (const uint64_t tick : ticks)
+      nanoseconds.push_back(static_cast<double>(tick & impl_->validMask) * impl_->nanosecondsPerTick);
+    return nanoseconds;
+  });
+}
 
 // --- factories --------------------------------------------------------------------------
 Buffer Context::createBuffer(size_t bytes, BufferUsage usage) {
@@ -98,7 +121,8 @@ Image Context::createImage(uint32_t width, uint32_t height) {
     const vk::Format format = vk::Format::eR32G32B32A32Sfloat;
     const vk::ImageCreateInfo info({}, vk::ImageType::e2D, format, vk::Extent3D(width, height, 1), 1, 1,
                                    vk::SampleCountFlagBits::e1, vk::ImageTiling::eOptimal,
-                                   vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferSrc,
+                                   vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferSrc |
+                                       vk::ImageUsageFlagBits::eTransferDst,
                                    vk::SharingMode::eExclusive, {}, vk::ImageLayout::eUndefined);
     vk::raii::Image image(ctx.device, info);
     const vk::MemoryRequirements needs = image.getMemoryRequirements();
@@ -147,6 +171,19 @@ Pipeline Context::createPipeline(const PipelineDesc& desc) {
     return Pipeline(std::make_unique<Pipeline::Impl>(Pipeline::Impl{desc.name, desc.bindings, desc.pushConstantBytes,
                                                                     std::move(setLayout), std::move(layout),
                                                                     std::move(pipeline)}));
+  });
+}
+
+TimestampPool Context::createTimestampPool(uint32_t count) {
+  if (count == 0) throw InternalError("gpu::Context::createTimestampPool: a pool needs at least one slot");
+  if (!supportsTimestamps())
+    throw InternalError("gpu::Context::createTimestampPool: " + impl_->info.name + " cannot write timestamps");
+  return guarded("creating a pool of " + std::to_string(count) + " timestamps", [&] {
+    Impl& ctx = *impl_;
+    vk::raii::QueryPool pool(ctx.device, vk::QueryPoolCreateInfo({}, vk::QueryType::eTimestamp, count));
+    const uint64_t mask = ctx.timestampValidBits >= 64 ? ~uint64_t{0} : (uint64_t{1} << ctx.timestampValidBits) - 1;
+    return TimestampPool(std::make_unique<TimestampPool::Impl>(
+        TimestampPool::Impl{std::move(pool), count, ctx.timestampPeriod, mask}));
   });
 }
 
@@ -264,6 +301,39 @@ void Commands::copyImageToBuffer(const Image& image, const Buffer& buffer) {
       layoutBarrier(*img.image, vk::ImageLayout::eTransferSrcOptimal, vk::ImageLayout::eGeneral, Access::eTransferRead,
                     Access::eShaderRead | Access::eShaderWrite);
   cb.pipelineBarrier(Stage::eTransfer, Stage::eComputeShader | Stage::eHost, {}, {}, toHost, back);
+}
+
+void Commands::copyBufferToImage(const Buffer& buffer, const Image& image) {
+  const Image::Impl& img = image.impl();
+  const Buffer::Impl& buf = buffer.impl();
+  if (buf.usage != BufferUsage::Upload || buf.size < image.byteSize())
+    throw InternalError("copyBufferToImage needs an Upload buffer of at least " + std::to_string(image.byteSize()) +
+                        " bytes");
+  const vk::raii::CommandBuffer& cb = impl_->commandBuffer;
+  using Stage = vk::PipelineStageFlagBits;
+  using Access = vk::AccessFlagBits;
+  // TRANSFER_DST_OPTIMAL for the copy only, after earlier shader use; then GENERAL again.
+  cb.pipelineBarrier(Stage::eComputeShader | Stage::eHost, Stage::eTransfer, {}, {}, {},
+                     layoutBarrier(*img.image, vk::ImageLayout::eGeneral, vk::ImageLayout::eTransferDstOptimal,
+                                   Access::eShaderRead | Access::eShaderWrite, Access::eTransferWrite));
+  const vk::BufferImageCopy region(0, 0, 0, vk::ImageSubresourceLayers(vk::ImageAspectFlagBits::eColor, 0, 0, 1),
+                                   vk::Offset3D(0, 0, 0), vk::Extent3D(img.width, img.height, 1));
+  cb.copyBufferToImage(*buf.buffer, *img.image, vk::ImageLayout::eTransferDstOptimal, region);
+  cb.pipelineBarrier(Stage::eTransfer, Stage::eComputeShader, {}, {}, {},
+                     layoutBarrier(*img.image, vk::ImageLayout::eTransferDstOptimal, vk::ImageLayout::eGeneral,
+                                   Access::eTransferWrite, Access::eShaderRead | Access::eShaderWrite));
+}
+
+void Commands::resetTimestamps(const TimestampPool& pool) {
+  impl_->commandBuffer.resetQueryPool(*pool.impl().pool, 0, pool.count());
+}
+
+void Commands::writeTimestamp(const TimestampPool& pool, uint32_t slot) {
+  if (slot >= pool.count())
+    throw InternalError("writeTimestamp: slot " + std::to_string(slot) + " of a pool of " +
+                        std::to_string(pool.count()));
+  // Bottom of pipe: the time at which everything recorded before has completed.
+  impl_->commandBuffer.writeTimestamp(vk::PipelineStageFlagBits::eBottomOfPipe, *pool.impl().pool, slot);
 }
 
 }  // namespace fracaleido::gpu

@@ -22,6 +22,7 @@ enum class BufferUsage {
   Uniform,   // a uniform block (std140)
   Storage,   // a shader storage buffer (std430)
   Readback,  // the destination of Commands::copyImageToBuffer
+  Upload,    // the source of Commands::copyBufferToImage
 };
 
 class Buffer {
@@ -47,7 +48,7 @@ class Buffer {
 };
 
 // A 2D RGBA32F storage image, device-local where the device has such memory. It stays in the
-// GENERAL layout between commands (Commands::copyImageToBuffer transitions around its copy).
+// GENERAL layout between commands (the copies transition around themselves).
 class Image {
  public:
   Image();
@@ -118,6 +119,30 @@ struct WorkGroups {
   uint32_t x = 1, y = 1, z = 1;
 };
 
+// Device timestamps: `count` slots that Commands::writeTimestamp fills while a submission
+// runs, read on the host once Context::submit has returned. For measuring passes on the
+// device itself (a host clock around a submission also counts recording and waiting).
+class TimestampPool {
+ public:
+  TimestampPool();
+  ~TimestampPool();
+  TimestampPool(TimestampPool&&) noexcept;
+  TimestampPool& operator=(TimestampPool&&) noexcept;
+
+  uint32_t count() const;
+  // Nanoseconds (the device's ticks times its timestampPeriod) of slots first..first+n-1,
+  // which the last submission must have reset and written (InternalError if out of range).
+  // Only differences between slots mean anything; the origin is the device's.
+  std::vector<double> readNanoseconds(uint32_t first, uint32_t n) const;
+
+  struct Impl;
+  explicit TimestampPool(std::unique_ptr<Impl> impl);
+  Impl& impl() const { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
 // Records into the command buffer of one Context::submit. Only valid inside that call.
 class Commands {
  public:
@@ -144,6 +169,16 @@ class Commands {
   // least image.byteSize() bytes), made visible to the host when the submission returns.
   // Waits for earlier compute writes itself.
   void copyImageToBuffer(const Image& image, const Buffer& buffer);
+
+  // Fills the whole image from `buffer` (BufferUsage::Upload, at least image.byteSize() bytes
+  // of tightly packed rgba32f texels), for the compute shaders recorded after it.
+  void copyBufferToImage(const Buffer& buffer, const Image& image);
+
+  // Makes every slot of `pool` writable again; record it in a submission before the
+  // writeTimestamp calls that reuse the slots.
+  void resetTimestamps(const TimestampPool& pool);
+  // Records the time at which all commands recorded before it have finished into `slot`.
+  void writeTimestamp(const TimestampPool& pool, uint32_t slot);
 
   struct Impl;
   explicit Commands(Impl& impl) : impl_(&impl) {}

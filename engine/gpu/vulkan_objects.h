@@ -75,6 +75,13 @@ struct BindGroup::Impl {
   vk::raii::DescriptorSet set;
 };
 
+struct TimestampPool::Impl {
+  vk::raii::QueryPool pool;
+  uint32_t count = 0;
+  double nanosecondsPerTick = 1;   // VkPhysicalDeviceLimits::timestampPeriod
+  uint64_t validMask = ~uint64_t{0};  // timestampValidBits of the queue family
+};
+
 struct Commands::Impl {
   const vk::raii::CommandBuffer& commandBuffer;
   const DeviceLimits& limits;
@@ -94,6 +101,8 @@ struct Context::Impl {
   DeviceLimits limits;
   vk::PhysicalDeviceMemoryProperties memory;
   uint32_t queueFamily = 0;
+  uint32_t timestampValidBits = 0;  // of queueFamily; 0 = no timestamps
+  double timestampPeriod = 1;       // nanoseconds per tick
   vk::raii::Device device{nullptr};
   vk::raii::Queue queue{nullptr};
   vk::raii::CommandPool commandPool{nullptr};

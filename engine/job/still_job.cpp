@@ -21,11 +21,13 @@ double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-// Everything about `-o` that can be refused before any work: the format and the folder.
-void checkOutputPath(const std::filesystem::path& output) {
-  if (!output::imageFormatForPath(output))
+// Everything about `-o` that can be refused before any work: the format, its bit depth and the folder.
+void checkOutputPath(const std::filesystem::path& output, int displayBits) {
+  const std::optional<output::ImageFormat> format = output::imageFormatForPath(output);
+  if (!format)
     throw UsageError("-o", "unsupported output extension '" + output.extension().string() +
                                "' (expected .exr, .png, .tif or .jpg)");
+  output::checkDisplayBits(*format, displayBits);
   const std::filesystem::path folder = output.parent_path();
   if (!folder.empty() && !std::filesystem::is_directory(folder))
     throw UsageError("-o", "the folder '" + folder.string() + "' does not exist");
@@ -40,7 +42,8 @@ StillResult renderStill(const StillRequest& request) {
   // Bad input first, all of it, before a device is touched or a file is written.
   timeline::Timeline timeline = timeline::loadTimelineFile(request.timeline);
   if (request.resolution) timeline.output.resolution.value = *request.resolution;
-  checkOutputPath(request.output);
+  checkOutputPath(request.output, request.displayBits);
+  const ColorSetup colors(request.color, &timeline, OutputKind::Image);
 
   StillResult result;
   if (request.frame) {
@@ -60,11 +63,15 @@ StillResult renderStill(const StillRequest& request) {
   const shader::ShaderCompiler compiler;
   render::FrameRenderer renderer(context, compiler, timeline::operatorStack(timeline), state.resolution);
   const Clock::time_point renderStart = Clock::now();
-  const FrameBuffers frame = renderer.render(state);
+  FrameBuffers frame = renderer.render(state);
   result.renderSeconds = secondsSince(renderStart);
+  colors.toWorkingSpace(frame);
 
   output::ImageWriteSettings settings;
-  settings.backgroundLinear = state.background;
+  settings.backgroundLinear = colors.toWorkingSpace(state.background);
+  settings.display = colors.displayTransform(state.exposure);
+  settings.displayBits = request.displayBits;
+  settings.sceneColorSpace = colors.sceneColorSpace();
   settings.metadata = {kVersion, timeline.contentHash, timeline.displayPath, result.frame, result.timeSeconds};
   output::writeImage(request.output, frame, settings);
   result.totalSeconds = secondsSince(start);
@@ -74,7 +81,10 @@ StillResult renderStill(const StillRequest& request) {
 ValidationSummary validateTimelineFile(const std::filesystem::path& path) {
   const timeline::Timeline timeline = timeline::loadTimelineFile(path);
   timeline::validateTimeline(timeline);
+  // The colour keys name things in an OCIO config: check them against the one a render would use.
+  const ColorSetup colors({}, &timeline, OutputKind::Image);
   ValidationSummary summary;
+  for (const timeline::Warning& warning : timeline::cameraPathWarnings(timeline)) summary.warnings.push_back(warning.text());
   summary.frames = timeline::frameCount(timeline);
   summary.operators = static_cast<int>(timeline.fractal.operators.size());
   summary.durationSeconds = summary.frames / timeline.output.fps.value;

@@ -8,6 +8,8 @@
 
 #include <glm/vec2.hpp>
 
+#include "job/color_setup.h"
+
 namespace fracaleido::job {
 
 struct DeviceChoice {
@@ -22,6 +24,8 @@ struct StillRequest {
   std::filesystem::path output;
   std::optional<glm::ivec2> resolution;  // --resolution overrides output.resolution
   DeviceChoice device;
+  ColorRequest color;   // --ocio, --display, --view, --look
+  int displayBits = 0;  // --bit-depth for PNG/TIFF; 0: the format's own
 };
 
 struct StillResult {
@@ -38,9 +42,10 @@ struct ValidationSummary {
   int frames = 0;
   int operators = 0;
   double durationSeconds = 0;
+  std::vector<std::string> warnings;  // path safety (timeline::cameraPathWarnings): stop nothing
 };
 
-// Loads the timeline and evaluates it at every frame.
+// Loads the timeline, evaluates it at every frame and checks the camera path.
 ValidationSummary validateTimelineFile(const std::filesystem::path& timeline);
 
 // Parses a --time value: "2.5s" or "2.5" seconds; nullopt when malformed or negative.

@@ -11,7 +11,6 @@
 #include <limits>
 #include <vector>
 
-#include "core/color_math.h"
 #include "core/errors.h"
 #include "core/version.h"
 #include "output/atomic_file.h"
@@ -54,8 +53,13 @@ ImageFormat formatOrUsageError(const fs::path& path) {
 void checkBufferSizes(const FrameBuffers& frame, ImageFormat format) {
   const size_t pixels = frame.pixelCount();
   bool ok = frame.width > 0 && frame.height > 0 && frame.rgba.size() == 4 * pixels;
+  // The AOV planes (ao, albedo, trap) are optional: an empty one writes no channels.
+  const auto emptyOr = [](const std::vector<float>& plane, size_t size) {
+    return plane.empty() || plane.size() == size;
+  };
   if (format == ImageFormat::Exr)
-    ok = ok && frame.depth.size() == pixels && frame.normal.size() == 3 * pixels && frame.steps.size() == pixels;
+    ok = ok && frame.depth.size() == pixels && frame.normal.size() == 3 * pixels && frame.steps.size() == pixels &&
+         emptyOr(frame.ao, pixels) && emptyOr(frame.albedo, 3 * pixels) && emptyOr(frame.trap, 3 * pixels);
   if (!ok)
     throw InternalError("internal error: writeImage: buffer sizes do not match " + std::to_string(frame.width) +
                         "x" + std::to_string(frame.height));
@@ -106,70 +110,84 @@ void addTextMetadata(ImageSpec& spec, const ImageMetadata& metadata, const char*
 
 // ---- EXR: scene-linear, with AOVs --------------------------------------------------------
 
-// OpenEXR stores channels sorted by name whatever order they are written in; OIIO reads them
-// back as R G B A Z, then other unlayered channels, then layers ("N."). Writing in that same
-// order keeps the written and the read-back ImageSpec identical.
-constexpr int kExrChannels = 9;  // R G B A Z steps N.X N.Y N.Z
+// One EXR channel: its name, its storage format, and where its values come from (element
+// `offset` of every `stride` floats of `plane`).
+struct ExrChannel {
+  const char* name;
+  TypeDesc format;
+  const std::vector<float>* plane;
+  size_t stride, offset;
+};
 
-ImageSpec exrSpec(const FrameBuffers& frame, const ImageMetadata& metadata) {
-  ImageSpec spec(frame.width, frame.height, kExrChannels, TypeDesc::HALF);
-  spec.channelnames = {"R", "G", "B", "A", "Z", "steps", "N.X", "N.Y", "N.Z"};
-  // Depth and step counts need more than half's 11 bits of mantissa (and its 65504 limit).
+// OpenEXR stores channels sorted by name whatever order they are written in; OIIO reads them
+// back as R G B A Z, then other unlayered channels (AO, steps), then layers (N., albedo.,
+// trap.). Writing in that same order keeps the written and the read-back ImageSpec identical.
+// Depth and step counts need more than half's 11 bits of mantissa (and its 65504 limit).
+std::vector<ExrChannel> exrChannels(const FrameBuffers& frame) {
   const TypeDesc h = TypeDesc::HALF, f = TypeDesc::FLOAT;
-  spec.channelformats = {h, h, h, h, f, f, h, h, h};
+  std::vector<ExrChannel> channels = {{"R", h, &frame.rgba, 4, 0}, {"G", h, &frame.rgba, 4, 1},
+                                      {"B", h, &frame.rgba, 4, 2}, {"A", h, &frame.rgba, 4, 3},
+                                      {"Z", f, &frame.depth, 1, 0}};
+  if (!frame.ao.empty()) channels.push_back({"AO", h, &frame.ao, 1, 0});
+  channels.push_back({"steps", f, &frame.steps, 1, 0});
+  for (size_t c = 0; c < 3; ++c) channels.push_back({std::array{"N.X", "N.Y", "N.Z"}[c], h, &frame.normal, 3, c});
+  if (!frame.albedo.empty())
+    for (size_t c = 0; c < 3; ++c)
+      channels.push_back({std::array{"albedo.R", "albedo.G", "albedo.B"}[c], h, &frame.albedo, 3, c});
+  // Trap distances can be large and small at once; weights are 0..1: float keeps both exact enough.
+  if (!frame.trap.empty())
+    for (size_t c = 0; c < 3; ++c)
+      channels.push_back({std::array{"trap.X", "trap.Y", "trap.Z"}[c], f, &frame.trap, 3, c});
+  return channels;
+}
+
+ImageSpec exrSpec(const FrameBuffers& frame, const std::vector<ExrChannel>& channels,
+                  const SceneColorSpace& colorSpace, const ImageMetadata& metadata) {
+  ImageSpec spec(frame.width, frame.height, static_cast<int>(channels.size()), TypeDesc::HALF);
+  spec.channelnames.clear();
+  spec.channelformats.clear();
+  for (const ExrChannel& channel : channels) {
+    spec.channelnames.emplace_back(channel.name);
+    spec.channelformats.push_back(channel.format);
+  }
   spec.alpha_channel = 3;
   spec.z_channel = 4;
   spec.attribute("compression", "zip");
-  // Rec.709 / sRGB primaries and D65 white: the working space the renderer shades in.
-  static constexpr float kRec709[8] = {0.64f, 0.33f, 0.30f, 0.60f, 0.15f, 0.06f, 0.3127f, 0.3290f};
-  spec.attribute("chromaticities", TypeDesc(TypeDesc::FLOAT, 8), kRec709);
-  spec.attribute("fracaleido:colorSpace", "lin_rec709");
+  // The working space the renderer shades in (OIIO 2.4 drops oiio:ColorSpace from EXR, hence
+  // our own attribute); no chromaticities when the config does not tell its primaries.
+  if (colorSpace.chromaticities)
+    spec.attribute("chromaticities", TypeDesc(TypeDesc::FLOAT, 8), colorSpace.chromaticities->data());
+  spec.attribute("fracaleido:colorSpace", colorSpace.name);
   addTypedMetadata(spec, metadata);
   return spec;
 }
 
 // OIIO converts each float to the channel's own format (half or float) while writing.
-std::vector<float> interleaveExrChannels(const FrameBuffers& frame) {
-  const size_t pixels = frame.pixelCount();
-  std::vector<float> out(pixels * kExrChannels);
-  for (size_t i = 0; i < pixels; ++i) {
-    float* px = &out[i * kExrChannels];
-    for (size_t c = 0; c < 4; ++c) px[c] = frame.rgba[4 * i + c];
-    px[4] = frame.depth[i];
-    px[5] = frame.steps[i];
-    for (size_t c = 0; c < 3; ++c) px[6 + c] = frame.normal[3 * i + c];
-  }
+std::vector<float> interleaveExrChannels(const FrameBuffers& frame, const std::vector<ExrChannel>& channels) {
+  const size_t pixels = frame.pixelCount(), count = channels.size();
+  std::vector<float> out(pixels * count);
+  for (size_t i = 0; i < pixels; ++i)
+    for (size_t c = 0; c < count; ++c)
+      out[i * count + c] = (*channels[c].plane)[i * channels[c].stride + channels[c].offset];
   return out;
 }
 
 // ---- PNG / TIFF / JPEG: display-referred ---------------------------------------------------
 
-// The display transform, in one place so that OpenColorIO can replace it: the plain sRGB
-// curve (IEC 61966-2-1) on Rec.709 primaries, clamped to the displayable 0..1.
-constexpr const char* kDisplayColorSpace = "sRGB";
-float encodeForDisplay(float linear) {
-  if (!(linear > 0.0f)) return 0.0f;  // also maps NaN to black
-  return std::min(linearToSrgb(linear), 1.0f);
+// The pixels come display-encoded from toDisplayFrame (display_frame.h): the caller's OCIO
+// display/view transform, applied once, here at the end.
+int displayBitsOf(ImageFormat format, int requested) {
+  if (requested != 0) return requested;
+  return format == ImageFormat::Tiff ? 16 : 8;
 }
 
-// Premultiplied colour over the background: rgb + (1 - a) * bg, then display-encoded.
-std::vector<float> displayPixels(const FrameBuffers& frame, glm::vec3 background) {
-  const size_t pixels = frame.pixelCount();
-  std::vector<float> out(pixels * 3);
-  for (size_t i = 0; i < pixels; ++i) {
-    const float* px = &frame.rgba[4 * i];
-    const float uncovered = 1.0f - std::clamp(px[3], 0.0f, 1.0f);
-    for (int c = 0; c < 3; ++c) out[3 * i + size_t(c)] = encodeForDisplay(px[c] + uncovered * background[c]);
-  }
-  return out;
-}
-
-// 8-bit PNG gets a 4x4 ordered (Bayer) dither: code = floor(v * 255 + t) with t in (0, 1)
+// 8-bit output gets a 4x4 ordered (Bayer) dither: code = floor(v * 255 + t) with t in (0, 1)
 // from the pixel's place in the matrix. It averages to the exact value (no banding in smooth
 // gradients), never moves a value by a full code (|error| < 1), leaves values that are
 // exactly a code (0, 1, a flat background that lands on one) unchanged, and is the same on
-// every run. All channels of a pixel share t so the dither adds no colour noise. JPEG is not
-// dithered: its compression would smear the pattern anyway.
+// every run. All channels of a pixel share t so the dither adds no colour noise. JPEG is
+// dithered too: at quality 95 the pattern survives well enough to keep gradients free of bands.
+// 16-bit codes are rounded: their steps are far below what a display shows.
 float bayerThreshold(size_t x, size_t y) {
   static constexpr int kBayer4[4][4] = {{0, 8, 2, 10}, {12, 4, 14, 6}, {3, 11, 1, 9}, {15, 7, 13, 5}};
   return (static_cast<float>(kBayer4[y % 4][x % 4]) + 0.5f) / 16.0f;
@@ -187,14 +205,23 @@ std::vector<Int> quantise(const std::vector<float>& values, size_t width, bool d
   return out;
 }
 
-ImageSpec displaySpec(const FrameBuffers& frame, ImageFormat format, const ImageMetadata& metadata) {
-  const TypeDesc type = format == ImageFormat::Tiff ? TypeDesc::UINT16 : TypeDesc::UINT8;
-  ImageSpec spec(frame.width, frame.height, 3, type);
-  // PNG turns this into sRGB/gAMA/cHRM chunks.
-  spec.attribute("oiio:ColorSpace", kDisplayColorSpace);
+// OIIO's names for the display encodings; PNG turns them into sRGB/cHRM or gAMA chunks.
+const char* oiioColorSpace(DisplayEncoding encoding) {
+  switch (encoding) {
+    case DisplayEncoding::Srgb: return "sRGB";
+    case DisplayEncoding::Bt1886: return "Gamma2.4";
+    case DisplayEncoding::Other: return "";
+  }
+  return "";
+}
+
+ImageSpec displaySpec(const DisplayFrame& frame, ImageFormat format, int bits, const DisplayTransform& display,
+                      const ImageMetadata& metadata) {
+  ImageSpec spec(frame.width, frame.height, 3, bits == 16 ? TypeDesc::UINT16 : TypeDesc::UINT8);
+  if (*oiioColorSpace(display.encoding) != '\0') spec.attribute("oiio:ColorSpace", oiioColorSpace(display.encoding));
   if (format == ImageFormat::Jpeg) spec.attribute("compression", "jpeg:95");
   if (format == ImageFormat::Tiff) spec.attribute("compression", "zip");
-  addTextMetadata(spec, metadata, kDisplayColorSpace);
+  addTextMetadata(spec, metadata, display.colorSpace.c_str());
   return spec;
 }
 
@@ -225,23 +252,34 @@ std::optional<ImageFormat> imageFormatForPath(const fs::path& path) {
   return std::nullopt;
 }
 
+void checkDisplayBits(ImageFormat format, int bits) {
+  if (bits == 0) return;
+  if (format == ImageFormat::Exr)
+    throw UsageError("--bit-depth", "is for PNG and TIFF; EXR keeps half and float channels");
+  if (format == ImageFormat::Jpeg && bits != 8) throw UsageError("--bit-depth", "JPEG holds 8 bits only");
+  if (bits != 8 && bits != 16) throw UsageError("--bit-depth", "expected 8 or 16, got " + std::to_string(bits));
+}
+
 void writeImage(const fs::path& path, const FrameBuffers& frame, const ImageWriteSettings& settings) {
   const ImageFormat format = formatOrUsageError(path);
+  checkDisplayBits(format, settings.displayBits);
   checkBufferSizes(frame, format);
 
   AtomicFile file(path);  // removes its temporary file again if anything below throws
   if (format == ImageFormat::Exr) {
-    const std::vector<float> pixels = interleaveExrChannels(frame);
-    writeWithOiio(file, format, exrSpec(frame, settings.metadata), TypeDesc::FLOAT, pixels.data());
+    const std::vector<ExrChannel> channels = exrChannels(frame);
+    const std::vector<float> pixels = interleaveExrChannels(frame, channels);
+    writeWithOiio(file, format, exrSpec(frame, channels, settings.sceneColorSpace, settings.metadata),
+                  TypeDesc::FLOAT, pixels.data());
   } else {
-    const std::vector<float> display = displayPixels(frame, settings.backgroundLinear);
-    const ImageSpec spec = displaySpec(frame, format, settings.metadata);
+    const DisplayFrame display = toDisplayFrame(frame, settings.backgroundLinear, settings.display);
+    const int bits = displayBitsOf(format, settings.displayBits);
+    const ImageSpec spec = displaySpec(display, format, bits, settings.display, settings.metadata);
     const auto width = static_cast<size_t>(frame.width);
-    if (format == ImageFormat::Tiff) {
-      writeWithOiio(file, format, spec, TypeDesc::UINT16, quantise<uint16_t>(display, width, false).data());
+    if (bits == 16) {
+      writeWithOiio(file, format, spec, TypeDesc::UINT16, quantise<uint16_t>(display.rgb, width, false).data());
     } else {
-      const bool dither = format == ImageFormat::Png;
-      writeWithOiio(file, format, spec, TypeDesc::UINT8, quantise<uint8_t>(display, width, dither).data());
+      writeWithOiio(file, format, spec, TypeDesc::UINT8, quantise<uint8_t>(display.rgb, width, true).data());
     }
   }
   file.commit();

@@ -2,10 +2,14 @@
 // Still images and image-sequence frames, through OpenImageIO (kept out of this header).
 // The format follows the extension; see design.md, "Output contract":
 //  - EXR is scene-linear with AOVs: R G B A (half, RGB premultiplied, no background),
-//    Z (float, +inf on a miss), N.X N.Y N.Z (half), steps (float); zip compression;
-//    Rec.709 chromaticities and fracaleido:* metadata.
-//  - PNG (8-bit), TIFF (16-bit), JPEG (8-bit, quality 95) are display-referred RGB: the
-//    fractal composited over the background, then encoded for an sRGB display.
+//    Z (float, +inf on a miss), AO (half), steps (float), N.X N.Y N.Z (half), albedo.R
+//    albedo.G albedo.B (half), trap.X trap.Y trap.Z (float); AO, albedo and trap only when the
+//    frame has those planes (docs/shading.md, "AOVs"); zip compression;
+//    the working space's chromaticities and name, and fracaleido:* metadata.
+//  - PNG (8 or 16-bit), TIFF (16-bit), JPEG (8-bit, quality 95) are display-referred RGB: the
+//    fractal composited over the background, then the caller's display transform (the OCIO
+//    display/view transform, display_frame.h), dithered when quantised to 8 bits.
+#include <array>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -13,6 +17,7 @@
 #include <glm/vec3.hpp>
 
 #include "core/frame_buffers.h"
+#include "output/display_frame.h"
 
 namespace fracaleido::output {
 
@@ -30,14 +35,32 @@ struct ImageMetadata {
   double timeSeconds = 0;
 };
 
+// What EXR's scene-linear numbers are: the colour config's working space. The default is the
+// built-in config's (linear Rec.709).
+struct SceneColorSpace {
+  std::string name = "lin_rec709";  // written as fracaleido:colorSpace
+  // Rx Ry Gx Gy Bx By Wx Wy; nullopt (primaries unknown) writes no chromaticities attribute.
+  std::optional<std::array<float, 8>> chromaticities =
+      std::array<float, 8>{0.64f, 0.33f, 0.30f, 0.60f, 0.15f, 0.06f, 0.3127f, 0.3290f};
+};
+
 struct ImageWriteSettings {
   glm::vec3 backgroundLinear{0};  // scene-linear; composited under the fractal in PNG/TIFF/JPEG only
+  DisplayTransform display;       // PNG/TIFF/JPEG: required; InternalError when missing
+  int displayBits = 0;            // 0: the format's own (PNG 8, TIFF 16, JPEG 8); see checkDisplayBits
+  SceneColorSpace sceneColorSpace;  // EXR only
   ImageMetadata metadata;
 };
 
+// Bits per channel of a display-referred image: PNG and TIFF take 8 or 16, JPEG 8 only; EXR has
+// none to choose (half and float channels). UsageError("--bit-depth", ...) otherwise; 0 (the
+// format's own) is always fine.
+void checkDisplayBits(ImageFormat format, int bits);
+
 // Writes `frame` to `path` under a temporary name in the same folder, then renames it, so the
 // final name only ever holds a complete image; an existing file is replaced atomically.
-// Throws UsageError("-o", ...) for an unsupported extension (before touching the disk),
+// Throws UsageError("-o", ...) for an unsupported extension and UsageError("--bit-depth", ...) for
+// a depth the format cannot hold (both before touching the disk),
 // Failure for I/O errors (missing or unwritable folder, full disk), InternalError when the
 // buffers' sizes do not match width x height.
 void writeImage(const std::filesystem::path& path, const FrameBuffers& frame, const ImageWriteSettings& settings);

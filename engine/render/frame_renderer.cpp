@@ -4,6 +4,12 @@
 #include <cstring>
 
 #include "core/errors.h"
+#include "render/ao_pass.h"
+#include "render/background.h"
+#include "render/pass_clock.h"
+#include "render/passes.h"
+#include "render/readback.h"
+#include "render/sample_pattern.h"
 #include "render/tiles.h"
 #include "render/uniforms.h"
 #include "shader/codegen.h"
@@ -12,15 +18,8 @@ namespace fracaleido::render {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using gpu::BindingKind;
 
 double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
-
-// Workgroups covering a tile of w x h pixels (the shaders skip invocations outside it).
-gpu::WorkGroups groupsFor(glm::ivec4 tile) {
-  const auto cover = [](int pixels) { return static_cast<uint32_t>((pixels + FRAC_WORKGROUP_SIZE - 1) / FRAC_WORKGROUP_SIZE); };
-  return {cover(tile.z), cover(tile.w), 1};
-}
 
 std::string describeStack(const std::vector<fractal::OperatorKind>& stack) {
   std::string out = "[";
@@ -38,11 +37,30 @@ fractal::Operator defaultOperator(fractal::OperatorKind kind) {
   throw InternalError("unknown operator kind");
 }
 
+// The counts the shaders loop over; the timeline rejects values outside these ranges, so one
+// here is a caller's bug.
+void checkCounts(const scene::FrameState& frame) {
+  const auto check = [](const char* what, int value, int lo, int hi) {
+    if (value < lo || value > hi)
+      throw InternalError(std::string("FrameRenderer: ") + what + " " + std::to_string(value) + " (" +
+                          std::to_string(lo) + ".." + std::to_string(hi) + ")");
+  };
+  check("samples per pixel", frame.march.samples, 1, FRAC_MAX_SAMPLES);
+  check("ao.directions", frame.ao.directions, 1, 32);
+  check("ao.steps", frame.ao.steps, 1, 32);
+  check("ao.blur_radius", frame.ao.blurRadius, 0, FRAC_MAX_BLUR_RADIUS);
+}
+
+std::span<const float> texels(const gpu::Buffer& readback) {
+  // The readback buffers hold tightly packed rgba32f texels, written by the copy.
+  return {reinterpret_cast<const float*>(readback.bytes().data()), readback.size() / sizeof(float)};
+}
+
 }  // namespace
 
 struct FrameRenderer::Impl {
   Impl(gpu::Context& c, std::vector<fractal::OperatorKind> s, glm::ivec2 r, RendererOptions o)
-      : context(c), stack(std::move(s)), resolution(r), options(o) {}
+      : context(c), stack(std::move(s)), resolution(r), options(o), clock(c) {}
 
   gpu::Context& context;
   std::vector<fractal::OperatorKind> stack;
@@ -50,20 +68,23 @@ struct FrameRenderer::Impl {
   RendererOptions options;
   int compiles = 0;
   RenderTimings timings;
+  PassClock clock;
 
   gpu::Pipeline march, shade;
   gpu::Buffer uniforms;
-  // The G-buffer (march.comp's bindings 1-3) and the shaded colour; they stay on the GPU.
-  gpu::Image surface, normal, albedo, color;
-  gpu::Buffer surfaceReadback, normalReadback, colorReadback;
+  // One sample's G-buffer (shaders/gbuffer.glsl) and AO (aoBlurred is the blur's halfway image).
+  gpu::Image surface, normal, trap, ao, aoBlurred;
+  // What the shade pass accumulates over the samples (shaders/shade.comp), and their copies.
+  gpu::Image outColor, outAlbedo, outSurface, outNormal, outTrap;
+  gpu::Buffer colorReadback, albedoReadback, surfaceReadback, normalReadback, trapReadback;
   // Last: they refer to the pipelines and resources above.
   gpu::BindGroup marchBindings, shadeBindings;
+  std::unique_ptr<AoPass> aoPass;
 
-  gpu::Pipeline buildPipeline(const shader::ShaderCompiler& compiler, const shader::ShaderSource& source,
-                              std::vector<BindingKind> bindings) {
-    const shader::CompiledShader compiled = compiler.compile(source);
+  gpu::Pipeline buildPipeline(const shader::ShaderCompiler& compiler, const shader::ShaderSource& source, int images,
+                              uint32_t pushBytes) {
     ++compiles;
-    return context.createPipeline({source.name, compiled.spirv, std::move(bindings), sizeof(abi::TilePush)});
+    return render::buildPipeline(context, compiler, source, images, pushBytes);
   }
 
   void upload(const scene::FrameState& frame) {
@@ -71,11 +92,46 @@ struct FrameRenderer::Impl {
     std::memcpy(uniforms.bytes().data(), &u, sizeof u);
   }
 
-  void marchTile(glm::ivec4 tile) {
-    context.submit("marching tile " + std::to_string(tile.x) + "," + std::to_string(tile.y),
+  void marchTile(const abi::PassPush& push) {
+    context.submit("marching tile " + std::to_string(push.tile.x) + "," + std::to_string(push.tile.y),
                    [&](gpu::Commands& commands) {
-                     commands.dispatch(march, marchBindings, groupsFor(tile), abi::TilePush{tile});
+                     clock.start(commands);
+                     commands.dispatch(march, marchBindings, groupsFor(push.tile), push);
+                     clock.lap(commands, &GpuPassSeconds::march);
                    });
+    clock.collect(timings.gpu);
+  }
+
+  // HBAO and its blur (when the frame asks for them), then shading: bounded work of a few
+  // hundred operations per pixel, one dispatch each over the whole frame.
+  void shadeSample(const scene::FrameState& frame, const abi::PassPush& push) {
+    const bool hbaoOn = frame.ao.enabled && frame.ao.mode == scene::AoMode::Hbao;
+    const bool blurOn = hbaoOn && frame.ao.blurRadius > 0;
+    const gpu::WorkGroups groups = groupsFor(push.tile);
+    context.submit("shading sample " + std::to_string(static_cast<int>(push.jitter.z)), [&](gpu::Commands& commands) {
+      clock.start(commands);
+      commands.computeBarrier();  // the march tiles' G-buffer writes -> the reads below
+      if (hbaoOn) {
+        aoPass->record(commands, push, blurOn, clock);
+        commands.computeBarrier();
+      }
+      commands.dispatch(shade, shadeBindings, groups, push);
+      clock.lap(commands, &GpuPassSeconds::shade);
+    });
+    clock.collect(timings.gpu);
+  }
+
+  void copyOutputs() {
+    context.submit("copying the frame to host memory", [&](gpu::Commands& commands) {
+      clock.start(commands);
+      commands.copyImageToBuffer(outColor, colorReadback);
+      commands.copyImageToBuffer(outAlbedo, albedoReadback);
+      commands.copyImageToBuffer(outSurface, surfaceReadback);
+      commands.copyImageToBuffer(outNormal, normalReadback);
+      commands.copyImageToBuffer(outTrap, trapReadback);
+      clock.lap(commands, &GpuPassSeconds::copy);
+    });
+    clock.collect(timings.gpu);
   }
 };
 
@@ -92,24 +148,26 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   const auto width = static_cast<uint32_t>(resolution.x), height = static_cast<uint32_t>(resolution.y);
   impl_ = std::make_unique<Impl>(context, std::move(stack), resolution, options);
   Impl& r = *impl_;
-  r.march = r.buildPipeline(compiler, shader::generateMarchShader(r.stack),
-                            {BindingKind::UniformBuffer, BindingKind::StorageImage, BindingKind::StorageImage,
-                             BindingKind::StorageImage});
-  r.shade = r.buildPipeline(compiler, shader::generateShadeShader(),
-                            {BindingKind::UniformBuffer, BindingKind::StorageImage, BindingKind::StorageImage,
-                             BindingKind::StorageImage, BindingKind::StorageImage});
+  constexpr uint32_t passPush = sizeof(abi::PassPush);
+  r.march = r.buildPipeline(compiler, shader::generateMarchShader(r.stack), 4, passPush);
+  r.shade = r.buildPipeline(compiler, shader::generateShadeShader(), 9, passPush);
+
   r.uniforms = context.createBuffer(sizeof(abi::FrameUniforms), gpu::BufferUsage::Uniform);
-  r.surface = context.createImage(width, height);
-  r.normal = context.createImage(width, height);
-  r.albedo = context.createImage(width, height);
-  r.color = context.createImage(width, height);
-  r.surfaceReadback = context.createBuffer(r.surface.byteSize(), gpu::BufferUsage::Readback);
-  r.normalReadback = context.createBuffer(r.normal.byteSize(), gpu::BufferUsage::Readback);
-  r.colorReadback = context.createBuffer(r.color.byteSize(), gpu::BufferUsage::Readback);
-  const gpu::Resource marchResources[] = {&r.uniforms, &r.surface, &r.normal, &r.albedo};
+  for (gpu::Image* image : {&r.surface, &r.normal, &r.trap, &r.ao, &r.aoBlurred, &r.outColor, &r.outAlbedo,
+                            &r.outSurface, &r.outNormal, &r.outTrap})
+    *image = context.createImage(width, height);
+  const size_t imageBytes = r.surface.byteSize();
+  for (gpu::Buffer* buffer :
+       {&r.colorReadback, &r.albedoReadback, &r.surfaceReadback, &r.normalReadback, &r.trapReadback})
+    *buffer = context.createBuffer(imageBytes, gpu::BufferUsage::Readback);
+
+  const gpu::Resource marchResources[] = {&r.uniforms, &r.surface, &r.normal, &r.trap, &r.ao};
   r.marchBindings = context.createBindGroup(r.march, marchResources);
-  const gpu::Resource shadeResources[] = {&r.uniforms, &r.surface, &r.normal, &r.albedo, &r.color};
+  const gpu::Resource shadeResources[] = {&r.uniforms,  &r.surface,    &r.normal,     &r.trap,      &r.ao,
+                                          &r.outColor,  &r.outAlbedo,  &r.outSurface, &r.outNormal, &r.outTrap};
   r.shadeBindings = context.createBindGroup(r.shade, shadeResources);
+  r.aoPass = std::make_unique<AoPass>(context, compiler, r.uniforms, r.surface, r.normal, r.ao, r.aoBlurred);
+  r.compiles += AoPass::kShaders;
 }
 
 FrameRenderer::~FrameRenderer() = default;
@@ -125,47 +183,38 @@ FrameBuffers FrameRenderer::render(const scene::FrameState& frame) {
   if (const auto frameStack = operatorStack(frame.fractal); frameStack != r.stack)
     throw InternalError("FrameRenderer for the operator stack " + describeStack(r.stack) + " was given a frame with " +
                         describeStack(frameStack));
+  checkCounts(frame);
+  const int samples = frame.march.samples;
   r.upload(frame);
 
-  RenderTimings timings;
-  auto start = Clock::now();
+  r.timings = RenderTimings{};
+  r.timings.samples = samples;
   const std::vector<glm::ivec4> tiles = splitIntoTiles(r.resolution, r.options.tileSize);
-  for (const glm::ivec4& tile : tiles) r.marchTile(tile);
-  timings.tiles = static_cast<int>(tiles.size());
-  timings.marchSeconds = secondsSince(start);
-
-  // Shading is a few dozen operations per pixel: one dispatch for the whole frame is bounded.
-  start = Clock::now();
+  r.timings.tiles = static_cast<int>(tiles.size());
   const glm::ivec4 whole(0, 0, r.resolution.x, r.resolution.y);
-  r.context.submit("shading the frame", [&](gpu::Commands& commands) {
-    commands.computeBarrier();  // the march tiles' G-buffer writes -> shade's reads
-    commands.dispatch(r.shade, r.shadeBindings, groupsFor(whole), abi::TilePush{whole});
-    commands.copyImageToBuffer(r.surface, r.surfaceReadback);
-    commands.copyImageToBuffer(r.normal, r.normalReadback);
-    commands.copyImageToBuffer(r.color, r.colorReadback);
-  });
-  timings.shadeSeconds = secondsSince(start);
+  const std::vector<glm::vec2> positions = samplePositions(samples);
+  for (int s = 0; s < samples; ++s) {
+    const glm::vec4 jitter(positions[static_cast<size_t>(s)], static_cast<float>(s), static_cast<float>(samples));
+    auto start = Clock::now();
+    for (const glm::ivec4& tile : tiles) r.marchTile(abi::PassPush{tile, jitter});
+    r.timings.marchSeconds += secondsSince(start);
+    start = Clock::now();
+    r.shadeSample(frame, abi::PassPush{whole, jitter});
+    r.timings.shadeSeconds += secondsSince(start);
+  }
+  auto start = Clock::now();
+  r.copyOutputs();
+  r.timings.shadeSeconds += secondsSince(start);
 
   start = Clock::now();
   FrameBuffers out;
   out.width = r.resolution.x;
   out.height = r.resolution.y;
-  const size_t pixels = out.pixelCount();
-  out.rgba.resize(4 * pixels);
-  std::memcpy(out.rgba.data(), r.colorReadback.bytes().data(), out.rgba.size() * sizeof(float));
-  // The readback buffers hold tightly packed rgba32f texels, written by the copy.
-  const auto* surface = reinterpret_cast<const float*>(r.surfaceReadback.bytes().data());
-  const auto* normal = reinterpret_cast<const float*>(r.normalReadback.bytes().data());
-  out.depth.resize(pixels);
-  out.steps.resize(pixels);
-  out.normal.resize(3 * pixels);
-  for (size_t i = 0; i < pixels; ++i) {
-    out.depth[i] = surface[4 * i + 1];
-    out.steps[i] = surface[4 * i + 2];
-    for (size_t c = 0; c < 3; ++c) out.normal[3 * i + c] = normal[4 * i + c];
-  }
-  timings.readbackSeconds = secondsSince(start);
-  r.timings = timings;
+  unpackOutputs({texels(r.colorReadback), texels(r.albedoReadback), texels(r.surfaceReadback),
+                 texels(r.normalReadback), texels(r.trapReadback)},
+                out);
+  out.background = backgroundPlane(frame);
+  r.timings.readbackSeconds = secondsSince(start);
   return out;
 }
 
@@ -175,12 +224,17 @@ void FrameRenderer::warmUp() {
   frame.resolution = r.resolution;
   for (fractal::OperatorKind kind : r.stack) frame.fractal.operators.push_back(defaultOperator(kind));
   r.upload(frame);
-  const glm::ivec4 pixel(0, 0, 1, 1);
+  const abi::PassPush pixel{{0, 0, 1, 1}, {0.5f, 0.5f, 0, 1}};
   r.context.submit("warming up the shaders", [&](gpu::Commands& commands) {
-    commands.dispatch(r.march, r.marchBindings, groupsFor(pixel), abi::TilePush{pixel});
+    r.clock.start(commands);
+    commands.dispatch(r.march, r.marchBindings, groupsFor(pixel.tile), pixel);
     commands.computeBarrier();
-    commands.dispatch(r.shade, r.shadeBindings, groupsFor(pixel), abi::TilePush{pixel});
+    r.aoPass->record(commands, pixel, true, r.clock);
+    commands.computeBarrier();
+    commands.dispatch(r.shade, r.shadeBindings, groupsFor(pixel.tile), pixel);
   });
+  GpuPassSeconds ignored;
+  r.clock.collect(ignored);
 }
 
 int FrameRenderer::shaderCompiles() const { return impl_->compiles; }

@@ -1,8 +1,11 @@
 #pragma once
-// One frame on the GPU: march (G-buffer) -> shade (Phong) -> read back into FrameBuffers.
-// The operator stack and the resolution are fixed per renderer: the shaders are compiled and
-// the images allocated once, in the constructor; every number of a FrameState (operator
-// parameters included) goes through the uniform buffer, so a new frame never recompiles.
+// One frame on the GPU. For each anti-aliasing sample: march (G-buffer; DE-based AO) ->
+// HBAO -> cross-bilateral blur, horizontal then vertical -> shade (Phong, accumulated over the
+// samples); then one read-back into FrameBuffers. Each pass is its own compute pipeline and
+// nothing returns to the host between passes. The operator stack and the resolution are
+// fixed per renderer: the shaders are compiled and the images allocated once, in the
+// constructor; every number of a FrameState (operator parameters, AO mode, sample count
+// included) goes through the uniform buffer and push constants, so a new frame never recompiles.
 #include <memory>
 #include <vector>
 
@@ -25,12 +28,25 @@ struct RendererOptions {
   int tileSize = 512;
 };
 
-// Wall-clock seconds of the last render(), for progress output and benchmarks.
+// Device time of each pass of the last render() from GPU timestamps (lavapipe: 1 ns ticks),
+// summed over tiles and anti-aliasing samples. All 0 on a device without timestamps.
+struct GpuPassSeconds {
+  double march = 0;  // the march tiles (with DE-based AO in `ao.mode: de`)
+  double hbao = 0;
+  double blur = 0;   // both axes
+  double shade = 0;
+  double copy = 0;   // the output images into host-visible buffers
+  double total() const { return march + hbao + blur + shade + copy; }
+};
+
+// Seconds of the last render(), for progress output and benchmarks.
 struct RenderTimings {
-  double marchSeconds = 0;    // all march tiles
-  double shadeSeconds = 0;    // shade pass and the copies to host memory
-  double readbackSeconds = 0; // host memory -> FrameBuffers
-  int tiles = 0;
+  double marchSeconds = 0;    // wall clock: all march tiles
+  double shadeSeconds = 0;    // wall clock: AO, blur and shade passes and the copies to host memory
+  double readbackSeconds = 0; // wall clock: host memory -> FrameBuffers
+  GpuPassSeconds gpu;         // device time per pass
+  int tiles = 0;              // march submissions per sample
+  int samples = 0;
 };
 
 class FrameRenderer {
@@ -43,16 +59,17 @@ class FrameRenderer {
   FrameRenderer(FrameRenderer&&) noexcept;
   FrameRenderer& operator=(FrameRenderer&&) noexcept;
 
-  // `frame` must have this renderer's resolution and operator kinds in this order
-  // (InternalError otherwise). Blocks until the frame is in host memory.
+  // `frame` must have this renderer's resolution and operator kinds in this order, 1..64
+  // samples, 1..32 AO directions and steps and a blur radius of 0..16 (InternalError
+  // otherwise). Blocks until the frame is in host memory.
   FrameBuffers render(const scene::FrameState& frame);
 
   // Runs each pipeline once on one pixel: lavapipe compiles a shader to machine code at its
-  // first dispatch (0.1-0.2 s), so call this before timing frames. Optional.
+  // first dispatch (0.1-0.2 s each), so call this before timing frames. Optional.
   void warmUp();
 
-  // How many shaders this renderer has compiled (or loaded from the SPIR-V cache): 2, all in
-  // the constructor. Timing-free evidence that frames do not recompile.
+  // How many shaders this renderer has compiled (or loaded from the SPIR-V cache): 4 (march,
+  // HBAO, blur, shade), all in the constructor. Timing-free evidence that frames do not recompile.
   int shaderCompiles() const;
   const RenderTimings& lastTimings() const;
   glm::ivec2 resolution() const;

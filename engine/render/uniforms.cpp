@@ -1,7 +1,9 @@
 #include "render/uniforms.h"
 
+#include <cmath>
 #include <cstddef>
 #include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 
 #include "core/errors.h"
 #include "scene/camera.h"
@@ -27,7 +29,16 @@ static_assert(offsetof(FrameUniforms, lightColor) == slot(9));
 static_assert(offsetof(FrameUniforms, shading) == slot(10));
 static_assert(offsetof(FrameUniforms, albedo) == slot(11));
 static_assert(offsetof(FrameUniforms, trapColors) == slot(12));
-static_assert(offsetof(FrameUniforms, operatorData) == slot(15));
+static_assert(offsetof(FrameUniforms, trapPoint) == slot(15));
+static_assert(offsetof(FrameUniforms, trapPlane) == slot(16));
+static_assert(offsetof(FrameUniforms, paletteA) == slot(17));
+static_assert(offsetof(FrameUniforms, paletteB) == slot(18));
+static_assert(offsetof(FrameUniforms, paletteC) == slot(19));
+static_assert(offsetof(FrameUniforms, paletteD) == slot(20));
+static_assert(offsetof(FrameUniforms, ao) == slot(21));
+static_assert(offsetof(FrameUniforms, aoCounts) == slot(22));
+static_assert(offsetof(FrameUniforms, fog) == slot(23));
+static_assert(offsetof(FrameUniforms, operatorData) == slot(24));
 static_assert(sizeof(FrameUniforms::operatorData) == slot(FRAC_MAX_OPERATORS * FRAC_OPERATOR_SLOTS));
 static_assert(sizeof(glm::vec4) == 16 && sizeof(glm::ivec4) == 16);
 static_assert(FRAC_OPERATOR_SLOTS == fractal::kOperatorSlots, "fractal::pack and the shader ABI disagree");
@@ -35,6 +46,22 @@ static_assert(FRAC_OPERATOR_SLOTS == fractal::kOperatorSlots, "fractal::pack and
 static_assert(sizeof(FrameUniforms) <= 16384);
 
 glm::vec4 vec4(glm::vec3 xyz, float w) { return {xyz, w}; }
+
+int coloringFlag(scene::ColoringMode mode) {
+  switch (mode) {
+    case scene::ColoringMode::Solid: return FRAC_COLORING_SOLID;
+    case scene::ColoringMode::OrbitTrap: return FRAC_COLORING_ORBIT_TRAP;
+    case scene::ColoringMode::OriginTrap: return FRAC_COLORING_ORIGIN_TRAP;
+    case scene::ColoringMode::PlaneTrap: return FRAC_COLORING_PLANE_TRAP;
+    case scene::ColoringMode::PointTrap: return FRAC_COLORING_POINT_TRAP;
+  }
+  throw InternalError("unknown scene::ColoringMode");
+}
+
+int aoFlag(const scene::AoState& ao) {
+  if (!ao.enabled) return FRAC_AO_OFF;
+  return ao.mode == scene::AoMode::De ? FRAC_AO_DE : FRAC_AO_HBAO;
+}
 
 }  // namespace
 
@@ -53,16 +80,28 @@ abi::FrameUniforms packFrameUniforms(const scene::FrameState& frame) {
   u.cameraForward = vec4(basis.forward, basis.tanHalfFov);
   u.cameraRight = vec4(basis.right, basis.aspect);
   u.cameraUp = vec4(basis.up, 0);
-  u.march = {scene::coneFactor(basis, frame.resolution.y, frame.march.detail), maxDistance, 0, 0};
+  const float focalPixels = 0.5f * static_cast<float>(frame.resolution.y) / basis.tanHalfFov;
+  u.march = {scene::coneFactor(basis, frame.resolution.y, frame.march.detail), maxDistance, focalPixels, 0};
   u.sizes = {frame.resolution.x, frame.resolution.y, frame.march.maxSteps, frame.fractal.iterations};
   u.fractal = vec4(frame.fractal.offset, frame.fractal.scale);
-  u.flags = {frame.fractal.offsetIsPosition ? 1 : 0, frame.coloring.mode == scene::ColoringMode::OrbitTrap ? 1 : 0, 0,
-             0};
+  u.flags = {frame.fractal.offsetIsPosition ? 1 : 0, coloringFlag(frame.coloring.mode), aoFlag(frame.ao),
+             frame.fog.enabled ? 1 : 0};
   u.lightDirection = vec4(frame.light.direction, frame.light.intensity);
   u.lightColor = vec4(frame.light.color, 0);
   u.shading = {frame.shading.ambient, frame.shading.diffuse, frame.shading.specular, frame.shading.shininess};
   u.albedo = vec4(frame.coloring.solid, 0);
   for (size_t i = 0; i < 3; ++i) u.trapColors[i] = vec4(frame.coloring.colors[i], 0);
+  const scene::ColoringState& coloring = frame.coloring;
+  u.trapPoint = vec4(coloring.traps.point, 0);
+  u.trapPlane = vec4(coloring.traps.planeNormal, coloring.traps.planeDistance);
+  u.paletteA = vec4(coloring.palette.a, coloring.paletteFrequency);
+  u.paletteB = vec4(coloring.palette.b, coloring.paletteOffset);
+  u.paletteC = vec4(coloring.palette.c, 0);
+  u.paletteD = vec4(coloring.palette.d, 0);
+  const scene::AoState& ao = frame.ao;
+  u.ao = {ao.radius, ao.strength, std::sin(glm::radians(ao.angleBiasDegrees)), ao.blurSharpness};
+  u.aoCounts = {ao.directions, ao.steps, ao.blurRadius, 0};
+  u.fog = {frame.fog.density, 0, 0, 0};
   for (size_t k = 0; k < operators.size(); ++k) {
     const fractal::PackedOperator packed = fractal::pack(operators[k]);
     for (size_t s = 0; s < packed.size(); ++s) u.operatorData[k * FRAC_OPERATOR_SLOTS + s] = packed[s];

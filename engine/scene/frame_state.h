@@ -1,11 +1,16 @@
 #pragma once
 // FrameState: the plain numbers one frame needs. It is the only thing that crosses from
 // animation (engine/timeline) into rendering (engine/render): no YAML, no tracks, no locations.
-// Colours here are scene-linear (decoded from the timeline's sRGB on load).
+// Colours here are scene-linear (decoded from the timeline's sRGB on load); angles in degrees.
+// What each field does to the picture: docs/shading.md.
+#include <optional>
+
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "fractal/distance_estimator.h"
+#include "fractal/orbit_traps.h"
+#include "fractal/palette.h"
 
 namespace fracaleido::scene {
 
@@ -21,7 +26,7 @@ struct MarchState {
   int maxSteps = 200;
   float maxDistance = 0;  // resolved: `auto` is |camera position| + 25
   float detail = 1.0f;    // higher = finer
-  int samples = 1;
+  int samples = 1;        // anti-aliasing: 1..64 stratified sub-pixel samples per pixel
 };
 
 struct LightState {
@@ -37,20 +42,44 @@ struct ShadingState {
   float shininess = 4.0f;
 };
 
-enum class ColoringMode { Solid, OrbitTrap };
+// Solid and OrbitTrap are the seed's; the three classic traps take the minimum over the
+// distance estimator's orbit of a distance (fractal/orbit_traps.h) and colour it through the
+// palette.
+enum class ColoringMode { Solid, OrbitTrap, OriginTrap, PlaneTrap, PointTrap };
 
 struct ColoringState {
   ColoringMode mode = ColoringMode::OrbitTrap;
   glm::vec3 colors[3] = {{1, 0.3f, 0.1f}, {0.2f, 0.8f, 0.3f}, {0.1f, 0.3f, 1}};  // linear
   glm::vec3 solid{0.8f, 0.8f, 0.8f};                                             // linear
+  fractal::TrapShapes traps;       // the point and the plane of PointTrap and PlaneTrap
+  fractal::CosinePalette palette;  // trap distance -> colour; its coefficients are sRGB-encoded
+  float paletteFrequency = 1.0f;   // palette cycles per unit of trap distance
+  float paletteOffset = 0.0f;      // shifts the palette along the trap distance (animatable cycling)
 };
 
+// Horizon-based AO over the G-buffer (Bavoil, Sainz & Dimitrov 2008) or the distance
+// estimator sampled along the normal (view-independent; the reference HBAO is tuned against).
+enum class AoMode { Hbao, De };
+
+// Defaults tuned against AoMode::De on the shipped presets (docs/shading.md, "How close HBAO gets").
 struct AoState {
   bool enabled = true;
-  float radius = 0.1f;
-  int directions = 8;
-  int steps = 6;
-  float strength = 1;
+  float radius = 0.1f;      // world units, >= 0 (0: no occlusion)
+  int directions = 8;       // HBAO: screen-space directions, 1..32
+  int steps = 6;            // HBAO: samples per direction, 1..32
+  float strength = 1;       // occlusion multiplier, >= 0: ao = clamp(1 - strength * occlusion, 0, 1)
+  AoMode mode = AoMode::Hbao;
+  float angleBiasDegrees = 10;  // HBAO: horizons below this elevation above the tangent plane do not occlude, 0..60
+  int blurRadius = 4;           // HBAO: pixels each side of the separable cross-bilateral blur, 0..16 (0: off)
+  float blurSharpness = 25;     // HBAO: how strongly depth and normal differences stop the blur, >= 0
+};
+
+// Optional distance fog: the fractal fades into the background with distance along the ray.
+// Transmittance exp(-(density * t)^2) multiplies RGB and A alike, so the EXR stays a
+// premultiplied image without background that fades into whatever it is composited over.
+struct FogState {
+  bool enabled = false;
+  float density = 0.1f;  // per world unit along the ray, >= 0
 };
 
 struct FrameState {
@@ -64,7 +93,11 @@ struct FrameState {
   ShadingState shading;
   ColoringState coloring;
   AoState ao;
-  glm::vec3 background{0, 0, 0};  // linear
+  glm::vec3 background{0, 0, 0};  // linear: behind the fractal (the top row's colour when there is a gradient)
+  // Linear: when set, the background is a vertical gradient from `background` at the top row
+  // to this colour at the bottom row (in screen space, so it does not move with the camera).
+  std::optional<glm::vec3> backgroundBottom;
+  FogState fog;
   float exposure = 0;             // stops
 };
 

@@ -13,6 +13,7 @@
 
 namespace fracaleido::timeline {
 
+using detail::formatNumber;
 using detail::formatVector;
 
 // `auto` max distance: the original program's rule.
@@ -47,9 +48,19 @@ static int frameAt(const Timeline& timeline, double t) {
 
 static glm::vec3 unit(glm::vec3 v) { return glm::vec3(glm::normalize(glm::dvec3(v))); }
 
-static fractal::Operator evaluateOperator(const OperatorItem& item, double t) {
+// With tracks the two radii can cross at some times only; the parser checks static ones.
+static void checkSphereFoldAt(const SphereFoldParams& p, float minRadius2, float fixedRadius2, size_t index,
+                              double t) {
+  if (minRadius2 <= fixedRadius2) return;
+  const std::string path = "fractal.operators[" + std::to_string(index) + "].sphere_fold.min_radius2";
+  throw InputError(p.minRadius2.loc, path,
+                   "must be at most fixed_radius2 (" + formatNumber(fixedRadius2) + "), got " + formatNumber(minRadius2) +
+                       " at " + formatNumber(t) + " s");
+}
+
+static fractal::Operator evaluateOperator(const OperatorItem& item, size_t index, double t) {
   return std::visit(
-      [t](const auto& p) -> fractal::Operator {
+      [t, index](const auto& p) -> fractal::Operator {
         using P = std::decay_t<decltype(p)>;
         if constexpr (std::is_same_v<P, PlaneFoldParams>) {
           return fractal::PlaneFold{unit(p.normal.at(t))};
@@ -58,7 +69,9 @@ static fractal::Operator evaluateOperator(const OperatorItem& item, double t) {
         } else if constexpr (std::is_same_v<P, BoxFoldParams>) {
           return fractal::BoxFold{p.limit.at(t)};
         } else {
-          return fractal::SphereFold{p.minRadius2.at(t), p.fixedRadius2.at(t)};
+          const float minRadius2 = p.minRadius2.at(t), fixedRadius2 = p.fixedRadius2.at(t);
+          checkSphereFoldAt(p, minRadius2, fixedRadius2, index, t);
+          return fractal::SphereFold{minRadius2, fixedRadius2};
         }
       },
       item.params);
@@ -70,7 +83,7 @@ static fractal::FractalParams evaluateFractal(const FractalSettings& f, double t
   params.scale = f.scale.at(t);
   params.offsetIsPosition = f.offsetIsPosition;
   params.offset = f.offset.at(t);
-  for (const OperatorItem& item : f.operators) params.operators.push_back(evaluateOperator(item, t));
+  for (size_t i = 0; i < f.operators.size(); ++i) params.operators.push_back(evaluateOperator(f.operators[i], i, t));
   return params;
 }
 
@@ -80,17 +93,19 @@ static scene::CameraState evaluateCamera(const CameraSettings& c, double t) {
   scene::CameraState camera;
   camera.position = c.position.at(t);
   camera.lookAt = c.lookAt.at(t);
+  const bool moving = c.position.animated() || c.lookAt.animated() || c.up.animated();
+  const std::string when = moving ? " at " + formatNumber(t) + " s" : "";
   const glm::dvec3 view = glm::dvec3(camera.lookAt) - glm::dvec3(camera.position);
   if (glm::length(view) < kDegenerateLength)
     throw InputError(c.position.loc, "camera.position",
-                     "must differ from camera.look_at, both are " + formatVector(camera.position));
+                     "must differ from camera.look_at, both are " + formatVector(camera.position) + when);
   const glm::dvec3 up = glm::dvec3(c.up.at(t));
   const glm::dvec3 forward = glm::normalize(view), upUnit = glm::normalize(up);
   if (glm::length(glm::cross(forward, upUnit)) < kDegenerateLength)
     throw InputError(c.up.loc, "camera.up",
                      "must not be parallel to the view direction " + formatVector(glm::vec3(forward)) +
                          " (from position to look_at), got " + formatVector(c.up.at(t)) +
-                         (c.up.defaulted ? " (the default)" : ""));
+                         (c.up.defaulted ? " (the default)" : "") + when);
   camera.up = glm::vec3(upUnit);
   camera.fovDegrees = c.fovDegrees.at(t);
   camera.rollDegrees = c.rollDegrees.at(t);

@@ -14,8 +14,10 @@
 #include "core/hash.h"
 #include "core/suggest.h"
 #include "shaders/shared/frame_abi.h"
+#include "timeline/enum_names.h"
 #include "timeline/text.h"
 #include "timeline/timeline.h"
+#include "timeline/track_reader.h"
 #include "timeline/yaml_reader.h"
 
 namespace fracaleido::timeline {
@@ -33,12 +35,12 @@ constexpr std::string_view kTopKeys[] = {"version", "output",   "render", "fract
 constexpr std::string_view kOutputKeys[] = {"resolution", "fps", "duration", "frames"};
 constexpr std::string_view kRenderKeys[] = {"max_steps", "max_distance", "detail", "samples"};
 constexpr std::string_view kFractalKeys[] = {"iterations", "scale", "offset", "operators"};
-constexpr std::string_view kCameraKeys[] = {"position", "look_at", "up", "fov", "roll"};
+constexpr std::string_view kCameraKeys[] = {"position", "look_at", "up", "fov", "roll", "path"};
 constexpr std::string_view kLightKeys[] = {"direction", "color", "intensity"};
 constexpr std::string_view kShadingKeys[] = {"ambient", "diffuse", "specular", "shininess"};
 constexpr std::string_view kColoringKeys[] = {"mode", "colors", "color"};
 constexpr std::string_view kAoKeys[] = {"enabled", "mode", "radius", "directions", "steps", "strength"};
-constexpr std::string_view kColorManagementKeys[] = {"config", "display", "view", "exposure"};
+constexpr std::string_view kColorManagementKeys[] = {"config", "display", "view", "look", "exposure"};
 
 constexpr std::string_view kPlaneFoldKeys[] = {"normal"};
 constexpr std::string_view kRotationKeys[] = {"axis", "angle"};
@@ -55,6 +57,18 @@ constexpr std::string_view kAoModes[] = {"hbao", "de"};
 constexpr AoMode kAoModeValues[] = {AoMode::Hbao, AoMode::De};
 
 }  // namespace
+
+std::string_view detail::coloringModeName(scene::ColoringMode mode) {
+  for (size_t i = 0; i < std::size(kColoringModeValues); ++i)
+    if (kColoringModeValues[i] == mode) return kColoringModes[i];
+  return "unknown";
+}
+
+std::string_view detail::aoModeName(AoMode mode) {
+  for (size_t i = 0; i < std::size(kAoModeValues); ++i)
+    if (kAoModeValues[i] == mode) return kAoModes[i];
+  return "unknown";
+}
 
 // A value written in the file.
 template <class T>
@@ -74,14 +88,6 @@ static bool contains(std::span<const std::string_view> names, std::string_view n
     if (n == name) return true;
   return false;
 }
-
-// Normalised in double, so tiny but non-zero vectors (1e-30) do not underflow to NaN.
-static glm::vec3 normalized(glm::vec3 v) {
-  const glm::dvec3 d(v);
-  return glm::vec3(d / glm::length(d));
-}
-
-static glm::vec3 readDirection(const Field& field) { return normalized(readNonZeroVec3(field)); }
 
 // ---------------------------------------------------------------------------------------------
 // YAML document
@@ -203,23 +209,19 @@ static RenderSettings readRender(const Field& map) {
   locateDefaults(map.loc, render.maxSteps, render.detail, render.samples);
   forEachEntry(map, kRenderKeys, [&](std::string_view key, const Field& value) {
     if (key == "max_steps") {
-      render.maxSteps = given(readInteger(value, 1, 100000), value);
+      render.maxSteps = readIntegerParam(value, 1, 100000);
     } else if (key == "max_distance") {
       if (isWord(value, "auto")) {
         render.maxDistance.reset();
         return;
       }
-      if (!isNumberScalar(value))
+      if (!isNumberScalar(value) && !value.node.IsMap())
         fail(value, "expected a number or 'auto', got " + describe(value.node) + suggestWord(value, "auto"));
-      const double distance = readNumber(value);
-      checkGreater(value, distance, 0);
-      render.maxDistance = given(static_cast<float>(distance), value);
+      render.maxDistance = readNumberParam(value, ValueRule::greater(0));
     } else if (key == "detail") {
-      const double detail = readNumber(value);
-      checkGreater(value, detail, 0);
-      render.detail = given(static_cast<float>(detail), value);
+      render.detail = readNumberParam(value, ValueRule::greater(0));
     } else if (key == "samples") {
-      render.samples = given(readInteger(value, 1, 64), value);
+      render.samples = readIntegerParam(value, 1, 64);
     }
   });
   return render;
@@ -229,7 +231,7 @@ static PlaneFoldParams readPlaneFold(const Field& map) {
   PlaneFoldParams fold;
   bool hasNormal = false;
   forEachEntry(map, kPlaneFoldKeys, [&](std::string_view, const Field& value) {
-    fold.normal = given(readDirection(value), value);
+    fold.normal = readDirectionParam(value);
     hasNormal = true;
   });
   if (!hasNormal) failMissingKey(map, "normal");
@@ -241,10 +243,10 @@ static RotationParams readRotation(const Field& map) {
   bool hasAxis = false, hasAngle = false;
   forEachEntry(map, kRotationKeys, [&](std::string_view key, const Field& value) {
     if (key == "axis") {
-      rotation.axis = given(readDirection(value), value);
+      rotation.axis = readDirectionParam(value);
       hasAxis = true;
     } else {
-      rotation.angleDegrees = given(static_cast<float>(readNumber(value)), value);
+      rotation.angleDegrees = readNumberParam(value, ValueRule::any());
       hasAngle = true;
     }
   });
@@ -257,9 +259,7 @@ static BoxFoldParams readBoxFold(const Field& map) {
   BoxFoldParams fold;
   locateDefaults(map.loc, fold.limit);
   forEachEntry(map, kBoxFoldKeys, [&](std::string_view, const Field& value) {
-    const double limit = readNumber(value);
-    checkGreater(value, limit, 0);
-    fold.limit = given(static_cast<float>(limit), value);
+    fold.limit = readNumberParam(value, ValueRule::greater(0));
   });
   return fold;
 }
@@ -267,6 +267,8 @@ static BoxFoldParams readBoxFold(const Field& map) {
 // 0 < min_radius2 <= fixed_radius2, reported at whichever of the two is written later (so,
 // with both written, as soon as the second is read: still in document order).
 static void checkSphereFoldRadii(const SphereFoldParams& fold, const std::string& path, bool minIsLater) {
+  // With a track the two can cross at some times only: evaluate() checks every time.
+  if (fold.minRadius2.animated() || fold.fixedRadius2.animated()) return;
   if (fold.minRadius2.value <= fold.fixedRadius2.value) return;
   const auto described = [](const Param<float>& p) {
     return formatNumber(p.value) + (p.defaulted ? ", the default" : "");
@@ -284,10 +286,8 @@ static SphereFoldParams readSphereFold(const Field& map) {
   SphereFoldParams fold;
   locateDefaults(map.loc, fold.minRadius2, fold.fixedRadius2);
   forEachEntry(map, kSphereFoldKeys, [&](std::string_view key, const Field& value) {
-    const double radius2 = readNumber(value);
-    checkGreater(value, radius2, 0);
     const bool isMin = key == "min_radius2";
-    (isMin ? fold.minRadius2 : fold.fixedRadius2) = given(static_cast<float>(radius2), value);
+    (isMin ? fold.minRadius2 : fold.fixedRadius2) = readNumberParam(value, ValueRule::greater(0));
     if (!fold.minRadius2.defaulted && !fold.fixedRadius2.defaulted) checkSphereFoldRadii(fold, map.path, isMin);
   });
   // One of them written, the other a default: located at the written one.
@@ -319,7 +319,7 @@ static OperatorItem readOperator(const Field& item) {
     if (hint.empty()) hint = " (expected " + quotedAlternatives(fractal::kOperatorNames) + ")";
     fail(nameLoc, item.path, "unknown operator '" + name + "'" + hint);
   }
-  const Field body{entry->second, childPath(item.path, name), locate(entry->second, nameLoc)};
+  const Field body{entry->second, childPath(item.path, name), locate(entry->second, nameLoc), item.context};
 
   if (++entry != node.end()) {
     const FileLoc secondLoc = locate(entry->first, item.loc);
@@ -368,18 +368,16 @@ static FractalSettings readFractal(const Field& map) {
   bool hasOperators = false;
   forEachEntry(map, kFractalKeys, [&](std::string_view key, const Field& value) {
     if (key == "iterations") {
-      fractal.iterations = given(readInteger(value, 1, 1000), value);
+      fractal.iterations = readIntegerParam(value, 1, 1000);
     } else if (key == "scale") {
-      const double scale = readNumber(value);
-      checkNonZero(value, scale);
-      fractal.scale = given(static_cast<float>(scale), value);
+      fractal.scale = readNumberParam(value, ValueRule::nonZero());
     } else if (key == "offset") {
       fractal.offsetIsPosition = isWord(value, "position");
       if (fractal.offsetIsPosition) {
         fractal.offset.loc = value.loc;
         fractal.offset.defaulted = false;
-      } else if (value.node.IsSequence()) {
-        fractal.offset = given(readVec3(value), value);
+      } else if (value.node.IsSequence() || value.node.IsMap()) {
+        fractal.offset = readVectorParam(value);
       } else {
         fail(value, "expected 3 numbers [x, y, z] or 'position', got " + describe(value.node) +
                         suggestWord(value, "position"));
@@ -397,24 +395,26 @@ static CameraSettings readCamera(const Field& map) {
   CameraSettings camera;
   locateDefaults(map.loc, camera.lookAt, camera.up, camera.fovDegrees, camera.rollDegrees);
   bool hasPosition = false;
+  CameraPath path;
   forEachEntry(map, kCameraKeys, [&](std::string_view key, const Field& value) {
     if (key == "position") {
-      camera.position = given(readVec3(value), value);
+      camera.position = readVectorParam(value, /*point=*/true);
       hasPosition = true;
     } else if (key == "look_at") {
-      camera.lookAt = given(readVec3(value), value);
+      camera.lookAt = readVectorParam(value, /*point=*/true);
     } else if (key == "up") {
       // Kept as written; evaluate() normalises it once the view direction is known.
-      camera.up = given(readNonZeroVec3(value), value);
+      camera.up = readNonZeroVectorParam(value);
     } else if (key == "fov") {
-      const double fov = readNumber(value);
-      checkBetweenExclusive(value, fov, 0, 180);
-      camera.fovDegrees = given(static_cast<float>(fov), value);
+      camera.fovDegrees = readFovParam(value);
     } else if (key == "roll") {
-      camera.rollDegrees = given(static_cast<float>(readNumber(value)), value);
+      camera.rollDegrees = readNumberParam(value, ValueRule::any());
+    } else if (key == "path") {
+      path = readCameraPath(value);
     }
   });
   if (!hasPosition) failMissingKey(map, "position");
+  applyCameraPath(camera.position, path);
   return camera;
 }
 
@@ -423,13 +423,11 @@ static LightSettings readLight(const Field& map) {
   locateDefaults(map.loc, light.direction, light.color, light.intensity);
   forEachEntry(map, kLightKeys, [&](std::string_view key, const Field& value) {
     if (key == "direction") {
-      light.direction = given(readDirection(value), value);
+      light.direction = readDirectionParam(value);
     } else if (key == "color") {
-      light.color = given(readColor(value), value);
+      light.color = readColorParam(value);
     } else if (key == "intensity") {
-      const double intensity = readNumber(value);
-      checkAtLeast(value, intensity, 0);
-      light.intensity = given(static_cast<float>(intensity), value);
+      light.intensity = readNumberParam(value, ValueRule::atLeast(0));
     }
   });
   return light;
@@ -439,15 +437,12 @@ static ShadingSettings readShading(const Field& map) {
   ShadingSettings shading;
   locateDefaults(map.loc, shading.ambient, shading.diffuse, shading.specular, shading.shininess);
   forEachEntry(map, kShadingKeys, [&](std::string_view key, const Field& value) {
-    const double number = readNumber(value);
     if (key == "shininess") {
-      checkGreater(value, number, 0);
-      shading.shininess = given(static_cast<float>(number), value);
+      shading.shininess = readNumberParam(value, ValueRule::greater(0));
       return;
     }
-    checkAtLeast(value, number, 0);
     Param<float>& target = key == "ambient" ? shading.ambient : key == "diffuse" ? shading.diffuse : shading.specular;
-    target = given(static_cast<float>(number), value);
+    target = readNumberParam(value, ValueRule::atLeast(0));
   });
   return shading;
 }
@@ -461,11 +456,10 @@ static ColoringSettings readColoring(const Field& map) {
     } else if (key == "colors") {
       requireSequence(value, 3, "3 colours [[r, g, b], [r, g, b], [r, g, b]]");
       for (size_t i = 0; i < 3; ++i) {
-        const Field colour = element(value, i);
-        coloring.colors[i] = given(readColor(colour), colour);
+        coloring.colors[i] = readColorParam(element(value, i));
       }
     } else if (key == "color") {
-      coloring.color = given(readColor(value), value);
+      coloring.color = readColorParam(value);
     }
   });
   return coloring;
@@ -480,17 +474,13 @@ static AoSettings readAo(const Field& map) {
     } else if (key == "mode") {
       ao.mode = given(kAoModeValues[readChoice(value, kAoModes)], value);
     } else if (key == "radius") {
-      const double radius = readNumber(value);
-      checkGreater(value, radius, 0);
-      ao.radius = given(static_cast<float>(radius), value);
+      ao.radius = readNumberParam(value, ValueRule::greater(0));
     } else if (key == "directions") {
-      ao.directions = given(readInteger(value, 1, 32), value);
+      ao.directions = readIntegerParam(value, 1, 32);
     } else if (key == "steps") {
-      ao.steps = given(readInteger(value, 1, 32), value);
+      ao.steps = readIntegerParam(value, 1, 32);
     } else if (key == "strength") {
-      const double strength = readNumber(value);
-      checkAtLeast(value, strength, 0);
-      ao.strength = given(static_cast<float>(strength), value);
+      ao.strength = readNumberParam(value, ValueRule::atLeast(0));
     }
   });
   return ao;
@@ -498,13 +488,16 @@ static AoSettings readAo(const Field& map) {
 
 static ColorManagementSettings readColorManagement(const Field& map) {
   ColorManagementSettings cm;
-  locateDefaults(map.loc, cm.config, cm.display, cm.view, cm.exposure);
+  locateDefaults(map.loc, cm.config, cm.display, cm.view, cm.look, cm.exposure);
   forEachEntry(map, kColorManagementKeys, [&](std::string_view key, const Field& value) {
     if (key == "exposure") {
-      cm.exposure = given(static_cast<float>(readNumber(value)), value);
+      cm.exposure = readNumberParam(value, ValueRule::any());
       return;
     }
-    Param<std::string>& target = key == "config" ? cm.config : key == "display" ? cm.display : cm.view;
+    Param<std::string>& target = key == "config"    ? cm.config
+                                 : key == "display" ? cm.display
+                                 : key == "look"    ? cm.look
+                                                    : cm.view;
     target = given(readString(value), value);
   });
   return cm;
@@ -546,7 +539,7 @@ static void readTimeline(const Field& top, Timeline& timeline) {
     else if (key == "coloring") timeline.coloring = readColoring(value);
     else if (key == "ao") timeline.ao = readAo(value);
     else if (key == "color_management") timeline.colorManagement = readColorManagement(value);
-    else if (key == "background") timeline.background = given(readColor(value), value);
+    else if (key == "background") timeline.background = readColorParam(value);
   };
   forEachEntry(top, kTopKeys, [&](std::string_view key, const Field& value) {
     for (size_t i = 0; i < std::size(kTopKeys); ++i)
@@ -562,7 +555,7 @@ static void readTimeline(const Field& top, Timeline& timeline) {
   for (size_t i = 0; i < std::size(kTopKeys); ++i) {
     if (seen[i]) continue;
     if (kTopKeys[i] == "background") locateDefaults(top.loc, timeline.background);
-    else section(kTopKeys[i], Field{YAML::Node(), std::string(kTopKeys[i]), top.loc});
+    else section(kTopKeys[i], Field{YAML::Node(), std::string(kTopKeys[i]), top.loc, top.context});
   }
 }
 
@@ -572,7 +565,8 @@ Timeline parseTimeline(std::string_view yamlText, const std::string& displayPath
   timeline.contentHash = toHex(fnv1a64(yamlText));
   const YAML::Node root = loadDocument(yamlText, displayPath);
   const FileLoc start{displayPath, 1, 1};
-  readTimeline(Field{root, "", locate(root, start)}, timeline);
+  const ReadContext context = peekReadContext(root);
+  readTimeline(Field{root, "", locate(root, start), &context}, timeline);
   return timeline;
 }
 

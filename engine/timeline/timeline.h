@@ -7,9 +7,11 @@
 // (1-based; KEY is the dotted path such as "fractal.operators[2].plane_fold.normal").
 #include <array>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -20,14 +22,15 @@
 #include "core/errors.h"
 #include "fractal/operators.h"
 #include "scene/frame_state.h"
+#include "timeline/track.h"
 
 namespace fracaleido::timeline {
 
 // One value of the timeline and where it came from.
 //
-// Today a value is static. Keyframe tracks (the timeline-engine issue) will add an optional
-// track here, and at() will evaluate it; every consumer already asks for the value by time,
-// so adding tracks changes this struct and its reader, not the callers.
+// A number or vector may instead be a keyframe track (track.h); at() evaluates it. `value`
+// then holds the value at the first key, which is what checks that look at the file rather
+// than at a time see.
 template <class T>
 struct Param {
   Param() = default;
@@ -39,9 +42,23 @@ struct Param {
   // root map when the whole section is absent), so a message about it still points somewhere.
   FileLoc loc;
   bool defaulted = true;  // not written in the file: `value` is the documented default
+  // The keyframes when the value is animated; nullptr: `value` at every time. Shared, so a
+  // Timeline copies cheaply; a track never changes once read.
+  std::shared_ptr<const Track> track;
 
-  // The value at timeSeconds. (Track evaluation goes here.)
-  T at(double /*timeSeconds*/) const { return value; }
+  bool animated() const { return track != nullptr; }
+
+  // The value at timeSeconds. Throws InputError when a track's value breaks its rule there.
+  T at(double timeSeconds) const {
+    if constexpr (std::is_same_v<T, float>) {
+      if (track) return static_cast<float>(track->at(timeSeconds).x);
+    } else if constexpr (std::is_same_v<T, int>) {
+      if (track) return static_cast<int>(track->at(timeSeconds).x);  // rounded by the track
+    } else if constexpr (std::is_same_v<T, glm::vec3>) {
+      if (track) return glm::vec3(track->at(timeSeconds));
+    }
+    return value;
+  }
 };
 
 // The most frames one timeline may have (about 9 hours at 30 fps): keeps frame numbers in an
@@ -142,6 +159,7 @@ struct ColorManagementSettings {
   Param<std::string> config{"builtin"};
   Param<std::string> display{"sRGB"};
   Param<std::string> view{"Standard"};
+  Param<std::string> look{""};  // an OCIO look applied before the view; "" = none
   Param<float> exposure{0.0f};  // stops
 };
 
@@ -192,5 +210,27 @@ void validateTimeline(const Timeline& timeline);
 // "2.5s" or "2.5" -> 2.5 seconds. nullopt for anything else: negative, not finite, a space
 // before the unit ("1.5 s"), another unit, garbage. Used by --time and by YAML time values.
 std::optional<double> parseTimeSeconds(std::string_view text);
+
+// `fracaleido eval`: the values at timeSeconds as JSON that mirrors the timeline (the same
+// section and key names, every default resolved: max_distance as a number, the frame count),
+// plain numbers in the units a timeline is written in (degrees, sRGB-encoded colours, unit
+// directions, seconds), with "time" and "frame" first. Throws what evaluate() throws.
+std::string evaluatedJson(const Timeline& timeline, double timeSeconds);
+
+// A problem worth knowing that stops nothing: "PATH:LINE:COL: warning: KEY: message".
+struct Warning {
+  FileLoc loc;
+  std::string key;
+  std::string message;
+  std::string text() const;
+};
+
+// Path safety: the CPU distance estimator at the camera, at every frame and between frames
+// where the camera could have crossed a wall, against the width of a pixel's cone at the
+// look_at distance. One warning per stretch of frames where the camera
+// comes closer to the fractal than 4 pixels' cone width ("enters the fractal" below one),
+// naming the closest time and the camera.position key nearest to it. Throws what evaluate()
+// throws (validate the timeline first).
+std::vector<Warning> cameraPathWarnings(const Timeline& timeline);
 
 }  // namespace fracaleido::timeline

@@ -26,12 +26,6 @@ void fail(const Field& field, const std::string& message) { fail(field.loc, fiel
 // be numbers or booleans, as in YAML's core schema.
 static bool isQuoted(const YAML::Node& node) { return node.IsScalar() && node.Tag() == "!"; }
 
-static bool hasKey(const YAML::Node& map, std::string_view key) {
-  for (const auto& entry : map)
-    if (entry.first.IsScalar() && entry.first.Scalar() == key) return true;
-  return false;
-}
-
 // The first line of a string, cut to a length that fits in a message.
 static std::string excerpt(const std::string& text) {
   constexpr size_t kMax = 40;
@@ -47,8 +41,7 @@ std::string describe(const YAML::Node& node) {
     case YAML::NodeType::Sequence:
       return "a sequence";
     case YAML::NodeType::Map:
-      // A track where only static values are read yet: say so rather than just "a map".
-      return hasKey(node, "keys") ? "a map (keyframe tracks are not supported yet)" : "a map";
+      return "a map";
     case YAML::NodeType::Scalar:
       if (isQuoted(node)) return "the string \"" + excerpt(node.Scalar()) + "\"";
       if (classifyNumber(node.Scalar()) != NumberText::NotANumber) return node.Scalar();
@@ -87,7 +80,7 @@ void forEachEntry(const Field& map, std::span<const std::string_view> validKeys,
       fail(keyLoc, path, "unknown key" + hint);
     }
     seen.emplace_back(key, keyLoc);
-    visit(key, Field{entry.second, path, locate(entry.second, keyLoc)});
+    visit(key, Field{entry.second, path, locate(entry.second, keyLoc), map.context});
   }
 }
 
@@ -198,7 +191,7 @@ void checkNonZero(const Field& field, double value) {
 Field element(const Field& sequence, size_t index) {
   const YAML::Node& items = sequence.node;  // const: a non-const operator[] may insert
   const YAML::Node node = items[index];
-  return Field{node, indexPath(sequence.path, index), locate(node, sequence.loc)};
+  return Field{node, indexPath(sequence.path, index), locate(node, sequence.loc), sequence.context};
 }
 
 void requireSequence(const Field& field, size_t count, const std::string& form) {

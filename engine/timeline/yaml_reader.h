@@ -15,13 +15,21 @@
 
 namespace fracaleido::timeline::detail {
 
+// What reading a value needs beyond its node: the frame rate that turns a key's `frame:` into
+// seconds (read ahead of the rest of the file, since `output` may come after the tracks).
+struct ReadContext {
+  double fps = 30;
+};
+
 // One value being read: its node, its dotted path for messages ("camera.fov"), and where it
 // is. An empty value (`fov:` with nothing after it) has no useful mark of its own in
-// yaml-cpp 0.7 (it points at the next line), so it is located at its key.
+// yaml-cpp 0.7 (it points at the next line), so it is located at its key. The fields of a
+// map or sequence (forEachEntry, element) inherit its context.
 struct Field {
   YAML::Node node;
   std::string path;
   FileLoc loc;
+  const ReadContext* context = nullptr;  // nullptr: the defaults of ReadContext
 };
 
 // The 1-based location of node, or fallback (same file) where yaml-cpp has no mark for it.

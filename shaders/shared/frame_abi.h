@@ -7,6 +7,19 @@
 #define FRAC_MAX_OPERATORS 32
 #define FRAC_OPERATOR_SLOTS 3  // vec4s per operator; must equal fractal::kOperatorSlots
 #define FRAC_WORKGROUP_SIZE 8  // 8x8 workgroups measured best on lavapipe (stack.md section 3)
+#define FRAC_MAX_SAMPLES 64    // anti-aliasing samples per pixel
+#define FRAC_MAX_BLUR_RADIUS 16
+
+// flags.y: how the march colours a hit (scene::ColoringMode).
+#define FRAC_COLORING_SOLID 0
+#define FRAC_COLORING_ORBIT_TRAP 1
+#define FRAC_COLORING_ORIGIN_TRAP 2
+#define FRAC_COLORING_PLANE_TRAP 3
+#define FRAC_COLORING_POINT_TRAP 4
+// flags.z: which ambient occlusion the frame gets.
+#define FRAC_AO_OFF 0
+#define FRAC_AO_HBAO 1
+#define FRAC_AO_DE 2
 
 #ifdef __cplusplus
 #include <cstdint>
@@ -21,26 +34,49 @@ struct FrameUniforms {
   vec4 cameraForward;   // xyz: unit view axis; w: tan(fov/2)
   vec4 cameraRight;     // xyz: unit right; w: aspect (width / height)
   vec4 cameraUp;        // xyz: unit up (orthogonal); w: unused
-  vec4 march;           // x: cone factor (pixel_angle / detail); y: max distance; zw: unused
+  vec4 march;           // x: cone factor (pixel_angle / detail); y: max distance; z: focal length in pixels; w: unused
   ivec4 sizes;          // x: width; y: height; z: max steps; w: iterations
   vec4 fractal;         // xyz: offset; w: scale
-  ivec4 flags;          // x: 1 if offset is the position; y: coloring mode (0 solid, 1 orbit trap); zw: unused
+  ivec4 flags;          // x: 1 if offset is the position; y: FRAC_COLORING_*; z: FRAC_AO_*; w: 1 with fog
   vec4 lightDirection;  // xyz: unit direction the light travels; w: intensity
   vec4 lightColor;      // rgb: linear colour; w: unused
   vec4 shading;         // x: ambient; y: diffuse; z: specular; w: shininess
   vec4 albedo;          // rgb: linear solid colour; w: unused
   vec4 trapColors[3];   // rgb: linear orbit-trap colours c1, c2, c3
+  vec4 trapPoint;       // xyz: the point trap's point; w: unused
+  vec4 trapPlane;       // xyz: the plane trap's unit normal; w: its distance from the origin
+  vec4 paletteA;        // xyz: cosine palette a (sRGB-encoded); w: trap distance -> palette t: frequency
+  vec4 paletteB;        // xyz: cosine palette b; w: palette t offset
+  vec4 paletteC;        // xyz: cosine palette c; w: unused
+  vec4 paletteD;        // xyz: cosine palette d; w: unused
+  vec4 ao;              // x: radius (world); y: strength; z: sin(angle bias); w: blur sharpness
+  ivec4 aoCounts;       // x: HBAO directions; y: steps (HBAO: per direction; DE: along the normal);
+                        // z: blur radius; w: unused
+  vec4 fog;             // x: density per world unit; yzw: unused
   vec4 operatorData[FRAC_MAX_OPERATORS * FRAC_OPERATOR_SLOTS];
 };
 
-// Push constants of the tiled passes: which part of the image this dispatch covers.
+// Push constants of the distance probe: tile.x is the number of points.
 struct TilePush {
-  ivec4 tile;  // xy: first pixel of the tile; zw: tile size in pixels
+  ivec4 tile;
+};
+
+// Push constants of the frame's passes (march, HBAO, shade): which pixels this dispatch
+// covers and which anti-aliasing sample it renders.
+struct PassPush {
+  ivec4 tile;   // xy: first pixel of the tile; zw: tile size in pixels
+  vec4 jitter;  // xy: the sample's position inside its pixel, in [0, 1)^2; z: sample index; w: sample count
+};
+
+// Push constants of the AO blur: one axis of the separable filter per dispatch.
+struct BlurPush {
+  ivec4 tile;  // as PassPush
+  ivec4 axis;  // xy: (1, 0) for the horizontal pass, (0, 1) for the vertical one; zw: unused
 };
 
 #ifdef __cplusplus
-static_assert(sizeof(FrameUniforms) == 16 * (15 + FRAC_MAX_OPERATORS * FRAC_OPERATOR_SLOTS));
-static_assert(sizeof(TilePush) == 16);
+static_assert(sizeof(FrameUniforms) == 16 * (24 + FRAC_MAX_OPERATORS * FRAC_OPERATOR_SLOTS));
+static_assert(sizeof(TilePush) == 16 && sizeof(PassPush) == 32 && sizeof(BlurPush) == 32);
 }  // namespace fracaleido::abi
 #endif
 

@@ -120,7 +120,7 @@ TEST(Cli, SecondRunTakesShadersFromTheSpirvCache) {
   const std::string arguments = "still " + kTiny + " --time 0 -o " + (dir / "a.png").string();
   ASSERT_EQ(runFracaleido(arguments, environment).exitCode, 0);
   const size_t cached = fileCount(cache.path());
-  EXPECT_EQ(cached, 2u);  // the march and shade shaders
+  EXPECT_GE(cached, 2u);  // at least the march and shade shaders; the AO passes add theirs
   std::map<std::string, std::filesystem::file_time_type> times;
   for (const auto& entry : std::filesystem::directory_iterator(cache.path()))
     times[entry.path().string()] = entry.last_write_time();

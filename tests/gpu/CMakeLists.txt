@@ -2,5 +2,12 @@
 # validation error. Keep images small: lavapipe does ~40M DE evaluations per second.
 fracaleido_test(gpu_tests
   SOURCES context_test.cpp device_selection_test.cpp tiles_test.cpp distance_probe_test.cpp frame_renderer_test.cpp
+    ao_pass_test.cpp shading_test.cpp sample_pattern_test.cpp
   LIBS fracaleido_render
   LABEL gpu)
+
+# Not a test: the developer's tool behind tools/docs-images (shading gallery) and
+# tools/bench-passes (GPU time per pass). See the comment at the top of shading_lab.cpp.
+add_executable(shading_lab shading_lab.cpp)
+target_link_libraries(shading_lab PRIVATE fracaleido_job fracaleido_warnings)
+target_compile_definitions(shading_lab PRIVATE FRACALEIDO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

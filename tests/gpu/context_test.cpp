@@ -3,6 +3,7 @@
 #include "gpu/context.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
@@ -168,6 +169,53 @@ TEST_F(GpuTest, DispatchWritesImageAndBufferAndCopiesBack) {
       ASSERT_EQ(texels[i], glm::vec4(2.0f * float(x), 3.0f * float(y), 0, 1)) << x << "," << y;
       ASSERT_EQ(sums[i].x, float(x + y));
     }
+}
+
+TEST_F(GpuTest, UploadedTexelsReadBackExactly) {
+  std::vector<glm::vec4> texels;
+  for (int i = 0; i < 5 * 3; ++i) texels.emplace_back(float(i), -0.5f * float(i), 1e-30f, std::ldexp(1.0f, i));
+  Buffer upload = context().createBuffer(texels.size() * sizeof(glm::vec4), BufferUsage::Upload);
+  std::memcpy(upload.bytes().data(), texels.data(), upload.size());
+  const Image image = context().createImage(5, 3);
+  const Buffer readback = context().createBuffer(image.byteSize(), BufferUsage::Readback);
+  context().submit("round trip", [&](Commands& commands) {
+    commands.copyBufferToImage(upload, image);
+    commands.copyImageToBuffer(image, readback);
+  });
+  EXPECT_EQ(std::memcmp(readback.bytes().data(), texels.data(), image.byteSize()), 0);
+  // Only an Upload buffer of the image's size is a source.
+  EXPECT_THROW(context().submit("bad upload", [&](Commands& c) { c.copyBufferToImage(readback, image); }),
+               InternalError);
+}
+
+TEST_F(GpuTest, TimestampsBracketADispatch) {
+  ASSERT_TRUE(context().supportsTimestamps());
+  const std::vector<uint32_t> spirv = compileGlsl("fill.comp", kFillShader);
+  const Pipeline pipeline = context().createPipeline({"fill.comp", spirv, kFillBindings, sizeof(glm::ivec4)});
+  const Buffer params = context().createBuffer(sizeof(glm::vec4), BufferUsage::Uniform);
+  const Image image = context().createImage(64, 64);
+  const Buffer values = context().createBuffer(64 * 64 * sizeof(glm::vec4), BufferUsage::Storage);
+  const Resource resources[] = {&params, &image, &values};
+  const BindGroup group = context().createBindGroup(pipeline, resources);
+  const TimestampPool pool = context().createTimestampPool(3);
+  EXPECT_EQ(pool.count(), 3u);
+  for (int run = 0; run < 2; ++run) {  // a pool is reused after a reset
+    context().submit("timed fill", [&](Commands& commands) {
+      commands.resetTimestamps(pool);
+      commands.writeTimestamp(pool, 0);
+      commands.dispatch(pipeline, group, {8, 8, 1}, glm::ivec4(64, 64, 0, 0));
+      commands.writeTimestamp(pool, 1);
+      commands.writeTimestamp(pool, 2);
+    });
+    const std::vector<double> ns = pool.readNanoseconds(0, 3);
+    ASSERT_EQ(ns.size(), 3u);
+    EXPECT_GT(ns[1], ns[0]) << "the dispatch takes time";
+    EXPECT_LT(ns[1] - ns[0], 5e9) << "a 64x64 fill is not seconds";
+    EXPECT_GE(ns[2], ns[1]);
+  }
+  EXPECT_THROW(pool.readNanoseconds(2, 2), InternalError);
+  EXPECT_THROW(context().createTimestampPool(0), InternalError);
+  EXPECT_THROW(context().submit("bad slot", [&](Commands& c) { c.writeTimestamp(pool, 3); }), InternalError);
 }
 
 TEST_F(GpuTest, MisuseIsAnInternalError) {

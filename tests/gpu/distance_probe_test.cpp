@@ -7,7 +7,10 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
 
+#include "fractal/ambient_occlusion.h"
+#include "fractal/palette.h"
 #include "gpu_test_support.h"
+#include "scene/camera.h"
 
 namespace fracaleido::render {
 namespace {
@@ -109,6 +112,32 @@ std::string at(glm::vec3 p) {
   return "(" + std::to_string(p.x) + ", " + std::to_string(p.y) + ", " + std::to_string(p.z) + ")";
 }
 
+fractal::TrapShapes randomTrapShapes(std::mt19937& rng) {
+  return {{uniform(rng, -2, 2), uniform(rng, -2, 2), uniform(rng, -2, 2)}, randomUnit(rng), uniform(rng, -1, 1)};
+}
+
+// |gpu - cpu| within relative `tolerance` (absolute below 1).
+bool close(float gpu, float cpu, float tolerance) { return std::abs(gpu - cpu) <= tolerance * std::max(1.0f, std::abs(cpu)); }
+
+// Hit points of a CPU march of the frame's rays, with the CPU normal and DE slope there: where
+// the renderer evaluates DE-based AO.
+std::vector<ProbeInput> surfacePoints(const scene::FrameState& frame) {
+  const fractal::DistanceEstimator de(frame.fractal);
+  const scene::CameraBasis basis = scene::cameraBasis(frame.camera, frame.resolution);
+  const float cone = scene::coneFactor(basis, frame.resolution.y, frame.march.detail);
+  std::vector<ProbeInput> inputs;
+  for (int y = 0; y < frame.resolution.y; ++y)
+    for (int x = 0; x < frame.resolution.x; ++x) {
+      const glm::vec3 dir = scene::primaryRay(basis, frame.resolution, float(x) + 0.5f, float(y) + 0.5f);
+      const fractal::MarchResult r = fractal::march(de, basis.position, dir, {200, frame.march.maxDistance, cone});
+      if (!r.hit) continue;
+      const glm::vec3 p = basis.position + r.t * dir;
+      const float h = fractal::normalStep(r.t, cone);
+      inputs.push_back({p, de.normal(p, h), fractal::gradientLength(de, p, h), 0});
+    }
+  return inputs;
+}
+
 }  // namespace
 
 class DistanceProbe : public GpuTest {
@@ -206,6 +235,87 @@ TEST_F(DistanceProbe, EmptyStackAndNoPoints) {
     EXPECT_LE(glm::length(glm::vec3(gpu[i].y, gpu[i].z, gpu[i].w) - w), kRelativeTolerance) << at(points[i]);
   }
   EXPECT_TRUE(probeDistance(context(), compiler(), params, {}).empty());
+}
+
+}  // namespace fracaleido::render
+
+namespace fracaleido::render {
+
+TEST_F(DistanceProbe, ClassicTrapsMatchTheCpuReference) {
+  // The traps ride on the DE's own loop, so they agree wherever the DE does.
+  std::mt19937 rng(11);
+  std::vector<FractalParams> cases = {testing::devilsHedronParams()};
+  for (int i = 0; i < 4; ++i)
+    cases.push_back(randomParams({OperatorKind::PlaneFold, OperatorKind::Rotation, OperatorKind::SphereFold}, rng));
+  for (const FractalParams& params : cases) {
+    scene::FrameState frame;
+    frame.fractal = params;
+    frame.coloring.traps = randomTrapShapes(rng);
+    frame.ao.radius = 0;
+    std::vector<ProbeInput> inputs;
+    for (const glm::vec3& p : randomPoints(rng, kPoints)) inputs.push_back({.point = p});
+    const std::vector<ProbeResult> gpu = probeShading(context(), compiler(), frame, inputs);
+    ASSERT_EQ(gpu.size(), inputs.size());
+    const fractal::DistanceEstimator de(params);
+    size_t agree = 0;
+    std::string example;
+    for (size_t i = 0; i < inputs.size(); ++i) {
+      const fractal::TrapDistances cpu = de.trapDistances(inputs[i].point, frame.coloring.traps);
+      const fractal::TrapDistances& g = gpu[i].traps;
+      if (close(g.origin, cpu.origin, kRelativeTolerance) && close(g.plane, cpu.plane, kRelativeTolerance) &&
+          close(g.point, cpu.point, kRelativeTolerance))
+        ++agree;
+      else if (example.empty())
+        example = "e.g. at " + at(inputs[i].point) + ": cpu " + at({cpu.origin, cpu.plane, cpu.point}) + ", gpu " +
+                  at({g.origin, g.plane, g.point});
+    }
+    EXPECT_GE(double(agree), kRequiredAgreement * double(inputs.size())) << describe(params) << "; " << example;
+  }
+}
+
+TEST_F(DistanceProbe, DeAmbientOcclusionMatchesTheCpuReference) {
+  scene::FrameState frame = testing::frameOf(testing::devilsHedronParams(), {48, 27});
+  frame.ao.radius = 0.4f;
+  frame.ao.steps = 8;
+  frame.ao.strength = 2.0f;
+  const std::vector<ProbeInput> inputs = surfacePoints(frame);
+  ASSERT_GT(inputs.size(), 100u);
+  const std::vector<ProbeResult> gpu = probeShading(context(), compiler(), frame, inputs);
+  const fractal::DistanceEstimator de(frame.fractal);
+  const fractal::DeAoSettings settings{frame.ao.radius, frame.ao.steps, frame.ao.strength};
+  size_t agree = 0, occluded = 0;
+  for (size_t i = 0; i < inputs.size(); ++i) {
+    const float cpu = fractal::deAmbientOcclusion(de, inputs[i].point, inputs[i].normal, inputs[i].slope, settings);
+    agree += std::abs(gpu[i].deAo - cpu) <= 1e-4f;
+    occluded += cpu < 0.9f;
+  }
+  EXPECT_GE(double(agree), kRequiredAgreement * double(inputs.size()));
+  EXPECT_GT(occluded, inputs.size() / 20) << "a test without occluded points would prove little";
+}
+
+TEST_F(DistanceProbe, PaletteMatchesTheCpuReference) {
+  // lavapipe's cos and pow are approximations (Vulkan allows ~1e-4 here): 3e-4 in linear light.
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 4; ++trial) {
+    scene::FrameState frame;
+    frame.fractal = testing::devilsHedronParams();
+    frame.ao.radius = 0;
+    fractal::CosinePalette& palette = frame.coloring.palette;
+    for (int c = 0; c < 3; ++c) {
+      palette.a[c] = uniform(rng, 0, 1);
+      palette.b[c] = uniform(rng, -0.6f, 0.6f);
+      palette.c[c] = uniform(rng, 0, 3);
+      palette.d[c] = uniform(rng, 0, 1);
+    }
+    std::vector<ProbeInput> inputs;
+    for (int i = 0; i < 1024; ++i) inputs.push_back({.point = {0.3f, 0.2f, 0.1f}, .paletteT = uniform(rng, -4, 4)});
+    const std::vector<ProbeResult> gpu = probeShading(context(), compiler(), frame, inputs);
+    for (size_t i = 0; i < inputs.size(); ++i) {
+      const glm::vec3 cpu = fractal::paletteColor(palette, inputs[i].paletteT);
+      ASSERT_LE(glm::length(gpu[i].palette - cpu), 3e-4f) << "t " << inputs[i].paletteT << ": cpu " << at(cpu)
+                                                           << ", gpu " << at(gpu[i].palette);
+    }
+  }
 }
 
 }  // namespace fracaleido::render

@@ -17,6 +17,9 @@ namespace {
 
 using testing::frameOf;
 using testing::GpuTest;
+using testing::renderOnce;
+using testing::sameBuffers;
+using testing::stackOf;
 
 // The CPU reference of the march pass, pixel centres (x + 0.5, y + 0.5).
 struct ReferencePixel {
@@ -125,26 +128,6 @@ fractal::FractalParams rotatedBoxParams() {
   return params;
 }
 
-std::vector<fractal::OperatorKind> stackOf(const fractal::FractalParams& params) {
-  std::vector<fractal::OperatorKind> stack;
-  for (const auto& op : params.operators) stack.push_back(fractal::kindOf(op));
-  return stack;
-}
-
-FrameBuffers renderOnce(const scene::FrameState& frame, RendererOptions options = {}) {
-  FrameRenderer renderer(testing::sharedContext(), testing::sharedCompiler(), stackOf(frame.fractal), frame.resolution,
-                         options);
-  return renderer.render(frame);
-}
-
-bool sameBuffers(const FrameBuffers& a, const FrameBuffers& b) {
-  const auto same = [](const std::vector<float>& x, const std::vector<float>& y) {
-    return x.size() == y.size() && std::memcmp(x.data(), y.data(), x.size() * sizeof(float)) == 0;
-  };
-  return a.width == b.width && a.height == b.height && same(a.rgba, b.rgba) && same(a.depth, b.depth) &&
-         same(a.normal, b.normal) && same(a.steps, b.steps);
-}
-
 }  // namespace
 
 TEST_F(GpuTest, DevilsHedronMatchesCpuMarch) {
@@ -175,6 +158,7 @@ TEST_F(GpuTest, SolidColourIsThePhongOfTheSeed) {
   scene::FrameState frame = frameOf(testing::devilsHedronParams(), {64, 36});
   frame.coloring.mode = scene::ColoringMode::Solid;
   frame.coloring.solid = {0.8f, 0.5f, 0.25f};
+  frame.ao.enabled = false;  // ao = 1: the ambient term is the seed's ambient alone
   frame.light.direction = glm::normalize(glm::vec3(-1, -1, -1));
   frame.light.color = {1.0f, 0.9f, 0.8f};
   frame.light.intensity = 1.5f;
@@ -201,7 +185,7 @@ TEST_F(GpuTest, TileSplitGivesTheSameImage) {
   const uint64_t submissionsBefore = context().stats().submissions;
   const FrameBuffers pieces = tiled.render(frame);
   EXPECT_EQ(tiled.lastTimings().tiles, 15);
-  EXPECT_EQ(context().stats().submissions - submissionsBefore, 15u + 1u);  // one per tile, then shade + copies
+  EXPECT_EQ(context().stats().submissions - submissionsBefore, 15u + 2u);  // one per tile, then shading, then copies
   EXPECT_TRUE(sameBuffers(whole, pieces));
 }
 
@@ -209,8 +193,8 @@ TEST_F(GpuTest, NewParametersDoNotRecompile) {
   scene::FrameState frame = frameOf(testing::devilsHedronParams(), {64, 36});
   const uint64_t pipelinesBefore = context().stats().pipelinesCreated;
   FrameRenderer renderer(context(), compiler(), stackOf(frame.fractal), frame.resolution);
-  EXPECT_EQ(renderer.shaderCompiles(), 2);  // march and shade, once
-  EXPECT_EQ(context().stats().pipelinesCreated, pipelinesBefore + 2);
+  EXPECT_EQ(renderer.shaderCompiles(), 4);  // march, HBAO, blur and shade, once
+  EXPECT_EQ(context().stats().pipelinesCreated, pipelinesBefore + 4);
   const FrameBuffers first = renderer.render(frame);
 
   // Every kind of number changes: operator parameters, scale, offset, camera, colours.
@@ -221,8 +205,8 @@ TEST_F(GpuTest, NewParametersDoNotRecompile) {
   frame.camera.position = {0.3f, 0.2f, 3.0f};
   frame.coloring.colors[0] = {0.9f, 0.1f, 0.1f};
   const FrameBuffers second = renderer.render(frame);
-  EXPECT_EQ(renderer.shaderCompiles(), 2);
-  EXPECT_EQ(context().stats().pipelinesCreated, pipelinesBefore + 2);
+  EXPECT_EQ(renderer.shaderCompiles(), 4);
+  EXPECT_EQ(context().stats().pipelinesCreated, pipelinesBefore + 4);
   EXPECT_FALSE(sameBuffers(first, second));
   // ... and the second frame is exactly what a fresh renderer makes of it: no stale state.
   EXPECT_TRUE(sameBuffers(second, renderOnce(frame)));

@@ -2,10 +2,15 @@
 // Shared by the GPU tests: one validated Vulkan context per test process, a shader compiler
 // without a disk cache (tests compile from source), the seed's presets, and a fixture that
 // fails any test during which the validation layer reported an error.
+#include <cstring>
+#include <vector>
+
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include "core/frame_buffers.h"
 #include "gpu/context.h"
+#include "render/frame_renderer.h"
 #include "scene/frame_state.h"
 #include "shader/compiler.h"
 
@@ -60,6 +65,28 @@ inline scene::FrameState frameOf(fractal::FractalParams params, glm::ivec2 resol
   frame.march.maxSteps = 200;
   frame.march.maxDistance = glm::length(frame.camera.position) + 25.0f;  // `auto`
   return frame;
+}
+
+inline std::vector<fractal::OperatorKind> stackOf(const fractal::FractalParams& params) {
+  std::vector<fractal::OperatorKind> stack;
+  for (const auto& op : params.operators) stack.push_back(fractal::kindOf(op));
+  return stack;
+}
+
+// One frame from a fresh renderer.
+inline FrameBuffers renderOnce(const scene::FrameState& frame, render::RendererOptions options = {}) {
+  render::FrameRenderer renderer(sharedContext(), sharedCompiler(), stackOf(frame.fractal), frame.resolution, options);
+  return renderer.render(frame);
+}
+
+// Every plane bit for bit.
+inline bool sameBuffers(const FrameBuffers& a, const FrameBuffers& b) {
+  const auto same = [](const std::vector<float>& x, const std::vector<float>& y) {
+    return x.size() == y.size() && std::memcmp(x.data(), y.data(), x.size() * sizeof(float)) == 0;
+  };
+  return a.width == b.width && a.height == b.height && same(a.rgba, b.rgba) && same(a.depth, b.depth) &&
+         same(a.normal, b.normal) && same(a.steps, b.steps) && same(a.ao, b.ao) && same(a.albedo, b.albedo) &&
+         same(a.trap, b.trap) && same(a.background, b.background);
 }
 
 }  // namespace fracaleido::testing

@@ -1,2 +1,4 @@
-fracaleido_test(output_tests SOURCES atomic_file_test.cpp image_writer_test.cpp
+fracaleido_test(output_tests SOURCES atomic_file_test.cpp image_writer_test.cpp frame_pattern_test.cpp
   LIBS fracaleido_output OpenImageIO::OpenImageIO)
+# Video through libav, with ffprobe (package ffmpeg) and libav's decoders as the clients.
+fracaleido_test(video_tests SOURCES video_writer_test.cpp video_color_test.cpp LIBS fracaleido_output PkgConfig::AV)

@@ -54,9 +54,22 @@ FrameBuffers patternFrame() {
   return frame;
 }
 
+// output takes its display transform from the caller (the colour module's OCIO processor);
+// these tests hand it the plain sRGB curve, which is what the built-in sRGB / Standard view is.
+DisplayTransform srgbTransform() {
+  DisplayTransform transform;
+  transform.encode = [](std::span<float> rgb) {
+    for (float& v : rgb) v = std::clamp(linearToSrgb(v), 0.0f, 1.0f);
+  };
+  transform.colorSpace = "sRGB - Display";
+  transform.encoding = DisplayEncoding::Srgb;
+  return transform;
+}
+
 ImageWriteSettings testSettings() {
   ImageWriteSettings settings;
   settings.backgroundLinear = {0.05f, 0.2f, 0.6f};
+  settings.display = srgbTransform();
   settings.metadata.toolVersion = "9.8.7";
   settings.metadata.timelineHash = "0123456789abcdef";
   settings.metadata.timelinePath = "timelines/devils_hedron.yaml";
@@ -210,6 +223,22 @@ TEST_F(ExrTest, Metadata) {
   for (int k = 0; k < 8; ++k) EXPECT_FLOAT_EQ(values[k], rec709[k]) << k;
 }
 
+TEST(WriteExr, NamesAStudioWorkingSpaceAndLeavesOutUnknownChromaticities) {
+  ScratchDir dir;
+  ImageWriteSettings settings = testSettings();
+  settings.sceneColorSpace = {"ACEScg", std::array<float, 8>{0.713f, 0.293f, 0.165f, 0.830f, 0.128f, 0.044f, 0.32168f, 0.33767f}};
+  writeImage(dir / "acescg.exr", patternFrame(), settings);
+  const ReadBack acescg = readImage(dir / "acescg.exr");
+  EXPECT_EQ(acescg.spec.get_string_attribute("fracaleido:colorSpace"), "ACEScg");
+  const OIIO::ParamValue* chroma = acescg.spec.find_attribute("chromaticities");
+  ASSERT_NE(chroma, nullptr);
+  EXPECT_FLOAT_EQ(static_cast<const float*>(chroma->data())[6], 0.32168f);  // the ACES white
+
+  settings.sceneColorSpace = {"scene_linear_unknown", std::nullopt};
+  writeImage(dir / "unknown.exr", patternFrame(), settings);
+  EXPECT_EQ(readImage(dir / "unknown.exr").spec.find_attribute("chromaticities"), nullptr);
+}
+
 TEST_F(ExrTest, NoTemporaryFilesAreLeft) { EXPECT_EQ(dir_.names(), std::vector<std::string>{"f_0012.exr"}); }
 
 TEST_F(ExrTest, ReplacesAnExistingFile) {
@@ -220,6 +249,45 @@ TEST_F(ExrTest, ReplacesAnExistingFile) {
   ASSERT_EQ(replaced.pixels.size(), image_.pixels.size());
   EXPECT_EQ(replaced.pixels[5], 7.0f);
   EXPECT_EQ(dir_.names(), std::vector<std::string>{"f_0012.exr"});
+}
+
+// The AOVs of docs/shading.md: AO, albedo.R/G/B and trap.X/Y/Z, written when the frame has them.
+TEST(WriteExr, AovChannelsWhenTheFrameHasThem) {
+  ScratchDir dir;
+  FrameBuffers frame = patternFrame();
+  for (size_t i = 0; i < frame.pixelCount(); ++i) {
+    const float v = static_cast<float>(i);
+    frame.ao.push_back(1.0f - v / 64.0f);
+    frame.albedo.insert(frame.albedo.end(), {v / 40.0f, 0.5f, 0.25f});
+    frame.trap.insert(frame.trap.end(), {1000.0f + v / 7.0f, 1e-4f * v, 0.0f});  // float: large and small exact
+  }
+  writeImage(dir / "aov.exr", frame, testSettings());
+  const ReadBack image = readImage(dir / "aov.exr");
+  const std::vector<std::string> names(image.spec.channelnames.begin(), image.spec.channelnames.end());
+  ASSERT_EQ(names, (std::vector<std::string>{"R", "G", "B", "A", "Z", "AO", "steps", "N.X", "N.Y", "N.Z", "albedo.R",
+                                             "albedo.G", "albedo.B", "trap.X", "trap.Y", "trap.Z"}));
+  const TypeDesc h = TypeDesc::HALF, f = TypeDesc::FLOAT;
+  const TypeDesc formats[16] = {h, h, h, h, f, h, f, h, h, h, h, h, h, f, f, f};
+  for (int c = 0; c < 16; ++c) EXPECT_EQ(image.spec.channelformat(c), formats[c]) << names[size_t(c)];
+  EXPECT_EQ(image.spec.alpha_channel, 3);
+  EXPECT_EQ(image.spec.z_channel, 4);
+  for (size_t i = 0; i < frame.pixelCount(); ++i) {
+    const float* px = &image.pixels[16 * i];
+    EXPECT_NEAR(px[5], frame.ao[i], 1e-3f) << "AO, pixel " << i;
+    EXPECT_EQ(px[6], frame.steps[i]);
+    for (size_t c = 0; c < 3; ++c) {
+      EXPECT_NEAR(px[10 + c], frame.albedo[3 * i + c], 1e-3f) << "albedo, pixel " << i;
+      EXPECT_EQ(px[13 + c], frame.trap[3 * i + c]) << "trap, pixel " << i;
+    }
+  }
+}
+
+TEST(WriteExr, AovPlanesOfTheWrongSizeAreAnInternalError) {
+  ScratchDir dir;
+  FrameBuffers frame = patternFrame();
+  frame.albedo.assign(3 * frame.pixelCount() - 1, 0.0f);
+  EXPECT_THROW(writeImage(dir / "f.exr", frame, testSettings()), InternalError);
+  EXPECT_TRUE(dir.names().empty());
 }
 
 // ---- PNG / TIFF / JPEG -----------------------------------------------------------------------
@@ -285,9 +353,81 @@ TEST(WritePng, MetadataAsText) {
   EXPECT_EQ(image.spec.get_string_attribute("fracaleido:version"), "9.8.7");
   EXPECT_EQ(image.spec.get_string_attribute("fracaleido:frame"), "12");
   EXPECT_EQ(image.spec.get_string_attribute("fracaleido:timeSeconds"), "0.5");
-  EXPECT_EQ(image.spec.get_string_attribute("fracaleido:colorSpace"), "sRGB");
+  EXPECT_EQ(image.spec.get_string_attribute("fracaleido:colorSpace"), "sRGB - Display");
   EXPECT_EQ(image.spec.get_string_attribute("Software"), "Fracaleido 9.8.7");
   EXPECT_EQ(image.spec.get_string_attribute("oiio:ColorSpace"), "sRGB");
+}
+
+TEST(WritePng, Bt1886DisplayIsTaggedGamma24) {
+  ScratchDir dir;
+  ImageWriteSettings settings = testSettings();
+  settings.display.colorSpace = "Rec.1886 Rec.709 - Display";
+  settings.display.encoding = DisplayEncoding::Bt1886;
+  writeImage(dir / "video_look.png", patternFrame(), settings);
+  const ReadBack image = readImage(dir / "video_look.png");
+  EXPECT_EQ(image.spec.get_string_attribute("oiio:ColorSpace"), "Gamma2.4");  // a gAMA chunk of 1/2.4
+  EXPECT_EQ(image.spec.get_string_attribute("fracaleido:colorSpace"), "Rec.1886 Rec.709 - Display");
+}
+
+TEST(WritePng, SixteenBitWhenAskedRoundedToNearest) {
+  ScratchDir dir;
+  const FrameBuffers frame = patternFrame();
+  ImageWriteSettings settings = testSettings();
+  settings.displayBits = 16;
+  writeImage(dir / "deep.png", frame, settings);
+  const ReadBack image = readImage(dir / "deep.png");
+  EXPECT_EQ(image.spec.format, TypeDesc::UINT16);
+  for (size_t i = 0; i < frame.pixelCount(); ++i)
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(image.pixels[3 * i + size_t(c)] * 65535.0f,
+                  expectedDisplay(frame, i, c, settings.backgroundLinear) * 65535.0f, 0.5f);
+}
+
+TEST(WriteImage, TheDisplayTransformSeesTheCompositeInSceneLinear) {
+  ScratchDir dir;
+  FrameBuffers frame;
+  frame.width = 2;
+  frame.height = 1;
+  frame.rgba = {0.5f, 0.25f, 0.0f, 0.5f, 0.0f, 0.0f, 0.0f, 0.0f};  // half-covered, then a miss
+  ImageWriteSettings settings = testSettings();
+  settings.backgroundLinear = {0.0f, 0.5f, 1.0f};
+  std::vector<float> seen;
+  settings.display.encode = [&seen](std::span<float> rgb) {
+    seen.assign(rgb.begin(), rgb.end());
+    for (float& v : rgb) v = 0.5f;
+  };
+  writeImage(dir / "f.tif", frame, settings);
+  EXPECT_EQ(seen, (std::vector<float>{0.5f, 0.5f, 0.5f, 0.0f, 0.5f, 1.0f}));
+  const ReadBack image = readImage(dir / "f.tif");
+  EXPECT_NEAR(image.pixels[0], 0.5f, 1.0f / 65535.0f);  // what the transform returned is what is written
+}
+
+TEST(WriteImage, DisplayFormatsWithoutATransformAreAnInternalError) {
+  ScratchDir dir;
+  ImageWriteSettings settings = testSettings();
+  settings.display = {};
+  EXPECT_THROW(writeImage(dir / "f.png", patternFrame(), settings), InternalError);
+  EXPECT_TRUE(dir.names().empty());
+  writeImage(dir / "f.exr", patternFrame(), settings);  // EXR needs none
+}
+
+TEST(WriteImage, BitDepthsTheFormatCannotHoldAreUsageErrors) {
+  ScratchDir dir;
+  ImageWriteSettings settings = testSettings();
+  const auto message = [&](const char* name, int bits) {
+    settings.displayBits = bits;
+    try {
+      writeImage(dir / name, patternFrame(), settings);
+    } catch (const UsageError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("f.jpg", 16), "fracaleido: error: --bit-depth: JPEG holds 8 bits only");
+  EXPECT_EQ(message("f.exr", 16), "fracaleido: error: --bit-depth: is for PNG and TIFF; EXR keeps half and float channels");
+  EXPECT_EQ(message("f.png", 12), "fracaleido: error: --bit-depth: expected 8 or 16, got 12");
+  EXPECT_TRUE(dir.names().empty());
+  EXPECT_EQ(message("f.tif", 8), "no error");
 }
 
 TEST(WriteTiff, SixteenBitRgbRoundedToNearest) {

@@ -10,6 +10,8 @@ find_package(OpenImageIO CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 # OCIO's CMake config is installed where find_package does not look and computes a wrong prefix.
 pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)
+# FFmpeg's libraries (video output); one target for all four.
+pkg_check_modules(AV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 
 # OpenImageIO 2.4.7 lists /usr/include/opencv4 as an include dir even without OpenCV; that
 # non-existent path makes the generate step fail. Remove it.

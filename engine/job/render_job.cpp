@@ -1,0 +1,211 @@
+#include "job/render_job.h"
+
+#include <algorithm>
+#include <chrono>
+#include <memory>
+#include <system_error>
+
+#include "core/errors.h"
+#include "core/version.h"
+#include "gpu/context.h"
+#include "job/frame_sink.h"
+#include "job/frame_spec.h"
+#include "job/stop_signals.h"
+#include "job/video_sink.h"
+#include "job/writer_thread.h"
+#include "output/frame_pattern.h"
+#include "output/image_writer.h"
+#include "render/frame_renderer.h"
+#include "shader/compiler.h"
+#include "timeline/timeline.h"
+
+namespace fracaleido::job {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// One frame waits while the next renders: enough to overlap, and a 4K frame's buffers
+// (~300 MB of float planes) are not multiplied further.
+constexpr size_t kFramesWaiting = 1;
+
+double secondsBetween(Clock::time_point from, Clock::time_point to) {
+  return std::chrono::duration<double>(to - from).count();
+}
+
+// The frames the request names, before looking at what the folder holds.
+std::vector<int> askedFrames(const RenderRequest& request, int frameCount, const RenderCallbacks& callbacks) {
+  const int ways = (request.frames ? 1 : 0) + (request.chunk ? 1 : 0) + (request.start || request.end ? 1 : 0);
+  if (ways > 1) throw UsageError("--frames", "give one of --frames, --chunk-index/--chunk-size or --start/--end");
+  const int last = frameCount - 1;
+  if (request.frames) return parseFrameSpec(*request.frames, frameCount);
+  int first = 0, final = last;
+  if (request.chunk) {
+    const FrameChunk& chunk = *request.chunk;
+    if (chunk.size < 1) throw UsageError("--chunk-size", "must be at least 1, got " + std::to_string(chunk.size));
+    if (chunk.index < 0) throw UsageError("--chunk-index", "must not be negative, got " + std::to_string(chunk.index));
+    first = chunk.index * chunk.size;
+    if (first > last)
+      throw UsageError("--chunk-index", "chunk " + std::to_string(chunk.index) + " starts at frame " +
+                                            std::to_string(first) + ", past the last frame (" + std::to_string(last) +
+                                            ")");
+    final = std::min(last, first + chunk.size - 1);
+  } else if (request.start || request.end) {
+    first = request.start.value_or(0);
+    final = request.end.value_or(last);
+    if (first < 0 || first > last)
+      throw UsageError("--start", "must be a frame of the timeline (0-" + std::to_string(last) + "), got " +
+                                      std::to_string(first));
+    if (final < first)
+      throw UsageError("--end", "must not be before --start (" + std::to_string(first) + "), got " +
+                                    std::to_string(final));
+    if (final > last) {
+      // Farm managers' end tokens can overshoot the range (OpenCue #1129): clamp, and say so.
+      if (callbacks.warning)
+        callbacks.warning("--end " + std::to_string(final) + " is past the last frame; rendering to frame " +
+                          std::to_string(last));
+      final = last;
+    }
+  }
+  std::vector<int> frames;
+  for (int f = first; f <= final; ++f) frames.push_back(f);
+  return frames;
+}
+
+output::FramePattern checkPattern(const std::string& text, int displayBits) {
+  output::FramePattern pattern = output::FramePattern::parse(text);
+  const std::filesystem::path first = pattern.pathFor(0);
+  const std::optional<output::ImageFormat> format = output::imageFormatForPath(first);
+  if (!format)
+    throw UsageError(
+        "-o", "unsupported output extension '" + first.extension().string() + "' (expected .exr, .png, .tif or .jpg)");
+  output::checkDisplayBits(*format, displayBits);
+  if (!std::filesystem::is_directory(pattern.folder()))
+    throw UsageError("-o", "the folder '" + pattern.folder().string() + "' does not exist");
+  return pattern;
+}
+
+// The frames to render, after what the folder already holds.
+std::vector<int> framesToRender(const output::FramePattern& pattern, const std::vector<int>& asked,
+                                ExistingFrames existing) {
+  const std::vector<int> there = pattern.existingFrames();
+  if (there.empty() || existing == ExistingFrames::Overwrite) return asked;
+  if (existing == ExistingFrames::Refuse)
+    throw UsageError("-o", "'" + pattern.folder().string() + "' already holds " + std::to_string(there.size()) +
+                               " frame" + (there.size() == 1 ? "" : "s") + " of '" + pattern.text() + "' (" +
+                               describeFrames(there) +
+                               "): give --resume to render only the missing frames, or --overwrite to replace them");
+  std::vector<int> missing;
+  std::set_difference(asked.begin(), asked.end(), there.begin(), there.end(), std::back_inserter(missing));
+  return missing;
+}
+
+// Temporary files a killed run left for the frames about to be rendered; other frames' are
+// left alone, since another job (a farm node) may be writing them right now.
+int removeLeftovers(const output::FramePattern& pattern, const std::vector<int>& frames) {
+  int removed = 0;
+  for (const std::filesystem::path& leftover : pattern.leftoverTemporaries(frames)) {
+    std::error_code ec;
+    if (std::filesystem::remove(leftover, ec)) ++removed;
+  }
+  return removed;
+}
+
+output::VideoOptions videoOptions(const RenderRequest& request, const timeline::Timeline& timeline,
+                                  const ColorSetup& colors) {
+  output::VideoOptions options;
+  options.width = timeline.output.resolution.value.x;
+  options.height = timeline.output.resolution.value.y;
+  options.fps = timeline.output.fps.value;
+  if (request.video.codec) options.codec = output::parseVideoCodec(*request.video.codec);
+  options.crf = request.video.crf;
+  options.preset = request.video.preset;
+  options.encoding = colors.displayTransform(0).encoding;
+  options.comment = std::string("Fracaleido ") + kVersion + "; " + timeline.displayPath + " (" +
+                    timeline.contentHash + ")";
+  output::checkVideoOptions(request.output, options);
+  return options;
+}
+
+}  // namespace
+
+RenderResult renderSequence(const RenderRequest& request, const RenderCallbacks& callbacks) {
+  const Clock::time_point start = Clock::now();
+  // Bad input first, all of it, before a device is touched or a file is written.
+  timeline::Timeline timeline = timeline::loadTimelineFile(request.timeline);
+  if (request.resolution) timeline.output.resolution.value = *request.resolution;
+  const bool toVideo = output::isVideoPath(request.output);
+  std::optional<output::FramePattern> pattern;
+  if (!toVideo) pattern = checkPattern(request.output, request.displayBits);
+  const std::vector<int> asked = askedFrames(request, timeline::frameCount(timeline), callbacks);
+  timeline::validateTimeline(timeline);
+  const ColorSetup colors(request.color, &timeline, toVideo ? OutputKind::Video : OutputKind::Image);
+  std::optional<output::VideoOptions> video;
+  if (toVideo) {
+    const std::filesystem::path folder = std::filesystem::path(request.output).parent_path();
+    if (!folder.empty() && !std::filesystem::is_directory(folder))
+      throw UsageError("-o", "the folder '" + folder.string() + "' does not exist");
+    if (request.existing == ExistingFrames::Resume)
+      throw UsageError("--resume", "a video is written in one go; --resume is for image sequences");
+    if (std::filesystem::exists(request.output) && request.existing != ExistingFrames::Overwrite)
+      throw UsageError("-o", "'" + request.output + "' already exists: give --overwrite to replace it");
+    video = videoOptions(request, timeline, colors);
+  }
+  if (callbacks.warning)
+    for (const timeline::Warning& w : timeline::cameraPathWarnings(timeline)) callbacks.warning(w.text());
+
+  RenderResult result;
+  result.plan.frames = pattern ? framesToRender(*pattern, asked, request.existing) : asked;
+  result.plan.skipped = static_cast<int>(asked.size() - result.plan.frames.size());
+  result.plan.resolution = timeline.output.resolution.value;
+  if (pattern && request.existing != ExistingFrames::Refuse)
+    result.plan.removedTemporaries = removeLeftovers(*pattern, result.plan.frames);
+  if (callbacks.started) callbacks.started(result.plan);
+  if (result.plan.frames.empty()) {
+    result.totalSeconds = secondsBetween(start, Clock::now());
+    return result;
+  }
+
+  const StopSignals stopSignals;
+  gpu::Context context(gpu::ContextOptions{request.device.device, request.device.validation});
+  const shader::ShaderCompiler compiler;
+  render::FrameRenderer renderer(context, compiler, timeline::operatorStack(timeline), result.plan.resolution);
+
+  std::unique_ptr<FrameSink> sink;
+  if (pattern)
+    sink = std::make_unique<ImageSequenceSink>(
+        *pattern, colors, ImageSequenceSink::Settings{request.displayBits, kVersion, timeline.contentHash, timeline.displayPath});
+  else
+    sink = std::make_unique<VideoSink>(request.output, *video, colors);
+  // Progress is reported from the writer thread; `result` is read back only after finish().
+  const Clock::time_point renderingBegan = Clock::now();
+  Clock::time_point previousWritten = renderingBegan;
+  const int total = static_cast<int>(result.plan.frames.size());
+  WriterThread writer(*sink, kFramesWaiting, [&](const FrameInfo& info, double writeSeconds) {
+    const Clock::time_point now = Clock::now();
+    result.writeSeconds += writeSeconds;
+    ++result.written;
+    if (callbacks.frameDone)
+      callbacks.frameDone({info.frame, result.written, total, secondsBetween(previousWritten, now),
+                           secondsBetween(renderingBegan, now)});
+    previousWritten = now;
+  });
+
+  for (const int frame : result.plan.frames) {
+    if ((result.stoppedBySignal = StopSignals::received()) != 0) break;
+    const double t = timeline::frameTime(timeline, frame);
+    const scene::FrameState state = timeline::evaluate(timeline, t);
+    const Clock::time_point renderStart = Clock::now();
+    FrameBuffers buffers = renderer.render(state);
+    result.renderSeconds += secondsBetween(renderStart, Clock::now());
+    writer.consume({frame, t, state.background, state.exposure}, std::move(buffers));
+  }
+  if (!result.stoppedBySignal) result.stoppedBySignal = StopSignals::received();
+  // Stopped: image frames already rendered are still written (each atomically); a video is
+  // abandoned (the writer's destructor drains it, the encoder's removes its temporary file).
+  if (!result.stoppedBySignal || pattern) writer.finish();
+  result.validationErrors = context.validationCounts().errors;
+  result.totalSeconds = secondsBetween(start, Clock::now());
+  return result;
+}
+
+}  // namespace fracaleido::job

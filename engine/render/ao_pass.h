@@ -1,0 +1,32 @@
+#pragma once
+// HBAO and its separable cross-bilateral blur over one sample's G-buffer (shaders/hbao.comp,
+// shaders/ao_blur.comp; image layouts in shaders/gbuffer.glsl). Internal to engine/render:
+// the frame renderer records it between march and shade, and tests drive it directly on
+// G-buffers of known geometry.
+#include "gpu/context.h"
+#include "render/pass_clock.h"
+#include "shader/compiler.h"
+#include "shaders/shared/frame_abi.h"
+
+namespace fracaleido::render {
+
+class AoPass {
+ public:
+  // Compiles both shaders. `uniforms` holds abi::FrameUniforms; `surface` and `normal` are the
+  // G-buffer; `ao` receives the result; `scratch` (the same size) holds the blur's halfway
+  // image. All of them must outlive the pass.
+  AoPass(gpu::Context& context, const shader::ShaderCompiler& compiler, const gpu::Buffer& uniforms,
+         const gpu::Image& surface, const gpu::Image& normal, const gpu::Image& ao, const gpu::Image& scratch);
+
+  // HBAO over push.tile, then the blur (horizontal, vertical) when `blur`. Record a
+  // computeBarrier before it (the G-buffer's writes) and after it (the readers of `ao`).
+  void record(gpu::Commands& commands, const abi::PassPush& push, bool blur, PassClock& clock) const;
+
+  static constexpr int kShaders = 2;
+
+ private:
+  gpu::Pipeline hbao_, blur_;
+  gpu::BindGroup hbaoBindings_, blurAcross_, blurDown_;
+};
+
+}  // namespace fracaleido::render

@@ -1,0 +1,20 @@
+#include "render/passes.h"
+
+#include "shaders/shared/frame_abi.h"
+
+namespace fracaleido::render {
+
+gpu::WorkGroups groupsFor(glm::ivec4 tile) {
+  const auto cover = [](int pixels) { return static_cast<uint32_t>((pixels + FRAC_WORKGROUP_SIZE - 1) / FRAC_WORKGROUP_SIZE); };
+  return {cover(tile.z), cover(tile.w), 1};
+}
+
+gpu::Pipeline buildPipeline(gpu::Context& context, const shader::ShaderCompiler& compiler,
+                            const shader::ShaderSource& source, int images, uint32_t pushBytes) {
+  std::vector<gpu::BindingKind> bindings{gpu::BindingKind::UniformBuffer};
+  bindings.insert(bindings.end(), static_cast<size_t>(images), gpu::BindingKind::StorageImage);
+  const shader::CompiledShader compiled = compiler.compile(source);
+  return context.createPipeline({source.name, compiled.spirv, std::move(bindings), pushBytes});
+}
+
+}  // namespace fracaleido::render

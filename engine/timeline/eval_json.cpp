@@ -1,0 +1,141 @@
+// `fracaleido eval`: the values of a timeline at one time as JSON that mirrors the timeline:
+// the same section and key names, every default resolved, plain numbers in the units the
+// timeline is written in (degrees, sRGB-encoded colours, unit directions, seconds).
+#include <cmath>
+#include <string>
+#include <type_traits>
+#include <variant>
+#include <vector>
+
+#include <glm/geometric.hpp>
+
+#include "timeline/enum_names.h"
+#include "timeline/text.h"
+#include "timeline/timeline.h"
+
+namespace fracaleido::timeline {
+namespace {
+
+std::string number(float v) { return detail::formatNumber(v + 0.0f); }  // + 0: never "-0"
+std::string number(double v) { return detail::formatNumber(v + 0.0); }
+std::string number(int v) { return std::to_string(v); }
+std::string vector(glm::vec3 v) { return "[" + number(v.x) + ", " + number(v.y) + ", " + number(v.z) + "]"; }
+std::string boolean(bool v) { return v ? "true" : "false"; }
+
+std::string string(std::string_view text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      constexpr char kHex[] = "0123456789abcdef";
+      out += "\\u00";
+      out += kHex[(c >> 4) & 0xf];
+      out += kHex[c & 0xf];
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+// {"a": 1, "b": [1, 2, 3]}: the entries in the order given.
+using Entries = std::vector<std::pair<std::string, std::string>>;
+std::string object(const Entries& entries) {
+  std::string out = "{";
+  for (size_t i = 0; i < entries.size(); ++i)
+    out += (i ? ", " : "") + string(entries[i].first) + ": " + entries[i].second;
+  return out + "}";
+}
+
+std::string operatorJson(const fractal::Operator& op) {
+  return std::visit(
+      [](const auto& o) -> std::string {
+        using O = std::decay_t<decltype(o)>;
+        if constexpr (std::is_same_v<O, fractal::PlaneFold>) {
+          return object({{"plane_fold", object({{"normal", vector(o.normal)}})}});
+        } else if constexpr (std::is_same_v<O, fractal::Rotation>) {
+          return object({{"rotation", object({{"axis", vector(o.axis)}, {"angle", number(o.angleDegrees)}})}});
+        } else if constexpr (std::is_same_v<O, fractal::BoxFold>) {
+          return object({{"box_fold", object({{"limit", number(o.limit)}})}});
+        } else {
+          return object({{"sphere_fold",
+                          object({{"min_radius2", number(o.minRadius2)}, {"fixed_radius2", number(o.fixedRadius2)}})}});
+        }
+      },
+      op);
+}
+
+}  // namespace
+
+std::string evaluatedJson(const Timeline& timeline, double t) {
+  // evaluate() first: its checks (and its resolved values: max_distance, unit directions,
+  // the operators) are the truth; colours and `up` are printed as written, before decoding.
+  const scene::FrameState s = evaluate(timeline, t);
+  const int frames = frameCount(timeline);
+
+  const Entries output = {{"resolution", "[" + number(s.resolution.x) + ", " + number(s.resolution.y) + "]"},
+                          {"fps", number(timeline.output.fps.value)},
+                          {"frames", number(frames)},
+                          {"duration", number(frames / timeline.output.fps.value)}};
+  const Entries render = {{"max_steps", number(s.march.maxSteps)},
+                          {"max_distance", number(s.march.maxDistance)},
+                          {"detail", number(s.march.detail)},
+                          {"samples", number(s.march.samples)}};
+  std::string operators = "[\n";
+  for (size_t i = 0; i < s.fractal.operators.size(); ++i)
+    operators += "      " + operatorJson(s.fractal.operators[i]) + (i + 1 < s.fractal.operators.size() ? ",\n" : "\n");
+  operators += "    ]";
+  const std::string fractal =
+      "{\n    \"iterations\": " + number(s.fractal.iterations) + ",\n    \"scale\": " + number(s.fractal.scale) +
+      ",\n    \"offset\": " + (s.fractal.offsetIsPosition ? string("position") : vector(s.fractal.offset)) +
+      ",\n    \"operators\": " + operators + "\n  }";
+  const CameraSettings& c = timeline.camera;
+  const Entries camera = {{"position", vector(s.camera.position)},
+                          {"look_at", vector(s.camera.lookAt)},
+                          {"up", vector(c.up.at(t))},
+                          {"fov", number(s.camera.fovDegrees)},
+                          {"roll", number(s.camera.rollDegrees)}};
+  const LightSettings& l = timeline.light;
+  const Entries light = {{"direction", vector(s.light.direction)},
+                         {"color", vector(l.color.at(t))},
+                         {"intensity", number(s.light.intensity)}};
+  const Entries shading = {{"ambient", number(s.shading.ambient)},
+                           {"diffuse", number(s.shading.diffuse)},
+                           {"specular", number(s.shading.specular)},
+                           {"shininess", number(s.shading.shininess)}};
+  const ColoringSettings& co = timeline.coloring;
+  const Entries coloring = {{"mode", string(detail::coloringModeName(s.coloring.mode))},
+                            {"colors", "[" + vector(co.colors[0].at(t)) + ", " + vector(co.colors[1].at(t)) + ", " +
+                                           vector(co.colors[2].at(t)) + "]"},
+                            {"color", vector(co.color.at(t))}};
+  const AoSettings& ao = timeline.ao;
+  const Entries aoEntries = {
+      {"enabled", boolean(ao.enabled.at(t))}, {"mode", string(detail::aoModeName(ao.mode.at(t)))},
+      {"radius", number(ao.radius.at(t))},    {"directions", number(ao.directions.at(t))},
+      {"steps", number(ao.steps.at(t))},      {"strength", number(ao.strength.at(t))}};
+  const ColorManagementSettings& cm = timeline.colorManagement;
+  Entries colorManagement = {{"config", string(cm.config.value)},
+                             {"display", string(cm.display.value)},
+                             {"view", string(cm.view.value)}};
+  if (!cm.look.defaulted) colorManagement.push_back({"look", string(cm.look.value)});  // only when written
+  colorManagement.push_back({"exposure", number(cm.exposure.at(t))});
+
+  std::string out = "{\n";
+  out += "  \"time\": " + number(t) + ",\n";
+  out += "  \"frame\": " + number(s.frame) + ",\n";
+  out += "  \"output\": " + object(output) + ",\n";
+  out += "  \"render\": " + object(render) + ",\n";
+  out += "  \"fractal\": " + fractal + ",\n";
+  out += "  \"camera\": " + object(camera) + ",\n";
+  out += "  \"light\": " + object(light) + ",\n";
+  out += "  \"shading\": " + object(shading) + ",\n";
+  out += "  \"coloring\": " + object(coloring) + ",\n";
+  out += "  \"ao\": " + object(aoEntries) + ",\n";
+  out += "  \"background\": " + vector(timeline.background.at(t)) + ",\n";
+  out += "  \"color_management\": " + object(colorManagement) + "\n";
+  return out + "}\n";
+}
+
+}  // namespace fracaleido::timeline

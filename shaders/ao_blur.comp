@@ -1,0 +1,54 @@
+#version 450
+#extension GL_GOOGLE_cpp_style_line_directive : require
+// AO blur pass: one axis of a separable cross-bilateral filter over the HBAO image
+// (techniques.md 3.4, after HBAO+'s CrossBilateralWeight). Each tap r pixels away weighs
+//   w = exp2(-r^2 falloff - (sharpness * dz)^2 - (sharpness * dn)^2),  falloff = 1 / (2 sigma^2), sigma = (R + 1) / 2
+// with dz the depth difference relative to the centre's depth (scale-free: fractal scenes
+// come at every scale) and dn = (1 - dot(n, n_tap)) / 2 the normal difference: a fractal
+// surface is discontinuous almost everywhere, and depth alone lets AO bleed across creases
+// whose two sides meet at the same depth (depth alone made the blurred AO agree less with the
+// DE-based reference than no blur at all: correlation 0.56 against 0.67 unblurred and 0.73
+// with normals, Devils Hedron at 640x360). Background taps are skipped.
+//@include "shared/frame_abi.h"
+layout(local_size_x = FRAC_WORKGROUP_SIZE, local_size_y = FRAC_WORKGROUP_SIZE) in;
+
+layout(std140, set = 0, binding = 0) uniform FrameBlock { FrameUniforms u; };
+layout(set = 0, binding = 1, rgba32f) uniform readonly image2D aoIn;
+layout(set = 0, binding = 2, rgba32f) uniform writeonly image2D aoOut;
+layout(push_constant) uniform BlurBlock { BlurPush push; };
+
+//@include "gbuffer.glsl"
+
+void main() {
+  ivec2 local = ivec2(gl_GlobalInvocationID.xy);
+  if (any(greaterThanEqual(local, push.tile.zw))) return;
+  ivec2 pixel = push.tile.xy + local;
+
+  vec4 centre = imageLoad(aoIn, pixel);
+  if (isinf(centre.y)) {
+    imageStore(aoOut, pixel, centre);
+    return;
+  }
+  vec3 n = octDecode(centre.zw);
+  int radius = min(u.aoCounts.z, FRAC_MAX_BLUR_RADIUS);
+  float sigma = 0.5 * (float(radius) + 1.0);
+  float falloff = 1.0 / (2.0 * sigma * sigma);
+  float sharpness = u.ao.w;
+  ivec2 size = u.sizes.xy;
+
+  float sum = centre.x, weights = 1.0;
+  for (int r = 1; r <= radius; ++r) {
+    for (int side = -1; side <= 1; side += 2) {
+      ivec2 q = pixel + side * r * push.axis.xy;
+      if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) continue;
+      vec4 tap = imageLoad(aoIn, q);
+      if (isinf(tap.y)) continue;
+      float dz = sharpness * (tap.y - centre.y) / centre.y;
+      float dn = sharpness * 0.5 * (1.0 - dot(n, octDecode(tap.zw)));
+      float w = exp2(-float(r * r) * falloff - dz * dz - dn * dn);
+      sum += w * tap.x;
+      weights += w;
+    }
+  }
+  imageStore(aoOut, pixel, vec4(sum / weights, centre.yzw));
+}

@@ -1,0 +1,24 @@
+// Conventions shared by the passes that read the G-buffer.
+//   gSurface: x ray distance t; y camera-space depth (+inf on a miss); z march steps; w 1 hit, 0 miss
+//   gNormal:  xyz world-space unit normal (0 on a miss)
+//   gTrap:    xyz orbit-trap weights (orbit_trap), or x the trap distance (classic traps)
+//   AO image: x ao (1 = unoccluded); y depth as gSurface.y; zw the normal, octahedral-encoded,
+//             so the blur finds everything its weights need in one texel
+
+// (A function: GLSL does not take uintBitsToFloat as a constant initialiser.)
+float infinity() { return uintBitsToFloat(0x7f800000u); }
+
+// Octahedral normal encoding (Meyer et al. 2010, "On floating-point normal vectors").
+vec2 octWrap(vec2 v) { return (1.0 - abs(v.yx)) * vec2(v.x >= 0.0 ? 1.0 : -1.0, v.y >= 0.0 ? 1.0 : -1.0); }
+
+vec2 octEncode(vec3 n) {
+  n /= abs(n.x) + abs(n.y) + abs(n.z);
+  return n.z >= 0.0 ? n.xy : octWrap(n.xy);
+}
+
+vec3 octDecode(vec2 e) {
+  vec3 n = vec3(e, 1.0 - abs(e.x) - abs(e.y));
+  if (n.z < 0.0) n.xy = octWrap(n.xy);
+  return normalize(n);
+}
+

@@ -1,0 +1,313 @@
+// shading_lab: renders the shading gallery (tools/docs-images), times each GPU pass
+// (tools/bench-passes) and measures how close HBAO gets to DE-based AO, all from the shipped
+// timelines with the shading settings of FrameState overridden on the command line. A
+// developer's tool beside the tests, not part of the product: the timeline keys for these
+// settings are proposed in docs/shading.md and wired into the timeline separately.
+//
+//   shading_lab view TIMELINE OUT.png [WxH] [KEY=VALUE...]
+//   shading_lab agreement [WxH] [KEY=VALUE...]      HBAO vs DE-AO over both presets' hit pixels
+//   shading_lab bench [WxH] [KEY=VALUE...]          GPU time of each pass, both presets (1280x720)
+//
+// KEYs (the proposed timeline names): ao.mode (hbao|de|off) ao.radius ao.directions ao.steps
+// ao.strength ao.angle_bias ao.blur_radius ao.blur_sharpness render.samples coloring.mode
+// (solid|orbit_trap|origin_trap|plane_trap|point_trap) coloring.palette_frequency
+// coloring.palette_offset coloring.palette.{a,b,c,d} (x,y,z) fog.density (0: off) background (sRGB r,g,b)
+// background.bottom camera.fov; show=ao or show=albedo writes that AOV as the picture.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/color_math.h"
+#include "core/errors.h"
+#include "gpu/context.h"
+#include "job/color_setup.h"
+#include "output/image_writer.h"
+#include "render/frame_renderer.h"
+#include "shader/compiler.h"
+#include "timeline/timeline.h"
+
+namespace fracaleido {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kTimelines = fs::path(FRACALEIDO_SOURCE_DIR) / "timelines";
+const char* const kPresets[] = {"devils-hedron.yaml", "moonflake.yaml"};
+
+[[noreturn]] void usage(const std::string& why) {
+  std::fprintf(stderr, "shading_lab: %s\n(see the comment at the top of tests/gpu/shading_lab.cpp)\n", why.c_str());
+  std::exit(2);
+}
+
+float number(const std::string& text) {
+  char* end = nullptr;
+  const float value = std::strtof(text.c_str(), &end);
+  if (end == text.c_str() || *end != '\0') usage("not a number: '" + text + "'");
+  return value;
+}
+
+glm::vec3 vector3(const std::string& text) {
+  std::vector<float> parts;
+  std::stringstream stream(text);
+  for (std::string part; std::getline(stream, part, ',');) parts.push_back(number(part));
+  if (parts.size() != 3) usage("expected x,y,z: '" + text + "'");
+  return {parts[0], parts[1], parts[2]};
+}
+
+glm::vec3 srgbColor(const std::string& text) { return srgbToLinear(vector3(text)); }
+
+template <class Enum>
+Enum choice(const std::string& text, const std::map<std::string, Enum>& names) {
+  const auto it = names.find(text);
+  if (it == names.end()) usage("unknown value '" + text + "'");
+  return it->second;
+}
+
+void applyOverride(scene::FrameState& s, const std::string& key, const std::string& value) {
+  using Setter = std::function<void(scene::FrameState&, const std::string&)>;
+  static const std::map<std::string, Setter> setters = {
+      {"ao.mode",
+       [](auto& f, const auto& v) {
+         f.ao.enabled = v != "off";
+         if (v != "off") f.ao.mode = choice<scene::AoMode>(v, {{"hbao", scene::AoMode::Hbao}, {"de", scene::AoMode::De}});
+       }},
+      {"ao.radius", [](auto& f, const auto& v) { f.ao.radius = number(v); }},
+      {"ao.directions", [](auto& f, const auto& v) { f.ao.directions = static_cast<int>(number(v)); }},
+      {"ao.steps", [](auto& f, const auto& v) { f.ao.steps = static_cast<int>(number(v)); }},
+      {"ao.strength", [](auto& f, const auto& v) { f.ao.strength = number(v); }},
+      {"ao.angle_bias", [](auto& f, const auto& v) { f.ao.angleBiasDegrees = number(v); }},
+      {"ao.blur_radius", [](auto& f, const auto& v) { f.ao.blurRadius = static_cast<int>(number(v)); }},
+      {"ao.blur_sharpness", [](auto& f, const auto& v) { f.ao.blurSharpness = number(v); }},
+      {"render.samples", [](auto& f, const auto& v) { f.march.samples = static_cast<int>(number(v)); }},
+      {"coloring.mode",
+       [](auto& f, const auto& v) {
+         f.coloring.mode = choice<scene::ColoringMode>(v, {{"solid", scene::ColoringMode::Solid},
+                                                           {"orbit_trap", scene::ColoringMode::OrbitTrap},
+                                                           {"origin_trap", scene::ColoringMode::OriginTrap},
+                                                           {"plane_trap", scene::ColoringMode::PlaneTrap},
+                                                           {"point_trap", scene::ColoringMode::PointTrap}});
+       }},
+      {"coloring.palette_frequency", [](auto& f, const auto& v) { f.coloring.paletteFrequency = number(v); }},
+      {"coloring.palette_offset", [](auto& f, const auto& v) { f.coloring.paletteOffset = number(v); }},
+      {"coloring.palette.a", [](auto& f, const auto& v) { f.coloring.palette.a = vector3(v); }},
+      {"coloring.palette.b", [](auto& f, const auto& v) { f.coloring.palette.b = vector3(v); }},
+      {"coloring.palette.c", [](auto& f, const auto& v) { f.coloring.palette.c = vector3(v); }},
+      {"coloring.palette.d", [](auto& f, const auto& v) { f.coloring.palette.d = vector3(v); }},
+      {"fog.density",
+       [](auto& f, const auto& v) {
+         f.fog.density = number(v);
+         f.fog.enabled = f.fog.density > 0;
+       }},
+      {"background", [](auto& f, const auto& v) { f.background = srgbColor(v); }},
+      {"camera.fov", [](auto& f, const auto& v) { f.camera.fovDegrees = number(v); }},
+      {"background.bottom", [](auto& f, const auto& v) { f.backgroundBottom = srgbColor(v); }},
+  };
+  const auto it = setters.find(key);
+  if (it == setters.end()) usage("unknown key '" + key + "'");
+  it->second(s, value);
+}
+
+struct Options {
+  glm::ivec2 resolution{320, 180};
+  std::string show = "beauty";  // show=ao or show=albedo: that AOV as the picture
+  std::vector<std::pair<std::string, std::string>> overrides;
+};
+
+// [WxH] [KEY=VALUE...] from args[first...].
+Options parseOptions(const std::vector<std::string>& args, size_t first) {
+  Options options;
+  for (size_t i = first; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    if (arg.starts_with("show=")) {
+      options.show = arg.substr(5);
+    } else if (const size_t eq = arg.find('='); eq != std::string::npos) {
+      options.overrides.emplace_back(arg.substr(0, eq), arg.substr(eq + 1));
+    } else if (int w = 0, h = 0; std::sscanf(arg.c_str(), "%dx%d", &w, &h) == 2 && w > 0 && h > 0) {
+      options.resolution = {w, h};
+    } else {
+      usage("expected WxH or KEY=VALUE, got '" + arg + "'");
+    }
+  }
+  return options;
+}
+
+struct Preset {
+  timeline::Timeline timeline;
+  scene::FrameState frame;
+};
+
+Preset loadPreset(const fs::path& path, const Options& options) {
+  Preset preset{timeline::loadTimelineFile(path), {}};
+  preset.timeline.output.resolution.value = options.resolution;
+  preset.frame = timeline::evaluate(preset.timeline, 0.0);
+  for (const auto& [key, value] : options.overrides) applyOverride(preset.frame, key, value);
+  return preset;
+}
+
+struct Lab {
+  gpu::Context context{gpu::ContextOptions{}};
+  shader::ShaderCompiler compiler;
+
+  FrameBuffers render(const Preset& preset, render::RenderTimings* timings = nullptr) {
+    render::FrameRenderer renderer(context, compiler, timeline::operatorStack(preset.timeline), preset.frame.resolution);
+    renderer.warmUp();
+    FrameBuffers frame = renderer.render(preset.frame);
+    if (timings) *timings = renderer.lastTimings();
+    return frame;
+  }
+};
+
+// An AOV as the picture's colour, over the frame's coverage: AO as grey, albedo as it is.
+void showAov(FrameBuffers& frame, const std::string& aov) {
+  if (aov == "beauty") return;
+  if (aov != "ao" && aov != "albedo") usage("show= takes beauty, ao or albedo");
+  for (size_t i = 0; i < frame.pixelCount(); ++i)
+    for (size_t c = 0; c < 3; ++c)
+      frame.rgba[4 * i + c] = aov == "ao" ? frame.ao[i] * frame.rgba[4 * i + 3] : frame.albedo[3 * i + c];
+}
+
+// Display pictures through the CLI's own colour setup. The per-pixel background (a gradient)
+// is composited here, premultiplied as the display composite does, until output/ reads
+// FrameBuffers::background itself.
+void writePicture(const fs::path& path, const Preset& preset, FrameBuffers frame) {
+  const job::ColorSetup colors({}, &preset.timeline, job::OutputKind::Image);
+  colors.toWorkingSpace(frame);
+  for (size_t i = 0; i < frame.pixelCount(); ++i) {
+    float* px = &frame.rgba[4 * i];
+    const glm::vec3 background =
+        colors.toWorkingSpace(glm::vec3(frame.background[3 * i], frame.background[3 * i + 1], frame.background[3 * i + 2]));
+    for (int c = 0; c < 3; ++c) px[c] += (1.0f - px[3]) * background[c];
+    px[3] = 1.0f;
+  }
+  output::ImageWriteSettings settings;
+  settings.display = colors.displayTransform(preset.frame.exposure);
+  settings.sceneColorSpace = colors.sceneColorSpace();
+  output::writeImage(path, frame, settings);
+}
+
+int view(const std::vector<std::string>& args) {
+  if (args.size() < 3) usage("view TIMELINE OUT.png [WxH] [KEY=VALUE...]");
+  const Options options = parseOptions(args, 3);
+  const Preset preset = loadPreset(args[1], options);
+  Lab lab;
+  render::RenderTimings t;
+  FrameBuffers frame = lab.render(preset, &t);
+  showAov(frame, options.show);
+  writePicture(args[2], preset, frame);
+  std::printf("wrote %s (%.0f ms on the device)\n", args[2].c_str(), t.gpu.total() * 1e3);
+  return 0;
+}
+
+// Pearson correlation of HBAO and DE-AO over the pixels both call a hit, and their means.
+struct Agreement {
+  double correlation = 0, meanHbao = 0, meanDe = 0, meanAbsDifference = 0;
+  size_t pixels = 0;
+};
+
+Agreement agreement(const FrameBuffers& hbao, const FrameBuffers& de) {
+  double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0, sad = 0;
+  size_t n = 0;
+  for (size_t i = 0; i < hbao.pixelCount(); ++i) {
+    if (hbao.rgba[4 * i + 3] != 1.0f || de.rgba[4 * i + 3] != 1.0f) continue;
+    const double x = hbao.ao[i], y = de.ao[i];
+    sx += x, sy += y, sxx += x * x, syy += y * y, sxy += x * y, sad += std::abs(x - y);
+    ++n;
+  }
+  Agreement a;
+  a.pixels = n;
+  if (n == 0) return a;
+  const double count = static_cast<double>(n);
+  a.meanHbao = sx / count;
+  a.meanDe = sy / count;
+  a.meanAbsDifference = sad / count;
+  const double cov = sxy / count - a.meanHbao * a.meanDe;
+  const double vx = sxx / count - a.meanHbao * a.meanHbao, vy = syy / count - a.meanDe * a.meanDe;
+  a.correlation = vx > 0 && vy > 0 ? cov / std::sqrt(vx * vy) : 0;
+  return a;
+}
+
+constexpr int kReferenceDeSamples = 32;
+
+int measureAgreement(const std::vector<std::string>& args) {
+  const Options options = parseOptions(args, 1);
+  Lab lab;
+  for (const char* name : kPresets) {
+    Preset preset = loadPreset(kTimelines / name, options);
+    preset.frame.ao.enabled = true;
+    preset.frame.ao.mode = scene::AoMode::Hbao;
+    const FrameBuffers hbao = lab.render(preset);
+    // The reference: DE-based AO converged in its sample count (24 and 48 agree to 0.001).
+    preset.frame.ao.mode = scene::AoMode::De;
+    preset.frame.ao.steps = kReferenceDeSamples;
+    const FrameBuffers de = lab.render(preset);
+    const Agreement a = agreement(hbao, de);
+    std::printf("%-20s correlation %.3f  mean |hbao - de| %.3f  mean hbao %.3f  mean de %.3f  (%zu hit pixels)\n", name,
+                a.correlation, a.meanAbsDifference, a.meanHbao, a.meanDe, a.pixels);
+  }
+  return 0;
+}
+
+// The smaller of each pass's times: on a shared machine the minimum over a few runs is the
+// best estimate of what the pass itself costs.
+render::GpuPassSeconds fastest(const render::GpuPassSeconds& a, const render::GpuPassSeconds& b) {
+  return {std::min(a.march, b.march), std::min(a.hbao, b.hbao), std::min(a.blur, b.blur), std::min(a.shade, b.shade),
+          std::min(a.copy, b.copy)};
+}
+
+int bench(const std::vector<std::string>& args) {
+  Options options = parseOptions(args, 1);
+  if (args.size() < 2 || args[1].find('x') == std::string::npos) options.resolution = {1280, 720};
+  // Rounds over the whole table rather than repeats of one row: a burst of load from another
+  // process then spoils one round of every row, not every repeat of one.
+  constexpr int kRounds = 3;
+  const char* const modes[] = {"off", "hbao", "de"};
+  Lab lab;
+  std::map<std::pair<std::string, std::string>, render::GpuPassSeconds> best;
+  for (int round = 0; round < kRounds; ++round)
+    for (const char* name : kPresets)
+      for (const char* mode : modes) {
+        Preset preset = loadPreset(kTimelines / name, options);
+        applyOverride(preset.frame, "ao.mode", mode);
+        render::RenderTimings t;
+        lab.render(preset, &t);
+        const auto key = std::make_pair(std::string(name), std::string(mode));
+        best[key] = round == 0 ? t.gpu : fastest(best[key], t.gpu);
+      }
+  std::printf("%s, %dx%d; milliseconds of device time per pass (GPU timestamps), fastest of %d rounds\n",
+              lab.context.device().name.c_str(), options.resolution.x, options.resolution.y, kRounds);
+  std::printf("| preset | ao | march | hbao | blur | shade | copy | total |\n|---|---|---|---|---|---|---|---|\n");
+  for (const char* name : kPresets)
+    for (const char* mode : modes) {
+      const render::GpuPassSeconds& g = best[{name, mode}];
+      std::printf("| %s | %s | %.0f | %.1f | %.1f | %.1f | %.1f | %.0f |\n", name, mode, g.march * 1e3, g.hbao * 1e3,
+                  g.blur * 1e3, g.shade * 1e3, g.copy * 1e3, g.total() * 1e3);
+    }
+  return 0;
+}
+
+int run(const std::vector<std::string>& args) {
+  if (args.empty()) usage("expected a command: view, agreement or bench");
+  if (args[0] == "view") return view(args);
+  if (args[0] == "agreement") return measureAgreement(args);
+  if (args[0] == "bench") return bench(args);
+  usage("unknown command '" + args[0] + "'");
+}
+
+}  // namespace
+}  // namespace fracaleido
+
+int main(int argc, char** argv) {
+  try {
+    return fracaleido::run(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "shading_lab: %s\n", error.what());
+    return 1;
+  }
+}

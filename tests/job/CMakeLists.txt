@@ -1,0 +1,3 @@
+# The jobs: frame specs and the writer thread need no device; the render job runs on lavapipe.
+fracaleido_test(job_tests SOURCES frame_spec_test.cpp writer_thread_test.cpp LIBS fracaleido_job)
+fracaleido_test(job_gpu_tests SOURCES render_job_test.cpp LIBS fracaleido_job OpenImageIO::OpenImageIO LABEL gpu)
