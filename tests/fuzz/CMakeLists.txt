@@ -9,3 +9,6 @@ function(fracaleido_fuzzer name)
 endfunction()
 
 fracaleido_fuzzer(timeline_fuzz SOURCES timeline_fuzz.cpp LIBS fracaleido_timeline)
+# The frame-spec parser is compiled in directly: the job library would drag in the renderer.
+fracaleido_fuzzer(frame_spec_fuzz SOURCES frame_spec_fuzz.cpp ${PROJECT_SOURCE_DIR}/engine/job/frame_spec.cpp
+                  LIBS fracaleido_core)
