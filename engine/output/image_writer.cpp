@@ -1,13 +1,18 @@
 #include "output/image_writer.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
+#include <fcntl.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
 #include <cctype>
+#include <cerrno>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -227,18 +232,61 @@ ImageSpec displaySpec(const DisplayFrame& frame, ImageFormat format, int bits, c
 
 // ---- Writing -------------------------------------------------------------------------------
 
+// Our own checked write of the encoded bytes: OIIO's writers do not all report a full disk
+// (a PNG onto a full tmpfs came back "written" as an empty file), so they encode into memory
+// and every byte reaches the disk through a write(2) whose result is checked.
+void writeAllBytes(const fs::path& path, const std::vector<unsigned char>& bytes, const std::string& where) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+  if (fd < 0) throw Failure(where + std::strerror(errno));
+  size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int error = n < 0 ? errno : ENOSPC;
+      ::close(fd);
+      throw Failure(where + std::strerror(error));
+    }
+    done += static_cast<size_t>(n);
+  }
+  if (::close(fd) != 0) throw Failure(where + std::strerror(errno));
+}
+
+// TIFF through a memory proxy comes out broken in OIIO 2.4 ("missing required ImageLength"), so
+// TIFF is written to the file and then proven complete by reading its header and last scanline.
+void verifyWrittenFile(const fs::path& path, const ImageSpec& spec, const std::string& where) {
+  auto in = OIIO::ImageInput::open(path.string());
+  if (!in) throw Failure(where + "the written file does not read back (disk full?): " + OIIO::geterror());
+  const ImageSpec& got = in->spec();
+  std::vector<float> row(static_cast<size_t>(got.width) * static_cast<size_t>(std::max(got.nchannels, 1)));
+  const bool complete = got.width == spec.width && got.height == spec.height && got.nchannels == spec.nchannels &&
+                        in->read_scanline(got.height - 1, 0, TypeDesc::FLOAT, row.data());
+  if (!complete) throw Failure(where + "the written file is incomplete (disk full?)");
+}
+
 void writeWithOiio(const AtomicFile& file, ImageFormat format, const ImageSpec& spec, TypeDesc type,
                    const void* pixels) {
   const std::string where = "cannot write '" + file.finalPath().string() + "': ";
   auto out = OIIO::ImageOutput::create(oiioFormatName(format));
   if (!out) throw Failure(where + OIIO::geterror());
-  if (!out->open(file.tempPath().string(), spec)) throw Failure(where + out->geterror());
+  const bool viaMemory = format != ImageFormat::Tiff && out->supports("ioproxy");
+  std::vector<unsigned char> bytes;
+  OIIO::Filesystem::IOVecOutput memory(bytes);
+  // With a proxy set, the file name is only a label: the bytes go to memory.
+  if ((viaMemory && !out->set_ioproxy(&memory)) || !out->open(file.tempPath().string(), spec))
+    throw Failure(where + out->geterror());
   if (!out->write_image(type, pixels)) {
     const std::string error = out->geterror();
     out->close();
     throw Failure(where + error);
   }
   if (!out->close()) throw Failure(where + out->geterror());
+  if (!viaMemory) {
+    verifyWrittenFile(file.tempPath(), spec, where);
+    return;
+  }
+  if (bytes.empty()) throw Failure(where + "the encoder produced no data");
+  writeAllBytes(file.tempPath(), bytes, where);
 }
 
 }  // namespace
