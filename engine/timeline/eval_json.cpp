@@ -109,12 +109,28 @@ std::string evaluatedJson(const Timeline& timeline, double t) {
   const Entries coloring = {{"mode", string(detail::coloringModeName(s.coloring.mode))},
                             {"colors", "[" + vector(co.colors[0].at(t)) + ", " + vector(co.colors[1].at(t)) + ", " +
                                            vector(co.colors[2].at(t)) + "]"},
-                            {"color", vector(co.color.at(t))}};
+                            {"color", vector(co.color.at(t))},
+                            {"point", vector(co.point.at(t))},
+                            {"plane", object({{"normal", vector(s.coloring.traps.planeNormal)},
+                                              {"distance", number(co.planeDistance.at(t))}})},
+                            {"palette", object({{"a", vector(co.paletteA.at(t))},
+                                                {"b", vector(co.paletteB.at(t))},
+                                                {"c", vector(co.paletteC.at(t))},
+                                                {"d", vector(co.paletteD.at(t))}})},
+                            {"palette_frequency", number(co.paletteFrequency.at(t))},
+                            {"palette_offset", number(co.paletteOffset.at(t))}};
   const AoSettings& ao = timeline.ao;
   const Entries aoEntries = {
       {"enabled", boolean(ao.enabled.at(t))}, {"mode", string(detail::aoModeName(ao.mode.at(t)))},
       {"radius", number(ao.radius.at(t))},    {"directions", number(ao.directions.at(t))},
-      {"steps", number(ao.steps.at(t))},      {"strength", number(ao.strength.at(t))}};
+      {"steps", number(ao.steps.at(t))},      {"strength", number(ao.strength.at(t))},
+      {"angle_bias", number(ao.angleBiasDegrees.at(t))}, {"blur_radius", number(ao.blurRadius.at(t))},
+      {"blur_sharpness", number(ao.blurSharpness.at(t))}};
+  const std::string background =
+      timeline.backgroundBottom ? object({{"top", vector(timeline.background.at(t))},
+                                          {"bottom", vector(timeline.backgroundBottom->at(t))}})
+                                : vector(timeline.background.at(t));
+  const Entries fog = {{"enabled", boolean(timeline.fog.enabled.at(t))}, {"density", number(timeline.fog.density.at(t))}};
   const ColorManagementSettings& cm = timeline.colorManagement;
   Entries colorManagement = {{"config", string(cm.config.value)},
                              {"display", string(cm.display.value)},
@@ -133,7 +149,8 @@ std::string evaluatedJson(const Timeline& timeline, double t) {
   out += "  \"shading\": " + object(shading) + ",\n";
   out += "  \"coloring\": " + object(coloring) + ",\n";
   out += "  \"ao\": " + object(aoEntries) + ",\n";
-  out += "  \"background\": " + vector(timeline.background.at(t)) + ",\n";
+  out += "  \"background\": " + background + ",\n";
+  out += "  \"fog\": " + object(fog) + ",\n";
   out += "  \"color_management\": " + object(colorManagement) + "\n";
   return out + "}\n";
 }

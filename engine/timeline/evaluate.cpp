@@ -139,11 +139,25 @@ scene::FrameState evaluate(const Timeline& timeline, double t) {
   s.coloring.mode = c.mode.at(t);
   for (size_t i = 0; i < 3; ++i) s.coloring.colors[i] = srgbToLinear(c.colors[i].at(t));
   s.coloring.solid = srgbToLinear(c.color.at(t));
+  s.coloring.traps = {c.point.at(t), unit(c.planeNormal.at(t)), c.planeDistance.at(t)};
+  s.coloring.palette = {c.paletteA.at(t), c.paletteB.at(t), c.paletteC.at(t), c.paletteD.at(t)};
+  s.coloring.paletteFrequency = c.paletteFrequency.at(t);
+  s.coloring.paletteOffset = c.paletteOffset.at(t);
 
   const AoSettings& ao = timeline.ao;
-  s.ao = {ao.enabled.at(t), ao.radius.at(t), ao.directions.at(t), ao.steps.at(t), ao.strength.at(t)};
+  s.ao.enabled = ao.enabled.at(t);
+  s.ao.radius = ao.radius.at(t);
+  s.ao.directions = ao.directions.at(t);
+  s.ao.steps = ao.steps.at(t);
+  s.ao.strength = ao.strength.at(t);
+  s.ao.mode = ao.mode.at(t) == AoMode::De ? scene::AoMode::De : scene::AoMode::Hbao;
+  s.ao.angleBiasDegrees = ao.angleBiasDegrees.at(t);
+  s.ao.blurRadius = ao.blurRadius.at(t);
+  s.ao.blurSharpness = ao.blurSharpness.at(t);
 
   s.background = srgbToLinear(timeline.background.at(t));
+  if (timeline.backgroundBottom) s.backgroundBottom = srgbToLinear(timeline.backgroundBottom->at(t));
+  s.fog = {timeline.fog.enabled.at(t), timeline.fog.density.at(t)};
   s.exposure = timeline.colorManagement.exposure.at(t);
   return s;
 }

@@ -31,15 +31,21 @@ constexpr size_t kMaxOperators = FRAC_MAX_OPERATORS;
 
 // The keys each map may hold, in the order the documentation lists them.
 constexpr std::string_view kTopKeys[] = {"version", "output",   "render", "fractal",    "camera",          "light",
-                                         "shading", "coloring", "ao",     "background", "color_management"};
+                                         "shading", "coloring", "ao",     "background", "color_management", "fog"};
 constexpr std::string_view kOutputKeys[] = {"resolution", "fps", "duration", "frames"};
 constexpr std::string_view kRenderKeys[] = {"max_steps", "max_distance", "detail", "samples"};
 constexpr std::string_view kFractalKeys[] = {"iterations", "scale", "offset", "operators"};
 constexpr std::string_view kCameraKeys[] = {"position", "look_at", "up", "fov", "roll", "path"};
 constexpr std::string_view kLightKeys[] = {"direction", "color", "intensity"};
 constexpr std::string_view kShadingKeys[] = {"ambient", "diffuse", "specular", "shininess"};
-constexpr std::string_view kColoringKeys[] = {"mode", "colors", "color"};
-constexpr std::string_view kAoKeys[] = {"enabled", "mode", "radius", "directions", "steps", "strength"};
+constexpr std::string_view kColoringKeys[] = {"mode",  "colors",  "color",             "point",
+                                              "plane", "palette", "palette_frequency", "palette_offset"};
+constexpr std::string_view kTrapPlaneKeys[] = {"normal", "distance"};
+constexpr std::string_view kPaletteKeys[] = {"a", "b", "c", "d"};
+constexpr std::string_view kAoKeys[] = {"enabled",    "mode",       "radius",      "directions",    "steps",
+                                        "strength",   "angle_bias", "blur_radius", "blur_sharpness"};
+constexpr std::string_view kFogKeys[] = {"enabled", "density"};
+constexpr std::string_view kGradientKeys[] = {"top", "bottom"};
 constexpr std::string_view kColorManagementKeys[] = {"config", "display", "view", "look", "exposure"};
 
 constexpr std::string_view kPlaneFoldKeys[] = {"normal"};
@@ -51,8 +57,10 @@ constexpr std::span<const std::string_view> kOperatorKeys[] = {kPlaneFoldKeys, k
                                                               kSphereFoldKeys};
 
 // The words of the enumerations, in the order messages list them, and what they mean.
-constexpr std::string_view kColoringModes[] = {"orbit_trap", "solid"};
-constexpr scene::ColoringMode kColoringModeValues[] = {scene::ColoringMode::OrbitTrap, scene::ColoringMode::Solid};
+constexpr std::string_view kColoringModes[] = {"orbit_trap", "solid", "origin_trap", "plane_trap", "point_trap"};
+constexpr scene::ColoringMode kColoringModeValues[] = {scene::ColoringMode::OrbitTrap, scene::ColoringMode::Solid,
+                                                       scene::ColoringMode::OriginTrap, scene::ColoringMode::PlaneTrap,
+                                                       scene::ColoringMode::PointTrap};
 constexpr std::string_view kAoModes[] = {"hbao", "de"};
 constexpr AoMode kAoModeValues[] = {AoMode::Hbao, AoMode::De};
 
@@ -449,7 +457,9 @@ static ShadingSettings readShading(const Field& map) {
 
 static ColoringSettings readColoring(const Field& map) {
   ColoringSettings coloring;
-  locateDefaults(map.loc, coloring.mode, coloring.colors[0], coloring.colors[1], coloring.colors[2], coloring.color);
+  locateDefaults(map.loc, coloring.mode, coloring.colors[0], coloring.colors[1], coloring.colors[2], coloring.color,
+                 coloring.point, coloring.planeNormal, coloring.planeDistance, coloring.paletteA, coloring.paletteB,
+                 coloring.paletteC, coloring.paletteD, coloring.paletteFrequency, coloring.paletteOffset);
   forEachEntry(map, kColoringKeys, [&](std::string_view key, const Field& value) {
     if (key == "mode") {
       coloring.mode = given(kColoringModeValues[readChoice(value, kColoringModes)], value);
@@ -460,6 +470,25 @@ static ColoringSettings readColoring(const Field& map) {
       }
     } else if (key == "color") {
       coloring.color = readColorParam(value);
+    } else if (key == "point") {
+      coloring.point = readVectorParam(value);
+    } else if (key == "plane") {
+      forEachEntry(value, kTrapPlaneKeys, [&](std::string_view planeKey, const Field& part) {
+        if (planeKey == "normal") coloring.planeNormal = readDirectionParam(part);
+        else coloring.planeDistance = readNumberParam(part, ValueRule::any());
+      });
+    } else if (key == "palette") {
+      forEachEntry(value, kPaletteKeys, [&](std::string_view coefficient, const Field& part) {
+        Param<glm::vec3>& target = coefficient == "a"   ? coloring.paletteA
+                                   : coefficient == "b" ? coloring.paletteB
+                                   : coefficient == "c" ? coloring.paletteC
+                                                        : coloring.paletteD;
+        target = readVectorParam(part);
+      });
+    } else if (key == "palette_frequency") {
+      coloring.paletteFrequency = readNumberParam(value, ValueRule::any());
+    } else if (key == "palette_offset") {
+      coloring.paletteOffset = readNumberParam(value, ValueRule::any());
     }
   });
   return coloring;
@@ -467,23 +496,62 @@ static ColoringSettings readColoring(const Field& map) {
 
 static AoSettings readAo(const Field& map) {
   AoSettings ao;
-  locateDefaults(map.loc, ao.enabled, ao.mode, ao.radius, ao.directions, ao.steps, ao.strength);
+  locateDefaults(map.loc, ao.enabled, ao.mode, ao.radius, ao.directions, ao.steps, ao.strength, ao.angleBiasDegrees,
+                 ao.blurRadius, ao.blurSharpness);
   forEachEntry(map, kAoKeys, [&](std::string_view key, const Field& value) {
     if (key == "enabled") {
       ao.enabled = given(readBool(value), value);
     } else if (key == "mode") {
       ao.mode = given(kAoModeValues[readChoice(value, kAoModes)], value);
     } else if (key == "radius") {
-      ao.radius = readNumberParam(value, ValueRule::greater(0));
+      ao.radius = readNumberParam(value, ValueRule::atLeast(0));  // 0: no occlusion
     } else if (key == "directions") {
       ao.directions = readIntegerParam(value, 1, 32);
     } else if (key == "steps") {
       ao.steps = readIntegerParam(value, 1, 32);
     } else if (key == "strength") {
       ao.strength = readNumberParam(value, ValueRule::atLeast(0));
+    } else if (key == "angle_bias") {
+      ao.angleBiasDegrees = readNumberParam(value, ValueRule::between(0, 60));
+    } else if (key == "blur_radius") {
+      ao.blurRadius = readIntegerParam(value, 0, 16);
+    } else if (key == "blur_sharpness") {
+      ao.blurSharpness = readNumberParam(value, ValueRule::atLeast(0));
     }
   });
   return ao;
+}
+
+static FogSettings readFog(const Field& map) {
+  FogSettings fog;
+  locateDefaults(map.loc, fog.enabled, fog.density);
+  forEachEntry(map, kFogKeys, [&](std::string_view key, const Field& value) {
+    if (key == "enabled") fog.enabled = given(readBool(value), value);
+    else fog.density = readNumberParam(value, ValueRule::atLeast(0));
+  });
+  return fog;
+}
+
+// `background: [r, g, b]` (or a track of it), or `{top: [...], bottom: [...]}`, a vertical
+// gradient; a map with `keys` is a track, not a gradient.
+static void readBackground(const Field& value, Timeline& timeline) {
+  const bool gradient = value.node.IsMap() && !value.node["keys"] && (value.node["top"] || value.node["bottom"]);
+  if (!gradient) {
+    timeline.background = readColorParam(value);
+    return;
+  }
+  bool hasTop = false, hasBottom = false;
+  forEachEntry(value, kGradientKeys, [&](std::string_view key, const Field& part) {
+    if (key == "top") {
+      timeline.background = readColorParam(part);
+      hasTop = true;
+    } else {
+      timeline.backgroundBottom = readColorParam(part);
+      hasBottom = true;
+    }
+  });
+  if (!hasTop) failMissingKey(value, "top");
+  if (!hasBottom) failMissingKey(value, "bottom");
 }
 
 static ColorManagementSettings readColorManagement(const Field& map) {
@@ -539,7 +607,8 @@ static void readTimeline(const Field& top, Timeline& timeline) {
     else if (key == "coloring") timeline.coloring = readColoring(value);
     else if (key == "ao") timeline.ao = readAo(value);
     else if (key == "color_management") timeline.colorManagement = readColorManagement(value);
-    else if (key == "background") timeline.background = readColorParam(value);
+    else if (key == "background") readBackground(value, timeline);
+    else if (key == "fog") timeline.fog = readFog(value);
   };
   forEachEntry(top, kTopKeys, [&](std::string_view key, const Field& value) {
     for (size_t i = 0; i < std::size(kTopKeys); ++i)

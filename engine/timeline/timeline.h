@@ -139,6 +139,17 @@ struct ColoringSettings {
   std::array<Param<glm::vec3>, 3> colors{Param<glm::vec3>{{1, 0.3f, 0.1f}}, Param<glm::vec3>{{0.2f, 0.8f, 0.3f}},
                                          Param<glm::vec3>{{0.1f, 0.3f, 1}}};
   Param<glm::vec3> color{{0.8f, 0.8f, 0.8f}};  // sRGB: the solid colour (`mode: solid`)
+  // The classic traps (origin_trap, plane_trap, point_trap) and their palette (docs/shading.md).
+  Param<glm::vec3> point{{1, 1, 1}};          // point_trap's point
+  Param<glm::vec3> planeNormal{{0, 0, 1}};    // plane_trap's plane: unit normal (normalised on load) ...
+  Param<float> planeDistance{0.0f};           // ... and signed distance from the origin
+  // Cosine palette colour(t) = a + b cos(2 pi (c t + d)); coefficients in sRGB-encoded space.
+  Param<glm::vec3> paletteA{{0.55f, 0.5f, 0.45f}};
+  Param<glm::vec3> paletteB{{0.4f, 0.35f, 0.3f}};
+  Param<glm::vec3> paletteC{{1, 1, 1}};
+  Param<glm::vec3> paletteD{{0, 0.15f, 0.3f}};
+  Param<float> paletteFrequency{1.0f};  // palette cycles per unit of trap distance
+  Param<float> paletteOffset{0.0f};     // shifts the palette along the trap distance
 };
 
 // scene::AoState has no mode yet: the render module reads it from here.
@@ -151,6 +162,15 @@ struct AoSettings {
   Param<int> directions{8};    // 1..32
   Param<int> steps{6};         // 1..32
   Param<float> strength{1.0f};  // >= 0
+  Param<float> angleBiasDegrees{10.0f};  // HBAO: 0..60
+  Param<int> blurRadius{4};              // HBAO: pixels each side, 0..16 (0: no blur)
+  Param<float> blurSharpness{25.0f};     // HBAO: >= 0
+};
+
+// Distance fog: transmittance exp(-(density t)^2) along the ray (docs/shading.md).
+struct FogSettings {
+  Param<bool> enabled{false};
+  Param<float> density{0.1f};  // per world unit, >= 0
 };
 
 // Names for the color module (engine/color decides what they mean; nothing is checked here
@@ -176,7 +196,9 @@ struct Timeline {
   ShadingSettings shading;
   ColoringSettings coloring;
   AoSettings ao;
-  Param<glm::vec3> background{{0, 0, 0}};  // sRGB-encoded 0..1, as authored
+  Param<glm::vec3> background{{0, 0, 0}};  // sRGB-encoded 0..1, as authored; the top colour of a gradient
+  std::optional<Param<glm::vec3>> backgroundBottom;  // `background: {top, bottom}`: a vertical gradient
+  FogSettings fog;
   ColorManagementSettings colorManagement;
 };
 

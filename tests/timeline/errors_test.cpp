@@ -70,7 +70,8 @@ const BadInput kBadInputs[] = {
      "t.yaml:4:7: error: fractal.operators[0]: unknown operator 'mirror' (expected 'plane_fold', 'rotation', "
      "'box_fold' or 'sphere_fold')"},
     {"EnumTypo", kBase + "coloring: {mode: orbit-trap}\n",
-     "t.yaml:7:18: error: coloring.mode: expected 'orbit_trap' or 'solid', got 'orbit-trap' (did you mean "
+     "t.yaml:7:18: error: coloring.mode: expected 'orbit_trap', 'solid', 'origin_trap', 'plane_trap' or "
+     "'point_trap', got 'orbit-trap' (did you mean "
      "'orbit_trap'?)"},
     {"AutoTypo", kBase + "render: {max_distance: atuo}\n",
      "t.yaml:7:24: error: render.max_distance: expected a number or 'auto', got 'atuo' (did you mean 'auto'?)"},

@@ -1,0 +1,99 @@
+// The shading keys of the shading issue (ao.angle_bias/blur_*, traps and palette, background
+// gradient, fog): parsed, located, checked and evaluated into FrameState.
+#include <gtest/gtest.h>
+
+#include "core/errors.h"
+#include "timeline/timeline.h"
+
+namespace fracaleido::timeline {
+namespace {
+
+const std::string kBase =
+    "version: 1\n"
+    "fractal:\n"
+    "  operators:\n"
+    "    - box_fold: {}\n"
+    "camera: {position: [0, 0, 4]}\n";
+
+scene::FrameState evaluateText(const std::string& extra, double t = 0) {
+  return evaluate(parseTimeline(kBase + extra, "t.yaml"), t);
+}
+
+std::string errorOf(const std::string& extra) {
+  try {
+    parseTimeline(kBase + extra, "t.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+}  // namespace
+
+TEST(ShadingKeys, DefaultsMatchTheRenderersTunedDefaults) {
+  const scene::FrameState s = evaluateText("");
+  const scene::FrameState defaults;
+  EXPECT_EQ(s.ao.mode, scene::AoMode::Hbao);
+  EXPECT_EQ(s.ao.angleBiasDegrees, defaults.ao.angleBiasDegrees);
+  EXPECT_EQ(s.ao.blurRadius, defaults.ao.blurRadius);
+  EXPECT_EQ(s.ao.blurSharpness, defaults.ao.blurSharpness);
+  EXPECT_EQ(s.coloring.palette.a, defaults.coloring.palette.a);
+  EXPECT_EQ(s.coloring.palette.d, defaults.coloring.palette.d);
+  EXPECT_EQ(s.coloring.traps.point, defaults.coloring.traps.point);
+  EXPECT_FALSE(s.backgroundBottom.has_value());
+  EXPECT_FALSE(s.fog.enabled);
+}
+
+TEST(ShadingKeys, AoModeAndHbaoSettingsReachTheFrame) {
+  const scene::FrameState s =
+      evaluateText("ao: {mode: de, radius: 0, angle_bias: 20, blur_radius: 0, blur_sharpness: 8}\n");
+  EXPECT_EQ(s.ao.mode, scene::AoMode::De);
+  EXPECT_EQ(s.ao.radius, 0.0f);
+  EXPECT_EQ(s.ao.angleBiasDegrees, 20.0f);
+  EXPECT_EQ(s.ao.blurRadius, 0);
+  EXPECT_EQ(s.ao.blurSharpness, 8.0f);
+}
+
+TEST(ShadingKeys, TrapsAndPaletteReachTheFrameAndAnimate) {
+  const scene::FrameState s = evaluateText(
+      "coloring:\n"
+      "  mode: plane_trap\n"
+      "  point: [0.5, 0, 0]\n"
+      "  plane: {normal: [0, 2, 0], distance: 0.25}\n"
+      "  palette: {a: [0.5, 0.5, 0.5], b: [0.5, -0.5, 0.5], c: [1, 1, 2], d: [0, 0.33, 0.67]}\n"
+      "  palette_frequency: 2\n"
+      "  palette_offset: {keys: [{time: 0, value: 0}, {time: 2, value: 1}]}\n",
+      1.0);
+  EXPECT_EQ(s.coloring.mode, scene::ColoringMode::PlaneTrap);
+  EXPECT_EQ(s.coloring.traps.point, glm::vec3(0.5f, 0, 0));
+  EXPECT_EQ(s.coloring.traps.planeNormal, glm::vec3(0, 1, 0)) << "normalised on load";
+  EXPECT_EQ(s.coloring.traps.planeDistance, 0.25f);
+  EXPECT_EQ(s.coloring.palette.b, glm::vec3(0.5f, -0.5f, 0.5f)) << "coefficients are not colours: not decoded";
+  EXPECT_EQ(s.coloring.paletteFrequency, 2.0f);
+  EXPECT_FLOAT_EQ(s.coloring.paletteOffset, 0.5f);
+}
+
+TEST(ShadingKeys, BackgroundGradientAndFog) {
+  const scene::FrameState s =
+      evaluateText("background: {top: [0.5, 0.5, 0.5], bottom: [0, 0, 0]}\nfog: {enabled: true, density: 0.3}\n");
+  EXPECT_NEAR(s.background.r, 0.21404f, 1e-5f) << "decoded from sRGB";
+  ASSERT_TRUE(s.backgroundBottom.has_value());
+  EXPECT_EQ(*s.backgroundBottom, glm::vec3(0));
+  EXPECT_TRUE(s.fog.enabled);
+  EXPECT_FLOAT_EQ(s.fog.density, 0.3f);
+  // A plain colour (or a track of one) is still a uniform background.
+  EXPECT_FALSE(evaluateText("background: [0.1, 0.2, 0.3]\n").backgroundBottom.has_value());
+}
+
+TEST(ShadingKeys, BadValuesNameTheirKey) {
+  EXPECT_EQ(errorOf("ao: {angle_bias: 75}\n"), "t.yaml:6:18: error: ao.angle_bias: must be between 0 and 60, got 75");
+  EXPECT_EQ(errorOf("ao: {blur_radius: 17}\n"),
+            "t.yaml:6:19: error: ao.blur_radius: must be between 0 and 16, got 17");
+  EXPECT_EQ(errorOf("fog: {density: -1}\n"), "t.yaml:6:16: error: fog.density: must be at least 0, got -1");
+  EXPECT_EQ(errorOf("fog: {enable: true}\n"), "t.yaml:6:7: error: fog.enable: unknown key (did you mean 'enabled'?)");
+  EXPECT_EQ(errorOf("background: {top: [0, 0, 0]}\n"), "t.yaml:6:13: error: background: missing required key 'bottom'");
+  EXPECT_EQ(errorOf("coloring: {plane: {normal: [0, 0, 0]}}\n"),
+            "t.yaml:6:28: error: coloring.plane.normal: must be a non-zero vector, got [0, 0, 0]");
+}
+
+}  // namespace fracaleido::timeline
