@@ -65,13 +65,16 @@ TEST_P(ShippedTimeline, ValidatesAndRendersAtLowResolution) {
   for (int y = 0; y < 36; ++y) {
     for (int x = 0; x < 64; ++x) {
       const float alpha = image.at(x, y, a), depth = image.at(x, y, z);
-      if (alpha == 1.0f) {
+      // Alpha is coverage: 0/1 with one sample; fractional along silhouettes with
+      // render.samples > 1, and below 1 where fog thins the fractal.
+      ASSERT_GE(alpha, 0.0f);
+      ASSERT_LE(alpha, 1.0f);
+      if (alpha > 0.0f) {
         ++hits;
         EXPECT_TRUE(std::isfinite(depth) && depth > 0.0f);
         const float n = std::hypot(image.at(x, y, nx), image.at(x, y, ny), image.at(x, y, nz));
         EXPECT_NEAR(n, 1.0f, 2e-3f);  // half precision
       } else {
-        ASSERT_EQ(alpha, 0.0f) << "samples: 1 gives a hit mask";
         EXPECT_TRUE(std::isinf(depth));
         EXPECT_EQ(image.at(x, y, r) + image.at(x, y, g) + image.at(x, y, b), 0.0f) << "background is not in the EXR";
       }
