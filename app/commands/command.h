@@ -41,6 +41,21 @@ void addColorOptions(CLI::App& command, job::ColorRequest& options);
 // --bit-depth 8|16 for PNG and TIFF.
 void addBitDepthOption(CLI::App& command, int& bits);
 
+// --time T | --frame F, as still and eval take them.
+struct TimeOrFrame {
+  std::string time;
+  int frame = -1;
+  CLI::Option* timeOption = nullptr;
+  CLI::Option* frameOption = nullptr;
+
+  bool timeGiven() const { return timeOption->count() > 0; }
+  bool frameGiven() const { return frameOption->count() > 0; }
+  // Fills exactly one of timeSeconds / frameNumber from the flag that was given; UsageError for
+  // a malformed --time or a negative --frame. Which of them must be given is the caller's rule.
+  void resolve(std::optional<double>& timeSeconds, std::optional<int>& frameNumber) const;
+};
+void addTimeOrFrameOptions(CLI::App& command, TimeOrFrame& options, const std::string& what);
+
 // "1280x720" -> (1280, 720); each side 1..16384; UsageError("--resolution", ...) otherwise.
 glm::ivec2 parseResolution(const std::string& text);
 

@@ -2,6 +2,7 @@
 
 #include "commands/command.h"
 #include "core/errors.h"
+#include "job/still_job.h"
 
 namespace fracaleido::cli {
 
@@ -20,6 +21,23 @@ void addColorOptions(CLI::App& command, job::ColorRequest& options) {
 void addBitDepthOption(CLI::App& command, int& bits) {
   command.add_option("--bit-depth", bits, "Bits per channel of PNG (8 or 16, default 8) and TIFF (default 16)")
       ->check(CLI::IsMember({8, 16}));
+}
+
+void addTimeOrFrameOptions(CLI::App& command, TimeOrFrame& options, const std::string& what) {
+  options.timeOption = command.add_option("--time", options.time, what + ": seconds, e.g. 2.5s (exact, no snapping)");
+  options.frameOption = command.add_option("--frame", options.frame, what + " by frame (time = frame / fps)");
+  options.timeOption->excludes(options.frameOption);
+}
+
+void TimeOrFrame::resolve(std::optional<double>& timeSeconds, std::optional<int>& frameNumber) const {
+  if (timeGiven()) {
+    timeSeconds = job::parseTimeFlag(time);
+    if (!timeSeconds)
+      throw UsageError("--time", "expected seconds such as 2.5s or 2.5 (not negative), got '" + time + "'");
+  } else if (frameGiven()) {
+    if (frame < 0) throw UsageError("--frame", "must not be negative, got " + std::to_string(frame));
+    frameNumber = frame;
+  }
 }
 
 glm::ivec2 parseResolution(const std::string& text) {

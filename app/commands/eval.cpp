@@ -11,30 +11,21 @@ namespace {
 
 struct EvalOptions {
   std::string timeline;
-  std::string time;
-  int frame = -1;
+  TimeOrFrame when;
   std::string frames;
-  CLI::Option* timeOption = nullptr;
-  CLI::Option* frameOption = nullptr;
   CLI::Option* framesOption = nullptr;
 };
 
 int runEval(const EvalOptions& options) {
-  const bool timeGiven = options.timeOption->count() > 0, frameGiven = options.frameOption->count() > 0,
-             framesGiven = options.framesOption->count() > 0;
-  if (timeGiven + frameGiven + framesGiven != 1)
+  const bool framesGiven = options.framesOption->count() > 0;
+  if (options.when.timeGiven() + options.when.frameGiven() + framesGiven != 1)
     throw UsageError("eval", "give exactly one of --time, --frame or --frames");
   job::EvalRequest request;
   request.timeline = options.timeline;
   if (framesGiven) {
     request.frames = options.frames;
-  } else if (timeGiven) {
-    request.timeSeconds = job::parseTimeFlag(options.time);
-    if (!request.timeSeconds)
-      throw UsageError("--time", "expected seconds such as 2.5s or 2.5 (not negative), got '" + options.time + "'");
   } else {
-    if (options.frame < 0) throw UsageError("--frame", "must not be negative, got " + std::to_string(options.frame));
-    request.frame = options.frame;
+    options.when.resolve(request.timeSeconds, request.frame);
   }
   std::fputs(job::evaluateTimelineFile(request).c_str(), stdout);
   return 0;
@@ -46,12 +37,10 @@ Command addEvalCommand(CLI::App& app) {
   auto options = std::make_shared<EvalOptions>();
   CLI::App* command = app.add_subcommand("eval", "Print a timeline's values at one time as JSON");
   command->add_option("timeline", options->timeline, "Timeline YAML file")->required();
-  options->timeOption = command->add_option("--time", options->time, "Time: seconds, e.g. 2.5s (exact, no snapping)");
-  options->frameOption = command->add_option("--frame", options->frame, "Frame (time = frame / fps)");
+  addTimeOrFrameOptions(*command, options->when, "Time");
   options->framesOption =
       command->add_option("--frames", options->frames, "Frames, e.g. 0-47 or 0-239:10: a JSON array, one per frame");
-  options->timeOption->excludes(options->frameOption);
-  options->framesOption->excludes(options->timeOption)->excludes(options->frameOption);
+  options->framesOption->excludes(options->when.timeOption)->excludes(options->when.frameOption);
   return {command, [options] { return runEval(*options); }};
 }
 

@@ -130,6 +130,17 @@ output::SceneColorSpace ColorSetup::sceneColorSpace() const {
   return {config_.workingSpace().name, config_.workingSpace().chromaticities};
 }
 
+output::ImageWriteSettings imageWriteSettings(const ColorSetup& colors, glm::vec3 backgroundLinearRec709,
+                                              float exposureStops, int displayBits, output::ImageMetadata metadata) {
+  output::ImageWriteSettings settings;
+  settings.backgroundLinear = colors.toWorkingSpace(backgroundLinearRec709);
+  settings.display = colors.displayTransform(exposureStops);
+  settings.displayBits = displayBits;
+  settings.sceneColorSpace = colors.sceneColorSpace();
+  settings.metadata = std::move(metadata);
+  return settings;
+}
+
 output::DisplayEncoding displayEncodingOf(const std::string& colorSpace) {
   return outputEncoding(color::displayEncodingOf(colorSpace));
 }

@@ -65,6 +65,12 @@ class ColorSetup {
   bool convertsFromRec709_ = false;
 };
 
+// What an image of a frame is written with: the display transform at the frame's exposure,
+// the background in the working space, the EXR's colour space, and the provenance metadata.
+// One place for `still` and the image-sequence sink.
+output::ImageWriteSettings imageWriteSettings(const ColorSetup& colors, glm::vec3 backgroundLinearRec709,
+                                              float exposureStops, int displayBits, output::ImageMetadata metadata);
+
 // How display-referred pixels of a colour space (a file's fracaleido:colorSpace) are encoded.
 output::DisplayEncoding displayEncodingOf(const std::string& colorSpace);
 

@@ -12,15 +12,11 @@ ImageSequenceSink::ImageSequenceSink(output::FramePattern pattern, const ColorSe
 
 void ImageSequenceSink::consume(const FrameInfo& info, FrameBuffers&& buffers) {
   colors_.toWorkingSpace(buffers);
-  output::ImageWriteSettings write;
-  write.backgroundLinear = colors_.toWorkingSpace(info.backgroundLinear);
-  write.display = colors_.displayTransform(info.exposureStops);
-  write.displayBits = settings_.displayBits;
-  write.sceneColorSpace = colors_.sceneColorSpace();
-  write.metadata = {settings_.toolVersion, settings_.timelineHash, settings_.timelinePath, info.frame,
-                    info.timeSeconds};
   const std::filesystem::path path = pattern_.pathFor(info.frame);
-  output::writeImage(path, buffers, write);
+  output::writeImage(path, buffers,
+                     imageWriteSettings(colors_, info.backgroundLinear, info.exposureStops, settings_.displayBits,
+                                        {settings_.toolVersion, settings_.timelineHash, settings_.timelinePath,
+                                         info.frame, info.timeSeconds}));
   // Exit 0 promises every frame is there and readable (a farm checks files, then trusts
   // them): read the header back from its final name, with the size it must have.
   output::ImageInfo written;

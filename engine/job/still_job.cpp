@@ -67,13 +67,10 @@ StillResult renderStill(const StillRequest& request) {
   result.renderSeconds = secondsSince(renderStart);
   colors.toWorkingSpace(frame);
 
-  output::ImageWriteSettings settings;
-  settings.backgroundLinear = colors.toWorkingSpace(state.background);
-  settings.display = colors.displayTransform(state.exposure);
-  settings.displayBits = request.displayBits;
-  settings.sceneColorSpace = colors.sceneColorSpace();
-  settings.metadata = {kVersion, timeline.contentHash, timeline.displayPath, result.frame, result.timeSeconds};
-  output::writeImage(request.output, frame, settings);
+  output::writeImage(request.output, frame,
+                     imageWriteSettings(colors, state.background, state.exposure, request.displayBits,
+                                        {kVersion, timeline.contentHash, timeline.displayPath, result.frame,
+                                         result.timeSeconds}));
   result.totalSeconds = secondsSince(start);
   return result;
 }
