@@ -49,8 +49,10 @@ PointCurve::PointCurve(std::vector<VectorKey> keys, Extrapolation extrapolation)
   for (size_t i = 0; i < n; ++i) {
     const glm::dvec3& p = keys_[i].value;
     const bool hasPrev = i > 0 || wrap, hasNext = i + 1 < n || wrap;
-    const glm::dvec3 prev = i > 0 ? keys_[i - 1].value : keys_[n - 2].value;
-    const glm::dvec3 next = i + 1 < n ? keys_[i + 1].value : keys_[1].value;
+    // Only a looping path wraps round to the other end (and needs n > 2 to have one): a single
+    // key would otherwise index keys_[n - 2] = keys_[-1] (found by tests/fuzz/timeline_fuzz).
+    const glm::dvec3 prev = i > 0 ? keys_[i - 1].value : wrap ? keys_[n - 2].value : p;
+    const glm::dvec3 next = i + 1 < n ? keys_[i + 1].value : wrap ? keys_[1].value : p;
     const double dPrev = hasPrev ? std::sqrt(glm::length(p - prev)) : 0;
     const double dNext = hasNext ? std::sqrt(glm::length(next - p)) : 0;
     if (dPrev > 0 && dNext > 0)

@@ -200,5 +200,16 @@ TEST(Tracks, CameraAtLookAtAtOneTimeSaysWhen) {
             "t.yaml:7:13: error: camera.position: must differ from camera.look_at, both are [0, 0, 0] at 1 s");
 }
 
+// A one-key camera path (catmull_rom by default) holds its key; building its tangents once
+// read outside the key list (found by the fuzzer under UBSan).
+TEST(Track, SingleKeyCameraPathHoldsItsKey) {
+  for (const char* path : {"", "  path: {speed: keys}\n"}) {
+    const Timeline t = parse(kFractal + "camera:\n" + path +
+                             "  position: {keys: [{time: 1s, value: [0, 1, 4]}]}\n");
+    EXPECT_EQ(evaluate(t, 0).camera.position, glm::vec3(0, 1, 4));
+    EXPECT_EQ(evaluate(t, 5).camera.position, glm::vec3(0, 1, 4));
+  }
+}
+
 }  // namespace
 }  // namespace fracaleido::timeline
