@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "error_capture.h"
+
 #include "timeline/timeline.h"
 
 namespace fracaleido::timeline {
@@ -16,14 +18,7 @@ Timeline withOutput(const std::string& output) {
                        "t.yaml");
 }
 
-std::string errorOf(const std::function<void()>& run) {
-  try {
-    run();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using testing::errorOf;
 
 TEST(TimelineFrames, DurationTwoSecondsAt24FpsIs48Frames) {
   const Timeline t = withOutput("{fps: 24, duration: 2s}");

@@ -5,6 +5,8 @@
 #include <numbers>
 
 #include <gtest/gtest.h>
+
+#include "error_capture.h"
 #include <glm/geometric.hpp>
 
 #include "timeline/timeline.h"
@@ -17,14 +19,7 @@ const std::string kCamera = "camera: {position: [0, 0, 4]}\n";
 
 Timeline parse(const std::string& yaml) { return parseTimeline(yaml, "t.yaml"); }
 
-std::string errorOf(const std::function<void()>& run) {
-  try {
-    run();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using testing::errorOf;
 
 TEST(Tracks, PlainValuesAreNotAnimated) {
   const Timeline t = parse(kFractal + kCamera);
