@@ -5,10 +5,12 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <glm/vec2.hpp>
 
 #include "job/color_setup.h"
+#include "timeline/overrides.h"
 
 namespace fracaleido::cli {
 
@@ -55,6 +57,15 @@ struct TimeOrFrame {
   void resolve(std::optional<double>& timeSeconds, std::optional<int>& frameNumber) const;
 };
 void addTimeOrFrameOptions(CLI::App& command, TimeOrFrame& options, const std::string& what);
+
+// --set PATH=VALUE (repeatable) for every command that reads a timeline: values that replace
+// the file's (timeline/overrides.h). Kept as text until the command runs, so a malformed one is
+// a UsageError from the action, in the one place errors become exit codes.
+struct SetOptions {
+  std::vector<std::string> arguments;
+  std::vector<timeline::Override> overrides() const;  // in the order given
+};
+void addSetOption(CLI::App& command, SetOptions& options);
 
 // "1280x720" -> (1280, 720); each side 1..16384; UsageError("--resolution", ...) otherwise.
 glm::ivec2 parseResolution(const std::string& text);

@@ -40,6 +40,22 @@ void TimeOrFrame::resolve(std::optional<double>& timeSeconds, std::optional<int>
   }
 }
 
+void addSetOption(CLI::App& command, SetOptions& options) {
+  // One value per --set, so `--set a=1 T.yaml` leaves T.yaml to the positional argument.
+  command
+      .add_option("--set", options.arguments,
+                  "Override a timeline value, PATH=VALUE as `eval` names it: fractal.scale=2.1, "
+                  "camera.position=[1,2,3] (repeatable; a later one wins)")
+      ->type_size(1)
+      ->allow_extra_args(false);
+}
+
+std::vector<timeline::Override> SetOptions::overrides() const {
+  std::vector<timeline::Override> result;
+  for (const std::string& argument : arguments) result.push_back(timeline::parseOverride(argument));
+  return result;
+}
+
 glm::ivec2 parseResolution(const std::string& text) {
   const auto parseSide = [](std::string_view side, int& value) {
     const auto [end, ec] = std::from_chars(side.data(), side.data() + side.size(), value);

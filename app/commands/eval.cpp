@@ -14,6 +14,7 @@ struct EvalOptions {
   TimeOrFrame when;
   std::string frames;
   CLI::Option* framesOption = nullptr;
+  SetOptions set;
 };
 
 int runEval(const EvalOptions& options) {
@@ -22,6 +23,7 @@ int runEval(const EvalOptions& options) {
     throw UsageError("eval", "give exactly one of --time, --frame or --frames");
   job::EvalRequest request;
   request.timeline = options.timeline;
+  request.overrides = options.set.overrides();
   if (framesGiven) {
     request.frames = options.frames;
   } else {
@@ -38,6 +40,7 @@ Command addEvalCommand(CLI::App& app) {
   CLI::App* command = app.add_subcommand("eval", "Print a timeline's values at one time as JSON");
   command->add_option("timeline", options->timeline, "Timeline YAML file")->required();
   addTimeOrFrameOptions(*command, options->when, "Time");
+  addSetOption(*command, options->set);
   options->framesOption =
       command->add_option("--frames", options->frames, "Frames, e.g. 0-47 or 0-239:10: a JSON array, one per frame");
   options->framesOption->excludes(options->when.timeOption)->excludes(options->when.frameOption);

@@ -27,6 +27,7 @@ struct RenderOptions {
   bool overwrite = false;
   DeviceOptions device;
   CLI::Option* framesOption = nullptr;
+  SetOptions set;
 };
 
 std::string clock(double seconds) {
@@ -91,6 +92,7 @@ int runRender(RenderOptions& options) {
   if (options.crfOption->count() > 0) request.video.crf = options.crf;
   if (!options.resolution.empty()) request.resolution = parseResolution(options.resolution);
   request.device = {options.device.device, options.device.validation};
+  request.overrides = options.set.overrides();
 
   Progress progress;
   job::RenderCallbacks callbacks;
@@ -145,6 +147,7 @@ Command addRenderCommand(CLI::App& app) {
   options->codecOption = command->add_option("--codec", options->codec, "Video codec: h264, prores_hq, prores_4444, ffv1");
   options->crfOption = command->add_option("--crf", options->crf, "H.264 quality, 0 (lossless) .. 51 (default 18)");
   options->presetOption = command->add_option("--preset", options->preset, "H.264 preset, ultrafast .. placebo");
+  addSetOption(*command, options->set);
   command->add_flag("--resume", options->resume, "Render only the frames not in the folder yet");
   command->add_flag("--overwrite", options->overwrite, "Replace frames already in the folder");
   command->add_option("--resolution", options->resolution, "Override the timeline's resolution, WIDTHxHEIGHT");

@@ -16,6 +16,7 @@ struct StillOptions {
   DeviceOptions device;
   job::ColorRequest color;
   int bitDepth = 0;
+  SetOptions set;
 };
 
 int runStill(const StillOptions& options) {
@@ -23,6 +24,7 @@ int runStill(const StillOptions& options) {
     throw UsageError("still", "give exactly one of --time or --frame");
   job::StillRequest request;
   request.timeline = options.timeline;
+  request.overrides = options.set.overrides();
   request.output = options.output;
   request.device = {options.device.device, options.device.validation};
   request.color = options.color;
@@ -43,6 +45,7 @@ Command addStillCommand(CLI::App& app) {
   CLI::App* command = app.add_subcommand("still", "Render one frame of a timeline to an image");
   command->add_option("timeline", options->timeline, "Timeline YAML file")->required();
   addTimeOrFrameOptions(*command, options->when, "Time to render");
+  addSetOption(*command, options->set);
   command->add_option("-o,--output", options->output, "Output image: .exr (scene-linear + AOVs), .png, .tif, .jpg")
       ->required();
   command->add_option("--resolution", options->resolution, "Override the timeline's resolution, WIDTHxHEIGHT");

@@ -12,13 +12,18 @@ struct FileLoc {
   std::string file;
   int line = 0;
   int column = 0;
+  // Set instead of a position when the value came from a command-line flag rather than the
+  // file (`--set fractal.scale=abc`): the flag as written, which messages then blame.
+  std::string flag{};  // {}: FileLoc{file, line, column} may leave it out (-Wmissing-field-initializers)
 
   bool known() const { return line > 0; }
-  // "PATH:LINE:COL", or just "PATH" when the position is unknown.
+  bool fromFlag() const { return !flag.empty(); }
+  // "PATH:LINE:COL", just "PATH" when the position is unknown, or the flag.
   std::string toString() const;
 };
 
-// A problem in a timeline or sweep file. what() is "PATH:LINE:COL: error: KEY: message".
+// A problem in a timeline or sweep file. what() is "PATH:LINE:COL: error: KEY: message", or
+// "fracaleido: error: FLAG: KEY: message" for a value a flag put there (FileLoc::flag).
 class InputError : public std::runtime_error {
  public:
   InputError(FileLoc loc, std::string key, std::string message);

@@ -7,7 +7,7 @@
 namespace fracaleido::job {
 
 std::string evaluateTimelineFile(const EvalRequest& request) {
-  const timeline::Timeline timeline = timeline::loadTimelineFile(request.timeline);
+  const timeline::Timeline timeline = timeline::loadTimelineFile(request.timeline, request.overrides);
   if (request.frames) {
     std::string out = "[\n";
     const std::vector<int> frames = parseFrameSpec(*request.frames, timeline::frameCount(timeline));

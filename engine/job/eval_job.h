@@ -6,6 +6,9 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
+
+#include "timeline/overrides.h"
 
 namespace fracaleido::job {
 
@@ -14,6 +17,7 @@ struct EvalRequest {
   std::optional<double> timeSeconds;  // exactly one of timeSeconds / frame / frames
   std::optional<int> frame;
   std::optional<std::string> frames;  // a frame spec (job/frame_spec.h)
+  std::vector<timeline::Override> overrides;  // --set, in order
 };
 
 // The JSON text. UsageError("--frame", ...) for a frame past the last one, ("--frames", ...) for

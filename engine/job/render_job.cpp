@@ -131,7 +131,7 @@ output::VideoOptions videoOptions(const RenderRequest& request, const timeline::
 RenderResult renderSequence(const RenderRequest& request, const RenderCallbacks& callbacks) {
   const Clock::time_point start = Clock::now();
   // Bad input first, all of it, before a device is touched or a file is written.
-  timeline::Timeline timeline = timeline::loadTimelineFile(request.timeline);
+  timeline::Timeline timeline = timeline::loadTimelineFile(request.timeline, request.overrides);
   if (request.resolution) timeline.output.resolution.value = *request.resolution;
   const bool toVideo = output::isVideoPath(request.output);
   std::optional<output::FramePattern> pattern;

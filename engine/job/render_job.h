@@ -39,6 +39,7 @@ struct VideoRequest {
 
 struct RenderRequest {
   std::filesystem::path timeline;
+  std::vector<timeline::Override> overrides;  // --set, in order
   // "out/f_####.exr" or "out/f_%04d.png" (output::FramePattern): an image sequence; or a video
   // file (.mp4, .mov, .mkv), encoded as the frames are rendered.
   std::string output;

@@ -40,7 +40,7 @@ std::optional<double> parseTimeFlag(const std::string& text) { return timeline::
 StillResult renderStill(const StillRequest& request) {
   const Clock::time_point start = Clock::now();
   // Bad input first, all of it, before a device is touched or a file is written.
-  timeline::Timeline timeline = timeline::loadTimelineFile(request.timeline);
+  timeline::Timeline timeline = timeline::loadTimelineFile(request.timeline, request.overrides);
   if (request.resolution) timeline.output.resolution.value = *request.resolution;
   checkOutputPath(request.output, request.displayBits);
   const ColorSetup colors(request.color, &timeline, OutputKind::Image);
@@ -75,8 +75,8 @@ StillResult renderStill(const StillRequest& request) {
   return result;
 }
 
-ValidationSummary validateTimelineFile(const std::filesystem::path& path) {
-  const timeline::Timeline timeline = timeline::loadTimelineFile(path);
+ValidationSummary validateTimelineFile(const std::filesystem::path& path, std::span<const timeline::Override> overrides) {
+  const timeline::Timeline timeline = timeline::loadTimelineFile(path, overrides);
   timeline::validateTimeline(timeline);
   // The colour keys name things in an OCIO config: check them against the one a render would use.
   const ColorSetup colors({}, &timeline, OutputKind::Image);

@@ -3,12 +3,14 @@
 // for bad input (found before anything is written) and Failure when the work fails.
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include <glm/vec2.hpp>
 
 #include "job/color_setup.h"
+#include "timeline/overrides.h"
 
 namespace fracaleido::job {
 
@@ -19,6 +21,7 @@ struct DeviceChoice {
 
 struct StillRequest {
   std::filesystem::path timeline;
+  std::vector<timeline::Override> overrides;  // --set, in order
   std::optional<double> timeSeconds;  // exactly one of timeSeconds / frame
   std::optional<int> frame;
   std::filesystem::path output;
@@ -45,8 +48,9 @@ struct ValidationSummary {
   std::vector<std::string> warnings;  // path safety (timeline::cameraPathWarnings): stop nothing
 };
 
-// Loads the timeline, evaluates it at every frame and checks the camera path.
-ValidationSummary validateTimelineFile(const std::filesystem::path& timeline);
+// Loads the timeline (with overrides, --set), evaluates it at every frame and checks the camera path.
+ValidationSummary validateTimelineFile(const std::filesystem::path& timeline,
+                                       std::span<const timeline::Override> overrides = {});
 
 // Parses a --time value: "2.5s" or "2.5" seconds; nullopt when malformed or negative.
 std::optional<double> parseTimeFlag(const std::string& text);

@@ -8,13 +8,13 @@
 #include <sstream>
 
 #include <glm/geometric.hpp>
-#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include "core/hash.h"
 #include "core/suggest.h"
 #include "shaders/shared/frame_abi.h"
 #include "timeline/enum_names.h"
+#include "timeline/override_tree.h"
 #include "timeline/text.h"
 #include "timeline/timeline.h"
 #include "timeline/track_reader.h"
@@ -114,39 +114,6 @@ static std::string tabHint(std::string_view text, int zeroBasedLine) {
   return "";
 }
 
-// Where a second document starts, if the text has one. yaml-cpp 0.7's LoadAll loops forever
-// (allocating without bound) on some malformed inputs: its parser keeps reporting "another
-// document" without consuming anything (found by tests/fuzz/timeline_fuzz). So documents are
-// counted with the parser directly, asking for at most two.
-static std::optional<YAML::Mark> secondDocumentStart(const std::string& text) {
-  // Remembers where a document's content begins (its first node), like Node::Mark() would.
-  struct DocumentStart : YAML::EventHandler {
-    std::optional<YAML::Mark> mark;
-    void at(const YAML::Mark& m) {
-      if (!mark) mark = m;
-    }
-    void OnDocumentStart(const YAML::Mark&) override {}
-    void OnDocumentEnd() override {}
-    void OnNull(const YAML::Mark& m, YAML::anchor_t) override { at(m); }
-    void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { at(m); }
-    void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string&) override { at(m); }
-    void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
-      at(m);
-    }
-    void OnSequenceEnd() override {}
-    void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
-      at(m);
-    }
-    void OnMapEnd() override {}
-  };
-  std::istringstream input(text);
-  YAML::Parser parser(input);
-  DocumentStart first, second;
-  if (!parser.HandleNextDocument(first)) return std::nullopt;
-  if (!parser.HandleNextDocument(second)) return std::nullopt;
-  return second.mark.value_or(YAML::Mark::null_mark());
-}
-
 static YAML::Node loadDocument(std::string_view text, const std::string& displayPath) {
   const std::string owned(text);
   YAML::Node document;
@@ -170,8 +137,8 @@ static YAML::Node loadDocument(std::string_view text, const std::string& display
 // Sections
 
 static void failBothLengths(const Field& second, std::string_view firstKey, const FileLoc& firstLoc) {
-  fail(second, "give either duration or frames, not both (" + std::string(firstKey) + " is set at line " +
-                   std::to_string(firstLoc.line) + ")");
+  fail(second, "give either duration or frames, not both (" + std::string(firstKey) + " is set " +
+                   whereWritten(firstLoc) + ")");
 }
 
 static double readFps(const Field& field) {
@@ -278,6 +245,8 @@ static void checkSphereFoldRadii(const SphereFoldParams& fold, const std::string
   // With a track the two can cross at some times only: evaluate() checks every time.
   if (fold.minRadius2.animated() || fold.fixedRadius2.animated()) return;
   if (fold.minRadius2.value <= fold.fixedRadius2.value) return;
+  // One of them set by --set: that one made the pair wrong, wherever it sits in the file.
+  if (fold.minRadius2.loc.fromFlag() != fold.fixedRadius2.loc.fromFlag()) minIsLater = fold.minRadius2.loc.fromFlag();
   const auto described = [](const Param<float>& p) {
     return formatNumber(p.value) + (p.defaulted ? ", the default" : "");
   };
@@ -318,7 +287,7 @@ static OperatorItem readOperator(const Field& item) {
   if (node.size() == 0) fail(item, "expected " + kOperatorForm + ", got an empty map");
 
   auto entry = node.begin();
-  const FileLoc nameLoc = locate(entry->first, item.loc);
+  const FileLoc nameLoc = locate(entry->first, item.loc, item.context);
   if (!entry->first.IsScalar()) fail(nameLoc, item.path, "expected an operator name, got " + describe(entry->first));
   const std::string name = entry->first.Scalar();
   const std::optional<fractal::OperatorKind> kind = fractal::operatorFromName(name);
@@ -327,13 +296,20 @@ static OperatorItem readOperator(const Field& item) {
     if (hint.empty()) hint = " (expected " + quotedAlternatives(fractal::kOperatorNames) + ")";
     fail(nameLoc, item.path, "unknown operator '" + name + "'" + hint);
   }
-  const Field body{entry->second, childPath(item.path, name), locate(entry->second, nameLoc), item.context};
+  const Field body{entry->second, childPath(item.path, name), locate(entry->second, nameLoc, item.context),
+                   item.context};
 
   if (++entry != node.end()) {
-    const FileLoc secondLoc = locate(entry->first, item.loc);
+    const FileLoc secondLoc = locate(entry->first, item.loc, item.context);
     const std::string second = entry->first.IsScalar() ? entry->first.Scalar() : describe(entry->first);
+    // A key --set added beside the operator (`operators[3].box_fold.limit` on a sphere_fold):
+    // the path names another operator, or misses the operator's name.
+    if (secondLoc.fromFlag())
+      fail(secondLoc, childPath(item.path, second),
+           "not in this operator: " + item.path + " is " + name + " (set " + body.path + "." +
+               joinAlternatives(kOperatorKeys[static_cast<size_t>(*kind)], " or ") + ")");
     if (second == name)
-      fail(secondLoc, body.path, "duplicate key '" + name + "' (first defined at line " + std::to_string(nameLoc.line) + ")");
+      fail(secondLoc, body.path, "duplicate key '" + name + "' (first defined " + whereWritten(nameLoc) + ")");
     if (contains(kOperatorKeys[static_cast<size_t>(*kind)], second))
       fail(secondLoc, childPath(item.path, second),
            "'" + second + "' is a parameter of " + name + ": indent it under '" + name + "'");
@@ -579,7 +555,8 @@ static ColorManagementSettings readColorManagement(const Field& map) {
 static std::optional<int> readVersionFirst(const Field& top) {
   for (const auto& entry : top.node) {
     if (!entry.first.IsScalar() || entry.first.Scalar() != "version") continue;
-    const Field value{entry.second, "version", locate(entry.second, locate(entry.first, top.loc))};
+    const FileLoc keyLoc = locate(entry.first, top.loc, top.context);
+    const Field value{entry.second, "version", locate(entry.second, keyLoc, top.context), top.context};
     if (readIntegral(value) != 1)
       fail(value, "unsupported version " + value.node.Scalar() + " (this Fracaleido reads version 1)");
     return 1;
@@ -628,18 +605,28 @@ static void readTimeline(const Field& top, Timeline& timeline) {
   }
 }
 
-Timeline parseTimeline(std::string_view yamlText, const std::string& displayPath) {
+// The YAML text, then each override: a --set render is another render.
+static std::string timelineHash(std::string_view yamlText, std::span<const Override> overrides) {
+  uint64_t hash = fnv1a64(yamlText);
+  for (const Override& override : overrides)
+    hash = fnv1a64(std::string(1, '\0') + override.path + "=" + override.value, hash);
+  return toHex(hash);
+}
+
+Timeline parseTimeline(std::string_view yamlText, const std::string& displayPath, std::span<const Override> overrides) {
   Timeline timeline;
   timeline.displayPath = displayPath;
-  timeline.contentHash = toHex(fnv1a64(yamlText));
-  const YAML::Node root = loadDocument(yamlText, displayPath);
+  timeline.contentHash = timelineHash(yamlText, overrides);
+  YAML::Node root = loadDocument(yamlText, displayPath);
   const FileLoc start{displayPath, 1, 1};
-  const ReadContext context = peekReadContext(root);
-  readTimeline(Field{root, "", locate(root, start), &context}, timeline);
+  ReadContext context;
+  if (!overrides.empty()) root = applyOverrides(root, locate(root, start, nullptr), overrides, context);
+  context.fps = peekReadContext(root).fps;  // after the overrides: --set output.fps changes it
+  readTimeline(Field{root, "", locate(root, start, &context), &context}, timeline);
   return timeline;
 }
 
-Timeline loadTimelineFile(const std::filesystem::path& path) {
+Timeline loadTimelineFile(const std::filesystem::path& path, std::span<const Override> overrides) {
   const std::string display = path.string();
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
@@ -653,7 +640,7 @@ Timeline loadTimelineFile(const std::filesystem::path& path) {
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw InputError(FileLoc{display}, "", "cannot read file: read error");
-  return parseTimeline(text.str(), display);
+  return parseTimeline(text.str(), display, overrides);
 }
 
 }  // namespace fracaleido::timeline

@@ -126,8 +126,11 @@ Warning warningFor(const Timeline& timeline, const Stretch& s) {
 }  // namespace
 
 std::string Warning::text() const {
+  const std::string rest = (key.empty() ? "" : key + ": ") + message;
+  // About a value from a flag: in the form of a flag's message.
+  if (loc.fromFlag()) return "fracaleido: warning: " + loc.flag + ": " + rest;
   const std::string where = loc.toString();
-  return (where.empty() ? "" : where + ": ") + "warning: " + (key.empty() ? "" : key + ": ") + message;
+  return (where.empty() ? "" : where + ": ") + "warning: " + rest;
 }
 
 std::vector<Warning> cameraPathWarnings(const Timeline& timeline) {

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -22,6 +23,7 @@
 #include "core/errors.h"
 #include "fractal/operators.h"
 #include "scene/frame_state.h"
+#include "timeline/overrides.h"
 #include "timeline/track.h"
 
 namespace fracaleido::timeline {
@@ -185,7 +187,7 @@ struct ColorManagementSettings {
 
 struct Timeline {
   std::string displayPath;  // as given to parseTimeline; starts every message
-  std::string contentHash;  // fnv1a64 of the YAML text as 16 hex digits, for output metadata
+  std::string contentHash;  // fnv1a64 of the YAML text and the overrides as 16 hex digits, for output metadata
   int version = 1;
 
   OutputSettings output;
@@ -204,11 +206,14 @@ struct Timeline {
 
 // Parses and checks everything that does not depend on time; the first problem in document
 // order is thrown as an InputError (a YAML syntax error first of all, then `version`).
-Timeline parseTimeline(std::string_view yamlText, const std::string& displayPath);
+// overrides (--set, overrides.h) are applied to the document first, in order, and read like
+// the file's own values; a problem in one is located at its flag.
+Timeline parseTimeline(std::string_view yamlText, const std::string& displayPath,
+                       std::span<const Override> overrides = {});
 
 // Reads the file and parses it with path.string() as the display path. A file that cannot be
 // read throws InputError(FileLoc{path}, "", "cannot read file: <reason>").
-Timeline loadTimelineFile(const std::filesystem::path& path);
+Timeline loadTimelineFile(const std::filesystem::path& path, std::span<const Override> overrides = {});
 
 // output.frames, or round(duration * fps): `duration: 2s` at 24 fps is 48 frames (0..47).
 int frameCount(const Timeline& timeline);
@@ -239,7 +244,8 @@ std::optional<double> parseTimeSeconds(std::string_view text);
 // directions, seconds), with "time" and "frame" first. Throws what evaluate() throws.
 std::string evaluatedJson(const Timeline& timeline, double timeSeconds);
 
-// A problem worth knowing that stops nothing: "PATH:LINE:COL: warning: KEY: message".
+// A problem worth knowing that stops nothing: "PATH:LINE:COL: warning: KEY: message" (or
+// "fracaleido: warning: FLAG: KEY: message" about a value from --set).
 struct Warning {
   FileLoc loc;
   std::string key;

@@ -108,7 +108,7 @@ WrittenKey readKey(const Field& item, const ValueReading& reading) {
     if (key == "time" || key == "frame") {
       if (timeField)
         fail(value, "give either time or frame, not both (" + timeField->path.substr(timeField->path.rfind('.') + 1) +
-                        " is set at line " + std::to_string(timeField->loc.line) + ")");
+                        " is set " + whereWritten(timeField->loc) + ")");
       k.key.timeSeconds = readKeyTime(value, key == "frame");
       timeField = value;
     } else if (key == "value") {

@@ -3,17 +3,61 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <vector>
+
+#include <yaml-cpp/eventhandler.h>
 
 #include "core/suggest.h"
 #include "timeline/text.h"
 
 namespace fracaleido::timeline::detail {
 
-FileLoc locate(const YAML::Node& node, const FileLoc& fallback) {
+FileLoc locate(const YAML::Node& node, const FileLoc& fallback, const ReadContext* context) {
+  if (context && node.IsDefined())
+    for (const PlacedNode& placed : context->placed)
+      if (placed.node.is(node)) return placed.loc;
+  if (fallback.fromFlag()) return fallback;
   const YAML::Mark mark = node.Mark();
   if (node.IsNull() || mark.line < 0 || mark.column < 0) return fallback;
   return FileLoc{fallback.file, mark.line + 1, mark.column + 1};  // yaml-cpp marks are 0-based
+}
+
+std::string whereWritten(const FileLoc& loc) {
+  return loc.fromFlag() ? "by " + loc.flag : "at line " + std::to_string(loc.line);
+}
+
+// yaml-cpp 0.7's LoadAll loops forever (allocating without bound) on some malformed inputs: its
+// parser keeps reporting "another document" without consuming anything (found by
+// tests/fuzz/timeline_fuzz). So documents are counted with the parser directly, asking for at
+// most two.
+std::optional<YAML::Mark> secondDocumentStart(const std::string& text) {
+  // Remembers where a document's content begins (its first node), like Node::Mark() would.
+  struct DocumentStart : YAML::EventHandler {
+    std::optional<YAML::Mark> mark;
+    void at(const YAML::Mark& m) {
+      if (!mark) mark = m;
+    }
+    void OnDocumentStart(const YAML::Mark&) override {}
+    void OnDocumentEnd() override {}
+    void OnNull(const YAML::Mark& m, YAML::anchor_t) override { at(m); }
+    void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { at(m); }
+    void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string&) override { at(m); }
+    void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+      at(m);
+    }
+    void OnSequenceEnd() override {}
+    void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+      at(m);
+    }
+    void OnMapEnd() override {}
+  };
+  std::istringstream input(text);
+  YAML::Parser parser(input);
+  DocumentStart first, second;
+  if (!parser.HandleNextDocument(first)) return std::nullopt;
+  if (!parser.HandleNextDocument(second)) return std::nullopt;
+  return second.mark.value_or(YAML::Mark::null_mark());
 }
 
 void fail(const FileLoc& loc, const std::string& path, const std::string& message) {
@@ -65,14 +109,14 @@ void forEachEntry(const Field& map, std::span<const std::string_view> validKeys,
   if (!map.node.IsMap()) fail(map, "expected a map, got " + describe(map.node));
   std::vector<std::pair<std::string, FileLoc>> seen;
   for (const auto& entry : map.node) {
-    const FileLoc keyLoc = locate(entry.first, map.loc);
+    const FileLoc keyLoc = locate(entry.first, map.loc, map.context);
     if (!entry.first.IsScalar()) fail(keyLoc, map.path, "expected a key name, got " + describe(entry.first));
     const std::string& key = entry.first.Scalar();
     const std::string path = childPath(map.path, key);
     const auto first = std::find_if(seen.begin(), seen.end(), [&](const auto& s) { return s.first == key; });
     if (first != seen.end())
       fail(keyLoc, path,
-           "duplicate key '" + key + "' (first defined at line " + std::to_string(first->second.line) + ")");
+           "duplicate key '" + key + "' (first defined " + whereWritten(first->second) + ")");
     if (std::find(validKeys.begin(), validKeys.end(), key) == validKeys.end()) {
       std::string hint = didYouMean(key, validKeys);
       if (key == "<<") hint = " (YAML merge keys are not supported)";
@@ -80,7 +124,7 @@ void forEachEntry(const Field& map, std::span<const std::string_view> validKeys,
       fail(keyLoc, path, "unknown key" + hint);
     }
     seen.emplace_back(key, keyLoc);
-    visit(key, Field{entry.second, path, locate(entry.second, keyLoc), map.context});
+    visit(key, Field{entry.second, path, locate(entry.second, keyLoc, map.context), map.context});
   }
 }
 
@@ -191,7 +235,7 @@ void checkNonZero(const Field& field, double value) {
 Field element(const Field& sequence, size_t index) {
   const YAML::Node& items = sequence.node;  // const: a non-const operator[] may insert
   const YAML::Node node = items[index];
-  return Field{node, indexPath(sequence.path, index), locate(node, sequence.loc), sequence.context};
+  return Field{node, indexPath(sequence.path, index), locate(node, sequence.loc, sequence.context), sequence.context};
 }
 
 void requireSequence(const Field& field, size_t count, const std::string& form) {

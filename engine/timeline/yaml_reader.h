@@ -3,9 +3,11 @@
 // position, the dotted key path, what was expected and what was found. Internal to
 // engine/timeline (the only place yaml-cpp is seen).
 #include <functional>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -15,10 +17,19 @@
 
 namespace fracaleido::timeline::detail {
 
+// A node whose place is not its yaml-cpp mark: one that --set put into the document (located
+// at the flag) or a map or sequence rebuilt around such a value (at the original's place).
+struct PlacedNode {
+  YAML::Node node;
+  FileLoc loc;
+};
+
 // What reading a value needs beyond its node: the frame rate that turns a key's `frame:` into
-// seconds (read ahead of the rest of the file, since `output` may come after the tracks).
+// seconds (read ahead of the rest of the file, since `output` may come after the tracks), and
+// where the nodes --set placed are (overrides.cpp).
 struct ReadContext {
   double fps = 30;
+  std::vector<PlacedNode> placed;
 };
 
 // One value being read: its node, its dotted path for messages ("camera.fov"), and where it
@@ -33,7 +44,16 @@ struct Field {
 };
 
 // The 1-based location of node, or fallback (same file) where yaml-cpp has no mark for it.
-FileLoc locate(const YAML::Node& node, const FileLoc& fallback);
+// A node context placed is where it was placed; inside a value from a flag (fallback is the
+// flag) everything is at the flag, since the marks there count in the flag's text.
+FileLoc locate(const YAML::Node& node, const FileLoc& fallback, const ReadContext* context);
+
+// "at line 12", or "by --set output.frames=10" for a value from a flag: for messages that
+// point at a second place ("first defined at line 12").
+std::string whereWritten(const FileLoc& loc);
+
+// Where a second document starts, if the text has one (one document is a timeline, or a value).
+std::optional<YAML::Mark> secondDocumentStart(const std::string& text);
 
 [[noreturn]] void fail(const FileLoc& loc, const std::string& path, const std::string& message);
 [[noreturn]] void fail(const Field& field, const std::string& message);
