@@ -12,3 +12,6 @@ fracaleido_fuzzer(timeline_fuzz SOURCES timeline_fuzz.cpp LIBS fracaleido_timeli
 # The frame-spec parser is compiled in directly: the job library would drag in the renderer.
 fracaleido_fuzzer(frame_spec_fuzz SOURCES frame_spec_fuzz.cpp ${PROJECT_SOURCE_DIR}/engine/job/frame_spec.cpp
                   LIBS fracaleido_core)
+# --set arguments applied to the shipped timelines, which it reads from the source tree.
+fracaleido_fuzzer(set_fuzz SOURCES set_fuzz.cpp LIBS fracaleido_timeline)
+target_compile_definitions(set_fuzz PRIVATE FRACALEIDO_TIMELINES_DIR="${PROJECT_SOURCE_DIR}/timelines")
