@@ -302,9 +302,9 @@ static OperatorItem readOperator(const Field& item) {
   if (++entry != node.end()) {
     const FileLoc secondLoc = locate(entry->first, item.loc, item.context);
     const std::string second = entry->first.IsScalar() ? entry->first.Scalar() : describe(entry->first);
-    // A key --set added beside the operator (`operators[3].box_fold.limit` on a sphere_fold):
-    // the path names another operator, or misses the operator's name.
-    if (secondLoc.fromFlag())
+    // A key --set added beside the file's operator (`operators[3].box_fold.limit` on a
+    // sphere_fold): the path names another operator, or misses the operator's name.
+    if (secondLoc.fromFlag() && secondLoc.flag != nameLoc.flag)
       fail(secondLoc, childPath(item.path, second),
            "not in this operator: " + item.path + " is " + name + " (set " + body.path + "." +
                joinAlternatives(kOperatorKeys[static_cast<size_t>(*kind)], " or ") + ")");

@@ -122,6 +122,19 @@ TEST(Overrides, AConstantReplacesAKeyframeTrackAndATrackAConstant) {
   EXPECT_NEAR(key.camera.fovDegrees.at(2.0), 80, 1e-5);
 }
 
+TEST(Overrides, AWholeListIsSetLikeAnyValue) {
+  const Timeline t = withSets({"fractal.operators=[{box_fold: {limit: 2}}]"});
+  ASSERT_EQ(t.fractal.operators.size(), 1u);
+  EXPECT_FLOAT_EQ(std::get<BoxFoldParams>(t.fractal.operators[0].params).limit.value, 2.0f);
+}
+
+TEST(Overrides, AWarningAboutAValueFromAFlagNamesTheFlag) {
+  FileLoc flag;
+  flag.flag = "--set camera.position=[0, 0, 1]";
+  EXPECT_EQ((Warning{flag, "camera.position", "too close"}).text(),
+            "fracaleido: warning: --set camera.position=[0, 0, 1]: camera.position: too close");
+}
+
 TEST(Overrides, TheLaterOfTwoForOnePathWins) {
   EXPECT_FLOAT_EQ(withSets({"fractal.scale=3", "fractal.scale=4"}).fractal.scale.value, 4.0f);
   const Timeline t = withSets({"camera.position=[1, 2, 3]", "camera.position[2]=9"});
@@ -204,6 +217,9 @@ const BadSet kBadSets[] = {
     {"OperatorNameLeftOut", {"fractal.operators[0].normal=[0, 1, 0]"},
      "fracaleido: error: --set fractal.operators[0].normal=[0, 1, 0]: fractal.operators[0].normal: not in this "
      "operator: fractal.operators[0] is plane_fold (set fractal.operators[0].plane_fold.normal)"},
+    {"OperatorWrittenWholeByAFlag", {"fractal.operators=[{box_fold: {}, limit: 2}]"},
+     "fracaleido: error: --set fractal.operators=[{box_fold: {}, limit: 2}]: fractal.operators[0].limit: 'limit' is "
+     "a parameter of box_fold: indent it under 'box_fold'"},
     {"OperatorParameterTypo", {"fractal.operators[1].sphere_fold.min_radius=0.3"},
      "fracaleido: error: --set fractal.operators[1].sphere_fold.min_radius=0.3: "
      "fractal.operators[1].sphere_fold.min_radius: unknown key (did you mean 'min_radius2'?)"},
