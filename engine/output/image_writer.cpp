@@ -12,7 +12,9 @@
 #include <cctype>
 #include <cerrno>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <limits>
 #include <vector>
 
@@ -90,8 +92,28 @@ std::string description(const ImageMetadata& metadata) {
          shortestText(metadata.timeSeconds) + " s";
 }
 
+// Frames must be bit-identical however often and wherever they are rendered (a farm retries
+// and compares), so no clock reaches a file: OIIO stamps EXR and TIFF with the current time
+// unless DateTime is set, and an empty one writes none. SOURCE_DATE_EPOCH
+// (reproducible-builds.org) asks for a fixed date instead: it is written in UTC.
+std::string dateTime() {
+  const char* epoch = std::getenv("SOURCE_DATE_EPOCH");
+  if (epoch == nullptr || *epoch == '\0') return "";
+  long long seconds = 0;
+  const char* end = epoch + std::strlen(epoch);
+  const auto [stop, ec] = std::from_chars(epoch, end, seconds);
+  std::tm utc{};
+  const auto time = static_cast<std::time_t>(seconds);
+  if (ec != std::errc() || stop != end || seconds < 0 || ::gmtime_r(&time, &utc) == nullptr)
+    throw UsageError("SOURCE_DATE_EPOCH", "expected whole seconds since 1970-01-01 UTC, got '" + std::string(epoch) + "'");
+  std::array<char, 32> text{};
+  std::strftime(text.data(), text.size(), "%Y:%m:%d %H:%M:%S", &utc);  // the TIFF/EXIF form OIIO uses
+  return text.data();
+}
+
 // EXR keeps typed attributes of any name.
 void addTypedMetadata(ImageSpec& spec, const ImageMetadata& metadata) {
+  spec.attribute("DateTime", dateTime());
   spec.attribute("Software", "Fracaleido " + toolVersion(metadata));
   spec.attribute("fracaleido:version", toolVersion(metadata));
   spec.attribute("fracaleido:timelineHash", metadata.timelineHash);
@@ -103,6 +125,7 @@ void addTypedMetadata(ImageSpec& spec, const ImageMetadata& metadata) {
 // PNG writes string attributes as text chunks; TIFF and JPEG drop unknown names, hence
 // ImageDescription as well.
 void addTextMetadata(ImageSpec& spec, const ImageMetadata& metadata, const char* colorSpace) {
+  spec.attribute("DateTime", dateTime());
   spec.attribute("Software", "Fracaleido " + toolVersion(metadata));
   spec.attribute("ImageDescription", description(metadata));
   spec.attribute("fracaleido:colorSpace", colorSpace);

@@ -9,6 +9,8 @@
 //  - PNG (8 or 16-bit), TIFF (16-bit), JPEG (8-bit, quality 95) are display-referred RGB: the
 //    fractal composited over the background, then the caller's display transform (the OCIO
 //    display/view transform, display_frame.h), dithered when quantised to 8 bits.
+// Writing the same frame twice gives the same bytes: no clock or host name is written; a
+// DateTime only when SOURCE_DATE_EPOCH asks for one (UsageError when it is not a number).
 #include <array>
 #include <filesystem>
 #include <optional>
