@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <string>
 
@@ -74,8 +75,22 @@ class Progress {
   double firstFrameSeconds_ = 0;
 };
 
+bool environmentFlag(const char* name) {
+  const char* value = std::getenv(name);
+  return value != nullptr && std::string(value) == "1";
+}
+
+// FRACALEIDO_TIMINGS=1: one JSON line for benchmarks (tools/bench/overlap) after the summary.
+void printTimings(const job::RenderResult& result, bool writeInline) {
+  std::printf("timings {\"frames\": %d, \"render_s\": %.4f, \"write_s\": %.4f, \"output_cpu_s\": %.4f, "
+              "\"frames_s\": %.4f, \"total_s\": %.4f, \"write_inline\": %s}\n",
+              result.written, result.renderSeconds, result.writeSeconds, result.outputCpuSeconds, result.framesSeconds,
+              result.totalSeconds, writeInline ? "true" : "false");
+}
+
 int runRender(RenderOptions& options) {
   job::RenderRequest& request = options.request;
+  request.writeInline = environmentFlag("FRACALEIDO_WRITE_INLINE");
   if (options.resume && options.overwrite) throw UsageError("--resume", "give --resume or --overwrite, not both");
   request.existing = options.resume      ? job::ExistingFrames::Resume
                      : options.overwrite ? job::ExistingFrames::Overwrite
@@ -121,6 +136,7 @@ int runRender(RenderOptions& options) {
     std::printf("wrote %d frame%s in %.2f s (%.2f s per frame; rendering %.2f s, writing %.2f s alongside)\n",
                 result.written, result.written == 1 ? "" : "s", result.totalSeconds,
                 result.totalSeconds / result.written, result.renderSeconds, result.writeSeconds);
+  if (environmentFlag("FRACALEIDO_TIMINGS")) printTimings(result, request.writeInline);
   return 0;
 }
 

@@ -10,6 +10,7 @@
 #include "gpu/context.h"
 #include "job/frame_sink.h"
 #include "job/frame_spec.h"
+#include "job/later_threads_cpu.h"
 #include "job/stop_signals.h"
 #include "job/video_sink.h"
 #include "job/writer_thread.h"
@@ -170,6 +171,8 @@ RenderResult renderSequence(const RenderRequest& request, const RenderCallbacks&
   const shader::ShaderCompiler compiler;
   render::FrameRenderer renderer(context, compiler, timeline::operatorStack(timeline), result.plan.resolution);
 
+  // Every thread of the renderer and the Vulkan driver exists now; the output's start below.
+  const LaterThreadsCpu outputCpu;
   std::unique_ptr<FrameSink> sink;
   if (pattern)
     sink = std::make_unique<ImageSequenceSink>(
@@ -180,7 +183,7 @@ RenderResult renderSequence(const RenderRequest& request, const RenderCallbacks&
   const Clock::time_point renderingBegan = Clock::now();
   Clock::time_point previousWritten = renderingBegan;
   const int total = static_cast<int>(result.plan.frames.size());
-  WriterThread writer(*sink, kFramesWaiting, [&](const FrameInfo& info, double writeSeconds) {
+  WriterThread writer(*sink, request.writeInline ? 0 : kFramesWaiting, [&](const FrameInfo& info, double writeSeconds) {
     const Clock::time_point now = Clock::now();
     result.writeSeconds += writeSeconds;
     ++result.written;
@@ -190,6 +193,7 @@ RenderResult renderSequence(const RenderRequest& request, const RenderCallbacks&
     previousWritten = now;
   });
 
+  double inlineOutputCpu = 0;
   for (const int frame : result.plan.frames) {
     if ((result.stoppedBySignal = StopSignals::received()) != 0) break;
     const double t = timeline::frameTime(timeline, frame);
@@ -197,12 +201,17 @@ RenderResult renderSequence(const RenderRequest& request, const RenderCallbacks&
     const Clock::time_point renderStart = Clock::now();
     FrameBuffers buffers = renderer.render(state);
     result.renderSeconds += secondsBetween(renderStart, Clock::now());
+    // Inline, the frame is written on this thread, which LaterThreadsCpu leaves out.
+    const double cpuBefore = request.writeInline ? thisThreadCpuSeconds() : 0;
     writer.consume({frame, t, state.background, state.exposure}, std::move(buffers));
+    if (request.writeInline) inlineOutputCpu += thisThreadCpuSeconds() - cpuBefore;
   }
   if (!result.stoppedBySignal) result.stoppedBySignal = StopSignals::received();
   // Stopped: image frames already rendered are still written (each atomically); a video is
   // abandoned (the writer's destructor drains it, the encoder's removes its temporary file).
   if (!result.stoppedBySignal || pattern) writer.finish();
+  result.framesSeconds = secondsBetween(renderingBegan, Clock::now());
+  result.outputCpuSeconds = outputCpu.seconds() + inlineOutputCpu;
   result.validationErrors = context.validationCounts().errors;
   result.totalSeconds = secondsBetween(start, Clock::now());
   return result;

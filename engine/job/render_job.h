@@ -52,6 +52,9 @@ struct RenderRequest {
   DeviceChoice device;
   ColorRequest color;
   int displayBits = 0;
+  // Write each frame before rendering the next instead of alongside it: measures what the
+  // overlap saves (tools/bench/overlap); FRACALEIDO_WRITE_INLINE=1 in the environment.
+  bool writeInline = false;
 };
 
 // After all checks, before the device starts.
@@ -81,6 +84,10 @@ struct RenderResult {
   int written = 0;
   double renderSeconds = 0;  // the renderer's work, all frames
   double writeSeconds = 0;   // the writer thread's work, all frames (overlapping the rendering)
+  // CPU time of the output side (colour, encoding, IO): the writer's thread and those its
+  // libraries start (x264's, OpenEXR's), not the renderer's or the Vulkan driver's.
+  double outputCpuSeconds = 0;
+  double framesSeconds = 0;  // from the first frame's render to the last frame stored
   double totalSeconds = 0;   // the whole job, device start included
   int validationErrors = 0;  // reported by the Vulkan validation layer, when it was on
   // SIGTERM or SIGINT arrived: the job stopped after the frame in flight (image sequences keep

@@ -5,7 +5,10 @@
 namespace fracaleido::job {
 
 WriterThread::WriterThread(FrameSink& sink, size_t capacity, Written written)
-    : sink_(sink), capacity_(capacity < 1 ? 1 : capacity), written_(std::move(written)), thread_([this] { run(); }) {}
+    : sink_(sink),
+      capacity_(capacity),
+      written_(std::move(written)),
+      thread_(capacity > 0 ? std::thread([this] { run(); }) : std::thread()) {}
 
 WriterThread::~WriterThread() { stop(); }
 
@@ -19,6 +22,13 @@ void WriterThread::stop() {
 }
 
 void WriterThread::consume(const FrameInfo& info, FrameBuffers&& buffers) {
+  if (capacity_ == 0) {
+    if (error_) std::rethrow_exception(error_);
+    std::pair<FrameInfo, FrameBuffers> item(info, std::move(buffers));
+    write(item);
+    if (error_) std::rethrow_exception(error_);
+    return;
+  }
   std::unique_lock lock(mutex_);
   hasRoom_.wait(lock, [this] { return waiting_.size() < capacity_ || error_; });
   if (error_) std::rethrow_exception(error_);
@@ -33,8 +43,20 @@ void WriterThread::finish() {
   sink_.finish();
 }
 
-void WriterThread::run() {
+void WriterThread::write(std::pair<FrameInfo, FrameBuffers>& item) {
   using Clock = std::chrono::steady_clock;
+  try {
+    const Clock::time_point start = Clock::now();
+    sink_.consume(item.first, std::move(item.second));
+    if (written_) written_(item.first, std::chrono::duration<double>(Clock::now() - start).count());
+  } catch (...) {
+    std::lock_guard errorLock(mutex_);
+    error_ = std::current_exception();
+    hasRoom_.notify_all();
+  }
+}
+
+void WriterThread::run() {
   while (true) {
     std::unique_lock lock(mutex_);
     hasWork_.wait(lock, [this] { return !waiting_.empty() || closing_; });
@@ -45,15 +67,7 @@ void WriterThread::run() {
     lock.unlock();
     hasRoom_.notify_one();
     if (failed) continue;  // drop frames after an error: the job is ending
-    try {
-      const Clock::time_point start = Clock::now();
-      sink_.consume(item.first, std::move(item.second));
-      if (written_) written_(item.first, std::chrono::duration<double>(Clock::now() - start).count());
-    } catch (...) {
-      std::lock_guard errorLock(mutex_);
-      error_ = std::current_exception();
-      hasRoom_.notify_all();
-    }
+    write(item);
   }
 }
 

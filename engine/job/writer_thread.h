@@ -3,7 +3,8 @@
 // encoded) while frame N+1 renders: design.md, "keep the GPU busy while the CPU converts and
 // encodes the previous frame". consume() hands a frame over and returns at once unless
 // `capacity` frames already wait, so memory stays bounded: the frame being written, `capacity`
-// waiting, and the one rendering.
+// waiting, and the one rendering. Capacity 0 starts no thread: consume() writes the frame
+// before it returns (no overlap; what a benchmark compares the overlap against).
 #include <condition_variable>
 #include <deque>
 #include <exception>
@@ -37,9 +38,11 @@ class WriterThread : public FrameSink {
  private:
   void run();
   void stop();
+  // Writes one frame through the sink and reports it; an error is kept in error_.
+  void write(std::pair<FrameInfo, FrameBuffers>& item);
 
   FrameSink& sink_;
-  size_t capacity_;
+  size_t capacity_;  // 0: inline
   Written written_;
 
   std::mutex mutex_;

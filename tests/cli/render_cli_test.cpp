@@ -125,6 +125,30 @@ TEST(RenderCli, BadFlagsExitTwoAndWriteNothing) {
   EXPECT_EQ(fileCount(dir.path()), 0u);
 }
 
+// FRACALEIDO_TIMINGS=1 (tools/bench/overlap reads it): one JSON line of the job's timings; the
+// output's CPU time is counted whether the frames are written alongside or inline.
+TEST(RenderCli, TimingsLineForBenchmarks) {
+  for (const std::string inlineFlag : {"0", "1"}) {
+    TempDir dir;
+    const CommandResult result = runFracaleido("render " + kAnimated + " -o '" + (dir / "f_####.exr").string() +
+                                                   "' --frames 0-2",
+                                               "FRACALEIDO_TIMINGS=1 FRACALEIDO_WRITE_INLINE=" + inlineFlag);
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    const size_t at = result.out.find("timings {\"frames\": 3, \"render_s\": ");
+    ASSERT_NE(at, std::string::npos) << result.out;
+    const auto number = [&](const std::string& key) {
+      const size_t k = result.out.find("\"" + key + "\": ", at);
+      return k == std::string::npos ? -1.0 : std::stod(result.out.substr(k + key.size() + 4));
+    };
+    EXPECT_GT(number("render_s"), 0) << inlineFlag;
+    EXPECT_GT(number("output_cpu_s"), 0) << inlineFlag << ": three EXR frames cost some CPU";
+    EXPECT_LT(number("output_cpu_s"), number("total_s")) << inlineFlag;
+    EXPECT_GE(number("frames_s"), number("render_s")) << inlineFlag;
+    EXPECT_NE(result.out.find(std::string("\"write_inline\": ") + (inlineFlag == "1" ? "true}" : "false}")),
+              std::string::npos);
+  }
+}
+
 TEST(ValidateCli, WarnsWhereTheCameraFliesIntoTheFractalAndStillSucceeds) {
   const std::string timeline = kFixtures + "into_the_wall.yaml";
   const CommandResult result = runFracaleido("validate " + timeline);

@@ -111,5 +111,29 @@ TEST(WriterThread, DestroyingItWritesWhatIsQueued) {
   EXPECT_EQ(sink.stored(), (std::vector<int>{0, 1}));
 }
 
+// Capacity 0 (FRACALEIDO_WRITE_INLINE, for measuring the overlap): consume() stores the frame on
+// the caller's thread before it returns, and an error is thrown right there.
+TEST(WriterThread, CapacityZeroWritesOnTheCallersThreadBeforeReturning) {
+  class ThreadRecorder : public FrameSink {
+   public:
+    void consume(const FrameInfo& info, FrameBuffers&&) override {
+      if (info.frame == 2) throw Failure("disk full at frame 2");
+      threads.push_back(std::this_thread::get_id());
+    }
+    void finish() override { finished = true; }
+    std::vector<std::thread::id> threads;
+    bool finished = false;
+  } sink;
+  std::vector<int> written;
+  WriterThread writer(sink, 0, [&](const FrameInfo& info, double) { written.push_back(info.frame); });
+  writer.consume({0, 0.0, {}, 0}, buffersOfWidth(1));
+  EXPECT_EQ(written, std::vector<int>{0}) << "stored before consume() returned";
+  writer.consume({1, 0.0, {}, 0}, buffersOfWidth(1));
+  EXPECT_EQ(sink.threads, (std::vector<std::thread::id>{std::this_thread::get_id(), std::this_thread::get_id()}));
+  EXPECT_THROW(writer.consume({2, 0.0, {}, 0}, buffersOfWidth(1)), Failure);
+  EXPECT_THROW(writer.finish(), Failure) << "the first error again";
+  EXPECT_FALSE(sink.finished);
+}
+
 }  // namespace
 }  // namespace fracaleido::job
