@@ -83,9 +83,9 @@ bool environmentFlag(const char* name) {
 // FRACALEIDO_TIMINGS=1: one JSON line for benchmarks (tools/bench/overlap) after the summary.
 void printTimings(const job::RenderResult& result, bool writeInline) {
   std::printf("timings {\"frames\": %d, \"render_s\": %.4f, \"write_s\": %.4f, \"output_cpu_s\": %.4f, "
-              "\"frames_s\": %.4f, \"total_s\": %.4f, \"write_inline\": %s}\n",
+              "\"frames_s\": %.4f, \"stall_s\": %.4f, \"tail_s\": %.4f, \"total_s\": %.4f, \"write_inline\": %s}\n",
               result.written, result.renderSeconds, result.writeSeconds, result.outputCpuSeconds, result.framesSeconds,
-              result.totalSeconds, writeInline ? "true" : "false");
+              result.stallSeconds, result.tailSeconds, result.totalSeconds, writeInline ? "true" : "false");
 }
 
 int runRender(RenderOptions& options) {

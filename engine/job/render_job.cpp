@@ -206,11 +206,14 @@ RenderResult renderSequence(const RenderRequest& request, const RenderCallbacks&
     writer.consume({frame, t, state.background, state.exposure}, std::move(buffers));
     if (request.writeInline) inlineOutputCpu += thisThreadCpuSeconds() - cpuBefore;
   }
+  const Clock::time_point lastRendered = Clock::now();
   if (!result.stoppedBySignal) result.stoppedBySignal = StopSignals::received();
   // Stopped: image frames already rendered are still written (each atomically); a video is
   // abandoned (the writer's destructor drains it, the encoder's removes its temporary file).
   if (!result.stoppedBySignal || pattern) writer.finish();
   result.framesSeconds = secondsBetween(renderingBegan, Clock::now());
+  result.tailSeconds = secondsBetween(lastRendered, Clock::now());
+  result.stallSeconds = writer.blockedSeconds();
   result.outputCpuSeconds = outputCpu.seconds() + inlineOutputCpu;
   result.validationErrors = context.validationCounts().errors;
   result.totalSeconds = secondsBetween(start, Clock::now());

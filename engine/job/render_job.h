@@ -88,6 +88,8 @@ struct RenderResult {
   // libraries start (x264's, OpenEXR's), not the renderer's or the Vulkan driver's.
   double outputCpuSeconds = 0;
   double framesSeconds = 0;  // from the first frame's render to the last frame stored
+  double stallSeconds = 0;   // rendering waited for the writer (its queue was full)
+  double tailSeconds = 0;    // after the last render, until every frame was stored
   double totalSeconds = 0;   // the whole job, device start included
   int validationErrors = 0;  // reported by the Vulkan validation layer, when it was on
   // SIGTERM or SIGINT arrived: the job stopped after the frame in flight (image sequences keep

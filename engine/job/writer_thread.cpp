@@ -29,8 +29,10 @@ void WriterThread::consume(const FrameInfo& info, FrameBuffers&& buffers) {
     if (error_) std::rethrow_exception(error_);
     return;
   }
+  const auto start = std::chrono::steady_clock::now();
   std::unique_lock lock(mutex_);
   hasRoom_.wait(lock, [this] { return waiting_.size() < capacity_ || error_; });
+  blockedSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (error_) std::rethrow_exception(error_);
   waiting_.emplace_back(info, std::move(buffers));
   lock.unlock();

@@ -34,6 +34,8 @@ class WriterThread : public FrameSink {
   void consume(const FrameInfo& info, FrameBuffers&& buffers) override;
   // Waits until every frame is written, then finishes the sink; rethrows the first error.
   void finish() override;
+  // How long consume() has waited for room: the time output held up the caller (rendering).
+  double blockedSeconds() const { return blockedSeconds_; }
 
  private:
   void run();
@@ -49,6 +51,7 @@ class WriterThread : public FrameSink {
   std::condition_variable hasWork_, hasRoom_;
   std::deque<std::pair<FrameInfo, FrameBuffers>> waiting_;
   bool closing_ = false;
+  double blockedSeconds_ = 0;  // the caller's thread only
   std::exception_ptr error_;
   std::thread thread_;  // last: starts once everything above exists
 };
