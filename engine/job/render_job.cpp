@@ -183,7 +183,8 @@ RenderResult renderSequence(const RenderRequest& request, const RenderCallbacks&
   const Clock::time_point renderingBegan = Clock::now();
   Clock::time_point previousWritten = renderingBegan;
   const int total = static_cast<int>(result.plan.frames.size());
-  WriterThread writer(*sink, request.writeInline ? 0 : kFramesWaiting, [&](const FrameInfo& info, double writeSeconds) {
+  const size_t capacity = request.writeInline ? 0 : kFramesWaiting;
+  WriterThread writer(*sink, capacity, [&](const FrameInfo& info, double writeSeconds) {
     const Clock::time_point now = Clock::now();
     result.writeSeconds += writeSeconds;
     ++result.written;

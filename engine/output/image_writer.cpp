@@ -105,7 +105,8 @@ std::string dateTime() {
   std::tm utc{};
   const auto time = static_cast<std::time_t>(seconds);
   if (ec != std::errc() || stop != end || seconds < 0 || ::gmtime_r(&time, &utc) == nullptr)
-    throw UsageError("SOURCE_DATE_EPOCH", "expected whole seconds since 1970-01-01 UTC, got '" + std::string(epoch) + "'");
+    throw UsageError("SOURCE_DATE_EPOCH",
+                     "expected whole seconds since 1970-01-01 UTC, got '" + std::string(epoch) + "'");
   std::array<char, 32> text{};
   std::strftime(text.data(), text.size(), "%Y:%m:%d %H:%M:%S", &utc);  // the TIFF/EXIF form OIIO uses
   return text.data();

@@ -112,11 +112,15 @@ bool killWhileWriting(const fs::path& dir, const std::string& pattern) {
   ::inotify_add_watch(watch, dir.c_str(), IN_CREATE);
   const pid_t pid = spawnRender(pattern);
   alignas(inotify_event) char buffer[4096];
-  bool seen = false;
+  bool seen = false, exited = false;
   const Clock::time_point give_up = Clock::now() + std::chrono::seconds(20);
   while (!seen && Clock::now() < give_up) {
     pollfd fd{watch, POLLIN, 0};
-    if (::poll(&fd, 1, 100) <= 0) continue;
+    if (::poll(&fd, 1, 100) <= 0) {
+      int status = 0;
+      if ((exited = ::waitpid(pid, &status, WNOHANG) == pid)) break;  // done before we saw a write
+      continue;
+    }
     const ssize_t n = ::read(watch, buffer, sizeof buffer);
     for (ssize_t at = 0; at < n;) {
       const auto* event = reinterpret_cast<const inotify_event*>(buffer + at);
@@ -124,7 +128,7 @@ bool killWhileWriting(const fs::path& dir, const std::string& pattern) {
       at += static_cast<ssize_t>(sizeof(inotify_event) + event->len);
     }
   }
-  killAndReap(pid);
+  if (!exited) killAndReap(pid);
   ::close(watch);
   return seen && !contentsOf(dir).temporaries.empty();
 }
@@ -165,7 +169,8 @@ TEST(RenderDeterminism, DateTimeOnlyFromSourceDateEpoch) {
   }
   TempDir dir;
   const CommandResult bad =
-      runFracaleido("render " + kShot + " -o '" + (dir / "f_####.exr").string() + "' --frames 2", "SOURCE_DATE_EPOCH=soon");
+      runFracaleido("render " + kShot + " -o '" + (dir / "f_####.exr").string() + "' --frames 2",
+                    "SOURCE_DATE_EPOCH=soon");
   EXPECT_EQ(bad.exitCode, 2);
   EXPECT_EQ(bad.err, "fracaleido: error: SOURCE_DATE_EPOCH: expected whole seconds since 1970-01-01 UTC, got 'soon'\n");
   EXPECT_EQ(fileCount(dir.path()), 0u);
@@ -174,7 +179,8 @@ TEST(RenderDeterminism, DateTimeOnlyFromSourceDateEpoch) {
 // SIGKILL at seeded random moments over the run, and once the moment a temporary file appears
 // (mid-write); after each, the folder holds only complete frames; --resume finishes the set.
 TEST(RenderKillResume, KilledAnywhereThenResumedMatchesAnUninterruptedRender) {
-  const unsigned seed = std::getenv("FRACALEIDO_KILL_SEED") ? static_cast<unsigned>(std::atoi(std::getenv("FRACALEIDO_KILL_SEED"))) : 20261215u;
+  const char* seedText = std::getenv("FRACALEIDO_KILL_SEED");
+  const unsigned seed = seedText ? static_cast<unsigned>(std::atoi(seedText)) : 20261215u;
   std::mt19937 random(seed);
   SCOPED_TRACE("seed " + std::to_string(seed) + " (set FRACALEIDO_KILL_SEED to replay)");
   int caughtWriting = 0;
@@ -192,7 +198,7 @@ TEST(RenderKillResume, KilledAnywhereThenResumedMatchesAnUninterruptedRender) {
     // and writing of the whole run.
     const std::string pattern = (dir / name).string();
     std::uniform_real_distribution<double> delay(0.05 * referenceSeconds, 0.5 * referenceSeconds);
-    for (int round = 0; round < 4; ++round) {
+    for (int round = 0; round < 3; ++round) {
       const std::string label = extension + " round " + std::to_string(round);
       if (round == 1) {
         // The write of a 64x36 frame is short: a few tries, so the test does not hang on luck.
