@@ -5,6 +5,7 @@
 
 #include "commands/command.h"
 #include "core/errors.h"
+#include "core/suggest.h"
 #include "core/version.h"
 
 namespace fracaleido::cli {
@@ -35,6 +36,25 @@ int runGuarded(const Action& action) {
   }
 }
 
+// CLI11 reports a mistyped flag as "The following arguments were not expected: 64x36
+// --resolutoin", naming neither the flag first nor the one meant. Returns our message for the
+// first unknown --flag, with the chosen command's nearest flag, or "" to keep CLI11's.
+std::string unknownFlagMessage(const CLI::App& app, const std::vector<Command>& commands) {
+  const CLI::App* chosen = &app;
+  for (const Command& command : commands)
+    if (command.app->parsed()) chosen = command.app;
+  for (const std::string& extra : app.remaining(true)) {
+    if (!extra.starts_with("--")) continue;
+    const std::string flag = extra.substr(0, extra.find('='));
+    std::vector<std::string> names;
+    for (const CLI::Option* option : chosen->get_options())
+      for (const std::string& name : option->get_lnames()) names.push_back("--" + name);
+    const std::vector<std::string_view> candidates(names.begin(), names.end());
+    return "fracaleido: error: " + flag + ": unknown option" + didYouMean(flag, candidates);
+  }
+  return "";
+}
+
 }  // namespace
 
 int run(int argc, char** argv) {
@@ -57,7 +77,8 @@ int run(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     // CLI11's own usage errors are bad input too: exit 2, in our message format.
-    std::cerr << "fracaleido: error: " << e.what() << "\n";
+    const std::string unknownFlag = dynamic_cast<const CLI::ExtrasError*>(&e) ? unknownFlagMessage(app, commands) : "";
+    std::cerr << (unknownFlag.empty() ? "fracaleido: error: " + std::string(e.what()) : unknownFlag) << "\n";
     std::cerr << "Run 'fracaleido --help' for usage.\n";
     return kExitBadInput;
   }

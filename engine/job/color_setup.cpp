@@ -165,9 +165,7 @@ std::vector<std::string> describeColors(const ColorRequest& request) {
 }
 
 void writeBuiltinColorConfig(const fs::path& file) {
-  const fs::path folder = file.parent_path();
-  if (!folder.empty() && !fs::is_directory(folder))
-    throw UsageError("--write-config", "the folder '" + folder.string() + "' does not exist");
+  output::checkOutputFolder(file.parent_path(), "--write-config");
   output::AtomicFile atomic(file);
   {
     std::ofstream out(atomic.tempPath(), std::ios::binary | std::ios::trunc);

@@ -5,6 +5,7 @@
 
 #include "core/errors.h"
 #include "core/version.h"
+#include "output/atomic_file.h"
 #include "output/frame_pattern.h"
 #include "output/image_reader.h"
 #include "output/video_writer.h"
@@ -75,9 +76,7 @@ EncodeResult encodeSequence(const EncodeRequest& request) {
   output::VideoOptions options;
   if (request.codec) options.codec = output::parseVideoCodec(*request.codec);
   output::chosenVideoCodec(request.output, options);  // a video extension
-  const fs::path folder = request.output.parent_path();
-  if (!folder.empty() && !fs::is_directory(folder))
-    throw UsageError("-o", "the folder '" + folder.string() + "' does not exist");
+  output::checkOutputFolder(request.output.parent_path(), "-o");
 
   const output::FramePattern pattern = parsePattern(request.pattern);
   const std::vector<int> frames = sequenceFrames(pattern);

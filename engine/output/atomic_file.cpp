@@ -64,6 +64,22 @@ fs::path temporarySibling(const fs::path& finalPath, const std::string& suffix) 
   return finalPath.parent_path() / name;
 }
 
+void checkOutputFolder(const fs::path& folder, const std::string& flag) {
+  const fs::path where = folder.empty() ? fs::path(".") : folder;
+  std::error_code ec;
+  if (!fs::exists(where, ec)) throw UsageError(flag, "the folder " + quoted(folder) + " does not exist");
+  if (!fs::is_directory(where, ec)) throw UsageError(flag, quoted(folder) + " is not a folder");
+  int error = EEXIST;
+  fs::path probe;
+  for (int attempt = 0; attempt < kCreateAttempts && error == EEXIST; ++attempt) {
+    probe = where / (".fracaleido-probe-" + randomSuffix());
+    error = createExclusive(probe);
+  }
+  if (error != 0)
+    throw UsageError(flag, "cannot create files in the folder " + quoted(folder) + ": " + std::strerror(error));
+  ::unlink(probe.c_str());
+}
+
 AtomicFile::AtomicFile(fs::path finalPath) : finalPath_(std::move(finalPath)) {
   int error = EEXIST;
   for (int attempt = 0; attempt < kCreateAttempts && error == EEXIST; ++attempt) {

@@ -39,6 +39,12 @@ class AtomicFile {
   std::filesystem::path tempPath_;  // empty once committed or moved from
 };
 
+// Refuses, before any work, an output folder that cannot take a new file: UsageError naming
+// `flag` when it does not exist, is not a folder, or refuses a probe file (created and removed
+// at once). Permission bits alone cannot tell: root ignores them, and read-only mounts or
+// /proc refuse files whatever the bits say. An empty `folder` is the current one.
+void checkOutputFolder(const std::filesystem::path& folder, const std::string& flag);
+
 // "f_0012.exr" -> "f_0012.tmp-<suffix>.exr" (exposed for tests and for --resume's cleanup).
 std::filesystem::path temporarySibling(const std::filesystem::path& finalPath, const std::string& suffix);
 

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include <glm/geometric.hpp>
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
@@ -147,6 +148,22 @@ static std::optional<YAML::Mark> secondDocumentStart(const std::string& text) {
   return second.mark.value_or(YAML::Mark::null_mark());
 }
 
+// yaml-cpp quotes the offending character as it is: a control byte or a stray byte of a
+// binary file would reach the terminal raw. Shows such bytes as \xNN.
+static std::string printable(const std::string& message) {
+  std::string out;
+  for (const char c : message) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= 0x20 && byte < 0x7f) {
+      out += c;
+    } else {
+      static constexpr char kHex[] = "0123456789abcdef";
+      out += std::string("\\x") + kHex[byte >> 4] + kHex[byte & 0xf];
+    }
+  }
+  return out;
+}
+
 static YAML::Node loadDocument(std::string_view text, const std::string& displayPath) {
   const std::string owned(text);
   YAML::Node document;
@@ -157,7 +174,11 @@ static YAML::Node loadDocument(std::string_view text, const std::string& display
   } catch (const YAML::Exception& e) {
     FileLoc loc{displayPath};
     if (e.mark.line >= 0) loc = FileLoc{displayPath, e.mark.line + 1, e.mark.column + 1};
-    throw InputError(loc, "", e.msg + (e.mark.line >= 0 ? tabHint(text, e.mark.line) : ""));
+    // yaml-cpp 0.7 stops at 2000 nested sequences or maps with the message "bad file".
+    if (const auto* deep = dynamic_cast<const YAML::DeepRecursion*>(&e))
+      throw InputError(loc, "", "sequences and maps nested more than " + std::to_string(deep->depth()) +
+                                    " levels deep (the YAML reader's limit)");
+    throw InputError(loc, "", printable(e.msg) + (e.mark.line >= 0 ? tabHint(text, e.mark.line) : ""));
   }
   if (second) {
     const FileLoc loc = second->line >= 0 ? FileLoc{displayPath, second->line + 1, second->column + 1} : FileLoc{displayPath};
