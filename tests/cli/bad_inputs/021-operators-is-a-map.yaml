@@ -1,0 +1,5 @@
+version: 1
+output: {resolution: [64, 36], fps: 24, duration: 1s}
+fractal:
+  operators: {plane_fold: {normal: [1, 0, 0]}}
+camera: {position: [0, 0, 3.2], fov: 60}

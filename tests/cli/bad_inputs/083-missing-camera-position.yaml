@@ -1,0 +1,8 @@
+version: 1
+output: {resolution: [64, 36], fps: 24, duration: 1s}
+fractal:
+  iterations: 8
+  operators:
+    - plane_fold: {normal: [0.71, 0.71, 0]}
+    - sphere_fold: {min_radius2: 0.25, fixed_radius2: 1.0}
+camera: {fov: 60}

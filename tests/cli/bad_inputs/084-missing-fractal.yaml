@@ -1,0 +1,3 @@
+version: 1
+output: {resolution: [64, 36], fps: 24, duration: 1s}
+camera: {position: [0, 0, 3.2], fov: 60}

@@ -1,0 +1,8 @@
+version: 1
+output: {resolution: [64, 36], fps: 24, duration: 1s}
+fractal:
+  iterations: 8
+  operators:
+    - plane_fold: {normal: [0.71, 0.71, 0]}
+    - rotation: {axis: {keys: [{time: 0s, value: [0, 0, 1]}, {time: 1s, value: [0, 0, -1]}]}, angle: 10}
+camera: {position: [0, 0, 3.2]}
