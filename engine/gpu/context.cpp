@@ -4,6 +4,9 @@
 #include <cstdlib>
 #include <iostream>
 #include <optional>
+#include <utility>
+
+#include <unistd.h>
 
 #include "gpu/device_selection.h"
 #include "gpu/vulkan_objects.h"
@@ -105,9 +108,36 @@ vk::raii::Instance createInstance(const vk::raii::Context& loader, Context::Impl
   return vk::raii::Instance(loader, info);
 }
 
+uint64_t physicalMemoryBytes() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), pageSize = ::sysconf(_SC_PAGESIZE);
+  return pages > 0 && pageSize > 0 ? static_cast<uint64_t>(pages) * static_cast<uint64_t>(pageSize) : 0;
+}
+
 DeviceLimits limitsOf(const vk::raii::PhysicalDevice& device) {
-  const vk::PhysicalDeviceLimits& l = device.getProperties().limits;
+  const auto chain = device.getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceMaintenance3Properties>();
+  const vk::PhysicalDeviceProperties& properties = chain.get<vk::PhysicalDeviceProperties2>().properties;
+  const vk::PhysicalDeviceLimits& l = properties.limits;
   DeviceLimits limits;
+  limits.maxMemoryAllocationBytes = chain.get<vk::PhysicalDeviceMaintenance3Properties>().maxMemoryAllocationSize;
+  // The memory types Context::createImage and createBuffer pick (any type bits: the real ones
+  // are known only once an object exists).
+  const vk::PhysicalDeviceMemoryProperties memory = device.getMemoryProperties();
+  const uint32_t imageHeap =
+      memory.memoryTypes[findMemoryType(memory, ~0u, {}, vk::MemoryPropertyFlagBits::eDeviceLocal)].heapIndex;
+  const uint32_t bufferHeap =
+      memory
+          .memoryTypes[findMemoryType(memory, ~0u,
+                                      vk::MemoryPropertyFlagBits::eHostVisible | vk::MemoryPropertyFlagBits::eHostCoherent,
+                                      {})]
+          .heapIndex;
+  const bool cpu = properties.deviceType == vk::PhysicalDeviceType::eCpu;
+  const auto heapBytes = [&](uint32_t heap) {
+    const uint64_t reported = memory.memoryHeaps[heap].size;
+    return cpu ? std::max(reported, physicalMemoryBytes()) : reported;
+  };
+  limits.imageHeapBytes = heapBytes(imageHeap);
+  limits.bufferHeapBytes = heapBytes(bufferHeap);
+  limits.sharedHeap = imageHeap == bufferHeap;
   limits.maxPushConstantBytes = l.maxPushConstantsSize;
   limits.maxStorageBufferBytes = l.maxStorageBufferRange;
   limits.maxImageDimension2D = l.maxImageDimension2D;
@@ -185,11 +215,19 @@ std::vector<DeviceInfo> listDevices() {
   });
 }
 
+void Context::Impl::fireInjectedFault(std::initializer_list<Context::Fault> kinds, const char* call) {
+  if (!injectedFault || std::find(kinds.begin(), kinds.end(), *injectedFault) == kinds.end()) return;
+  const Context::Fault fault = *std::exchange(injectedFault, std::nullopt);
+  if (fault == Context::Fault::DeviceLostAtSubmit) throw vk::DeviceLostError(call);
+  throw vk::OutOfDeviceMemoryError(call);
+}
+
 void Context::Impl::submit(const std::function<void(const vk::raii::CommandBuffer&)>& record) {
   commandBuffer.reset();
   commandBuffer.begin(vk::CommandBufferBeginInfo(vk::CommandBufferUsageFlagBits::eOneTimeSubmit));
   record(commandBuffer);
   commandBuffer.end();
+  fireInjectedFault({Context::Fault::DeviceLostAtSubmit, Context::Fault::OutOfMemoryAtSubmit}, "vkQueueSubmit");
   const vk::CommandBuffer handle = *commandBuffer;
   queue.submit(vk::SubmitInfo({}, {}, handle), *fence);
   ++stats.submissions;
@@ -260,6 +298,8 @@ ValidationCounts Context::validationCounts() const {
 }
 ContextStats Context::stats() const { return impl_->stats; }
 bool Context::supportsTimestamps() const { return impl_->timestampValidBits > 0; }
+
+void Context::injectFault(Fault fault) { impl_->injectedFault = fault; }
 
 void Context::submit(std::string_view what, const std::function<void(Commands&)>& record) {
   guarded(what, [&] {

@@ -62,6 +62,14 @@ struct DeviceLimits {
   uint64_t maxStorageBufferBytes = 0;    // 128 MiB on lavapipe
   uint32_t maxImageDimension2D = 0;      // 16384 on lavapipe
   uint32_t maxWorkGroupCount[3] = {0, 0, 0};
+  uint64_t maxMemoryAllocationBytes = 0;  // one allocation at most (Vulkan 1.1); 2 GiB on lavapipe
+  // Sizes of the heap images are allocated from and of the one host-visible buffers are
+  // (sharedHeap: the same heap, as on lavapipe and integrated GPUs). On a CPU device the host's
+  // physical memory when that is larger: lavapipe (Mesa 22) reports a fixed 2 GiB heap but
+  // backs every allocation with malloc, and a 7680x4320 frame (8 GB of images) renders.
+  uint64_t imageHeapBytes = 0;
+  uint64_t bufferHeapBytes = 0;
+  bool sharedHeap = false;
 };
 
 class Context {
@@ -87,6 +95,13 @@ class Context {
   bool supportsTimestamps() const;
   // One resource per binding of `pipeline`, in binding order, of the matching kind.
   BindGroup createBindGroup(const Pipeline& pipeline, std::span<const Resource> resources);
+
+  // Test hook (docs/errors.md, FRACALEIDO_INJECT_FAULT): the next submit() fails as if the
+  // driver had returned VK_ERROR_DEVICE_LOST or VK_ERROR_OUT_OF_DEVICE_MEMORY, or the next
+  // buffer or image allocation as if it were out of device memory. Through the same error path
+  // (and message) as a real failure, so what the jobs do with one is what they do with the other.
+  enum class Fault { DeviceLostAtSubmit, OutOfMemoryAtSubmit, OutOfMemoryAtAllocation };
+  void injectFault(Fault fault);
 
   // Records commands with `record`, submits them to the queue and waits for them to finish
   // (a fence): one bounded piece of work. `what` names it in error messages.

@@ -104,6 +104,7 @@ Buffer Context::createBuffer(size_t bytes, BufferUsage usage) {
     const uint32_t type = findMemoryType(
         ctx.memory, needs.memoryTypeBits,
         vk::MemoryPropertyFlagBits::eHostVisible | vk::MemoryPropertyFlagBits::eHostCoherent, preferred);
+    ctx.fireInjectedFault({Context::Fault::OutOfMemoryAtAllocation}, "vkAllocateMemory");
     vk::raii::DeviceMemory memory(ctx.device, vk::MemoryAllocateInfo(needs.size, type));
     buffer.bindMemory(*memory, 0);
     auto* mapped = static_cast<std::byte*>(memory.mapMemory(0, VK_WHOLE_SIZE));
@@ -128,6 +129,7 @@ Image Context::createImage(uint32_t width, uint32_t height) {
     const vk::MemoryRequirements needs = image.getMemoryRequirements();
     const uint32_t type =
         findMemoryType(ctx.memory, needs.memoryTypeBits, {}, vk::MemoryPropertyFlagBits::eDeviceLocal);
+    ctx.fireInjectedFault({Context::Fault::OutOfMemoryAtAllocation}, "vkAllocateMemory");
     vk::raii::DeviceMemory memory(ctx.device, vk::MemoryAllocateInfo(needs.size, type));
     image.bindMemory(*memory, 0);
     vk::raii::ImageView view(ctx.device,

@@ -9,6 +9,8 @@
 #include <vulkan/vulkan_raii.hpp>
 
 #include <atomic>
+#include <initializer_list>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -109,7 +111,10 @@ struct Context::Impl {
   vk::raii::CommandBuffer commandBuffer{nullptr};  // reused: submit() waits before returning
   vk::raii::Fence fence{nullptr};
   ContextStats stats;
+  std::optional<Context::Fault> injectedFault;  // Context::injectFault: armed until it fires
 
+  // Throws the injected fault if one of `kinds` is armed (and disarms it).
+  void fireInjectedFault(std::initializer_list<Context::Fault> kinds, const char* call);
   // Records with `record`, submits, waits for the fence.
   void submit(const std::function<void(const vk::raii::CommandBuffer&)>& record);
 };

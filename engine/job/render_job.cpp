@@ -8,11 +8,13 @@
 #include "core/errors.h"
 #include "core/version.h"
 #include "gpu/context.h"
+#include "job/frame_fit.h"
 #include "job/frame_sink.h"
 #include "job/frame_spec.h"
 #include "job/stop_signals.h"
 #include "job/video_sink.h"
 #include "job/writer_thread.h"
+#include "output/atomic_file.h"
 #include "output/frame_pattern.h"
 #include "output/image_writer.h"
 #include "render/frame_renderer.h"
@@ -79,8 +81,7 @@ output::FramePattern checkPattern(const std::string& text, int displayBits) {
     throw UsageError(
         "-o", "unsupported output extension '" + first.extension().string() + "' (expected .exr, .png, .tif or .jpg)");
   output::checkDisplayBits(*format, displayBits);
-  if (!std::filesystem::is_directory(pattern.folder()))
-    throw UsageError("-o", "the folder '" + pattern.folder().string() + "' does not exist");
+  output::checkOutputFolder(pattern.folder(), "-o");
   return pattern;
 }
 
@@ -126,6 +127,24 @@ output::VideoOptions videoOptions(const RenderRequest& request, const timeline::
   return options;
 }
 
+// A device or driver failure while rendering `frame`. The frames already handed to the writer
+// are still written (each atomically), so an image sequence keeps every finished frame and
+// `--resume` renders the rest; a video is abandoned (the writer's destructor drains it and the
+// encoder removes its temporary file): a film missing its end must not carry the final name.
+Failure failureAtFrame(int frame, const Failure& error, WriterThread& writer, const std::vector<int>& handedOver,
+                       bool sequence) {
+  const std::string message = "frame " + std::to_string(frame) + ": " + error.what();
+  if (!sequence) return Failure(message + "; the video was not written");
+  try {
+    writer.finish();
+  } catch (const std::exception& writing) {
+    return Failure(message + "; writing the frames before it failed too: " + writing.what());
+  }
+  if (handedOver.empty()) return Failure(message + "; no frame was complete");
+  return Failure(message + "; frame" + (handedOver.size() == 1 ? " " : "s ") + describeFrames(handedOver) +
+                 (handedOver.size() == 1 ? " is" : " are") + " complete (render again with --resume for the rest)");
+}
+
 }  // namespace
 
 RenderResult renderSequence(const RenderRequest& request, const RenderCallbacks& callbacks) {
@@ -141,9 +160,7 @@ RenderResult renderSequence(const RenderRequest& request, const RenderCallbacks&
   const ColorSetup colors(request.color, &timeline, toVideo ? OutputKind::Video : OutputKind::Image);
   std::optional<output::VideoOptions> video;
   if (toVideo) {
-    const std::filesystem::path folder = std::filesystem::path(request.output).parent_path();
-    if (!folder.empty() && !std::filesystem::is_directory(folder))
-      throw UsageError("-o", "the folder '" + folder.string() + "' does not exist");
+    output::checkOutputFolder(std::filesystem::path(request.output).parent_path(), "-o");
     if (request.existing == ExistingFrames::Resume)
       throw UsageError("--resume", "a video is written in one go; --resume is for image sequences");
     if (std::filesystem::exists(request.output) && request.existing != ExistingFrames::Overwrite)
@@ -167,6 +184,7 @@ RenderResult renderSequence(const RenderRequest& request, const RenderCallbacks&
 
   const StopSignals stopSignals;
   gpu::Context context(gpu::ContextOptions{request.device.device, request.device.validation});
+  checkFrameFitsDevice(context, timeline, request.resolution.has_value());
   const shader::ShaderCompiler compiler;
   render::FrameRenderer renderer(context, compiler, timeline::operatorStack(timeline), result.plan.resolution);
 
@@ -190,14 +208,21 @@ RenderResult renderSequence(const RenderRequest& request, const RenderCallbacks&
     previousWritten = now;
   });
 
+  std::vector<int> handedOver;  // to the writer: written unless writing fails
   for (const int frame : result.plan.frames) {
     if ((result.stoppedBySignal = StopSignals::received()) != 0) break;
     const double t = timeline::frameTime(timeline, frame);
     const scene::FrameState state = timeline::evaluate(timeline, t);
     const Clock::time_point renderStart = Clock::now();
-    FrameBuffers buffers = renderer.render(state);
+    FrameBuffers buffers;
+    try {
+      buffers = renderer.render(state);
+    } catch (const Failure& error) {
+      throw failureAtFrame(frame, error, writer, handedOver, pattern.has_value());
+    }
     result.renderSeconds += secondsBetween(renderStart, Clock::now());
     writer.consume({frame, t, state.background, state.exposure}, std::move(buffers));
+    handedOver.push_back(frame);
   }
   if (!result.stoppedBySignal) result.stoppedBySignal = StopSignals::received();
   // Stopped: image frames already rendered are still written (each atomically); a video is

@@ -6,7 +6,9 @@
 #include "core/errors.h"
 #include "core/version.h"
 #include "gpu/context.h"
+#include "job/frame_fit.h"
 #include "gpu/device_selection.h"
+#include "output/atomic_file.h"
 #include "output/image_writer.h"
 #include "render/frame_renderer.h"
 #include "shader/compiler.h"
@@ -28,9 +30,7 @@ void checkOutputPath(const std::filesystem::path& output, int displayBits) {
     throw UsageError("-o", "unsupported output extension '" + output.extension().string() +
                                "' (expected .exr, .png, .tif or .jpg)");
   output::checkDisplayBits(*format, displayBits);
-  const std::filesystem::path folder = output.parent_path();
-  if (!folder.empty() && !std::filesystem::is_directory(folder))
-    throw UsageError("-o", "the folder '" + folder.string() + "' does not exist");
+  output::checkOutputFolder(output.parent_path(), "-o");
 }
 
 }  // namespace
@@ -60,6 +60,7 @@ StillResult renderStill(const StillRequest& request) {
   result.resolution = state.resolution;
 
   gpu::Context context(gpu::ContextOptions{request.device.device, request.device.validation});
+  checkFrameFitsDevice(context, timeline, request.resolution.has_value());
   const shader::ShaderCompiler compiler;
   render::FrameRenderer renderer(context, compiler, timeline::operatorStack(timeline), state.resolution);
   const Clock::time_point renderStart = Clock::now();

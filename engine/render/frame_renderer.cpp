@@ -6,6 +6,7 @@
 #include "core/errors.h"
 #include "render/ao_pass.h"
 #include "render/background.h"
+#include "render/fault_injection.h"
 #include "render/pass_clock.h"
 #include "render/passes.h"
 #include "render/readback.h"
@@ -69,6 +70,7 @@ struct FrameRenderer::Impl {
   int compiles = 0;
   RenderTimings timings;
   PassClock clock;
+  std::optional<InjectedFault> fault = injectedFaultFromEnvironment();  // a test hook; normally none
 
   gpu::Pipeline march, shade;
   gpu::Buffer uniforms;
@@ -152,6 +154,7 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   r.march = r.buildPipeline(compiler, shader::generateMarchShader(r.stack), 4, passPush);
   r.shade = r.buildPipeline(compiler, shader::generateShadeShader(), 9, passPush);
 
+  if (r.fault && !r.fault->frame) context.injectFault(r.fault->fault);
   r.uniforms = context.createBuffer(sizeof(abi::FrameUniforms), gpu::BufferUsage::Uniform);
   for (gpu::Image* image : {&r.surface, &r.normal, &r.trap, &r.ao, &r.aoBlurred, &r.outColor, &r.outAlbedo,
                             &r.outSurface, &r.outNormal, &r.outTrap})
@@ -184,6 +187,7 @@ FrameBuffers FrameRenderer::render(const scene::FrameState& frame) {
     throw InternalError("FrameRenderer for the operator stack " + describeStack(r.stack) + " was given a frame with " +
                         describeStack(frameStack));
   checkCounts(frame);
+  if (r.fault && r.fault->frame == frame.frame) r.context.injectFault(r.fault->fault);
   const int samples = frame.march.samples;
   r.upload(frame);
 

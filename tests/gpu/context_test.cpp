@@ -248,6 +248,19 @@ TEST_F(GpuTest, ImageLargerThanTheDeviceAllowsIsAFailure) {
   EXPECT_THROW(context().createImage(0, 1), Failure);
 }
 
+TEST_F(GpuTest, MemoryLimitsAreRead) {
+  const DeviceLimits& limits = context().limits();
+  // Vulkan guarantees at least 1 GiB per allocation; lavapipe allows 2 GiB.
+  EXPECT_GE(limits.maxMemoryAllocationBytes, uint64_t{1} << 30);
+  EXPECT_GT(limits.imageHeapBytes, 0u);
+  EXPECT_GT(limits.bufferHeapBytes, 0u);
+  if (context().device().type == "cpu") {
+    // lavapipe: one heap for everything, at least the 2 GiB it reports (the host's memory when larger).
+    EXPECT_TRUE(limits.sharedHeap);
+    EXPECT_GE(limits.imageHeapBytes, uint64_t{2} << 30);
+  }
+}
+
 TEST(GpuErrors, VulkanErrorIsAFailureNamingTheCallAndTheResult) {
   // No validation here: the layer would (rightly) flag the oversized allocation itself. The
   // suite runs with FRACALEIDO_VULKAN_VALIDATION=1, which forces the layer on: lift it here.

@@ -1,0 +1,73 @@
+#include "render/memory_budget.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "shaders/shared/frame_abi.h"
+
+namespace fracaleido::render {
+namespace {
+
+// Keep in step with FrameRenderer::Impl: surface, normal, trap, ao, aoBlurred and the five
+// outputs (colour, albedo, surface, normal, trap), each copied into its own readback buffer.
+constexpr int kImages = 10;
+constexpr int kReadbackBuffers = 5;
+constexpr uint64_t kBytesPerTexel = 4 * sizeof(float);
+
+std::string sizeText(glm::ivec2 resolution) { return std::to_string(resolution.x) + "x" + std::to_string(resolution.y); }
+
+}  // namespace
+
+FrameMemory frameMemory(glm::ivec2 resolution) {
+  FrameMemory memory;
+  memory.resolution = resolution;
+  memory.planeBytes = static_cast<uint64_t>(resolution.x) * static_cast<uint64_t>(resolution.y) * kBytesPerTexel;
+  memory.images = kImages;
+  memory.readbackBuffers = kReadbackBuffers;
+  memory.fixedBytes = sizeof(abi::FrameUniforms);
+  return memory;
+}
+
+std::optional<std::string> whyFrameDoesNotFit(const FrameMemory& memory, const gpu::DeviceLimits& limits,
+                                              const std::string& deviceName) {
+  const std::string size = sizeText(memory.resolution);
+  const auto longestSide = static_cast<uint32_t>(std::max(memory.resolution.x, memory.resolution.y));
+  if (longestSide > limits.maxImageDimension2D)
+    return size + " is larger than the largest image " + deviceName + " makes (" +
+           std::to_string(limits.maxImageDimension2D) + " pixels a side)";
+  if (limits.maxMemoryAllocationBytes > 0 && memory.planeBytes > limits.maxMemoryAllocationBytes)
+    return size + " needs " + describeBytes(memory.planeBytes) + " per image, more than the " +
+           describeBytes(limits.maxMemoryAllocationBytes) + " " + deviceName + " allocates at once";
+  const std::string needs = size + " needs " + describeBytes(memory.totalBytes()) + " of device memory (" +
+                            std::to_string(memory.images) + " images and " + std::to_string(memory.readbackBuffers) +
+                            " read-back buffers of " + describeBytes(memory.planeBytes) + ")";
+  if (limits.sharedHeap) {
+    if (limits.imageHeapBytes > 0 && memory.totalBytes() > limits.imageHeapBytes)
+      return needs + ", " + deviceName + " has " + describeBytes(limits.imageHeapBytes);
+    return std::nullopt;
+  }
+  if (limits.imageHeapBytes > 0 && memory.imageBytes() > limits.imageHeapBytes)
+    return needs + ", " + deviceName + " has " + describeBytes(limits.imageHeapBytes) + " for images";
+  if (limits.bufferHeapBytes > 0 && memory.bufferBytes() > limits.bufferHeapBytes)
+    return needs + ", " + deviceName + " has " + describeBytes(limits.bufferHeapBytes) + " for host-visible buffers";
+  return std::nullopt;
+}
+
+std::string describeBytes(uint64_t bytes) {
+  constexpr const char* kUnits[] = {"KiB", "MiB", "GiB", "TiB"};
+  if (bytes < 1024) return std::to_string(bytes) + " bytes";
+  double value = static_cast<double>(bytes) / 1024.0;
+  size_t unit = 0;
+  while (value >= 1024.0 && unit + 1 < std::size(kUnits)) {
+    value /= 1024.0;
+    ++unit;
+  }
+  // One decimal below 10 (1.5 GiB), whole numbers above (80 GiB); never "2.0".
+  const double rounded = value < 10 ? std::round(value * 10) / 10 : std::round(value);
+  char text[32];
+  std::snprintf(text, sizeof text, "%g %s", rounded, kUnits[unit]);
+  return text;
+}
+
+}  // namespace fracaleido::render

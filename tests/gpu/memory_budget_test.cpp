@@ -1,0 +1,97 @@
+// The memory a frame needs, and the refusals, against made-up device limits (no device).
+#include <gtest/gtest.h>
+
+#include "render/memory_budget.h"
+
+namespace fracaleido::render {
+namespace {
+
+constexpr uint64_t kGiB = uint64_t{1} << 30;
+
+// lavapipe as Mesa 22 reports it, with the host's memory as its heap (here: 16 GiB).
+gpu::DeviceLimits lavapipeLike() {
+  gpu::DeviceLimits limits;
+  limits.maxImageDimension2D = 16384;
+  limits.maxMemoryAllocationBytes = 2 * kGiB;
+  limits.imageHeapBytes = limits.bufferHeapBytes = 16 * kGiB;
+  limits.sharedHeap = true;
+  return limits;
+}
+
+TEST(MemoryBudget, CountsEveryImageAndReadbackBufferOfTheRenderer) {
+  const FrameMemory m = frameMemory({1920, 1080});
+  EXPECT_EQ(m.planeBytes, 1920u * 1080u * 16u);  // rgba32f
+  EXPECT_EQ(m.images, 10);
+  EXPECT_EQ(m.readbackBuffers, 5);
+  EXPECT_EQ(m.imageBytes(), 10u * 33177600u);
+  EXPECT_EQ(m.totalBytes(), 15u * 33177600u + m.fixedBytes);
+  EXPECT_GT(m.fixedBytes, 0u);  // the uniform block
+  // 4K: each plane 126.6 MiB, the whole frame just under 2 GiB; 8K four times that.
+  EXPECT_EQ(frameMemory({3840, 2160}).planeBytes, 132710400u);
+  EXPECT_EQ(frameMemory({7680, 4320}).totalBytes(), uint64_t{15} * 530841600u + m.fixedBytes);
+}
+
+TEST(MemoryBudget, SaneFramesFit) {
+  for (const glm::ivec2 size : {glm::ivec2(64, 36), glm::ivec2(3840, 2160), glm::ivec2(7680, 4320)})
+    EXPECT_EQ(whyFrameDoesNotFit(frameMemory(size), lavapipeLike(), "llvmpipe"), std::nullopt) << size.x;
+}
+
+TEST(MemoryBudget, ASideBeyondTheLargestImageIsRefused) {
+  gpu::DeviceLimits limits = lavapipeLike();
+  limits.maxImageDimension2D = 8192;
+  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({8193, 16}), limits, "gpu0"),
+            "8193x16 is larger than the largest image gpu0 makes (8192 pixels a side)");
+}
+
+TEST(MemoryBudget, APlaneBeyondOneAllocationIsRefused) {
+  // 16384x16384 rgba32f is 4 GiB per image; lavapipe allocates at most 2 GiB at once.
+  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 16384}), lavapipeLike(), "llvmpipe"),
+            "16384x16384 needs 4 GiB per image, more than the 2 GiB llvmpipe allocates at once");
+  // 16384x8192 is exactly 2 GiB per image: allowed by that rule, but 30 GiB in all.
+  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 8192}), lavapipeLike(), "llvmpipe"),
+            "16384x8192 needs 30 GiB of device memory (10 images and 5 read-back buffers of 2 GiB), llvmpipe has 16 GiB");
+}
+
+TEST(MemoryBudget, SeparateHeapsAreCheckedEachForItsOwnAllocations) {
+  gpu::DeviceLimits limits = lavapipeLike();
+  limits.sharedHeap = false;
+  limits.imageHeapBytes = 8 * kGiB;    // VRAM
+  limits.bufferHeapBytes = 64 * kGiB;  // system memory
+  // 7680x4320: 10 images of 506 MiB = 4.9 GiB of VRAM, fine; 16384x8192: 20 GiB, not.
+  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({7680, 4320}), limits, "gpu0"), std::nullopt);
+  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 8192}), limits, "gpu0"),
+            "16384x8192 needs 30 GiB of device memory (10 images and 5 read-back buffers of 2 GiB), gpu0 has 8 GiB "
+            "for images");
+  limits.imageHeapBytes = 64 * kGiB;
+  limits.bufferHeapBytes = 4 * kGiB;
+  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 8192}), limits, "gpu0"),
+            "16384x8192 needs 30 GiB of device memory (10 images and 5 read-back buffers of 2 GiB), gpu0 has 4 GiB "
+            "for host-visible buffers");
+}
+
+TEST(MemoryBudget, ASharedHeapHoldsImagesAndBuffersTogether) {
+  gpu::DeviceLimits limits = lavapipeLike();
+  limits.imageHeapBytes = limits.bufferHeapBytes = 2 * kGiB;  // the heap lavapipe reports, taken literally
+  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({3840, 2160}), limits, "llvmpipe"), std::nullopt);  // 1.85 GiB
+  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({3840, 2400}), limits, "llvmpipe"),
+            "3840x2400 needs 2.1 GiB of device memory (10 images and 5 read-back buffers of 141 MiB), llvmpipe has 2 GiB");
+}
+
+TEST(MemoryBudget, UnknownLimitsAreNotChecked) {
+  gpu::DeviceLimits limits;
+  limits.maxImageDimension2D = 16384;  // zero heap and allocation sizes: the device did not say
+  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 16384}), limits, "gpu0"), std::nullopt);
+}
+
+TEST(MemoryBudget, DescribesSizesForPeople) {
+  EXPECT_EQ(describeBytes(100), "100 bytes");
+  EXPECT_EQ(describeBytes(12 * 1024), "12 KiB");
+  EXPECT_EQ(describeBytes(512 * 1024 * 1024), "512 MiB");
+  EXPECT_EQ(describeBytes(3 * kGiB / 2), "1.5 GiB");
+  EXPECT_EQ(describeBytes(2 * kGiB), "2 GiB");
+  EXPECT_EQ(describeBytes(80 * kGiB + 123456), "80 GiB");
+  EXPECT_EQ(describeBytes(3 * 1024 * kGiB), "3 TiB");
+}
+
+}  // namespace
+}  // namespace fracaleido::render
