@@ -157,5 +157,32 @@ TEST(AtomicFile, SecondCommitIsAnInternalError) {
   EXPECT_THROW(file.commit(), InternalError);
 }
 
+// checkOutputFolder: what -o is refused for before any work, and that checking leaves nothing.
+std::string usageErrorOf(const fs::path& folder) {
+  try {
+    checkOutputFolder(folder, "-o");
+  } catch (const UsageError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST(CheckOutputFolder, AWritableFolderPassesAndTheProbeIsGone) {
+  ScratchDir dir;
+  EXPECT_EQ(usageErrorOf(dir.path()), "");
+  EXPECT_TRUE(dir.names().empty());
+}
+
+TEST(CheckOutputFolder, MissingNotAFolderAndUnwritableAreUsageErrors) {
+  ScratchDir dir;
+  writeText(dir / "plain", "x");
+  EXPECT_EQ(usageErrorOf(dir / "no"), "fracaleido: error: -o: the folder '" + (dir / "no").string() + "' does not exist");
+  EXPECT_EQ(usageErrorOf(dir / "plain"), "fracaleido: error: -o: '" + (dir / "plain").string() + "' is not a folder");
+  // /proc refuses new files even for root, whom permission bits do not stop.
+  EXPECT_EQ(usageErrorOf("/proc"),
+            "fracaleido: error: -o: cannot create files in the folder '/proc': No such file or directory");
+  EXPECT_EQ(dir.names(), std::vector<std::string>{"plain"});
+}
+
 }  // namespace
 }  // namespace fracaleido::output
