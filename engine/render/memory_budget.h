@@ -1,8 +1,8 @@
 #pragma once
 // What one frame costs the device, worked out before anything is allocated, and whether the
-// device can hold it. FrameRenderer allocates exactly what frameMemory() counts (its
-// constructor checks it): a frame that cannot fit is refused with a sentence a user can act on
-// instead of a VkResult halfway through the allocations.
+// device can hold it, so a frame that cannot fit is refused with a sentence a user can act on
+// instead of a VkResult halfway through the allocations (job/frame_fit.h makes the call).
+// frameMemory() counts what FrameRenderer's constructor allocates: keep the two in step.
 #include <cstdint>
 #include <optional>
 #include <string>
