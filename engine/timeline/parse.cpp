@@ -147,7 +147,7 @@ static std::optional<YAML::Mark> secondDocumentStart(const std::string& text) {
   return second.mark.value_or(YAML::Mark::null_mark());
 }
 
-static YAML::Node loadDocument(std::string_view text, const std::string& displayPath) {
+YAML::Node detail::loadDocument(std::string_view text, const std::string& displayPath) {
   const std::string owned(text);
   YAML::Node document;
   std::optional<YAML::Mark> second;

@@ -1,14 +1,35 @@
 #include "timeline/yaml_reader.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <fstream>
 #include <limits>
+#include <sstream>
 #include <vector>
 
 #include "core/suggest.h"
 #include "timeline/text.h"
 
 namespace fracaleido::timeline::detail {
+
+std::string readTextFile(const std::filesystem::path& path) {
+  const std::string display = path.string();
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(FileLoc{display}, "", "cannot read file: it is a directory");
+  errno = 0;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    const int error = errno;
+    throw InputError(FileLoc{display}, "", "cannot read file: " + std::string(error ? std::strerror(error) : "open failed"));
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(FileLoc{display}, "", "cannot read file: read error");
+  return text.str();
+}
 
 FileLoc locate(const YAML::Node& node, const FileLoc& fallback) {
   const YAML::Mark mark = node.Mark();

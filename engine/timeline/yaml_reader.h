@@ -2,6 +2,7 @@
 // Typed reads from yaml-cpp nodes, each failing with an InputError that names the file
 // position, the dotted key path, what was expected and what was found. Internal to
 // engine/timeline (the only place yaml-cpp is seen).
+#include <filesystem>
 #include <functional>
 #include <span>
 #include <string>
@@ -31,6 +32,14 @@ struct Field {
   FileLoc loc;
   const ReadContext* context = nullptr;  // nullptr: the defaults of ReadContext
 };
+
+// Parses one YAML document (a syntax error, or a second document after '---', is an
+// InputError at its place). Defined in parse.cpp; the sweep file parser reads with it too.
+YAML::Node loadDocument(std::string_view text, const std::string& displayPath);
+
+// A whole file's text; InputError(FileLoc{path}, "", "cannot read file: <reason>") when it
+// cannot be read (a directory, missing, unreadable).
+std::string readTextFile(const std::filesystem::path& path);
 
 // The 1-based location of node, or fallback (same file) where yaml-cpp has no mark for it.
 FileLoc locate(const YAML::Node& node, const FileLoc& fallback);
