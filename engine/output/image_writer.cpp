@@ -313,22 +313,35 @@ void writeImage(const fs::path& path, const FrameBuffers& frame, const ImageWrit
   checkDisplayBits(format, settings.displayBits);
   checkBufferSizes(frame, format);
 
-  AtomicFile file(path);  // removes its temporary file again if anything below throws
   if (format == ImageFormat::Exr) {
+    AtomicFile file(path);  // removes its temporary file again if anything below throws
     const std::vector<ExrChannel> channels = exrChannels(frame);
     const std::vector<float> pixels = interleaveExrChannels(frame, channels);
     writeWithOiio(file, format, exrSpec(frame, channels, settings.sceneColorSpace, settings.metadata),
                   TypeDesc::FLOAT, pixels.data());
+    file.commit();
   } else {
-    const DisplayFrame display = toDisplayFrame(frame, settings.backgroundLinear, settings.display);
-    const int bits = displayBitsOf(format, settings.displayBits);
-    const ImageSpec spec = displaySpec(display, format, bits, settings.display, settings.metadata);
-    const auto width = static_cast<size_t>(frame.width);
-    if (bits == 16) {
-      writeWithOiio(file, format, spec, TypeDesc::UINT16, quantise<uint16_t>(display.rgb, width, false).data());
-    } else {
-      writeWithOiio(file, format, spec, TypeDesc::UINT8, quantise<uint8_t>(display.rgb, width, true).data());
-    }
+    writeDisplayImage(path, toDisplayFrame(frame, settings.backgroundLinear, settings.display), settings.display,
+                      settings.displayBits, settings.metadata);
+  }
+}
+
+void writeDisplayImage(const fs::path& path, const DisplayFrame& frame, const DisplayTransform& display,
+                       int displayBits, const ImageMetadata& metadata) {
+  const ImageFormat format = formatOrUsageError(path);
+  if (format == ImageFormat::Exr) throw InternalError("writeDisplayImage: '" + path.string() + "' is scene-linear");
+  checkDisplayBits(format, displayBits);
+  if (frame.rgb.size() != frame.pixelCount() * 3)
+    throw InternalError("writeDisplayImage: " + std::to_string(frame.rgb.size()) + " values for " +
+                        std::to_string(frame.width) + "x" + std::to_string(frame.height) + " RGB");
+  AtomicFile file(path);  // removes its temporary file again if anything below throws
+  const int bits = displayBitsOf(format, displayBits);
+  const ImageSpec spec = displaySpec(frame, format, bits, display, metadata);
+  const auto width = static_cast<size_t>(frame.width);
+  if (bits == 16) {
+    writeWithOiio(file, format, spec, TypeDesc::UINT16, quantise<uint16_t>(frame.rgb, width, false).data());
+  } else {
+    writeWithOiio(file, format, spec, TypeDesc::UINT8, quantise<uint8_t>(frame.rgb, width, true).data());
   }
   file.commit();
 }

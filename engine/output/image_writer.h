@@ -65,4 +65,11 @@ void checkDisplayBits(ImageFormat format, int bits);
 // buffers' sizes do not match width x height.
 void writeImage(const std::filesystem::path& path, const FrameBuffers& frame, const ImageWriteSettings& settings);
 
+// A frame that is display-referred already (RGB 0..1, e.g. a contact sheet of such images) as
+// PNG, TIFF or JPEG, written like writeImage's display formats (atomically, dithered to 8 bits).
+// Of `display` only the colour space name and encoding are used (the pixels are encoded).
+// InternalError for an EXR path or a frame whose sizes disagree; otherwise as writeImage.
+void writeDisplayImage(const std::filesystem::path& path, const DisplayFrame& frame, const DisplayTransform& display,
+                       int displayBits, const ImageMetadata& metadata);
+
 }  // namespace fracaleido::output
