@@ -258,7 +258,7 @@ SweepFile parseSweepFile(std::string_view yamlText, const std::string& displayPa
   const YAML::Node root = loadDocument(yamlText, displayPath);
   if (root.IsNull())
     fail(FileLoc{displayPath, 1, 1}, "", "expected a sweep (a map with timeline and axes), got an empty document");
-  readSweep(Field{root, "", locate(root, FileLoc{displayPath, 1, 1}), nullptr}, sweep, folder);
+  readSweep(Field{root, "", locate(root, FileLoc{displayPath, 1, 1}, nullptr), nullptr}, sweep, folder);
   return sweep;
 }
 
