@@ -1,11 +1,7 @@
 // YAML text -> Timeline: one reader per section of the timeline contract (design.md), each
 // walking its map in document order so the first error in the file is the one reported.
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <fstream>
 #include <optional>
-#include <sstream>
 
 #include <glm/geometric.hpp>
 #include <yaml-cpp/yaml.h>
@@ -627,20 +623,7 @@ Timeline parseTimeline(std::string_view yamlText, const std::string& displayPath
 }
 
 Timeline loadTimelineFile(const std::filesystem::path& path, std::span<const Override> overrides) {
-  const std::string display = path.string();
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError(FileLoc{display}, "", "cannot read file: it is a directory");
-  errno = 0;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    const int error = errno;
-    throw InputError(FileLoc{display}, "", "cannot read file: " + std::string(error ? std::strerror(error) : "open failed"));
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(FileLoc{display}, "", "cannot read file: read error");
-  return parseTimeline(text.str(), display, overrides);
+  return parseTimeline(readTextFile(path), path.string(), overrides);
 }
 
 }  // namespace fracaleido::timeline
