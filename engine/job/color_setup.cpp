@@ -2,7 +2,6 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 
 #include "color/builtin_config.h"
 #include "core/errors.h"
@@ -168,13 +167,7 @@ void writeBuiltinColorConfig(const fs::path& file) {
   const fs::path folder = file.parent_path();
   if (!folder.empty() && !fs::is_directory(folder))
     throw UsageError("--write-config", "the folder '" + folder.string() + "' does not exist");
-  output::AtomicFile atomic(file);
-  {
-    std::ofstream out(atomic.tempPath(), std::ios::binary | std::ios::trunc);
-    out << color::builtinConfigText();
-    if (!out.flush()) throw Failure("cannot write '" + file.string() + "'");
-  }
-  atomic.commit();
+  output::writeTextFileAtomically(file, color::builtinConfigText());
 }
 
 }  // namespace fracaleido::job

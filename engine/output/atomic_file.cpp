@@ -6,6 +6,8 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
+#include <string_view>
 #include <random>
 #include <utility>
 
@@ -109,6 +111,16 @@ void AtomicFile::removeTemp() noexcept {
   if (tempPath_.empty()) return;
   ::unlink(tempPath_.c_str());
   tempPath_.clear();
+}
+
+void writeTextFileAtomically(const std::filesystem::path& finalPath, std::string_view text) {
+  AtomicFile file(finalPath);
+  {
+    std::ofstream out(file.tempPath(), std::ios::binary | std::ios::trunc);
+    out << text;
+    if (!out.flush()) throw Failure("cannot write " + quoted(finalPath) + " (disk full?)");
+  }
+  file.commit();
 }
 
 }  // namespace fracaleido::output

@@ -6,6 +6,7 @@
 //   out/f_0012.exr  ->  out/f_0012.tmp-k3x9q2.exr
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 namespace fracaleido::output {
 
@@ -38,6 +39,9 @@ class AtomicFile {
   std::filesystem::path finalPath_;
   std::filesystem::path tempPath_;  // empty once committed or moved from
 };
+
+// Writes `text` to finalPath through an AtomicFile (a manifest, a config). Failure on I/O errors.
+void writeTextFileAtomically(const std::filesystem::path& finalPath, std::string_view text);
 
 // "f_0012.exr" -> "f_0012.tmp-<suffix>.exr" (exposed for tests and for --resume's cleanup).
 std::filesystem::path temporarySibling(const std::filesystem::path& finalPath, const std::string& suffix);
