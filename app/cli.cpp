@@ -45,7 +45,7 @@ int run(int argc, char** argv) {
   // One file per command under app/commands/.
   const std::vector<Command> commands = {addStillCommand(app),   addValidateCommand(app), addDevicesCommand(app),
                                          addColorsCommand(app),  addEncodeCommand(app),   addRenderCommand(app),
-                                         addEvalCommand(app)};
+                                         addEvalCommand(app),    addSweepCommand(app)};
 
   try {
     app.parse(argc, argv);

@@ -29,6 +29,7 @@ Command addColorsCommand(CLI::App& app);
 Command addEncodeCommand(CLI::App& app);
 Command addRenderCommand(CLI::App& app);
 Command addEvalCommand(CLI::App& app);
+Command addSweepCommand(CLI::App& app);
 
 // Shared option helpers.
 struct DeviceOptions {

@@ -7,3 +7,6 @@ add_dependencies(cli_tests fracaleido)
 # `encode` needs no device: its sequences are written by the tests; ffprobe and libav read the result.
 fracaleido_test(encode_cli_tests SOURCES encode_cli_test.cpp LIBS fracaleido_core OpenImageIO::OpenImageIO PkgConfig::AV)
 add_dependencies(encode_cli_tests fracaleido)
+# `fracaleido sweep` end to end (tiny renders on lavapipe).
+fracaleido_test(sweep_cli_tests SOURCES sweep_cli_test.cpp LIBS fracaleido_core OpenImageIO::OpenImageIO LABEL gpu)
+add_dependencies(sweep_cli_tests fracaleido)
