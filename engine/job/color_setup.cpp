@@ -2,7 +2,6 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 
 #include "color/builtin_config.h"
 #include "core/errors.h"
@@ -166,13 +165,7 @@ std::vector<std::string> describeColors(const ColorRequest& request) {
 
 void writeBuiltinColorConfig(const fs::path& file) {
   output::checkOutputFolder(file.parent_path(), "--write-config");
-  output::AtomicFile atomic(file);
-  {
-    std::ofstream out(atomic.tempPath(), std::ios::binary | std::ios::trunc);
-    out << color::builtinConfigText();
-    if (!out.flush()) throw Failure("cannot write '" + file.string() + "'");
-  }
-  atomic.commit();
+  output::writeTextFileAtomically(file, color::builtinConfigText());
 }
 
 }  // namespace fracaleido::job

@@ -10,3 +10,6 @@ add_dependencies(encode_cli_tests fracaleido)
 # The bad-input corpus (bad_inputs/): runs the executable with no Vulkan driver at all.
 fracaleido_test(bad_input_corpus_tests SOURCES bad_input_corpus_test.cpp)
 add_dependencies(bad_input_corpus_tests fracaleido)
+# `fracaleido sweep` end to end (tiny renders on lavapipe).
+fracaleido_test(sweep_cli_tests SOURCES sweep_cli_test.cpp LIBS fracaleido_core OpenImageIO::OpenImageIO LABEL gpu)
+add_dependencies(sweep_cli_tests fracaleido)
