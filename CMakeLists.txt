@@ -38,6 +38,7 @@ if(FRACALEIDO_FUZZ)
   return()
 endif()
 add_subdirectory(app)
+add_subdirectory(tools/bench/harness)  # fracaleido-bench
 
 if(FRACALEIDO_BUILD_TESTS)
   enable_testing()

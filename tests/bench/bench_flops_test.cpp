@@ -1,0 +1,45 @@
+// The FLOP table of tools/bench/harness/flop_table.h against the compiled code: each
+// operator's GLSL function, walked in the SPIR-V glslang makes of it, must add up to the
+// table's all-arms count, so editing an operator without the table fails here.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "core/errors.h"
+#include "flop_table.h"
+#include "shader/codegen.h"
+#include "shader/compiler.h"
+
+namespace fracaleido::bench {
+namespace {
+
+using fractal::OperatorKind;
+
+TEST(BenchFlops, TableMatchesTheCompiledOperatorFunctions) {
+  const std::vector<OperatorKind> stack = {OperatorKind::PlaneFold, OperatorKind::Rotation, OperatorKind::BoxFold,
+                                           OperatorKind::SphereFold};
+  const shader::ShaderCompiler compiler(std::nullopt);
+  const shader::CompiledShader probe = compiler.compile(shader::generateDistanceProbeShader(stack));
+  for (const OperatorKind kind : stack) {
+    const std::string name(fractal::operatorName(kind));
+    EXPECT_EQ(spirvFunctionFlops(probe.spirv, name), operatorFlops(kind).allArms) << name;
+    EXPECT_LE(operatorFlops(kind).executed, operatorFlops(kind).allArms) << name;
+  }
+  EXPECT_EQ(spirvFunctionFlops(probe.spirv, "no_such_function"), -1);
+}
+
+TEST(BenchFlops, DevilsHedronDistanceEstimate) {
+  fractal::FractalParams params;
+  params.iterations = 12;
+  params.operators = {fractal::PlaneFold{}, fractal::PlaneFold{}, fractal::PlaneFold{}, fractal::SphereFold{}};
+  // 12 x (3 x 12 + 10 + 8) + 7
+  EXPECT_DOUBLE_EQ(flopsPerDistanceEstimate(params), 655.0);
+}
+
+TEST(BenchFlops, RejectsWhatIsNotSpirv) {
+  const std::vector<uint32_t> words = {1, 2, 3, 4, 5, 6};
+  EXPECT_THROW(spirvFunctionFlops(words, "plane_fold"), InternalError);
+}
+
+}  // namespace
+}  // namespace fracaleido::bench

@@ -1,0 +1,38 @@
+#pragma once
+// Floating-point operations of the distance estimator, counted from the code: a per-operator
+// table written from shaders/fractal/*.glsl and held to the compiled SPIR-V by
+// tests/bench/flop_table_test.cpp (so an edited operator cannot silently leave the table
+// behind). An FMA counts 2, a dot product of n components 2n-1, a sqrt 1, a division 1;
+// comparisons, min/max/clamp/abs and selects count 0 (the usual FLOP convention).
+#include <cstdint>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "fractal/distance_estimator.h"
+#include "fractal/operators.h"
+
+namespace fracaleido::bench {
+
+struct OperatorFlops {
+  int executed;  // the longest path through the operator (a plane fold that reflects)
+  int allArms;   // every branch arm added up: what a walk over its SPIR-V counts
+};
+
+OperatorFlops operatorFlops(fractal::OperatorKind kind);
+
+// Per iteration after the operators: p = p*scale + offset (3 mul, 3 add), dr = dr*|scale| + 1 (2).
+constexpr int kFlopsPerIterationStep = 8;
+// Per evaluation after the loop: length(p) (3 mul, 2 add, 1 sqrt) / |dr| (1 div).
+constexpr int kFlopsPerEvaluationTail = 7;
+
+// FLOPs of one distance estimate on the longest path: iterations x (operators + step) + tail.
+// The classic traps of distanceEstimateTrapped are not counted: distanceEstimate() drops them.
+double flopsPerDistanceEstimate(const fractal::FractalParams& params);
+
+// Float arithmetic of each function of a SPIR-V module whose debug name starts with `name`
+// followed by '(' (glslang names functions "plane_fold(vf3;f1;..."), counted per instruction
+// as above; every instruction of the body once, so branch arms add up. -1 if no such function.
+int spirvFunctionFlops(std::span<const uint32_t> spirv, std::string_view name);
+
+}  // namespace fracaleido::bench

@@ -1,0 +1,42 @@
+#pragma once
+// Times one benchmark timeline at one resolution through the engine's FrameRenderer, exactly
+// as a render does (same shaders, same passes), and counts its distance-estimator work.
+#include <filesystem>
+#include <string>
+
+#include <glm/vec2.hpp>
+
+#include "de_count.h"
+#include "gpu/context.h"
+#include "render/frame_renderer.h"
+#include "shader/compiler.h"
+
+namespace fracaleido::bench {
+
+struct SceneBenchOptions {
+  glm::ivec2 resolution{1280, 720};
+  int frames = 5;  // timed frames (an animation's frames in turn, cycling; a still repeated)
+  int warmUp = 1;  // untimed frames first (after FrameRenderer::warmUp)
+};
+
+struct SceneBench {
+  std::string scene;  // file name without folder
+  glm::ivec2 resolution{0};
+  int frames = 0;
+  // Medians over the timed frames.
+  double wallSeconds = 0;  // render() on the host clock: passes, waits and read-back
+  render::GpuPassSeconds gpu;  // each pass's median
+  double gpuTotalSeconds = 0;  // median of the frames' summed device time
+  // Sums over the timed frames.
+  double wallSumSeconds = 0;
+  DeCount de;
+  double marchSeconds = 0;      // device time of the march passes
+  double flopsPerDe = 0;        // flop_table.h, longest path
+  double deRate() const { return marchSeconds > 0 ? de.total() / marchSeconds : 0; }  // per device second
+  double marchFlopRate() const { return deRate() * flopsPerDe; }
+};
+
+SceneBench benchScene(gpu::Context& context, const shader::ShaderCompiler& compiler, const std::filesystem::path& timeline,
+                      const SceneBenchOptions& options);
+
+}  // namespace fracaleido::bench
