@@ -1,0 +1,96 @@
+#!/usr/bin/env python3
+"""A tiny run of tools/bench/run (--quick): its JSON must hold every figure, each sane.
+
+    bench_smoke_test.py SOURCE_DIR FRACALEIDO_BINARY FRACALEIDO_BENCH_BINARY
+"""
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+SOURCE, FRACALEIDO, HARNESS = sys.argv[1:4]
+# fracaleido is BUILD/app/fracaleido; tools/bench/run finds both binaries under BUILD.
+BUILD = os.path.dirname(os.path.dirname(os.path.abspath(FRACALEIDO)))
+GIB = 1024.0 ** 3
+
+
+def positive(x):
+    return isinstance(x, (int, float)) and math.isfinite(x) and x > 0
+
+
+class QuickRun(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.dir = tempfile.TemporaryDirectory()
+        path = os.path.join(cls.dir.name, "bench.json")
+        cls.done = subprocess.run([os.path.join(SOURCE, "tools", "bench", "run"), "--quick", "--build", BUILD,
+                                   "--json", path], capture_output=True, text=True)
+        cls.report = None
+        if cls.done.returncode == 0:
+            with open(path) as f:
+                cls.report = json.load(f)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.dir.cleanup()
+
+    def setUp(self):
+        self.assertEqual(self.done.returncode, 0, self.done.stderr[-3000:])
+
+    def test_gpu_figures(self):
+        r = self.report
+        self.assertTrue(positive(r["peak_flops_per_second"]))
+        self.assertEqual([s["scene"] for s in r["gpu"]], ["devils-axis.yaml", "flythrough.yaml"])
+        for s in r["gpu"]:
+            g = s["gpu_ms"]
+            for key in ("march", "hbao", "blur", "shade", "copy"):
+                self.assertTrue(positive(g[key]), (s["scene"], key))
+            self.assertAlmostEqual(g["total"], sum(g[k] for k in ("march", "hbao", "blur", "shade", "copy")),
+                                   delta=0.5 * g["total"])  # a median of sums vs a sum of medians
+            self.assertGreaterEqual(s["wall_ms"], 0.5 * g["total"])
+            de = s["de_per_frame"]
+            pixels = s["width"] * s["height"]
+            self.assertGreaterEqual(de["march"], pixels)  # every ray takes at least one step
+            self.assertLessEqual(de["hit_samples"], pixels)
+            self.assertAlmostEqual(de["normal"], 6 * de["hit_samples"], delta=1e-6 * pixels)
+            self.assertAlmostEqual(de["total"], de["march"] + de["normal"] + de["trap"] + de["de_ao"], delta=1)
+            self.assertTrue(positive(s["de_per_second"]))
+            self.assertTrue(positive(s["flops_per_de"]))
+            self.assertAlmostEqual(s["march_flops_per_second"], s["de_per_second"] * s["flops_per_de"],
+                                   delta=1e-4 * s["march_flops_per_second"])
+            self.assertGreater(s["march_share_of_peak"], 0)
+            self.assertLess(s["march_share_of_peak"], 2)
+        self.assertEqual(r["gpu"][0]["flops_per_de"], 655)  # 12 x (3 x 12 + 10 + 8) + 7
+
+    def test_mandelbulber_comparison(self):
+        (m,) = self.report["mandelbulber2"]
+        for key in ("fracaleido_s", "mandelbulber2_ao_off_s", "mandelbulber2_ssao_s", "ratio_ssao", "ratio_ao_off"):
+            self.assertTrue(positive(m[key]), key)
+        self.assertAlmostEqual(m["ratio_ssao"], m["mandelbulber2_ssao_s"] / m["fracaleido_s"], places=9)
+
+    def test_start_memory_animation(self):
+        r = self.report
+        self.assertTrue(positive(r["start"]["cold_s"]) and positive(r["start"]["warm_s"]))
+        (memory,) = r["peak_memory_bytes"].values()
+        self.assertGreater(memory, 16 * 2 ** 20)  # a Vulkan process with its libraries
+        self.assertLess(memory, 8 * GIB)
+        a = r["animation"]
+        self.assertEqual(a["frames"], 24)
+        self.assertTrue(positive(a["end_to_end_s"]) and positive(a["pure_render_s"]))
+        self.assertAlmostEqual(a["ratio"], a["end_to_end_s"] / a["pure_render_s"], places=9)
+
+    def test_targets(self):
+        keys = [t["key"] for t in self.report["targets"]]
+        self.assertEqual(keys, ["mandelbulber2_ratio", "march_share_of_peak", "warm_first_frame_s", "peak_memory_4k_gib"])
+        for t in self.report["targets"]:
+            self.assertIn(t["result"], ("PASS", "FAIL"))
+            ok = t["value"] >= t["limit"] if t["op"] == ">=" else t["value"] <= t["limit"]
+            self.assertEqual(t["result"], "PASS" if ok else "FAIL", t["key"])
+        self.assertIn("| target | value | limit | result |", self.done.stdout)
+
+
+if __name__ == "__main__":
+    unittest.main(argv=sys.argv[:1])
