@@ -61,6 +61,10 @@ class FractFromTimeline(unittest.TestCase):
         done, path = self.generate(SCENE, "--resolution", "640x360")
         self.assertEqual(done.returncode, 0, done.stderr)
         ours, reference = parse_fract(path), parse_fract(REFERENCE)
+        # The one key the hand-made file lacks: the field of view, as Mandelbulber2 measures it
+        # (2 tan(56 degrees / 2)); its default is a 53.13-degree view, not our 56.
+        (fov,) = ours.pop(("main_parameters", "fov"))
+        self.assertAlmostEqual(fov, 2 * math.tan(math.radians(28)), places=6)
         self.assertEqual(sorted(ours), sorted(reference))
         for key, values in reference.items():
             self.assertEqual(len(ours[key]), len(values), key)

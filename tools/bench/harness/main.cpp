@@ -81,7 +81,8 @@ int run(int argc, char** argv) {
   std::string device, jsonPath;
   bool noPeak = false;
   app.add_option("timelines", timelines, "benchmark timelines (tools/bench/scenes/*.yaml)")->required();
-  app.add_option("--resolution", resolutions, "WxH, repeatable (default: 1280x720)");
+  // One value per --resolution: without this a repeated option swallows the timelines after it.
+  app.add_option("--resolution", resolutions, "WxH, repeatable (default: 1280x720)")->allow_extra_args(false);
   app.add_option("--frames", options.frames, "timed frames per scene and resolution (median reported)")
       ->check(CLI::Range(1, 100000));
   app.add_option("--warm-up", options.warmUp, "untimed frames first")->check(CLI::Range(0, 1000));
