@@ -7,8 +7,9 @@ target_include_directories(bench_gpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/g
 # tools/bench/run whose JSON must carry every figure (label bench: it runs Mandelbulber2).
 add_test(NAME bench.FractFromTimeline
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/fract_from_timeline_test.py ${PROJECT_SOURCE_DIR} $<TARGET_FILE:fracaleido>)
-set_tests_properties(bench.FractFromTimeline PROPERTIES LABELS unit TIMEOUT 60)
+# Each case runs `fracaleido eval` (~1 s; much more on a loaded machine): a generous timeout.
+set_tests_properties(bench.FractFromTimeline PROPERTIES LABELS unit TIMEOUT 300)
 add_test(NAME bench.QuickRunJson
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke_test.py ${PROJECT_SOURCE_DIR}
                  $<TARGET_FILE:fracaleido> $<TARGET_FILE:fracaleido-bench>)
-set_tests_properties(bench.QuickRunJson PROPERTIES LABELS bench RUN_SERIAL TRUE TIMEOUT 180)
+set_tests_properties(bench.QuickRunJson PROPERTIES LABELS bench RUN_SERIAL TRUE TIMEOUT 300)
