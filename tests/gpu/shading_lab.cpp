@@ -7,6 +7,7 @@
 //   shading_lab view TIMELINE OUT.png [WxH] [KEY=VALUE...]
 //   shading_lab agreement [WxH] [KEY=VALUE...]      HBAO vs DE-AO over both presets' hit pixels
 //   shading_lab bench [WxH] [KEY=VALUE...]          GPU time of each pass, both presets (1280x720)
+//   shading_lab march [WxH] [KEY=VALUE...] TIMELINE.yaml...   march and total GPU time per timeline (t = 0)
 //
 // KEYs (the proposed timeline names): ao.mode (hbao|de|off) ao.radius ao.directions ao.steps
 // ao.strength ao.angle_bias ao.blur_radius ao.blur_sharpness render.samples coloring.mode
@@ -292,11 +293,34 @@ int bench(const std::vector<std::string>& args) {
   return 0;
 }
 
+// The march pass's and the whole frame's device time for each timeline given (frame at t = 0,
+// fastest of 5 rounds over all of them): what the march optimisations are measured with.
+int marchTimes(const std::vector<std::string>& args) {
+  std::vector<std::string> settings, timelines;
+  for (const std::string& arg : args) (arg.ends_with(".yaml") ? timelines : settings).push_back(arg);
+  if (timelines.empty()) usage("march [WxH] [KEY=VALUE...] TIMELINE.yaml...");
+  const Options options = parseOptions(settings, 1);
+  constexpr int kRounds = 5;
+  Lab lab;
+  std::vector<render::GpuPassSeconds> best(timelines.size());
+  for (int round = 0; round < kRounds; ++round)
+    for (size_t i = 0; i < timelines.size(); ++i) {
+      render::RenderTimings t;
+      lab.render(loadPreset(timelines[i], options), &t);
+      best[i] = round == 0 ? t.gpu : fastest(best[i], t.gpu);
+    }
+  for (size_t i = 0; i < timelines.size(); ++i)
+    std::printf("%-24s %dx%d march %8.1f ms  total %8.1f ms\n", fs::path(timelines[i]).stem().c_str(),
+                options.resolution.x, options.resolution.y, best[i].march * 1e3, best[i].total() * 1e3);
+  return 0;
+}
+
 int run(const std::vector<std::string>& args) {
-  if (args.empty()) usage("expected a command: view, agreement or bench");
+  if (args.empty()) usage("expected a command: view, agreement, bench or march");
   if (args[0] == "view") return view(args);
   if (args[0] == "agreement") return measureAgreement(args);
   if (args[0] == "bench") return bench(args);
+  if (args[0] == "march") return marchTimes(args);
   usage("unknown command '" + args[0] + "'");
 }
 
