@@ -29,8 +29,34 @@ vec3 trapValues(vec3 position) {
   return vec3(value, 0.0, 0.0);
 }
 
+// Which 8x8 block of the tile this workgroup marches. lavapipe hands each of its worker
+// threads one contiguous run of workgroup indices (lp_cs_tpool.c: num_iters / num_threads
+// each), so with the identity mapping one thread gets the top of the tile and another the
+// bottom, and whoever got the sky idles while the other marches the surface. A Weyl sequence
+// (index * stride mod count, stride coprime to count near count / golden ratio) is a bijection
+// that spreads every contiguous run of indices evenly over the whole tile. The product stays
+// below 2^32 up to 65536 workgroups (the default 512-pixel tile has 4096); beyond, identity.
+uvec2 scrambledWorkGroup() {
+  uvec2 groups = gl_NumWorkGroups.xy;
+  uint count = groups.x * groups.y;
+  uint index = gl_WorkGroupID.y * groups.x + gl_WorkGroupID.x;
+  if (count > 65536u || count < 3u) return gl_WorkGroupID.xy;
+  uint stride = uint(float(count) * 0.618034);
+  for (;; ++stride) {  // the next stride coprime to count: Euclid's gcd
+    uint a = stride, b = count;
+    while (b != 0u) {
+      uint r = a % b;
+      a = b;
+      b = r;
+    }
+    if (a == 1u) break;
+  }
+  uint block = index * stride % count;
+  return uvec2(block % groups.x, block / groups.x);
+}
+
 void main() {
-  ivec2 local = ivec2(gl_GlobalInvocationID.xy);
+  ivec2 local = ivec2(scrambledWorkGroup() * gl_WorkGroupSize.xy + gl_LocalInvocationID.xy);
   if (any(greaterThanEqual(local, push.tile.zw))) return;
   ivec2 pixel = push.tile.xy + local;
 
