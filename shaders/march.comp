@@ -66,19 +66,38 @@ void main() {
   float maxDistance = u.march.y;
 
   // Stop rules of the seed: hit when the DE falls below the pixel cone at t; miss beyond
-  // max_distance or when the steps run out.
+  // max_distance or when the steps run out. Over-relaxed (Keinert et al. 2014, "Enhanced
+  // Sphere Tracing"): step omega * dist. The DE's sphere around each sample is empty, so the
+  // relaxed step is safe while consecutive spheres overlap; when they do not (by at least the
+  // hit threshold, so that a relaxed step never jumps the shell the seed's march would stop
+  // in), go back to the plain step from the previous sample and march plainly from there on.
+  // CPU twin: fractal::march.
+  float omega = u.march.w;
   float t = 0.0;
+  float previous = 0.0;  // the DE at the previous accepted sample
+  float stepLength = 0.0;
   bool hit = false;
   int steps = 0;
   for (int i = 0; i < u.sizes.z; ++i) {
     float dist = distanceEstimate(origin + t * dir);
     steps = i + 1;
+    if (omega > 1.0 && dist + previous < stepLength + t * coneFactor) {
+      t += previous - stepLength;
+      stepLength = previous;
+      omega = 1.0;
+      continue;
+    }
     if (dist < t * coneFactor) {
       hit = true;
       break;
     }
-    t += dist;
-    if (t > maxDistance) break;
+    if (t + dist > maxDistance) {  // the miss is decided on the plain step, as the seed's
+      t += dist;
+      break;
+    }
+    previous = dist;
+    stepLength = omega * dist;
+    t += stepLength;
   }
 
   if (!hit) {

@@ -87,17 +87,29 @@ glm::vec3 DistanceEstimator::orbitTrapWeights(glm::vec3 hit) const {
 
 MarchResult march(const DistanceEstimator& de, glm::vec3 origin, glm::vec3 direction, const MarchSettings& s) {
   MarchResult result;
-  float t = 0.0f;
+  float omega = s.overRelaxation;
+  float t = 0.0f, previous = 0.0f, stepLength = 0.0f;
   for (int step = 0; step < s.maxSteps; ++step) {
     const float dist = de(origin + t * direction);
     result.steps = step + 1;
+    if (omega > 1.0f && dist + previous < stepLength + t * s.coneFactor) {  // a gap: step back
+      t += previous - stepLength;
+      stepLength = previous;
+      omega = 1.0f;
+      continue;
+    }
     if (dist < t * s.coneFactor) {
       result.hit = true;
       result.t = t;
       return result;
     }
-    t += dist;
-    if (t > s.maxDistance) break;
+    if (t + dist > s.maxDistance) {
+      t += dist;
+      break;
+    }
+    previous = dist;
+    stepLength = omega * dist;
+    t += stepLength;
   }
   result.t = t;
   return result;

@@ -48,10 +48,16 @@ class DistanceEstimator {
   std::vector<glm::mat3> rotations_;  // one per operator (identity where not a rotation)
 };
 
+// The renderer's over-relaxation omega (docs/shading.md, Performance). Of 1.2, 1.4 and 1.6
+// on the shipped timelines, 1.2 saves the most DE evaluations (12-14 %) with the image kept;
+// larger omegas fail the overlap test early and march plainly from there on.
+inline constexpr float kOverRelaxation = 1.2f;
+
 struct MarchSettings {
   int maxSteps = 200;
   float maxDistance = 29.0f;
   float coneFactor = 0.001f;  // pixel_angle / detail: a hit is dist < t * coneFactor
+  float overRelaxation = 1.0f;  // omega; 1 = the seed's plain steps
 };
 
 struct MarchResult {
@@ -60,7 +66,11 @@ struct MarchResult {
   int steps = 0;  // DE evaluations taken by the march
 };
 
-// Sphere tracing from t = 0, exactly the stop rules of ../shared/design.md.
+// Sphere tracing from t = 0 with the stop rules of ../shared/design.md; with omega > 1
+// over-relaxed (Keinert et al. 2014) with its fallback: when the DE spheres of two samples do
+// not overlap by the hit threshold t * coneFactor, back to the plain step from the previous
+// one, and plain steps from there on.
+// The GPU twin is shaders/march.comp.
 MarchResult march(const DistanceEstimator& de, glm::vec3 origin, glm::vec3 direction, const MarchSettings& s);
 
 // The normal-difference step at a hit: half the hit threshold there, never below 1e-6.

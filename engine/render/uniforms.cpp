@@ -81,7 +81,8 @@ abi::FrameUniforms packFrameUniforms(const scene::FrameState& frame) {
   u.cameraRight = vec4(basis.right, basis.aspect);
   u.cameraUp = vec4(basis.up, 0);
   const float focalPixels = 0.5f * static_cast<float>(frame.resolution.y) / basis.tanHalfFov;
-  u.march = {scene::coneFactor(basis, frame.resolution.y, frame.march.detail), maxDistance, focalPixels, 0};
+  u.march = {scene::coneFactor(basis, frame.resolution.y, frame.march.detail), maxDistance, focalPixels,
+            frame.march.overRelaxation};
   u.sizes = {frame.resolution.x, frame.resolution.y, frame.march.maxSteps, frame.fractal.iterations};
   u.fractal = vec4(frame.fractal.offset, frame.fractal.scale);
   u.flags = {frame.fractal.offsetIsPosition ? 1 : 0, coloringFlag(frame.coloring.mode), aoFlag(frame.ao),

@@ -34,7 +34,8 @@ struct FrameUniforms {
   vec4 cameraForward;   // xyz: unit view axis; w: tan(fov/2)
   vec4 cameraRight;     // xyz: unit right; w: aspect (width / height)
   vec4 cameraUp;        // xyz: unit up (orthogonal); w: unused
-  vec4 march;           // x: cone factor (pixel_angle / detail); y: max distance; z: focal length in pixels; w: unused
+  vec4 march;           // x: cone factor (pixel_angle / detail); y: max distance; z: focal length in pixels;
+                        // w: over-relaxation omega (1: plain sphere tracing)
   ivec4 sizes;          // x: width; y: height; z: max steps; w: iterations
   vec4 fractal;         // xyz: offset; w: scale
   ivec4 flags;          // x: 1 if offset is the position; y: FRAC_COLORING_*; z: FRAC_AO_*; w: 1 with fog

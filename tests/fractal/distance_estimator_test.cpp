@@ -1,5 +1,7 @@
 #include "fractal/distance_estimator.h"
 
+#include <cmath>
+
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
@@ -98,6 +100,43 @@ TEST(March, DevilsHedronIsHitFromTheFrontAndNormalFacesTheCamera) {
   const glm::vec3 n = de.normal(glm::vec3(0, 0, 3.2f - result.t), normalStep(result.t, 0.001f));
   EXPECT_NEAR(glm::length(n), 1.0f, 1e-5f);
   EXPECT_GT(n.z, 0.0f);
+}
+
+TEST(March, OverRelaxationFallsBackWhereTheSpheresDoNotOverlap) {
+  // DE = |p| (zero iterations), straight at the point: the relaxed step lands 0.5 * 5 past it,
+  // where the sphere (2.5) and the previous one (5) only touch: no margin for the hit shell,
+  // so back to t = 5, where the plain march stops too. Three evaluations instead of two.
+  FractalParams params;
+  params.iterations = 0;
+  const DistanceEstimator de(params);
+  const MarchResult relaxed = march(de, {0, 0, 5}, {0, 0, -1}, {100, 30, 0.01f, 1.5f});
+  ASSERT_TRUE(relaxed.hit);
+  EXPECT_FLOAT_EQ(relaxed.t, 5.0f);
+  EXPECT_EQ(relaxed.steps, 3);
+}
+
+TEST(March, OverRelaxationKeepsTheDevilsHedronWithFewerSteps) {
+  // A 64x36 grid of rays over the Devils Hedron from (0, 0, 3.2), plain and relaxed.
+  const DistanceEstimator de(devilsHedron());
+  const glm::vec3 origin(0, 0, 3.2f);
+  int plainSteps = 0, relaxedSteps = 0, hits = 0, maskDiffers = 0, depthAgrees = 0, both = 0;
+  for (int y = 0; y < 36; ++y)
+    for (int x = 0; x < 64; ++x) {
+      const glm::vec3 dir = glm::normalize(glm::vec3((float(x) - 31.5f) / 40.0f, (float(y) - 17.5f) / 40.0f, -1.0f));
+      const MarchResult plain = march(de, origin, dir, {200, 28.2f, 0.01f, 1.0f});
+      const MarchResult relaxed = march(de, origin, dir, {200, 28.2f, 0.01f, kOverRelaxation});
+      plainSteps += plain.steps;
+      relaxedSteps += relaxed.steps;
+      hits += plain.hit;
+      maskDiffers += plain.hit != relaxed.hit;
+      if (!plain.hit || !relaxed.hit) continue;
+      ++both;
+      depthAgrees += std::abs(relaxed.t - plain.t) <= 0.01f * plain.t;  // one hit threshold
+    }
+  EXPECT_GT(hits, 300);
+  EXPECT_LE(maskDiffers, 5);  // 0.2 % of 2304
+  EXPECT_GE(double(depthAgrees), 0.99 * double(both));
+  EXPECT_LT(double(relaxedSteps), 0.92 * double(plainSteps));
 }
 
 TEST(OrbitTrap, WeightsAreUnitAndNonNegative) {

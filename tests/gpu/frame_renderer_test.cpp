@@ -32,7 +32,7 @@ std::vector<ReferencePixel> cpuMarch(const scene::FrameState& frame) {
   const fractal::DistanceEstimator de(frame.fractal);
   const scene::CameraBasis basis = scene::cameraBasis(frame.camera, frame.resolution);
   const float cone = scene::coneFactor(basis, frame.resolution.y, frame.march.detail);
-  const fractal::MarchSettings settings{frame.march.maxSteps, frame.march.maxDistance, cone};
+  const fractal::MarchSettings settings{frame.march.maxSteps, frame.march.maxDistance, cone, frame.march.overRelaxation};
   std::vector<ReferencePixel> pixels;
   for (int y = 0; y < frame.resolution.y; ++y)
     for (int x = 0; x < frame.resolution.x; ++x) {
@@ -152,6 +152,35 @@ TEST_F(GpuTest, RotationAndBoxFoldStackMatchesCpuMarch) {
   const FrameBuffers gpu = renderOnce(frame);
   expectOutputContract(gpu, frame.march.maxSteps);
   expectMatchesCpu(gpu, frame);
+}
+
+TEST_F(GpuTest, OverRelaxedMarchKeepsThePlainImageWithFewerSteps) {
+  // The renderer's over-relaxation against the seed's plain sphere tracing, both on the GPU:
+  // the same hit mask but for 0.3 % of pixels (grazing rays, thin features), depths within
+  // one hit threshold (the pixel cone, 1 % here) on 99 % of the pixels both hit, and at least
+  // 8 % fewer DE evaluations.
+  scene::FrameState plain = frameOf(testing::devilsHedronParams(), {160, 90});
+  plain.march.overRelaxation = 1.0f;
+  scene::FrameState relaxed = plain;
+  relaxed.march.overRelaxation = fractal::kOverRelaxation;
+  const FrameBuffers a = renderOnce(plain), b = renderOnce(relaxed);
+  const float cone = scene::coneFactor(scene::cameraBasis(plain.camera, plain.resolution), plain.resolution.y, 1.0f);
+  size_t maskDiffers = 0, both = 0, depthAgrees = 0;
+  double plainSteps = 0, relaxedSteps = 0;
+  for (size_t i = 0; i < a.pixelCount(); ++i) {
+    plainSteps += a.steps[i];
+    relaxedSteps += b.steps[i];
+    maskDiffers += gpuHit(a, i) != gpuHit(b, i);
+    if (!gpuHit(a, i) || !gpuHit(b, i)) continue;
+    ++both;
+    depthAgrees += std::abs(b.depth[i] - a.depth[i]) <= 1.5f * cone * a.depth[i];
+  }
+  std::cout << "  masks differ on " << maskDiffers << ", depth within a cone on " << depthAgrees << " of " << both
+            << ", steps " << plainSteps / double(a.pixelCount()) << " -> " << relaxedSteps / double(a.pixelCount())
+            << "\n";
+  EXPECT_LE(double(maskDiffers), 0.003 * double(a.pixelCount()));
+  EXPECT_GE(double(depthAgrees), 0.99 * double(both));
+  EXPECT_LT(relaxedSteps, 0.92 * plainSteps);
 }
 
 TEST_F(GpuTest, SolidColourIsThePhongOfTheSeed) {

@@ -10,7 +10,7 @@
 //   shading_lab march [WxH] [KEY=VALUE...] TIMELINE.yaml...   march and total GPU time per timeline (t = 0)
 //
 // KEYs (the proposed timeline names): ao.mode (hbao|de|off) ao.radius ao.directions ao.steps
-// ao.strength ao.angle_bias ao.blur_radius ao.blur_sharpness render.samples coloring.mode
+// ao.strength ao.angle_bias ao.blur_radius ao.blur_sharpness render.samples render.over_relaxation coloring.mode
 // (solid|orbit_trap|origin_trap|plane_trap|point_trap) coloring.palette_frequency
 // coloring.palette_offset coloring.palette.{a,b,c,d} (x,y,z) fog.density (0: off) background (sRGB r,g,b)
 // background.bottom camera.fov; show=ao or show=albedo writes that AOV as the picture.
@@ -87,6 +87,7 @@ void applyOverride(scene::FrameState& s, const std::string& key, const std::stri
       {"ao.blur_radius", [](auto& f, const auto& v) { f.ao.blurRadius = static_cast<int>(number(v)); }},
       {"ao.blur_sharpness", [](auto& f, const auto& v) { f.ao.blurSharpness = number(v); }},
       {"render.samples", [](auto& f, const auto& v) { f.march.samples = static_cast<int>(number(v)); }},
+      {"render.over_relaxation", [](auto& f, const auto& v) { f.march.overRelaxation = number(v); }},
       {"coloring.mode",
        [](auto& f, const auto& v) {
          f.coloring.mode = choice<scene::ColoringMode>(v, {{"solid", scene::ColoringMode::Solid},
@@ -293,8 +294,43 @@ int bench(const std::vector<std::string>& args) {
   return 0;
 }
 
+// How far a frame is from a reference frame of the same view: hit masks, depth, colour.
+struct FrameDifference {
+  size_t maskDiffers = 0, bothHit = 0;
+  double depthMean = 0, depthMax = 0, rgbMean = 0, rgbMax = 0;
+};
+
+FrameDifference difference(const FrameBuffers& frame, const FrameBuffers& reference) {
+  FrameDifference d;
+  for (size_t i = 0; i < frame.pixelCount(); ++i) {
+    const bool hit = frame.rgba[4 * i + 3] > 0.5f, referenceHit = reference.rgba[4 * i + 3] > 0.5f;
+    d.maskDiffers += hit != referenceHit;
+    for (size_t c = 0; c < 3; ++c) {
+      const double e = std::abs(frame.rgba[4 * i + c] - reference.rgba[4 * i + c]);
+      d.rgbMean += e;
+      d.rgbMax = std::max(d.rgbMax, e);
+    }
+    if (!hit || !referenceHit) continue;
+    ++d.bothHit;
+    const double e = std::abs(frame.depth[i] - reference.depth[i]) / reference.depth[i];
+    d.depthMean += e;
+    d.depthMax = std::max(d.depthMax, e);
+  }
+  d.rgbMean /= 3.0 * static_cast<double>(frame.pixelCount());
+  if (d.bothHit) d.depthMean /= static_cast<double>(d.bothHit);
+  return d;
+}
+
+double meanSteps(const FrameBuffers& frame) {
+  double sum = 0;
+  for (float s : frame.steps) sum += s;
+  return sum / static_cast<double>(frame.pixelCount());
+}
+
 // The march pass's and the whole frame's device time for each timeline given (frame at t = 0,
-// fastest of 5 rounds over all of them): what the march optimisations are measured with.
+// fastest of 5 rounds over all of them): what the march optimisations are measured with. Also
+// the mean march steps (DE evaluations per pixel: a load-free measure of the march's work) and
+// how far the image is from the seed's plain sphere tracing (render.over_relaxation=1).
 int marchTimes(const std::vector<std::string>& args) {
   std::vector<std::string> settings, timelines;
   for (const std::string& arg : args) (arg.ends_with(".yaml") ? timelines : settings).push_back(arg);
@@ -303,15 +339,24 @@ int marchTimes(const std::vector<std::string>& args) {
   constexpr int kRounds = 5;
   Lab lab;
   std::vector<render::GpuPassSeconds> best(timelines.size());
+  std::vector<FrameBuffers> frames(timelines.size());
   for (int round = 0; round < kRounds; ++round)
     for (size_t i = 0; i < timelines.size(); ++i) {
       render::RenderTimings t;
-      lab.render(loadPreset(timelines[i], options), &t);
+      frames[i] = lab.render(loadPreset(timelines[i], options), &t);
       best[i] = round == 0 ? t.gpu : fastest(best[i], t.gpu);
     }
-  for (size_t i = 0; i < timelines.size(); ++i)
-    std::printf("%-24s %dx%d march %8.1f ms  total %8.1f ms\n", fs::path(timelines[i]).stem().c_str(),
-                options.resolution.x, options.resolution.y, best[i].march * 1e3, best[i].total() * 1e3);
+  for (size_t i = 0; i < timelines.size(); ++i) {
+    Preset plain = loadPreset(timelines[i], options);
+    plain.frame.march.overRelaxation = 1.0f;
+    const FrameBuffers reference = lab.render(plain);
+    const FrameDifference d = difference(frames[i], reference);
+    std::printf("%-20s %dx%d march %7.1f ms total %7.1f ms | steps %.2f (plain %.2f) | vs plain: masks differ %zu px,"
+                " depth rel mean %.1e max %.1e, RGB mean %.1e max %.3f\n",
+                fs::path(timelines[i]).stem().c_str(), options.resolution.x, options.resolution.y, best[i].march * 1e3,
+                best[i].total() * 1e3, meanSteps(frames[i]), meanSteps(reference), d.maskDiffers, d.depthMean,
+                d.depthMax, d.rgbMean, d.rgbMax);
+  }
   return 0;
 }
 
