@@ -74,11 +74,25 @@ void main() {
   // CPU twin: fractal::march.
   float omega = u.march.w;
   float t = 0.0;
+  // Only the stretch of the ray inside the fractal's bounding sphere (fractal::boundingRadius:
+  // no hit outside it) is marched, from where the ray enters; a ray that misses it is sky at
+  // once, with no steps. CPU twin: fractal::march.
+  float radius = u.cameraPosition.w;
+  float end = maxDistance;
+  bool inside = true;
+  if (radius > 0.0) {
+    float b = dot(origin, dir);
+    float disc = b * b - (dot(origin, origin) - radius * radius);
+    float root = sqrt(max(disc, 0.0));
+    inside = disc >= 0.0 && -b + root >= 0.0;
+    t = max(0.0, -b - root);
+    end = min(end, -b + root);
+  }
   float previous = 0.0;  // the DE at the previous accepted sample
   float stepLength = 0.0;
   bool hit = false;
   int steps = 0;
-  for (int i = 0; i < u.sizes.z; ++i) {
+  for (int i = 0; i < (inside ? u.sizes.z : 0); ++i) {
     float dist = distanceEstimate(origin + t * dir);
     steps = i + 1;
     if (omega > 1.0 && dist + previous < stepLength + t * coneFactor) {
@@ -91,7 +105,7 @@ void main() {
       hit = true;
       break;
     }
-    if (t + dist > maxDistance) {  // the miss is decided on the plain step, as the seed's
+    if (t + dist > end) {  // the miss is decided on the plain step, as the seed's
       t += dist;
       break;
     }

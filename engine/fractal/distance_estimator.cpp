@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <variant>
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
@@ -85,10 +86,39 @@ glm::vec3 DistanceEstimator::orbitTrapWeights(glm::vec3 hit) const {
   return len > 0.0f ? w / len : equal;
 }
 
+float boundingRadius(const FractalParams& params, float maxThreshold) {
+  const float s = std::abs(params.scale);
+  if (!(s > 1.0f) || params.offsetIsPosition) return 0.0f;
+  float shrink = 0.0f, foldRadius = 0.0f;
+  for (const Operator& op : params.operators) {
+    if (const auto* box = std::get_if<BoxFold>(&op)) shrink += 2.0f * std::abs(box->limit) * std::sqrt(3.0f);
+    if (const auto* sphere = std::get_if<SphereFold>(&op)) foldRadius = std::max(foldRadius, std::sqrt(sphere->fixedRadius2));
+  }
+  const float r0 = (s * shrink + glm::length(params.offset)) / (s - 1.0f);
+  const float radius = std::max(r0 + maxThreshold * s / (s - 1.0f), foldRadius + shrink);
+  return radius * 1.01f + 1e-3f;  // a margin for float rounding in the orbit
+}
+
+// [t0, t1] of the ray inside the bounding sphere (t0 = 0 from inside); false if it misses.
+bool insideBound(glm::vec3 origin, glm::vec3 direction, float radius, float& t0, float& t1) {
+  const float b = glm::dot(origin, direction);
+  const float disc = b * b - (glm::dot(origin, origin) - radius * radius);
+  if (disc < 0.0f) return false;
+  const float root = std::sqrt(disc);
+  t0 = std::max(0.0f, -b - root);
+  t1 = -b + root;
+  return t1 >= 0.0f;
+}
+
 MarchResult march(const DistanceEstimator& de, glm::vec3 origin, glm::vec3 direction, const MarchSettings& s) {
   MarchResult result;
   float omega = s.overRelaxation;
-  float t = 0.0f, previous = 0.0f, stepLength = 0.0f;
+  float t = 0.0f, previous = 0.0f, stepLength = 0.0f, end = s.maxDistance;
+  if (s.boundingRadius > 0.0f) {
+    float exit = 0.0f;
+    if (!insideBound(origin, direction, s.boundingRadius, t, exit)) return result;
+    end = std::min(end, exit);
+  }
   for (int step = 0; step < s.maxSteps; ++step) {
     const float dist = de(origin + t * direction);
     result.steps = step + 1;
@@ -103,7 +133,7 @@ MarchResult march(const DistanceEstimator& de, glm::vec3 origin, glm::vec3 direc
       result.t = t;
       return result;
     }
-    if (t + dist > s.maxDistance) {
+    if (t + dist > end) {
       t += dist;
       break;
     }

@@ -58,6 +58,7 @@ struct MarchSettings {
   float maxDistance = 29.0f;
   float coneFactor = 0.001f;  // pixel_angle / detail: a hit is dist < t * coneFactor
   float overRelaxation = 1.0f;  // omega; 1 = the seed's plain steps
+  float boundingRadius = 0.0f;  // boundingRadius(): rays march only inside it; 0 = no sphere
 };
 
 struct MarchResult {
@@ -66,10 +67,20 @@ struct MarchResult {
   int steps = 0;  // DE evaluations taken by the march
 };
 
+// The radius of a sphere about the origin outside which no point is a hit: DE(p) >= threshold
+// wherever |p| >= the radius, for any hit threshold up to `maxThreshold` (max_distance times
+// the cone factor); 0 where no bound is known (|scale| <= 1 or `offset: position`). Why it
+// holds: plane folds and rotations keep |p|, a box fold shrinks it by at most B = 2 limit
+// sqrt(3), a sphere fold is the identity (k = 1) outside sqrt(fixed_radius2); so outside
+// R0 = (|s| B + |offset|) / (|s| - 1) the orbit grows, |p_n| - R0 >= |s|^n (|p| - R0), while
+// dr_n <= |s|^(n+1) / (|s| - 1): DE >= (|p| - R0) (|s| - 1) / |s|.
+float boundingRadius(const FractalParams& params, float maxThreshold);
+
 // Sphere tracing from t = 0 with the stop rules of ../shared/design.md; with omega > 1
 // over-relaxed (Keinert et al. 2014) with its fallback: when the DE spheres of two samples do
 // not overlap by the hit threshold t * coneFactor, back to the plain step from the previous
-// one, and plain steps from there on.
+// one, and plain steps from there on. With a bounding radius, only the ray's stretch inside
+// that sphere is marched (from its entry; a ray that misses it takes no steps).
 // The GPU twin is shaders/march.comp.
 MarchResult march(const DistanceEstimator& de, glm::vec3 origin, glm::vec3 direction, const MarchSettings& s);
 

@@ -76,12 +76,13 @@ abi::FrameUniforms packFrameUniforms(const scene::FrameState& frame) {
       frame.march.maxDistance > 0 ? frame.march.maxDistance : glm::length(frame.camera.position) + 25.0f;
 
   FrameUniforms u{};
-  u.cameraPosition = vec4(basis.position, 0);
+  const float cone = scene::coneFactor(basis, frame.resolution.y, frame.march.detail);
+  u.cameraPosition = vec4(basis.position, fractal::boundingRadius(frame.fractal, maxDistance * cone));
   u.cameraForward = vec4(basis.forward, basis.tanHalfFov);
   u.cameraRight = vec4(basis.right, basis.aspect);
   u.cameraUp = vec4(basis.up, 0);
   const float focalPixels = 0.5f * static_cast<float>(frame.resolution.y) / basis.tanHalfFov;
-  u.march = {scene::coneFactor(basis, frame.resolution.y, frame.march.detail), maxDistance, focalPixels,
+  u.march = {cone, maxDistance, focalPixels,
             frame.march.overRelaxation};
   u.sizes = {frame.resolution.x, frame.resolution.y, frame.march.maxSteps, frame.fractal.iterations};
   u.fractal = vec4(frame.fractal.offset, frame.fractal.scale);

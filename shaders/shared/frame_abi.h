@@ -30,7 +30,7 @@ using ivec4 = glm::ivec4;
 #endif
 
 struct FrameUniforms {
-  vec4 cameraPosition;  // xyz: world position; w: unused
+  vec4 cameraPosition;  // xyz: world position; w: the fractal's bounding radius (0: none)
   vec4 cameraForward;   // xyz: unit view axis; w: tan(fov/2)
   vec4 cameraRight;     // xyz: unit right; w: aspect (width / height)
   vec4 cameraUp;        // xyz: unit up (orthogonal); w: unused

@@ -139,6 +139,54 @@ TEST(March, OverRelaxationKeepsTheDevilsHedronWithFewerSteps) {
   EXPECT_LT(double(relaxedSteps), 0.92 * double(plainSteps));
 }
 
+TEST(BoundingRadius, NothingOutsideItIsAHit) {
+  // Points on spheres from the radius out to 4x it, for stacks with every operator kind:
+  // the DE never falls below the largest hit threshold it was computed for.
+  FractalParams boxed = devilsHedron();
+  boxed.operators.insert(boxed.operators.begin() + 3,
+                         {Rotation{glm::normalize(glm::vec3(1, 1, 0)), 30.0f}, BoxFold{0.5f}});
+  FractalParams negative = devilsHedron(8);
+  negative.scale = -2.5f;
+  negative.offset = {0.5f, -2, 1};
+  const float threshold = 0.2f;
+  for (const FractalParams& params : {devilsHedron(), devilsHedron(25), boxed, negative}) {
+    const DistanceEstimator de(params);
+    const float radius = boundingRadius(params, threshold);
+    ASSERT_GT(radius, 0.0f);
+    float smallest = 1e30f;
+    for (int i = 0; i < 2000; ++i) {
+      const float u = float(i) * 0.618034f, v = float(i % 97) / 97.0f;
+      const glm::vec3 dir(std::cos(6.2831853f * u) * std::sqrt(1 - (2 * v - 1) * (2 * v - 1)),
+                          std::sin(6.2831853f * u) * std::sqrt(1 - (2 * v - 1) * (2 * v - 1)), 2 * v - 1);
+      smallest = std::min(smallest, de(radius * (1.0f + 3.0f * float(i % 7) / 6.0f) * dir));
+    }
+    EXPECT_GE(smallest, threshold) << "radius " << radius;
+  }
+  // The Devils Hedron: R0 = |offset| / (2 - 1), plus threshold * 2 / (2 - 1), plus the margin.
+  EXPECT_NEAR(boundingRadius(devilsHedron(), 0.01f), (std::sqrt(3.0f) + 0.02f) * 1.01f + 1e-3f, 1e-5f);
+  FractalParams julia = devilsHedron();
+  julia.offsetIsPosition = true;
+  EXPECT_EQ(boundingRadius(julia, 0.01f), 0.0f);  // no bound known
+  julia = devilsHedron();
+  julia.scale = 0.9f;
+  EXPECT_EQ(boundingRadius(julia, 0.01f), 0.0f);
+}
+
+TEST(March, InsideTheBoundingSphereOnly) {
+  const DistanceEstimator de(devilsHedron());
+  const float radius = boundingRadius(devilsHedron(), 28.2f * 0.001f);
+  // Past the sphere: no steps, a miss.
+  const MarchResult away = march(de, {0, 0, 3.2f}, {0, 0, 1}, {200, 28.2f, 0.001f, 1.0f, radius});
+  EXPECT_FALSE(away.hit);
+  EXPECT_EQ(away.steps, 0);
+  // Towards the fractal: the same hit as the unbounded march, in fewer steps.
+  const MarchResult plain = march(de, {0, 0, 3.2f}, {0, 0, -1}, {200, 28.2f, 0.001f});
+  const MarchResult bounded = march(de, {0, 0, 3.2f}, {0, 0, -1}, {200, 28.2f, 0.001f, 1.0f, radius});
+  ASSERT_TRUE(bounded.hit);
+  EXPECT_NEAR(bounded.t, plain.t, 0.002f * plain.t);
+  EXPECT_LE(bounded.steps, plain.steps);
+}
+
 TEST(OrbitTrap, WeightsAreUnitAndNonNegative) {
   const DistanceEstimator de(devilsHedron());
   for (glm::vec3 p : {glm::vec3(0.3f, -0.2f, 0.9f), glm::vec3(-1, 0.5f, 0.25f), glm::vec3(0, 0, 1)}) {

@@ -32,7 +32,8 @@ std::vector<ReferencePixel> cpuMarch(const scene::FrameState& frame) {
   const fractal::DistanceEstimator de(frame.fractal);
   const scene::CameraBasis basis = scene::cameraBasis(frame.camera, frame.resolution);
   const float cone = scene::coneFactor(basis, frame.resolution.y, frame.march.detail);
-  const fractal::MarchSettings settings{frame.march.maxSteps, frame.march.maxDistance, cone, frame.march.overRelaxation};
+  const fractal::MarchSettings settings{frame.march.maxSteps, frame.march.maxDistance, cone, frame.march.overRelaxation,
+                                        fractal::boundingRadius(frame.fractal, frame.march.maxDistance * cone)};
   std::vector<ReferencePixel> pixels;
   for (int y = 0; y < frame.resolution.y; ++y)
     for (int x = 0; x < frame.resolution.x; ++x) {
@@ -56,6 +57,7 @@ glm::vec3 gpuNormal(const FrameBuffers& f, size_t i) {
 
 // The output contract of ../shared/design.md for every pixel: A exactly 1 or 0; a miss has
 // RGB 0, normal 0 and depth +inf; a hit a unit normal and a finite positive depth.
+// Steps: 1..max_steps for a hit, 0..max_steps for a miss (0: outside the bounding sphere).
 void expectOutputContract(const FrameBuffers& f, int maxSteps) {
   ASSERT_EQ(f.rgba.size(), 4 * f.pixelCount());
   ASSERT_EQ(f.depth.size(), f.pixelCount());
@@ -64,7 +66,7 @@ void expectOutputContract(const FrameBuffers& f, int maxSteps) {
   for (size_t i = 0; i < f.pixelCount(); ++i) {
     const float alpha = f.rgba[4 * i + 3];
     ASSERT_TRUE(alpha == 0.0f || alpha == 1.0f) << "pixel " << i << " alpha " << alpha;
-    ASSERT_GE(f.steps[i], 1.0f);
+    ASSERT_GE(f.steps[i], alpha == 0.0f ? 0.0f : 1.0f);  // 0: the ray missed the bounding sphere
     ASSERT_LE(f.steps[i], float(maxSteps));
     if (alpha == 0.0f) {
       for (int c = 0; c < 3; ++c) ASSERT_EQ(f.rgba[4 * i + size_t(c)], 0.0f) << "pixel " << i;
@@ -181,6 +183,46 @@ TEST_F(GpuTest, OverRelaxedMarchKeepsThePlainImageWithFewerSteps) {
   EXPECT_LE(double(maskDiffers), 0.003 * double(a.pixelCount()));
   EXPECT_GE(double(depthAgrees), 0.99 * double(both));
   EXPECT_LT(relaxedSteps, 0.92 * plainSteps);
+}
+
+TEST_F(GpuTest, BoundingSphereKeepsThePlainMarchWithFewerSteps) {
+  // The GPU march (over-relaxed, inside the bounding sphere) against the CPU's seed march
+  // (plain, from t = 0, out to max_distance): the image within the tolerances of
+  // OverRelaxedMarchKeepsThePlainImageWithFewerSteps, and rays that miss the sphere take no
+  // steps. From 6 units away the sphere (radius ~2.5) leaves the frame's corners and sides.
+  scene::FrameState frame = frameOf(testing::devilsHedronParams(), {160, 90});
+  frame.camera.position = {0, 0, 6};
+  frame.march.maxDistance = 31;
+  const FrameBuffers gpu = renderOnce(frame);
+  const scene::CameraBasis basis = scene::cameraBasis(frame.camera, frame.resolution);
+  const float cone = scene::coneFactor(basis, frame.resolution.y, frame.march.detail);
+  const fractal::DistanceEstimator de(frame.fractal);
+  const float radius = fractal::boundingRadius(frame.fractal, frame.march.maxDistance * cone);
+  ASSERT_GT(radius, 1.0f);
+  ASSERT_LT(radius, 3.0f);
+  size_t maskDiffers = 0, outside = 0, plainSteps = 0;
+  double gpuSteps = 0;
+  for (int y = 0; y < frame.resolution.y; ++y)
+    for (int x = 0; x < frame.resolution.x; ++x) {
+      const size_t i = size_t(y) * size_t(frame.resolution.x) + size_t(x);
+      const glm::vec3 dir = scene::primaryRay(basis, frame.resolution, float(x) + 0.5f, float(y) + 0.5f);
+      const fractal::MarchResult plain =
+          fractal::march(de, basis.position, dir, {frame.march.maxSteps, frame.march.maxDistance, cone});
+      maskDiffers += plain.hit != gpuHit(gpu, i);
+      plainSteps += size_t(plain.steps);
+      gpuSteps += gpu.steps[i];
+      const float b = glm::dot(basis.position, dir);
+      if (b * b - glm::dot(basis.position, basis.position) + radius * radius < 0.0f) {
+        ++outside;
+        EXPECT_EQ(gpu.steps[i], 0.0f) << "pixel " << i;
+      }
+    }
+  std::cout << "  bounding radius " << radius << ", " << outside << " rays miss it; masks differ on " << maskDiffers
+            << "; steps " << double(plainSteps) / double(gpu.pixelCount()) << " -> " << gpuSteps / double(gpu.pixelCount())
+            << "\n";
+  EXPECT_GT(outside, gpu.pixelCount() / 10);
+  EXPECT_LE(double(maskDiffers), 0.003 * double(gpu.pixelCount()));
+  EXPECT_LT(gpuSteps, 0.75 * double(plainSteps));
 }
 
 TEST_F(GpuTest, SolidColourIsThePhongOfTheSeed) {
