@@ -10,6 +10,7 @@
 #include "core/errors.h"
 #include "core/version.h"
 #include "gpu/context.h"
+#include "job/frame_fit.h"
 #include "job/frame_sink.h"
 #include "job/frame_spec.h"
 #include "job/stop_signals.h"
@@ -338,6 +339,7 @@ SweepResult runSweep(const SweepRequest& request, const SweepCallbacks& callback
       // usually the same for every variant, so one renderer serves the whole sweep.
       if (!renderer || renderer->stack() != stack || renderer->resolution() != resolution) {
         renderer.reset();  // the old images go before the new ones are allocated
+        checkFrameFitsDevice(context, t, request.resolution.has_value());
         renderer.emplace(context, compiler, stack, resolution);
         ++result.renderers;
       }

@@ -23,7 +23,7 @@ DeCount cpuCount(const scene::FrameState& frame) {
   const fractal::DistanceEstimator de(frame.fractal);
   const scene::CameraBasis basis = scene::cameraBasis(frame.camera, frame.resolution);
   const float cone = scene::coneFactor(basis, frame.resolution.y, frame.march.detail);
-  const fractal::MarchSettings settings{frame.march.maxSteps, frame.march.maxDistance, cone};
+  const fractal::MarchSettings settings = testing::cpuMarchSettings(frame, cone);
   DeCount count;
   for (int y = 0; y < frame.resolution.y; ++y)
     for (int x = 0; x < frame.resolution.x; ++x) {

@@ -32,8 +32,7 @@ std::vector<ReferencePixel> cpuMarch(const scene::FrameState& frame) {
   const fractal::DistanceEstimator de(frame.fractal);
   const scene::CameraBasis basis = scene::cameraBasis(frame.camera, frame.resolution);
   const float cone = scene::coneFactor(basis, frame.resolution.y, frame.march.detail);
-  const fractal::MarchSettings settings{frame.march.maxSteps, frame.march.maxDistance, cone, frame.march.overRelaxation,
-                                        fractal::boundingRadius(frame.fractal, frame.march.maxDistance * cone)};
+  const fractal::MarchSettings settings = testing::cpuMarchSettings(frame, cone);
   std::vector<ReferencePixel> pixels;
   for (int y = 0; y < frame.resolution.y; ++y)
     for (int x = 0; x < frame.resolution.x; ++x) {

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "core/frame_buffers.h"
+#include "fractal/distance_estimator.h"
 #include "gpu/context.h"
 #include "render/frame_renderer.h"
 #include "scene/frame_state.h"
@@ -74,6 +75,13 @@ inline std::vector<fractal::OperatorKind> stackOf(const fractal::FractalParams& 
 }
 
 // One frame from a fresh renderer.
+// The CPU reference march's settings for `frame` as the GPU marches it: the same step limit,
+// far plane, pixel cone, over-relaxation and bounding sphere.
+inline fractal::MarchSettings cpuMarchSettings(const scene::FrameState& frame, float cone) {
+  return {frame.march.maxSteps, frame.march.maxDistance, cone, frame.march.overRelaxation,
+          fractal::boundingRadius(frame.fractal, frame.march.maxDistance * cone)};
+}
+
 inline FrameBuffers renderOnce(const scene::FrameState& frame, render::RendererOptions options = {}) {
   render::FrameRenderer renderer(sharedContext(), sharedCompiler(), stackOf(frame.fractal), frame.resolution, options);
   return renderer.render(frame);
