@@ -1,7 +1,7 @@
 #include "job/sweep_manifest.h"
 
-#include <cstdio>
 
+#include "core/json_text.h"
 #include "output/atomic_file.h"
 
 namespace fracaleido::job {
@@ -15,22 +15,6 @@ std::string csvCell(const std::string& text) {
   return out + "\"";
 }
 
-std::string jsonString(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char escaped[8];
-      std::snprintf(escaped, sizeof escaped, "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
-      out += escaped;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
 
 }  // namespace
 

@@ -9,6 +9,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "core/json_text.h"
 #include "timeline/enum_names.h"
 #include "timeline/text.h"
 #include "timeline/timeline.h"
@@ -22,23 +23,7 @@ std::string number(int v) { return std::to_string(v); }
 std::string vector(glm::vec3 v) { return "[" + number(v.x) + ", " + number(v.y) + ", " + number(v.z) + "]"; }
 std::string boolean(bool v) { return v ? "true" : "false"; }
 
-std::string string(std::string_view text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      constexpr char kHex[] = "0123456789abcdef";
-      out += "\\u00";
-      out += kHex[(c >> 4) & 0xf];
-      out += kHex[c & 0xf];
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
+std::string string(std::string_view text) { return jsonString(text); }
 
 // {"a": 1, "b": [1, 2, 3]}: the entries in the order given.
 using Entries = std::vector<std::pair<std::string, std::string>>;
