@@ -48,7 +48,7 @@ class DistanceEstimator {
   std::vector<glm::mat3> rotations_;  // one per operator (identity where not a rotation)
 };
 
-// The renderer's over-relaxation omega (docs/shading.md, Performance). Of 1.2, 1.4 and 1.6
+// The recommended `render.over_relaxation` omega (docs/shading.md, Performance). Of 1.2, 1.4 and 1.6
 // on the shipped timelines, 1.2 saves the most DE evaluations (12-14 %) with the image kept;
 // larger omegas fail the overlap test early and march plainly from there on.
 inline constexpr float kOverRelaxation = 1.2f;

@@ -27,9 +27,10 @@ struct MarchState {
   float maxDistance = 0;  // resolved: `auto` is |camera position| + 25
   float detail = 1.0f;    // higher = finer
   int samples = 1;        // anti-aliasing: 1..64 stratified sub-pixel samples per pixel
-  // Not a timeline key: the step multiplier of over-relaxed sphere tracing (fractal::march),
-  // 1 = the seed's plain steps. Same image within a pixel cone, fewer DE evaluations.
-  float overRelaxation = fractal::kOverRelaxation;
+  // render.over_relaxation: the step multiplier of over-relaxed sphere tracing (fractal::march).
+  // 1 = the seed's plain steps (design.md's march, the default); fractal::kOverRelaxation is
+  // the measured best: the same image within a pixel cone, 12-14 % fewer DE evaluations.
+  float overRelaxation = 1.0f;
 };
 
 struct LightState {

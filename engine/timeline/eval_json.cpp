@@ -67,7 +67,8 @@ std::string evaluatedJson(const Timeline& timeline, double t) {
   const Entries render = {{"max_steps", number(s.march.maxSteps)},
                           {"max_distance", number(s.march.maxDistance)},
                           {"detail", number(s.march.detail)},
-                          {"samples", number(s.march.samples)}};
+                          {"samples", number(s.march.samples)},
+                          {"over_relaxation", number(s.march.overRelaxation)}};
   std::string operators = "[\n";
   for (size_t i = 0; i < s.fractal.operators.size(); ++i)
     operators += "      " + operatorJson(s.fractal.operators[i]) + (i + 1 < s.fractal.operators.size() ? ",\n" : "\n");

@@ -126,6 +126,7 @@ scene::FrameState evaluate(const Timeline& timeline, double t) {
       r.maxDistance ? r.maxDistance->at(t) : glm::length(s.camera.position) + kAutoMaxDistanceMargin;
   s.march.detail = r.detail.at(t);
   s.march.samples = r.samples.at(t);
+  s.march.overRelaxation = r.overRelaxation.at(t);
 
   const LightSettings& l = timeline.light;
   s.light.direction = unit(l.direction.at(t));

@@ -30,7 +30,7 @@ constexpr size_t kMaxOperators = FRAC_MAX_OPERATORS;
 constexpr std::string_view kTopKeys[] = {"version", "output",   "render", "fractal",    "camera",          "light",
                                          "shading", "coloring", "ao",     "background", "color_management", "fog"};
 constexpr std::string_view kOutputKeys[] = {"resolution", "fps", "duration", "frames"};
-constexpr std::string_view kRenderKeys[] = {"max_steps", "max_distance", "detail", "samples"};
+constexpr std::string_view kRenderKeys[] = {"max_steps", "max_distance", "detail", "samples", "over_relaxation"};
 constexpr std::string_view kFractalKeys[] = {"iterations", "scale", "offset", "operators"};
 constexpr std::string_view kCameraKeys[] = {"position", "look_at", "up", "fov", "roll", "path"};
 constexpr std::string_view kLightKeys[] = {"direction", "color", "intensity"};
@@ -198,7 +198,7 @@ static OutputSettings readOutput(const Field& map) {
 
 static RenderSettings readRender(const Field& map) {
   RenderSettings render;
-  locateDefaults(map.loc, render.maxSteps, render.detail, render.samples);
+  locateDefaults(map.loc, render.maxSteps, render.detail, render.samples, render.overRelaxation);
   forEachEntry(map, kRenderKeys, [&](std::string_view key, const Field& value) {
     if (key == "max_steps") {
       render.maxSteps = readIntegerParam(value, 1, 100000);
@@ -214,6 +214,8 @@ static RenderSettings readRender(const Field& map) {
       render.detail = readNumberParam(value, ValueRule::greater(0));
     } else if (key == "samples") {
       render.samples = readIntegerParam(value, 1, 64);
+    } else if (key == "over_relaxation") {
+      render.overRelaxation = readNumberParam(value, ValueRule::between(1, 2));
     }
   });
   return render;

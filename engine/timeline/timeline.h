@@ -80,6 +80,10 @@ struct RenderSettings {
   std::optional<Param<float>> maxDistance;
   Param<float> detail{1.0f};  // > 0; higher = finer (the hit threshold is pixel_angle / detail)
   Param<int> samples{1};      // 1..64 per pixel
+  // Over-relaxed sphere tracing's omega, 1..2. 1 is design.md's march (`t += dist`); above 1
+  // the march steps omega*dist with Keinert et al.'s fallback: fewer steps, nearly the same
+  // image (docs/shading.md, Performance).
+  Param<float> overRelaxation{1.0f};
 };
 
 // Operator parameters as authored. Directions are stored normalised (normalised on load).

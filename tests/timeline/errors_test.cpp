@@ -120,6 +120,8 @@ const BadInput kBadInputs[] = {
      "t.yaml:7:22: error: output.resolution: expected 2 integers [width, height], got 1"},
     {"FpsTooHigh", kBase + "output: {fps: 2000}\n",
      "t.yaml:7:15: error: output.fps: must be greater than 0 and at most 1000, got 2000"},
+    {"OverRelaxationBelowOne", kBase + "render: {over_relaxation: 0.8}\n",
+     "t.yaml:7:27: error: render.over_relaxation: must be between 1 and 2, got 0.8"},
     {"FramesZero", kBase + "output: {frames: 0}\n",
      "t.yaml:7:18: error: output.frames: must be between 1 and 1000000, got 0"},
     {"DurationNotATime", kBase + "output: {duration: soon}\n",

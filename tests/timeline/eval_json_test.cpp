@@ -40,7 +40,7 @@ TEST(EvalJson, MirrorsTheTimelineWithEveryDefaultResolved) {
       "  \"time\": 1.5,\n"
       "  \"frame\": 36,\n"
       "  \"output\": {\"resolution\": [1280, 720], \"fps\": 24, \"frames\": 48, \"duration\": 2},\n"
-      "  \"render\": {\"max_steps\": 200, \"max_distance\": 30, \"detail\": 1, \"samples\": 1},\n"
+      "  \"render\": {\"max_steps\": 200, \"max_distance\": 30, \"detail\": 1, \"samples\": 1, \"over_relaxation\": 1},\n"
       "  \"fractal\": {\n"
       "    \"iterations\": 25,\n"
       "    \"scale\": 2,\n"

@@ -61,6 +61,7 @@ TEST(TimelineParse, MinimalTimelineResolvesEveryFrameStateField) {
   EXPECT_FLOAT_EQ(s.march.maxDistance, 29.0f);  // auto: |(0,0,4)| + 25
   EXPECT_EQ(s.march.detail, 1.0f);
   EXPECT_EQ(s.march.samples, 1);
+  EXPECT_EQ(s.march.overRelaxation, 1.0f);  // design.md's plain march unless asked
 
   expectVec3(s.light.direction, {-0.577350269f, -0.577350269f, -0.577350269f});
   expectVec3(s.light.color, {1, 1, 1});
@@ -114,11 +115,12 @@ TEST(TimelineParse, WrittenValuesKeepTheirLineAndColumn) {
   const std::string file = kFixtures + "every_key.yaml";
   EXPECT_EQ(t.displayPath, file);
   EXPECT_EQ(t.output.resolution.loc.toString(), file + ":4:15");
-  EXPECT_EQ(t.camera.fovDegrees.loc.toString(), file + ":25:8");
-  EXPECT_EQ(t.coloring.colors[1].loc.toString(), file + ":38:23");
-  EXPECT_EQ(t.fractal.operators[1].loc.toString(), file + ":18:7");
-  EXPECT_EQ(std::get<RotationParams>(t.fractal.operators[1].params).angleDegrees.loc.toString(), file + ":18:42");
-  EXPECT_EQ(t.colorManagement.exposure.loc.toString(), file + ":52:13");
+  EXPECT_EQ(t.camera.fovDegrees.loc.toString(), file + ":26:8");
+  EXPECT_EQ(t.coloring.colors[1].loc.toString(), file + ":39:23");
+  EXPECT_EQ(t.fractal.operators[1].loc.toString(), file + ":19:7");
+  EXPECT_EQ(std::get<RotationParams>(t.fractal.operators[1].params).angleDegrees.loc.toString(), file + ":19:42");
+  EXPECT_EQ(t.colorManagement.exposure.loc.toString(), file + ":53:13");
+  EXPECT_EQ(t.render.overRelaxation.loc.toString(), file + ":12:20");
 }
 
 TEST(TimelineParse, DevilsHedronPresetParsesToTheSeedNumbers) {
@@ -171,6 +173,7 @@ TEST(TimelineParse, EveryKeyIsRead) {
   EXPECT_FLOAT_EQ(s.march.maxDistance, 12.5f);
   EXPECT_FLOAT_EQ(s.march.detail, 2.0f);
   EXPECT_EQ(s.march.samples, 4);
+  EXPECT_FLOAT_EQ(s.march.overRelaxation, 1.3f);
 
   EXPECT_EQ(s.fractal.iterations, 12);
   EXPECT_FLOAT_EQ(s.fractal.scale, -1.5f);

@@ -3,7 +3,7 @@
 # by tools/bench/fract-from-timeline. Shapes coincide; edge thickness differs (stop thresholds differ).
 version: 1
 output: {resolution: [1280, 720], fps: 24, frames: 1}
-render: {max_steps: 256, max_distance: 20, detail: 1.0}
+render: {max_steps: 256, max_distance: 20, detail: 1.0, over_relaxation: 1.2}
 fractal:
   iterations: 12
   scale: 2

@@ -2,7 +2,7 @@
 # (3 fps over its 8 s), HBAO on: the animation figures (end-to-end time vs pure render time).
 version: 1
 output: {resolution: [320, 180], fps: 3, duration: 8s}
-render: {max_steps: 200, max_distance: auto, detail: 1.0}
+render: {max_steps: 200, max_distance: auto, detail: 1.0, over_relaxation: 1.2}
 fractal:
   iterations: 25
   scale: 2

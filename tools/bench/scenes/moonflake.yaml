@@ -2,7 +2,7 @@
 # its stack (plane folds, then a sphere fold) maps onto Mandelbulber2's hybrid, see fract-from-timeline.
 version: 1
 output: {resolution: [1280, 720], fps: 30, frames: 1}
-render: {max_steps: 200, max_distance: auto, detail: 1.0}
+render: {max_steps: 200, max_distance: auto, detail: 1.0, over_relaxation: 1.2}
 fractal:
   iterations: 25
   scale: 2.5
