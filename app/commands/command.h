@@ -71,4 +71,8 @@ void addSetOption(CLI::App& command, SetOptions& options);
 // "1280x720" -> (1280, 720); each side 1..16384; UsageError("--resolution", ...) otherwise.
 glm::ivec2 parseResolution(const std::string& text);
 
+// After a job stopped by SIGTERM/SIGINT: says how many `noun`s ("frame", "variant") were
+// written, then dies by the same signal, so a scheduler sees a kill, not a failure.
+[[noreturn]] void dieAfterStopSignal(int signal, int written, const char* noun);
+
 }  // namespace fracaleido::cli

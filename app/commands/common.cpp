@@ -1,8 +1,10 @@
 #include <charconv>
+#include <cstdio>
 
 #include "commands/command.h"
 #include "core/errors.h"
 #include "job/still_job.h"
+#include "job/stop_signals.h"
 
 namespace fracaleido::cli {
 
@@ -69,6 +71,12 @@ glm::ivec2 parseResolution(const std::string& text) {
   if (w < 1 || h < 1 || w > 16384 || h > 16384)
     throw UsageError("--resolution", "each side must be between 1 and 16384, got '" + text + "'");
   return {w, h};
+}
+
+void dieAfterStopSignal(int signal, int written, const char* noun) {
+  std::fprintf(stderr, "fracaleido: stopped by signal %d after %d %s%s\n", signal, written, noun, written == 1 ? "" : "s");
+  std::fflush(stdout);
+  job::dieBy(signal);
 }
 
 }  // namespace fracaleido::cli

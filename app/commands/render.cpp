@@ -10,7 +10,6 @@
 #include "core/errors.h"
 #include "job/frame_spec.h"
 #include "job/render_job.h"
-#include "job/stop_signals.h"
 
 namespace fracaleido::cli {
 namespace {
@@ -128,12 +127,7 @@ int runRender(RenderOptions& options) {
   callbacks.frameDone = [&progress](const job::FrameProgress& p) { progress.frameDone(p); };
 
   const job::RenderResult result = job::renderSequence(request, callbacks);
-  if (result.stoppedBySignal) {
-    std::fprintf(stderr, "fracaleido: stopped by signal %d after %d frame%s\n", result.stoppedBySignal,
-                 result.written, result.written == 1 ? "" : "s");
-    std::fflush(stdout);
-    job::dieBy(result.stoppedBySignal);  // so a scheduler sees a kill, not a failure
-  }
+  if (result.stoppedBySignal) dieAfterStopSignal(result.stoppedBySignal, result.written, "frame");
   if (result.written > 0)
     std::printf("wrote %d frame%s in %.2f s (%.2f s per frame; rendering %.2f s, writing %.2f s alongside)\n",
                 result.written, result.written == 1 ? "" : "s", result.totalSeconds,

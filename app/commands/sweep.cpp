@@ -7,7 +7,6 @@
 #include "commands/command.h"
 #include "core/errors.h"
 #include "job/frame_spec.h"
-#include "job/stop_signals.h"
 #include "job/sweep_job.h"
 
 namespace fracaleido::cli {
@@ -75,12 +74,7 @@ int runSweep(const SweepOptions& options) {
   callbacks.variantDone = [terminal](const job::VariantProgress& p) { reportVariant(p, terminal); };
 
   const job::SweepResult result = job::runSweep(request, callbacks);
-  if (result.stoppedBySignal) {
-    std::fprintf(stderr, "fracaleido: stopped by signal %d after %d variant%s\n", result.stoppedBySignal,
-                 result.written, result.written == 1 ? "" : "s");
-    std::fflush(stdout);
-    job::dieBy(result.stoppedBySignal);  // so a scheduler sees a kill, not a failure
-  }
+  if (result.stoppedBySignal) dieAfterStopSignal(result.stoppedBySignal, result.written, "variant");
   if (result.written > 0)
     std::printf("wrote %d variant%s in %.2f s\n", result.written, result.written == 1 ? "" : "s", result.totalSeconds);
   if (result.contactSheet)
