@@ -74,6 +74,11 @@ class QuickRun(unittest.TestCase):
     def test_start_memory_animation(self):
         r = self.report
         self.assertTrue(positive(r["start"]["cold_s"]) and positive(r["start"]["warm_s"]))
+        first = r["start"]["animation"]
+        self.assertTrue(positive(first["cold_first_frame_s"]) and positive(first["warm_first_frame_s"]))
+        # The target is the time to the first written frame of `render`, not the whole `still` process.
+        target = next(t for t in r["targets"] if t["key"] == "warm_first_frame_s")
+        self.assertEqual(target["value"], first["warm_first_frame_s"])
         (memory,) = r["peak_memory_bytes"].values()
         self.assertGreater(memory, 16 * 2 ** 20)  # a Vulkan process with its libraries
         self.assertLess(memory, 8 * GIB)
