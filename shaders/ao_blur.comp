@@ -12,9 +12,9 @@
 //@include "shared/frame_abi.h"
 layout(local_size_x = FRAC_WORKGROUP_SIZE, local_size_y = FRAC_WORKGROUP_SIZE) in;
 
-layout(std140, set = 0, binding = 0) uniform FrameBlock { FrameUniforms u; };
-layout(set = 0, binding = 1, rgba32f) uniform readonly image2D aoIn;
-layout(set = 0, binding = 2, rgba32f) uniform writeonly image2D aoOut;
+//@include "frame_blocks.glsl"
+layout(set = 0, binding = 2, rgba32f) uniform readonly image2D aoIn;
+layout(set = 0, binding = 3, rgba32f) uniform writeonly image2D aoOut;
 layout(push_constant) uniform BlurBlock { BlurPush push; };
 
 //@include "gbuffer.glsl"
@@ -33,7 +33,7 @@ void main() {
   int radius = min(u.aoCounts.z, FRAC_MAX_BLUR_RADIUS);
   float sigma = 0.5 * (float(radius) + 1.0);
   float falloff = 1.0 / (2.0 * sigma * sigma);
-  float sharpness = u.ao.w;
+  float sharpness = perPixel.ao.w;
   ivec2 size = u.sizes.xy;
 
   float sum = centre.x, weights = 1.0;

@@ -7,9 +7,9 @@ vec3 viewRay(vec2 pixel) {
   vec2 size = vec2(u.sizes.xy);
   float sx = pixel.x / size.x * 2.0 - 1.0;
   float sy = 1.0 - pixel.y / size.y * 2.0;
-  float tanHalfFov = u.cameraForward.w;
-  float aspect = u.cameraRight.w;
-  return u.cameraForward.xyz + sx * tanHalfFov * aspect * u.cameraRight.xyz + sy * tanHalfFov * u.cameraUp.xyz;
+  float tanHalfFov = perPixel.cameraForward.w;
+  float aspect = perPixel.cameraRight.w;
+  return perPixel.cameraForward.xyz + sx * tanHalfFov * aspect * perPixel.cameraRight.xyz + sy * tanHalfFov * perPixel.cameraUp.xyz;
 }
 
 vec3 primaryRay(vec2 pixel) { return normalize(viewRay(pixel)); }

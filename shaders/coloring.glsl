@@ -4,9 +4,9 @@
 
 vec3 albedoFromTrap(vec3 trap) {
   int mode = u.flags.y;
-  if (mode == FRAC_COLORING_SOLID) return u.albedo.rgb;
+  if (mode == FRAC_COLORING_SOLID) return perPixel.albedo.rgb;
   if (mode == FRAC_COLORING_ORBIT_TRAP)
-    return trap.x * u.trapColors[0].rgb + trap.y * u.trapColors[1].rgb + trap.z * u.trapColors[2].rgb;
-  float t = trap.x * u.paletteA.w + u.paletteB.w;
-  return paletteColor(u.paletteA.xyz, u.paletteB.xyz, u.paletteC.xyz, u.paletteD.xyz, t);
+    return trap.x * perPixel.trapColors[0].rgb + trap.y * perPixel.trapColors[1].rgb + trap.z * perPixel.trapColors[2].rgb;
+  float t = trap.x * perPixel.paletteA.w + perPixel.paletteB.w;
+  return paletteColor(perPixel.paletteA.xyz, perPixel.paletteB.xyz, perPixel.paletteC.xyz, perPixel.paletteD.xyz, t);
 }

@@ -16,10 +16,10 @@
 //@include "shared/frame_abi.h"
 layout(local_size_x = FRAC_WORKGROUP_SIZE, local_size_y = FRAC_WORKGROUP_SIZE) in;
 
-layout(std140, set = 0, binding = 0) uniform FrameBlock { FrameUniforms u; };
-layout(set = 0, binding = 1, rgba32f) uniform readonly image2D gSurface;
-layout(set = 0, binding = 2, rgba32f) uniform readonly image2D gNormal;
-layout(set = 0, binding = 3, rgba32f) uniform writeonly image2D aoImage;
+//@include "frame_blocks.glsl"
+layout(set = 0, binding = 2, rgba32f) uniform readonly image2D gSurface;
+layout(set = 0, binding = 3, rgba32f) uniform readonly image2D gNormal;
+layout(set = 0, binding = 4, rgba32f) uniform writeonly image2D aoImage;
 layout(push_constant) uniform PassBlock { PassPush push; };
 
 //@include "gbuffer.glsl"
@@ -34,7 +34,7 @@ float interleavedGradientNoise(vec2 pixel) {
 
 // World position of the G-buffer sample at `pixel` (depth along the view axis).
 vec3 worldPosition(ivec2 pixel, float depth) {
-  return u.cameraPosition.xyz + depth * viewRay(vec2(pixel) + push.jitter.xy);
+  return perPixel.cameraPosition.xyz + depth * viewRay(vec2(pixel) + push.jitter.xy);
 }
 
 void main() {
@@ -51,14 +51,14 @@ void main() {
   float depth = surface.y;
   vec3 p = worldPosition(pixel, depth);
 
-  float radius = u.ao.x;
-  float radiusPixels = radius * u.march.z / depth;  // focal length in pixels / depth
+  float radius = perPixel.ao.x;
+  float radiusPixels = radius * perPixel.march.z / depth;  // focal length in pixels / depth
   int directions = u.aoCounts.x, steps = u.aoCounts.y;
   float occlusion = 0.0;
   // Below a pixel there is nothing on screen to find.
   if (radius > 0.0 && radiusPixels >= 1.0) {
     float inverseRadius2 = 1.0 / (radius * radius);
-    float sinBias = u.ao.z;
+    float sinBias = perPixel.ao.z;
     float stepPixels = radiusPixels / float(steps);
     float sampleShift = 5.588238 * push.jitter.z;  // per AA sample (Jimenez's per-frame shift)
     float rotation = interleavedGradientNoise(vec2(pixel) + sampleShift);
@@ -87,6 +87,6 @@ void main() {
     }
     occlusion /= float(directions) * (1.0 - sinBias);  // a direction blocked to the zenith counts 1
   }
-  float ao = clamp(1.0 - u.ao.y * occlusion, 0.0, 1.0);
+  float ao = clamp(1.0 - perPixel.ao.y * occlusion, 0.0, 1.0);
   imageStore(aoImage, pixel, vec4(ao, depth, octEncode(n)));
 }

@@ -6,11 +6,11 @@
 //@include "shared/frame_abi.h"
 layout(local_size_x = FRAC_WORKGROUP_SIZE, local_size_y = FRAC_WORKGROUP_SIZE) in;
 
-layout(std140, set = 0, binding = 0) uniform FrameBlock { FrameUniforms u; };
-layout(set = 0, binding = 1, rgba32f) uniform writeonly image2D gSurface;
-layout(set = 0, binding = 2, rgba32f) uniform writeonly image2D gNormal;
-layout(set = 0, binding = 3, rgba32f) uniform writeonly image2D gTrap;
-layout(set = 0, binding = 4, rgba32f) uniform writeonly image2D aoImage;
+//@include "frame_blocks.glsl"
+layout(set = 0, binding = 2, rgba32f) uniform writeonly image2D gSurface;
+layout(set = 0, binding = 3, rgba32f) uniform writeonly image2D gNormal;
+layout(set = 0, binding = 4, rgba32f) uniform writeonly image2D gTrap;
+layout(set = 0, binding = 5, rgba32f) uniform writeonly image2D aoImage;
 layout(push_constant) uniform PassBlock { PassPush push; };
 
 //@include "gbuffer.glsl"
@@ -60,10 +60,10 @@ void main() {
   if (any(greaterThanEqual(local, push.tile.zw))) return;
   ivec2 pixel = push.tile.xy + local;
 
-  vec3 origin = u.cameraPosition.xyz;
+  vec3 origin = perPixel.cameraPosition.xyz;
   vec3 dir = primaryRay(vec2(pixel) + push.jitter.xy);
-  float coneFactor = u.march.x;
-  float maxDistance = u.march.y;
+  float coneFactor = perPixel.march.x;
+  float maxDistance = perPixel.march.y;
 
   // Stop rules of the seed: hit when the DE falls below the pixel cone at t; miss beyond
   // max_distance or when the steps run out. Over-relaxed (Keinert et al. 2014, "Enhanced
@@ -77,7 +77,7 @@ void main() {
   // Only the stretch of the ray inside the fractal's bounding sphere (fractal::boundingRadius:
   // no hit outside it) is marched, from where the ray enters; a ray that misses it is sky at
   // once, with no steps. CPU twin: fractal::march.
-  float radius = u.cameraPosition.w;
+  float radius = perPixel.cameraPosition.w;
   float end = maxDistance;
   bool inside = true;
   if (radius > 0.0) {
@@ -125,12 +125,12 @@ void main() {
   float h = max(0.5 * t * coneFactor, 1e-6);  // fractal::normalStep
   vec4 gradient = surfaceGradient(position, h);
   vec3 n = gradient.xyz;
-  float depth = t * dot(dir, u.cameraForward.xyz);
+  float depth = t * dot(dir, perPixel.cameraForward.xyz);
   imageStore(gSurface, pixel, vec4(t, depth, float(steps), 1.0));
   imageStore(gNormal, pixel, vec4(n, 0.0));
   imageStore(gTrap, pixel, vec4(trapValues(position), 0.0));
   if (u.flags.z == FRAC_AO_DE) {
-    float ao = deAmbientOcclusion(position, n, gradient.w, u.ao.x, u.aoCounts.y, u.ao.y);
+    float ao = deAmbientOcclusion(position, n, gradient.w, perPixel.ao.x, u.aoCounts.y, perPixel.ao.y);
     imageStore(aoImage, pixel, vec4(ao, depth, octEncode(n)));
   }
 }

@@ -16,16 +16,16 @@
 //@include "shared/frame_abi.h"
 layout(local_size_x = FRAC_WORKGROUP_SIZE, local_size_y = FRAC_WORKGROUP_SIZE) in;
 
-layout(std140, set = 0, binding = 0) uniform FrameBlock { FrameUniforms u; };
-layout(set = 0, binding = 1, rgba32f) uniform readonly image2D gSurface;
-layout(set = 0, binding = 2, rgba32f) uniform readonly image2D gNormal;
-layout(set = 0, binding = 3, rgba32f) uniform readonly image2D gTrap;
-layout(set = 0, binding = 4, rgba32f) uniform readonly image2D aoImage;
-layout(set = 0, binding = 5, rgba32f) uniform image2D accColor;
-layout(set = 0, binding = 6, rgba32f) uniform image2D accAlbedo;
-layout(set = 0, binding = 7, rgba32f) uniform image2D accSurface;
-layout(set = 0, binding = 8, rgba32f) uniform image2D accNormal;
-layout(set = 0, binding = 9, rgba32f) uniform image2D accTrap;
+//@include "frame_blocks.glsl"
+layout(set = 0, binding = 2, rgba32f) uniform readonly image2D gSurface;
+layout(set = 0, binding = 3, rgba32f) uniform readonly image2D gNormal;
+layout(set = 0, binding = 4, rgba32f) uniform readonly image2D gTrap;
+layout(set = 0, binding = 5, rgba32f) uniform readonly image2D aoImage;
+layout(set = 0, binding = 6, rgba32f) uniform image2D accColor;
+layout(set = 0, binding = 7, rgba32f) uniform image2D accAlbedo;
+layout(set = 0, binding = 8, rgba32f) uniform image2D accSurface;
+layout(set = 0, binding = 9, rgba32f) uniform image2D accNormal;
+layout(set = 0, binding = 10, rgba32f) uniform image2D accTrap;
 layout(push_constant) uniform PassBlock { PassPush push; };
 
 //@include "gbuffer.glsl"
@@ -50,13 +50,13 @@ void main() {
     albedo = albedoFromTrap(trap);
     if (u.flags.z != FRAC_AO_OFF) ao = imageLoad(aoImage, pixel).x;
     vec3 rayDir = primaryRay(vec2(pixel) + push.jitter.xy);
-    vec3 toLight = -u.lightDirection.xyz;  // the light travels along lightDirection
+    vec3 toLight = -perPixel.lightDirection.xyz;  // the light travels along lightDirection
     float diffuse = max(0.0, dot(n, toLight));
-    float specular = pow(max(0.0, dot(reflect(rayDir, n), toLight)), u.shading.w);
-    vec3 light = u.lightColor.rgb * u.lightDirection.w;
-    vec3 rgb = albedo * light * (ao * u.shading.x + u.shading.y * diffuse + u.shading.z * specular);
+    float specular = pow(max(0.0, dot(reflect(rayDir, n), toLight)), perPixel.shading.w);
+    vec3 light = perPixel.lightColor.rgb * perPixel.lightDirection.w;
+    vec3 rgb = albedo * light * (ao * perPixel.shading.x + perPixel.shading.y * diffuse + perPixel.shading.z * specular);
     // Fog fades the fractal into whatever lies behind it: colour and coverage alike.
-    float density = u.fog.x * surface.x;
+    float density = perPixel.fog.x * surface.x;
     float transmittance = u.flags.w != 0 ? exp(-density * density) : 1.0;
     color = vec4(rgb, 1.0) * transmittance;
   }

@@ -27,6 +27,8 @@ const char* kindName(BindingKind kind) {
 vk::BufferUsageFlags usageFlags(BufferUsage usage) {
   switch (usage) {
     case BufferUsage::Uniform: return vk::BufferUsageFlagBits::eUniformBuffer;
+    case BufferUsage::UniformAndStorage:
+      return vk::BufferUsageFlagBits::eUniformBuffer | vk::BufferUsageFlagBits::eStorageBuffer;
     case BufferUsage::Storage: return vk::BufferUsageFlagBits::eStorageBuffer;
     case BufferUsage::Readback: return vk::BufferUsageFlagBits::eTransferDst;
     case BufferUsage::Upload: return vk::BufferUsageFlagBits::eTransferSrc;

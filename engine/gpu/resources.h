@@ -20,6 +20,7 @@ namespace fracaleido::gpu {
 // persistently mapped (lavapipe has one memory type anyway; a discrete GPU reads them over PCIe).
 enum class BufferUsage {
   Uniform,   // a uniform block (std140)
+  UniformAndStorage,  // a uniform block that shaders also read as a storage buffer (shaders/frame_blocks.glsl)
   Storage,   // a shader storage buffer (std430)
   Readback,  // the destination of Commands::copyImageToBuffer
   Upload,    // the source of Commands::copyBufferToImage

@@ -9,12 +9,9 @@ AoPass::AoPass(gpu::Context& context, const shader::ShaderCompiler& compiler, co
                const gpu::Image& surface, const gpu::Image& normal, const gpu::Image& ao, const gpu::Image& scratch)
     : hbao_(buildPipeline(context, compiler, shader::expandTemplate("hbao.comp", {}), 3, sizeof(abi::PassPush))),
       blur_(buildPipeline(context, compiler, shader::expandTemplate("ao_blur.comp", {}), 2, sizeof(abi::BlurPush))) {
-  const gpu::Resource hbaoResources[] = {&uniforms, &surface, &normal, &ao};
-  hbaoBindings_ = context.createBindGroup(hbao_, hbaoResources);
-  const gpu::Resource across[] = {&uniforms, &ao, &scratch};
-  blurAcross_ = context.createBindGroup(blur_, across);
-  const gpu::Resource down[] = {&uniforms, &scratch, &ao};
-  blurDown_ = context.createBindGroup(blur_, down);
+  hbaoBindings_ = context.createBindGroup(hbao_, passResources(uniforms, {&surface, &normal, &ao}));
+  blurAcross_ = context.createBindGroup(blur_, passResources(uniforms, {&ao, &scratch}));
+  blurDown_ = context.createBindGroup(blur_, passResources(uniforms, {&scratch, &ao}));
 }
 
 void AoPass::record(gpu::Commands& commands, const abi::PassPush& push, bool blur, PassClock& clock) const {

@@ -156,7 +156,7 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
 
   // render/memory_budget.cpp counts these allocations (checked before this constructor runs).
   if (r.fault && !r.fault->frame) context.injectFault(r.fault->fault);
-  r.uniforms = context.createBuffer(sizeof(abi::FrameUniforms), gpu::BufferUsage::Uniform);
+  r.uniforms = context.createBuffer(sizeof(abi::FrameUniforms), gpu::BufferUsage::UniformAndStorage);
   for (gpu::Image* image : {&r.surface, &r.normal, &r.trap, &r.ao, &r.aoBlurred, &r.outColor, &r.outAlbedo,
                             &r.outSurface, &r.outNormal, &r.outTrap})
     *image = context.createImage(width, height);
@@ -165,11 +165,10 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
        {&r.colorReadback, &r.albedoReadback, &r.surfaceReadback, &r.normalReadback, &r.trapReadback})
     *buffer = context.createBuffer(imageBytes, gpu::BufferUsage::Readback);
 
-  const gpu::Resource marchResources[] = {&r.uniforms, &r.surface, &r.normal, &r.trap, &r.ao};
-  r.marchBindings = context.createBindGroup(r.march, marchResources);
-  const gpu::Resource shadeResources[] = {&r.uniforms,  &r.surface,    &r.normal,     &r.trap,      &r.ao,
-                                          &r.outColor,  &r.outAlbedo,  &r.outSurface, &r.outNormal, &r.outTrap};
-  r.shadeBindings = context.createBindGroup(r.shade, shadeResources);
+  r.marchBindings = context.createBindGroup(r.march, passResources(r.uniforms, {&r.surface, &r.normal, &r.trap, &r.ao}));
+  r.shadeBindings = context.createBindGroup(
+      r.shade, passResources(r.uniforms, {&r.surface, &r.normal, &r.trap, &r.ao, &r.outColor, &r.outAlbedo,
+                                          &r.outSurface, &r.outNormal, &r.outTrap}));
   r.aoPass = std::make_unique<AoPass>(context, compiler, r.uniforms, r.surface, r.normal, r.ao, r.aoBlurred);
   r.compiles += AoPass::kShaders;
 }

@@ -11,10 +11,16 @@ gpu::WorkGroups groupsFor(glm::ivec4 tile) {
 
 gpu::Pipeline buildPipeline(gpu::Context& context, const shader::ShaderCompiler& compiler,
                             const shader::ShaderSource& source, int images, uint32_t pushBytes) {
-  std::vector<gpu::BindingKind> bindings{gpu::BindingKind::UniformBuffer};
+  std::vector<gpu::BindingKind> bindings{gpu::BindingKind::UniformBuffer, gpu::BindingKind::StorageBuffer};
   bindings.insert(bindings.end(), static_cast<size_t>(images), gpu::BindingKind::StorageImage);
   const shader::CompiledShader compiled = compiler.compile(source);
   return context.createPipeline({source.name, compiled.spirv, std::move(bindings), pushBytes});
+}
+
+std::vector<gpu::Resource> passResources(const gpu::Buffer& frame, std::initializer_list<const gpu::Image*> images) {
+  std::vector<gpu::Resource> resources{&frame, &frame};
+  resources.insert(resources.end(), images.begin(), images.end());
+  return resources;
 }
 
 }  // namespace fracaleido::render

@@ -13,9 +13,14 @@ namespace fracaleido::render {
 // Workgroups covering a tile (x, y, w, h) in pixels; the shaders skip invocations outside it.
 gpu::WorkGroups groupsFor(glm::ivec4 tile);
 
-// A compute pipeline for `source`: binding 0 the frame's uniform buffer, then `images`
-// storage images, and `pushBytes` of push constants.
+// A compute pipeline for `source`: bindings 0 and 1 the frame's numbers, as a uniform block
+// and as a storage buffer (shaders/frame_blocks.glsl says why), then `images` storage images,
+// and `pushBytes` of push constants.
 gpu::Pipeline buildPipeline(gpu::Context& context, const shader::ShaderCompiler& compiler,
                             const shader::ShaderSource& source, int images, uint32_t pushBytes);
+
+// The resources of such a pipeline: `frame` (gpu::BufferUsage::UniformAndStorage) for both
+// of its views, then the images in binding order.
+std::vector<gpu::Resource> passResources(const gpu::Buffer& frame, std::initializer_list<const gpu::Image*> images);
 
 }  // namespace fracaleido::render

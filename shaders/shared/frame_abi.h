@@ -1,6 +1,7 @@
 // The one definition of the data C++ hands the compute shaders. Included by engine/render
-// (C++, with static_asserts on the layout) and by the shaders (GLSL, std140 uniform block).
-// Every member is a 16-byte vector so std140 and C++ agree without padding rules.
+// (C++, with static_asserts on the layout) and by the shaders (GLSL: one buffer seen as a std140
+// uniform block and as a std430 storage buffer, shaders/frame_blocks.glsl). Every member is a
+// 16-byte vector, so std140, std430 and C++ agree without padding rules.
 #ifndef FRACALEIDO_FRAME_ABI_H
 #define FRACALEIDO_FRAME_ABI_H
 

@@ -72,7 +72,7 @@ class AoPassTest : public GpuTest {
   std::vector<float> run(const scene::FrameState& frame, const GBuffer& g) {
     gpu::Context& ctx = context();
     const auto w = static_cast<uint32_t>(kSize.x), h = static_cast<uint32_t>(kSize.y);
-    gpu::Buffer uniforms = ctx.createBuffer(sizeof(abi::FrameUniforms), gpu::BufferUsage::Uniform);
+    gpu::Buffer uniforms = ctx.createBuffer(sizeof(abi::FrameUniforms), gpu::BufferUsage::UniformAndStorage);
     const abi::FrameUniforms u = packFrameUniforms(frame);
     std::memcpy(uniforms.bytes().data(), &u, sizeof u);
     gpu::Image surface = ctx.createImage(w, h), normal = ctx.createImage(w, h), ao = ctx.createImage(w, h),
