@@ -204,3 +204,36 @@ TEST(RenderCli, FlyThroughOf48FramesAt320x180) {
 }
 
 }  // namespace fracaleido::testing
+
+namespace fracaleido::testing {
+namespace {
+
+size_t filesUnder(const std::filesystem::path& folder) {
+  if (!std::filesystem::exists(folder)) return 0;
+  size_t count = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(folder)) count += entry.is_regular_file();
+  return count;
+}
+
+}  // namespace
+
+// lavapipe compiles a variant of a shader for the uniform-block values it specialises on
+// (shaders/frame_blocks.glsl); the camera must not be one of them, or every frame of a camera
+// move compiles the march shader again. Counted in Mesa's shader cache: the frames after the
+// first add no entries. (With the camera in the uniform block, frames 20, 40 and 60 added six.)
+TEST(RenderCli, ACameraMoveCompilesNoShaderAfterTheFirstFrame) {
+  TempDir dir;
+  const std::string timeline = std::string(FRACALEIDO_SOURCE_DIR) + "/timelines/devils-hedron-flythrough.yaml";
+  const std::string environment = "MESA_SHADER_CACHE_DIR=" + (dir / "mesa").string() +
+                                  " FRACALEIDO_CACHE_DIR=" + (dir / "spirv").string();
+  const std::string output = " -o " + (dir / "f_####.png").string() + " --resolution 48x27 --overwrite";
+  const CommandResult first = runFracaleido("render " + timeline + output + " --frames 0", environment);
+  ASSERT_EQ(first.exitCode, 0) << first.err;
+  const size_t afterFirst = filesUnder(dir / "mesa");
+  ASSERT_GT(afterFirst, 0u) << "Mesa's shader cache is off: this test cannot see compiles";
+  const CommandResult more = runFracaleido("render " + timeline + output + " --frames 0-60:20", environment);
+  ASSERT_EQ(more.exitCode, 0) << more.err;
+  EXPECT_EQ(filesUnder(dir / "mesa"), afterFirst);
+}
+
+}  // namespace fracaleido::testing
