@@ -24,6 +24,35 @@ float distanceEstimateTrapped(vec3 p, out vec3 trap) {
   return length(p) / abs(dr);
 }
 
+
+// distanceEstimate at two points, each exactly as distanceEstimate computes it, in one loop:
+// two independent dependency chains, for march.comp's pairs of rays. Each point runs the
+// operator calls in its own block, so the injected code sees the `p` and `dr` it expects.
+vec2 distanceEstimatePair(vec3 pA, vec3 pB) {
+  vec3 offsetA = u.flags.x != 0 ? pA : u.fractal.xyz;
+  vec3 offsetB = u.flags.x != 0 ? pB : u.fractal.xyz;
+  float scale = u.fractal.w;
+  float absScale = abs(scale);
+  float drA = 1.0, drB = 1.0;
+  for (int i = 0; i < u.sizes.w; ++i) {
+    {
+      vec3 p = pA;
+      float dr = drA;
+      //@inject OPERATOR_CALLS
+      pA = p * scale + offsetA;
+      drA = dr * absScale + 1.0;
+    }
+    {
+      vec3 p = pB;
+      float dr = drB;
+      //@inject OPERATOR_CALLS
+      pB = p * scale + offsetB;
+      drB = dr * absScale + 1.0;
+    }
+  }
+  return vec2(length(pA) / abs(drA), length(pB) / abs(drB));
+}
+
 float distanceEstimate(vec3 p) {
   vec3 unusedTrap;
   return distanceEstimateTrapped(p, unusedTrap);

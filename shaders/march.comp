@@ -3,6 +3,12 @@
 // March pass: sphere-trace one ray per pixel of a tile, for one anti-aliasing sample, and
 // write the G-buffer (gbuffer.glsl). In `ao.mode: de` it also writes the AO image: DE-based
 // AO needs the distance estimator, which only the shaders generated for the stack have.
+//
+// Each invocation marches two pixels, one above the other, in one loop whose DE evaluates
+// both points at once (distanceEstimatePair): the DE is one long chain of dependent
+// operations, and a CPU core (lavapipe runs 8 invocations per SIMD register) running one
+// chain waits on each result; two independent chains fill those waits (devils-axis 1280x720:
+// march 1.37x faster, the pixels unchanged). Dispatch with render::marchGroupsFor.
 //@include "shared/frame_abi.h"
 layout(local_size_x = FRAC_WORKGROUP_SIZE, local_size_y = FRAC_WORKGROUP_SIZE) in;
 
@@ -29,13 +35,13 @@ vec3 trapValues(vec3 position) {
   return vec3(value, 0.0, 0.0);
 }
 
-// Which 8x8 block of the tile this workgroup marches. lavapipe hands each of its worker
-// threads one contiguous run of workgroup indices (lp_cs_tpool.c: num_iters / num_threads
-// each), so with the identity mapping one thread gets the top of the tile and another the
-// bottom, and whoever got the sky idles while the other marches the surface. A Weyl sequence
+// Which block of the tile (8 columns by 8 pairs of rows) this workgroup marches. lavapipe
+// hands each of its worker threads one contiguous run of workgroup indices (lp_cs_tpool.c:
+// num_iters / num_threads each), so with the identity mapping one thread gets the top of the
+// tile and another the bottom, and whoever got the sky idles while the other marches the surface. A Weyl sequence
 // (index * stride mod count, stride coprime to count near count / golden ratio) is a bijection
 // that spreads every contiguous run of indices evenly over the whole tile. The product stays
-// below 2^32 up to 65536 workgroups (the default 512-pixel tile has 4096); beyond, identity.
+// below 2^32 up to 65536 workgroups (the default 512-pixel tile has 2048); beyond, identity.
 uvec2 scrambledWorkGroup() {
   uvec2 groups = gl_NumWorkGroups.xy;
   uint count = groups.x * groups.y;
@@ -55,82 +61,121 @@ uvec2 scrambledWorkGroup() {
   return uvec2(block % groups.x, block / groups.x);
 }
 
-void main() {
-  ivec2 local = ivec2(scrambledWorkGroup() * gl_WorkGroupSize.xy + gl_LocalInvocationID.xy);
-  if (any(greaterThanEqual(local, push.tile.zw))) return;
-  ivec2 pixel = push.tile.xy + local;
+// One ray's march state. The stop rules of the seed: hit when the DE falls below the pixel
+// cone at t; miss beyond max_distance or when the steps run out. Over-relaxed (Keinert et al.
+// 2014, "Enhanced Sphere Tracing"): step omega * dist. The DE's sphere around each sample is
+// empty, so the relaxed step is safe while consecutive spheres overlap; when they do not (by
+// at least the hit threshold, so that a relaxed step never jumps the shell the seed's march
+// would stop in), go back to the plain step from the previous sample and march plainly from
+// there on. CPU twin: fractal::march.
+struct Ray {
+  vec3 dir;
+  float t;
+  float end;         // where the march gives up: max_distance, or where it leaves the bounding sphere
+  float previous;    // the DE at the previous accepted sample
+  float stepLength;  // the last step taken
+  float omega;       // over-relaxation; 1 after a fallback
+  int steps;
+  bool hit;
+  bool done;
+};
 
-  vec3 origin = perPixel.cameraPosition.xyz;
-  vec3 dir = primaryRay(vec2(pixel) + push.jitter.xy);
-  float coneFactor = perPixel.march.x;
-  float maxDistance = perPixel.march.y;
-
-  // Stop rules of the seed: hit when the DE falls below the pixel cone at t; miss beyond
-  // max_distance or when the steps run out. Over-relaxed (Keinert et al. 2014, "Enhanced
-  // Sphere Tracing"): step omega * dist. The DE's sphere around each sample is empty, so the
-  // relaxed step is safe while consecutive spheres overlap; when they do not (by at least the
-  // hit threshold, so that a relaxed step never jumps the shell the seed's march would stop
-  // in), go back to the plain step from the previous sample and march plainly from there on.
-  // CPU twin: fractal::march.
-  float omega = u.march.w;
-  float t = 0.0;
-  // Only the stretch of the ray inside the fractal's bounding sphere (fractal::boundingRadius:
-  // no hit outside it) is marched, from where the ray enters; a ray that misses it is sky at
-  // once, with no steps. CPU twin: fractal::march.
-  float radius = perPixel.cameraPosition.w;
-  float end = maxDistance;
+// Only the stretch of the ray inside the fractal's bounding sphere (fractal::boundingRadius:
+// no hit outside it) is marched, from where the ray enters; a ray that misses it is sky at
+// once, with no steps.
+Ray startRay(vec3 origin, vec3 dir, float maxDistance) {
+  Ray r;
+  r.dir = dir;
+  r.t = 0.0;
+  r.end = maxDistance;
+  r.previous = 0.0;
+  r.stepLength = 0.0;
+  r.omega = u.march.w;
+  r.steps = 0;
+  r.hit = false;
   bool inside = true;
+  float radius = perPixel.cameraPosition.w;
   if (radius > 0.0) {
     float b = dot(origin, dir);
     float disc = b * b - (dot(origin, origin) - radius * radius);
     float root = sqrt(max(disc, 0.0));
     inside = disc >= 0.0 && -b + root >= 0.0;
-    t = max(0.0, -b - root);
-    end = min(end, -b + root);
+    r.t = max(0.0, -b - root);
+    r.end = min(r.end, -b + root);
   }
-  float previous = 0.0;  // the DE at the previous accepted sample
-  float stepLength = 0.0;
-  bool hit = false;
-  int steps = 0;
-  for (int i = 0; i < (inside ? u.sizes.z : 0); ++i) {
-    float dist = distanceEstimate(origin + t * dir);
-    steps = i + 1;
-    if (omega > 1.0 && dist + previous < stepLength + t * coneFactor) {
-      t += previous - stepLength;
-      stepLength = previous;
-      omega = 1.0;
-      continue;
-    }
-    if (dist < t * coneFactor) {
-      hit = true;
-      break;
-    }
-    if (t + dist > end) {  // the miss is decided on the plain step, as the seed's
-      t += dist;
-      break;
-    }
-    previous = dist;
-    stepLength = omega * dist;
-    t += stepLength;
-  }
+  r.done = !inside;
+  return r;
+}
 
-  if (!hit) {
-    imageStore(gSurface, pixel, vec4(t, infinity(), float(steps), 0.0));
+// Step `step` (0-based) of a ray that is not done, with the DE `dist` at its current t.
+void advance(inout Ray r, float dist, float coneFactor, int step) {
+  r.steps = step + 1;
+  if (r.omega > 1.0 && dist + r.previous < r.stepLength + r.t * coneFactor) {
+    r.t += r.previous - r.stepLength;
+    r.stepLength = r.previous;
+    r.omega = 1.0;
+    return;
+  }
+  if (dist < r.t * coneFactor) {
+    r.hit = true;
+    r.done = true;
+    return;
+  }
+  if (r.t + dist > r.end) {  // the miss is decided on the plain step, as the seed's
+    r.t += dist;
+    r.done = true;
+    return;
+  }
+  r.previous = dist;
+  r.stepLength = r.omega * dist;
+  r.t += r.stepLength;
+}
+
+// The G-buffer (and the DE-based AO) of a marched ray.
+void writeSurface(Ray r, ivec2 pixel, vec3 origin, float coneFactor) {
+  if (!r.hit) {
+    imageStore(gSurface, pixel, vec4(r.t, infinity(), float(r.steps), 0.0));
     imageStore(gNormal, pixel, vec4(0.0));
     imageStore(gTrap, pixel, vec4(0.0));
     if (u.flags.z == FRAC_AO_DE) imageStore(aoImage, pixel, vec4(1.0, infinity(), 0.0, 0.0));
     return;
   }
-  vec3 position = origin + t * dir;
-  float h = max(0.5 * t * coneFactor, 1e-6);  // fractal::normalStep
+  vec3 position = origin + r.t * r.dir;
+  float h = max(0.5 * r.t * coneFactor, 1e-6);  // fractal::normalStep
   vec4 gradient = surfaceGradient(position, h);
   vec3 n = gradient.xyz;
-  float depth = t * dot(dir, perPixel.cameraForward.xyz);
-  imageStore(gSurface, pixel, vec4(t, depth, float(steps), 1.0));
+  float depth = r.t * dot(r.dir, perPixel.cameraForward.xyz);
+  imageStore(gSurface, pixel, vec4(r.t, depth, float(r.steps), 1.0));
   imageStore(gNormal, pixel, vec4(n, 0.0));
   imageStore(gTrap, pixel, vec4(trapValues(position), 0.0));
   if (u.flags.z == FRAC_AO_DE) {
     float ao = deAmbientOcclusion(position, n, gradient.w, perPixel.ao.x, u.aoCounts.y, perPixel.ao.y);
     imageStore(aoImage, pixel, vec4(ao, depth, octEncode(n)));
   }
+}
+
+void main() {
+  // This invocation's two pixels: rows 2y and 2y + 1 of its column of the tile.
+  ivec2 cell = ivec2(scrambledWorkGroup() * gl_WorkGroupSize.xy + gl_LocalInvocationID.xy);
+  ivec2 upper = ivec2(cell.x, 2 * cell.y), lower = upper + ivec2(0, 1);
+  if (any(greaterThanEqual(upper, push.tile.zw))) return;
+  bool hasLower = lower.y < push.tile.w;  // a tile of odd height has a last row of one
+  ivec2 pixelA = push.tile.xy + upper, pixelB = push.tile.xy + lower;
+
+  vec3 origin = perPixel.cameraPosition.xyz;
+  float coneFactor = perPixel.march.x;
+  float maxDistance = perPixel.march.y;
+  Ray a = startRay(origin, primaryRay(vec2(pixelA) + push.jitter.xy), maxDistance);
+  Ray b = startRay(origin, primaryRay(vec2(pixelB) + push.jitter.xy), maxDistance);
+  b.done = b.done || !hasLower;
+  // While one ray goes on, the other's half of the pair evaluates a point nobody reads. (The
+  // step count alone ends the loop, so lavapipe can specialise the loop on it.)
+  for (int step = 0; step < u.sizes.z; ++step) {
+    if (a.done && b.done) break;
+    vec2 dist = distanceEstimatePair(origin + a.t * a.dir, origin + b.t * b.dir);
+    if (!a.done) advance(a, dist.x, coneFactor, step);
+    if (!b.done) advance(b, dist.y, coneFactor, step);
+  }
+  writeSurface(a, pixelA, origin, coneFactor);
+  if (hasLower) writeSurface(b, pixelB, origin, coneFactor);
 }

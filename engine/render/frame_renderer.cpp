@@ -98,7 +98,7 @@ struct FrameRenderer::Impl {
     context.submit("marching tile " + std::to_string(push.tile.x) + "," + std::to_string(push.tile.y),
                    [&](gpu::Commands& commands) {
                      clock.start(commands);
-                     commands.dispatch(march, marchBindings, groupsFor(push.tile), push);
+                     commands.dispatch(march, marchBindings, marchGroupsFor(push.tile), push);
                      clock.lap(commands, &GpuPassSeconds::march);
                    });
     clock.collect(timings.gpu);
@@ -231,7 +231,7 @@ void FrameRenderer::warmUp() {
   const abi::PassPush pixel{{0, 0, 1, 1}, {0.5f, 0.5f, 0, 1}};
   r.context.submit("warming up the shaders", [&](gpu::Commands& commands) {
     r.clock.start(commands);
-    commands.dispatch(r.march, r.marchBindings, groupsFor(pixel.tile), pixel);
+    commands.dispatch(r.march, r.marchBindings, marchGroupsFor(pixel.tile), pixel);
     commands.computeBarrier();
     r.aoPass->record(commands, pixel, true, r.clock);
     commands.computeBarrier();

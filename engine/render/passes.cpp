@@ -9,6 +9,8 @@ gpu::WorkGroups groupsFor(glm::ivec4 tile) {
   return {cover(tile.z), cover(tile.w), 1};
 }
 
+gpu::WorkGroups marchGroupsFor(glm::ivec4 tile) { return groupsFor({tile.x, tile.y, tile.z, (tile.w + 1) / 2}); }
+
 gpu::Pipeline buildPipeline(gpu::Context& context, const shader::ShaderCompiler& compiler,
                             const shader::ShaderSource& source, int images, uint32_t pushBytes) {
   std::vector<gpu::BindingKind> bindings{gpu::BindingKind::UniformBuffer, gpu::BindingKind::StorageBuffer};

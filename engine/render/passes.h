@@ -12,6 +12,8 @@ namespace fracaleido::render {
 
 // Workgroups covering a tile (x, y, w, h) in pixels; the shaders skip invocations outside it.
 gpu::WorkGroups groupsFor(glm::ivec4 tile);
+// The same for march.comp, whose invocations march two pixels each, one above the other.
+gpu::WorkGroups marchGroupsFor(glm::ivec4 tile);
 
 // A compute pipeline for `source`: bindings 0 and 1 the frame's numbers, as a uniform block
 // and as a storage buffer (shaders/frame_blocks.glsl says why), then `images` storage images,
