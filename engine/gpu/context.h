@@ -55,6 +55,10 @@ struct ContextStats {
   uint64_t pipelinesCreated = 0;
   uint64_t submissions = 0;
   uint64_t dispatches = 0;
+  // Bytes asked for by createImage (width * height * 16) and createBuffer, over the context's
+  // life: what a renderer allocates is checked against render/memory_budget.h with these.
+  uint64_t imageBytesCreated = 0;
+  uint64_t bufferBytesCreated = 0;
 };
 
 struct DeviceLimits {

@@ -107,6 +107,7 @@ Buffer Context::createBuffer(size_t bytes, BufferUsage usage) {
     ctx.fireInjectedFault({Context::Fault::OutOfMemoryAtAllocation}, "vkAllocateMemory");
     vk::raii::DeviceMemory memory(ctx.device, vk::MemoryAllocateInfo(needs.size, type));
     buffer.bindMemory(*memory, 0);
+    ctx.stats.bufferBytesCreated += bytes;
     auto* mapped = static_cast<std::byte*>(memory.mapMemory(0, VK_WHOLE_SIZE));
     return Buffer(std::make_unique<Buffer::Impl>(Buffer::Impl{std::move(memory), std::move(buffer), mapped, bytes, usage}));
   });
@@ -132,6 +133,7 @@ Image Context::createImage(uint32_t width, uint32_t height) {
     ctx.fireInjectedFault({Context::Fault::OutOfMemoryAtAllocation}, "vkAllocateMemory");
     vk::raii::DeviceMemory memory(ctx.device, vk::MemoryAllocateInfo(needs.size, type));
     image.bindMemory(*memory, 0);
+    ctx.stats.imageBytesCreated += uint64_t{width} * height * 4 * sizeof(float);
     vk::raii::ImageView view(ctx.device,
                              vk::ImageViewCreateInfo({}, *image, vk::ImageViewType::e2D, format, {}, kColorRange));
     // Images live in GENERAL (storage images need it); move there once, here.
@@ -281,11 +283,22 @@ void Commands::hostReadBarrier() {
 }
 
 void Commands::copyImageToBuffer(const Image& image, const Buffer& buffer) {
+  copyImageRowsToBuffer(image, 0, image.height(), buffer);
+}
+
+void Commands::copyImageRowsToBuffer(const Image& image, uint32_t firstRow, uint32_t rowCount, const Buffer& buffer,
+                                     size_t bufferOffset) {
   const Image::Impl& img = image.impl();
   const Buffer::Impl& buf = buffer.impl();
-  if (buf.usage != BufferUsage::Readback || buf.size < image.byteSize())
-    throw InternalError("copyImageToBuffer needs a Readback buffer of at least " + std::to_string(image.byteSize()) +
-                        " bytes");
+  const size_t bytes = size_t{img.width} * rowCount * 4 * sizeof(float);
+  if (rowCount == 0 || firstRow > img.height || rowCount > img.height - firstRow)
+    throw InternalError("copyImageRowsToBuffer: rows " + std::to_string(firstRow) + " + " + std::to_string(rowCount) +
+                        " of a " + std::to_string(img.height) + "-row image");
+  // Vulkan wants the offset a multiple of the texel size (16 bytes for rgba32f).
+  if (buf.usage != BufferUsage::Readback || bufferOffset % 16 != 0 || buf.size < bufferOffset ||
+      buf.size - bufferOffset < bytes)
+    throw InternalError("copyImageToBuffer needs a Readback buffer of at least " + std::to_string(bytes) +
+                        " bytes from offset " + std::to_string(bufferOffset) + " (a multiple of 16)");
   const vk::raii::CommandBuffer& cb = impl_->commandBuffer;
   using Stage = vk::PipelineStageFlagBits;
   using Access = vk::AccessFlagBits;
@@ -294,11 +307,13 @@ void Commands::copyImageToBuffer(const Image& image, const Buffer& buffer) {
   cb.pipelineBarrier(Stage::eComputeShader, Stage::eTransfer, {}, {}, {},
                      layoutBarrier(*img.image, vk::ImageLayout::eGeneral, vk::ImageLayout::eTransferSrcOptimal,
                                    Access::eShaderWrite, Access::eTransferRead));
-  const vk::BufferImageCopy region(0, 0, 0, vk::ImageSubresourceLayers(vk::ImageAspectFlagBits::eColor, 0, 0, 1),
-                                   vk::Offset3D(0, 0, 0), vk::Extent3D(img.width, img.height, 1));
+  const vk::BufferImageCopy region(bufferOffset, 0, 0,
+                                   vk::ImageSubresourceLayers(vk::ImageAspectFlagBits::eColor, 0, 0, 1),
+                                   vk::Offset3D(0, static_cast<int32_t>(firstRow), 0),
+                                   vk::Extent3D(img.width, rowCount, 1));
   cb.copyImageToBuffer(*img.image, vk::ImageLayout::eTransferSrcOptimal, *buf.buffer, region);
   const vk::BufferMemoryBarrier toHost(Access::eTransferWrite, Access::eHostRead, VK_QUEUE_FAMILY_IGNORED,
-                                       VK_QUEUE_FAMILY_IGNORED, *buf.buffer, 0, VK_WHOLE_SIZE);
+                                       VK_QUEUE_FAMILY_IGNORED, *buf.buffer, bufferOffset, bytes);
   const vk::ImageMemoryBarrier back =
       layoutBarrier(*img.image, vk::ImageLayout::eTransferSrcOptimal, vk::ImageLayout::eGeneral, Access::eTransferRead,
                     Access::eShaderRead | Access::eShaderWrite);

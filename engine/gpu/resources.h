@@ -169,6 +169,11 @@ class Commands {
   // least image.byteSize() bytes), made visible to the host when the submission returns.
   // Waits for earlier compute writes itself.
   void copyImageToBuffer(const Image& image, const Buffer& buffer);
+  // The same for rows firstRow..firstRow + rowCount - 1 only, into `buffer` from byte
+  // `bufferOffset` (a multiple of 16) on: a band of a large image through a small buffer.
+  // InternalError when the rows are not in the image or the buffer is too small for them.
+  void copyImageRowsToBuffer(const Image& image, uint32_t firstRow, uint32_t rowCount, const Buffer& buffer,
+                             size_t bufferOffset = 0);
 
   // Fills the whole image from `buffer` (BufferUsage::Upload, at least image.byteSize() bytes
   // of tightly packed rgba32f texels), for the compute shaders recorded after it.

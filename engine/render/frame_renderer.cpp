@@ -1,5 +1,6 @@
 #include "render/frame_renderer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 
@@ -7,6 +8,7 @@
 #include "render/ao_pass.h"
 #include "render/background.h"
 #include "render/fault_injection.h"
+#include "render/memory_budget.h"
 #include "render/pass_clock.h"
 #include "render/passes.h"
 #include "render/readback.h"
@@ -52,11 +54,6 @@ void checkCounts(const scene::FrameState& frame) {
   check("ao.blur_radius", frame.ao.blurRadius, 0, FRAC_MAX_BLUR_RADIUS);
 }
 
-std::span<const float> texels(const gpu::Buffer& readback) {
-  // The readback buffers hold tightly packed rgba32f texels, written by the copy.
-  return {reinterpret_cast<const float*>(readback.bytes().data()), readback.size() / sizeof(float)};
-}
-
 }  // namespace
 
 struct FrameRenderer::Impl {
@@ -76,9 +73,12 @@ struct FrameRenderer::Impl {
   gpu::Buffer uniforms;
   // One sample's G-buffer (shaders/gbuffer.glsl) and AO (aoBlurred is the blur's halfway image).
   gpu::Image surface, normal, trap, ao, aoBlurred;
-  // What the shade pass accumulates over the samples (shaders/shade.comp), and their copies.
+  // What the shade pass accumulates over the samples (shaders/shade.comp).
   gpu::Image outColor, outAlbedo, outSurface, outNormal, outTrap;
-  gpu::Buffer colorReadback, albedoReadback, surfaceReadback, normalReadback, trapReadback;
+  // One band of rows of every output image, in the order of `outputs`, reused band after band.
+  gpu::Buffer staging;
+  std::vector<const gpu::Image*> outputs;
+  int bandRows = 0;
   // Last: they refer to the pipelines and resources above.
   gpu::BindGroup marchBindings, shadeBindings;
   std::unique_ptr<AoPass> aoPass;
@@ -123,17 +123,39 @@ struct FrameRenderer::Impl {
     clock.collect(timings.gpu);
   }
 
-  void copyOutputs() {
+  void copyBand(int firstRow, int rows) {
     context.submit("copying the frame to host memory", [&](gpu::Commands& commands) {
       clock.start(commands);
-      commands.copyImageToBuffer(outColor, colorReadback);
-      commands.copyImageToBuffer(outAlbedo, albedoReadback);
-      commands.copyImageToBuffer(outSurface, surfaceReadback);
-      commands.copyImageToBuffer(outNormal, normalReadback);
-      commands.copyImageToBuffer(outTrap, trapReadback);
+      for (size_t i = 0; i < outputs.size(); ++i)
+        commands.copyImageRowsToBuffer(*outputs[i], static_cast<uint32_t>(firstRow), static_cast<uint32_t>(rows),
+                                       staging, i * bandBytes());
       clock.lap(commands, &GpuPassSeconds::copy);
     });
     clock.collect(timings.gpu);
+  }
+
+  size_t bandBytes() const { return staging.size() / outputs.size(); }
+
+  // Output image `i`'s `rows` rows in the staging buffer, as the last copyBand left them.
+  std::span<const float> bandTexels(size_t i, int rows) const {
+    const auto* first = reinterpret_cast<const float*>(staging.bytes().data() + i * bandBytes());
+    return {first, static_cast<size_t>(rows) * static_cast<size_t>(resolution.x) * 4};
+  }
+
+  // Band by band: copy, then unpack into `out` while the staging buffer holds it.
+  void readBack(FrameBuffers& out) {
+    reserveOutputPlanes(out, true);
+    for (int firstRow = 0; firstRow < resolution.y; firstRow += bandRows) {
+      const int rows = std::min(bandRows, resolution.y - firstRow);
+      auto start = Clock::now();
+      copyBand(firstRow, rows);
+      timings.shadeSeconds += secondsSince(start);
+      start = Clock::now();
+      appendOutputRows({bandTexels(0, rows), bandTexels(1, rows), bandTexels(2, rows), bandTexels(3, rows),
+                        bandTexels(4, rows)},
+                       out);
+      timings.readbackSeconds += secondsSince(start);
+    }
   }
 };
 
@@ -143,6 +165,7 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
     throw InternalError("FrameRenderer: resolution " + std::to_string(resolution.x) + "x" +
                         std::to_string(resolution.y) + " has no pixels");
   if (options.tileSize < 1) throw InternalError("FrameRenderer: tile size must be at least 1");
+  if (options.readbackRows < 0) throw InternalError("FrameRenderer: read-back rows must be 0 (automatic) or more");
   if (stack.size() > FRAC_MAX_OPERATORS)
     throw InternalError("FrameRenderer: " + std::to_string(stack.size()) + " operators, at most " +
                         std::to_string(FRAC_MAX_OPERATORS));
@@ -160,10 +183,10 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   for (gpu::Image* image : {&r.surface, &r.normal, &r.trap, &r.ao, &r.aoBlurred, &r.outColor, &r.outAlbedo,
                             &r.outSurface, &r.outNormal, &r.outTrap})
     *image = context.createImage(width, height);
-  const size_t imageBytes = r.surface.byteSize();
-  for (gpu::Buffer* buffer :
-       {&r.colorReadback, &r.albedoReadback, &r.surfaceReadback, &r.normalReadback, &r.trapReadback})
-    *buffer = context.createBuffer(imageBytes, gpu::BufferUsage::Readback);
+  r.outputs = {&r.outColor, &r.outAlbedo, &r.outSurface, &r.outNormal, &r.outTrap};
+  const FrameMemory memory = frameMemory(resolution, options);
+  r.bandRows = memory.bandRows;
+  r.staging = context.createBuffer(memory.stagingBytes, gpu::BufferUsage::Readback);
 
   const gpu::Resource marchResources[] = {&r.uniforms, &r.surface, &r.normal, &r.trap, &r.ao};
   r.marchBindings = context.createBindGroup(r.march, marchResources);
@@ -207,19 +230,13 @@ FrameBuffers FrameRenderer::render(const scene::FrameState& frame) {
     r.shadeSample(frame, abi::PassPush{whole, jitter});
     r.timings.shadeSeconds += secondsSince(start);
   }
-  auto start = Clock::now();
-  r.copyOutputs();
-  r.timings.shadeSeconds += secondsSince(start);
-
-  start = Clock::now();
   FrameBuffers out;
   out.width = r.resolution.x;
   out.height = r.resolution.y;
-  unpackOutputs({texels(r.colorReadback), texels(r.albedoReadback), texels(r.surfaceReadback),
-                 texels(r.normalReadback), texels(r.trapReadback)},
-                out);
+  r.readBack(out);
+  const auto start = Clock::now();
   out.background = backgroundPlane(frame);
-  r.timings.readbackSeconds = secondsSince(start);
+  r.timings.readbackSeconds += secondsSince(start);
   return out;
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 // One frame on the GPU. For each anti-aliasing sample: march (G-buffer; DE-based AO) ->
 // HBAO -> cross-bilateral blur, horizontal then vertical -> shade (Phong, accumulated over the
-// samples); then one read-back into FrameBuffers. Each pass is its own compute pipeline and
-// nothing returns to the host between passes. The operator stack and the resolution are
+// samples); then the read-back into FrameBuffers, a band of rows at a time. Each pass is its
+// own compute pipeline and nothing returns to the host between passes. The operator stack and the resolution are
 // fixed per renderer: the shaders are compiled and the images allocated once, in the
 // constructor; every number of a FrameState (operator parameters, AO mode, sample count
 // included) goes through the uniform buffer and push constants, so a new frame never recompiles.
@@ -26,6 +26,11 @@ struct RendererOptions {
   // steps ~1.5 s. Smaller tiles cost more: lavapipe spends ~4 ms per march submission (we
   // measured 1280x720 at ~1.15 s with 256-pixel tiles, ~1.0 s with 512).
   int tileSize = 512;
+  // Rows of the frame per read-back band. The output images reach host memory through one
+  // staging buffer, a band of rows at a time, each band unpacked into FrameBuffers before the
+  // next is copied: a full-frame copy of every output would be 0.66 GB more at 4K. 0: as many
+  // rows as fit render/memory_budget.h's kStagingBudgetBytes (32 MiB). Tests force a few rows.
+  int readbackRows = 0;
 };
 
 // Device time of each pass of the last render() from GPU timestamps (lavapipe: 1 ns ticks),
@@ -35,7 +40,7 @@ struct GpuPassSeconds {
   double hbao = 0;
   double blur = 0;   // both axes
   double shade = 0;
-  double copy = 0;   // the output images into host-visible buffers
+  double copy = 0;   // the output images into the host-visible staging buffer, all bands
   double total() const { return march + hbao + blur + shade + copy; }
 };
 
@@ -43,7 +48,7 @@ struct GpuPassSeconds {
 struct RenderTimings {
   double marchSeconds = 0;    // wall clock: all march tiles
   double shadeSeconds = 0;    // wall clock: AO, blur and shade passes and the copies to host memory
-  double readbackSeconds = 0; // wall clock: host memory -> FrameBuffers
+  double readbackSeconds = 0; // wall clock: the staging buffer -> FrameBuffers, all bands
   GpuPassSeconds gpu;         // device time per pass
   int tiles = 0;              // march submissions per sample
   int samples = 0;

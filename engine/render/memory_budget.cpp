@@ -9,22 +9,28 @@
 namespace fracaleido::render {
 namespace {
 
-// Keep in step with FrameRenderer::Impl: surface, normal, trap, ao, aoBlurred and the five
-// outputs (colour, albedo, surface, normal, trap), each copied into its own readback buffer.
-constexpr int kImages = 10;
-constexpr int kReadbackBuffers = 5;
+// Keep in step with FrameRenderer::Impl: surface, normal, trap, ao and aoBlurred, then the
+// shade pass's outputs: colour, albedo, surface, normal and trap.
+constexpr int kWorkImages = 5;
+constexpr int kOutputImages = 5;
 constexpr uint64_t kBytesPerTexel = 4 * sizeof(float);
 
 std::string sizeText(glm::ivec2 resolution) { return std::to_string(resolution.x) + "x" + std::to_string(resolution.y); }
 
 }  // namespace
 
-FrameMemory frameMemory(glm::ivec2 resolution) {
+FrameMemory frameMemory(glm::ivec2 resolution, const RendererOptions& options) {
   FrameMemory memory;
   memory.resolution = resolution;
-  memory.planeBytes = static_cast<uint64_t>(resolution.x) * static_cast<uint64_t>(resolution.y) * kBytesPerTexel;
-  memory.images = kImages;
-  memory.readbackBuffers = kReadbackBuffers;
+  const auto width = static_cast<uint64_t>(resolution.x), height = static_cast<uint64_t>(resolution.y);
+  memory.planeBytes = width * height * kBytesPerTexel;
+  memory.outputImages = kOutputImages;
+  memory.images = kWorkImages + memory.outputImages;
+  const uint64_t bandRowBytes = width * kBytesPerTexel * static_cast<uint64_t>(memory.outputImages);
+  const uint64_t rows = options.readbackRows > 0 ? static_cast<uint64_t>(options.readbackRows)
+                                                 : std::max<uint64_t>(1, kStagingBudgetBytes / bandRowBytes);
+  memory.bandRows = static_cast<int>(std::min(rows, height));
+  memory.stagingBytes = bandRowBytes * static_cast<uint64_t>(memory.bandRows);
   memory.fixedBytes = sizeof(abi::FrameUniforms);
   return memory;
 }
@@ -40,8 +46,8 @@ std::optional<std::string> whyFrameDoesNotFit(const FrameMemory& memory, const g
     return size + " needs " + describeBytes(memory.planeBytes) + " per image, more than the " +
            describeBytes(limits.maxMemoryAllocationBytes) + " " + deviceName + " allocates at once";
   const std::string needs = size + " needs " + describeBytes(memory.totalBytes()) + " of device memory (" +
-                            std::to_string(memory.images) + " images and " + std::to_string(memory.readbackBuffers) +
-                            " read-back buffers of " + describeBytes(memory.planeBytes) + ")";
+                            std::to_string(memory.images) + " images of " + describeBytes(memory.planeBytes) +
+                            " and a " + describeBytes(memory.stagingBytes) + " read-back buffer)";
   if (limits.sharedHeap) {
     if (limits.imageHeapBytes > 0 && memory.totalBytes() > limits.imageHeapBytes)
       return needs + ", " + deviceName + " has " + describeBytes(limits.imageHeapBytes);

@@ -10,22 +10,32 @@
 #include <glm/vec2.hpp>
 
 #include "gpu/context.h"
+#include "render/frame_renderer.h"
 
 namespace fracaleido::render {
 
+// The most the read-back staging buffer holds: one band of rows of every output image. Small
+// next to the frame's images (1.24 GiB at 4K), big enough that a 4K frame is 20 copies (each
+// its own submission) rather than 2160.
+inline constexpr uint64_t kStagingBudgetBytes = uint64_t{32} << 20;
+
 struct FrameMemory {
   glm::ivec2 resolution{0, 0};
-  uint64_t planeBytes = 0;   // one rgba32f plane of the frame: width * height * 16
-  int images = 0;            // G-buffer, AO, blur scratch and the shade pass's outputs
-  int readbackBuffers = 0;   // host-visible copies of the outputs
-  uint64_t fixedBytes = 0;   // the uniform block
+  uint64_t planeBytes = 0;    // one rgba32f image of the frame: width * height * 16
+  int images = 0;             // G-buffer, AO, blur scratch and the shade pass's outputs
+  int outputImages = 0;       // of those, the ones copied back to host memory
+  int bandRows = 0;           // rows of the frame per read-back band
+  uint64_t stagingBytes = 0;  // the host-visible staging buffer: bandRows rows of every output
+  uint64_t fixedBytes = 0;    // the uniform block
   uint64_t imageBytes() const { return planeBytes * static_cast<uint64_t>(images); }
-  uint64_t bufferBytes() const { return planeBytes * static_cast<uint64_t>(readbackBuffers) + fixedBytes; }
+  uint64_t bufferBytes() const { return stagingBytes + fixedBytes; }
   uint64_t totalBytes() const { return imageBytes() + bufferBytes(); }
 };
 
-// The device memory a FrameRenderer of this resolution allocates (sides >= 1).
-FrameMemory frameMemory(glm::ivec2 resolution);
+// The device memory a FrameRenderer of this resolution and these options allocates (sides >= 1,
+// options.readbackRows >= 0): its images, and a staging buffer of options.readbackRows rows,
+// or of as many rows as fit kStagingBudgetBytes (at least one; at most the frame's height).
+FrameMemory frameMemory(glm::ivec2 resolution, const RendererOptions& options = {});
 
 // Why the device cannot hold the frame, as a sentence that starts with the resolution
 // ("16384x16384 needs 4 GiB per image, more than the 2 GiB ... allocates at once"), or nothing

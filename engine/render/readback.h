@@ -1,13 +1,17 @@
 #pragma once
 // The shade pass's output images (shaders/shade.comp, after the last sample) -> FrameBuffers
-// planes (internal to engine/render). Each span holds width * height tightly packed rgba32f
-// texels, as Commands::copyImageToBuffer leaves them.
+// planes (internal to engine/render). They reach host memory a band of rows at a time through
+// one staging buffer (FrameRenderer), and each band is appended to the planes here before the
+// next is copied, so no full-frame copy of an output ever exists on the host.
 #include <span>
 
 #include "core/frame_buffers.h"
 
 namespace fracaleido::render {
 
+// One band of rows of each output image, as Commands::copyImageRowsToBuffer leaves them: the
+// same number of tightly packed rgba32f texels in each span (whole rows of the frame). Without
+// AOVs only `color` is there and the other spans are empty.
 struct OutputTexels {
   std::span<const float> color;    // rgb premultiplied, a coverage
   std::span<const float> albedo;   // rgb albedo, w AO
@@ -16,7 +20,13 @@ struct OutputTexels {
   std::span<const float> trap;     // xyz
 };
 
-// Fills every plane of `out` except `background`; out.width and out.height must be set.
-void unpackOutputs(const OutputTexels& texels, FrameBuffers& out);
+// Reserves the planes the bands will fill (rgba; with `aovs` also depth, normal, steps, ao,
+// albedo and trap) for out.width x out.height, empty, so appending never reallocates.
+void reserveOutputPlanes(FrameBuffers& out, bool aovs);
+
+// Appends the band's pixels to the planes of `out`: bands must come top row first, each
+// starting where the last ended. The AOV planes grow only when the band has AOV texels.
+// InternalError when the spans disagree in size or the band runs past the frame.
+void appendOutputRows(const OutputTexels& band, FrameBuffers& out);
 
 }  // namespace fracaleido::render

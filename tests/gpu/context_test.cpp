@@ -188,6 +188,34 @@ TEST_F(GpuTest, UploadedTexelsReadBackExactly) {
                InternalError);
 }
 
+TEST_F(GpuTest, ABandOfRowsCopiesToAnOffsetInTheBuffer) {
+  std::vector<glm::vec4> texels;
+  for (int i = 0; i < 5 * 7; ++i) texels.emplace_back(float(i), 0.25f * float(i), -1, 1);
+  Buffer upload = context().createBuffer(texels.size() * sizeof(glm::vec4), BufferUsage::Upload);
+  std::memcpy(upload.bytes().data(), texels.data(), upload.size());
+  const Image image = context().createImage(5, 7);
+  // Room for two bands of 3 rows; rows 2..4 go into the second.
+  Buffer band = context().createBuffer(2 * 3 * 5 * sizeof(glm::vec4), BufferUsage::Readback);
+  std::memset(band.bytes().data(), 0, band.size());
+  const size_t offset = 3 * 5 * sizeof(glm::vec4);
+  context().submit("band", [&](Commands& commands) {
+    commands.copyBufferToImage(upload, image);
+    commands.copyImageRowsToBuffer(image, 2, 3, band, offset);
+  });
+  const auto* got = reinterpret_cast<const glm::vec4*>(band.bytes().data());
+  for (size_t i = 0; i < 15; ++i) ASSERT_EQ(got[i], glm::vec4(0)) << "the first band is untouched";
+  for (size_t i = 0; i < 15; ++i) ASSERT_EQ(got[15 + i], texels[2 * 5 + i]) << i;
+  // Rows past the image, a buffer too small from the offset, an unaligned offset: misuse.
+  const auto copy = [&](uint32_t first, uint32_t rows, size_t at) {
+    context().submit("bad band", [&](Commands& c) { c.copyImageRowsToBuffer(image, first, rows, band, at); });
+  };
+  EXPECT_THROW(copy(5, 3, 0), InternalError);
+  EXPECT_THROW(copy(0, 0, 0), InternalError);
+  EXPECT_THROW(copy(0, 3, offset + 16), InternalError);
+  EXPECT_THROW(copy(0, 1, 8), InternalError);
+  EXPECT_NO_THROW(copy(4, 3, offset));
+}
+
 TEST_F(GpuTest, TimestampsBracketADispatch) {
   ASSERT_TRUE(context().supportsTimestamps());
   const std::vector<uint32_t> spirv = compileGlsl("fill.comp", kFillShader);

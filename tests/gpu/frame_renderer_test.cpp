@@ -10,6 +10,7 @@
 
 #include "core/errors.h"
 #include "gpu_test_support.h"
+#include "render/memory_budget.h"
 #include "scene/camera.h"
 
 namespace fracaleido::render {
@@ -257,6 +258,36 @@ TEST_F(GpuTest, TileSplitGivesTheSameImage) {
   EXPECT_EQ(tiled.lastTimings().tiles, 15);
   EXPECT_EQ(context().stats().submissions - submissionsBefore, 15u + 2u);  // one per tile, then shading, then copies
   EXPECT_TRUE(sameBuffers(whole, pieces));
+}
+
+TEST_F(GpuTest, BandedReadBackGivesTheSameFrame) {
+  // 100x60 read back 7 rows at a time: 9 bands, the last one 4 rows; two samples, so every
+  // output holds averages and front-most picks, not one sample's values.
+  scene::FrameState frame = frameOf(testing::devilsHedronParams(), {100, 60});
+  frame.march.samples = 2;
+  const FrameBuffers whole = renderOnce(frame);
+
+  FrameRenderer banded(context(), compiler(), stackOf(frame.fractal), frame.resolution, {.readbackRows = 7});
+  const uint64_t submissionsBefore = context().stats().submissions;
+  const FrameBuffers bands = banded.render(frame);
+  // Per sample one march tile and the shading, then one copy per band.
+  EXPECT_EQ(context().stats().submissions - submissionsBefore, 2u * 2u + 9u);
+  EXPECT_GT(banded.lastTimings().gpu.copy, 0.0);
+  EXPECT_TRUE(sameBuffers(whole, bands));
+  EXPECT_EQ(bands.rgba.size(), 4u * 100u * 60u);
+  EXPECT_EQ(bands.trap.size(), 3u * 100u * 60u);
+}
+
+TEST_F(GpuTest, TheRendererAllocatesWhatTheMemoryBudgetCounts) {
+  const scene::FrameState frame = frameOf(testing::devilsHedronParams(), {100, 60});
+  for (const RendererOptions options : {RendererOptions{}, RendererOptions{.readbackRows = 7}}) {
+    const gpu::ContextStats before = context().stats();
+    const FrameRenderer renderer(context(), compiler(), stackOf(frame.fractal), frame.resolution, options);
+    const gpu::ContextStats after = context().stats();
+    const FrameMemory expected = frameMemory(frame.resolution, options);
+    EXPECT_EQ(after.imageBytesCreated - before.imageBytesCreated, expected.imageBytes()) << options.readbackRows;
+    EXPECT_EQ(after.bufferBytesCreated - before.bufferBytesCreated, expected.bufferBytes()) << options.readbackRows;
+  }
 }
 
 TEST_F(GpuTest, NewParametersDoNotRecompile) {

@@ -18,17 +18,37 @@ gpu::DeviceLimits lavapipeLike() {
   return limits;
 }
 
-TEST(MemoryBudget, CountsEveryImageAndReadbackBufferOfTheRenderer) {
+TEST(MemoryBudget, CountsEveryImageAndTheStagingBufferOfTheRenderer) {
   const FrameMemory m = frameMemory({1920, 1080});
   EXPECT_EQ(m.planeBytes, 1920u * 1080u * 16u);  // rgba32f
   EXPECT_EQ(m.images, 10);
-  EXPECT_EQ(m.readbackBuffers, 5);
+  EXPECT_EQ(m.outputImages, 5);
   EXPECT_EQ(m.imageBytes(), 10u * 33177600u);
-  EXPECT_EQ(m.totalBytes(), 15u * 33177600u + m.fixedBytes);
+  // A band of 218 rows of 5 outputs (153600 bytes a row) is the most that fits 32 MiB.
+  EXPECT_EQ(m.bandRows, 218);
+  EXPECT_EQ(m.stagingBytes, 218u * 153600u);
+  EXPECT_LE(m.stagingBytes, kStagingBudgetBytes);
+  EXPECT_GT(m.stagingBytes + 153600u, kStagingBudgetBytes);
+  EXPECT_EQ(m.totalBytes(), 10u * 33177600u + 218u * 153600u + m.fixedBytes);
   EXPECT_GT(m.fixedBytes, 0u);  // the uniform block
-  // 4K: each plane 126.6 MiB, the whole frame just under 2 GiB; 8K four times that.
-  EXPECT_EQ(frameMemory({3840, 2160}).planeBytes, 132710400u);
-  EXPECT_EQ(frameMemory({7680, 4320}).totalBytes(), uint64_t{15} * 530841600u + m.fixedBytes);
+  // 4K: each plane 126.6 MiB, 10 of them 1.24 GiB; 8K four times the images, the same staging.
+  const FrameMemory uhd = frameMemory({3840, 2160});
+  EXPECT_EQ(uhd.planeBytes, 132710400u);
+  EXPECT_EQ(uhd.bandRows, 109);
+  const FrameMemory eightK = frameMemory({7680, 4320});
+  EXPECT_EQ(eightK.imageBytes(), uint64_t{10} * 530841600u);
+  EXPECT_EQ(eightK.stagingBytes, uint64_t{54} * 7680u * 16u * 5u);
+}
+
+TEST(MemoryBudget, TheStagingBufferHoldsAtLeastOneRowAndAtMostTheFrame) {
+  EXPECT_EQ(frameMemory({64, 36}).bandRows, 36);  // the whole frame in one band
+  EXPECT_EQ(frameMemory({64, 36}).stagingBytes, 64u * 36u * 16u * 5u);
+  EXPECT_EQ(frameMemory({500000, 4}).bandRows, 1);  // one row of 5 outputs is 40 MB: still one row
+  EXPECT_EQ(frameMemory({500000, 4}).stagingBytes, 500000u * 16u * 5u);
+  // A forced band size (as tests use) is what the staging buffer holds, up to the frame's height.
+  EXPECT_EQ(frameMemory({100, 60}, {.readbackRows = 7}).stagingBytes, 7u * 100u * 16u * 5u);
+  EXPECT_EQ(frameMemory({100, 60}, {.readbackRows = 7}).bandRows, 7);
+  EXPECT_EQ(frameMemory({100, 60}, {.readbackRows = 1000}).bandRows, 60);
 }
 
 TEST(MemoryBudget, SaneFramesFit) {
@@ -47,9 +67,10 @@ TEST(MemoryBudget, APlaneBeyondOneAllocationIsRefused) {
   // 16384x16384 rgba32f is 4 GiB per image; lavapipe allocates at most 2 GiB at once.
   EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 16384}), lavapipeLike(), "llvmpipe"),
             "16384x16384 needs 4 GiB per image, more than the 2 GiB llvmpipe allocates at once");
-  // 16384x8192 is exactly 2 GiB per image: allowed by that rule, but 30 GiB in all.
+  // 16384x8192 is exactly 2 GiB per image: allowed by that rule, but 20 GiB in all.
   EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 8192}), lavapipeLike(), "llvmpipe"),
-            "16384x8192 needs 30 GiB of device memory (10 images and 5 read-back buffers of 2 GiB), llvmpipe has 16 GiB");
+            "16384x8192 needs 20 GiB of device memory (10 images of 2 GiB and a 31 MiB read-back buffer), llvmpipe "
+            "has 16 GiB");
 }
 
 TEST(MemoryBudget, SeparateHeapsAreCheckedEachForItsOwnAllocations) {
@@ -60,21 +81,23 @@ TEST(MemoryBudget, SeparateHeapsAreCheckedEachForItsOwnAllocations) {
   // 7680x4320: 10 images of 506 MiB = 4.9 GiB of VRAM, fine; 16384x8192: 20 GiB, not.
   EXPECT_EQ(whyFrameDoesNotFit(frameMemory({7680, 4320}), limits, "gpu0"), std::nullopt);
   EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 8192}), limits, "gpu0"),
-            "16384x8192 needs 30 GiB of device memory (10 images and 5 read-back buffers of 2 GiB), gpu0 has 8 GiB "
-            "for images");
+            "16384x8192 needs 20 GiB of device memory (10 images of 2 GiB and a 31 MiB read-back buffer), gpu0 has "
+            "8 GiB for images");
   limits.imageHeapBytes = 64 * kGiB;
-  limits.bufferHeapBytes = 4 * kGiB;
+  limits.bufferHeapBytes = 16 << 20;  // a 16 MiB window of host-visible memory: less than the staging buffer
   EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 8192}), limits, "gpu0"),
-            "16384x8192 needs 30 GiB of device memory (10 images and 5 read-back buffers of 2 GiB), gpu0 has 4 GiB "
-            "for host-visible buffers");
+            "16384x8192 needs 20 GiB of device memory (10 images of 2 GiB and a 31 MiB read-back buffer), gpu0 has "
+            "16 MiB for host-visible buffers");
+  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 8192}, {.readbackRows = 8}), limits, "gpu0"), std::nullopt);
 }
 
 TEST(MemoryBudget, ASharedHeapHoldsImagesAndBuffersTogether) {
   gpu::DeviceLimits limits = lavapipeLike();
   limits.imageHeapBytes = limits.bufferHeapBytes = 2 * kGiB;  // the heap lavapipe reports, taken literally
-  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({3840, 2160}), limits, "llvmpipe"), std::nullopt);  // 1.85 GiB
-  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({3840, 2400}), limits, "llvmpipe"),
-            "3840x2400 needs 2.1 GiB of device memory (10 images and 5 read-back buffers of 141 MiB), llvmpipe has 2 GiB");
+  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({3840, 2160}), limits, "llvmpipe"), std::nullopt);  // 1.27 GiB
+  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({5120, 2880}), limits, "llvmpipe"),
+            "5120x2880 needs 2.2 GiB of device memory (10 images of 225 MiB and a 32 MiB read-back buffer), llvmpipe "
+            "has 2 GiB");
 }
 
 TEST(MemoryBudget, UnknownLimitsAreNotChecked) {
