@@ -13,6 +13,9 @@
 //   accTrap:    xyz trap values of the front-most hit, w 0
 // Averages for what filters like colour; the front-most sample for what is data (depth,
 // normals, trap values), which an average across a silhouette would turn into nonsense.
+// The four AOV outputs exist only where the renderer wants AOVs (an EXR); display outputs
+// need accColor alone, and without FRAC_AOV_OUTPUTS the images are neither bound nor written.
+//@inject AOV_OUTPUTS
 //@include "shared/frame_abi.h"
 layout(local_size_x = FRAC_WORKGROUP_SIZE, local_size_y = FRAC_WORKGROUP_SIZE) in;
 
@@ -22,16 +25,47 @@ layout(set = 0, binding = 2, rgba32f) uniform readonly image2D gNormal;
 layout(set = 0, binding = 3, rgba32f) uniform readonly image2D gTrap;
 layout(set = 0, binding = 4, rgba32f) uniform readonly image2D aoImage;
 layout(set = 0, binding = 5, rgba32f) uniform image2D accColor;
+#if FRAC_AOV_OUTPUTS
 layout(set = 0, binding = 6, rgba32f) uniform image2D accAlbedo;
 layout(set = 0, binding = 7, rgba32f) uniform image2D accSurface;
 layout(set = 0, binding = 8, rgba32f) uniform image2D accNormal;
 layout(set = 0, binding = 9, rgba32f) uniform image2D accTrap;
+#endif
 layout(push_constant) uniform PassBlock { PassPush push; };
 
 //@include "gbuffer.glsl"
 //@include "camera.glsl"
 //@include "palette.glsl"
 //@include "coloring.glsl"
+
+#if FRAC_AOV_OUTPUTS
+// This sample's AOVs into the AOV outputs: albedo and AO (w) and the steps summed (averaged
+// by the last sample), depth, normal and trap values from the front-most sample so far.
+// depthSteps: x depth (+inf on a miss), y march steps.
+void accumulateAovs(ivec2 pixel, bool first, bool average, float inverse, vec4 albedoAo, vec2 depthSteps, vec3 n,
+                    vec3 trap) {
+  vec4 sumAlbedo = albedoAo, sumSurface = vec4(depthSteps, 0.0, 0.0);
+  vec4 closestNormal = vec4(n, 0.0), closestTrap = vec4(trap, 0.0);
+  if (!first) {
+    sumAlbedo += imageLoad(accAlbedo, pixel);
+    vec4 previous = imageLoad(accSurface, pixel);
+    sumSurface.y += previous.y;
+    if (!(depthSteps.x < previous.x)) {  // the earlier sample stays the front-most one on a tie
+      sumSurface.x = previous.x;
+      closestNormal = imageLoad(accNormal, pixel);
+      closestTrap = imageLoad(accTrap, pixel);
+    }
+  }
+  if (average) {
+    sumAlbedo *= inverse;
+    sumSurface.y *= inverse;
+  }
+  imageStore(accAlbedo, pixel, sumAlbedo);
+  imageStore(accSurface, pixel, sumSurface);
+  imageStore(accNormal, pixel, closestNormal);
+  imageStore(accTrap, pixel, closestTrap);
+}
+#endif
 
 void main() {
   ivec2 local = ivec2(gl_GlobalInvocationID.xy);
@@ -62,30 +96,14 @@ void main() {
   }
 
   int index = int(push.jitter.z), count = int(push.jitter.w);
-  bool first = index == 0, last = index == count - 1;
-  float depth = hit ? surface.y : infinity();
-  vec4 sumColor = color, sumAlbedo = vec4(albedo, ao), sumSurface = vec4(depth, surface.z, 0.0, 0.0);
-  vec4 closestNormal = vec4(n, 0.0), closestTrap = vec4(trap, 0.0);
-  if (!first) {
-    sumColor += imageLoad(accColor, pixel);
-    sumAlbedo += imageLoad(accAlbedo, pixel);
-    vec4 previous = imageLoad(accSurface, pixel);
-    sumSurface.y += previous.y;
-    if (!(depth < previous.x)) {  // the earlier sample stays the front-most one on a tie
-      sumSurface.x = previous.x;
-      closestNormal = imageLoad(accNormal, pixel);
-      closestTrap = imageLoad(accTrap, pixel);
-    }
-  }
-  if (last && count > 1) {
-    float inverse = 1.0 / float(count);
-    sumColor *= inverse;
-    sumAlbedo *= inverse;
-    sumSurface.y *= inverse;
-  }
+  bool first = index == 0, average = index == count - 1 && count > 1;
+  float inverse = 1.0 / float(count);
+  vec4 sumColor = color;
+  if (!first) sumColor += imageLoad(accColor, pixel);
+  if (average) sumColor *= inverse;
   imageStore(accColor, pixel, sumColor);
-  imageStore(accAlbedo, pixel, sumAlbedo);
-  imageStore(accSurface, pixel, sumSurface);
-  imageStore(accNormal, pixel, closestNormal);
-  imageStore(accTrap, pixel, closestTrap);
+#if FRAC_AOV_OUTPUTS
+  accumulateAovs(pixel, first, average, inverse, vec4(albedo, ao), vec2(hit ? surface.y : infinity(), surface.z), n,
+                 trap);
+#endif
 }

@@ -5,10 +5,11 @@
 
 namespace fracaleido::job {
 
-void checkFrameFitsDevice(const gpu::Context& context, const timeline::Timeline& timeline, bool fromFlag) {
+void checkFrameFitsDevice(const gpu::Context& context, const timeline::Timeline& timeline, bool fromFlag,
+                          const render::RendererOptions& options) {
   const timeline::Param<glm::ivec2>& resolution = timeline.output.resolution;
-  const std::optional<std::string> why =
-      render::whyFrameDoesNotFit(render::frameMemory(resolution.value), context.limits(), context.device().name);
+  const std::optional<std::string> why = render::whyFrameDoesNotFit(render::frameMemory(resolution.value, options),
+                                                                    context.limits(), context.device().name);
   if (!why) return;
   const std::string advice = ": lower the resolution";
   if (fromFlag) throw UsageError("--resolution", *why + advice);

@@ -185,9 +185,12 @@ RenderResult renderSequence(const RenderRequest& request, const RenderCallbacks&
 
   const StopSignals stopSignals;
   gpu::Context context(gpu::ContextOptions{request.device.device, request.device.validation});
-  checkFrameFitsDevice(context, timeline, request.resolution.has_value());
+  // A video is display-referred: AOVs only for an EXR sequence.
+  const render::RendererOptions options{
+      .aovs = pattern && output::writesAovs(*output::imageFormatForPath(pattern->pathFor(0)))};
+  checkFrameFitsDevice(context, timeline, request.resolution.has_value(), options);
   const shader::ShaderCompiler compiler;
-  render::FrameRenderer renderer(context, compiler, timeline::operatorStack(timeline), result.plan.resolution);
+  render::FrameRenderer renderer(context, compiler, timeline::operatorStack(timeline), result.plan.resolution, options);
 
   // Every thread of the renderer and the Vulkan driver exists now; the output's start below.
   const LaterThreadsCpu outputCpu;

@@ -60,9 +60,10 @@ StillResult renderStill(const StillRequest& request) {
   result.resolution = state.resolution;
 
   gpu::Context context(gpu::ContextOptions{request.device.device, request.device.validation});
-  checkFrameFitsDevice(context, timeline, request.resolution.has_value());
+  const render::RendererOptions options{.aovs = output::writesAovs(*output::imageFormatForPath(request.output))};
+  checkFrameFitsDevice(context, timeline, request.resolution.has_value(), options);
   const shader::ShaderCompiler compiler;
-  render::FrameRenderer renderer(context, compiler, timeline::operatorStack(timeline), state.resolution);
+  render::FrameRenderer renderer(context, compiler, timeline::operatorStack(timeline), state.resolution, options);
   const Clock::time_point renderStart = Clock::now();
   FrameBuffers frame = renderer.render(state);
   result.renderSeconds = secondsSince(renderStart);

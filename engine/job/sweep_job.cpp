@@ -27,6 +27,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
+
+// Every image of a sweep is a PNG (stills, clip frames, the contact sheet): no AOVs.
+constexpr render::RendererOptions kDisplayOnly{.aovs = false};
 using timeline::SweepFile;
 using timeline::SweepVariant;
 
@@ -339,8 +342,8 @@ SweepResult runSweep(const SweepRequest& request, const SweepCallbacks& callback
       // usually the same for every variant, so one renderer serves the whole sweep.
       if (!renderer || renderer->stack() != stack || renderer->resolution() != resolution) {
         renderer.reset();  // the old images go before the new ones are allocated
-        checkFrameFitsDevice(context, t, request.resolution.has_value());
-        renderer.emplace(context, compiler, stack, resolution);
+        checkFrameFitsDevice(context, t, request.resolution.has_value(), kDisplayOnly);
+        renderer.emplace(context, compiler, stack, resolution, kDisplayOnly);
         ++result.renderers;
       }
       if (files.clips) {

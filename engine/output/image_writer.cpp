@@ -324,6 +324,8 @@ std::optional<ImageFormat> imageFormatForPath(const fs::path& path) {
   return std::nullopt;
 }
 
+bool writesAovs(ImageFormat format) { return format == ImageFormat::Exr; }
+
 void checkDisplayBits(ImageFormat format, int bits) {
   if (bits == 0) return;
   if (format == ImageFormat::Exr)

@@ -28,6 +28,11 @@ enum class ImageFormat { Exr, Png, Tiff, Jpeg };
 // By extension, case-insensitive: .exr .png .tif .tiff .jpg .jpeg; nullopt otherwise.
 std::optional<ImageFormat> imageFormatForPath(const std::filesystem::path& path);
 
+// Whether the format writes FrameBuffers' AOV planes (depth, normal, steps, ao, albedo, trap):
+// EXR only. The display formats read rgba and background alone, so a job that writes them
+// renders without AOVs (render::RendererOptions::aovs).
+bool writesAovs(ImageFormat format);
+
 // Written into every image (as typed attributes in EXR, as text where the format allows).
 struct ImageMetadata {
   std::string toolVersion;   // empty: this build's version

@@ -73,11 +73,12 @@ struct FrameRenderer::Impl {
   gpu::Buffer uniforms;
   // One sample's G-buffer (shaders/gbuffer.glsl) and AO (aoBlurred is the blur's halfway image).
   gpu::Image surface, normal, trap, ao, aoBlurred;
-  // What the shade pass accumulates over the samples (shaders/shade.comp).
+  // What the shade pass accumulates over the samples (shaders/shade.comp); the four AOV
+  // images only with options.aovs (without, they stay empty and unbound).
   gpu::Image outColor, outAlbedo, outSurface, outNormal, outTrap;
   // One band of rows of every output image, in the order of `outputs`, reused band after band.
   gpu::Buffer staging;
-  std::vector<const gpu::Image*> outputs;
+  std::vector<gpu::Image*> outputs;
   int bandRows = 0;
   // Last: they refer to the pipelines and resources above.
   gpu::BindGroup marchBindings, shadeBindings;
@@ -142,18 +143,27 @@ struct FrameRenderer::Impl {
     return {first, static_cast<size_t>(rows) * static_cast<size_t>(resolution.x) * 4};
   }
 
+  OutputTexels band(int rows) const {
+    OutputTexels texels;
+    texels.color = bandTexels(0, rows);
+    if (!options.aovs) return texels;
+    texels.albedo = bandTexels(1, rows);
+    texels.surface = bandTexels(2, rows);
+    texels.normal = bandTexels(3, rows);
+    texels.trap = bandTexels(4, rows);
+    return texels;
+  }
+
   // Band by band: copy, then unpack into `out` while the staging buffer holds it.
   void readBack(FrameBuffers& out) {
-    reserveOutputPlanes(out, true);
+    reserveOutputPlanes(out, options.aovs);
     for (int firstRow = 0; firstRow < resolution.y; firstRow += bandRows) {
       const int rows = std::min(bandRows, resolution.y - firstRow);
       auto start = Clock::now();
       copyBand(firstRow, rows);
       timings.shadeSeconds += secondsSince(start);
       start = Clock::now();
-      appendOutputRows({bandTexels(0, rows), bandTexels(1, rows), bandTexels(2, rows), bandTexels(3, rows),
-                        bandTexels(4, rows)},
-                       out);
+      appendOutputRows(band(rows), out);
       timings.readbackSeconds += secondsSince(start);
     }
   }
@@ -175,23 +185,24 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   Impl& r = *impl_;
   constexpr uint32_t passPush = sizeof(abi::PassPush);
   r.march = r.buildPipeline(compiler, shader::generateMarchShader(r.stack), 4, passPush);
-  r.shade = r.buildPipeline(compiler, shader::generateShadeShader(), 9, passPush);
+  r.outputs = {&r.outColor};
+  if (options.aovs) r.outputs.insert(r.outputs.end(), {&r.outAlbedo, &r.outSurface, &r.outNormal, &r.outTrap});
+  const int shadeImages = 4 + static_cast<int>(r.outputs.size());  // G-buffer and AO, then the outputs
+  r.shade = r.buildPipeline(compiler, shader::generateShadeShader(options.aovs), shadeImages, passPush);
 
   // render/memory_budget.cpp counts these allocations (checked before this constructor runs).
   if (r.fault && !r.fault->frame) context.injectFault(r.fault->fault);
   r.uniforms = context.createBuffer(sizeof(abi::FrameUniforms), gpu::BufferUsage::Uniform);
-  for (gpu::Image* image : {&r.surface, &r.normal, &r.trap, &r.ao, &r.aoBlurred, &r.outColor, &r.outAlbedo,
-                            &r.outSurface, &r.outNormal, &r.outTrap})
-    *image = context.createImage(width, height);
-  r.outputs = {&r.outColor, &r.outAlbedo, &r.outSurface, &r.outNormal, &r.outTrap};
+  for (gpu::Image* image : {&r.surface, &r.normal, &r.trap, &r.ao, &r.aoBlurred}) *image = context.createImage(width, height);
+  for (gpu::Image* output : r.outputs) *output = context.createImage(width, height);
   const FrameMemory memory = frameMemory(resolution, options);
   r.bandRows = memory.bandRows;
   r.staging = context.createBuffer(memory.stagingBytes, gpu::BufferUsage::Readback);
 
   const gpu::Resource marchResources[] = {&r.uniforms, &r.surface, &r.normal, &r.trap, &r.ao};
   r.marchBindings = context.createBindGroup(r.march, marchResources);
-  const gpu::Resource shadeResources[] = {&r.uniforms,  &r.surface,    &r.normal,     &r.trap,      &r.ao,
-                                          &r.outColor,  &r.outAlbedo,  &r.outSurface, &r.outNormal, &r.outTrap};
+  std::vector<gpu::Resource> shadeResources = {&r.uniforms, &r.surface, &r.normal, &r.trap, &r.ao};
+  shadeResources.insert(shadeResources.end(), r.outputs.begin(), r.outputs.end());
   r.shadeBindings = context.createBindGroup(r.shade, shadeResources);
   r.aoPass = std::make_unique<AoPass>(context, compiler, r.uniforms, r.surface, r.normal, r.ao, r.aoBlurred);
   r.compiles += AoPass::kShaders;

@@ -31,6 +31,11 @@ struct RendererOptions {
   // next is copied: a full-frame copy of every output would be 0.66 GB more at 4K. 0: as many
   // rows as fit render/memory_budget.h's kStagingBudgetBytes (32 MiB). Tests force a few rows.
   int readbackRows = 0;
+  // Whether render() fills the AOV planes of FrameBuffers (depth, normal, steps, ao, albedo,
+  // trap) besides rgba and background. Only EXR writes them; without them the shade pass has
+  // no AOV output images to allocate, write or copy back (0.53 GB less on the device at 4K) and
+  // those planes stay empty. The colour is the same either way, bit for bit.
+  bool aovs = true;
 };
 
 // Device time of each pass of the last render() from GPU timestamps (lavapipe: 1 ns ticks),

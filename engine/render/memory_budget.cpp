@@ -10,9 +10,9 @@ namespace fracaleido::render {
 namespace {
 
 // Keep in step with FrameRenderer::Impl: surface, normal, trap, ao and aoBlurred, then the
-// shade pass's outputs: colour, albedo, surface, normal and trap.
+// shade pass's outputs: colour, and with AOVs albedo, surface, normal and trap.
 constexpr int kWorkImages = 5;
-constexpr int kOutputImages = 5;
+constexpr int kAovImages = 4;
 constexpr uint64_t kBytesPerTexel = 4 * sizeof(float);
 
 std::string sizeText(glm::ivec2 resolution) { return std::to_string(resolution.x) + "x" + std::to_string(resolution.y); }
@@ -24,7 +24,7 @@ FrameMemory frameMemory(glm::ivec2 resolution, const RendererOptions& options) {
   memory.resolution = resolution;
   const auto width = static_cast<uint64_t>(resolution.x), height = static_cast<uint64_t>(resolution.y);
   memory.planeBytes = width * height * kBytesPerTexel;
-  memory.outputImages = kOutputImages;
+  memory.outputImages = 1 + (options.aovs ? kAovImages : 0);
   memory.images = kWorkImages + memory.outputImages;
   const uint64_t bandRowBytes = width * kBytesPerTexel * static_cast<uint64_t>(memory.outputImages);
   const uint64_t rows = options.readbackRows > 0 ? static_cast<uint64_t>(options.readbackRows)

@@ -23,7 +23,7 @@ struct FrameMemory {
   glm::ivec2 resolution{0, 0};
   uint64_t planeBytes = 0;    // one rgba32f image of the frame: width * height * 16
   int images = 0;             // G-buffer, AO, blur scratch and the shade pass's outputs
-  int outputImages = 0;       // of those, the ones copied back to host memory
+  int outputImages = 0;       // of those, the ones copied back: colour, and 4 more with AOVs
   int bandRows = 0;           // rows of the frame per read-back band
   uint64_t stagingBytes = 0;  // the host-visible staging buffer: bandRows rows of every output
   uint64_t fixedBytes = 0;    // the uniform block
@@ -33,8 +33,9 @@ struct FrameMemory {
 };
 
 // The device memory a FrameRenderer of this resolution and these options allocates (sides >= 1,
-// options.readbackRows >= 0): its images, and a staging buffer of options.readbackRows rows,
-// or of as many rows as fit kStagingBudgetBytes (at least one; at most the frame's height).
+// options.readbackRows >= 0): its images (4 more with options.aovs), and a staging buffer of
+// options.readbackRows rows, or of as many rows as fit kStagingBudgetBytes (at least one; at
+// most the frame's height).
 FrameMemory frameMemory(glm::ivec2 resolution, const RendererOptions& options = {});
 
 // Why the device cannot hold the frame, as a sentence that starts with the resolution

@@ -20,8 +20,9 @@ struct ShaderSource {
 
 // The march pass: G-buffer (hit distance, depth, steps, normal, albedo) for one tile.
 ShaderSource generateMarchShader(std::span<const fractal::OperatorKind> stack);
-// The shade pass: Phong over the G-buffer.
-ShaderSource generateShadeShader();
+// The shade pass: Phong over the G-buffer, into the colour output and, with `aovOutputs`, the
+// four AOV outputs (bindings 6..9; without them the shader has bindings 0..5 only).
+ShaderSource generateShadeShader(bool aovOutputs = true);
 // A test/diagnostic kernel: the distance estimator and orbit-trap weights at given points.
 ShaderSource generateDistanceProbeShader(std::span<const fractal::OperatorKind> stack);
 

@@ -278,15 +278,40 @@ TEST_F(GpuTest, BandedReadBackGivesTheSameFrame) {
   EXPECT_EQ(bands.trap.size(), 3u * 100u * 60u);
 }
 
+TEST_F(GpuTest, WithoutAovsTheColourIsTheSameAndTheAovPlanesAreEmpty) {
+  // Two samples with HBAO and its blur: AO shades the colour, and the last sample averages.
+  scene::FrameState frame = frameOf(testing::devilsHedronParams(), {100, 60});
+  frame.march.samples = 2;
+  frame.backgroundBottom = glm::vec3(0.5f, 0.2f, 0.1f);
+  const FrameBuffers all = renderOnce(frame);
+  for (const RendererOptions options : {RendererOptions{.aovs = false}, RendererOptions{.readbackRows = 7, .aovs = false}}) {
+    FrameRenderer renderer(context(), compiler(), stackOf(frame.fractal), frame.resolution, options);
+    const uint64_t submissionsBefore = context().stats().submissions;
+    const FrameBuffers display = renderer.render(frame);
+    const uint64_t bands = options.readbackRows ? 9u : 1u;
+    EXPECT_EQ(context().stats().submissions - submissionsBefore, 2u * 2u + bands);
+    ASSERT_EQ(display.rgba.size(), all.rgba.size());
+    EXPECT_EQ(std::memcmp(display.rgba.data(), all.rgba.data(), all.rgba.size() * sizeof(float)), 0);
+    EXPECT_EQ(display.background, all.background);
+    for (const std::vector<float>* plane :
+         {&display.depth, &display.normal, &display.steps, &display.ao, &display.albedo, &display.trap})
+      EXPECT_TRUE(plane->empty());
+  }
+  EXPECT_FALSE(all.trap.empty());
+}
+
 TEST_F(GpuTest, TheRendererAllocatesWhatTheMemoryBudgetCounts) {
   const scene::FrameState frame = frameOf(testing::devilsHedronParams(), {100, 60});
-  for (const RendererOptions options : {RendererOptions{}, RendererOptions{.readbackRows = 7}}) {
+  for (const RendererOptions options : {RendererOptions{}, RendererOptions{.readbackRows = 7},
+                                        RendererOptions{.aovs = false}, RendererOptions{.readbackRows = 7, .aovs = false}}) {
     const gpu::ContextStats before = context().stats();
     const FrameRenderer renderer(context(), compiler(), stackOf(frame.fractal), frame.resolution, options);
     const gpu::ContextStats after = context().stats();
     const FrameMemory expected = frameMemory(frame.resolution, options);
-    EXPECT_EQ(after.imageBytesCreated - before.imageBytesCreated, expected.imageBytes()) << options.readbackRows;
-    EXPECT_EQ(after.bufferBytesCreated - before.bufferBytesCreated, expected.bufferBytes()) << options.readbackRows;
+    EXPECT_EQ(after.imageBytesCreated - before.imageBytesCreated, expected.imageBytes())
+        << options.readbackRows << " " << options.aovs;
+    EXPECT_EQ(after.bufferBytesCreated - before.bufferBytesCreated, expected.bufferBytes())
+        << options.readbackRows << " " << options.aovs;
   }
 }
 

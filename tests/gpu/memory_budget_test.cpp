@@ -40,6 +40,16 @@ TEST(MemoryBudget, CountsEveryImageAndTheStagingBufferOfTheRenderer) {
   EXPECT_EQ(eightK.stagingBytes, uint64_t{54} * 7680u * 16u * 5u);
 }
 
+TEST(MemoryBudget, WithoutAovsOnlyTheColourOutputIsAllocatedAndCopied) {
+  const FrameMemory m = frameMemory({3840, 2160}, {.aovs = false});
+  EXPECT_EQ(m.images, 6);  // G-buffer, AO, blur scratch and the colour
+  EXPECT_EQ(m.outputImages, 1);
+  EXPECT_EQ(m.imageBytes(), 6u * 132710400u);
+  EXPECT_EQ(m.bandRows, 546);  // 61440 bytes a row
+  EXPECT_EQ(m.stagingBytes, 546u * 61440u);
+  EXPECT_EQ(frameMemory({1280, 720}, {.aovs = false}).bandRows, 720);  // all of it in 14 MiB
+}
+
 TEST(MemoryBudget, TheStagingBufferHoldsAtLeastOneRowAndAtMostTheFrame) {
   EXPECT_EQ(frameMemory({64, 36}).bandRows, 36);  // the whole frame in one band
   EXPECT_EQ(frameMemory({64, 36}).stagingBytes, 64u * 36u * 16u * 5u);

@@ -1,6 +1,7 @@
 // The render job on lavapipe, with the validation layer on: a sequence frame is the still of
-// that frame, --frames picks frames, existing frames are refused, resumed or overwritten, and
-// bad input writes nothing.
+// that frame, a PNG still (rendered without AOVs) has the pixels of one rendered with them and
+// an EXR has every channel, --frames picks frames, existing frames are refused, resumed or
+// overwritten, and bad input writes nothing.
 #include <filesystem>
 #include <fstream>
 
@@ -9,8 +10,13 @@
 
 #include "../output/scratch_dir.h"
 #include "core/errors.h"
+#include "gpu/context.h"
 #include "job/render_job.h"
 #include "output/atomic_file.h"
+#include "output/image_writer.h"
+#include "render/frame_renderer.h"
+#include "shader/compiler.h"
+#include "timeline/timeline.h"
 
 namespace fracaleido::job {
 namespace {
@@ -86,6 +92,49 @@ TEST(RenderJob, EveryFrameIsTheStillOfThatFrame) {
   renderStill(still);
   EXPECT_EQ(pixels(scene.dir / "f_0002.exr"), pixels(still.output)) << "frame 2 of the sequence is frame 2";
   EXPECT_NE(pixels(scene.dir / "f_0001.exr"), pixels(still.output)) << "the camera moves";
+}
+
+// A display image is rendered without AOVs (render::RendererOptions::aovs); with every plane, as
+// an EXR is, the same frame gives the same pixels.
+TEST(RenderJob, APngStillIsTheSameWithoutAovs) {
+  Scene scene;
+  StillRequest still;
+  still.timeline = scene.timeline;
+  still.frame = 1;
+  still.output = scene.dir / "still.png";
+  still.device.validation = true;
+  renderStill(still);
+
+  // Frame 1 as renderStill makes it, but from a renderer with AOVs.
+  const timeline::Timeline timeline = timeline::loadTimelineFile(scene.timeline, {});
+  const double seconds = timeline::frameTime(timeline, 1);
+  const scene::FrameState state = timeline::evaluate(timeline, seconds);
+  gpu::Context context(gpu::ContextOptions{.validation = true});
+  const shader::ShaderCompiler compiler(std::nullopt);
+  render::FrameRenderer renderer(context, compiler, timeline::operatorStack(timeline), state.resolution, {.aovs = true});
+  FrameBuffers frame = renderer.render(state);
+  ASSERT_EQ(frame.trap.size(), 3 * frame.pixelCount());
+  const ColorSetup colors({}, &timeline, OutputKind::Image);
+  colors.toWorkingSpace(frame);
+  const fs::path withAovs = scene.dir / "with_aovs.png";
+  output::writeImage(withAovs, frame, imageWriteSettings(colors, state.background, state.exposure, 0, {}));
+  EXPECT_EQ(pixels(still.output), pixels(withAovs));
+  EXPECT_EQ(context.validationCounts().errors, 0);
+}
+
+TEST(RenderJob, AnExrStillHasEveryChannel) {
+  Scene scene;
+  StillRequest still;
+  still.timeline = scene.timeline;
+  still.frame = 1;
+  still.output = scene.dir / "still.exr";
+  still.device.validation = true;
+  renderStill(still);
+  auto input = OIIO::ImageInput::open(still.output.string());
+  ASSERT_TRUE(input);
+  EXPECT_EQ(input->spec().channelnames,
+            (std::vector<std::string>{"R", "G", "B", "A", "Z", "AO", "steps", "N.X", "N.Y", "N.Z", "albedo.R",
+                                      "albedo.G", "albedo.B", "trap.X", "trap.Y", "trap.Z"}));
 }
 
 TEST(RenderJob, FramesPicksSomeFrames) {

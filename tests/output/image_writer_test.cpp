@@ -143,6 +143,22 @@ TEST(WriteImage, MismatchedBuffersAreAnInternalError) {
   EXPECT_TRUE(dir.names().empty());
 }
 
+// Jobs render display images without AOVs: only EXR needs them, the others take rgba alone.
+TEST(WriteImage, OnlyExrWritesTheAovPlanes) {
+  EXPECT_TRUE(writesAovs(ImageFormat::Exr));
+  for (ImageFormat format : {ImageFormat::Png, ImageFormat::Tiff, ImageFormat::Jpeg}) EXPECT_FALSE(writesAovs(format));
+  ScratchDir dir;
+  const FrameBuffers full = patternFrame();
+  FrameBuffers colourOnly;
+  colourOnly.width = full.width;
+  colourOnly.height = full.height;
+  colourOnly.rgba = full.rgba;
+  writeImage(dir / "full.png", full, testSettings());
+  writeImage(dir / "colour.png", colourOnly, testSettings());
+  EXPECT_EQ(readImage(dir / "full.png").pixels, readImage(dir / "colour.png").pixels);
+  EXPECT_THROW(writeImage(dir / "colour.exr", colourOnly, testSettings()), InternalError);
+}
+
 // ---- EXR ------------------------------------------------------------------------------
 
 class ExrTest : public ::testing::Test {

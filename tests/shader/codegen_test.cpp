@@ -64,7 +64,7 @@ TEST(Codegen, TextDependsOnlyOnTheOperatorKinds) {
 TEST(Codegen, UnknownTemplatesAndUnusedInjectionsAreInternalErrors) {
   EXPECT_THROW(expandTemplate("nope.comp", {}), InternalError);
   const Injection stray[] = {{"NOT_A_MARKER", "x"}};
-  EXPECT_THROW(expandTemplate("shade.comp", stray), InternalError);
+  EXPECT_THROW(expandTemplate("hbao.comp", stray), InternalError);
   // march.comp needs its injections.
   EXPECT_THROW(expandTemplate("march.comp", {}), InternalError);
 }
@@ -82,6 +82,8 @@ TEST(Codegen, EveryOperatorAndTemplateCompilesToSpirv) {
     }
   }
   EXPECT_EQ(compiler.compile(generateShadeShader()).spirv.at(0), 0x07230203u);
+  EXPECT_EQ(compiler.compile(generateShadeShader(false)).spirv.at(0), 0x07230203u);
+  EXPECT_NE(generateShadeShader(true).text, generateShadeShader(false).text);  // two SPIR-V cache entries
   const OperatorKind mixed[] = {OperatorKind::BoxFold, OperatorKind::SphereFold, OperatorKind::Rotation,
                                 OperatorKind::PlaneFold, OperatorKind::BoxFold};
   EXPECT_FALSE(compiler.compile(generateMarchShader(mixed)).spirv.empty());
