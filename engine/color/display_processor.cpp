@@ -48,16 +48,20 @@ DisplayProcessor::DisplayProcessor(const ColorConfig& config, const DisplayView&
 }
 
 void DisplayProcessor::apply(std::span<float> rgb, float exposureStops) const {
-  if (exposureStops != 0.0f) {
-    const float gain = std::exp2(exposureStops);
-    for (float& value : rgb) value *= gain;
-  }
-  const auto pixels = static_cast<long>(rgb.size() / 3);
-  if (pixels > 0) {
-    OCIO::PackedImageDesc image(rgb.data(), pixels, 1, 3);
+  // OCIO's CPU processor converts each scanline it is given into RGBA float buffers of that
+  // scanline's width (three of them): handed a whole 4K frame as one line it allocated 398 MB.
+  // Pieces of 16384 pixels keep those buffers (and each piece) within the caches. Every
+  // operation here is per pixel, so the pieces change no value.
+  constexpr size_t kPiecePixels = 16384;
+  const float gain = std::exp2(exposureStops);
+  for (size_t first = 0; first < rgb.size() / 3; first += kPiecePixels) {
+    const std::span<float> piece = rgb.subspan(3 * first, 3 * std::min(kPiecePixels, rgb.size() / 3 - first));
+    if (exposureStops != 0.0f)
+      for (float& value : piece) value *= gain;
+    OCIO::PackedImageDesc image(piece.data(), static_cast<long>(piece.size() / 3), 1, 3);
     impl_->processor->apply(image);
+    for (float& value : piece) value = value > 0.0f ? std::min(value, 1.0f) : 0.0f;  // also NaN -> 0
   }
-  for (float& value : rgb) value = value > 0.0f ? std::min(value, 1.0f) : 0.0f;  // also NaN -> 0
 }
 
 const DisplayView& DisplayProcessor::displayView() const { return impl_->view; }

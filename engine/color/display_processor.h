@@ -19,7 +19,8 @@ class DisplayProcessor {
   DisplayProcessor(const ColorConfig& config, const DisplayView& view, const std::string& inputSpace = "");
 
   // In place, on interleaved RGB triplets: multiplies by 2^exposureStops, applies the transform,
-  // then clamps to the displayable 0..1 (NaN becomes 0). Thread-safe: one processor may serve
+  // then clamps to the displayable 0..1 (NaN becomes 0). Each pixel on its own, in pieces of
+  // 16384 pixels (so OCIO's scratch memory stays small). Thread-safe: one processor may serve
   // several threads at once.
   void apply(std::span<float> rgb, float exposureStops) const;
 

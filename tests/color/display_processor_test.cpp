@@ -74,6 +74,21 @@ TEST(DisplayProcessor, ClampsToTheDisplayableRangeAndMapsNanToBlack) {
   EXPECT_EQ(rgb, (std::vector<float>{1.0f, 0.0f, 0.0f}));
 }
 
+// apply() hands OCIO a frame in pieces of 16384 pixels: 40000 pixels are three pieces, the last
+// one partial, and every pixel must come out as if transformed alone.
+TEST(DisplayProcessor, PiecesGiveEachPixelItsOwnValue) {
+  const DisplayProcessor processor = builtinProcessor("sRGB", "ACES 1.0 - SDR Video");
+  std::vector<float> frame;
+  for (int i = 0; i < 40000; ++i)
+    frame.insert(frame.end(), {static_cast<float>(i % 97) / 24.0f, static_cast<float>(i % 13) / 13.0f,
+                               static_cast<float>(i) / 40000.0f});
+  std::vector<float> alone = frame;
+  processor.apply(frame, 0.5f);
+  for (size_t i = 0; i < alone.size(); i += 3) processor.apply(std::span<float>(alone).subspan(i, 3), 0.5f);
+  ASSERT_EQ(frame.size(), alone.size());
+  for (size_t i = 0; i < frame.size(); ++i) ASSERT_EQ(frame[i], alone[i]) << "value " << i;
+}
+
 TEST(DisplayProcessor, RawViewPassesValuesThrough) {
   const DisplayProcessor processor = builtinProcessor("Rec.1886", "Raw");
   std::vector<float> rgb = {0.25f, 0.5f, 0.75f};
