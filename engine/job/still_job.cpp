@@ -33,6 +33,21 @@ void checkOutputPath(const std::filesystem::path& output, int displayBits) {
   output::checkOutputFolder(output.parent_path(), "-o");
 }
 
+// The frame on a device of its own, released on return: its images (0.8 GB at 4K, 1.3 GB
+// with AOVs) are gone before the file's own buffers are allocated, not under them.
+FrameBuffers renderOnDevice(const StillRequest& request, const timeline::Timeline& timeline,
+                            const scene::FrameState& state, double& renderSeconds) {
+  gpu::Context context(gpu::ContextOptions{request.device.device, request.device.validation});
+  const render::RendererOptions options{.aovs = output::writesAovs(*output::imageFormatForPath(request.output))};
+  checkFrameFitsDevice(context, timeline, request.resolution.has_value(), options);
+  const shader::ShaderCompiler compiler;
+  render::FrameRenderer renderer(context, compiler, timeline::operatorStack(timeline), state.resolution, options);
+  const Clock::time_point renderStart = Clock::now();
+  FrameBuffers frame = renderer.render(state);
+  renderSeconds = secondsSince(renderStart);
+  return frame;
+}
+
 }  // namespace
 
 std::optional<double> parseTimeFlag(const std::string& text) { return timeline::parseTimeSeconds(text); }
@@ -59,14 +74,7 @@ StillResult renderStill(const StillRequest& request) {
   result.frame = request.frame.value_or(state.frame);
   result.resolution = state.resolution;
 
-  gpu::Context context(gpu::ContextOptions{request.device.device, request.device.validation});
-  const render::RendererOptions options{.aovs = output::writesAovs(*output::imageFormatForPath(request.output))};
-  checkFrameFitsDevice(context, timeline, request.resolution.has_value(), options);
-  const shader::ShaderCompiler compiler;
-  render::FrameRenderer renderer(context, compiler, timeline::operatorStack(timeline), state.resolution, options);
-  const Clock::time_point renderStart = Clock::now();
-  FrameBuffers frame = renderer.render(state);
-  result.renderSeconds = secondsSince(renderStart);
+  FrameBuffers frame = renderOnDevice(request, timeline, state, result.renderSeconds);
   colors.toWorkingSpace(frame);
 
   output::writeImage(request.output, frame,
