@@ -18,8 +18,8 @@ struct FrameBuffers {
   std::vector<float> albedo;  // linear surface colour before lighting, 3 per pixel; 0 on a miss. Average.
   std::vector<float> trap;    // orbit-trap weights, or the trap distance in the first of 3; 0 on a miss. Front-most.
   // Scene-linear colour behind the fractal, 3 per pixel: display outputs composite RGB over
-  // it (rgb + (1 - A) * background); the EXR's RGB never contains it. Empty: the sink's own
-  // uniform background.
+  // it (rgb + (1 - A) * background); the EXR's RGB never contains it. Filled for a gradient;
+  // empty for a uniform background, which the sinks take from the frame's colour instead.
   std::vector<float> background;
 
   size_t pixelCount() const { return static_cast<size_t>(width) * static_cast<size_t>(height); }

@@ -1,7 +1,8 @@
 #pragma once
 // The colour behind the fractal, per pixel (FrameBuffers::background): the timeline's
-// uniform colour, or its vertical gradient in screen space (top row -> bottom row, linear
-// interpolation in scene-linear values at each row's centre).
+// vertical gradient in screen space (top row -> bottom row, linear interpolation in
+// scene-linear values at each row's centre), or its uniform colour everywhere. The renderer
+// makes the plane for a gradient only.
 #include <vector>
 
 #include "scene/frame_state.h"

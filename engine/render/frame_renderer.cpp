@@ -245,9 +245,12 @@ FrameBuffers FrameRenderer::render(const scene::FrameState& frame) {
   out.width = r.resolution.x;
   out.height = r.resolution.y;
   r.readBack(out);
-  const auto start = Clock::now();
-  out.background = backgroundPlane(frame);
-  r.timings.readbackSeconds += secondsSince(start);
+  // A uniform background needs no plane (100 MB at 4K): the sinks composite over its colour.
+  if (frame.backgroundBottom) {
+    const auto start = Clock::now();
+    out.background = backgroundPlane(frame);
+    r.timings.readbackSeconds += secondsSince(start);
+  }
   return out;
 }
 

@@ -175,20 +175,13 @@ void showAov(FrameBuffers& frame, const std::string& aov) {
       frame.rgba[4 * i + c] = aov == "ao" ? frame.ao[i] * frame.rgba[4 * i + 3] : frame.albedo[3 * i + c];
 }
 
-// Display pictures through the CLI's own colour setup. The per-pixel background (a gradient)
-// is composited here, premultiplied as the display composite does, until output/ reads
-// FrameBuffers::background itself.
+// Display pictures through the CLI's own colour setup, composited over the background as a
+// still is: the gradient's plane when the frame has one, else the uniform colour.
 void writePicture(const fs::path& path, const Preset& preset, FrameBuffers frame) {
   const job::ColorSetup colors({}, &preset.timeline, job::OutputKind::Image);
   colors.toWorkingSpace(frame);
-  for (size_t i = 0; i < frame.pixelCount(); ++i) {
-    float* px = &frame.rgba[4 * i];
-    const glm::vec3 background =
-        colors.toWorkingSpace(glm::vec3(frame.background[3 * i], frame.background[3 * i + 1], frame.background[3 * i + 2]));
-    for (int c = 0; c < 3; ++c) px[c] += (1.0f - px[3]) * background[c];
-    px[3] = 1.0f;
-  }
   output::ImageWriteSettings settings;
+  settings.backgroundLinear = colors.toWorkingSpace(preset.frame.background);
   settings.display = colors.displayTransform(preset.frame.exposure);
   settings.sceneColorSpace = colors.sceneColorSpace();
   output::writeImage(path, frame, settings);

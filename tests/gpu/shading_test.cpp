@@ -9,6 +9,7 @@
 #include "core/errors.h"
 #include "fractal/palette.h"
 #include "gpu_test_support.h"
+#include "render/background.h"
 #include "render/frame_renderer.h"
 #include "scene/camera.h"
 
@@ -270,10 +271,13 @@ TEST_F(GpuTest, BackgroundIsAPlaneOfItsOwnNotInTheColour) {
   scene::FrameState frame = devilsHedronFrame({32, 18});
   frame.background = {0.1f, 0.2f, 0.3f};
   FrameBuffers f = renderOnce(frame);
-  ASSERT_EQ(f.background.size(), 3 * f.pixelCount());
-  for (size_t i = 0; i < f.pixelCount(); ++i) ASSERT_EQ(vec3At(f.background, i), frame.background);
+  EXPECT_TRUE(f.background.empty()) << "a uniform background is the sink's colour, no plane";
+  const std::vector<float> uniform = backgroundPlane(frame);
+  ASSERT_EQ(uniform.size(), 3 * f.pixelCount());
+  for (size_t i = 0; i < f.pixelCount(); ++i) ASSERT_EQ(vec3At(uniform, i), frame.background);
   frame.backgroundBottom = glm::vec3(0.9f, 0.7f, 0.5f);
   f = renderOnce(frame);
+  ASSERT_EQ(f.background.size(), 3 * f.pixelCount());
   // Row centres: y + 0.5 of 18 rows.
   const glm::vec3 top = vec3At(f.background, 0), bottom = vec3At(f.background, f.pixelCount() - 1);
   for (int c = 0; c < 3; ++c) {
