@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -191,14 +192,31 @@ ImageSpec exrSpec(const FrameBuffers& frame, const std::vector<ExrChannel>& chan
   return spec;
 }
 
-// OIIO converts each float to the channel's own format (half or float) while writing.
-std::vector<float> interleaveExrChannels(const FrameBuffers& frame, const std::vector<ExrChannel>& channels) {
-  const size_t pixels = frame.pixelCount(), count = channels.size();
-  std::vector<float> out(pixels * count);
+// Rows per EXR write: a multiple of the 16 scanlines a zip block holds, so the file has the
+// blocks a single write would give, while the interleaved copy stays a band (a whole 4K frame's
+// 16 channels were 530 MB, and OIIO's conversion to half as much again).
+constexpr int kExrBandRows = 64;
+
+// Rows first..first+rows-1 of every channel, interleaved per pixel, into `out`. OIIO converts
+// each float to the channel's own format (half or float) while writing.
+void interleaveExrRows(const FrameBuffers& frame, const std::vector<ExrChannel>& channels, int first, int rows,
+                       std::vector<float>& out) {
+  const size_t begin = static_cast<size_t>(first) * static_cast<size_t>(frame.width);
+  const size_t pixels = static_cast<size_t>(rows) * static_cast<size_t>(frame.width), count = channels.size();
+  out.resize(pixels * count);
   for (size_t i = 0; i < pixels; ++i)
     for (size_t c = 0; c < count; ++c)
-      out[i * count + c] = (*channels[c].plane)[i * channels[c].stride + channels[c].offset];
-  return out;
+      out[i * count + c] = (*channels[c].plane)[(begin + i) * channels[c].stride + channels[c].offset];
+}
+
+bool writeExrBands(OIIO::ImageOutput& out, const FrameBuffers& frame, const std::vector<ExrChannel>& channels) {
+  std::vector<float> band;
+  for (int first = 0; first < frame.height; first += kExrBandRows) {
+    const int rows = std::min(kExrBandRows, frame.height - first);
+    interleaveExrRows(frame, channels, first, rows, band);
+    if (!out.write_scanlines(first, first + rows, 0, TypeDesc::FLOAT, band.data())) return false;
+  }
+  return true;
 }
 
 // ---- PNG / TIFF / JPEG: display-referred ---------------------------------------------------
@@ -288,8 +306,9 @@ void verifyWrittenFile(const fs::path& path, const ImageSpec& spec, const std::s
   if (!complete) throw Failure(where + "the written file is incomplete (disk full?)");
 }
 
-void writeWithOiio(const AtomicFile& file, ImageFormat format, const ImageSpec& spec, TypeDesc type,
-                   const void* pixels) {
+// `writePixels` hands the opened output its pixels (write_image, or scanlines band by band).
+void writeWithOiio(const AtomicFile& file, ImageFormat format, const ImageSpec& spec,
+                   const std::function<bool(OIIO::ImageOutput&)>& writePixels) {
   const std::string where = "cannot write '" + file.finalPath().string() + "': ";
   auto out = OIIO::ImageOutput::create(oiioFormatName(format));
   if (!out) throw Failure(where + OIIO::geterror());
@@ -299,7 +318,7 @@ void writeWithOiio(const AtomicFile& file, ImageFormat format, const ImageSpec& 
   // With a proxy set, the file name is only a label: the bytes go to memory.
   if ((viaMemory && !out->set_ioproxy(&memory)) || !out->open(file.tempPath().string(), spec))
     throw Failure(where + out->geterror());
-  if (!out->write_image(type, pixels)) {
+  if (!writePixels(*out)) {
     const std::string error = out->geterror();
     out->close();
     throw Failure(where + error);
@@ -342,9 +361,8 @@ void writeImage(const fs::path& path, const FrameBuffers& frame, const ImageWrit
   if (format == ImageFormat::Exr) {
     AtomicFile file(path);  // removes its temporary file again if anything below throws
     const std::vector<ExrChannel> channels = exrChannels(frame);
-    const std::vector<float> pixels = interleaveExrChannels(frame, channels);
     writeWithOiio(file, format, exrSpec(frame, channels, settings.sceneColorSpace, settings.metadata),
-                  TypeDesc::FLOAT, pixels.data());
+                  [&](OIIO::ImageOutput& out) { return writeExrBands(out, frame, channels); });
     file.commit();
   } else {
     writeDisplayImage(path, toDisplayFrame(frame, settings.backgroundLinear, settings.display), settings.display,
@@ -365,9 +383,11 @@ void writeDisplayImage(const fs::path& path, const DisplayFrame& frame, const Di
   const ImageSpec spec = displaySpec(frame, format, bits, display, metadata);
   const auto width = static_cast<size_t>(frame.width);
   if (bits == 16) {
-    writeWithOiio(file, format, spec, TypeDesc::UINT16, quantise<uint16_t>(frame.rgb, width, false).data());
+    const std::vector<uint16_t> codes = quantise<uint16_t>(frame.rgb, width, false);
+    writeWithOiio(file, format, spec, [&](OIIO::ImageOutput& out) { return out.write_image(TypeDesc::UINT16, codes.data()); });
   } else {
-    writeWithOiio(file, format, spec, TypeDesc::UINT8, quantise<uint8_t>(frame.rgb, width, true).data());
+    const std::vector<uint8_t> codes = quantise<uint8_t>(frame.rgb, width, true);
+    writeWithOiio(file, format, spec, [&](OIIO::ImageOutput& out) { return out.write_image(TypeDesc::UINT8, codes.data()); });
   }
   file.commit();
 }

@@ -206,6 +206,29 @@ TEST_F(ExrTest, ValuesRoundTripWithinHalfPrecision) {
   }
 }
 
+// writeImage hands OIIO an EXR 64 rows at a time: 150 rows are three writes, the last partial.
+TEST(WriteExr, ATallFrameIsWrittenInBandsWithEveryRowInPlace) {
+  FrameBuffers frame;
+  frame.width = 3;
+  frame.height = 150;
+  const size_t pixels = frame.pixelCount();
+  frame.rgba.assign(4 * pixels, 0.5f);
+  frame.normal.assign(3 * pixels, 0.0f);
+  for (size_t i = 0; i < pixels; ++i) {
+    frame.depth.push_back(static_cast<float>(i) + 0.25f);  // float channels: exact
+    frame.steps.push_back(static_cast<float>(pixels - i));
+  }
+  ScratchDir dir;
+  writeImage(dir / "tall.exr", frame, testSettings());
+  const ReadBack image = readImage(dir / "tall.exr");
+  ASSERT_EQ(image.spec.height, 150);
+  ASSERT_EQ(image.spec.nchannels, 9);  // R G B A Z steps N.X N.Y N.Z
+  for (size_t i = 0; i < pixels; ++i) {
+    ASSERT_EQ(image.pixels[9 * i + 4], frame.depth[i]) << "pixel " << i;
+    ASSERT_EQ(image.pixels[9 * i + 5], frame.steps[i]) << "pixel " << i;
+  }
+}
+
 TEST_F(ExrTest, DepthIsExactFloatAndInfiniteOnMisses) {
   for (int y = 0; y < kHeight; ++y) {
     for (int x = 0; x < kWidth; ++x) {
