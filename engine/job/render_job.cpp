@@ -27,8 +27,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// One frame waits while the next renders: enough to overlap, and a 4K frame's buffers
-// (~300 MB of float planes) are not multiplied further.
+// One frame waits while the next renders: enough to overlap, and a 4K frame's buffers (133 MB
+// of colour for a display output, 630 MB of planes for an EXR) are not multiplied further.
 constexpr size_t kFramesWaiting = 1;
 
 double secondsBetween(Clock::time_point from, Clock::time_point to) {
