@@ -384,10 +384,12 @@ void writeDisplayImage(const fs::path& path, const DisplayFrame& frame, const Di
   const auto width = static_cast<size_t>(frame.width);
   if (bits == 16) {
     const std::vector<uint16_t> codes = quantise<uint16_t>(frame.rgb, width, false);
-    writeWithOiio(file, format, spec, [&](OIIO::ImageOutput& out) { return out.write_image(TypeDesc::UINT16, codes.data()); });
+    writeWithOiio(file, format, spec,
+                  [&](OIIO::ImageOutput& out) { return out.write_image(TypeDesc::UINT16, codes.data()); });
   } else {
     const std::vector<uint8_t> codes = quantise<uint8_t>(frame.rgb, width, true);
-    writeWithOiio(file, format, spec, [&](OIIO::ImageOutput& out) { return out.write_image(TypeDesc::UINT8, codes.data()); });
+    writeWithOiio(file, format, spec,
+                  [&](OIIO::ImageOutput& out) { return out.write_image(TypeDesc::UINT8, codes.data()); });
   }
   file.commit();
 }

@@ -193,7 +193,8 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   // render/memory_budget.cpp counts these allocations (checked before this constructor runs).
   if (r.fault && !r.fault->frame) context.injectFault(r.fault->fault);
   r.uniforms = context.createBuffer(sizeof(abi::FrameUniforms), gpu::BufferUsage::Uniform);
-  for (gpu::Image* image : {&r.surface, &r.normal, &r.trap, &r.ao, &r.aoBlurred}) *image = context.createImage(width, height);
+  for (gpu::Image* image : {&r.surface, &r.normal, &r.trap, &r.ao, &r.aoBlurred})
+    *image = context.createImage(width, height);
   for (gpu::Image* output : r.outputs) *output = context.createImage(width, height);
   const FrameMemory memory = frameMemory(resolution, options);
   r.bandRows = memory.bandRows;

@@ -284,7 +284,8 @@ TEST_F(GpuTest, WithoutAovsTheColourIsTheSameAndTheAovPlanesAreEmpty) {
   frame.march.samples = 2;
   frame.backgroundBottom = glm::vec3(0.5f, 0.2f, 0.1f);
   const FrameBuffers all = renderOnce(frame);
-  for (const RendererOptions options : {RendererOptions{.aovs = false}, RendererOptions{.readbackRows = 7, .aovs = false}}) {
+  for (const RendererOptions options :
+       {RendererOptions{.aovs = false}, RendererOptions{.readbackRows = 7, .aovs = false}}) {
     FrameRenderer renderer(context(), compiler(), stackOf(frame.fractal), frame.resolution, options);
     const uint64_t submissionsBefore = context().stats().submissions;
     const FrameBuffers display = renderer.render(frame);
@@ -302,8 +303,8 @@ TEST_F(GpuTest, WithoutAovsTheColourIsTheSameAndTheAovPlanesAreEmpty) {
 
 TEST_F(GpuTest, TheRendererAllocatesWhatTheMemoryBudgetCounts) {
   const scene::FrameState frame = frameOf(testing::devilsHedronParams(), {100, 60});
-  for (const RendererOptions options : {RendererOptions{}, RendererOptions{.readbackRows = 7},
-                                        RendererOptions{.aovs = false}, RendererOptions{.readbackRows = 7, .aovs = false}}) {
+  const RendererOptions variants[] = {{}, {.readbackRows = 7}, {.aovs = false}, {.readbackRows = 7, .aovs = false}};
+  for (const RendererOptions& options : variants) {
     const gpu::ContextStats before = context().stats();
     const FrameRenderer renderer(context(), compiler(), stackOf(frame.fractal), frame.resolution, options);
     const gpu::ContextStats after = context().stats();

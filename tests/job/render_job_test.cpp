@@ -111,7 +111,8 @@ TEST(RenderJob, APngStillIsTheSameWithoutAovs) {
   const scene::FrameState state = timeline::evaluate(timeline, seconds);
   gpu::Context context(gpu::ContextOptions{.validation = true});
   const shader::ShaderCompiler compiler(std::nullopt);
-  render::FrameRenderer renderer(context, compiler, timeline::operatorStack(timeline), state.resolution, {.aovs = true});
+  const render::RendererOptions everyPlane{.aovs = true};
+  render::FrameRenderer renderer(context, compiler, timeline::operatorStack(timeline), state.resolution, everyPlane);
   FrameBuffers frame = renderer.render(state);
   ASSERT_EQ(frame.trap.size(), 3 * frame.pixelCount());
   const ColorSetup colors({}, &timeline, OutputKind::Image);
