@@ -1,5 +1,6 @@
 #include "render/frame_renderer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 
@@ -7,6 +8,7 @@
 #include "render/ao_pass.h"
 #include "render/background.h"
 #include "render/fault_injection.h"
+#include "render/memory_budget.h"
 #include "render/pass_clock.h"
 #include "render/passes.h"
 #include "render/readback.h"
@@ -52,11 +54,6 @@ void checkCounts(const scene::FrameState& frame) {
   check("ao.blur_radius", frame.ao.blurRadius, 0, FRAC_MAX_BLUR_RADIUS);
 }
 
-std::span<const float> texels(const gpu::Buffer& readback) {
-  // The readback buffers hold tightly packed rgba32f texels, written by the copy.
-  return {reinterpret_cast<const float*>(readback.bytes().data()), readback.size() / sizeof(float)};
-}
-
 }  // namespace
 
 struct FrameRenderer::Impl {
@@ -76,9 +73,13 @@ struct FrameRenderer::Impl {
   gpu::Buffer uniforms;
   // One sample's G-buffer (shaders/gbuffer.glsl) and AO (aoBlurred is the blur's halfway image).
   gpu::Image surface, normal, trap, ao, aoBlurred;
-  // What the shade pass accumulates over the samples (shaders/shade.comp), and their copies.
+  // What the shade pass accumulates over the samples (shaders/shade.comp); the four AOV
+  // images only with options.aovs (without, they stay empty and unbound).
   gpu::Image outColor, outAlbedo, outSurface, outNormal, outTrap;
-  gpu::Buffer colorReadback, albedoReadback, surfaceReadback, normalReadback, trapReadback;
+  // One band of rows of every output image, in the order of `outputs`, reused band after band.
+  gpu::Buffer staging;
+  std::vector<gpu::Image*> outputs;
+  int bandRows = 0;
   // Last: they refer to the pipelines and resources above.
   gpu::BindGroup marchBindings, shadeBindings;
   std::unique_ptr<AoPass> aoPass;
@@ -123,17 +124,48 @@ struct FrameRenderer::Impl {
     clock.collect(timings.gpu);
   }
 
-  void copyOutputs() {
+  void copyBand(int firstRow, int rows) {
     context.submit("copying the frame to host memory", [&](gpu::Commands& commands) {
       clock.start(commands);
-      commands.copyImageToBuffer(outColor, colorReadback);
-      commands.copyImageToBuffer(outAlbedo, albedoReadback);
-      commands.copyImageToBuffer(outSurface, surfaceReadback);
-      commands.copyImageToBuffer(outNormal, normalReadback);
-      commands.copyImageToBuffer(outTrap, trapReadback);
+      for (size_t i = 0; i < outputs.size(); ++i)
+        commands.copyImageRowsToBuffer(*outputs[i], static_cast<uint32_t>(firstRow), static_cast<uint32_t>(rows),
+                                       staging, i * bandBytes());
       clock.lap(commands, &GpuPassSeconds::copy);
     });
     clock.collect(timings.gpu);
+  }
+
+  size_t bandBytes() const { return staging.size() / outputs.size(); }
+
+  // Output image `i`'s `rows` rows in the staging buffer, as the last copyBand left them.
+  std::span<const float> bandTexels(size_t i, int rows) const {
+    const auto* first = reinterpret_cast<const float*>(staging.bytes().data() + i * bandBytes());
+    return {first, static_cast<size_t>(rows) * static_cast<size_t>(resolution.x) * 4};
+  }
+
+  OutputTexels band(int rows) const {
+    OutputTexels texels;
+    texels.color = bandTexels(0, rows);
+    if (!options.aovs) return texels;
+    texels.albedo = bandTexels(1, rows);
+    texels.surface = bandTexels(2, rows);
+    texels.normal = bandTexels(3, rows);
+    texels.trap = bandTexels(4, rows);
+    return texels;
+  }
+
+  // Band by band: copy, then unpack into `out` while the staging buffer holds it.
+  void readBack(FrameBuffers& out) {
+    reserveOutputPlanes(out, options.aovs);
+    for (int firstRow = 0; firstRow < resolution.y; firstRow += bandRows) {
+      const int rows = std::min(bandRows, resolution.y - firstRow);
+      auto start = Clock::now();
+      copyBand(firstRow, rows);
+      timings.shadeSeconds += secondsSince(start);
+      start = Clock::now();
+      appendOutputRows(band(rows), out);
+      timings.readbackSeconds += secondsSince(start);
+    }
   }
 };
 
@@ -143,6 +175,7 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
     throw InternalError("FrameRenderer: resolution " + std::to_string(resolution.x) + "x" +
                         std::to_string(resolution.y) + " has no pixels");
   if (options.tileSize < 1) throw InternalError("FrameRenderer: tile size must be at least 1");
+  if (options.readbackRows < 0) throw InternalError("FrameRenderer: read-back rows must be 0 (automatic) or more");
   if (stack.size() > FRAC_MAX_OPERATORS)
     throw InternalError("FrameRenderer: " + std::to_string(stack.size()) + " operators, at most " +
                         std::to_string(FRAC_MAX_OPERATORS));
@@ -152,23 +185,25 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   Impl& r = *impl_;
   constexpr uint32_t passPush = sizeof(abi::PassPush);
   r.march = r.buildPipeline(compiler, shader::generateMarchShader(r.stack), 4, passPush);
-  r.shade = r.buildPipeline(compiler, shader::generateShadeShader(), 9, passPush);
+  r.outputs = {&r.outColor};
+  if (options.aovs) r.outputs.insert(r.outputs.end(), {&r.outAlbedo, &r.outSurface, &r.outNormal, &r.outTrap});
+  const int shadeImages = 4 + static_cast<int>(r.outputs.size());  // G-buffer and AO, then the outputs
+  r.shade = r.buildPipeline(compiler, shader::generateShadeShader(options.aovs), shadeImages, passPush);
 
   // render/memory_budget.cpp counts these allocations (checked before this constructor runs).
   if (r.fault && !r.fault->frame) context.injectFault(r.fault->fault);
   r.uniforms = context.createBuffer(sizeof(abi::FrameUniforms), gpu::BufferUsage::UniformAndStorage);
-  for (gpu::Image* image : {&r.surface, &r.normal, &r.trap, &r.ao, &r.aoBlurred, &r.outColor, &r.outAlbedo,
-                            &r.outSurface, &r.outNormal, &r.outTrap})
+  for (gpu::Image* image : {&r.surface, &r.normal, &r.trap, &r.ao, &r.aoBlurred})
     *image = context.createImage(width, height);
-  const size_t imageBytes = r.surface.byteSize();
-  for (gpu::Buffer* buffer :
-       {&r.colorReadback, &r.albedoReadback, &r.surfaceReadback, &r.normalReadback, &r.trapReadback})
-    *buffer = context.createBuffer(imageBytes, gpu::BufferUsage::Readback);
+  for (gpu::Image* output : r.outputs) *output = context.createImage(width, height);
+  const FrameMemory memory = frameMemory(resolution, options);
+  r.bandRows = memory.bandRows;
+  r.staging = context.createBuffer(memory.stagingBytes, gpu::BufferUsage::Readback);
 
   r.marchBindings = context.createBindGroup(r.march, passResources(r.uniforms, {&r.surface, &r.normal, &r.trap, &r.ao}));
-  r.shadeBindings = context.createBindGroup(
-      r.shade, passResources(r.uniforms, {&r.surface, &r.normal, &r.trap, &r.ao, &r.outColor, &r.outAlbedo,
-                                          &r.outSurface, &r.outNormal, &r.outTrap}));
+  std::vector<const gpu::Image*> shadeInputs = {&r.surface, &r.normal, &r.trap, &r.ao};
+  shadeInputs.insert(shadeInputs.end(), r.outputs.begin(), r.outputs.end());
+  r.shadeBindings = context.createBindGroup(r.shade, passResources(r.uniforms, shadeInputs));
   r.aoPass = std::make_unique<AoPass>(context, compiler, r.uniforms, r.surface, r.normal, r.ao, r.aoBlurred);
   r.compiles += AoPass::kShaders;
 }
@@ -206,19 +241,16 @@ FrameBuffers FrameRenderer::render(const scene::FrameState& frame) {
     r.shadeSample(frame, abi::PassPush{whole, jitter});
     r.timings.shadeSeconds += secondsSince(start);
   }
-  auto start = Clock::now();
-  r.copyOutputs();
-  r.timings.shadeSeconds += secondsSince(start);
-
-  start = Clock::now();
   FrameBuffers out;
   out.width = r.resolution.x;
   out.height = r.resolution.y;
-  unpackOutputs({texels(r.colorReadback), texels(r.albedoReadback), texels(r.surfaceReadback),
-                 texels(r.normalReadback), texels(r.trapReadback)},
-                out);
-  out.background = backgroundPlane(frame);
-  r.timings.readbackSeconds = secondsSince(start);
+  r.readBack(out);
+  // A uniform background needs no plane (100 MB at 4K): the sinks composite over its colour.
+  if (frame.backgroundBottom) {
+    const auto start = Clock::now();
+    out.background = backgroundPlane(frame);
+    r.timings.readbackSeconds += secondsSince(start);
+  }
   return out;
 }
 

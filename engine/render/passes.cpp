@@ -19,7 +19,7 @@ gpu::Pipeline buildPipeline(gpu::Context& context, const shader::ShaderCompiler&
   return context.createPipeline({source.name, compiled.spirv, std::move(bindings), pushBytes});
 }
 
-std::vector<gpu::Resource> passResources(const gpu::Buffer& frame, std::initializer_list<const gpu::Image*> images) {
+std::vector<gpu::Resource> passResources(const gpu::Buffer& frame, const std::vector<const gpu::Image*>& images) {
   std::vector<gpu::Resource> resources{&frame, &frame};
   resources.insert(resources.end(), images.begin(), images.end());
   return resources;

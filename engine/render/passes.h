@@ -23,6 +23,6 @@ gpu::Pipeline buildPipeline(gpu::Context& context, const shader::ShaderCompiler&
 
 // The resources of such a pipeline: `frame` (gpu::BufferUsage::UniformAndStorage) for both
 // of its views, then the images in binding order.
-std::vector<gpu::Resource> passResources(const gpu::Buffer& frame, std::initializer_list<const gpu::Image*> images);
+std::vector<gpu::Resource> passResources(const gpu::Buffer& frame, const std::vector<const gpu::Image*>& images);
 
 }  // namespace fracaleido::render

@@ -143,6 +143,22 @@ TEST(WriteImage, MismatchedBuffersAreAnInternalError) {
   EXPECT_TRUE(dir.names().empty());
 }
 
+// Jobs render display images without AOVs: only EXR needs them, the others take rgba alone.
+TEST(WriteImage, OnlyExrWritesTheAovPlanes) {
+  EXPECT_TRUE(writesAovs(ImageFormat::Exr));
+  for (ImageFormat format : {ImageFormat::Png, ImageFormat::Tiff, ImageFormat::Jpeg}) EXPECT_FALSE(writesAovs(format));
+  ScratchDir dir;
+  const FrameBuffers full = patternFrame();
+  FrameBuffers colourOnly;
+  colourOnly.width = full.width;
+  colourOnly.height = full.height;
+  colourOnly.rgba = full.rgba;
+  writeImage(dir / "full.png", full, testSettings());
+  writeImage(dir / "colour.png", colourOnly, testSettings());
+  EXPECT_EQ(readImage(dir / "full.png").pixels, readImage(dir / "colour.png").pixels);
+  EXPECT_THROW(writeImage(dir / "colour.exr", colourOnly, testSettings()), InternalError);
+}
+
 // ---- EXR ------------------------------------------------------------------------------
 
 class ExrTest : public ::testing::Test {
@@ -187,6 +203,29 @@ TEST_F(ExrTest, ValuesRoundTripWithinHalfPrecision) {
       EXPECT_NEAR(at(i, 6 + c), v, halfTolerance(v)) << "pixel " << i << " normal " << c;
     }
     EXPECT_EQ(at(i, 5), frame_.steps[i]) << "steps are float: exact";
+  }
+}
+
+// writeImage hands OIIO an EXR 64 rows at a time: 150 rows are three writes, the last partial.
+TEST(WriteExr, ATallFrameIsWrittenInBandsWithEveryRowInPlace) {
+  FrameBuffers frame;
+  frame.width = 3;
+  frame.height = 150;
+  const size_t pixels = frame.pixelCount();
+  frame.rgba.assign(4 * pixels, 0.5f);
+  frame.normal.assign(3 * pixels, 0.0f);
+  for (size_t i = 0; i < pixels; ++i) {
+    frame.depth.push_back(static_cast<float>(i) + 0.25f);  // float channels: exact
+    frame.steps.push_back(static_cast<float>(pixels - i));
+  }
+  ScratchDir dir;
+  writeImage(dir / "tall.exr", frame, testSettings());
+  const ReadBack image = readImage(dir / "tall.exr");
+  ASSERT_EQ(image.spec.height, 150);
+  ASSERT_EQ(image.spec.nchannels, 9);  // R G B A Z steps N.X N.Y N.Z
+  for (size_t i = 0; i < pixels; ++i) {
+    ASSERT_EQ(image.pixels[9 * i + 4], frame.depth[i]) << "pixel " << i;
+    ASSERT_EQ(image.pixels[9 * i + 5], frame.steps[i]) << "pixel " << i;
   }
 }
 
