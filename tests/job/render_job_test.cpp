@@ -94,15 +94,21 @@ TEST(RenderJob, EveryFrameIsTheStillOfThatFrame) {
   EXPECT_NE(pixels(scene.dir / "f_0001.exr"), pixels(still.output)) << "the camera moves";
 }
 
+// Frame 1 of the scene as a still to `name` in its folder, on a device with validation.
+StillRequest stillOfFrameOne(const Scene& scene, const std::string& name) {
+  StillRequest still;
+  still.timeline = scene.timeline;
+  still.frame = 1;
+  still.output = scene.dir / name;
+  still.device.validation = true;
+  return still;
+}
+
 // A display image is rendered without AOVs (render::RendererOptions::aovs); with every plane, as
 // an EXR is, the same frame gives the same pixels.
 TEST(RenderJob, APngStillIsTheSameWithoutAovs) {
   Scene scene;
-  StillRequest still;
-  still.timeline = scene.timeline;
-  still.frame = 1;
-  still.output = scene.dir / "still.png";
-  still.device.validation = true;
+  const StillRequest still = stillOfFrameOne(scene, "still.png");
   renderStill(still);
 
   // Frame 1 as renderStill makes it, but from a renderer with AOVs.
@@ -125,11 +131,7 @@ TEST(RenderJob, APngStillIsTheSameWithoutAovs) {
 
 TEST(RenderJob, AnExrStillHasEveryChannel) {
   Scene scene;
-  StillRequest still;
-  still.timeline = scene.timeline;
-  still.frame = 1;
-  still.output = scene.dir / "still.exr";
-  still.device.validation = true;
+  const StillRequest still = stillOfFrameOne(scene, "still.exr");
   renderStill(still);
   auto input = OIIO::ImageInput::open(still.output.string());
   ASSERT_TRUE(input);
