@@ -90,7 +90,8 @@ inline FrameBuffers renderOnce(const scene::FrameState& frame, render::RendererO
 // Every plane bit for bit.
 inline bool sameBuffers(const FrameBuffers& a, const FrameBuffers& b) {
   const auto same = [](const std::vector<float>& x, const std::vector<float>& y) {
-    return x.size() == y.size() && std::memcmp(x.data(), y.data(), x.size() * sizeof(float)) == 0;
+    // An empty plane (no AOVs, a uniform background) has no data(): memcmp must not see it.
+    return x.size() == y.size() && (x.empty() || std::memcmp(x.data(), y.data(), x.size() * sizeof(float)) == 0);
   };
   return a.width == b.width && a.height == b.height && same(a.rgba, b.rgba) && same(a.depth, b.depth) &&
          same(a.normal, b.normal) && same(a.steps, b.steps) && same(a.ao, b.ao) && same(a.albedo, b.albedo) &&
