@@ -17,6 +17,7 @@ layout(set = 0, binding = 2, rgba32f) uniform writeonly image2D gSurface;
 layout(set = 0, binding = 3, rgba32f) uniform writeonly image2D gNormal;
 layout(set = 0, binding = 4, rgba32f) uniform writeonly image2D gTrap;
 layout(set = 0, binding = 5, rgba32f) uniform writeonly image2D aoImage;
+layout(set = 0, binding = 6, rgba32f) uniform readonly image2D coneImage;  // march_cone.comp
 layout(push_constant) uniform PassBlock { PassPush push; };
 
 //@include "gbuffer.glsl"
@@ -75,15 +76,18 @@ struct Ray {
   float previous;    // the DE at the previous accepted sample
   float stepLength;  // the last step taken
   float omega;       // over-relaxation; 1 after a fallback
-  int steps;
+  int steps;         // this ray's own DE evaluations
+  int budget;        // the steps it may take: max_steps less those of its block's cone
+  float coneShare;      // its share of the cone's evaluations (the steps AOV counts them)
   bool hit;
   bool done;
 };
 
 // Only the stretch of the ray inside the fractal's bounding sphere (fractal::boundingRadius:
-// no hit outside it) is marched, from where the ray enters; a ray that misses it is sky at
-// once, with no steps.
-Ray startRay(vec3 origin, vec3 dir, float maxDistance) {
+// no hit outside it) is marched, from where the ray enters or where its block's cone handed
+// over (march_cone.comp), whichever is later; a ray that misses the sphere is sky at once,
+// with no steps.
+Ray startRay(vec3 origin, vec3 dir, float maxDistance, ivec2 pixel) {
   Ray r;
   r.dir = dir;
   r.t = 0.0;
@@ -103,38 +107,43 @@ Ray startRay(vec3 origin, vec3 dir, float maxDistance) {
     r.t = max(0.0, -b - root);
     r.end = min(r.end, -b + root);
   }
-  r.done = !inside;
+  ivec2 block = min(pixel, u.sizes.xy - 1) / FRAC_CONE_BLOCK;  // the lower ray of a last odd row is outside
+  vec2 cone = imageLoad(coneImage, block).xy;
+  ivec2 blockPixels = min(ivec2(FRAC_CONE_BLOCK), u.sizes.xy - block * FRAC_CONE_BLOCK);
+  r.t = max(r.t, cone.x);
+  r.budget = u.sizes.z - int(cone.y);
+  r.coneShare = inside ? cone.y / float(blockPixels.x * blockPixels.y) : 0.0;
+  r.done = !inside || r.t >= r.end || r.budget <= 0;
   return r;
 }
 
-// Step `step` (0-based) of a ray that is not done, with the DE `dist` at its current t.
-void advance(inout Ray r, float dist, float coneFactor, int step) {
-  r.steps = step + 1;
+// One step of a ray that is not done, with the DE `dist` at its current t.
+void advance(inout Ray r, float dist, float coneFactor) {
+  r.steps += 1;
   if (r.omega > 1.0 && dist + r.previous < r.stepLength + r.t * coneFactor) {
     r.t += r.previous - r.stepLength;
     r.stepLength = r.previous;
     r.omega = 1.0;
-    return;
-  }
-  if (dist < r.t * coneFactor) {
+  } else if (dist < r.t * coneFactor) {
     r.hit = true;
     r.done = true;
     return;
-  }
-  if (r.t + dist > r.end) {  // the miss is decided on the plain step, as the seed's
+  } else if (r.t + dist > r.end) {  // the miss is decided on the plain step, as the seed's
     r.t += dist;
     r.done = true;
     return;
+  } else {
+    r.previous = dist;
+    r.stepLength = r.omega * dist;
+    r.t += r.stepLength;
   }
-  r.previous = dist;
-  r.stepLength = r.omega * dist;
-  r.t += r.stepLength;
+  r.done = r.steps >= r.budget;  // out of steps: a miss
 }
 
 // The G-buffer (and the DE-based AO) of a marched ray.
 void writeSurface(Ray r, ivec2 pixel, vec3 origin, float coneFactor) {
   if (!r.hit) {
-    imageStore(gSurface, pixel, vec4(r.t, infinity(), float(r.steps), 0.0));
+    imageStore(gSurface, pixel, vec4(r.t, infinity(), float(r.steps) + r.coneShare, 0.0));
     imageStore(gNormal, pixel, vec4(0.0));
     imageStore(gTrap, pixel, vec4(0.0));
     if (u.flags.z == FRAC_AO_DE) imageStore(aoImage, pixel, vec4(1.0, infinity(), 0.0, 0.0));
@@ -145,7 +154,7 @@ void writeSurface(Ray r, ivec2 pixel, vec3 origin, float coneFactor) {
   vec4 gradient = surfaceGradient(position, h);
   vec3 n = gradient.xyz;
   float depth = r.t * dot(r.dir, perPixel.cameraForward.xyz);
-  imageStore(gSurface, pixel, vec4(r.t, depth, float(r.steps), 1.0));
+  imageStore(gSurface, pixel, vec4(r.t, depth, float(r.steps) + r.coneShare, 1.0));
   imageStore(gNormal, pixel, vec4(n, 0.0));
   imageStore(gTrap, pixel, vec4(trapValues(position), 0.0));
   if (u.flags.z == FRAC_AO_DE) {
@@ -165,16 +174,16 @@ void main() {
   vec3 origin = perPixel.cameraPosition.xyz;
   float coneFactor = perPixel.march.x;
   float maxDistance = perPixel.march.y;
-  Ray a = startRay(origin, primaryRay(vec2(pixelA) + push.jitter.xy), maxDistance);
-  Ray b = startRay(origin, primaryRay(vec2(pixelB) + push.jitter.xy), maxDistance);
+  Ray a = startRay(origin, primaryRay(vec2(pixelA) + push.jitter.xy), maxDistance, pixelA);
+  Ray b = startRay(origin, primaryRay(vec2(pixelB) + push.jitter.xy), maxDistance, pixelB);
   b.done = b.done || !hasLower;
   // While one ray goes on, the other's half of the pair evaluates a point nobody reads. (The
   // step count alone ends the loop, so lavapipe can specialise the loop on it.)
   for (int step = 0; step < u.sizes.z; ++step) {
     if (a.done && b.done) break;
     vec2 dist = distanceEstimatePair(origin + a.t * a.dir, origin + b.t * b.dir);
-    if (!a.done) advance(a, dist.x, coneFactor, step);
-    if (!b.done) advance(b, dist.y, coneFactor, step);
+    if (!a.done) advance(a, dist.x, coneFactor);
+    if (!b.done) advance(b, dist.y, coneFactor);
   }
   writeSurface(a, pixelA, origin, coneFactor);
   if (hasLower) writeSurface(b, pixelB, origin, coneFactor);

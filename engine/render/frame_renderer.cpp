@@ -69,10 +69,12 @@ struct FrameRenderer::Impl {
   PassClock clock;
   std::optional<InjectedFault> fault = injectedFaultFromEnvironment();  // a test hook; normally none
 
-  gpu::Pipeline march, shade;
+  gpu::Pipeline cone, march, shade;
   gpu::Buffer uniforms;
   // One sample's G-buffer (shaders/gbuffer.glsl) and AO (aoBlurred is the blur's halfway image).
   gpu::Image surface, normal, trap, ao, aoBlurred;
+  // Where each block's pixels start marching (shaders/march_cone.comp), a texel per block.
+  gpu::Image coneStart;
   // What the shade pass accumulates over the samples (shaders/shade.comp); the four AOV
   // images only with options.aovs (without, they stay empty and unbound).
   gpu::Image outColor, outAlbedo, outSurface, outNormal, outTrap;
@@ -81,7 +83,7 @@ struct FrameRenderer::Impl {
   std::vector<gpu::Image*> outputs;
   int bandRows = 0;
   // Last: they refer to the pipelines and resources above.
-  gpu::BindGroup marchBindings, shadeBindings;
+  gpu::BindGroup coneBindings, marchBindings, shadeBindings;
   std::unique_ptr<AoPass> aoPass;
 
   gpu::Pipeline buildPipeline(const shader::ShaderCompiler& compiler, const shader::ShaderSource& source, int images,
@@ -99,10 +101,18 @@ struct FrameRenderer::Impl {
     context.submit("marching tile " + std::to_string(push.tile.x) + "," + std::to_string(push.tile.y),
                    [&](gpu::Commands& commands) {
                      clock.start(commands);
-                     commands.dispatch(march, marchBindings, marchGroupsFor(push.tile), push);
-                     clock.lap(commands, &GpuPassSeconds::march);
+                     recordMarch(commands, push, &clock);
                    });
     clock.collect(timings.gpu);
+  }
+
+  // The cone pass, then the march it starts; each timed on `clock` when given one.
+  void recordMarch(gpu::Commands& commands, const abi::PassPush& push, PassClock* timer) {
+    commands.dispatch(cone, coneBindings, coneGroupsFor(push.tile), push);
+    if (timer) timer->lap(commands, &GpuPassSeconds::cone);
+    commands.computeBarrier();
+    commands.dispatch(march, marchBindings, marchGroupsFor(push.tile), push);
+    if (timer) timer->lap(commands, &GpuPassSeconds::march);
   }
 
   // HBAO and its blur (when the frame asks for them), then shading: bounded work of a few
@@ -184,7 +194,8 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   impl_ = std::make_unique<Impl>(context, std::move(stack), resolution, options);
   Impl& r = *impl_;
   constexpr uint32_t passPush = sizeof(abi::PassPush);
-  r.march = r.buildPipeline(compiler, shader::generateMarchShader(r.stack), 4, passPush);
+  r.cone = r.buildPipeline(compiler, shader::generateMarchConeShader(r.stack), 1, passPush);
+  r.march = r.buildPipeline(compiler, shader::generateMarchShader(r.stack), 5, passPush);
   r.outputs = {&r.outColor};
   if (options.aovs) r.outputs.insert(r.outputs.end(), {&r.outAlbedo, &r.outSurface, &r.outNormal, &r.outTrap});
   const int shadeImages = 4 + static_cast<int>(r.outputs.size());  // G-buffer and AO, then the outputs
@@ -196,11 +207,15 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   for (gpu::Image* image : {&r.surface, &r.normal, &r.trap, &r.ao, &r.aoBlurred})
     *image = context.createImage(width, height);
   for (gpu::Image* output : r.outputs) *output = context.createImage(width, height);
+  const glm::ivec2 blocks = coneBlocks(resolution);
+  r.coneStart = context.createImage(static_cast<uint32_t>(blocks.x), static_cast<uint32_t>(blocks.y));
   const FrameMemory memory = frameMemory(resolution, options);
   r.bandRows = memory.bandRows;
   r.staging = context.createBuffer(memory.stagingBytes, gpu::BufferUsage::Readback);
 
-  r.marchBindings = context.createBindGroup(r.march, passResources(r.uniforms, {&r.surface, &r.normal, &r.trap, &r.ao}));
+  r.coneBindings = context.createBindGroup(r.cone, passResources(r.uniforms, {&r.coneStart}));
+  r.marchBindings =
+      context.createBindGroup(r.march, passResources(r.uniforms, {&r.surface, &r.normal, &r.trap, &r.ao, &r.coneStart}));
   std::vector<const gpu::Image*> shadeInputs = {&r.surface, &r.normal, &r.trap, &r.ao};
   shadeInputs.insert(shadeInputs.end(), r.outputs.begin(), r.outputs.end());
   r.shadeBindings = context.createBindGroup(r.shade, passResources(r.uniforms, shadeInputs));
@@ -263,7 +278,7 @@ void FrameRenderer::warmUp() {
   const abi::PassPush pixel{{0, 0, 1, 1}, {0.5f, 0.5f, 0, 1}};
   r.context.submit("warming up the shaders", [&](gpu::Commands& commands) {
     r.clock.start(commands);
-    commands.dispatch(r.march, r.marchBindings, marchGroupsFor(pixel.tile), pixel);
+    r.recordMarch(commands, pixel, nullptr);
     commands.computeBarrier();
     r.aoPass->record(commands, pixel, true, r.clock);
     commands.computeBarrier();

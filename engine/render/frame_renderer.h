@@ -41,12 +41,13 @@ struct RendererOptions {
 // Device time of each pass of the last render() from GPU timestamps (lavapipe: 1 ns ticks),
 // summed over tiles and anti-aliasing samples. All 0 on a device without timestamps.
 struct GpuPassSeconds {
+  double cone = 0;   // the cone pass before each march tile (shaders/march_cone.comp)
   double march = 0;  // the march tiles (with DE-based AO in `ao.mode: de`)
   double hbao = 0;
   double blur = 0;   // both axes
   double shade = 0;
   double copy = 0;   // the output images into the host-visible staging buffer, all bands
-  double total() const { return march + hbao + blur + shade + copy; }
+  double total() const { return cone + march + hbao + blur + shade + copy; }
 };
 
 // Seconds of the last render(), for progress output and benchmarks.

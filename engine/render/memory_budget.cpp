@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "render/passes.h"
 #include "shaders/shared/frame_abi.h"
 
 namespace fracaleido::render {
@@ -26,6 +27,8 @@ FrameMemory frameMemory(glm::ivec2 resolution, const RendererOptions& options) {
   memory.planeBytes = width * height * kBytesPerTexel;
   memory.outputImages = 1 + (options.aovs ? kAovImages : 0);
   memory.images = kWorkImages + memory.outputImages;
+  const glm::ivec2 blocks = coneBlocks(resolution);
+  memory.coneBytes = static_cast<uint64_t>(blocks.x) * static_cast<uint64_t>(blocks.y) * kBytesPerTexel;
   const uint64_t bandRowBytes = width * kBytesPerTexel * static_cast<uint64_t>(memory.outputImages);
   const uint64_t rows = options.readbackRows > 0 ? static_cast<uint64_t>(options.readbackRows)
                                                  : std::max<uint64_t>(1, kStagingBudgetBytes / bandRowBytes);

@@ -11,6 +11,15 @@ gpu::WorkGroups groupsFor(glm::ivec4 tile) {
 
 gpu::WorkGroups marchGroupsFor(glm::ivec4 tile) { return groupsFor({tile.x, tile.y, tile.z, (tile.w + 1) / 2}); }
 
+gpu::WorkGroups coneGroupsFor(glm::ivec4 tile) {
+  const auto blockOf = [](int pixel) { return pixel / FRAC_CONE_BLOCK; };
+  const int columns = blockOf(tile.x + tile.z - 1) - blockOf(tile.x) + 1;
+  const int rows = blockOf(tile.y + tile.w - 1) - blockOf(tile.y) + 1;
+  return groupsFor({0, 0, columns, rows});
+}
+
+glm::ivec2 coneBlocks(glm::ivec2 resolution) { return (resolution + FRAC_CONE_BLOCK - 1) / FRAC_CONE_BLOCK; }
+
 gpu::Pipeline buildPipeline(gpu::Context& context, const shader::ShaderCompiler& compiler,
                             const shader::ShaderSource& source, int images, uint32_t pushBytes) {
   std::vector<gpu::BindingKind> bindings{gpu::BindingKind::UniformBuffer, gpu::BindingKind::StorageBuffer};

@@ -14,6 +14,11 @@ namespace fracaleido::render {
 gpu::WorkGroups groupsFor(glm::ivec4 tile);
 // The same for march.comp, whose invocations march two pixels each, one above the other.
 gpu::WorkGroups marchGroupsFor(glm::ivec4 tile);
+// The same for march_cone.comp: one invocation per block of FRAC_CONE_BLOCK pixels a side that
+// the tile touches (blocks are the frame's, so a tile edge may cut one).
+gpu::WorkGroups coneGroupsFor(glm::ivec4 tile);
+// The cone image's size: a texel per block of the frame.
+glm::ivec2 coneBlocks(glm::ivec2 resolution);
 
 // A compute pipeline for `source`: bindings 0 and 1 the frame's numbers, as a uniform block
 // and as a storage buffer (shaders/frame_blocks.glsl says why), then `images` storage images,

@@ -140,6 +140,10 @@ ShaderSource generateMarchShader(std::span<const fractal::OperatorKind> stack) {
   return expandTemplate("march.comp", operatorInjections(stack));
 }
 
+ShaderSource generateMarchConeShader(std::span<const fractal::OperatorKind> stack) {
+  return expandTemplate("march_cone.comp", operatorInjections(stack));
+}
+
 ShaderSource generateShadeShader(bool aovOutputs) {
   const Injection aovs{"AOV_OUTPUTS", std::string("#define FRAC_AOV_OUTPUTS ") + (aovOutputs ? "1" : "0") + "\n"};
   return expandTemplate("shade.comp", {&aovs, 1});

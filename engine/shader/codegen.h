@@ -20,6 +20,8 @@ struct ShaderSource {
 
 // The march pass: G-buffer (hit distance, depth, steps, normal, albedo) for one tile.
 ShaderSource generateMarchShader(std::span<const fractal::OperatorKind> stack);
+// The cone pass before it: where each block of pixels may start marching (march_cone.comp).
+ShaderSource generateMarchConeShader(std::span<const fractal::OperatorKind> stack);
 // The shade pass: Phong over the G-buffer, into the colour output and, with `aovOutputs`, the
 // four AOV outputs (bindings 6..9; without them the shader has bindings 0..5 only).
 ShaderSource generateShadeShader(bool aovOutputs = true);

@@ -10,6 +10,7 @@
 #define FRAC_WORKGROUP_SIZE 8  // 8x8 workgroups measured best on lavapipe (stack.md section 3)
 #define FRAC_MAX_SAMPLES 64    // anti-aliasing samples per pixel
 #define FRAC_MAX_BLUR_RADIUS 16
+#define FRAC_CONE_BLOCK 4  // pixels a side of the blocks march_cone.comp marches one cone for
 
 // flags.y: how the march colours a hit (scene::ColoringMode).
 #define FRAC_COLORING_SOLID 0
