@@ -8,7 +8,8 @@
 // both points at once (distanceEstimatePair): the DE is one long chain of dependent
 // operations, and a CPU core (lavapipe runs 8 invocations per SIMD register) running one
 // chain waits on each result; two independent chains fill those waits (devils-axis 1280x720:
-// march 1.37x faster, the pixels unchanged). Dispatch with render::marchGroupsFor.
+// march 1.37x faster, the pixels unchanged). Dispatch with render::marchGroupsFor, after the
+// cone pass (march_cone.comp), whose image says where each 4x4 block's rays start.
 //@include "shared/frame_abi.h"
 layout(local_size_x = FRAC_WORKGROUP_SIZE, local_size_y = FRAC_WORKGROUP_SIZE) in;
 

@@ -93,7 +93,8 @@ struct FrameRenderer::Impl {
   }
 
   void upload(const scene::FrameState& frame) {
-    const abi::FrameUniforms u = packFrameUniforms(frame);
+    abi::FrameUniforms u = packFrameUniforms(frame);
+    u.cameraUp.w = options.coneMarch ? 1.0f : 0.0f;
     std::memcpy(uniforms.bytes().data(), &u, sizeof u);
   }
 

@@ -1,5 +1,5 @@
 #pragma once
-// One frame on the GPU. For each anti-aliasing sample: march (G-buffer; DE-based AO) ->
+// One frame on the GPU. For each anti-aliasing sample: cone -> march (G-buffer; DE-based AO) ->
 // HBAO -> cross-bilateral blur, horizontal then vertical -> shade (Phong, accumulated over the
 // samples); then the read-back into FrameBuffers, a band of rows at a time. Each pass is its
 // own compute pipeline and nothing returns to the host between passes. The operator stack and the resolution are
@@ -36,6 +36,13 @@ struct RendererOptions {
   // no AOV output images to allocate, write or copy back (0.53 GB less on the device at 4K) and
   // those planes stay empty. The colour is the same either way, bit for bit.
   bool aovs = true;
+  // Whether each march tile starts with the cone pass (shaders/march_cone.comp): one cone per
+  // 4x4 block of pixels marches the stretch of ray the block shares, and the pixels march on
+  // from where it hands over. It saves most of the steps of rays that pass near the fractal
+  // and miss it; a hit lands elsewhere within its hit threshold (docs/shading.md, "Performance
+  // of the march", has the tolerance). Off: every pixel marches from where its ray enters the
+  // bounding sphere, as the CPU reference march does (the tests that compare with it).
+  bool coneMarch = true;
 };
 
 // Device time of each pass of the last render() from GPU timestamps (lavapipe: 1 ns ticks),

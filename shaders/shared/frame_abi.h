@@ -35,7 +35,8 @@ struct FrameUniforms {
   vec4 cameraPosition;  // xyz: world position; w: the fractal's bounding radius (0: none)
   vec4 cameraForward;   // xyz: unit view axis; w: tan(fov/2)
   vec4 cameraRight;     // xyz: unit right; w: aspect (width / height)
-  vec4 cameraUp;        // xyz: unit up (orthogonal); w: unused
+  vec4 cameraUp;        // xyz: unit up (orthogonal); w: 1 to march the cone pass, 0 to hand over at once
+                        // (render::RendererOptions::coneMarch)
   vec4 march;           // x: cone factor (pixel_angle / detail); y: max distance; z: focal length in pixels;
                         // w: over-relaxation omega (1: plain sphere tracing)
   ivec4 sizes;          // x: width; y: height; z: max steps; w: iterations

@@ -40,7 +40,8 @@ TEST_F(GpuTest, DeCountMatchesTheCpuReferenceMarch) {
   scene::FrameState frame = testing::frameOf(testing::devilsHedronParams(), {64, 36});
   frame.ao.enabled = false;
   frame.coloring.mode = scene::ColoringMode::Solid;
-  const FrameBuffers gpu = testing::renderOnce(frame);
+  // The CPU reference has no cone pass (ConePassKeepsTheImageWithFewerSteps counts with it).
+  const FrameBuffers gpu = testing::renderOnce(frame, {.coneMarch = false});
   const DeCount counted = countDeEvaluations(gpu, frame);
   const DeCount cpu = cpuCount(frame);
   ASSERT_GT(cpu.hitSamples, 200);  // the hedron fills a good part of the frame

@@ -46,14 +46,15 @@ class QuickRun(unittest.TestCase):
         self.assertEqual([s["scene"] for s in r["gpu"]], ["devils-axis.yaml", "flythrough.yaml"])
         for s in r["gpu"]:
             g = s["gpu_ms"]
-            for key in ("march", "hbao", "blur", "shade", "copy"):
+            for key in ("cone", "march", "hbao", "blur", "shade", "copy"):
                 self.assertTrue(positive(g[key]), (s["scene"], key))
-            self.assertAlmostEqual(g["total"], sum(g[k] for k in ("march", "hbao", "blur", "shade", "copy")),
+            self.assertAlmostEqual(g["total"], sum(g[k] for k in ("cone", "march", "hbao", "blur", "shade", "copy")),
                                    delta=0.5 * g["total"])  # a median of sums vs a sum of medians
             self.assertGreaterEqual(s["wall_ms"], 0.5 * g["total"])
             de = s["de_per_frame"]
             pixels = s["width"] * s["height"]
-            self.assertGreaterEqual(de["march"], pixels)  # every ray takes at least one step
+            # Each 4x4 block's cone takes at least one step, shared out among the block's pixels.
+            self.assertGreaterEqual(de["march"], pixels / 16)
             self.assertLessEqual(de["hit_samples"], pixels)
             self.assertAlmostEqual(de["normal"], 6 * de["hit_samples"], delta=1e-6 * pixels)
             self.assertAlmostEqual(de["total"], de["march"] + de["normal"] + de["trap"] + de["de_ao"], delta=1)

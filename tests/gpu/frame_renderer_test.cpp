@@ -132,16 +132,20 @@ fractal::FractalParams rotatedBoxParams() {
 
 }  // namespace
 
+// The CPU reference marches each pixel from where its ray enters the bounding sphere; so does
+// the GPU without the cone pass (ConePassKeepsTheImageWithFewerSteps compares the two).
+constexpr RendererOptions kNoCone{.coneMarch = false};
+
 TEST_F(GpuTest, DevilsHedronMatchesCpuMarch) {
   const scene::FrameState frame = frameOf(testing::devilsHedronParams(), {160, 90});
-  const FrameBuffers gpu = renderOnce(frame);
+  const FrameBuffers gpu = renderOnce(frame, kNoCone);
   expectOutputContract(gpu, frame.march.maxSteps);
   expectMatchesCpu(gpu, frame);
 }
 
 TEST_F(GpuTest, DevilsHedronSmallFrameMatchesCpuMarch) {
   const scene::FrameState frame = frameOf(testing::devilsHedronParams(), {64, 36});
-  const FrameBuffers gpu = renderOnce(frame);
+  const FrameBuffers gpu = renderOnce(frame, kNoCone);
   expectOutputContract(gpu, frame.march.maxSteps);
   const Comparison c = compare(gpu, cpuMarch(frame));
   EXPECT_LE(c.maskDiffers, 2u);  // 0.1 % of 2304 pixels
@@ -151,7 +155,7 @@ TEST_F(GpuTest, DevilsHedronSmallFrameMatchesCpuMarch) {
 TEST_F(GpuTest, RotationAndBoxFoldStackMatchesCpuMarch) {
   scene::FrameState frame = frameOf(rotatedBoxParams(), {160, 90});
   frame.coloring.mode = scene::ColoringMode::OrbitTrap;
-  const FrameBuffers gpu = renderOnce(frame);
+  const FrameBuffers gpu = renderOnce(frame, kNoCone);
   expectOutputContract(gpu, frame.march.maxSteps);
   expectMatchesCpu(gpu, frame);
 }
@@ -165,7 +169,7 @@ TEST_F(GpuTest, OverRelaxedMarchKeepsThePlainImageWithFewerSteps) {
   plain.march.overRelaxation = 1.0f;
   scene::FrameState relaxed = plain;
   relaxed.march.overRelaxation = fractal::kOverRelaxation;
-  const FrameBuffers a = renderOnce(plain), b = renderOnce(relaxed);
+  const FrameBuffers a = renderOnce(plain, kNoCone), b = renderOnce(relaxed, kNoCone);
   const float cone = scene::coneFactor(scene::cameraBasis(plain.camera, plain.resolution), plain.resolution.y, 1.0f);
   size_t maskDiffers = 0, both = 0, depthAgrees = 0;
   double plainSteps = 0, relaxedSteps = 0;
@@ -183,6 +187,44 @@ TEST_F(GpuTest, OverRelaxedMarchKeepsThePlainImageWithFewerSteps) {
   EXPECT_LE(double(maskDiffers), 0.003 * double(a.pixelCount()));
   EXPECT_GE(double(depthAgrees), 0.99 * double(both));
   EXPECT_LT(relaxedSteps, 0.92 * plainSteps);
+}
+
+TEST_F(GpuTest, ConePassKeepsTheImageWithFewerSteps) {
+  // The cone pass (shaders/march_cone.comp) against marching every pixel from its sphere entry,
+  // within docs/shading.md's tolerance for the march's measures: hit masks differ on at most
+  // 0.2 % of pixels, the mean relative depth error of pixels both hit stays below one pixel
+  // cone, the mean RGB error below 0.01; and the steps AOV, which shares each cone's
+  // evaluations out among its block's pixels, counts at least a third fewer DE evaluations.
+  // 320x180: at smaller sizes the cone is wider than most gaps of the hedron and hands over
+  // at once.
+  for (const glm::vec3 position : {glm::vec3(0, 0, 3), glm::vec3(0.3f, -3.2f, 0.4f)}) {
+    scene::FrameState frame = frameOf(testing::devilsHedronParams(), {320, 180});
+    frame.camera.position = position;
+    const FrameBuffers plain = renderOnce(frame, kNoCone), cone = renderOnce(frame);
+    const float pixelCone = scene::coneFactor(scene::cameraBasis(frame.camera, frame.resolution), frame.resolution.y,
+                                              frame.march.detail);
+    size_t maskDiffers = 0, both = 0;
+    double depthError = 0, rgbError = 0, plainSteps = 0, coneSteps = 0;
+    for (size_t i = 0; i < plain.pixelCount(); ++i) {
+      plainSteps += plain.steps[i];
+      coneSteps += cone.steps[i];
+      for (size_t c = 0; c < 3; ++c) rgbError += std::abs(cone.rgba[4 * i + c] - plain.rgba[4 * i + c]) / 3.0;
+      maskDiffers += gpuHit(plain, i) != gpuHit(cone, i);
+      if (!gpuHit(plain, i) || !gpuHit(cone, i)) continue;
+      ++both;
+      depthError += std::abs(cone.depth[i] - plain.depth[i]) / plain.depth[i];
+    }
+    const double pixels = double(plain.pixelCount());
+    std::cout << "  from " << position.x << "," << position.y << "," << position.z << ": masks differ on "
+              << maskDiffers << " of " << plain.pixelCount() << ", mean depth error " << depthError / double(both)
+              << " (pixel cone " << pixelCone << "), mean RGB error " << rgbError / pixels << ", steps "
+              << plainSteps / pixels << " -> " << coneSteps / pixels << "\n";
+    ASSERT_GT(both, plain.pixelCount() / 50);
+    EXPECT_LE(double(maskDiffers), 0.002 * pixels);
+    EXPECT_LT(depthError / double(both), pixelCone);
+    EXPECT_LT(rgbError / pixels, 0.01);
+    EXPECT_LT(coneSteps, 0.67 * plainSteps);
+  }
 }
 
 TEST_F(GpuTest, BoundingSphereKeepsThePlainMarchWithFewerSteps) {
@@ -251,6 +293,8 @@ TEST_F(GpuTest, TileSplitGivesTheSameImage) {
   // 100x60 in 24-pixel tiles: 5 x 3 tiles, the right and bottom ones partial (4 and 12 pixels).
   const scene::FrameState frame = frameOf(testing::devilsHedronParams(), {100, 60});
   const FrameBuffers whole = renderOnce(frame, {.tileSize = 256});
+  // Tiles whose edges cut the cone pass's 4x4 blocks: both tiles march such a block, alike.
+  EXPECT_TRUE(sameBuffers(whole, renderOnce(frame, {.tileSize = 22})));
 
   FrameRenderer tiled(context(), compiler(), stackOf(frame.fractal), frame.resolution, {.tileSize = 24});
   const uint64_t submissionsBefore = context().stats().submissions;
@@ -320,8 +364,8 @@ TEST_F(GpuTest, NewParametersDoNotRecompile) {
   scene::FrameState frame = frameOf(testing::devilsHedronParams(), {64, 36});
   const uint64_t pipelinesBefore = context().stats().pipelinesCreated;
   FrameRenderer renderer(context(), compiler(), stackOf(frame.fractal), frame.resolution);
-  EXPECT_EQ(renderer.shaderCompiles(), 4);  // march, HBAO, blur and shade, once
-  EXPECT_EQ(context().stats().pipelinesCreated, pipelinesBefore + 4);
+  EXPECT_EQ(renderer.shaderCompiles(), 5);  // cone, march, HBAO, blur and shade, once
+  EXPECT_EQ(context().stats().pipelinesCreated, pipelinesBefore + 5);
   const FrameBuffers first = renderer.render(frame);
 
   // Every kind of number changes: operator parameters, scale, offset, camera, colours.
@@ -332,8 +376,8 @@ TEST_F(GpuTest, NewParametersDoNotRecompile) {
   frame.camera.position = {0.3f, 0.2f, 3.0f};
   frame.coloring.colors[0] = {0.9f, 0.1f, 0.1f};
   const FrameBuffers second = renderer.render(frame);
-  EXPECT_EQ(renderer.shaderCompiles(), 4);
-  EXPECT_EQ(context().stats().pipelinesCreated, pipelinesBefore + 4);
+  EXPECT_EQ(renderer.shaderCompiles(), 5);
+  EXPECT_EQ(context().stats().pipelinesCreated, pipelinesBefore + 5);
   EXPECT_FALSE(sameBuffers(first, second));
   // ... and the second frame is exactly what a fresh renderer makes of it: no stale state.
   EXPECT_TRUE(sameBuffers(second, renderOnce(frame)));

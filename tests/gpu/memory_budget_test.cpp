@@ -23,20 +23,21 @@ TEST(MemoryBudget, CountsEveryImageAndTheStagingBufferOfTheRenderer) {
   EXPECT_EQ(m.planeBytes, 1920u * 1080u * 16u);  // rgba32f
   EXPECT_EQ(m.images, 10);
   EXPECT_EQ(m.outputImages, 5);
-  EXPECT_EQ(m.imageBytes(), 10u * 33177600u);
+  EXPECT_EQ(m.coneBytes, 480u * 270u * 16u);  // a texel per 4x4 block
+  EXPECT_EQ(m.imageBytes(), 10u * 33177600u + m.coneBytes);
   // A band of 218 rows of 5 outputs (153600 bytes a row) is the most that fits 32 MiB.
   EXPECT_EQ(m.bandRows, 218);
   EXPECT_EQ(m.stagingBytes, 218u * 153600u);
   EXPECT_LE(m.stagingBytes, kStagingBudgetBytes);
   EXPECT_GT(m.stagingBytes + 153600u, kStagingBudgetBytes);
-  EXPECT_EQ(m.totalBytes(), 10u * 33177600u + 218u * 153600u + m.fixedBytes);
+  EXPECT_EQ(m.totalBytes(), 10u * 33177600u + m.coneBytes + 218u * 153600u + m.fixedBytes);
   EXPECT_GT(m.fixedBytes, 0u);  // the uniform block
   // 4K: each plane 126.6 MiB, 10 of them 1.24 GiB; 8K four times the images, the same staging.
   const FrameMemory uhd = frameMemory({3840, 2160});
   EXPECT_EQ(uhd.planeBytes, 132710400u);
   EXPECT_EQ(uhd.bandRows, 109);
   const FrameMemory eightK = frameMemory({7680, 4320});
-  EXPECT_EQ(eightK.imageBytes(), uint64_t{10} * 530841600u);
+  EXPECT_EQ(eightK.imageBytes(), uint64_t{10} * 530841600u + 1920u * 1080u * 16u);
   EXPECT_EQ(eightK.stagingBytes, uint64_t{54} * 7680u * 16u * 5u);
 }
 
@@ -44,7 +45,7 @@ TEST(MemoryBudget, WithoutAovsOnlyTheColourOutputIsAllocatedAndCopied) {
   const FrameMemory m = frameMemory({3840, 2160}, {.aovs = false});
   EXPECT_EQ(m.images, 6);  // G-buffer, AO, blur scratch and the colour
   EXPECT_EQ(m.outputImages, 1);
-  EXPECT_EQ(m.imageBytes(), 6u * 132710400u);
+  EXPECT_EQ(m.imageBytes(), 6u * 132710400u + 960u * 540u * 16u);  // and the cone pass's image
   EXPECT_EQ(m.bandRows, 546);  // 61440 bytes a row
   EXPECT_EQ(m.stagingBytes, 546u * 61440u);
   EXPECT_EQ(frameMemory({1280, 720}, {.aovs = false}).bandRows, 720);  // all of it in 14 MiB

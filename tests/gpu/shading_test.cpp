@@ -231,7 +231,7 @@ TEST_F(GpuTest, AovsWithSamplesFollowTheirConventions) {
     const float a = f.rgba[4 * i + 3];
     ASSERT_GE(f.ao[i], 0.0f);
     ASSERT_LE(f.ao[i], 1.0f);
-    ASSERT_GE(f.steps[i], 1.0f);
+    ASSERT_GT(f.steps[i], 0.0f);  // a sky pixel may count only its share of its block's cone
     if (a == 0.0f) {
       ASSERT_TRUE(std::isinf(f.depth[i])) << "no sample hit: no depth";
       ASSERT_EQ(f.ao[i], 1.0f);
@@ -312,11 +312,11 @@ TEST_F(GpuTest, GpuTimestampsTimeEachPass) {
   renderer.render(frame);
   const GpuPassSeconds hbao = renderer.lastTimings().gpu;
   EXPECT_EQ(renderer.lastTimings().samples, 2);
-  for (double seconds : {hbao.march, hbao.hbao, hbao.blur, hbao.shade, hbao.copy}) {
+  for (double seconds : {hbao.cone, hbao.march, hbao.hbao, hbao.blur, hbao.shade, hbao.copy}) {
     EXPECT_GT(seconds, 0.0);
     EXPECT_LT(seconds, 10.0);
   }
-  EXPECT_NEAR(hbao.total(), hbao.march + hbao.hbao + hbao.blur + hbao.shade + hbao.copy, 1e-12);
+  EXPECT_NEAR(hbao.total(), hbao.cone + hbao.march + hbao.hbao + hbao.blur + hbao.shade + hbao.copy, 1e-12);
   frame.ao.mode = scene::AoMode::De;
   renderer.render(frame);
   EXPECT_EQ(renderer.lastTimings().gpu.hbao, 0.0) << "DE-based AO runs inside the march";
