@@ -60,31 +60,82 @@ float distanceEstimate(vec3 p) {
 
 // The original shader's orbit trap: spherical coordinates of |hit * 0.8| put through the
 // operator stack 8 times (no scale/offset step), weights = normalize(|p|).
-vec3 orbitTrapWeights(vec3 hit) {
+vec3 orbitTrapStart(vec3 hit) {
   vec3 q = abs(hit * 0.8);
   float r = length(q);
-  if (r == 0.0) return vec3(0.57735027);  // the origin has no direction; equal weights
-  q /= r;
+  q /= r;  // r = 0 (the origin has no direction) is caught by orbitTrapWeightsOf
   // theta = acos(q.z), written with atan: lavapipe's acos is only good to ~1.6e-4.
   float theta = atan(length(q.xy), q.z);
   float phi = atan(q.y, q.x);
   if (phi < 0.0) phi += 6.28318530718;
-  vec3 p = vec3(phi, theta, r);
-  float dr = 1.0;
-  for (int i = 0; i < 8; ++i) {
-    //@inject OPERATOR_CALLS
-  }
+  return vec3(phi, theta, r);
+}
+
+vec3 orbitTrapWeightsOf(vec3 hit, vec3 p) {
+  if (length(abs(hit * 0.8)) == 0.0) return vec3(0.57735027);  // equal weights
   vec3 w = abs(p);
   float len = length(w);
   return len > 0.0 ? w / len : vec3(0.57735027);
 }
 
-// Central differences of the DE with step h (6 evaluations): xyz the unit normal, as the CPU
+vec3 orbitTrapWeights(vec3 hit) {
+  vec3 p = orbitTrapStart(hit);
+  float dr = 1.0;
+  for (int i = 0; i < 8; ++i) {
+    //@inject OPERATOR_CALLS
+  }
+  return orbitTrapWeightsOf(hit, p);
+}
+
+// orbitTrapWeights at two points, each exactly as orbitTrapWeights computes it, in one loop
+// (two independent chains, as distanceEstimatePair).
+void orbitTrapWeightsPair(vec3 hitA, vec3 hitB, out vec3 weightsA, out vec3 weightsB) {
+  vec3 pA = orbitTrapStart(hitA), pB = orbitTrapStart(hitB);
+  float drA = 1.0, drB = 1.0;
+  for (int i = 0; i < 8; ++i) {
+    {
+      vec3 p = pA;
+      float dr = drA;
+      //@inject OPERATOR_CALLS
+      pA = p;
+      drA = dr;
+    }
+    {
+      vec3 p = pB;
+      float dr = drB;
+      //@inject OPERATOR_CALLS
+      pB = p;
+      drB = dr;
+    }
+  }
+  weightsA = orbitTrapWeightsOf(hitA, pA);
+  weightsB = orbitTrapWeightsOf(hitB, pB);
+}
+
+// The gradient of central differences g with step h: xyz the unit normal, as the CPU
 // reference's normal(); w the gradient's length, fractal::gradientLength (DE-based AO needs it).
+vec4 gradientOf(vec3 g, float h) {
+  float len = length(g);
+  return len > 0.0 ? vec4(g / len, len / (2.0 * h)) : vec4(0.0);
+}
+
+// Central differences of the DE with step h (6 evaluations), see gradientOf.
 vec4 surfaceGradient(vec3 p, float h) {
   vec3 g = vec3(distanceEstimate(p + vec3(h, 0, 0)) - distanceEstimate(p - vec3(h, 0, 0)),
                 distanceEstimate(p + vec3(0, h, 0)) - distanceEstimate(p - vec3(0, h, 0)),
                 distanceEstimate(p + vec3(0, 0, h)) - distanceEstimate(p - vec3(0, 0, h)));
-  float len = length(g);
-  return len > 0.0 ? vec4(g / len, len / (2.0 * h)) : vec4(0.0);
+  return gradientOf(g, h);
+}
+
+// surfaceGradient at two points, each exactly as surfaceGradient computes it, its 6 taps
+// evaluated with distanceEstimatePair: march.comp's two rays' normals in one chain of pairs.
+void surfaceGradientPair(vec3 pA, float hA, vec3 pB, float hB, out vec4 gradientA, out vec4 gradientB) {
+  vec2 xPlus = distanceEstimatePair(pA + vec3(hA, 0, 0), pB + vec3(hB, 0, 0));
+  vec2 xMinus = distanceEstimatePair(pA - vec3(hA, 0, 0), pB - vec3(hB, 0, 0));
+  vec2 yPlus = distanceEstimatePair(pA + vec3(0, hA, 0), pB + vec3(0, hB, 0));
+  vec2 yMinus = distanceEstimatePair(pA - vec3(0, hA, 0), pB - vec3(0, hB, 0));
+  vec2 zPlus = distanceEstimatePair(pA + vec3(0, 0, hA), pB + vec3(0, 0, hB));
+  vec2 zMinus = distanceEstimatePair(pA - vec3(0, 0, hA), pB - vec3(0, 0, hB));
+  gradientA = gradientOf(vec3(xPlus.x - xMinus.x, yPlus.x - yMinus.x, zPlus.x - zMinus.x), hA);
+  gradientB = gradientOf(vec3(xPlus.y - xMinus.y, yPlus.y - yMinus.y, zPlus.y - zMinus.y), hB);
 }

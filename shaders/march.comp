@@ -37,6 +37,16 @@ vec3 trapValues(vec3 position) {
   return vec3(value, 0.0, 0.0);
 }
 
+// trapValues at two hit points; the orbit trap (the default colouring) in pairs, as the DE.
+void trapValuesPair(vec3 positionA, vec3 positionB, out vec3 trapA, out vec3 trapB) {
+  if (u.flags.y == FRAC_COLORING_ORBIT_TRAP) {
+    orbitTrapWeightsPair(positionA, positionB, trapA, trapB);
+  } else {
+    trapA = trapValues(positionA);
+    trapB = trapValues(positionB);
+  }
+}
+
 // Which block of the tile (8 columns by 8 pairs of rows) this workgroup marches. lavapipe
 // hands each of its worker threads one contiguous run of workgroup indices (lp_cs_tpool.c:
 // num_iters / num_threads each), so with the identity mapping one thread gets the top of the
@@ -141,8 +151,14 @@ void advance(inout Ray r, float dist, float coneFactor) {
   r.done = r.steps >= r.budget;  // out of steps: a miss
 }
 
-// The G-buffer (and the DE-based AO) of a marched ray.
-void writeSurface(Ray r, ivec2 pixel, vec3 origin, float coneFactor) {
+// Where a hit ray's normal is taken: origin + t * dir, with the central differences' step
+// (fractal::normalStep).
+vec3 hitPoint(Ray r, vec3 origin) { return origin + r.t * r.dir; }
+float normalStep(Ray r, float coneFactor) { return max(0.5 * r.t * coneFactor, 1e-6); }
+
+// The G-buffer (and the DE-based AO) of a marched ray; `gradient` is surfaceGradient and
+// `trap` trapValues at its hit point (both unused for a miss).
+void writeSurface(Ray r, ivec2 pixel, vec4 gradient, vec3 trap) {
   if (!r.hit) {
     imageStore(gSurface, pixel, vec4(r.t, infinity(), float(r.steps) + r.coneShare, 0.0));
     imageStore(gNormal, pixel, vec4(0.0));
@@ -150,14 +166,12 @@ void writeSurface(Ray r, ivec2 pixel, vec3 origin, float coneFactor) {
     if (u.flags.z == FRAC_AO_DE) imageStore(aoImage, pixel, vec4(1.0, infinity(), 0.0, 0.0));
     return;
   }
-  vec3 position = origin + r.t * r.dir;
-  float h = max(0.5 * r.t * coneFactor, 1e-6);  // fractal::normalStep
-  vec4 gradient = surfaceGradient(position, h);
+  vec3 position = hitPoint(r, perPixel.cameraPosition.xyz);
   vec3 n = gradient.xyz;
   float depth = r.t * dot(r.dir, perPixel.cameraForward.xyz);
   imageStore(gSurface, pixel, vec4(r.t, depth, float(r.steps) + r.coneShare, 1.0));
   imageStore(gNormal, pixel, vec4(n, 0.0));
-  imageStore(gTrap, pixel, vec4(trapValues(position), 0.0));
+  imageStore(gTrap, pixel, vec4(trap, 0.0));
   if (u.flags.z == FRAC_AO_DE) {
     float ao = deAmbientOcclusion(position, n, gradient.w, perPixel.ao.x, u.aoCounts.y, perPixel.ao.y);
     imageStore(aoImage, pixel, vec4(ao, depth, octEncode(n)));
@@ -186,6 +200,15 @@ void main() {
     if (!a.done) advance(a, dist.x, coneFactor);
     if (!b.done) advance(b, dist.y, coneFactor);
   }
-  writeSurface(a, pixelA, origin, coneFactor);
-  if (hasLower) writeSurface(b, pixelB, origin, coneFactor);
+  // Both rays' normals and trap values at once, as the march did: a hit ray waits no longer
+  // than the pair's two would (devils-axis 1280x720: cone + march 230 -> 201 ms, pixels unchanged).
+  vec4 gradientA = vec4(0.0), gradientB = vec4(0.0);
+  vec3 trapA = vec3(0.0), trapB = vec3(0.0);
+  if (a.hit || b.hit) {
+    vec3 positionA = hitPoint(a, origin), positionB = hitPoint(b, origin);
+    surfaceGradientPair(positionA, normalStep(a, coneFactor), positionB, normalStep(b, coneFactor), gradientA, gradientB);
+    trapValuesPair(positionA, positionB, trapA, trapB);
+  }
+  writeSurface(a, pixelA, gradientA, trapA);
+  if (hasLower) writeSurface(b, pixelB, gradientB, trapB);
 }

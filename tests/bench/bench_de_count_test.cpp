@@ -69,19 +69,25 @@ TEST_F(GpuTest, DeCountAddsTrapAndDeAoTapsPerHitSample) {
   EXPECT_DOUBLE_EQ(counted.total(), counted.march + (kNormalTaps + 1 + 5) * counted.hitSamples);
 }
 
-// kNormalTaps is read off the code: the DE calls in march.comp's surfaceGradient.
+// kNormalTaps is read off the code: the DE calls of surfaceGradient, and of the paired version
+// march.comp uses (two points per call).
+int callsIn(const std::string& text, const std::string& function, const std::string& callee) {
+  const size_t start = text.find(function);
+  if (start == std::string::npos) return -1;
+  const size_t end = text.find("\n}", start);
+  if (end == std::string::npos) return -1;
+  const std::string body = text.substr(start, end - start);
+  int calls = 0;
+  for (size_t at = body.find(callee); at != std::string::npos; at = body.find(callee, at + 1)) ++calls;
+  return calls;
+}
+
 TEST(BenchDeCount, NormalTapsAreTheDistanceCallsOfSurfaceGradient) {
   const std::vector<fractal::OperatorKind> stack = {fractal::OperatorKind::PlaneFold};
   const std::string text = shader::generateMarchShader(stack).text;
-  const size_t start = text.find("vec4 surfaceGradient(");
-  ASSERT_NE(start, std::string::npos);
-  const size_t end = text.find("\n}", start);
-  ASSERT_NE(end, std::string::npos);
-  const std::string body = text.substr(start, end - start);
-  int calls = 0;
-  for (size_t at = body.find("distanceEstimate("); at != std::string::npos; at = body.find("distanceEstimate(", at + 1))
-    ++calls;
-  EXPECT_EQ(calls, kNormalTaps);
+  EXPECT_EQ(callsIn(text, "vec4 surfaceGradient(", "distanceEstimate("), kNormalTaps);
+  EXPECT_EQ(callsIn(text, "void surfaceGradientPair(", "distanceEstimatePair("), kNormalTaps);
+  EXPECT_NE(text.find("surfaceGradientPair(positionA"), std::string::npos) << "march.comp takes its normals in pairs";
 }
 
 }  // namespace

@@ -37,8 +37,8 @@ TEST(Codegen, MarchShaderHoldsEachUsedOperatorOnceAndCallsTheStackInOrder) {
   EXPECT_EQ(countOf(source.text, "void sphere_fold("), 1u);
   EXPECT_EQ(countOf(source.text, "void rotation("), 0u);
   EXPECT_EQ(countOf(source.text, "void box_fold("), 0u);
-  // Once in the distance estimator, once in the orbit trap, twice in the paired estimator.
-  EXPECT_EQ(countOf(source.text, "sphere_fold(p, dr, u.operatorData[9], u.operatorData[10], u.operatorData[11]);"), 4u);
+  // Once in the distance estimator and in the orbit trap, twice in their paired versions.
+  EXPECT_EQ(countOf(source.text, "sphere_fold(p, dr, u.operatorData[9], u.operatorData[10], u.operatorData[11]);"), 6u);
   const size_t first = source.text.find("plane_fold(p, dr, u.operatorData[0]");
   const size_t last = source.text.find("sphere_fold(p, dr, u.operatorData[9]");
   ASSERT_NE(first, std::string::npos);
