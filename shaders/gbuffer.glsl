@@ -1,7 +1,8 @@
 // Conventions shared by the passes that read the G-buffer.
 //   gSurface: x ray distance t; y camera-space depth (+inf on a miss); z march steps; w 1 hit, 0 miss
-//   gNormal:  xyz world-space unit normal (0 on a miss)
+//   gNormal:  xyz world-space unit normal
 //   gTrap:    xyz orbit-trap weights (orbit_trap), or x the trap distance (classic traps)
+//   (gNormal and gTrap are written only where gSurface.w says hit; read nowhere else)
 //   AO image: x ao (1 = unoccluded); y depth as gSurface.y; zw the normal, octahedral-encoded,
 //             so the blur finds everything its weights need in one texel
 

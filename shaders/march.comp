@@ -50,26 +50,17 @@ void trapValuesPair(vec3 positionA, vec3 positionB, out vec3 trapA, out vec3 tra
 // Which block of the tile (8 columns by 8 pairs of rows) this workgroup marches. lavapipe
 // hands each of its worker threads one contiguous run of workgroup indices (lp_cs_tpool.c:
 // num_iters / num_threads each), so with the identity mapping one thread gets the top of the
-// tile and another the bottom, and whoever got the sky idles while the other marches the surface. A Weyl sequence
-// (index * stride mod count, stride coprime to count near count / golden ratio) is a bijection
-// that spreads every contiguous run of indices evenly over the whole tile. The product stays
-// below 2^32 up to 65536 workgroups (the default 512-pixel tile has 2048); beyond, identity.
+// tile and another the bottom, and whoever got the sky idles while the other marches the
+// surface. A Weyl sequence (index * stride mod count, stride coprime to count near count /
+// golden ratio: push.order.x, render::workGroupStride) is a bijection that spreads every
+// contiguous run of indices evenly over the whole tile. The product stays below 2^32 up to
+// 65536 workgroups (the default 512-pixel tile has 2048); beyond, identity.
 uvec2 scrambledWorkGroup() {
   uvec2 groups = gl_NumWorkGroups.xy;
   uint count = groups.x * groups.y;
   uint index = gl_WorkGroupID.y * groups.x + gl_WorkGroupID.x;
   if (count > 65536u || count < 3u) return gl_WorkGroupID.xy;
-  uint stride = uint(float(count) * 0.618034);
-  for (;; ++stride) {  // the next stride coprime to count: Euclid's gcd
-    uint a = stride, b = count;
-    while (b != 0u) {
-      uint r = a % b;
-      a = b;
-      b = r;
-    }
-    if (a == 1u) break;
-  }
-  uint block = index * stride % count;
+  uint block = index * uint(push.order.x) % count;
   return uvec2(block % groups.x, block / groups.x);
 }
 
@@ -159,10 +150,8 @@ float normalStep(Ray r, float coneFactor) { return max(0.5 * r.t * coneFactor, 1
 // The G-buffer (and the DE-based AO) of a marched ray; `gradient` is surfaceGradient and
 // `trap` trapValues at its hit point (both unused for a miss).
 void writeSurface(Ray r, ivec2 pixel, vec4 gradient, vec3 trap) {
-  if (!r.hit) {
+  if (!r.hit) {  // no gNormal, gTrap: read only where gSurface says hit (gbuffer.glsl)
     imageStore(gSurface, pixel, vec4(r.t, infinity(), float(r.steps) + r.coneShare, 0.0));
-    imageStore(gNormal, pixel, vec4(0.0));
-    imageStore(gTrap, pixel, vec4(0.0));
     if (u.flags.z == FRAC_AO_DE) imageStore(aoImage, pixel, vec4(1.0, infinity(), 0.0, 0.0));
     return;
   }

@@ -112,7 +112,10 @@ struct FrameRenderer::Impl {
     commands.dispatch(cone, coneBindings, coneGroupsFor(push.tile), push);
     if (timer) timer->lap(commands, &GpuPassSeconds::cone);
     commands.computeBarrier();
-    commands.dispatch(march, marchBindings, marchGroupsFor(push.tile), push);
+    const gpu::WorkGroups groups = marchGroupsFor(push.tile);
+    abi::PassPush ordered = push;
+    ordered.order.x = static_cast<int>(workGroupStride(groups.x * groups.y));
+    commands.dispatch(march, marchBindings, groups, ordered);
     if (timer) timer->lap(commands, &GpuPassSeconds::march);
   }
 
@@ -251,10 +254,10 @@ FrameBuffers FrameRenderer::render(const scene::FrameState& frame) {
   for (int s = 0; s < samples; ++s) {
     const glm::vec4 jitter(positions[static_cast<size_t>(s)], static_cast<float>(s), static_cast<float>(samples));
     auto start = Clock::now();
-    for (const glm::ivec4& tile : tiles) r.marchTile(abi::PassPush{tile, jitter});
+    for (const glm::ivec4& tile : tiles) r.marchTile(abi::PassPush{tile, jitter, {}});
     r.timings.marchSeconds += secondsSince(start);
     start = Clock::now();
-    r.shadeSample(frame, abi::PassPush{whole, jitter});
+    r.shadeSample(frame, abi::PassPush{whole, jitter, {}});
     r.timings.shadeSeconds += secondsSince(start);
   }
   FrameBuffers out;
@@ -276,7 +279,7 @@ void FrameRenderer::warmUp() {
   frame.resolution = r.resolution;
   for (fractal::OperatorKind kind : r.stack) frame.fractal.operators.push_back(defaultOperator(kind));
   r.upload(frame);
-  const abi::PassPush pixel{{0, 0, 1, 1}, {0.5f, 0.5f, 0, 1}};
+  const abi::PassPush pixel{{0, 0, 1, 1}, {0.5f, 0.5f, 0, 1}, {}};
   r.context.submit("warming up the shaders", [&](gpu::Commands& commands) {
     r.clock.start(commands);
     r.recordMarch(commands, pixel, nullptr);

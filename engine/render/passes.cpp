@@ -1,5 +1,7 @@
 #include "render/passes.h"
 
+#include <numeric>
+
 #include "shaders/shared/frame_abi.h"
 
 namespace fracaleido::render {
@@ -10,6 +12,12 @@ gpu::WorkGroups groupsFor(glm::ivec4 tile) {
 }
 
 gpu::WorkGroups marchGroupsFor(glm::ivec4 tile) { return groupsFor({tile.x, tile.y, tile.z, (tile.w + 1) / 2}); }
+
+uint32_t workGroupStride(uint32_t groups) {
+  if (groups < 3) return 1;
+  for (auto stride = static_cast<uint32_t>(static_cast<double>(groups) * 0.618034);; ++stride)
+    if (std::gcd(stride, groups) == 1) return stride;
+}
 
 gpu::WorkGroups coneGroupsFor(glm::ivec4 tile) {
   const auto blockOf = [](int pixel) { return pixel / FRAC_CONE_BLOCK; };

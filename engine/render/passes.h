@@ -14,6 +14,11 @@ namespace fracaleido::render {
 gpu::WorkGroups groupsFor(glm::ivec4 tile);
 // The same for march.comp, whose invocations march two pixels each, one above the other.
 gpu::WorkGroups marchGroupsFor(glm::ivec4 tile);
+// The stride of march.comp's workgroup order for `groups` workgroups: the first integer from
+// groups / golden ratio up that is coprime to groups (march.comp's scrambledWorkGroup says why),
+// worked out here once per dispatch because each lane of lavapipe would do the divisions of
+// Euclid's algorithm one at a time (36 ms of a 1280x720 frame's march). 1 for fewer than 3.
+uint32_t workGroupStride(uint32_t groups);
 // The same for march_cone.comp: one invocation per block of FRAC_CONE_BLOCK pixels a side that
 // the tile touches (blocks are the frame's, so a tile edge may cut one).
 gpu::WorkGroups coneGroupsFor(glm::ivec4 tile);

@@ -70,6 +70,7 @@ struct TilePush {
 struct PassPush {
   ivec4 tile;   // xy: first pixel of the tile; zw: tile size in pixels
   vec4 jitter;  // xy: the sample's position inside its pixel, in [0, 1)^2; z: sample index; w: sample count
+  ivec4 order;  // the march only: x the stride of its workgroup order (render::workGroupStride); yzw unused
 };
 
 // Push constants of the AO blur: one axis of the separable filter per dispatch.
@@ -80,7 +81,7 @@ struct BlurPush {
 
 #ifdef __cplusplus
 static_assert(sizeof(FrameUniforms) == 16 * (24 + FRAC_MAX_OPERATORS * FRAC_OPERATOR_SLOTS));
-static_assert(sizeof(TilePush) == 16 && sizeof(PassPush) == 32 && sizeof(BlurPush) == 32);
+static_assert(sizeof(TilePush) == 16 && sizeof(PassPush) == 48 && sizeof(BlurPush) == 32);
 }  // namespace fracaleido::abi
 #endif
 

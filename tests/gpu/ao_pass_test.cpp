@@ -81,7 +81,7 @@ class AoPassTest : public GpuTest {
     gpu::Buffer readback = ctx.createBuffer(ao.byteSize(), gpu::BufferUsage::Readback);
     const AoPass pass(ctx, compiler(), uniforms, surface, normal, ao, scratch);
     PassClock clock(ctx);
-    const abi::PassPush push{{0, 0, kSize.x, kSize.y}, {0.5f, 0.5f, 0, 1}};
+    const abi::PassPush push{{0, 0, kSize.x, kSize.y}, {0.5f, 0.5f, 0, 1}, {}};
     ctx.submit("AO of a known G-buffer", [&](gpu::Commands& commands) {
       clock.start(commands);
       commands.copyBufferToImage(surfaceUpload, surface);
