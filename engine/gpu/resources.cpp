@@ -1,5 +1,8 @@
 // Buffers, images, compute pipelines, bind groups and the commands that use them.
+#include <sys/mman.h>
+
 #include <algorithm>
+#include <cstdint>
 
 #include "gpu/vulkan_objects.h"
 
@@ -43,6 +46,24 @@ vk::ImageMemoryBarrier layoutBarrier(vk::Image image, vk::ImageLayout from, vk::
                                      vk::AccessFlags dstAccess) {
   return vk::ImageMemoryBarrier(srcAccess, dstAccess, from, to, VK_QUEUE_FAMILY_IGNORED, VK_QUEUE_FAMILY_IGNORED, image,
                                 kColorRange);
+}
+
+// On a CPU device (lavapipe) device memory is host memory that Mesa took from malloc, and the
+// shaders touch it for the first time page by page: a 1280x720 frame's images are some 25,000
+// faults of 4 KiB pages, which are dear (a VM here). Transparent huge pages (asked for with
+// MADV_HUGEPAGE, as the kernel's default `madvise` mode wants) make them 2 MiB faults: the
+// whole devils-axis 1280x720 `still` process 1.18 -> 0.85 s, page faults 54,000 -> 14,000
+// (medians; GLIBC_TUNABLES=glibc.malloc.hugetlb=1, which does the same for every malloc,
+// measured alike). Only the pages inside the allocation are advised; a failure only costs the
+// speed-up. Not on GPUs: their host-visible memory is a driver mapping the advice has no say in.
+void adviseHugePages(const Context::Impl& ctx, vk::raii::DeviceMemory& memory, uint32_t type, vk::DeviceSize bytes) {
+  if (ctx.info.type != "cpu") return;
+  if (!(ctx.memory.memoryTypes[type].propertyFlags & vk::MemoryPropertyFlagBits::eHostVisible)) return;
+  constexpr uintptr_t kPage = 4096;
+  const auto first = reinterpret_cast<uintptr_t>(memory.mapMemory(0, VK_WHOLE_SIZE));
+  const uintptr_t start = (first + kPage - 1) & ~(kPage - 1), end = (first + bytes) & ~(kPage - 1);
+  if (end > start) madvise(reinterpret_cast<void*>(start), end - start, MADV_HUGEPAGE);
+  memory.unmapMemory();
 }
 
 }  // namespace
@@ -108,6 +129,7 @@ Buffer Context::createBuffer(size_t bytes, BufferUsage usage) {
         vk::MemoryPropertyFlagBits::eHostVisible | vk::MemoryPropertyFlagBits::eHostCoherent, preferred);
     ctx.fireInjectedFault({Context::Fault::OutOfMemoryAtAllocation}, "vkAllocateMemory");
     vk::raii::DeviceMemory memory(ctx.device, vk::MemoryAllocateInfo(needs.size, type));
+    adviseHugePages(ctx, memory, type, needs.size);
     buffer.bindMemory(*memory, 0);
     ctx.stats.bufferBytesCreated += bytes;
     auto* mapped = static_cast<std::byte*>(memory.mapMemory(0, VK_WHOLE_SIZE));
@@ -134,6 +156,7 @@ Image Context::createImage(uint32_t width, uint32_t height) {
         findMemoryType(ctx.memory, needs.memoryTypeBits, {}, vk::MemoryPropertyFlagBits::eDeviceLocal);
     ctx.fireInjectedFault({Context::Fault::OutOfMemoryAtAllocation}, "vkAllocateMemory");
     vk::raii::DeviceMemory memory(ctx.device, vk::MemoryAllocateInfo(needs.size, type));
+    adviseHugePages(ctx, memory, type, needs.size);
     image.bindMemory(*memory, 0);
     ctx.stats.imageBytesCreated += uint64_t{width} * height * 4 * sizeof(float);
     vk::raii::ImageView view(ctx.device,

@@ -6,6 +6,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
 #include <iostream>
 #include <optional>
 
@@ -133,6 +137,33 @@ TEST(GpuDevices, UnknownDeviceIsAUsageErrorNamingTheAvailableOnes) {
                         "(available: 0: llvmpipe (LLVM 15.0.6, 256 bits))");
   }
   EXPECT_THROW(Context(ContextOptions{.device = std::to_string(devices.size())}), UsageError);
+}
+
+// The VmFlags line of the mapping in /proc/self/smaps that holds `address` ("" if none).
+std::string vmFlagsOf(const void* address) {
+  std::ifstream smaps("/proc/self/smaps");
+  const auto where = reinterpret_cast<uintptr_t>(address);
+  bool inside = false;
+  for (std::string line; std::getline(smaps, line);) {
+    uintptr_t from = 0, to = 0;
+    char dash = 0;
+    std::istringstream header(line);
+    if (header >> std::hex >> from >> dash >> to && dash == '-') inside = from <= where && where < to;
+    if (inside && line.starts_with("VmFlags:")) return line;
+  }
+  return "";
+}
+
+TEST_F(GpuTest, ACpuDevicesMemoryAsksForHugePages) {
+  // lavapipe's device memory is malloc'd host memory; the context advises it MADV_HUGEPAGE
+  // (gpu/resources.cpp adviseHugePages), which smaps shows as the "hg" flag of its mapping.
+  if (!std::filesystem::exists("/sys/kernel/mm/transparent_hugepage/enabled"))
+    GTEST_SKIP() << "this kernel has no transparent huge pages";
+  ASSERT_EQ(context().device().type, "cpu") << "the tests run on lavapipe";
+  Buffer buffer = context().createBuffer(size_t{32} << 20, BufferUsage::Storage);
+  const std::string flags = vmFlagsOf(buffer.bytes().data() + (size_t{16} << 20));
+  ASSERT_FALSE(flags.empty()) << "no mapping holds the buffer's memory";
+  EXPECT_NE((flags + " ").find(" hg "), std::string::npos) << flags;
 }
 
 TEST_F(GpuTest, DispatchWritesImageAndBufferAndCopiesBack) {
