@@ -52,10 +52,10 @@ vk::ImageMemoryBarrier layoutBarrier(vk::Image image, vk::ImageLayout from, vk::
 // shaders touch it for the first time page by page: a 1280x720 frame's images are some 25,000
 // faults of 4 KiB pages, which are dear (a VM here). Transparent huge pages (asked for with
 // MADV_HUGEPAGE, as the kernel's default `madvise` mode wants) make them 2 MiB faults: the
-// whole devils-axis 1280x720 `still` process 1.18 -> 0.85 s, page faults 54,000 -> 14,000
-// (medians; GLIBC_TUNABLES=glibc.malloc.hugetlb=1, which does the same for every malloc,
-// measured alike). Only the pages inside the allocation are advised; a failure only costs the
-// speed-up. Not on GPUs: their host-visible memory is a driver mapping the advice has no say in.
+// whole devils-axis `still` process at 1280x720 1.18 -> 1.07 s (page faults 54,000 ->
+// 32,500), at 3840x2160 7.6 -> 5.5 s. Only the pages inside the allocation are advised; a
+// failure only costs the speed-up. Not on GPUs: their host-visible memory is a driver mapping
+// the advice has no say in.
 void adviseHugePages(const Context::Impl& ctx, vk::raii::DeviceMemory& memory, uint32_t type, vk::DeviceSize bytes) {
   if (ctx.info.type != "cpu") return;
   if (!(ctx.memory.memoryTypes[type].propertyFlags & vk::MemoryPropertyFlagBits::eHostVisible)) return;
