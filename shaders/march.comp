@@ -80,7 +80,7 @@ struct Ray {
   float omega;       // over-relaxation; 1 after a fallback
   int steps;         // this ray's own DE evaluations
   int budget;        // the steps it may take: max_steps less those of its block's cone
-  float coneShare;      // its share of the cone's evaluations (the steps AOV counts them)
+  float coneShare;   // its share of the cone's evaluations (the steps AOV counts them)
   bool hit;
   bool done;
 };
