@@ -252,8 +252,12 @@ int measureAgreement(const std::vector<std::string>& args) {
 // The smaller of each pass's times: on a shared machine the minimum over a few runs is the
 // best estimate of what the pass itself costs.
 render::GpuPassSeconds fastest(const render::GpuPassSeconds& a, const render::GpuPassSeconds& b) {
-  return {std::min(a.march, b.march), std::min(a.hbao, b.hbao), std::min(a.blur, b.blur), std::min(a.shade, b.shade),
-          std::min(a.copy, b.copy)};
+  return {.cone = std::min(a.cone, b.cone),
+          .march = std::min(a.march, b.march),
+          .hbao = std::min(a.hbao, b.hbao),
+          .blur = std::min(a.blur, b.blur),
+          .shade = std::min(a.shade, b.shade),
+          .copy = std::min(a.copy, b.copy)};
 }
 
 int bench(const std::vector<std::string>& args) {
@@ -277,11 +281,11 @@ int bench(const std::vector<std::string>& args) {
       }
   std::printf("%s, %dx%d; milliseconds of device time per pass (GPU timestamps), fastest of %d rounds\n",
               lab.context.device().name.c_str(), options.resolution.x, options.resolution.y, kRounds);
-  std::printf("| preset | ao | march | hbao | blur | shade | copy | total |\n|---|---|---|---|---|---|---|---|\n");
+  std::printf("| preset | ao | cone | march | hbao | blur | shade | copy | total |\n|---|---|---|---|---|---|---|---|---|\n");
   for (const char* name : kPresets)
     for (const char* mode : modes) {
       const render::GpuPassSeconds& g = best[{name, mode}];
-      std::printf("| %s | %s | %.0f | %.1f | %.1f | %.1f | %.1f | %.0f |\n", name, mode, g.march * 1e3, g.hbao * 1e3,
+      std::printf("| %s | %s | %.1f | %.0f | %.1f | %.1f | %.1f | %.1f | %.0f |\n", name, mode, g.cone * 1e3, g.march * 1e3, g.hbao * 1e3,
                   g.blur * 1e3, g.shade * 1e3, g.copy * 1e3, g.total() * 1e3);
     }
   return 0;
