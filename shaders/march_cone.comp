@@ -33,53 +33,87 @@ layout(push_constant) uniform PassBlock { PassPush push; };
 // other, 0.5 the fastest; 4x4 blocks as fast as 8x8 and faster than 2x2.
 const float kHandOver = 0.5;
 
-void main() {
-  // The blocks this tile's pixels fall in (the blocks are the frame's; a block a tile edge
-  // cuts is marched by both tiles, alike).
-  ivec2 firstBlock = push.tile.xy / FRAC_CONE_BLOCK;
-  ivec2 lastBlock = (push.tile.xy + push.tile.zw - 1) / FRAC_CONE_BLOCK;
-  ivec2 block = firstBlock + ivec2(gl_GlobalInvocationID.xy);
-  if (any(greaterThan(block, lastBlock))) return;
+// One block's cone: its axis, its spread (the widest chord to the block's rays plus the pixel
+// cone) and how far it has come.
+struct Cone {
+  vec3 axis;
+  float spread;
+  float t;
+  float end;  // where no ray of the block can be inside the bounding sphere any more, or max_distance
+  int steps;  // DE evaluations
+  bool done;
+};
 
+Cone startCone(ivec2 block, bool coneOn) {
   // The block's rays pass through pixel + jitter for its pixels: a square of side BLOCK - 1.
   vec2 first = vec2(block * FRAC_CONE_BLOCK) + push.jitter.xy;
   vec2 last = first + vec2(FRAC_CONE_BLOCK - 1);
-  vec3 axis = primaryRay(0.5 * (first + last));
+  Cone c;
+  c.axis = primaryRay(0.5 * (first + last));
   float k = 0.0;  // the widest chord: the largest angle to a point of a convex region is at a corner
-  k = max(k, distance(axis, primaryRay(first)));
-  k = max(k, distance(axis, primaryRay(last)));
-  k = max(k, distance(axis, primaryRay(vec2(first.x, last.y))));
-  k = max(k, distance(axis, primaryRay(vec2(last.x, first.y))));
+  k = max(k, distance(c.axis, primaryRay(first)));
+  k = max(k, distance(c.axis, primaryRay(last)));
+  k = max(k, distance(c.axis, primaryRay(vec2(first.x, last.y))));
+  k = max(k, distance(c.axis, primaryRay(vec2(last.x, first.y))));
   k *= 1.001;  // rounding of the directions
-  float spread = k + perPixel.march.x;
+  c.spread = k + perPixel.march.x;
 
   // Where a pixel of the block can be inside the bounding sphere: a pixel's point at t is
   // within t * k of the axis, so inside the sphere grown by k times the farthest such t.
   vec3 origin = perPixel.cameraPosition.xyz;
-  float t = 0.0;
-  float end = perPixel.march.y;
+  c.t = 0.0;
+  c.end = perPixel.march.y;
   float radius = perPixel.cameraPosition.w;
   if (radius > 0.0) {
     float grown = radius + k * (length(origin) + radius);
-    float b = dot(origin, axis);
+    float b = dot(origin, c.axis);
     float disc = b * b - (dot(origin, origin) - grown * grown);
     float root = sqrt(max(disc, 0.0));
-    t = max(0.0, -b - root);
-    end = disc >= 0.0 ? min(end, -b + root) : 0.0;
+    c.t = max(0.0, -b - root);
+    c.end = disc >= 0.0 ? min(c.end, -b + root) : 0.0;
   }
+  if (!coneOn) c.t = 0.0;  // every pixel starts where its own ray enters the sphere
+  c.steps = 0;
+  c.done = !coneOn || c.t >= c.end;
+  return c;
+}
 
-  int steps = 0;  // DE evaluations
+// One step of a cone that is not done, with the DE `d` at its axis point.
+void advanceCone(inout Cone c, float d) {
+  ++c.steps;
+  float next = (d + c.t) / (1.0 + c.spread);
+  if (next - c.t < kHandOver * d) {
+    c.done = true;
+    return;
+  }
+  c.t = next;
+  c.done = c.t >= c.end;
+}
+
+void main() {
+  // The blocks this tile's pixels fall in (the blocks are the frame's; a block a tile edge
+  // cuts is marched by both tiles, alike). Each invocation marches two, one above the other,
+  // with distanceEstimatePair, as march.comp marches two pixels (two dependency chains).
+  ivec2 firstBlock = push.tile.xy / FRAC_CONE_BLOCK;
+  ivec2 lastBlock = (push.tile.xy + push.tile.zw - 1) / FRAC_CONE_BLOCK;
+  ivec2 cell = ivec2(gl_GlobalInvocationID.xy);
+  ivec2 blockA = firstBlock + ivec2(cell.x, 2 * cell.y), blockB = blockA + ivec2(0, 1);
+  if (any(greaterThan(blockA, lastBlock))) return;
+  bool hasB = blockB.y <= lastBlock.y;
+
   bool coneOn = perPixel.cameraUp.w != 0.0;
-  if (!coneOn) t = 0.0;  // every pixel starts where its own ray enters the sphere
+  Cone a = startCone(blockA, coneOn);
+  Cone b = startCone(blockB, coneOn);
+  b.done = b.done || !hasB;
+  vec3 origin = perPixel.cameraPosition.xyz;
   for (int i = 0; i < u.sizes.z; ++i) {
-    if (!coneOn || t >= end) break;
-    float d = distanceEstimate(origin + t * axis);
-    ++steps;
-    float next = (d + t) / (1.0 + spread);
-    if (next - t < kHandOver * d) break;
-    t = next;
+    if (a.done && b.done) break;
+    vec2 d = distanceEstimatePair(origin + a.t * a.axis, origin + b.t * b.axis);
+    if (!a.done) advanceCone(a, d.x);
+    if (!b.done) advanceCone(b, d.y);
   }
   // The pixels count the cone's evaluations as theirs, shared out (march.comp).
   ivec2 frameBlocks = (u.sizes.xy + FRAC_CONE_BLOCK - 1) / FRAC_CONE_BLOCK;
-  if (all(lessThan(block, frameBlocks))) imageStore(coneImage, block, vec4(t, float(steps), 0.0, 0.0));
+  if (all(lessThan(blockA, frameBlocks))) imageStore(coneImage, blockA, vec4(a.t, float(a.steps), 0.0, 0.0));
+  if (hasB && all(lessThan(blockB, frameBlocks))) imageStore(coneImage, blockB, vec4(b.t, float(b.steps), 0.0, 0.0));
 }

@@ -19,8 +19,9 @@ gpu::WorkGroups marchGroupsFor(glm::ivec4 tile);
 // worked out here once per dispatch because each lane of lavapipe would do the divisions of
 // Euclid's algorithm one at a time (36 ms of a 1280x720 frame's march). 1 for fewer than 3.
 uint32_t workGroupStride(uint32_t groups);
-// The same for march_cone.comp: one invocation per block of FRAC_CONE_BLOCK pixels a side that
-// the tile touches (blocks are the frame's, so a tile edge may cut one).
+// The same for march_cone.comp: one invocation per two blocks (one above the other) of
+// FRAC_CONE_BLOCK pixels a side that the tile touches (blocks are the frame's, so a tile edge
+// may cut one).
 gpu::WorkGroups coneGroupsFor(glm::ivec4 tile);
 // The cone image's size: a texel per block of the frame.
 glm::ivec2 coneBlocks(glm::ivec2 resolution);
