@@ -13,6 +13,11 @@ option(FRACALEIDO_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(FRACALEIDO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FRACALEIDO_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FRACALEIDO_FUZZ "Build only the libFuzzer targets (needs clang)" OFF)
+option(FRACALEIDO_JEMALLOC "Link the fracaleido executable with jemalloc and huge pages (app/allocator.cpp)" ON)
+if(FRACALEIDO_SANITIZE OR FRACALEIDO_FUZZ)
+  # AddressSanitizer brings its own allocator.
+  set(FRACALEIDO_JEMALLOC OFF)
+endif()
 
 # Warnings as an INTERFACE target every project target links (vk-bootstrap's habit).
 add_library(fracaleido_warnings INTERFACE)

@@ -4,4 +4,8 @@ add_executable(fracaleido main.cpp cli.cpp commands/common.cpp commands/still.cp
                           commands/eval.cpp commands/sweep.cpp)
 target_include_directories(fracaleido PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fracaleido PRIVATE fracaleido_job fracaleido_core CLI11::CLI11 fracaleido_warnings)
+if(FRACALEIDO_JEMALLOC)
+  target_sources(fracaleido PRIVATE allocator.cpp)
+  target_link_libraries(fracaleido PRIVATE PkgConfig::JEMALLOC)
+endif()
 install(TARGETS fracaleido RUNTIME DESTINATION bin)

@@ -12,6 +12,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)
 # FFmpeg's libraries (video output); one target for all four.
 pkg_check_modules(AV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+if(FRACALEIDO_JEMALLOC)
+  pkg_check_modules(JEMALLOC REQUIRED IMPORTED_TARGET jemalloc)  # the executable's allocator (app/allocator.cpp)
+endif()
 
 # OpenImageIO 2.4.7 lists /usr/include/opencv4 as an include dir even without OpenCV; that
 # non-existent path makes the generate step fail. Remove it.
