@@ -18,6 +18,7 @@
 #include "output/atomic_file.h"
 #include "output/frame_pattern.h"
 #include "output/image_writer.h"
+#include "output/media_library.h"
 #include "render/frame_renderer.h"
 #include "shader/compiler.h"
 #include "timeline/timeline.h"
@@ -191,6 +192,10 @@ RenderResult renderSequence(const RenderRequest& request, const RenderCallbacks&
   checkFrameFitsDevice(context, timeline, request.resolution.has_value(), options);
   const shader::ShaderCompiler compiler;
   render::FrameRenderer renderer(context, compiler, timeline::operatorStack(timeline), result.plan.resolution, options);
+  // The writers' libraries load while the first frame renders (media_library.h); shaders are
+  // linked first, as in still_job.cpp. A video's encoder opens below and waits for them.
+  renderer.warmUp();
+  output::startLoadingMedia();
 
   // Every thread of the renderer and the Vulkan driver exists now; the output's start below.
   const LaterThreadsCpu outputCpu;

@@ -10,6 +10,7 @@
 #include "gpu/device_selection.h"
 #include "output/atomic_file.h"
 #include "output/image_writer.h"
+#include "output/media_library.h"
 #include "render/frame_renderer.h"
 #include "shader/compiler.h"
 #include "timeline/timeline.h"
@@ -42,6 +43,11 @@ FrameBuffers renderOnDevice(const StillRequest& request, const timeline::Timelin
   checkFrameFitsDevice(context, timeline, request.resolution.has_value(), options);
   const shader::ShaderCompiler compiler;
   render::FrameRenderer renderer(context, compiler, timeline::operatorStack(timeline), state.resolution, options);
+  // The image writer's libraries load while the frame renders (media_library.h). Shaders are
+  // linked first: lavapipe's linking looks symbols up under the loader's lock, and waited for
+  // the whole load when it came second (1280x720: 0.67 s started here unwarmed, 0.60 s warmed).
+  renderer.warmUp();
+  output::startLoadingMedia();
   const Clock::time_point renderStart = Clock::now();
   FrameBuffers frame = renderer.render(state);
   renderSeconds = secondsSince(renderStart);

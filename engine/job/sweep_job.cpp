@@ -18,6 +18,7 @@
 #include "output/contact_sheet.h"
 #include "output/frame_pattern.h"
 #include "output/image_writer.h"
+#include "output/media_library.h"
 #include "render/frame_renderer.h"
 #include "shader/compiler.h"
 #include "timeline/timeline.h"
@@ -345,6 +346,9 @@ SweepResult runSweep(const SweepRequest& request, const SweepCallbacks& callback
         checkFrameFitsDevice(context, t, request.resolution.has_value(), kDisplayOnly);
         renderer.emplace(context, compiler, stack, resolution, kDisplayOnly);
         ++result.renderers;
+        // The writers' libraries load while the first variant renders (as in still_job.cpp).
+        renderer->warmUp();
+        output::startLoadingMedia();
       }
       if (files.clips) {
         const output::FramePattern pattern = files.clip(w.index);

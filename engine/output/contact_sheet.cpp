@@ -12,12 +12,9 @@
 namespace fracaleido::output {
 namespace {
 
-constexpr int kMinThumbWidth = 160;
-constexpr int kMaxThumbWidth = 320;
-constexpr int kLineHeight = 16;
 constexpr int kFontSize = 12;
-constexpr int kLabelPadding = 4;
-constexpr int kGap = 6;
+constexpr int kLineHeight = ContactSheetLayout::kLineHeight;
+constexpr int kLabelPadding = ContactSheetLayout::kLabelPadding;
 constexpr float kGround[3] = {0.12f, 0.12f, 0.12f};
 constexpr float kText[3] = {0.92f, 0.92f, 0.92f};
 
@@ -36,23 +33,6 @@ OIIO::ImageBuf thumbnailOf(const std::filesystem::path& path, const ContactSheet
 }
 
 }  // namespace
-
-ContactSheetLayout contactSheetLayout(int count, int imageWidth, int imageHeight, int labelLines) {
-  if (count < 1 || imageWidth < 1 || imageHeight < 1 || labelLines < 0)
-    throw InternalError("contactSheetLayout: " + std::to_string(count) + " images of " + std::to_string(imageWidth) +
-                        "x" + std::to_string(imageHeight));
-  ContactSheetLayout layout;
-  layout.columns = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(count))));
-  layout.rows = (count + layout.columns - 1) / layout.columns;
-  layout.thumbWidth = std::clamp(imageWidth, kMinThumbWidth, kMaxThumbWidth);
-  layout.thumbHeight = std::max(1, static_cast<int>(std::lround(static_cast<double>(imageHeight) * layout.thumbWidth /
-                                                                imageWidth)));
-  layout.labelHeight = labelLines > 0 ? labelLines * kLineHeight + kLabelPadding : 0;
-  layout.gap = kGap;
-  layout.width = layout.columns * (layout.thumbWidth + kGap) + kGap;
-  layout.height = layout.rows * (layout.thumbHeight + layout.labelHeight + kGap) + kGap;
-  return layout;
-}
 
 ContactSheetLayout writeContactSheet(const std::filesystem::path& path, const std::vector<ContactSheetEntry>& entries,
                                      const ContactSheetSettings& settings) {

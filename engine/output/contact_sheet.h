@@ -20,6 +20,8 @@ inline constexpr const char* kDefaultContactSheetFont = "/usr/share/fonts/truety
 // 160..320 (small renders are enlarged so their labels fit); below it, a band of 16 pixels
 // per label line plus 4 (none without labels); 6 pixels between and around the cells.
 struct ContactSheetLayout {
+  static constexpr int kLineHeight = 16;   // per label line
+  static constexpr int kLabelPadding = 4;  // added to a label band
   int columns = 0, rows = 0;
   int thumbWidth = 0, thumbHeight = 0;
   int labelHeight = 0;  // the text band below each thumbnail

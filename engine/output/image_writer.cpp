@@ -32,12 +32,6 @@ using OIIO::TypeDesc;
 
 // ---- Formats ---------------------------------------------------------------------------
 
-std::string lowercase(std::string text) {
-  std::transform(text.begin(), text.end(), text.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return text;
-}
-
 // OIIO's plugin names (ImageOutput::create accepts them in place of a file name).
 const char* oiioFormatName(ImageFormat format) {
   switch (format) {
@@ -333,25 +327,6 @@ void writeWithOiio(const AtomicFile& file, ImageFormat format, const ImageSpec& 
 }
 
 }  // namespace
-
-std::optional<ImageFormat> imageFormatForPath(const fs::path& path) {
-  const std::string extension = lowercase(path.extension().string());
-  if (extension == ".exr") return ImageFormat::Exr;
-  if (extension == ".png") return ImageFormat::Png;
-  if (extension == ".tif" || extension == ".tiff") return ImageFormat::Tiff;
-  if (extension == ".jpg" || extension == ".jpeg") return ImageFormat::Jpeg;
-  return std::nullopt;
-}
-
-bool writesAovs(ImageFormat format) { return format == ImageFormat::Exr; }
-
-void checkDisplayBits(ImageFormat format, int bits) {
-  if (bits == 0) return;
-  if (format == ImageFormat::Exr)
-    throw UsageError("--bit-depth", "is for PNG and TIFF; EXR keeps half and float channels");
-  if (format == ImageFormat::Jpeg && bits != 8) throw UsageError("--bit-depth", "JPEG holds 8 bits only");
-  if (bits != 8 && bits != 16) throw UsageError("--bit-depth", "expected 8 or 16, got " + std::to_string(bits));
-}
 
 void writeImage(const fs::path& path, const FrameBuffers& frame, const ImageWriteSettings& settings) {
   const ImageFormat format = formatOrUsageError(path);

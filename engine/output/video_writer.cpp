@@ -130,7 +130,7 @@ class VideoWriter::Impl {
       : options_(options),
         codec_(chosenVideoCodec(path, options)),
         file_(path),
-        encoder_(file_.tempPath(), path.string(), codec_, options) {
+        encoder_(openVideoEncoder(file_.tempPath(), path.string(), codec_, options)) {
     thread_ = std::thread([this] { encodeQueued(); });
   }
 
@@ -153,7 +153,7 @@ class VideoWriter::Impl {
   void finish() {
     stopThread();
     if (error_) std::rethrow_exception(error_);
-    encoder_.finish();
+    encoder_->finish();
     file_.commit();
   }
 
@@ -177,7 +177,7 @@ class VideoWriter::Impl {
         changed_.notify_all();
       }
       try {
-        encoder_.encode(frame);
+        encoder_->encode(frame);
       } catch (...) {
         std::lock_guard lock(mutex_);
         error_ = std::current_exception();
@@ -201,7 +201,7 @@ class VideoWriter::Impl {
   VideoOptions options_;
   VideoCodec codec_;
   AtomicFile file_;       // the temporary file, renamed by finish()
-  LibavEncoder encoder_;  // used by the encoder thread only, then by finish() once it has stopped
+  std::unique_ptr<VideoEncoder> encoder_;  // used by the encoder thread only, then by finish() once it has stopped
   std::thread thread_;
   std::mutex mutex_;
   std::condition_variable changed_;

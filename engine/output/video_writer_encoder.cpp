@@ -86,6 +86,23 @@ struct DictionaryOwner {
   void set(const char* key, const std::string& value) { av_dict_set(&dictionary, key, value.c_str(), 0); }
 };
 
+// The libav encoder; the pointers of State are libav's contexts, freed by their deleters.
+class LibavEncoder final : public VideoEncoder {
+ public:
+  LibavEncoder(const std::filesystem::path& file, const std::string& finalName, VideoCodec codec,
+               const VideoOptions& options);
+  ~LibavEncoder() override;
+  LibavEncoder(const LibavEncoder&) = delete;
+  LibavEncoder& operator=(const LibavEncoder&) = delete;
+
+  void encode(const DisplayFrame& frame) override;
+  void finish() override;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
 }  // namespace
 
 struct LibavEncoder::State {
@@ -256,6 +273,11 @@ void LibavEncoder::finish() {
   s.send(nullptr);  // drain: B-frames and look-ahead come out now
   s.check(av_write_trailer(s.format.get()), "cannot write the trailer");
   s.check(avio_closep(&s.format->pb), "cannot close the file");
+}
+
+std::unique_ptr<VideoEncoder> openVideoEncoder(const std::filesystem::path& file, const std::string& finalName,
+                                               VideoCodec codec, const VideoOptions& options) {
+  return std::make_unique<LibavEncoder>(file, finalName, codec, options);
 }
 
 }  // namespace fracaleido::output

@@ -1,6 +1,8 @@
 #pragma once
-// Private to VideoWriter: the libav part, single-threaded (the writer's encoder thread calls
-// it). libav stays inside video_writer_encoder.cpp.
+// Private to VideoWriter: the encoder behind its queue, single-threaded (the writer's encoder
+// thread calls it). The libav implementation lives in the media plug-in
+// (video_writer_encoder.cpp, media_api.h); VideoWriter reaches it through this interface, so
+// the engine itself links no libav.
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -9,24 +11,18 @@
 
 namespace fracaleido::output {
 
-class LibavEncoder {
+class VideoEncoder {
  public:
-  // Opens the muxer on `file` (the container follows its extension) and the encoder.
-  // `finalName` is only for messages. Throws Failure.
-  LibavEncoder(const std::filesystem::path& file, const std::string& finalName, VideoCodec codec,
-               const VideoOptions& options);
-  ~LibavEncoder();
-  LibavEncoder(const LibavEncoder&) = delete;
-  LibavEncoder& operator=(const LibavEncoder&) = delete;
-
+  virtual ~VideoEncoder() = default;
   // Converts (RGB -> the codec's pixel format) and encodes one frame of options.width x height.
-  void encode(const DisplayFrame& frame);
+  virtual void encode(const DisplayFrame& frame) = 0;
   // Drains the encoder, writes the trailer and closes the file.
-  void finish();
-
- private:
-  struct State;
-  std::unique_ptr<State> state_;
+  virtual void finish() = 0;
 };
+
+// Opens the muxer on `file` (the container follows its extension) and the encoder.
+// `finalName` is only for messages. Throws Failure.
+std::unique_ptr<VideoEncoder> openVideoEncoder(const std::filesystem::path& file, const std::string& finalName,
+                                               VideoCodec codec, const VideoOptions& options);
 
 }  // namespace fracaleido::output

@@ -4,3 +4,7 @@ fracaleido_test(output_tests SOURCES atomic_file_test.cpp image_writer_test.cpp 
 fracaleido_test(video_tests SOURCES video_writer_test.cpp video_color_test.cpp LIBS fracaleido_output PkgConfig::AV)
 # The sweep's contact sheet: grid geometry, thumbnails' colours, labels drawn with the font.
 fracaleido_test(contact_sheet_tests SOURCES contact_sheet_test.cpp LIBS fracaleido_output OpenImageIO::OpenImageIO)
+# The media plug-in's loader (engine/output/media_library.h), from executables that link no
+# OpenImageIO or libav of their own: found, opened once, and refused with its reason.
+fracaleido_test(media_library_tests SOURCES media_library_test.cpp LIBS fracaleido_output)
+fracaleido_test(media_library_missing_tests SOURCES media_library_missing_test.cpp LIBS fracaleido_output)
