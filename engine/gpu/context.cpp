@@ -297,6 +297,10 @@ ValidationCounts Context::validationCounts() const {
   return {impl_->validationErrors.load(), impl_->validationWarnings.load()};
 }
 ContextStats Context::stats() const { return impl_->stats; }
+size_t Context::finishPrefaulting() {
+  impl_->prefaulter.wait();
+  return impl_->prefaulter.populatedBytes();
+}
 bool Context::supportsTimestamps() const { return impl_->timestampValidBits > 0; }
 
 void Context::injectFault(Fault fault) { impl_->injectedFault = fault; }

@@ -88,6 +88,10 @@ class Context {
   bool validationEnabled() const;  // the layer was requested and is active
   ValidationCounts validationCounts() const;
   ContextStats stats() const;
+  // On a CPU device the memory of each buffer and image is faulted in ahead, on a thread
+  // (gpu/prefault.h). Waits for what is queued; returns the bytes done so far (0 on a GPU, or
+  // where the kernel cannot). For tests and benchmarks: nothing else needs to wait.
+  size_t finishPrefaulting();
 
   Buffer createBuffer(size_t bytes, BufferUsage usage);
   // RGBA32F, usable as a storage image and as a copy source; in the GENERAL layout.

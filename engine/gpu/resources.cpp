@@ -53,16 +53,20 @@ vk::ImageMemoryBarrier layoutBarrier(vk::Image image, vk::ImageLayout from, vk::
 // faults of 4 KiB pages, which are dear (a VM here). Transparent huge pages (asked for with
 // MADV_HUGEPAGE, as the kernel's default `madvise` mode wants) make them 2 MiB faults: the
 // whole devils-axis `still` process at 1280x720 1.18 -> 1.07 s (page faults 54,000 ->
-// 32,500), at 3840x2160 7.6 -> 5.5 s. Only the pages inside the allocation are advised; a
-// failure only costs the speed-up. Not on GPUs: their host-visible memory is a driver mapping
-// the advice has no say in.
-void adviseHugePages(const Context::Impl& ctx, vk::raii::DeviceMemory& memory, uint32_t type, vk::DeviceSize bytes) {
+// 32,500), at 3840x2160 7.6 -> 5.5 s. Then the pages are faulted in ahead on the context's
+// prefault thread (prefault.h). Only the pages inside the allocation are advised; a failure
+// only costs the speed-up. Not on GPUs: their host-visible memory is a driver mapping the
+// advice has no say in.
+void prepareCpuDeviceMemory(Context::Impl& ctx, vk::raii::DeviceMemory& memory, uint32_t type, vk::DeviceSize bytes) {
   if (ctx.info.type != "cpu") return;
   if (!(ctx.memory.memoryTypes[type].propertyFlags & vk::MemoryPropertyFlagBits::eHostVisible)) return;
   constexpr uintptr_t kPage = 4096;
-  const auto first = reinterpret_cast<uintptr_t>(memory.mapMemory(0, VK_WHOLE_SIZE));
+  auto* mapped = static_cast<std::byte*>(memory.mapMemory(0, VK_WHOLE_SIZE));
+  const auto first = reinterpret_cast<uintptr_t>(mapped);
   const uintptr_t start = (first + kPage - 1) & ~(kPage - 1), end = (first + bytes) & ~(kPage - 1);
   if (end > start) madvise(reinterpret_cast<void*>(start), end - start, MADV_HUGEPAGE);
+  // lavapipe's mapping is the allocation itself, valid until the memory is freed.
+  ctx.prefaulter.populate(mapped, static_cast<size_t>(bytes));
   memory.unmapMemory();
 }
 
@@ -129,7 +133,7 @@ Buffer Context::createBuffer(size_t bytes, BufferUsage usage) {
         vk::MemoryPropertyFlagBits::eHostVisible | vk::MemoryPropertyFlagBits::eHostCoherent, preferred);
     ctx.fireInjectedFault({Context::Fault::OutOfMemoryAtAllocation}, "vkAllocateMemory");
     vk::raii::DeviceMemory memory(ctx.device, vk::MemoryAllocateInfo(needs.size, type));
-    adviseHugePages(ctx, memory, type, needs.size);
+    prepareCpuDeviceMemory(ctx, memory, type, needs.size);
     buffer.bindMemory(*memory, 0);
     ctx.stats.bufferBytesCreated += bytes;
     auto* mapped = static_cast<std::byte*>(memory.mapMemory(0, VK_WHOLE_SIZE));
@@ -156,7 +160,7 @@ Image Context::createImage(uint32_t width, uint32_t height) {
         findMemoryType(ctx.memory, needs.memoryTypeBits, {}, vk::MemoryPropertyFlagBits::eDeviceLocal);
     ctx.fireInjectedFault({Context::Fault::OutOfMemoryAtAllocation}, "vkAllocateMemory");
     vk::raii::DeviceMemory memory(ctx.device, vk::MemoryAllocateInfo(needs.size, type));
-    adviseHugePages(ctx, memory, type, needs.size);
+    prepareCpuDeviceMemory(ctx, memory, type, needs.size);
     image.bindMemory(*memory, 0);
     ctx.stats.imageBytesCreated += uint64_t{width} * height * 4 * sizeof(float);
     vk::raii::ImageView view(ctx.device,

@@ -16,6 +16,7 @@
 
 #include "core/errors.h"
 #include "gpu/context.h"
+#include "gpu/prefault.h"
 
 namespace fracaleido::gpu {
 
@@ -112,6 +113,8 @@ struct Context::Impl {
   vk::raii::Fence fence{nullptr};
   ContextStats stats;
   std::optional<Context::Fault> injectedFault;  // Context::injectFault: armed until it fires
+  // Last, so that it stops first: CPU devices' memory faulted in ahead (prefault.h).
+  Prefaulter prefaulter;
 
   // Throws the injected fault if one of `kinds` is armed (and disarms it).
   void fireInjectedFault(std::initializer_list<Context::Fault> kinds, const char* call);

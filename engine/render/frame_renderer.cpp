@@ -197,14 +197,11 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   const auto width = static_cast<uint32_t>(resolution.x), height = static_cast<uint32_t>(resolution.y);
   impl_ = std::make_unique<Impl>(context, std::move(stack), resolution, options);
   Impl& r = *impl_;
-  constexpr uint32_t passPush = sizeof(abi::PassPush);
-  r.cone = r.buildPipeline(compiler, shader::generateMarchConeShader(r.stack), 1, passPush);
-  r.march = r.buildPipeline(compiler, shader::generateMarchShader(r.stack), 5, passPush);
   r.outputs = {&r.outColor};
   if (options.aovs) r.outputs.insert(r.outputs.end(), {&r.outAlbedo, &r.outSurface, &r.outNormal, &r.outTrap});
-  const int shadeImages = 4 + static_cast<int>(r.outputs.size());  // G-buffer and AO, then the outputs
-  r.shade = r.buildPipeline(compiler, shader::generateShadeShader(options.aovs), shadeImages, passPush);
 
+  // Memory first, pipelines after: on a CPU device the context faults the new memory in on a
+  // thread of its own (gpu/prefault.h) while this one compiles the shaders.
   // render/memory_budget.cpp counts these allocations (checked before this constructor runs).
   if (r.fault && !r.fault->frame) context.injectFault(r.fault->fault);
   r.uniforms = context.createBuffer(sizeof(abi::FrameUniforms), gpu::BufferUsage::UniformAndStorage);
@@ -216,6 +213,12 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   const FrameMemory memory = frameMemory(resolution, options);
   r.bandRows = memory.bandRows;
   r.staging = context.createBuffer(memory.stagingBytes, gpu::BufferUsage::Readback);
+
+  constexpr uint32_t passPush = sizeof(abi::PassPush);
+  r.cone = r.buildPipeline(compiler, shader::generateMarchConeShader(r.stack), 1, passPush);
+  r.march = r.buildPipeline(compiler, shader::generateMarchShader(r.stack), 5, passPush);
+  const int shadeImages = 4 + static_cast<int>(r.outputs.size());  // G-buffer and AO, then the outputs
+  r.shade = r.buildPipeline(compiler, shader::generateShadeShader(options.aovs), shadeImages, passPush);
 
   r.coneBindings = context.createBindGroup(r.cone, passResources(r.uniforms, {&r.coneStart}));
   r.marchBindings =

@@ -2,6 +2,8 @@
 // and the resource/command API on a tiny shader.
 #include "gpu/context.h"
 
+#include <sys/mman.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -156,7 +158,7 @@ std::string vmFlagsOf(const void* address) {
 
 TEST_F(GpuTest, ACpuDevicesMemoryAsksForHugePages) {
   // lavapipe's device memory is malloc'd host memory; the context advises it MADV_HUGEPAGE
-  // (gpu/resources.cpp adviseHugePages), which smaps shows as the "hg" flag of its mapping.
+  // (gpu/resources.cpp prepareCpuDeviceMemory), which smaps shows as the "hg" flag of its mapping.
   if (!std::filesystem::exists("/sys/kernel/mm/transparent_hugepage/enabled"))
     GTEST_SKIP() << "this kernel has no transparent huge pages";
   ASSERT_EQ(context().device().type, "cpu") << "the tests run on lavapipe";
@@ -164,6 +166,42 @@ TEST_F(GpuTest, ACpuDevicesMemoryAsksForHugePages) {
   const std::string flags = vmFlagsOf(buffer.bytes().data() + (size_t{16} << 20));
   ASSERT_FALSE(flags.empty()) << "no mapping holds the buffer's memory";
   EXPECT_NE((flags + " ").find(" hg "), std::string::npos) << flags;
+}
+
+// Pages of [data, data + bytes) that are in memory, by mincore(2).
+size_t residentPages(const std::byte* data, size_t bytes) {
+  constexpr uintptr_t kPage = 4096;
+  const uintptr_t first = (reinterpret_cast<uintptr_t>(data) + kPage - 1) & ~(kPage - 1);
+  const uintptr_t end = (reinterpret_cast<uintptr_t>(data) + bytes) & ~(kPage - 1);
+  std::vector<unsigned char> pages((end - first) / kPage);
+  if (mincore(reinterpret_cast<void*>(first), end - first, pages.data()) != 0) return 0;
+  return static_cast<size_t>(std::count_if(pages.begin(), pages.end(), [](unsigned char p) { return p & 1; }));
+}
+
+bool kernelPopulatesWrites() {
+  constexpr int kPopulateWrite = 23;  // MADV_POPULATE_WRITE
+  void* page = mmap(nullptr, 4096, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  const bool works = page != MAP_FAILED && madvise(page, 4096, kPopulateWrite) == 0;
+  if (page != MAP_FAILED) munmap(page, 4096);
+  return works;
+}
+
+TEST_F(GpuTest, ACpuDevicesMemoryIsFaultedInAheadWithItsContentsKept) {
+  // gpu/prefault.h: the context's thread faults every page in, without writing to any.
+  ASSERT_EQ(context().device().type, "cpu") << "the tests run on lavapipe";
+  constexpr size_t kBytes = size_t{24} << 20;
+  Buffer buffer = context().createBuffer(kBytes, BufferUsage::Storage);
+  if (!kernelPopulatesWrites()) GTEST_SKIP() << "this kernel has no MADV_POPULATE_WRITE (Linux 5.14)";
+  const size_t populated = context().finishPrefaulting();
+  EXPECT_GE(populated, kBytes - 4096);
+  const size_t pages = kBytes / 4096;
+  EXPECT_GE(residentPages(buffer.bytes().data(), kBytes), pages - 1);
+  // Contents untouched: what is written before the faulting stays (a second buffer, written
+  // at once, faulted in behind the writes).
+  Buffer written = context().createBuffer(kBytes, BufferUsage::Storage);
+  std::memset(written.bytes().data(), 0x5a, kBytes);
+  context().finishPrefaulting();
+  EXPECT_TRUE(std::all_of(written.bytes().begin(), written.bytes().end(), [](std::byte b) { return b == std::byte{0x5a}; }));
 }
 
 TEST_F(GpuTest, DispatchWritesImageAndBufferAndCopiesBack) {
