@@ -1,7 +1,8 @@
 #pragma once
 // The media plug-in's entry table. Everything that needs OpenImageIO or libav (writing and
 // reading image files, contact sheets, video encoding) is built as a plug-in,
-// fracaleido-media.so, which the engine opens with dlopen instead of linking.
+// fracaleido-media.so, which the engine opens with dlopen instead of linking. Its bytes are
+// embedded in the engine (media_blob.h), so the executable still needs no file beside it.
 //
 // Why: OpenImageIO pulls in about 250 shared libraries (OpenCV, GDAL, DICOM, codecs). The
 // dynamic loader took 0.26 s to resolve and construct them before main() could start, a third

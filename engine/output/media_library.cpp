@@ -1,20 +1,23 @@
 #include "output/media_library.h"
 
 #include <dlfcn.h>
+#include <sys/mman.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <mutex>
+#include <span>
 #include <string>
-#include <system_error>
 #include <thread>
 
 #include "core/errors.h"
 #include "core/version.h"
+#include "output/media_blob.h"
 
 namespace fracaleido::output {
 namespace {
-
-namespace fs = std::filesystem;
 
 constexpr const char* kPluginFile = "fracaleido-media.so";
 
@@ -48,24 +51,44 @@ class MediaLoader {
   }
 
   static const MediaApi* open() {
-    const std::vector<fs::path> candidates = mediaPluginCandidates();
-    const fs::path* found = nullptr;
-    for (const fs::path& candidate : candidates) {
-      std::error_code ignored;
-      if (fs::exists(candidate, ignored)) {
-        found = &candidate;
-        break;
+    const char* chosen = std::getenv("FRACALEIDO_MEDIA_PLUGIN");
+    if (chosen && *chosen) return openFile(chosen, chosen);
+    return openEmbedded();
+  }
+
+  // The copy inside the executable (media_blob.h), through a memory file: dlopen wants a path,
+  // and /proc/self/fd/N is one without touching the disk.
+  static const MediaApi* openEmbedded() {
+#ifdef FRACALEIDO_NO_EMBEDDED_MEDIA
+    throw Failure("this build has no media plug-in inside it (a fuzzing build); set FRACALEIDO_MEDIA_PLUGIN");
+#else
+    const std::span<const unsigned char> bytes = embeddedMediaPlugin();
+    const std::string where = "cannot load the media plug-in built into fracaleido: ";
+    const int fd = memfd_create(kPluginFile, MFD_CLOEXEC);
+    if (fd < 0) throw Failure(where + "memfd_create: " + std::strerror(errno));
+    size_t written = 0;
+    while (written < bytes.size()) {
+      const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) {
+        const int error = n < 0 ? errno : EIO;
+        ::close(fd);
+        throw Failure(where + "writing it to memory: " + std::strerror(error));
       }
+      written += static_cast<size_t>(n);
     }
-    if (!found) {
-      std::string looked;
-      for (const fs::path& candidate : candidates) looked += (looked.empty() ? "" : ", ") + candidate.string();
-      throw Failure("cannot find the media plug-in " + std::string(kPluginFile) +
-                    " (it writes and reads images and video); looked for " + looked);
-    }
-    const std::string where = "cannot load the media plug-in '" + found->string() + "': ";
+    // The mapping dlopen makes keeps the memory file alive after the descriptor is closed.
+    const MediaApi* api = openFile("/proc/self/fd/" + std::to_string(fd), "built into fracaleido");
+    ::close(fd);
+    return api;
+#endif
+  }
+
+  // `name` is the file as messages call it.
+  static const MediaApi* openFile(const std::string& path, const std::string& name) {
+    const std::string where = "cannot load the media plug-in '" + name + "': ";
     // Never closed: OpenImageIO and libav keep process-wide state until exit.
-    void* library = dlopen(found->c_str(), RTLD_NOW | RTLD_LOCAL);
+    void* library = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!library) throw Failure(where + dlerror());
     const auto entry = reinterpret_cast<MediaEntryPoint>(dlsym(library, kMediaEntryPoint));
     if (!entry) throw Failure(where + "it has no " + kMediaEntryPoint);
@@ -94,17 +117,5 @@ MediaLoader& loader() {
 void startLoadingMedia() { loader().start(); }
 
 const MediaApi& mediaApi() { return loader().api(); }
-
-std::vector<fs::path> mediaPluginCandidates() {
-  if (const char* chosen = std::getenv("FRACALEIDO_MEDIA_PLUGIN"); chosen && *chosen) return {fs::path(chosen)};
-  std::vector<fs::path> candidates;
-  std::error_code error;
-  const fs::path executable = fs::read_symlink("/proc/self/exe", error);
-  if (!error) candidates.push_back(executable.parent_path() / ".." / "lib" / "fracaleido" / kPluginFile);
-#ifdef FRACALEIDO_MEDIA_BUILD_PATH
-  candidates.emplace_back(FRACALEIDO_MEDIA_BUILD_PATH);
-#endif
-  return candidates;
-}
 
 }  // namespace fracaleido::output

@@ -1,6 +1,6 @@
 // The media plug-in (engine/output/media_api.h) as a user meets it: commands that write
-// nothing never load OpenImageIO or libav, and a missing plug-in is a failure (exit 1) that
-// says where it was looked for, with nothing written.
+// nothing never load OpenImageIO or libav, writing loads them through the copy inside the
+// executable, and a plug-in that cannot be loaded is a failure (exit 1) with nothing written.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -21,34 +21,34 @@ size_t fileCount(const std::filesystem::path& dir) {
 
 // glibc's loader lists every object it opens under LD_DEBUG=files (on stderr).
 TEST(MediaPluginCli, ValidateAndVersionLoadNeitherOpenImageIoNorLibav) {
-  for (const std::string arguments : {std::string("--version"), "validate " + kTiny}) {
+  for (const std::string& arguments : {std::string("--version"), "validate " + kTiny}) {
     const CommandResult result = runFracaleido(arguments, "LD_DEBUG=files");
     ASSERT_EQ(result.exitCode, 0) << arguments << ": " << result.err;
     ASSERT_NE(result.err.find("libc.so.6"), std::string::npos) << "LD_DEBUG listed nothing: " << result.err;
     EXPECT_EQ(result.err.find("libOpenImageIO"), std::string::npos) << arguments;
     EXPECT_EQ(result.err.find("libavcodec"), std::string::npos) << arguments;
-    EXPECT_EQ(result.err.find("fracaleido-media.so"), std::string::npos) << arguments;
+    EXPECT_EQ(result.err.find("/proc/self/fd/"), std::string::npos) << arguments;
   }
 }
 
-TEST(MediaPluginCli, AStillLoadsThePluginAndOpenImageIoThroughIt) {
+TEST(MediaPluginCli, AStillLoadsOpenImageIoThroughTheEmbeddedPlugin) {
   TempDir dir;
   const CommandResult result =
       runFracaleido("still " + kTiny + " --time 0 --resolution 32x18 -o " + (dir / "a.png").string(), "LD_DEBUG=files");
   ASSERT_EQ(result.exitCode, 0) << result.err;
-  const size_t plugin = result.err.find("fracaleido-media.so");
-  const size_t oiio = result.err.find("libOpenImageIO");
-  ASSERT_NE(plugin, std::string::npos);
-  ASSERT_NE(oiio, std::string::npos);
-  EXPECT_LT(plugin, oiio) << "OpenImageIO was loaded before the plug-in asked for it";
+  // The loader names who needed each library: OpenImageIO, the plug-in opened from memory.
+  const size_t oiio = result.err.find("file=libOpenImageIO.so");
+  ASSERT_NE(oiio, std::string::npos) << result.err.substr(0, 2000);
+  const std::string line = result.err.substr(oiio, result.err.find('\n', oiio) - oiio);
+  EXPECT_NE(line.find("needed by /proc/self/fd/"), std::string::npos) << line;
   EXPECT_TRUE(std::filesystem::exists(dir / "a.png"));
 }
 
 TEST(MediaPluginCli, AMissingPluginIsAFailureAndWritesNothing) {
   TempDir dir;
   const std::string absent = (dir / "lib" / "fracaleido-media.so").string();
-  const std::string expected = "fracaleido: error: cannot find the media plug-in fracaleido-media.so (it writes and "
-                               "reads images and video); looked for " + absent + "\n";
+  const std::string expected = "fracaleido: error: cannot load the media plug-in '" + absent + "': " + absent +
+                               ": cannot open shared object file: No such file or directory\n";
   for (const std::string name : {"a.png", "a.exr", "a.mp4"}) {
     const std::string command = name == "a.mp4" ? "render " : "still ";
     const std::string when = name == "a.mp4" ? " --frames 0-1" : " --time 0";

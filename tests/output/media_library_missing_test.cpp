@@ -1,5 +1,6 @@
-// output/media_library.h when the plug-in is not there: every call that needs it is a Failure
-// that names what was looked for, and nothing is written. A process of its own, as a process
+// output/media_library.h when the plug-in that $FRACALEIDO_MEDIA_PLUGIN names cannot be
+// loaded: every call that needs it is a Failure naming the file and the loader's reason, and
+// nothing is written. A process of its own, as a process
 // opens the plug-in (or fails to) once.
 #include <gtest/gtest.h>
 
@@ -18,13 +19,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-TEST(MediaLibraryMissing, EveryWriteIsAFailureNamingThePathLookedFor) {
+TEST(MediaLibraryMissing, EveryWriteIsAFailureNamingTheFile) {
   const fs::path folder = fs::temp_directory_path() / ("fracaleido-media-missing-" + std::to_string(::getpid()));
   fs::create_directories(folder);
   const fs::path absent = folder / "fracaleido-media.so";
   ::setenv("FRACALEIDO_MEDIA_PLUGIN", absent.c_str(), 1);
-  const std::string expected = "cannot find the media plug-in fracaleido-media.so (it writes and reads images and "
-                               "video); looked for " + absent.string();
+  const std::string expected = "cannot load the media plug-in '" + absent.string() + "': " + absent.string() +
+                               ": cannot open shared object file: No such file or directory";
   FrameBuffers frame;
   frame.width = frame.height = 1;
   frame.rgba = {0, 0, 0, 1};

@@ -1,0 +1,28 @@
+// The media plug-in's bytes inside the engine (media_api.h): design.md wants the one
+// executable to run anywhere with nothing beside it, so the plug-in travels inside it and is
+// opened from memory (media_library.cpp). The build links fracaleido-media.so first; this
+// file is rebuilt whenever it changes (OBJECT_DEPENDS in CMakeLists.txt).
+#include "output/media_blob.h"
+
+// .incbin copies the file into .rodata as it is; the symbols stay inside the executable.
+asm(".section .rodata\n"
+    ".balign 64\n"
+    ".hidden fracaleido_media_blob_begin\n"
+    ".globl fracaleido_media_blob_begin\n"
+    "fracaleido_media_blob_begin:\n"
+    ".incbin \"" FRACALEIDO_MEDIA_FILE "\"\n"
+    ".hidden fracaleido_media_blob_end\n"
+    ".globl fracaleido_media_blob_end\n"
+    "fracaleido_media_blob_end:\n"
+    ".previous\n");
+
+extern "C" const unsigned char fracaleido_media_blob_begin[];
+extern "C" const unsigned char fracaleido_media_blob_end[];
+
+namespace fracaleido::output {
+
+std::span<const unsigned char> embeddedMediaPlugin() {
+  return {fracaleido_media_blob_begin, static_cast<size_t>(fracaleido_media_blob_end - fracaleido_media_blob_begin)};
+}
+
+}  // namespace fracaleido::output
