@@ -192,13 +192,14 @@ RenderResult renderSequence(const RenderRequest& request, const RenderCallbacks&
   checkFrameFitsDevice(context, timeline, request.resolution.has_value(), options);
   const shader::ShaderCompiler compiler;
   render::FrameRenderer renderer(context, compiler, timeline::operatorStack(timeline), result.plan.resolution, options);
-  // The writers' libraries load while the first frame renders (media_library.h); shaders are
-  // linked first, as in still_job.cpp. A video's encoder opens below and waits for them.
+  // Shaders are linked before the writers' libraries start loading (still_job.cpp says why).
   renderer.warmUp();
-  output::startLoadingMedia();
 
-  // Every thread of the renderer and the Vulkan driver exists now; the output's start below.
+  // Every thread of the renderer and the Vulkan driver exists now; the output's start below,
+  // the thread that loads the writers' libraries first (media_library.h), while the first
+  // frame renders. A video's encoder opens below and waits for them.
   const LaterThreadsCpu outputCpu;
+  output::startLoadingMedia();
   std::unique_ptr<FrameSink> sink;
   if (pattern)
     sink = std::make_unique<ImageSequenceSink>(
