@@ -68,7 +68,8 @@ class QuickRun(unittest.TestCase):
 
     def test_mandelbulber_comparison(self):
         (m,) = self.report["mandelbulber2"]
-        for key in ("fracaleido_s", "mandelbulber2_ao_off_s", "mandelbulber2_ssao_s", "ratio_ssao", "ratio_ao_off"):
+        for key in ("fracaleido_s", "fracaleido_after_mandelbulber2_s", "mandelbulber2_ao_off_s", "mandelbulber2_ssao_s",
+                    "ratio_ssao", "ratio_ao_off"):
             self.assertTrue(positive(m[key]), key)
         self.assertAlmostEqual(m["ratio_ssao"], m["mandelbulber2_ssao_s"] / m["fracaleido_s"], places=9)
 
