@@ -11,7 +11,7 @@ add_library(fracaleido_output_files STATIC atomic_file.cpp frame_pattern.cpp dis
   contact_sheet_layout.cpp)
 target_link_libraries(fracaleido_output_files PUBLIC fracaleido_core PRIVATE fracaleido_warnings)
 
-add_library(fracaleido_output STATIC video_writer.cpp media_library.cpp media_calls.cpp)
+add_library(fracaleido_output STATIC video_writer.cpp media_library.cpp media_opening.cpp media_calls.cpp)
 target_link_libraries(fracaleido_output PUBLIC fracaleido_output_files PRIVATE Threads::Threads ${CMAKE_DL_LIBS}
   fracaleido_warnings)
 

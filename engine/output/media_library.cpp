@@ -1,25 +1,16 @@
 #include "output/media_library.h"
 
-#include <dlfcn.h>
-#include <sys/mman.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <cstdlib>
-#include <cstring>
 #include <mutex>
-#include <span>
 #include <string>
 #include <thread>
 
 #include "core/errors.h"
-#include "core/version.h"
 #include "output/media_blob.h"
+#include "output/media_opening.h"
 
 namespace fracaleido::output {
 namespace {
-
-constexpr const char* kPluginFile = "fracaleido-media.so";
 
 // One per process: the thread that opens the plug-in and what it found.
 class MediaLoader {
@@ -52,53 +43,28 @@ class MediaLoader {
 
   static const MediaApi* open() {
     const char* chosen = std::getenv("FRACALEIDO_MEDIA_PLUGIN");
-    if (chosen && *chosen) return openFile(chosen, chosen);
+    if (chosen && *chosen) return openPluginFile(chosen, chosen);
     return openEmbedded();
   }
 
-  // The copy inside the executable (media_blob.h), through a memory file: dlopen wants a path,
-  // and /proc/self/fd/N is one without touching the disk.
+  // The copy inside the executable (media_blob.h): from memory, else from a temporary file.
   static const MediaApi* openEmbedded() {
 #ifdef FRACALEIDO_NO_EMBEDDED_MEDIA
     throw Failure("this build has no media plug-in inside it (a fuzzing build); set FRACALEIDO_MEDIA_PLUGIN");
 #else
-    const std::span<const unsigned char> bytes = embeddedMediaPlugin();
-    const std::string where = "cannot load the media plug-in built into fracaleido: ";
-    const int fd = memfd_create(kPluginFile, MFD_CLOEXEC);
-    if (fd < 0) throw Failure(where + "memfd_create: " + std::strerror(errno));
-    size_t written = 0;
-    while (written < bytes.size()) {
-      const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) {
-        const int error = n < 0 ? errno : EIO;
-        ::close(fd);
-        throw Failure(where + "writing it to memory: " + std::strerror(error));
-      }
-      written += static_cast<size_t>(n);
+    std::string fromMemory;
+    try {
+      return openPluginBytes(embeddedMediaPlugin(), PluginCarrier::MemoryFile);
+    } catch (const Failure& e) {
+      fromMemory = e.what();
     }
-    // The mapping dlopen makes keeps the memory file alive after the descriptor is closed.
-    const MediaApi* api = openFile("/proc/self/fd/" + std::to_string(fd), "built into fracaleido");
-    ::close(fd);
-    return api;
+    try {
+      return openPluginBytes(embeddedMediaPlugin(), PluginCarrier::TemporaryFile);
+    } catch (const Failure& e) {
+      throw Failure("cannot load the media plug-in built into fracaleido: from memory: " + fromMemory +
+                    "; from a temporary file: " + e.what());
+    }
 #endif
-  }
-
-  // `name` is the file as messages call it.
-  static const MediaApi* openFile(const std::string& path, const std::string& name) {
-    const std::string where = "cannot load the media plug-in '" + name + "': ";
-    // Never closed: OpenImageIO and libav keep process-wide state until exit.
-    void* library = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (!library) throw Failure(where + dlerror());
-    const auto entry = reinterpret_cast<MediaEntryPoint>(dlsym(library, kMediaEntryPoint));
-    if (!entry) throw Failure(where + "it has no " + kMediaEntryPoint);
-    const MediaApi* api = entry();
-    if (!api || api->apiVersion != kMediaApiVersion || !api->buildVersion || std::string(api->buildVersion) != kVersion)
-      throw Failure(where + "it is from another build (version " +
-                    (api && api->buildVersion ? api->buildVersion : "unknown") + ", table " +
-                    std::to_string(api ? api->apiVersion : 0) + "; this is " + kVersion + ", table " +
-                    std::to_string(kMediaApiVersion) + ")");
-    return api;
   }
 
   std::once_flag started_, joined_;

@@ -8,3 +8,4 @@ fracaleido_test(contact_sheet_tests SOURCES contact_sheet_test.cpp LIBS fracalei
 # OpenImageIO or libav of their own: found, opened once, and refused with its reason.
 fracaleido_test(media_library_tests SOURCES media_library_test.cpp LIBS fracaleido_output)
 fracaleido_test(media_library_missing_tests SOURCES media_library_missing_test.cpp LIBS fracaleido_output)
+fracaleido_test(media_opening_tests SOURCES media_opening_test.cpp LIBS fracaleido_output)
