@@ -44,6 +44,20 @@ TEST(MediaPluginCli, AStillLoadsOpenImageIoThroughTheEmbeddedPlugin) {
   EXPECT_TRUE(std::filesystem::exists(dir / "a.png"));
 }
 
+TEST(MediaPluginCli, TheEnvironmentLoadsThePluginFileItNames) {
+  TempDir dir;
+  const std::string plugin = FRACALEIDO_MEDIA_FILE;
+  const CommandResult result = runFracaleido("still " + kTiny + " --time 0 --resolution 32x18 -o " + (dir / "a.png").string(),
+                                             "LD_DEBUG=files FRACALEIDO_MEDIA_PLUGIN=" + plugin);
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  const size_t oiio = result.err.find("file=libOpenImageIO.so");
+  ASSERT_NE(oiio, std::string::npos);
+  const std::string line = result.err.substr(oiio, result.err.find('\n', oiio) - oiio);
+  EXPECT_NE(line.find("needed by " + plugin), std::string::npos) << line;
+  EXPECT_EQ(result.err.find("/proc/self/fd/"), std::string::npos) << "the embedded copy was loaded too";
+  EXPECT_TRUE(std::filesystem::exists(dir / "a.png"));
+}
+
 TEST(MediaPluginCli, AMissingPluginIsAFailureAndWritesNothing) {
   TempDir dir;
   const std::string absent = (dir / "lib" / "fracaleido-media.so").string();
