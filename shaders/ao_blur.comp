@@ -13,8 +13,8 @@
 layout(local_size_x = FRAC_WORKGROUP_SIZE, local_size_y = FRAC_WORKGROUP_SIZE) in;
 
 //@include "frame_blocks.glsl"
-layout(set = 0, binding = 2, rgba32f) uniform readonly image2D aoIn;
-layout(set = 0, binding = 3, rgba32f) uniform writeonly image2D aoOut;
+layout(set = 0, binding = 2, rgba16f) uniform readonly image2D aoIn;
+layout(set = 0, binding = 3, rgba16f) uniform writeonly image2D aoOut;
 layout(push_constant) uniform BlurBlock { BlurPush push; };
 
 //@include "gbuffer.glsl"

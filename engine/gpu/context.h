@@ -51,11 +51,16 @@ struct ValidationCounts {
 
 // Counters of work done through this context: timing-free evidence for tests (for example
 // that a second frame created no pipelines) and for diagnostics.
+// The channels of an image: four 32-bit floats, or four half floats (the AO images, whose
+// values need no more: docs/shading.md, "AO").
+enum class ImagePrecision { Float32, Float16 };
+inline constexpr size_t texelBytes(ImagePrecision precision) { return precision == ImagePrecision::Float16 ? 8 : 16; }
+
 struct ContextStats {
   uint64_t pipelinesCreated = 0;
   uint64_t submissions = 0;
   uint64_t dispatches = 0;
-  // Bytes asked for by createImage (width * height * 16) and createBuffer, over the context's
+  // Bytes asked for by createImage (width * height * texelBytes) and createBuffer, over the context's
   // life: what a renderer allocates is checked against render/memory_budget.h with these.
   uint64_t imageBytesCreated = 0;
   uint64_t bufferBytesCreated = 0;
@@ -94,8 +99,8 @@ class Context {
   size_t finishPrefaulting();
 
   Buffer createBuffer(size_t bytes, BufferUsage usage);
-  // RGBA32F, usable as a storage image and as a copy source; in the GENERAL layout.
-  Image createImage(uint32_t width, uint32_t height);
+  // RGBA32F (or RGBA16F), usable as a storage image and as a copy source; in the GENERAL layout.
+  Image createImage(uint32_t width, uint32_t height, ImagePrecision precision = ImagePrecision::Float32);
   Pipeline createPipeline(const PipelineDesc& desc);
   // `count` >= 1 timestamp slots. Only when supportsTimestamps() (InternalError otherwise).
   TimestampPool createTimestampPool(uint32_t count);

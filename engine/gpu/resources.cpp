@@ -92,7 +92,7 @@ std::span<const std::byte> Buffer::bytes() const { return {impl_->mapped, impl_-
 
 uint32_t Image::width() const { return impl_->width; }
 uint32_t Image::height() const { return impl_->height; }
-size_t Image::byteSize() const { return size_t{impl_->width} * impl_->height * 4 * sizeof(float); }
+size_t Image::byteSize() const { return size_t{impl_->width} * impl_->height * texelBytes(impl_->precision); }
 
 const std::string& Pipeline::name() const { return impl_->name; }
 
@@ -141,14 +141,15 @@ Buffer Context::createBuffer(size_t bytes, BufferUsage usage) {
   });
 }
 
-Image Context::createImage(uint32_t width, uint32_t height) {
+Image Context::createImage(uint32_t width, uint32_t height, ImagePrecision precision) {
   if (width == 0 || height == 0 || width > impl_->limits.maxImageDimension2D ||
       height > impl_->limits.maxImageDimension2D)
     throw Failure("cannot create a " + std::to_string(width) + "x" + std::to_string(height) + " image on " +
                   impl_->info.name + ": each side must be 1.." + std::to_string(impl_->limits.maxImageDimension2D));
   return guarded("creating a " + std::to_string(width) + "x" + std::to_string(height) + " image", [&] {
     Impl& ctx = *impl_;
-    const vk::Format format = vk::Format::eR32G32B32A32Sfloat;
+    const vk::Format format = precision == ImagePrecision::Float16 ? vk::Format::eR16G16B16A16Sfloat
+                                                                 : vk::Format::eR32G32B32A32Sfloat;
     const vk::ImageCreateInfo info({}, vk::ImageType::e2D, format, vk::Extent3D(width, height, 1), 1, 1,
                                    vk::SampleCountFlagBits::e1, vk::ImageTiling::eOptimal,
                                    vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferSrc |
@@ -162,7 +163,7 @@ Image Context::createImage(uint32_t width, uint32_t height) {
     vk::raii::DeviceMemory memory(ctx.device, vk::MemoryAllocateInfo(needs.size, type));
     prepareCpuDeviceMemory(ctx, memory, type, needs.size);
     image.bindMemory(*memory, 0);
-    ctx.stats.imageBytesCreated += uint64_t{width} * height * 4 * sizeof(float);
+    ctx.stats.imageBytesCreated += uint64_t{width} * height * texelBytes(precision);
     vk::raii::ImageView view(ctx.device,
                              vk::ImageViewCreateInfo({}, *image, vk::ImageViewType::e2D, format, {}, kColorRange));
     // Images live in GENERAL (storage images need it); move there once, here.
@@ -172,7 +173,7 @@ Image Context::createImage(uint32_t width, uint32_t height) {
                                        vk::AccessFlagBits::eShaderRead | vk::AccessFlagBits::eShaderWrite));
     });
     return Image(std::make_unique<Image::Impl>(
-        Image::Impl{std::move(memory), std::move(image), std::move(view), width, height}));
+        Image::Impl{std::move(memory), std::move(image), std::move(view), width, height, precision}));
   });
 }
 
@@ -319,7 +320,7 @@ void Commands::copyImageRowsToBuffer(const Image& image, uint32_t firstRow, uint
                                      size_t bufferOffset) {
   const Image::Impl& img = image.impl();
   const Buffer::Impl& buf = buffer.impl();
-  const size_t bytes = size_t{img.width} * rowCount * 4 * sizeof(float);
+  const size_t bytes = size_t{img.width} * rowCount * texelBytes(img.precision);
   if (rowCount == 0 || firstRow > img.height || rowCount > img.height - firstRow)
     throw InternalError("copyImageRowsToBuffer: rows " + std::to_string(firstRow) + " + " + std::to_string(rowCount) +
                         " of a " + std::to_string(img.height) + "-row image");

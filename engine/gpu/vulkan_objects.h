@@ -61,6 +61,7 @@ struct Image::Impl {
   vk::raii::ImageView view;
   uint32_t width = 0;
   uint32_t height = 0;
+  ImagePrecision precision = ImagePrecision::Float32;
 };
 
 struct Pipeline::Impl {

@@ -205,8 +205,9 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   // render/memory_budget.cpp counts these allocations (checked before this constructor runs).
   if (r.fault && !r.fault->frame) context.injectFault(r.fault->fault);
   r.uniforms = context.createBuffer(sizeof(abi::FrameUniforms), gpu::BufferUsage::UniformAndStorage);
-  for (gpu::Image* image : {&r.surface, &r.normal, &r.trap, &r.ao, &r.aoBlurred})
-    *image = context.createImage(width, height);
+  for (gpu::Image* image : {&r.surface, &r.normal, &r.trap}) *image = context.createImage(width, height);
+  // AO, depth and an octahedral normal, read by the blur and shade: half floats are plenty.
+  for (gpu::Image* image : {&r.ao, &r.aoBlurred}) *image = context.createImage(width, height, gpu::ImagePrecision::Float16);
   for (gpu::Image* output : r.outputs) *output = context.createImage(width, height);
   const glm::ivec2 blocks = coneBlocks(resolution);
   r.coneStart = context.createImage(static_cast<uint32_t>(blocks.x), static_cast<uint32_t>(blocks.y));

@@ -10,11 +10,14 @@
 namespace fracaleido::render {
 namespace {
 
-// Keep in step with FrameRenderer::Impl: surface, normal, trap, ao and aoBlurred, then the
-// shade pass's outputs: colour, and with AOVs albedo, surface, normal and trap.
-constexpr int kWorkImages = 5;
+// Keep in step with FrameRenderer::Impl: surface, normal and trap (rgba32f), ao and aoBlurred
+// (rgba16f), then the shade pass's outputs (rgba32f): colour, and with AOVs albedo, surface,
+// normal and trap.
+constexpr int kWorkImages = 3;
+constexpr int kHalfImages = 2;
 constexpr int kAovImages = 4;
 constexpr uint64_t kBytesPerTexel = 4 * sizeof(float);
+constexpr uint64_t kBytesPerHalfTexel = 4 * 2;
 
 std::string sizeText(glm::ivec2 resolution) { return std::to_string(resolution.x) + "x" + std::to_string(resolution.y); }
 
@@ -27,6 +30,8 @@ FrameMemory frameMemory(glm::ivec2 resolution, const RendererOptions& options) {
   memory.planeBytes = width * height * kBytesPerTexel;
   memory.outputImages = 1 + (options.aovs ? kAovImages : 0);
   memory.images = kWorkImages + memory.outputImages;
+  memory.halfPlaneBytes = width * height * kBytesPerHalfTexel;
+  memory.halfImages = kHalfImages;
   const glm::ivec2 blocks = coneBlocks(resolution);
   memory.coneBytes = static_cast<uint64_t>(blocks.x) * static_cast<uint64_t>(blocks.y) * kBytesPerTexel;
   const uint64_t bandRowBytes = width * kBytesPerTexel * static_cast<uint64_t>(memory.outputImages);
@@ -49,7 +54,8 @@ std::optional<std::string> whyFrameDoesNotFit(const FrameMemory& memory, const g
     return size + " needs " + describeBytes(memory.planeBytes) + " per image, more than the " +
            describeBytes(limits.maxMemoryAllocationBytes) + " " + deviceName + " allocates at once";
   const std::string needs = size + " needs " + describeBytes(memory.totalBytes()) + " of device memory (" +
-                            std::to_string(memory.images) + " images of " + describeBytes(memory.planeBytes) +
+                            std::to_string(memory.images) + " images of " + describeBytes(memory.planeBytes) + ", " +
+                            std::to_string(memory.halfImages) + " of " + describeBytes(memory.halfPlaneBytes) +
                             " and a " + describeBytes(memory.stagingBytes) + " read-back buffer)";
   if (limits.sharedHeap) {
     if (limits.imageHeapBytes > 0 && memory.totalBytes() > limits.imageHeapBytes)

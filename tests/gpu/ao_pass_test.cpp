@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/packing.hpp>
 
 #include "gpu_test_support.h"
 #include "render/uniforms.h"
@@ -75,8 +76,9 @@ class AoPassTest : public GpuTest {
     gpu::Buffer uniforms = ctx.createBuffer(sizeof(abi::FrameUniforms), gpu::BufferUsage::UniformAndStorage);
     const abi::FrameUniforms u = packFrameUniforms(frame);
     std::memcpy(uniforms.bytes().data(), &u, sizeof u);
-    gpu::Image surface = ctx.createImage(w, h), normal = ctx.createImage(w, h), ao = ctx.createImage(w, h),
-               scratch = ctx.createImage(w, h);
+    gpu::Image surface = ctx.createImage(w, h), normal = ctx.createImage(w, h),
+               ao = ctx.createImage(w, h, gpu::ImagePrecision::Float16),
+               scratch = ctx.createImage(w, h, gpu::ImagePrecision::Float16);
     gpu::Buffer surfaceUpload = upload(g.surface), normalUpload = upload(g.normal);
     gpu::Buffer readback = ctx.createBuffer(ao.byteSize(), gpu::BufferUsage::Readback);
     const AoPass pass(ctx, compiler(), uniforms, surface, normal, ao, scratch);
@@ -92,9 +94,9 @@ class AoPassTest : public GpuTest {
     GpuPassSeconds seconds;
     clock.collect(seconds);
     EXPECT_GT(seconds.hbao, 0.0) << "the HBAO dispatch has a GPU time";
-    const auto* texels = reinterpret_cast<const float*>(readback.bytes().data());
+    const auto* texels = reinterpret_cast<const uint16_t*>(readback.bytes().data());  // rgba16f
     std::vector<float> result;
-    for (size_t i = 0; i < g.x.size(); ++i) result.push_back(texels[4 * i]);
+    for (size_t i = 0; i < g.x.size(); ++i) result.push_back(glm::unpackHalf1x16(texels[4 * i]));
     return result;
   }
 
