@@ -4,8 +4,8 @@
 // On lavapipe, device memory is host memory that Mesa took from malloc, and nothing has
 // touched it yet when it is bound. The first write to each page then costs a page fault, and
 // on a virtual machine also the host's backing of the page: 250-350 MB/s measured here,
-// against 10 GB/s for memory already touched. A 1280x720 frame's images are 88 MB, about
-// 0.25 s of the render's CPU time. MADV_POPULATE_WRITE (Linux 5.14) does those faults without
+// against 10 GB/s for memory already touched. A 1280x720 PNG frame's images are 74 MB, some
+// 0.2 s of the render's CPU time. MADV_POPULATE_WRITE (Linux 5.14) does those faults without
 // writing anything, and on this thread it runs while the main thread is still creating
 // pipelines, with a core to spare. The contents are never changed, so a range that the
 // shaders reach first, or that is freed meanwhile, is only a wasted call.

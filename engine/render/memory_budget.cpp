@@ -16,8 +16,8 @@ namespace {
 constexpr int kWorkImages = 3;
 constexpr int kHalfImages = 2;
 constexpr int kAovImages = 4;
-constexpr uint64_t kBytesPerTexel = 4 * sizeof(float);
-constexpr uint64_t kBytesPerHalfTexel = 4 * 2;
+constexpr uint64_t kBytesPerTexel = gpu::texelBytes(gpu::ImagePrecision::Float32);
+constexpr uint64_t kBytesPerHalfTexel = gpu::texelBytes(gpu::ImagePrecision::Float16);
 
 std::string sizeText(glm::ivec2 resolution) { return std::to_string(resolution.x) + "x" + std::to_string(resolution.y); }
 
