@@ -10,4 +10,4 @@ configure_file(builtin_config.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/built
 add_library(fracaleido_color STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_config.cpp
   setting.cpp config_choice.cpp config.cpp working_space.cpp display_view.cpp display_processor.cpp)
-target_link_libraries(fracaleido_color PUBLIC fracaleido_core PRIVATE PkgConfig::OCIO fracaleido_warnings)
+target_link_libraries(fracaleido_color PUBLIC fracaleido_core PRIVATE PkgConfig::OCIO Threads::Threads fracaleido_warnings)

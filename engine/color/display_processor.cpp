@@ -1,7 +1,13 @@
 #include "color/display_processor.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
+#include <mutex>
+#include <system_error>
+#include <thread>
+#include <vector>
 
 #include "color/config_impl.h"
 
@@ -54,14 +60,44 @@ void DisplayProcessor::apply(std::span<float> rgb, float exposureStops) const {
   // operation here is per pixel, so the pieces change no value.
   constexpr size_t kPiecePixels = 16384;
   const float gain = std::exp2(exposureStops);
-  for (size_t first = 0; first < rgb.size() / 3; first += kPiecePixels) {
-    const std::span<float> piece = rgb.subspan(3 * first, 3 * std::min(kPiecePixels, rgb.size() / 3 - first));
+  const size_t pixels = rgb.size() / 3, pieces = (pixels + kPiecePixels - 1) / kPiecePixels;
+  const auto convert = [&](size_t index) {
+    const size_t first = index * kPiecePixels;
+    const std::span<float> piece = rgb.subspan(3 * first, 3 * std::min(kPiecePixels, pixels - first));
     if (exposureStops != 0.0f)
       for (float& value : piece) value *= gain;
     OCIO::PackedImageDesc image(piece.data(), static_cast<long>(piece.size() / 3), 1, 3);
-    impl_->processor->apply(image);
+    impl_->processor->apply(image);  // const and thread-safe (OCIO's CPUProcessor)
     for (float& value : piece) value = value > 0.0f ? std::min(value, 1.0f) : 0.0f;  // also NaN -> 0
+  };
+  // The pieces on every core: a still's colour pass is the serial tail after its render
+  // (1280x720: 13 -> 7 ms on 2 cores), and a sequence's writer thread gets done sooner too.
+  constexpr size_t kMaxThreads = 8;
+  const size_t threads = std::min({static_cast<size_t>(std::max(1u, std::thread::hardware_concurrency())),
+                                   pieces, kMaxThreads});
+  std::atomic<size_t> next{0};
+  std::mutex failureMutex;
+  std::exception_ptr failure;
+  const auto work = [&] {
+    try {
+      for (size_t index = next++; index < pieces; index = next++) convert(index);
+    } catch (...) {
+      const std::lock_guard lock(failureMutex);
+      if (!failure) failure = std::current_exception();
+      next = pieces;  // the other threads stop after their piece
+    }
+  };
+  std::vector<std::thread> helpers;
+  for (size_t t = 1; t < threads; ++t) {
+    try {
+      helpers.emplace_back(work);
+    } catch (const std::system_error&) {
+      break;  // no thread to be had: fewer of them do it
+    }
   }
+  work();
+  for (std::thread& helper : helpers) helper.join();
+  if (failure) std::rethrow_exception(failure);
 }
 
 const DisplayView& DisplayProcessor::displayView() const { return impl_->view; }

@@ -33,9 +33,18 @@ target_link_libraries(fracaleido_media PRIVATE fracaleido_output_files OpenImage
 # Only fracaleido_media_api is exported; the engine archives linked in stay private to it.
 target_link_options(fracaleido_media PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
 
-# The plug-in's bytes in the engine: built first, embedded again whenever it changes.
+# The order to open its libraries in, leaves first (media_dependencies.cmake says why).
+set(FRACALEIDO_MEDIA_ORDER ${PROJECT_BINARY_DIR}/lib/fracaleido/fracaleido-media.order)
+add_custom_command(TARGET fracaleido_media POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -DPLUGIN=${FRACALEIDO_MEDIA_FILE} -DOUTPUT=${FRACALEIDO_MEDIA_ORDER}
+    -DOBJDUMP=${CMAKE_OBJDUMP} -P ${CMAKE_CURRENT_SOURCE_DIR}/media_dependencies.cmake
+  BYPRODUCTS ${FRACALEIDO_MEDIA_ORDER}
+  COMMENT "Ordering the media plug-in's libraries"
+  VERBATIM)
+
+# The plug-in's bytes and that order in the engine: built first, embedded again whenever they change.
 target_sources(fracaleido_output PRIVATE media_blob.cpp)
 add_dependencies(fracaleido_output fracaleido_media)
 set_source_files_properties(media_blob.cpp PROPERTIES
-  COMPILE_DEFINITIONS "FRACALEIDO_MEDIA_FILE=\"${FRACALEIDO_MEDIA_FILE}\""
-  OBJECT_DEPENDS ${FRACALEIDO_MEDIA_FILE})
+  COMPILE_DEFINITIONS "FRACALEIDO_MEDIA_FILE=\"${FRACALEIDO_MEDIA_FILE}\";FRACALEIDO_MEDIA_ORDER=\"${FRACALEIDO_MEDIA_ORDER}\""
+  OBJECT_DEPENDS "${FRACALEIDO_MEDIA_FILE};${FRACALEIDO_MEDIA_ORDER}")

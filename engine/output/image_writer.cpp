@@ -234,14 +234,22 @@ float bayerThreshold(size_t x, size_t y) {
   return (static_cast<float>(kBayer4[y % 4][x % 4]) + 0.5f) / 16.0f;
 }
 
+// Row by row, so that no value costs a division (one per value was 14 ms of a 1280x720 PNG).
 template <typename Int>
 std::vector<Int> quantise(const std::vector<float>& values, size_t width, bool dither) {
   constexpr float kMax = static_cast<float>(std::numeric_limits<Int>::max());
   std::vector<Int> out(values.size());
-  for (size_t i = 0; i < values.size(); ++i) {
-    const size_t pixel = i / 3;
-    const float threshold = dither ? bayerThreshold(pixel % width, pixel / width) : 0.5f;  // 0.5: round to nearest
-    out[i] = static_cast<Int>(std::clamp(std::floor(values[i] * kMax + threshold), 0.0f, kMax));
+  const size_t rows = values.size() / (3 * width);
+  for (size_t y = 0; y < rows; ++y) {
+    float thresholds[4];  // this row's four Bayer thresholds; 0.5 rounds to nearest
+    for (size_t x = 0; x < 4; ++x) thresholds[x] = dither ? bayerThreshold(x, y) : 0.5f;
+    const float* in = &values[3 * width * y];
+    Int* codes = &out[3 * width * y];
+    for (size_t x = 0; x < width; ++x) {
+      const float threshold = thresholds[x % 4];
+      for (size_t c = 0; c < 3; ++c)
+        codes[3 * x + c] = static_cast<Int>(std::clamp(std::floor(in[3 * x + c] * kMax + threshold), 0.0f, kMax));
+    }
   }
   return out;
 }
@@ -260,6 +268,10 @@ ImageSpec displaySpec(const DisplayFrame& frame, ImageFormat format, int bits, c
                       const ImageMetadata& metadata) {
   ImageSpec spec(frame.width, frame.height, 3, bits == 16 ? TypeDesc::UINT16 : TypeDesc::UINT8);
   if (*oiioColorSpace(display.encoding) != '\0') spec.attribute("oiio:ColorSpace", oiioColorSpace(display.encoding));
+  // PNG rows through the Sub filter alone, not libpng's per-row choice among all five: measured
+  // on 1280x720 renders at zlib level 6 (docs/performance.md), 28 -> 16 ms and 58 -> 42 ms a
+  // frame for files 2 % larger and 4 % smaller. 0x10 is libpng's PNG_FILTER_SUB.
+  if (format == ImageFormat::Png) spec.attribute("png:filter", 0x10);
   if (format == ImageFormat::Jpeg) spec.attribute("compression", "jpeg:95");
   if (format == ImageFormat::Tiff) spec.attribute("compression", "zip");
   addTextMetadata(spec, metadata, display.colorSpace.c_str());

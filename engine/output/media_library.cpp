@@ -52,6 +52,8 @@ class MediaLoader {
 #ifdef FRACALEIDO_NO_EMBEDDED_MEDIA
     throw Failure("this build has no media plug-in inside it (a fuzzing build); set FRACALEIDO_MEDIA_PLUGIN");
 #else
+    // One library at a time, leaves first: 0.36 -> 0.27 s of CPU at 1280x720 (media_dependencies.cmake).
+    openLibrariesInOrder(embeddedMediaLoadOrder());
     std::string fromMemory;
     try {
       return openPluginBytes(embeddedMediaPlugin(), PluginCarrier::MemoryFile);

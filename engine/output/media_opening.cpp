@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 
@@ -59,6 +60,25 @@ const MediaApi* openPluginBytes(std::span<const unsigned char> bytes, PluginCarr
     path = name;
   }
   return openPluginFile(path, path);
+}
+
+int openLibrariesInOrder(std::string_view sonames) {
+  int opened = 0;
+  while (!sonames.empty()) {
+    const size_t end = std::min(sonames.find('\n'), sonames.size());
+    const std::string soname(sonames.substr(0, end));
+    sonames.remove_prefix(std::min(end + 1, sonames.size()));
+    if (soname.empty()) continue;
+    // Never closed, like the plug-in that needs them. RTLD_NOW: a library that cannot bind
+    // all its symbols on its own (one that leans on a sibling it does not name) fails here
+    // instead of later, and the plug-in's load takes it with its whole scope.
+    if (dlopen(soname.c_str(), RTLD_NOW | RTLD_LOCAL)) {
+      ++opened;
+    } else {
+      dlerror();  // clears the message, so that the plug-in's own failure is the one read
+    }
+  }
+  return opened;
 }
 
 const MediaApi* openPluginFile(const std::string& path, const std::string& name) {

@@ -31,16 +31,24 @@ TEST(MediaPluginCli, ValidateAndVersionLoadNeitherOpenImageIoNorLibav) {
   }
 }
 
-TEST(MediaPluginCli, AStillLoadsOpenImageIoThroughTheEmbeddedPlugin) {
+TEST(MediaPluginCli, AStillOpensThePluginsLibrariesLeavesFirstThenTheEmbeddedPlugin) {
   TempDir dir;
   const CommandResult result =
       runFracaleido("still " + kTiny + " --time 0 --resolution 32x18 -o " + (dir / "a.png").string(), "LD_DEBUG=files");
   ASSERT_EQ(result.exitCode, 0) << result.err;
-  // The loader names who needed each library: OpenImageIO, the plug-in opened from memory.
-  const size_t oiio = result.err.find("file=libOpenImageIO.so");
+  // The loader says who opened each library: OpenImageIO's own library first, then
+  // OpenImageIO, both by the executable (media_dependencies.cmake's order), then the plug-in
+  // from memory, whose OpenImageIO is there already.
+  const auto opened = [&](const std::string& file) {
+    return result.err.find("file=" + file + " [0];  dynamically loaded by ");
+  };
+  const size_t util = opened("libOpenImageIO_Util.so.2.4"), oiio = opened("libOpenImageIO.so.2.4");
+  const size_t plugin = result.err.find("file=/proc/self/fd/");
   ASSERT_NE(oiio, std::string::npos) << result.err.substr(0, 2000);
-  const std::string line = result.err.substr(oiio, result.err.find('\n', oiio) - oiio);
-  EXPECT_NE(line.find("needed by /proc/self/fd/"), std::string::npos) << line;
+  ASSERT_NE(util, std::string::npos);
+  ASSERT_NE(plugin, std::string::npos) << "the embedded copy was not loaded";
+  EXPECT_LT(util, oiio);
+  EXPECT_LT(oiio, plugin);
   EXPECT_TRUE(std::filesystem::exists(dir / "a.png"));
 }
 

@@ -75,7 +75,8 @@ TEST(DisplayProcessor, ClampsToTheDisplayableRangeAndMapsNanToBlack) {
 }
 
 // apply() hands OCIO a frame in pieces of 16384 pixels: 40000 pixels are three pieces, the last
-// one partial, and every pixel must come out as if transformed alone.
+// one partial, converted on as many threads as there are cores (up to 8), and every pixel must
+// come out as if transformed alone.
 TEST(DisplayProcessor, PiecesGiveEachPixelItsOwnValue) {
   const DisplayProcessor processor = builtinProcessor("sRGB", "ACES 1.0 - SDR Video");
   std::vector<float> frame;
