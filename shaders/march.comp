@@ -15,7 +15,7 @@ layout(local_size_x = FRAC_WORKGROUP_SIZE, local_size_y = FRAC_WORKGROUP_SIZE) i
 
 //@include "frame_blocks.glsl"
 layout(set = 0, binding = 2, rgba32f) uniform writeonly image2D gSurface;
-layout(set = 0, binding = 3, rgba32f) uniform writeonly image2D gNormal;
+layout(set = 0, binding = 3, rgba16f) uniform writeonly image2D gNormal;
 layout(set = 0, binding = 4, rgba32f) uniform writeonly image2D gTrap;
 layout(set = 0, binding = 5, rgba16f) uniform writeonly image2D aoImage;
 layout(set = 0, binding = 6, rgba32f) uniform readonly image2D coneImage;  // march_cone.comp

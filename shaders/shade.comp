@@ -21,7 +21,7 @@ layout(local_size_x = FRAC_WORKGROUP_SIZE, local_size_y = FRAC_WORKGROUP_SIZE) i
 
 //@include "frame_blocks.glsl"
 layout(set = 0, binding = 2, rgba32f) uniform readonly image2D gSurface;
-layout(set = 0, binding = 3, rgba32f) uniform readonly image2D gNormal;
+layout(set = 0, binding = 3, rgba16f) uniform readonly image2D gNormal;
 layout(set = 0, binding = 4, rgba32f) uniform readonly image2D gTrap;
 layout(set = 0, binding = 5, rgba16f) uniform readonly image2D aoImage;
 layout(set = 0, binding = 6, rgba32f) uniform image2D accColor;
@@ -79,7 +79,8 @@ void main() {
   float ao = 1.0;  // 1 = unoccluded
   vec3 n = vec3(0.0), trap = vec3(0.0);
   if (hit) {
-    n = imageLoad(gNormal, pixel).xyz;
+    // Stored as half floats: lavapipe's conversion came back up to 6e-4 short of unit length.
+    n = normalize(imageLoad(gNormal, pixel).xyz);
     trap = imageLoad(gTrap, pixel).xyz;
     albedo = albedoFromTrap(trap);
     if (u.flags.z != FRAC_AO_OFF) ao = imageLoad(aoImage, pixel).x;

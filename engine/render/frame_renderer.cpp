@@ -205,9 +205,12 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   // render/memory_budget.cpp counts these allocations (checked before this constructor runs).
   if (r.fault && !r.fault->frame) context.injectFault(r.fault->fault);
   r.uniforms = context.createBuffer(sizeof(abi::FrameUniforms), gpu::BufferUsage::UniformAndStorage);
-  for (gpu::Image* image : {&r.surface, &r.normal, &r.trap}) *image = context.createImage(width, height);
-  // AO, depth and an octahedral normal, read by the blur and shade: half floats are plenty.
-  for (gpu::Image* image : {&r.ao, &r.aoBlurred}) *image = context.createImage(width, height, gpu::ImagePrecision::Float16);
+  for (gpu::Image* image : {&r.surface, &r.trap}) *image = context.createImage(width, height);
+  // Half floats where they are plenty: the unit normal (within 2.5e-4 a component, and EXR
+  // keeps normals as half anyway); AO, depth and an octahedral normal for the blur and shade.
+  // Each plane fewer is fresh memory a CPU device need not fault in (docs/performance.md).
+  for (gpu::Image* image : {&r.normal, &r.ao, &r.aoBlurred})
+    *image = context.createImage(width, height, gpu::ImagePrecision::Float16);
   for (gpu::Image* output : r.outputs) *output = context.createImage(width, height);
   const glm::ivec2 blocks = coneBlocks(resolution);
   r.coneStart = context.createImage(static_cast<uint32_t>(blocks.x), static_cast<uint32_t>(blocks.y));

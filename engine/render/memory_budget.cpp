@@ -10,11 +10,11 @@
 namespace fracaleido::render {
 namespace {
 
-// Keep in step with FrameRenderer::Impl: surface, normal and trap (rgba32f), ao and aoBlurred
+// Keep in step with FrameRenderer::Impl: surface and trap (rgba32f), normal, ao and aoBlurred
 // (rgba16f), then the shade pass's outputs (rgba32f): colour, and with AOVs albedo, surface,
 // normal and trap.
-constexpr int kWorkImages = 3;
-constexpr int kHalfImages = 2;
+constexpr int kWorkImages = 2;
+constexpr int kHalfImages = 3;
 constexpr int kAovImages = 4;
 constexpr uint64_t kBytesPerTexel = gpu::texelBytes(gpu::ImagePrecision::Float32);
 constexpr uint64_t kBytesPerHalfTexel = gpu::texelBytes(gpu::ImagePrecision::Float16);

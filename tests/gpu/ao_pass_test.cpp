@@ -76,10 +76,10 @@ class AoPassTest : public GpuTest {
     gpu::Buffer uniforms = ctx.createBuffer(sizeof(abi::FrameUniforms), gpu::BufferUsage::UniformAndStorage);
     const abi::FrameUniforms u = packFrameUniforms(frame);
     std::memcpy(uniforms.bytes().data(), &u, sizeof u);
-    gpu::Image surface = ctx.createImage(w, h), normal = ctx.createImage(w, h),
+    gpu::Image surface = ctx.createImage(w, h), normal = ctx.createImage(w, h, gpu::ImagePrecision::Float16),
                ao = ctx.createImage(w, h, gpu::ImagePrecision::Float16),
                scratch = ctx.createImage(w, h, gpu::ImagePrecision::Float16);
-    gpu::Buffer surfaceUpload = upload(g.surface), normalUpload = upload(g.normal);
+    gpu::Buffer surfaceUpload = upload(g.surface), normalUpload = uploadHalf(g.normal);
     gpu::Buffer readback = ctx.createBuffer(ao.byteSize(), gpu::BufferUsage::Readback);
     const AoPass pass(ctx, compiler(), uniforms, surface, normal, ao, scratch);
     PassClock clock(ctx);
@@ -103,6 +103,15 @@ class AoPassTest : public GpuTest {
   gpu::Buffer upload(const std::vector<float>& texels) {
     gpu::Buffer buffer = context().createBuffer(texels.size() * sizeof(float), gpu::BufferUsage::Upload);
     std::memcpy(buffer.bytes().data(), texels.data(), texels.size() * sizeof(float));
+    return buffer;
+  }
+
+  // For an rgba16f image (the G-buffer's normal).
+  gpu::Buffer uploadHalf(const std::vector<float>& texels) {
+    std::vector<uint16_t> halves;
+    for (float value : texels) halves.push_back(static_cast<uint16_t>(glm::packHalf1x16(value)));
+    gpu::Buffer buffer = context().createBuffer(halves.size() * sizeof(uint16_t), gpu::BufferUsage::Upload);
+    std::memcpy(buffer.bytes().data(), halves.data(), halves.size() * sizeof(uint16_t));
     return buffer;
   }
 };

@@ -21,33 +21,33 @@ gpu::DeviceLimits lavapipeLike() {
 TEST(MemoryBudget, CountsEveryImageAndTheStagingBufferOfTheRenderer) {
   const FrameMemory m = frameMemory({1920, 1080});
   EXPECT_EQ(m.planeBytes, 1920u * 1080u * 16u);  // rgba32f
-  EXPECT_EQ(m.images, 8);                        // surface, normal, trap and the 5 outputs
+  EXPECT_EQ(m.images, 7);                        // surface, trap and the 5 outputs
   EXPECT_EQ(m.halfPlaneBytes, 1920u * 1080u * 8u);  // rgba16f
-  EXPECT_EQ(m.halfImages, 2);                        // AO and the blur's scratch
+  EXPECT_EQ(m.halfImages, 3);                        // normal, AO and the blur's scratch
   EXPECT_EQ(m.outputImages, 5);
   EXPECT_EQ(m.coneBytes, 480u * 270u * 16u);  // a texel per 4x4 block
-  EXPECT_EQ(m.imageBytes(), 8u * 33177600u + 2u * 16588800u + m.coneBytes);
+  EXPECT_EQ(m.imageBytes(), 7u * 33177600u + 3u * 16588800u + m.coneBytes);
   // A band of 218 rows of 5 outputs (153600 bytes a row) is the most that fits 32 MiB.
   EXPECT_EQ(m.bandRows, 218);
   EXPECT_EQ(m.stagingBytes, 218u * 153600u);
   EXPECT_LE(m.stagingBytes, kStagingBudgetBytes);
   EXPECT_GT(m.stagingBytes + 153600u, kStagingBudgetBytes);
-  EXPECT_EQ(m.totalBytes(), 8u * 33177600u + 2u * 16588800u + m.coneBytes + 218u * 153600u + m.fixedBytes);
+  EXPECT_EQ(m.totalBytes(), 7u * 33177600u + 3u * 16588800u + m.coneBytes + 218u * 153600u + m.fixedBytes);
   EXPECT_GT(m.fixedBytes, 0u);  // the uniform block
-  // 4K: each plane 126.6 MiB, 8 of them and 2 half planes 1.11 GiB; 8K four times the images, the same staging.
+  // 4K: each plane 126.6 MiB, 7 of them and 3 half planes 1.05 GiB; 8K four times the images, the same staging.
   const FrameMemory uhd = frameMemory({3840, 2160});
   EXPECT_EQ(uhd.planeBytes, 132710400u);
   EXPECT_EQ(uhd.bandRows, 109);
   const FrameMemory eightK = frameMemory({7680, 4320});
-  EXPECT_EQ(eightK.imageBytes(), uint64_t{8} * 530841600u + uint64_t{2} * 265420800u + 1920u * 1080u * 16u);
+  EXPECT_EQ(eightK.imageBytes(), uint64_t{7} * 530841600u + uint64_t{3} * 265420800u + 1920u * 1080u * 16u);
   EXPECT_EQ(eightK.stagingBytes, uint64_t{54} * 7680u * 16u * 5u);
 }
 
 TEST(MemoryBudget, WithoutAovsOnlyTheColourOutputIsAllocatedAndCopied) {
   const FrameMemory m = frameMemory({3840, 2160}, {.aovs = false});
-  EXPECT_EQ(m.images, 4);  // G-buffer and the colour; AO and the blur's scratch are half floats
+  EXPECT_EQ(m.images, 3);  // surface, trap and the colour; normal, AO and the blur's scratch are half floats
   EXPECT_EQ(m.outputImages, 1);
-  EXPECT_EQ(m.imageBytes(), 4u * 132710400u + 2u * 66355200u + 960u * 540u * 16u);  // and the cone pass's image
+  EXPECT_EQ(m.imageBytes(), 3u * 132710400u + 3u * 66355200u + 960u * 540u * 16u);  // and the cone pass's image
   EXPECT_EQ(m.bandRows, 546);  // 61440 bytes a row
   EXPECT_EQ(m.stagingBytes, 546u * 61440u);
   EXPECT_EQ(frameMemory({1280, 720}, {.aovs = false}).bandRows, 720);  // all of it in 14 MiB
@@ -80,9 +80,9 @@ TEST(MemoryBudget, APlaneBeyondOneAllocationIsRefused) {
   // 16384x16384 rgba32f is 4 GiB per image; lavapipe allocates at most 2 GiB at once.
   EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 16384}), lavapipeLike(), "llvmpipe"),
             "16384x16384 needs 4 GiB per image, more than the 2 GiB llvmpipe allocates at once");
-  // 16384x8192 is exactly 2 GiB per image: allowed by that rule, but 18 GiB in all.
+  // 16384x8192 is exactly 2 GiB per image: allowed by that rule, but 17 GiB in all.
   EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 8192}), lavapipeLike(), "llvmpipe"),
-            "16384x8192 needs 18 GiB of device memory (8 images of 2 GiB, 2 of 1 GiB and a 31 MiB read-back buffer), "
+            "16384x8192 needs 17 GiB of device memory (7 images of 2 GiB, 3 of 1 GiB and a 31 MiB read-back buffer), "
             "llvmpipe "
             "has 16 GiB");
 }
@@ -92,16 +92,16 @@ TEST(MemoryBudget, SeparateHeapsAreCheckedEachForItsOwnAllocations) {
   limits.sharedHeap = false;
   limits.imageHeapBytes = 8 * kGiB;    // VRAM
   limits.bufferHeapBytes = 64 * kGiB;  // system memory
-  // 7680x4320: 8 images of 506 MiB and 2 of 253 MiB = 4.5 GiB of VRAM, fine; 16384x8192: 18 GiB, not.
+  // 7680x4320: 7 images of 506 MiB and 3 of 253 MiB = 4.2 GiB of VRAM, fine; 16384x8192: 17 GiB, not.
   EXPECT_EQ(whyFrameDoesNotFit(frameMemory({7680, 4320}), limits, "gpu0"), std::nullopt);
   EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 8192}), limits, "gpu0"),
-            "16384x8192 needs 18 GiB of device memory (8 images of 2 GiB, 2 of 1 GiB and a 31 MiB read-back buffer), "
+            "16384x8192 needs 17 GiB of device memory (7 images of 2 GiB, 3 of 1 GiB and a 31 MiB read-back buffer), "
             "gpu0 has "
             "8 GiB for images");
   limits.imageHeapBytes = 64 * kGiB;
   limits.bufferHeapBytes = 16 << 20;  // a 16 MiB window of host-visible memory: less than the staging buffer
   EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 8192}), limits, "gpu0"),
-            "16384x8192 needs 18 GiB of device memory (8 images of 2 GiB, 2 of 1 GiB and a 31 MiB read-back buffer), "
+            "16384x8192 needs 17 GiB of device memory (7 images of 2 GiB, 3 of 1 GiB and a 31 MiB read-back buffer), "
             "gpu0 has "
             "16 MiB for host-visible buffers");
   EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 8192}, {.readbackRows = 8}), limits, "gpu0"), std::nullopt);
@@ -110,9 +110,9 @@ TEST(MemoryBudget, SeparateHeapsAreCheckedEachForItsOwnAllocations) {
 TEST(MemoryBudget, ASharedHeapHoldsImagesAndBuffersTogether) {
   gpu::DeviceLimits limits = lavapipeLike();
   limits.imageHeapBytes = limits.bufferHeapBytes = 2 * kGiB;  // the heap lavapipe reports, taken literally
-  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({3840, 2160}), limits, "llvmpipe"), std::nullopt);  // 1.14 GiB
+  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({3840, 2160}), limits, "llvmpipe"), std::nullopt);  // 1.09 GiB
   EXPECT_EQ(whyFrameDoesNotFit(frameMemory({5760, 3240}), limits, "llvmpipe"),
-            "5760x3240 needs 2.6 GiB of device memory (8 images of 285 MiB, 2 of 142 MiB and a 32 MiB read-back "
+            "5760x3240 needs 2.4 GiB of device memory (7 images of 285 MiB, 3 of 142 MiB and a 32 MiB read-back "
             "buffer), llvmpipe has 2 GiB");
 }
 
