@@ -33,11 +33,11 @@ target_link_libraries(fracaleido_media PRIVATE fracaleido_output_files OpenImage
 # Only fracaleido_media_api is exported; the engine archives linked in stay private to it.
 target_link_options(fracaleido_media PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
 
-# The order to open its libraries in, leaves first (media_dependencies.cmake says why).
+# The order to open its libraries in, leaves first (tools/cmake/MediaLoadOrder.cmake says why).
 set(FRACALEIDO_MEDIA_ORDER ${PROJECT_BINARY_DIR}/lib/fracaleido/fracaleido-media.order)
 add_custom_command(TARGET fracaleido_media POST_BUILD
   COMMAND ${CMAKE_COMMAND} -DPLUGIN=${FRACALEIDO_MEDIA_FILE} -DOUTPUT=${FRACALEIDO_MEDIA_ORDER}
-    -DOBJDUMP=${CMAKE_OBJDUMP} -P ${CMAKE_CURRENT_SOURCE_DIR}/media_dependencies.cmake
+    -DOBJDUMP=${CMAKE_OBJDUMP} -P ${PROJECT_SOURCE_DIR}/tools/cmake/MediaLoadOrder.cmake
   BYPRODUCTS ${FRACALEIDO_MEDIA_ORDER}
   COMMENT "Ordering the media plug-in's libraries"
   VERBATIM)

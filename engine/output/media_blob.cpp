@@ -1,7 +1,7 @@
 // The media plug-in's bytes inside the engine (media_api.h): design.md wants the one
 // executable to run anywhere with nothing beside it, so the plug-in travels inside it and is
 // opened from memory (media_library.cpp). Beside it, the order its libraries are best opened
-// in (media_dependencies.cmake). The build links fracaleido-media.so and writes that order
+// in (tools/cmake/MediaLoadOrder.cmake). The build links fracaleido-media.so and writes that order
 // first; this file is rebuilt whenever either changes (OBJECT_DEPENDS in CMakeLists.txt).
 #include "output/media_blob.h"
 

@@ -9,7 +9,7 @@ namespace fracaleido::output {
 std::span<const unsigned char> embeddedMediaPlugin();
 
 // The shared libraries it needs, one soname per line, each after the ones it needs itself
-// (media_dependencies.cmake): the order media_opening.h's openLibrariesInOrder takes.
+// (tools/cmake/MediaLoadOrder.cmake): the order media_opening.h's openLibrariesInOrder takes.
 std::string_view embeddedMediaLoadOrder();
 
 }  // namespace fracaleido::output

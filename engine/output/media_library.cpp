@@ -52,7 +52,8 @@ class MediaLoader {
 #ifdef FRACALEIDO_NO_EMBEDDED_MEDIA
     throw Failure("this build has no media plug-in inside it (a fuzzing build); set FRACALEIDO_MEDIA_PLUGIN");
 #else
-    // One library at a time, leaves first: 0.36 -> 0.27 s of CPU at 1280x720 (media_dependencies.cmake).
+    // Its libraries first, one at a time and leaves first (tools/cmake/MediaLoadOrder.cmake):
+    // a quarter less loader time than one dlopen of the plug-in, 0.33-0.46 -> 0.25-0.34 s.
     openLibrariesInOrder(embeddedMediaLoadOrder());
     std::string fromMemory;
     try {

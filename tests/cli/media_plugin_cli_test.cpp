@@ -37,8 +37,8 @@ TEST(MediaPluginCli, AStillOpensThePluginsLibrariesLeavesFirstThenTheEmbeddedPlu
       runFracaleido("still " + kTiny + " --time 0 --resolution 32x18 -o " + (dir / "a.png").string(), "LD_DEBUG=files");
   ASSERT_EQ(result.exitCode, 0) << result.err;
   // The loader says who opened each library: OpenImageIO's own library first, then
-  // OpenImageIO, both by the executable (media_dependencies.cmake's order), then the plug-in
-  // from memory, whose OpenImageIO is there already.
+  // OpenImageIO, both by the executable (in tools/cmake/MediaLoadOrder.cmake's order), then
+  // the plug-in from memory, whose OpenImageIO is there already.
   const auto opened = [&](const std::string& file) {
     return result.err.find("file=" + file + " [0];  dynamically loaded by ");
   };

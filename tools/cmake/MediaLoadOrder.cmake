@@ -1,6 +1,6 @@
 # Writes the shared libraries the media plug-in needs, each after every library it needs
 # itself (a depth-first post-order of their DT_NEEDED entries), one soname per line.
-#   cmake -DPLUGIN=fracaleido-media.so -DOUTPUT=list.txt -DOBJDUMP=objdump -P media_dependencies.cmake
+#   cmake -DPLUGIN=fracaleido-media.so -DOUTPUT=list.txt -DOBJDUMP=objdump -P MediaLoadOrder.cmake
 # media_library.cpp opens them in this order before the plug-in: each library's symbols are
 # then looked up among its own dependencies, not along all ~260 of the plug-in's, and the
 # loader's lock is held for one library at a time (docs/performance.md, "Start-up").
@@ -8,14 +8,14 @@
 cmake_minimum_required(VERSION 3.20)
 foreach(input PLUGIN OUTPUT OBJDUMP)
   if(NOT ${input})
-    message(FATAL_ERROR "media_dependencies.cmake: -D${input}=... is required")
+    message(FATAL_ERROR "MediaLoadOrder.cmake: -D${input}=... is required")
   endif()
 endforeach()
 
 # Where this machine's loader finds each soname, from ldd (the loader's own search).
 execute_process(COMMAND ldd ${PLUGIN} OUTPUT_VARIABLE resolved RESULT_VARIABLE status)
 if(NOT status EQUAL 0)
-  message(FATAL_ERROR "media_dependencies.cmake: ldd ${PLUGIN} failed (${status})")
+  message(FATAL_ERROR "MediaLoadOrder.cmake: ldd ${PLUGIN} failed (${status})")
 endif()
 string(REGEX MATCHALL "[^\n\t ]+ => /[^\n\t ]+" pairs "${resolved}")
 foreach(pair IN LISTS pairs)
@@ -27,7 +27,7 @@ endforeach()
 function(needed_by file result)
   execute_process(COMMAND ${OBJDUMP} -p ${file} OUTPUT_VARIABLE headers RESULT_VARIABLE status)
   if(NOT status EQUAL 0)
-    message(FATAL_ERROR "media_dependencies.cmake: ${OBJDUMP} -p ${file} failed (${status})")
+    message(FATAL_ERROR "MediaLoadOrder.cmake: ${OBJDUMP} -p ${file} failed (${status})")
   endif()
   string(REGEX MATCHALL "NEEDED +[^\n ]+" entries "${headers}")
   list(TRANSFORM entries REPLACE "NEEDED +" "")
