@@ -3,8 +3,12 @@
 #include <iostream>
 
 #include "cli.h"
+#include "gpu/driver_filter.h"
 
 int main(int argc, char** argv) {
+  // Before any thread exists (setenv): the Vulkan loader skips the drivers that need a DRM
+  // render node on a machine without one (gpu/driver_filter.h).
+  fracaleido::gpu::skipDriversWithoutDevices();
   const int code = fracaleido::cli::run(argc, argv);
   // Everything is written and closed by now (files are committed before their jobs return), so
   // the exit skips the teardown: the destructors of some 270 shared libraries and the media

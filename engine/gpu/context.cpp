@@ -72,10 +72,18 @@ bool layerInstalled(const vk::raii::Context& loader, std::string_view name) {
                      [&](const vk::LayerProperties& layer) { return std::string_view(layer.layerName.data()) == name; });
 }
 
+// The loader's note for each driver that gpu/driver_filter.h had it skip: what we asked for,
+// not a problem to report.
+bool isSkippedDriverNote(VkDebugUtilsMessageTypeFlagsEXT types, const VkDebugUtilsMessengerCallbackDataEXT* data) {
+  return (types & VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT) != 0 && data != nullptr && data->pMessage != nullptr &&
+         std::string_view(data->pMessage).find("disabled by env var 'VK_LOADER_DRIVERS_DISABLE'") != std::string_view::npos;
+}
+
 // The debug messenger callback: print every warning and error, count them in the Impl.
 VKAPI_ATTR VkBool32 VKAPI_CALL onValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
-                                                   VkDebugUtilsMessageTypeFlagsEXT /*types*/,
+                                                   VkDebugUtilsMessageTypeFlagsEXT types,
                                                    const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
+  if (isSkippedDriverNote(types, data)) return VK_FALSE;
   auto& impl = *static_cast<Context::Impl*>(user);
   const bool error = (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) != 0;
   (error ? impl.validationErrors : impl.validationWarnings).fetch_add(1);
