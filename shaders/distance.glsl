@@ -53,6 +53,48 @@ vec2 distanceEstimatePair(vec3 pA, vec3 pB) {
   return vec2(length(pA) / abs(drA), length(pB) / abs(drB));
 }
 
+// distanceEstimate at four points, each exactly as distanceEstimate computes it, in one loop:
+// four independent dependency chains, for march.comp's rays in fours.
+vec4 distanceEstimateQuad(vec3 pA, vec3 pB, vec3 pC, vec3 pD) {
+  bool atPosition = u.flags.x != 0;
+  vec3 offsetA = atPosition ? pA : u.fractal.xyz, offsetB = atPosition ? pB : u.fractal.xyz;
+  vec3 offsetC = atPosition ? pC : u.fractal.xyz, offsetD = atPosition ? pD : u.fractal.xyz;
+  float scale = u.fractal.w;
+  float absScale = abs(scale);
+  float drA = 1.0, drB = 1.0, drC = 1.0, drD = 1.0;
+  for (int i = 0; i < u.sizes.w; ++i) {
+    {
+      vec3 p = pA;
+      float dr = drA;
+      //@inject OPERATOR_CALLS
+      pA = p * scale + offsetA;
+      drA = dr * absScale + 1.0;
+    }
+    {
+      vec3 p = pB;
+      float dr = drB;
+      //@inject OPERATOR_CALLS
+      pB = p * scale + offsetB;
+      drB = dr * absScale + 1.0;
+    }
+    {
+      vec3 p = pC;
+      float dr = drC;
+      //@inject OPERATOR_CALLS
+      pC = p * scale + offsetC;
+      drC = dr * absScale + 1.0;
+    }
+    {
+      vec3 p = pD;
+      float dr = drD;
+      //@inject OPERATOR_CALLS
+      pD = p * scale + offsetD;
+      drD = dr * absScale + 1.0;
+    }
+  }
+  return vec4(length(pA) / abs(drA), length(pB) / abs(drB), length(pC) / abs(drC), length(pD) / abs(drD));
+}
+
 float distanceEstimate(vec3 p) {
   vec3 unusedTrap;
   return distanceEstimateTrapped(p, unusedTrap);

@@ -4,13 +4,15 @@
 // write the G-buffer (gbuffer.glsl). In `ao.mode: de` it also writes the AO image: DE-based
 // AO needs the distance estimator, which only the shaders generated for the stack have.
 //
-// Each invocation marches two pixels, one above the other, in one loop whose DE evaluates
-// both points at once (distanceEstimatePair): the DE is one long chain of dependent
-// operations, and a CPU core (lavapipe runs 8 invocations per SIMD register) running one
-// chain waits on each result; two independent chains fill those waits (devils-axis 1280x720:
-// march 1.37x faster, the pixels unchanged). Dispatch with render::marchGroupsFor, after the
-// cone pass (march_cone.comp), whose image says where each 4x4 block's rays start.
+// Each invocation marches FRAC_MARCH_RAYS pixels (2 or 4), one above the other, in one loop
+// whose DE evaluates all the points at once (distanceEstimatePair, distanceEstimateQuad): the
+// DE is one long chain of dependent operations, and a CPU core (lavapipe runs 8 invocations
+// per SIMD register) running one chain waits on each result; independent chains fill those
+// waits (devils-axis 1280x720: two rays 1.37x faster than one, four 1.12x faster than two,
+// the pixels unchanged). Dispatch with render::marchGroupsFor, after the cone pass
+// (march_cone.comp), whose image says where each 4x4 block's rays start.
 //@include "shared/frame_abi.h"
+//@inject MARCH_RAYS
 layout(local_size_x = FRAC_WORKGROUP_SIZE, local_size_y = FRAC_WORKGROUP_SIZE) in;
 
 //@include "frame_blocks.glsl"
@@ -167,30 +169,10 @@ void writeSurface(Ray r, ivec2 pixel, vec4 gradient, vec3 trap) {
   }
 }
 
-void main() {
-  // This invocation's two pixels: rows 2y and 2y + 1 of its column of the tile.
-  ivec2 cell = ivec2(scrambledWorkGroup() * gl_WorkGroupSize.xy + gl_LocalInvocationID.xy);
-  ivec2 upper = ivec2(cell.x, 2 * cell.y), lower = upper + ivec2(0, 1);
-  if (any(greaterThanEqual(upper, push.tile.zw))) return;
-  bool hasLower = lower.y < push.tile.w;  // a tile of odd height has a last row of one
-  ivec2 pixelA = push.tile.xy + upper, pixelB = push.tile.xy + lower;
-
-  vec3 origin = perPixel.cameraPosition.xyz;
-  float coneFactor = perPixel.march.x;
-  float maxDistance = perPixel.march.y;
-  Ray a = startRay(origin, primaryRay(vec2(pixelA) + push.jitter.xy), maxDistance, pixelA);
-  Ray b = startRay(origin, primaryRay(vec2(pixelB) + push.jitter.xy), maxDistance, pixelB);
-  b.done = b.done || !hasLower;
-  // While one ray goes on, the other's half of the pair evaluates a point nobody reads. (The
-  // step count alone ends the loop, so lavapipe can specialise the loop on it.)
-  for (int step = 0; step < u.sizes.z; ++step) {
-    if (a.done && b.done) break;
-    vec2 dist = distanceEstimatePair(origin + a.t * a.dir, origin + b.t * b.dir);
-    if (!a.done) advance(a, dist.x, coneFactor);
-    if (!b.done) advance(b, dist.y, coneFactor);
-  }
-  // Both rays' normals and trap values at once, as the march did: a hit ray waits no longer
-  // than the pair's two would (devils-axis 1280x720: cone + march 230 -> 201 ms, pixels unchanged).
+// Normals and trap values of two marched rays at once (a hit ray waits no longer than the
+// pair's two would: devils-axis 1280x720, cone + march 230 -> 201 ms, pixels unchanged), then
+// their G-buffer texels: `pixel` and the one below it, each where the tile has it.
+void finishPair(Ray a, Ray b, ivec2 pixel, bool hasA, bool hasB, vec3 origin, float coneFactor) {
   vec4 gradientA = vec4(0.0), gradientB = vec4(0.0);
   vec3 trapA = vec3(0.0), trapB = vec3(0.0);
   if (a.hit || b.hit) {
@@ -198,6 +180,51 @@ void main() {
     surfaceGradientPair(positionA, normalStep(a, coneFactor), positionB, normalStep(b, coneFactor), gradientA, gradientB);
     trapValuesPair(positionA, positionB, trapA, trapB);
   }
-  writeSurface(a, pixelA, gradientA, trapA);
-  if (hasLower) writeSurface(b, pixelB, gradientB, trapB);
+  if (hasA) writeSurface(a, pixel, gradientA, trapA);
+  if (hasB) writeSurface(b, pixel + ivec2(0, 1), gradientB, trapB);
+}
+
+void main() {
+  // This invocation's FRAC_MARCH_RAYS pixels (render::marchRaysFor): that many rows of its
+  // column of the tile, from row FRAC_MARCH_RAYS * y. Written out for each count, not as an
+  // array of rays: lavapipe kept the array in memory (the march 15 % slower than two rays).
+  ivec2 cell = ivec2(scrambledWorkGroup() * gl_WorkGroupSize.xy + gl_LocalInvocationID.xy);
+  ivec2 first = ivec2(cell.x, FRAC_MARCH_RAYS * cell.y);
+  if (any(greaterThanEqual(first, push.tile.zw))) return;
+  ivec2 pixel = push.tile.xy + first;
+  bool hasB = first.y + 1 < push.tile.w;  // a tile's last rows may be fewer than FRAC_MARCH_RAYS
+  vec3 origin = perPixel.cameraPosition.xyz;
+  float coneFactor = perPixel.march.x;
+  float maxDistance = perPixel.march.y;
+  Ray a = startRay(origin, primaryRay(vec2(pixel) + push.jitter.xy), maxDistance, pixel);
+  Ray b = startRay(origin, primaryRay(vec2(pixel + ivec2(0, 1)) + push.jitter.xy), maxDistance, pixel + ivec2(0, 1));
+  b.done = b.done || !hasB;
+  // While one ray goes on, the others' chains evaluate points nobody reads. (The step count
+  // alone ends each loop, so lavapipe can specialise it on it.)
+#if FRAC_MARCH_RAYS == 4
+  bool hasC = first.y + 2 < push.tile.w, hasD = first.y + 3 < push.tile.w;
+  Ray c = startRay(origin, primaryRay(vec2(pixel + ivec2(0, 2)) + push.jitter.xy), maxDistance, pixel + ivec2(0, 2));
+  Ray d = startRay(origin, primaryRay(vec2(pixel + ivec2(0, 3)) + push.jitter.xy), maxDistance, pixel + ivec2(0, 3));
+  c.done = c.done || !hasC;
+  d.done = d.done || !hasD;
+  for (int step = 0; step < u.sizes.z; ++step) {
+    if (a.done && b.done && c.done && d.done) break;
+    vec4 dist = distanceEstimateQuad(origin + a.t * a.dir, origin + b.t * b.dir, origin + c.t * c.dir,
+                                     origin + d.t * d.dir);
+    if (!a.done) advance(a, dist.x, coneFactor);
+    if (!b.done) advance(b, dist.y, coneFactor);
+    if (!c.done) advance(c, dist.z, coneFactor);
+    if (!d.done) advance(d, dist.w, coneFactor);
+  }
+  finishPair(a, b, pixel, true, hasB, origin, coneFactor);
+  if (hasC) finishPair(c, d, pixel + ivec2(0, 2), true, hasD, origin, coneFactor);
+#else
+  for (int step = 0; step < u.sizes.z; ++step) {
+    if (a.done && b.done) break;
+    vec2 dist = distanceEstimatePair(origin + a.t * a.dir, origin + b.t * b.dir);
+    if (!a.done) advance(a, dist.x, coneFactor);
+    if (!b.done) advance(b, dist.y, coneFactor);
+  }
+  finishPair(a, b, pixel, true, hasB, origin, coneFactor);
+#endif
 }

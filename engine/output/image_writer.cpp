@@ -234,7 +234,9 @@ float bayerThreshold(size_t x, size_t y) {
   return (static_cast<float>(kBayer4[y % 4][x % 4]) + 0.5f) / 16.0f;
 }
 
-// Row by row, so that no value costs a division (one per value was 14 ms of a 1280x720 PNG).
+// Row by row, so that no value costs a division, and clamped before it is truncated: within
+// 0..max truncating is floor, which is a libm call per value without SSE4.1. The same codes in
+// two thirds of the time (1280x720: 13 -> 8.5 ms, each measured alone).
 template <typename Int>
 std::vector<Int> quantise(const std::vector<float>& values, size_t width, bool dither) {
   constexpr float kMax = static_cast<float>(std::numeric_limits<Int>::max());
@@ -248,7 +250,7 @@ std::vector<Int> quantise(const std::vector<float>& values, size_t width, bool d
     for (size_t x = 0; x < width; ++x) {
       const float threshold = thresholds[x % 4];
       for (size_t c = 0; c < 3; ++c)
-        codes[3 * x + c] = static_cast<Int>(std::clamp(std::floor(in[3 * x + c] * kMax + threshold), 0.0f, kMax));
+        codes[3 * x + c] = static_cast<Int>(std::clamp(in[3 * x + c] * kMax + threshold, 0.0f, kMax));
     }
   }
   return out;

@@ -69,6 +69,7 @@ struct FrameRenderer::Impl {
   PassClock clock;
   std::optional<InjectedFault> fault = injectedFaultFromEnvironment();  // a test hook; normally none
 
+  int marchRays = options.marchRays > 0 ? options.marchRays : marchRaysFor(context.device());  // passes.h
   gpu::Pipeline cone, march, shade;
   gpu::Buffer uniforms;
   // One sample's G-buffer (shaders/gbuffer.glsl) and AO (aoBlurred is the blur's halfway image).
@@ -112,7 +113,7 @@ struct FrameRenderer::Impl {
     commands.dispatch(cone, coneBindings, coneGroupsFor(push.tile), push);
     if (timer) timer->lap(commands, &GpuPassSeconds::cone);
     commands.computeBarrier();
-    const gpu::WorkGroups groups = marchGroupsFor(push.tile);
+    const gpu::WorkGroups groups = marchGroupsFor(push.tile, marchRays);
     abi::PassPush ordered = push;
     ordered.order.x = static_cast<int>(workGroupStride(groups.x * groups.y));
     commands.dispatch(march, marchBindings, groups, ordered);
@@ -190,6 +191,8 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
                         std::to_string(resolution.y) + " has no pixels");
   if (options.tileSize < 1) throw InternalError("FrameRenderer: tile size must be at least 1");
   if (options.readbackRows < 0) throw InternalError("FrameRenderer: read-back rows must be 0 (automatic) or more");
+  if (options.marchRays != 0 && options.marchRays != 2 && options.marchRays != 4)
+    throw InternalError("FrameRenderer: march rays must be 0 (automatic), 2 or 4");
   if (stack.size() > FRAC_MAX_OPERATORS)
     throw InternalError("FrameRenderer: " + std::to_string(stack.size()) + " operators, at most " +
                         std::to_string(FRAC_MAX_OPERATORS));
@@ -220,7 +223,7 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
 
   constexpr uint32_t passPush = sizeof(abi::PassPush);
   r.cone = r.buildPipeline(compiler, shader::generateMarchConeShader(r.stack), 1, passPush);
-  r.march = r.buildPipeline(compiler, shader::generateMarchShader(r.stack), 5, passPush);
+  r.march = r.buildPipeline(compiler, shader::generateMarchShader(r.stack, r.marchRays), 5, passPush);
   const int shadeImages = 4 + static_cast<int>(r.outputs.size());  // G-buffer and AO, then the outputs
   r.shade = r.buildPipeline(compiler, shader::generateShadeShader(options.aovs), shadeImages, passPush);
 

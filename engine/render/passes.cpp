@@ -11,7 +11,11 @@ gpu::WorkGroups groupsFor(glm::ivec4 tile) {
   return {cover(tile.z), cover(tile.w), 1};
 }
 
-gpu::WorkGroups marchGroupsFor(glm::ivec4 tile) { return groupsFor({tile.x, tile.y, tile.z, (tile.w + 1) / 2}); }
+int marchRaysFor(const gpu::DeviceInfo& device) { return device.type == "cpu" ? 4 : 2; }
+
+gpu::WorkGroups marchGroupsFor(glm::ivec4 tile, int rays) {
+  return groupsFor({tile.x, tile.y, tile.z, (tile.w + rays - 1) / rays});
+}
 
 uint32_t workGroupStride(uint32_t groups) {
   if (groups < 3) return 1;

@@ -12,8 +12,14 @@ namespace fracaleido::render {
 
 // Workgroups covering a tile (x, y, w, h) in pixels; the shaders skip invocations outside it.
 gpu::WorkGroups groupsFor(glm::ivec4 tile);
-// The same for march.comp, whose invocations march two pixels each, one above the other.
-gpu::WorkGroups marchGroupsFor(glm::ivec4 tile);
+// How many pixels each march.comp invocation marches, one above the other, their DEs in one
+// loop as independent chains (shaders/distance.glsl): 4 on a CPU device, where a core fills
+// the waits of one chain with the others' work (lavapipe, 1280x720 march: 11 % faster than 2,
+// the pixels unchanged), 2 elsewhere, where a GPU hides latency with other warps and each
+// chain costs registers.
+int marchRaysFor(const gpu::DeviceInfo& device);
+// The workgroups covering a tile for march.comp, `rays` pixels per invocation.
+gpu::WorkGroups marchGroupsFor(glm::ivec4 tile, int rays);
 // The stride of march.comp's workgroup order for `groups` workgroups: the first integer from
 // groups / golden ratio up that is coprime to groups (march.comp's scrambledWorkGroup says why),
 // worked out here once per dispatch because each lane of lavapipe would do the divisions of

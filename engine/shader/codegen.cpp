@@ -136,8 +136,12 @@ ShaderSource expandTemplate(const std::string& templateName, std::span<const Inj
   return source;
 }
 
-ShaderSource generateMarchShader(std::span<const fractal::OperatorKind> stack) {
-  return expandTemplate("march.comp", operatorInjections(stack));
+ShaderSource generateMarchShader(std::span<const fractal::OperatorKind> stack, int raysPerInvocation) {
+  if (raysPerInvocation != 2 && raysPerInvocation != 4)
+    throw InternalError("generateMarchShader: " + std::to_string(raysPerInvocation) + " rays per invocation (2 or 4)");
+  std::vector<Injection> injections = operatorInjections(stack);
+  injections.push_back({"MARCH_RAYS", "#define FRAC_MARCH_RAYS " + std::to_string(raysPerInvocation) + "\n"});
+  return expandTemplate("march.comp", injections);
 }
 
 ShaderSource generateMarchConeShader(std::span<const fractal::OperatorKind> stack) {

@@ -18,8 +18,9 @@ struct ShaderSource {
   std::string text;  // complete GLSL, ready for the compiler
 };
 
-// The march pass: G-buffer (hit distance, depth, steps, normal, albedo) for one tile.
-ShaderSource generateMarchShader(std::span<const fractal::OperatorKind> stack);
+// The march pass: G-buffer (hit distance, depth, steps, normal, albedo) for one tile, each
+// invocation marching `raysPerInvocation` pixels (2 or 4; render::marchRaysFor chooses).
+ShaderSource generateMarchShader(std::span<const fractal::OperatorKind> stack, int raysPerInvocation = 2);
 // The cone pass before it: where each block of pixels may start marching (march_cone.comp).
 ShaderSource generateMarchConeShader(std::span<const fractal::OperatorKind> stack);
 // The shade pass: Phong over the G-buffer, into the colour output and, with `aovOutputs`, the

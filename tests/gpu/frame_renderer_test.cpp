@@ -304,6 +304,25 @@ TEST_F(GpuTest, TileSplitGivesTheSameImage) {
   EXPECT_TRUE(sameBuffers(whole, pieces));
 }
 
+TEST_F(GpuTest, FourRaysPerInvocationGiveTheSameFrameAsTwo) {
+  // 24-pixel tiles over 61, 62 and 63 rows: the last tile's 13, 14 and 15 rows end in 1, 2
+  // and 3 rows of a four (and a pair's lone row in two of them). Every output, AOVs included,
+  // bit for bit; two samples, so averages and front-most picks too.
+  for (int height : {61, 62, 63}) {
+    scene::FrameState frame = frameOf(testing::devilsHedronParams(), {100, height});
+    frame.march.samples = 2;
+    const FrameBuffers pairs = renderOnce(frame, {.tileSize = 24, .marchRays = 2});
+    const FrameBuffers fours = renderOnce(frame, {.tileSize = 24, .marchRays = 4});
+    EXPECT_TRUE(sameBuffers(pairs, fours)) << "100x" << height;
+    size_t hits = 0;
+    for (size_t i = 0; i < fours.pixelCount(); ++i) hits += fours.rgba[4 * i + 3] > 0.0f ? 1u : 0u;
+    EXPECT_GT(hits, 100u) << "100x" << height;
+  }
+  const scene::FrameState frame = frameOf(testing::devilsHedronParams(), {16, 16});
+  EXPECT_THROW(FrameRenderer(context(), compiler(), stackOf(frame.fractal), frame.resolution, {.marchRays = 3}),
+               InternalError);
+}
+
 TEST_F(GpuTest, BandedReadBackGivesTheSameFrame) {
   // 100x60 read back 7 rows at a time: 9 bands, the last one 4 rows; two samples, so every
   // output holds averages and front-most picks, not one sample's values.

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "render/passes.h"
+
 #include "core/errors.h"
 
 namespace fracaleido::render {
@@ -34,6 +36,20 @@ TEST(Tiles, EdgeTilesAreSmaller) {
   EXPECT_EQ(tiles[4], glm::ivec4(96, 0, 4, 24));
   EXPECT_EQ(tiles.back(), glm::ivec4(96, 48, 4, 12));
   EXPECT_THROW(splitIntoTiles({10, 10}, 0), InternalError);
+}
+
+// march.comp's invocations take 4 pixels of a column on a CPU device, 2 on a GPU; the
+// dispatch covers the tile's rows in those groups (8x8 invocations a workgroup).
+TEST(MarchDispatch, RaysPerInvocationFollowTheDeviceAndTheGroupsCoverTheTile) {
+  EXPECT_EQ(marchRaysFor({0, "llvmpipe (LLVM 15.0.6, 256 bits)", "cpu", "1.3.230", "llvmpipe"}), 4);
+  for (const char* type : {"discrete", "integrated", "virtual", "other"})
+    EXPECT_EQ(marchRaysFor({0, "gpu", type, "1.3.0", "driver"}), 2) << type;
+  const gpu::WorkGroups fours = marchGroupsFor({0, 0, 100, 61}, 4), pairs = marchGroupsFor({0, 0, 100, 61}, 2);
+  EXPECT_EQ(fours.x, 13u);  // 100 columns
+  EXPECT_EQ(fours.y, 2u);   // 16 invocations of 4 rows (the last with one)
+  EXPECT_EQ(pairs.y, 4u);   // 31 invocations of 2 rows
+  EXPECT_EQ(marchGroupsFor({0, 0, 8, 64}, 4).y, 2u);
+  EXPECT_EQ(marchGroupsFor({0, 0, 8, 65}, 4).y, 3u);
 }
 
 }  // namespace fracaleido::render

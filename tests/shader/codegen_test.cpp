@@ -37,8 +37,9 @@ TEST(Codegen, MarchShaderHoldsEachUsedOperatorOnceAndCallsTheStackInOrder) {
   EXPECT_EQ(countOf(source.text, "void sphere_fold("), 1u);
   EXPECT_EQ(countOf(source.text, "void rotation("), 0u);
   EXPECT_EQ(countOf(source.text, "void box_fold("), 0u);
-  // Once in the distance estimator and in the orbit trap, twice in their paired versions.
-  EXPECT_EQ(countOf(source.text, "sphere_fold(p, dr, u.operatorData[9], u.operatorData[10], u.operatorData[11]);"), 6u);
+  // Once in the distance estimator and in the orbit trap, twice in their paired versions,
+  // four times in the distance estimator's version in fours.
+  EXPECT_EQ(countOf(source.text, "sphere_fold(p, dr, u.operatorData[9], u.operatorData[10], u.operatorData[11]);"), 10u);
   const size_t first = source.text.find("plane_fold(p, dr, u.operatorData[0]");
   const size_t last = source.text.find("sphere_fold(p, dr, u.operatorData[9]");
   ASSERT_NE(first, std::string::npos);
@@ -87,6 +88,18 @@ TEST(Codegen, EveryOperatorAndTemplateCompilesToSpirv) {
   const OperatorKind mixed[] = {OperatorKind::BoxFold, OperatorKind::SphereFold, OperatorKind::Rotation,
                                 OperatorKind::PlaneFold, OperatorKind::BoxFold};
   EXPECT_FALSE(compiler.compile(generateMarchShader(mixed)).spirv.empty());
+  EXPECT_FALSE(compiler.compile(generateMarchShader(mixed, 4)).spirv.empty());
+}
+
+// march.comp in fours (CPU devices) is its own text, and so its own SPIR-V cache entry; other
+// counts are a wiring bug.
+TEST(Codegen, MarchShaderTakesTwoOrFourRaysPerInvocation) {
+  const std::string pairs = generateMarchShader(kDevilsHedron).text, fours = generateMarchShader(kDevilsHedron, 4).text;
+  EXPECT_NE(pairs.find("#define FRAC_MARCH_RAYS 2"), std::string::npos);
+  EXPECT_NE(fours.find("#define FRAC_MARCH_RAYS 4"), std::string::npos);
+  EXPECT_EQ(generateMarchShader(kDevilsHedron, 2).text, pairs);
+  EXPECT_THROW(generateMarchShader(kDevilsHedron, 3), InternalError);
+  EXPECT_THROW(generateMarchShader(kDevilsHedron, 1), InternalError);
 }
 
 }  // namespace fracaleido::shader
