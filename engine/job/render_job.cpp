@@ -188,7 +188,8 @@ RenderResult renderSequence(const RenderRequest& request, const RenderCallbacks&
   gpu::Context context(gpu::ContextOptions{request.device.device, request.device.validation});
   // A video is display-referred: AOVs only for an EXR sequence.
   const render::RendererOptions options{
-      .aovs = pattern && output::writesAovs(*output::imageFormatForPath(pattern->pathFor(0)))};
+      .aovs = pattern && output::writesAovs(*output::imageFormatForPath(pattern->pathFor(0))),
+      .plannedFrames = static_cast<int>(result.plan.frames.size())};
   checkFrameFitsDevice(context, timeline, request.resolution.has_value(), options);
   const shader::ShaderCompiler compiler;
   render::FrameRenderer renderer(context, compiler, timeline::operatorStack(timeline), result.plan.resolution, options);

@@ -344,7 +344,9 @@ SweepResult runSweep(const SweepRequest& request, const SweepCallbacks& callback
       if (!renderer || renderer->stack() != stack || renderer->resolution() != resolution) {
         renderer.reset();  // the old images go before the new ones are allocated
         checkFrameFitsDevice(context, t, request.resolution.has_value(), kDisplayOnly);
-        renderer.emplace(context, compiler, stack, resolution, kDisplayOnly);
+        render::RendererOptions options = kDisplayOnly;
+        options.plannedFrames = static_cast<int>(work.size());  // at most: the renderer may serve fewer
+        renderer.emplace(context, compiler, stack, resolution, options);
         ++result.renderers;
         // The writers' libraries load while the first variant renders (as in still_job.cpp).
         renderer->warmUp();

@@ -69,7 +69,10 @@ struct FrameRenderer::Impl {
   PassClock clock;
   std::optional<InjectedFault> fault = injectedFaultFromEnvironment();  // a test hook; normally none
 
-  int marchRays = options.marchRays > 0 ? options.marchRays : marchRaysFor(context.device());  // passes.h
+  int marchRays = options.marchRays > 0 ? options.marchRays
+                                        : marchRaysFor(context.device(), static_cast<uint64_t>(resolution.x) *
+                                                                             static_cast<uint64_t>(resolution.y) *
+                                                                             static_cast<uint64_t>(std::max(1, options.plannedFrames)));
   gpu::Pipeline cone, march, shade;
   gpu::Buffer uniforms;
   // One sample's G-buffer (shaders/gbuffer.glsl) and AO (aoBlurred is the blur's halfway image).

@@ -43,9 +43,12 @@ struct RendererOptions {
   // of the march", has the tolerance). Off: every pixel marches from where its ray enters the
   // bounding sphere, as the CPU reference march does (the tests that compare with it).
   bool coneMarch = true;
-  // Pixels per march invocation, 2 or 4; 0 chooses by device (render::marchRaysFor: 4 on a
-  // CPU device, 2 on a GPU). The pixels are the same either way; tests render both.
+  // Pixels per march invocation, 2 or 4; 0 chooses by device and plannedFrames
+  // (render::marchRaysFor). The pixels are the same either way; tests render both.
   int marchRays = 0;
+  // How many frames this renderer is expected to render (a sequence's frame count): only
+  // for that choice.
+  int plannedFrames = 1;
 };
 
 // Device time of each pass of the last render() from GPU timestamps (lavapipe: 1 ns ticks),

@@ -13,11 +13,15 @@ namespace fracaleido::render {
 // Workgroups covering a tile (x, y, w, h) in pixels; the shaders skip invocations outside it.
 gpu::WorkGroups groupsFor(glm::ivec4 tile);
 // How many pixels each march.comp invocation marches, one above the other, their DEs in one
-// loop as independent chains (shaders/distance.glsl): 4 on a CPU device, where a core fills
-// the waits of one chain with the others' work (lavapipe, 1280x720 march: 11 % faster than 2,
-// the pixels unchanged), 2 elsewhere, where a GPU hides latency with other warps and each
-// chain costs registers.
-int marchRaysFor(const gpu::DeviceInfo& device);
+// loop as independent chains (shaders/distance.glsl). On a CPU device 4 where the renderer
+// has at least kFourRayPixels pixels to march: a core fills the waits of one chain with the
+// others' work (lavapipe, 1280x720: the march 11 % faster than with 2, the pixels unchanged),
+// but lavapipe compiles the larger shader anew in every process (its cache keeps no machine
+// code: 30-55 ms more), which a 1280x720 still does not win back. 2 otherwise, and always on
+// a GPU, which hides latency with other warps, where each chain costs registers.
+// `plannedPixels`: the frame's pixels times the frames this renderer is to render.
+inline constexpr uint64_t kFourRayPixels = uint64_t{2} << 20;  // ~25 ns saved a pixel against ~45 ms
+int marchRaysFor(const gpu::DeviceInfo& device, uint64_t plannedPixels);
 // The workgroups covering a tile for march.comp, `rays` pixels per invocation.
 gpu::WorkGroups marchGroupsFor(glm::ivec4 tile, int rays);
 // The stride of march.comp's workgroup order for `groups` workgroups: the first integer from

@@ -38,12 +38,18 @@ TEST(Tiles, EdgeTilesAreSmaller) {
   EXPECT_THROW(splitIntoTiles({10, 10}, 0), InternalError);
 }
 
-// march.comp's invocations take 4 pixels of a column on a CPU device, 2 on a GPU; the
-// dispatch covers the tile's rows in those groups (8x8 invocations a workgroup).
-TEST(MarchDispatch, RaysPerInvocationFollowTheDeviceAndTheGroupsCoverTheTile) {
-  EXPECT_EQ(marchRaysFor({0, "llvmpipe (LLVM 15.0.6, 256 bits)", "cpu", "1.3.230", "llvmpipe"}), 4);
+// march.comp's invocations take 4 pixels of a column on a CPU device with enough to march
+// to repay the larger shader's compilation, else 2, and always 2 on a GPU; the dispatch
+// covers the tile's rows in those groups (8x8 invocations a workgroup).
+TEST(MarchDispatch, RaysPerInvocationFollowTheDeviceAndTheWorkAndTheGroupsCoverTheTile) {
+  const gpu::DeviceInfo cpu{0, "llvmpipe (LLVM 15.0.6, 256 bits)", "cpu", "1.3.230", "llvmpipe"};
+  EXPECT_EQ(marchRaysFor(cpu, 1280u * 720u), 2);        // a 1280x720 still
+  EXPECT_EQ(marchRaysFor(cpu, 1920u * 1080u), 2);       // just under 2 Mi pixels
+  EXPECT_EQ(marchRaysFor(cpu, kFourRayPixels), 4);
+  EXPECT_EQ(marchRaysFor(cpu, 3u * 1280u * 720u), 4);   // three frames of it
+  EXPECT_EQ(marchRaysFor(cpu, 3840u * 2160u), 4);
   for (const char* type : {"discrete", "integrated", "virtual", "other"})
-    EXPECT_EQ(marchRaysFor({0, "gpu", type, "1.3.0", "driver"}), 2) << type;
+    EXPECT_EQ(marchRaysFor({0, "gpu", type, "1.3.0", "driver"}, 3840u * 2160u * 100u), 2) << type;
   const gpu::WorkGroups fours = marchGroupsFor({0, 0, 100, 61}, 4), pairs = marchGroupsFor({0, 0, 100, 61}, 2);
   EXPECT_EQ(fours.x, 13u);  // 100 columns
   EXPECT_EQ(fours.y, 2u);   // 16 invocations of 4 rows (the last with one)

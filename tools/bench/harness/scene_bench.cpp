@@ -25,7 +25,10 @@ SceneBench benchScene(gpu::Context& context, const shader::ShaderCompiler& compi
   timeline::Timeline timeline = timeline::loadTimelineFile(path);
   timeline.output.resolution.value = options.resolution;
   const int frameCount = std::max(1, timeline::frameCount(timeline));
-  render::FrameRenderer renderer(context, compiler, timeline::operatorStack(timeline), options.resolution);
+  // As `render` of that many frames would (the march's rays per invocation, render/passes.h).
+  const render::RendererOptions rendererOptions{.plannedFrames = options.warmUp + options.frames};
+  render::FrameRenderer renderer(context, compiler, timeline::operatorStack(timeline), options.resolution,
+                                 rendererOptions);
   renderer.warmUp();
 
   SceneBench result;
