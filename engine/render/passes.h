@@ -16,8 +16,8 @@ gpu::WorkGroups groupsFor(glm::ivec4 tile);
 // loop as independent chains (shaders/distance.glsl). On a CPU device 4 where the renderer
 // has at least kFourRayPixels pixels to march: a core fills the waits of one chain with the
 // others' work (lavapipe, 1280x720: the march 11 % faster than with 2, the pixels unchanged),
-// but lavapipe compiles the larger shader anew in every process (its cache keeps no machine
-// code: 30-55 ms more), which a 1280x720 still does not win back. 2 otherwise, and always on
+// but LLVM compiles the larger shader anew in every process (30-55 ms more with Mesa's cache
+// warm: lavapipe caches NIR), which a 1280x720 still does not win back. 2 otherwise, and always on
 // a GPU, which hides latency with other warps, where each chain costs registers.
 // `plannedPixels`: the frame's pixels times the frames this renderer is to render.
 inline constexpr uint64_t kFourRayPixels = uint64_t{2} << 20;  // ~25 ns saved a pixel against ~45 ms
