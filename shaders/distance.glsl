@@ -54,7 +54,8 @@ vec2 distanceEstimatePair(vec3 pA, vec3 pB) {
 }
 
 // distanceEstimate at four points, each exactly as distanceEstimate computes it, in one loop:
-// four independent dependency chains, for march.comp's rays in fours.
+// four independent dependency chains, for march.comp's rays in fours. Written out chain by
+// chain like the pair: points in an array, looped over, were kept in memory by lavapipe.
 vec4 distanceEstimateQuad(vec3 pA, vec3 pB, vec3 pC, vec3 pD) {
   bool atPosition = u.flags.x != 0;
   vec3 offsetA = atPosition ? pA : u.fractal.xyz, offsetB = atPosition ? pB : u.fractal.xyz;
