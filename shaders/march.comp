@@ -171,8 +171,8 @@ void writeSurface(Ray r, ivec2 pixel, vec4 gradient, vec3 trap) {
 
 // Normals and trap values of two marched rays at once (a hit ray waits no longer than the
 // pair's two would: devils-axis 1280x720, cone + march 230 -> 201 ms, pixels unchanged), then
-// their G-buffer texels: `pixel` and the one below it, each where the tile has it.
-void finishPair(Ray a, Ray b, ivec2 pixel, bool hasA, bool hasB, vec3 origin, float coneFactor) {
+// their G-buffer texels: `pixel` and, where the tile has it (hasB), the one below it.
+void finishPair(Ray a, Ray b, ivec2 pixel, bool hasB, vec3 origin, float coneFactor) {
   vec4 gradientA = vec4(0.0), gradientB = vec4(0.0);
   vec3 trapA = vec3(0.0), trapB = vec3(0.0);
   if (a.hit || b.hit) {
@@ -180,7 +180,7 @@ void finishPair(Ray a, Ray b, ivec2 pixel, bool hasA, bool hasB, vec3 origin, fl
     surfaceGradientPair(positionA, normalStep(a, coneFactor), positionB, normalStep(b, coneFactor), gradientA, gradientB);
     trapValuesPair(positionA, positionB, trapA, trapB);
   }
-  if (hasA) writeSurface(a, pixel, gradientA, trapA);
+  writeSurface(a, pixel, gradientA, trapA);
   if (hasB) writeSurface(b, pixel + ivec2(0, 1), gradientB, trapB);
 }
 
@@ -216,8 +216,8 @@ void main() {
     if (!c.done) advance(c, dist.z, coneFactor);
     if (!d.done) advance(d, dist.w, coneFactor);
   }
-  finishPair(a, b, pixel, true, hasB, origin, coneFactor);
-  if (hasC) finishPair(c, d, pixel + ivec2(0, 2), true, hasD, origin, coneFactor);
+  finishPair(a, b, pixel, hasB, origin, coneFactor);
+  if (hasC) finishPair(c, d, pixel + ivec2(0, 2), hasD, origin, coneFactor);
 #else
   for (int step = 0; step < u.sizes.z; ++step) {
     if (a.done && b.done) break;
@@ -225,6 +225,6 @@ void main() {
     if (!a.done) advance(a, dist.x, coneFactor);
     if (!b.done) advance(b, dist.y, coneFactor);
   }
-  finishPair(a, b, pixel, true, hasB, origin, coneFactor);
+  finishPair(a, b, pixel, hasB, origin, coneFactor);
 #endif
 }

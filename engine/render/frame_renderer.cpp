@@ -54,6 +54,15 @@ void checkCounts(const scene::FrameState& frame) {
   check("ao.blur_radius", frame.ao.blurRadius, 0, FRAC_MAX_BLUR_RADIUS);
 }
 
+// The options' rays per march invocation, or render::marchRaysFor's choice for the device and
+// the pixels the renderer plans to march.
+int chosenMarchRays(const gpu::Context& context, glm::ivec2 resolution, const RendererOptions& options) {
+  if (options.marchRays > 0) return options.marchRays;
+  const uint64_t plannedPixels = static_cast<uint64_t>(resolution.x) * static_cast<uint64_t>(resolution.y) *
+                                 static_cast<uint64_t>(std::max(1, options.plannedFrames));
+  return marchRaysFor(context.device(), plannedPixels);
+}
+
 }  // namespace
 
 struct FrameRenderer::Impl {
@@ -69,10 +78,7 @@ struct FrameRenderer::Impl {
   PassClock clock;
   std::optional<InjectedFault> fault = injectedFaultFromEnvironment();  // a test hook; normally none
 
-  int marchRays = options.marchRays > 0 ? options.marchRays
-                                        : marchRaysFor(context.device(), static_cast<uint64_t>(resolution.x) *
-                                                                             static_cast<uint64_t>(resolution.y) *
-                                                                             static_cast<uint64_t>(std::max(1, options.plannedFrames)));
+  int marchRays = chosenMarchRays(context, resolution, options);  // pixels per march invocation
   gpu::Pipeline cone, march, shade;
   gpu::Buffer uniforms;
   // One sample's G-buffer (shaders/gbuffer.glsl) and AO (aoBlurred is the blur's halfway image).
