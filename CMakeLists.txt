@@ -46,6 +46,7 @@ if(FRACALEIDO_FUZZ)
 endif()
 add_subdirectory(app)
 add_subdirectory(tools/bench/harness)  # fracaleido-bench
+add_subdirectory(tools/bench/probes)   # fracaleido-mm-probe
 
 if(FRACALEIDO_BUILD_TESTS)
   enable_testing()

@@ -4,16 +4,15 @@
 
 #include "cli.h"
 #include "gpu/driver_filter.h"
+#include "output/image_writer_process.h"
 
-int main(int argc, char** argv) {
-  // Before any thread exists (setenv): the Vulkan loader skips the drivers that need a DRM
-  // render node on a machine without one (gpu/driver_filter.h).
-  fracaleido::gpu::skipDriversWithoutDevices();
-  const int code = fracaleido::cli::run(argc, argv);
-  // Everything is written and closed by now (files are committed before their jobs return), so
-  // the exit skips the teardown: the destructors of some 270 shared libraries and the media
-  // plug-in's thread pools took 20-25 ms of a 0.7 s `still` (issue 8). Sanitizer builds exit
-  // normally, as LeakSanitizer checks at exit.
+namespace {
+
+// Everything is written and closed by now (files are committed before their jobs return), so
+// the exit skips the teardown: the destructors of some 270 shared libraries and the media
+// plug-in's thread pools took 20-25 ms of a 0.7 s `still` (issue 8). Sanitizer builds exit
+// normally, as LeakSanitizer checks at exit.
+int leave(int code) {
 #if defined(__SANITIZE_ADDRESS__)
   return code;
 #else
@@ -22,4 +21,17 @@ int main(int argc, char** argv) {
   std::fflush(nullptr);
   std::_Exit(code);
 #endif
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // A still's image writer (output/image_writer_process.h): this executable, started by itself.
+  if (argc > 1 && argv[1] == fracaleido::output::kImageWriterProcessFlag)
+    return leave(fracaleido::output::serveImageWriterProcess(argc, argv));
+  fracaleido::output::offerImageWriterProcess("/proc/self/exe");
+  // Before any thread exists (setenv): the Vulkan loader skips the drivers that need a DRM
+  // render node on a machine without one (gpu/driver_filter.h).
+  fracaleido::gpu::skipDriversWithoutDevices();
+  return leave(fracaleido::cli::run(argc, argv));
 }

@@ -23,6 +23,7 @@ InputError::InputError(FileLoc loc, std::string key, std::string message)
 
 UsageError::UsageError(std::string flag, std::string message)
     : std::runtime_error("fracaleido: error: " + (flag.empty() ? "" : flag + ": ") + message),
-      flag_(std::move(flag)) {}
+      flag_(std::move(flag)),
+      message_(std::move(message)) {}
 
 }  // namespace fracaleido

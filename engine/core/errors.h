@@ -42,9 +42,11 @@ class UsageError : public std::runtime_error {
  public:
   UsageError(std::string flag, std::string message);
   const std::string& flag() const { return flag_; }
+  const std::string& message() const { return message_; }
 
  private:
   std::string flag_;
+  std::string message_;
 };
 
 // A failure while working: device, driver, disk. Finished output is kept.

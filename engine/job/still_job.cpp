@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <memory>
 
 #include "core/errors.h"
 #include "core/version.h"
@@ -10,6 +11,7 @@
 #include "gpu/device_selection.h"
 #include "output/atomic_file.h"
 #include "output/image_writer.h"
+#include "output/image_writer_process.h"
 #include "output/media_library.h"
 #include "render/frame_renderer.h"
 #include "shader/compiler.h"
@@ -36,8 +38,9 @@ void checkOutputPath(const std::filesystem::path& output, int displayBits) {
 
 // The frame on a device of its own, released on return: its images (0.8 GB at 4K, 1.3 GB
 // with AOVs) are gone before the file's own buffers are allocated, not under them.
+// `loadMedia`: open the plug-in in this process while the frame renders (no writer process).
 FrameBuffers renderOnDevice(const StillRequest& request, const timeline::Timeline& timeline,
-                            const scene::FrameState& state, double& renderSeconds) {
+                            const scene::FrameState& state, bool loadMedia, double& renderSeconds) {
   gpu::Context context(gpu::ContextOptions{request.device.device, request.device.validation});
   const render::RendererOptions options{.aovs = output::writesAovs(*output::imageFormatForPath(request.output))};
   checkFrameFitsDevice(context, timeline, request.resolution.has_value(), options);
@@ -47,7 +50,7 @@ FrameBuffers renderOnDevice(const StillRequest& request, const timeline::Timelin
   // linked first: lavapipe's linking looks symbols up under the loader's lock, and waited for
   // the whole load when it came second (1280x720: 0.67 s started here unwarmed, 0.60 s warmed).
   renderer.warmUp();
-  output::startLoadingMedia();
+  if (loadMedia) output::startLoadingMedia();
   const Clock::time_point renderStart = Clock::now();
   FrameBuffers frame = renderer.render(state);
   renderSeconds = secondsSince(renderStart);
@@ -80,13 +83,20 @@ StillResult renderStill(const StillRequest& request) {
   result.frame = request.frame.value_or(state.frame);
   result.resolution = state.resolution;
 
-  FrameBuffers frame = renderOnDevice(request, timeline, state, result.renderSeconds);
+  // A PNG, TIFF or JPEG is written by a process of its own that opens the media plug-in now,
+  // beside the Vulkan context's creation (output/image_writer_process.h says why).
+  std::unique_ptr<output::ImageWriterProcess> writer;
+  if (*output::imageFormatForPath(request.output) != output::ImageFormat::Exr)
+    writer = output::ImageWriterProcess::start(static_cast<size_t>(state.resolution.x) *
+                                               static_cast<size_t>(state.resolution.y));
+
+  FrameBuffers frame = renderOnDevice(request, timeline, state, !writer, result.renderSeconds);
   colors.toWorkingSpace(frame);
 
-  output::writeImage(request.output, frame,
-                     imageWriteSettings(colors, state.background, state.exposure, request.displayBits,
-                                        {kVersion, timeline.contentHash, timeline.displayPath, result.frame,
-                                         result.timeSeconds}));
+  const output::ImageWriteSettings settings =
+      imageWriteSettings(colors, state.background, state.exposure, request.displayBits,
+                         {kVersion, timeline.contentHash, timeline.displayPath, result.frame, result.timeSeconds});
+  if (!writer || !writer->writeImage(request.output, frame, settings)) output::writeImage(request.output, frame, settings);
   result.totalSeconds = secondsSince(start);
   return result;
 }

@@ -4,14 +4,16 @@
 #    plug-in both link it.
 #  - fracaleido-media: the plug-in, the only binary that links OpenImageIO and libav.
 #  - fracaleido_output: the engine's side: the video writer's queue, the calls into the
-#    plug-in (media_calls.cpp), the loader (media_library.cpp), and the plug-in itself, whose
-#    bytes are embedded (media_blob.cpp), so that the executable needs no file beside it.
+#    plug-in (media_calls.cpp), the loader (media_library.cpp), a still's writer process
+#    (image_writer_process.cpp), and the plug-in itself, whose bytes are embedded
+#    (media_blob.cpp), so that the executable needs no file beside it.
 # OIIO and libav stay inside the plug-in's .cpp files: the headers speak core types.
 add_library(fracaleido_output_files STATIC atomic_file.cpp frame_pattern.cpp display_frame.cpp image_format.cpp
   contact_sheet_layout.cpp)
 target_link_libraries(fracaleido_output_files PUBLIC fracaleido_core PRIVATE fracaleido_warnings)
 
-add_library(fracaleido_output STATIC video_writer.cpp media_library.cpp media_opening.cpp media_calls.cpp)
+add_library(fracaleido_output STATIC video_writer.cpp media_library.cpp media_opening.cpp media_calls.cpp
+  image_writer_process.cpp writer_messages.cpp)
 target_link_libraries(fracaleido_output PUBLIC fracaleido_output_files PRIVATE Threads::Threads ${CMAKE_DL_LIBS}
   fracaleido_warnings)
 

@@ -3,6 +3,9 @@
 // executable, and a plug-in that cannot be loaded is a failure (exit 1) with nothing written.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "run_command.h"
@@ -50,6 +53,43 @@ TEST(MediaPluginCli, AStillOpensThePluginsLibrariesLeavesFirstThenTheEmbeddedPlu
   EXPECT_LT(util, oiio);
   EXPECT_LT(oiio, plugin);
   EXPECT_TRUE(std::filesystem::exists(dir / "a.png"));
+}
+
+// The pid glibc's loader prints before its line "file=NAME [0];  dynamically loaded by", or -1.
+long pidThatLoaded(const std::string& log, const std::string& name) {
+  const size_t at = log.find("file=" + name + " [0];  dynamically loaded by ");
+  if (at == std::string::npos) return -1;
+  const size_t lineStart = log.rfind('\n', at) + 1;  // npos + 1 == 0 on the first line
+  return std::stol(log.substr(lineStart, at - lineStart));
+}
+
+// A PNG still opens OpenImageIO in its writer process (engine/output/image_writer_process.h),
+// not in the one that loads lavapipe; an EXR still, and FRACALEIDO_IMAGE_WRITER_PROCESS=0,
+// keep it in the rendering process. The bytes written are the same either way.
+TEST(MediaPluginCli, APngStillIsWrittenByAProcessOfItsOwn) {
+  TempDir dir;
+  const std::string still = "still " + kTiny + " --time 0 --resolution 32x18 -o ";
+  struct Case {
+    std::string file, environment;
+    bool ownProcess;
+  };
+  for (const Case& c : {Case{"process.png", "LD_DEBUG=files", true},
+                        Case{"here.png", "LD_DEBUG=files FRACALEIDO_IMAGE_WRITER_PROCESS=0", false},
+                        Case{"a.exr", "LD_DEBUG=files", false}}) {
+    const CommandResult result = runFracaleido(still + (dir / c.file).string(), c.environment);
+    ASSERT_EQ(result.exitCode, 0) << result.err.substr(result.err.size() - std::min<size_t>(2000, result.err.size()));
+    const long driver = pidThatLoaded(result.err, "/usr/lib/x86_64-linux-gnu/libvulkan_lvp.so");
+    const long images = pidThatLoaded(result.err, "libOpenImageIO.so.2.4");
+    ASSERT_GT(driver, 0) << c.file;
+    ASSERT_GT(images, 0) << c.file;
+    EXPECT_EQ(images != driver, c.ownProcess) << c.file;
+  }
+  const auto bytes = [&](const std::string& name) {
+    std::ifstream in(dir / name, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  EXPECT_GT(bytes("process.png").size(), 100u);
+  EXPECT_EQ(bytes("process.png"), bytes("here.png"));
 }
 
 TEST(MediaPluginCli, TheEnvironmentLoadsThePluginFileItNames) {

@@ -9,3 +9,7 @@ fracaleido_test(contact_sheet_tests SOURCES contact_sheet_test.cpp LIBS fracalei
 fracaleido_test(media_library_tests SOURCES media_library_test.cpp LIBS fracaleido_output)
 fracaleido_test(media_library_missing_tests SOURCES media_library_missing_test.cpp LIBS fracaleido_output)
 fracaleido_test(media_opening_tests SOURCES media_opening_test.cpp LIBS fracaleido_output)
+# A still's writer process (engine/output/image_writer_process.h), run as the fracaleido
+# executable, against writeImage in this process.
+fracaleido_test(image_writer_process_tests SOURCES image_writer_process_test.cpp LIBS fracaleido_output)
+add_dependencies(image_writer_process_tests fracaleido)

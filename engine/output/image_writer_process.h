@@ -1,0 +1,68 @@
+#pragma once
+// A still's image written by a second process of the same executable, which opens the media
+// plug-in (media_api.h) from the first milliseconds of the job, beside the Vulkan context's
+// creation instead of beside the frame.
+//
+// Why a process and not the loader thread (media_library.h) that render and sweep use: on the
+// VMs this is measured on, address-space work (mmap, first touches, mprotect, munmap: what
+// loading ~260 libraries is) of a process with another running thread pays for TLB shootdowns
+// between its CPUs. Two threads of one process doing it at once took 3.8-4.6x as long as one
+// alone, two processes 1.06-1.09x (tools/bench/probes, docs/performance.md "Loading beside the
+// frame"). So the plug-in's load on a thread slows the frame's workers and crawls beside the
+// driver's own loading, and starting it early made a still slower; in a process of its own it
+// costs the frame little. A whole 1280x720 PNG still: see docs/performance.md.
+//
+// Only the display formats (PNG, TIFF, JPEG) go this way: their frame crosses as 3 floats a
+// pixel, encoded by the caller's OCIO transform here (toDisplayFrame). An EXR's planes are
+// five times that, fresh memory on both sides, and it stays in-process.
+#include <sys/types.h>
+
+#include <filesystem>
+#include <memory>
+#include <string_view>
+
+#include "output/display_frame.h"
+#include "output/image_writer.h"
+
+namespace fracaleido::output {
+
+// argv[1] of the writer process; app/main.cpp hands such a process to serveImageWriterProcess.
+inline constexpr std::string_view kImageWriterProcessFlag = "--image-writer-process";
+
+// Lets ImageWriterProcess::start run `executable` (the fracaleido executable, which answers
+// kImageWriterProcessFlag). Without it nothing is started: a test binary or another program
+// linking the engine must not run itself. An empty path withdraws the offer.
+void offerImageWriterProcess(std::filesystem::path executable);
+
+// The writer process's whole life: opens the plug-in, takes one request from the socket on
+// descriptor 3, writes it, answers, returns the exit code. argv: the executable,
+// kImageWriterProcessFlag, the parent's pid, the frame's pixel count (its buffer is made
+// ready while the parent renders).
+int serveImageWriterProcess(int argc, char** argv);
+
+class ImageWriterProcess {
+ public:
+  // Starts the writer for a frame of `pixels` pixels. nullptr, and the caller writes
+  // in-process, when no executable was offered, FRACALEIDO_IMAGE_WRITER_PROCESS is 0, or the
+  // process cannot be started.
+  static std::unique_ptr<ImageWriterProcess> start(size_t pixels);
+
+  // Closes the socket: a writer that got no request exits.
+  ~ImageWriterProcess();
+  ImageWriterProcess(const ImageWriterProcess&) = delete;
+  ImageWriterProcess& operator=(const ImageWriterProcess&) = delete;
+
+  // writeImage's contract for a PNG, TIFF or JPEG path: toDisplayFrame here, the file there;
+  // what the writer threw is thrown again here, of the same kind and with the same message.
+  // false, with nothing thrown, when the writer ended without answering (killed, crashed):
+  // the caller then writes the frame itself (the file is written atomically either way).
+  bool writeImage(const std::filesystem::path& path, const FrameBuffers& frame, const ImageWriteSettings& settings);
+
+ private:
+  ImageWriterProcess(pid_t pid, int socket) : pid_(pid), socket_(socket) {}
+
+  pid_t pid_;
+  int socket_;
+};
+
+}  // namespace fracaleido::output
