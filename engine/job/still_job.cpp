@@ -96,7 +96,9 @@ StillResult renderStill(const StillRequest& request) {
   const output::ImageWriteSettings settings =
       imageWriteSettings(colors, state.background, state.exposure, request.displayBits,
                          {kVersion, timeline.contentHash, timeline.displayPath, result.frame, result.timeSeconds});
-  if (!writer || !writer->writeImage(request.output, frame, settings)) output::writeImage(request.output, frame, settings);
+  result.writerProcess = writer && writer->writeImage(request.output, frame, settings);
+  if (!result.writerProcess) output::writeImage(request.output, frame, settings);
+  if (result.writerProcess) result.writerPeakRssKiB = writer->peakRssKiB();
   result.totalSeconds = secondsSince(start);
   return result;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Jobs: what the command line asks for, in engine terms. Each throws InputError/UsageError
 // for bad input (found before anything is written) and Failure when the work fails.
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <span>
@@ -37,6 +38,8 @@ struct StillResult {
   int frame = 0;
   double renderSeconds = 0;  // device work, from the first dispatch to the read-back
   double totalSeconds = 0;   // including device start, shader compile and writing the file
+  bool writerProcess = false;       // the image was written by a writer process (output/image_writer_process.h)
+  int64_t writerPeakRssKiB = 0;     // that process's peak resident memory
 };
 
 StillResult renderStill(const StillRequest& request);

@@ -4,6 +4,7 @@
 #include <signal.h>
 #include <spawn.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -139,7 +140,9 @@ int serveImageWriterProcess(int argc, char** argv) {
   std::vector<float> rgb(*pixels * 3);
 
   bool parentGone = false;
-  const WriterReply reply = serveRequest(kSocketFd, loadError, rgb, parentGone);
+  WriterReply reply = serveRequest(kSocketFd, loadError, rgb, parentGone);
+  rusage usage{};
+  if (getrusage(RUSAGE_SELF, &usage) == 0) reply.peakRssKiB = usage.ru_maxrss;
   if (!parentGone) sendMessage(kSocketFd, encodeReply(reply));
   ::close(kSocketFd);
   return 0;
@@ -206,7 +209,9 @@ bool ImageWriterProcess::writeImage(const std::filesystem::path& path, const Fra
     return false;
   const std::optional<std::string> answer = receiveMessage(socket_);
   if (!answer) return false;
-  rethrowReply(decodeReply(*answer));
+  const WriterReply reply = decodeReply(*answer);
+  peakRssKiB_ = reply.peakRssKiB;
+  rethrowReply(reply);
   return true;
 }
 

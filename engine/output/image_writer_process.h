@@ -17,6 +17,7 @@
 // five times that, fresh memory on both sides, and it stays in-process.
 #include <sys/types.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <string_view>
@@ -58,11 +59,16 @@ class ImageWriterProcess {
   // the caller then writes the frame itself (the file is written atomically either way).
   bool writeImage(const std::filesystem::path& path, const FrameBuffers& frame, const ImageWriteSettings& settings);
 
+  // The writer's peak resident memory (KiB) as it answered the last writeImage; 0 before.
+  // A job's memory is this process's and the writer's together (tools/bench/run adds them).
+  int64_t peakRssKiB() const { return peakRssKiB_; }
+
  private:
   ImageWriterProcess(pid_t pid, int socket) : pid_(pid), socket_(socket) {}
 
   pid_t pid_;
   int socket_;
+  int64_t peakRssKiB_ = 0;
 };
 
 }  // namespace fracaleido::output

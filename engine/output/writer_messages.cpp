@@ -115,15 +115,15 @@ WriterReply replyForException(const std::exception_ptr& error) {
   try {
     std::rethrow_exception(error);
   } catch (const UsageError& e) {
-    return {WriterReply::Kind::UsageError, e.flag(), e.message()};
+    return {WriterReply::Kind::UsageError, e.flag(), e.message(), 0};
   } catch (const InternalError& e) {
-    return {WriterReply::Kind::InternalError, "", e.what()};
+    return {WriterReply::Kind::InternalError, "", e.what(), 0};
   } catch (const Failure& e) {
-    return {WriterReply::Kind::Failure, "", e.what()};
+    return {WriterReply::Kind::Failure, "", e.what(), 0};
   } catch (const std::exception& e) {
-    return {WriterReply::Kind::OtherError, "", e.what()};
+    return {WriterReply::Kind::OtherError, "", e.what(), 0};
   } catch (...) {
-    return {WriterReply::Kind::OtherError, "", "an exception that is not a std::exception"};
+    return {WriterReply::Kind::OtherError, "", "an exception that is not a std::exception", 0};
   }
 }
 
@@ -144,6 +144,7 @@ std::string encodeReply(const WriterReply& reply) {
   out.number(static_cast<uint32_t>(reply.kind));
   out.text(reply.flag);
   out.text(reply.message);
+  out.number(reply.peakRssKiB);
   return out.take();
 }
 
@@ -157,6 +158,7 @@ WriterReply decodeReply(std::string_view bytes) {
   reply.kind = static_cast<WriterReply::Kind>(kind);
   reply.flag = in.text();
   reply.message = in.text();
+  reply.peakRssKiB = in.number<int64_t>();
   in.end();
   return reply;
 }

@@ -39,6 +39,7 @@ struct WriterReply {
   Kind kind = Kind::Written;
   std::string flag;     // UsageError's flag
   std::string message;  // UsageError's message without the flag; what() of the others
+  int64_t peakRssKiB = 0;  // the writer process's peak resident memory when it answered
 };
 
 // The reply for an exception caught while writing.

@@ -76,13 +76,25 @@ TEST(MediaPluginCli, APngStillIsWrittenByAProcessOfItsOwn) {
   for (const Case& c : {Case{"process.png", "LD_DEBUG=files", true},
                         Case{"here.png", "LD_DEBUG=files FRACALEIDO_IMAGE_WRITER_PROCESS=0", false},
                         Case{"a.exr", "LD_DEBUG=files", false}}) {
-    const CommandResult result = runFracaleido(still + (dir / c.file).string(), c.environment);
+    const CommandResult result = runFracaleido(still + (dir / c.file).string(), c.environment + " FRACALEIDO_TIMINGS=1");
     ASSERT_EQ(result.exitCode, 0) << result.err.substr(result.err.size() - std::min<size_t>(2000, result.err.size()));
     const long driver = pidThatLoaded(result.err, "/usr/lib/x86_64-linux-gnu/libvulkan_lvp.so");
     const long images = pidThatLoaded(result.err, "libOpenImageIO.so.2.4");
     ASSERT_GT(driver, 0) << c.file;
     ASSERT_GT(images, 0) << c.file;
     EXPECT_EQ(images != driver, c.ownProcess) << c.file;
+    // The timings line says so too, with the writer's own memory (tools/bench/run adds it):
+    // OpenImageIO's libraries alone are more than 20 MiB resident.
+    const size_t timings = result.out.find("timings {");
+    ASSERT_NE(timings, std::string::npos) << result.out;
+    const std::string line = result.out.substr(timings, result.out.find('\n', timings) - timings);
+    EXPECT_NE(line.find(c.ownProcess ? "\"writer_process\": true" : "\"writer_process\": false"), std::string::npos)
+        << line;
+    const size_t rss = line.find("\"writer_peak_rss_kib\": ");
+    ASSERT_NE(rss, std::string::npos) << line;
+    const long kib = std::stol(line.substr(rss + std::string("\"writer_peak_rss_kib\": ").size()));
+    if (c.ownProcess) EXPECT_GT(kib, 20 * 1024) << line;
+    else EXPECT_EQ(kib, 0) << line;
   }
   const auto bytes = [&](const std::string& name) {
     std::ifstream in(dir / name, std::ios::binary);

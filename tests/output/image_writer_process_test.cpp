@@ -173,6 +173,9 @@ TEST(WriterMessages, EachKindOfErrorIsThrownAgainWithItsMessage) {
   EXPECT_EQ(other.kind, WriterReply::Kind::OtherError);
   EXPECT_THROW(rethrowReply(other), std::runtime_error);
   EXPECT_NO_THROW(rethrowReply(decodeReply(encodeReply({}))));
+  WriterReply written;
+  written.peakRssKiB = 123456789012;
+  EXPECT_EQ(decodeReply(encodeReply(written)).peakRssKiB, 123456789012);
 }
 
 // ---- The process --------------------------------------------------------------------------
@@ -183,7 +186,9 @@ TEST_F(ImageWriterProcessTest, WritesTheSameFileAsWriteImageInProcess) {
   for (const std::string name : {"a.png", "a.tif", "a.jpg"}) {
     const std::unique_ptr<ImageWriterProcess> writer = ImageWriterProcess::start(frame.pixelCount());
     ASSERT_NE(writer, nullptr);
+    EXPECT_EQ(writer->peakRssKiB(), 0);
     ASSERT_TRUE(writer->writeImage(dir / ("process-" + name), frame, srgbSettings())) << name;
+    EXPECT_GT(writer->peakRssKiB(), 20 * 1024) << name;  // OpenImageIO's libraries alone
     writeImage(dir / ("here-" + name), frame, srgbSettings());
     const std::string written = fileBytes(dir / ("process-" + name));
     EXPECT_GT(written.size(), 100u) << name;
