@@ -1,3 +1,5 @@
+#include <sys/auxv.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -29,7 +31,9 @@ int main(int argc, char** argv) {
   // A still's image writer (output/image_writer_process.h): this executable, started by itself.
   if (argc > 1 && argv[1] == fracaleido::output::kImageWriterProcessFlag)
     return leave(fracaleido::output::serveImageWriterProcess(argc, argv));
-  fracaleido::output::offerImageWriterProcess("/proc/self/exe");
+  // Only when this executable is the program the kernel started: run through the dynamic
+  // loader (`ld.so fracaleido ...`, AT_BASE 0), /proc/self/exe is the loader.
+  if (getauxval(AT_BASE) != 0) fracaleido::output::offerImageWriterProcess("/proc/self/exe");
   // Before any thread exists (setenv): the Vulkan loader skips the drivers that need a DRM
   // render node on a machine without one (gpu/driver_filter.h).
   fracaleido::gpu::skipDriversWithoutDevices();

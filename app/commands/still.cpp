@@ -1,7 +1,7 @@
 #include <cstdio>
 #include <cstdlib>
-#include <string>
 #include <memory>
+#include <string>
 
 #include "commands/command.h"
 #include "core/errors.h"
@@ -34,6 +34,7 @@ int runStill(const StillOptions& options) {
   options.when.resolve(request.timeSeconds, request.frame);
   if (!options.resolution.empty()) request.resolution = parseResolution(options.resolution);
   const job::StillResult result = job::renderStill(request);
+  for (const std::string& warning : result.warnings) std::fprintf(stderr, "%s\n", warning.c_str());
   std::printf("wrote %s (%dx%d, frame %d, t=%g s) in %.2f s (render %.2f s)\n", options.output.c_str(),
               result.resolution.x, result.resolution.y, result.frame, result.timeSeconds, result.totalSeconds,
               result.renderSeconds);

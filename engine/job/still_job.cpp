@@ -97,8 +97,14 @@ StillResult renderStill(const StillRequest& request) {
       imageWriteSettings(colors, state.background, state.exposure, request.displayBits,
                          {kVersion, timeline.contentHash, timeline.displayPath, result.frame, result.timeSeconds});
   result.writerProcess = writer && writer->writeImage(request.output, frame, settings);
-  if (!result.writerProcess) output::writeImage(request.output, frame, settings);
-  if (result.writerProcess) result.writerPeakRssKiB = writer->peakRssKiB();
+  if (result.writerProcess) {
+    result.writerPeakRssKiB = writer->peakRssKiB();
+  } else {
+    if (writer)
+      result.warnings.push_back("fracaleido: warning: the image writer process ended without answering (" +
+                                writer->endedWithoutAnswer() + "); this process writes the image instead");
+    output::writeImage(request.output, frame, settings);
+  }
   result.totalSeconds = secondsSince(start);
   return result;
 }

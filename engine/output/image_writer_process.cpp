@@ -10,29 +10,37 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <charconv>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <mutex>
 #include <optional>
 #include <string>
+#include <system_error>
 #include <thread>
 #include <vector>
 
 #include "core/errors.h"
+#include "output/atomic_file.h"
 #include "output/media_library.h"
 #include "output/writer_messages.h"
 
 namespace fracaleido::output {
 namespace {
 
-// Where the writer process finds its end of the socket.
+namespace fs = std::filesystem;
+
+// Where the writer process finds its end of the socket. Both ends are kept above the standard
+// streams: an end that landed on a closed stderr (`2>&-`) would take the job's messages into
+// the protocol.
 constexpr int kSocketFd = 3;
 
 std::mutex offeredMutex;
-std::optional<std::filesystem::path> offeredExecutable;
+std::optional<fs::path> offeredExecutable;
 
-std::optional<std::filesystem::path> offered() {
+std::optional<fs::path> offered() {
   const std::lock_guard lock(offeredMutex);
   return offeredExecutable;
 }
@@ -68,12 +76,14 @@ bool sendMessage(int socket, const std::string& message) {
   return sendAll(socket, &size, sizeof size) && sendAll(socket, message.data(), message.size());
 }
 
-// nullopt when the other end closed before a whole message came.
+// nullopt when the other end closed before a whole message came; InternalError for a length
+// no request or reply has (they are paths and messages).
 std::optional<std::string> receiveMessage(int socket) {
   uint64_t size = 0;
   if (!receiveAll(socket, &size, sizeof size)) return std::nullopt;
-  constexpr uint64_t kLongest = 1 << 20;  // requests and replies are paths and messages
-  if (size > kLongest) return std::nullopt;
+  constexpr uint64_t kLongest = 1 << 20;
+  if (size > kLongest)
+    throw InternalError("internal error: image writer: a message of " + std::to_string(size) + " bytes");
   std::string message(static_cast<size_t>(size), '\0');
   if (!receiveAll(socket, message.data(), message.size())) return std::nullopt;
   return message;
@@ -88,14 +98,14 @@ std::optional<Number> parseNumber(const char* text) {
   return value;
 }
 
-// The writer's answer to one request read from `socket`, its pixels into `rgb`.
+// The writer's answer to the one request read from `socket`, its pixels into `rgb`.
 WriterReply serveRequest(int socket, const std::exception_ptr& loadError, std::vector<float>& rgb, bool& parentGone) {
-  const std::optional<std::string> header = receiveMessage(socket);
-  if (!header) {
-    parentGone = true;
-    return {};
-  }
   try {
+    const std::optional<std::string> header = receiveMessage(socket);
+    if (!header) {
+      parentGone = true;
+      return {};
+    }
     const DisplayImageRequest request = decodeRequest(*header);
     rgb.resize(request.pixelValues());
     if (!receiveAll(socket, rgb.data(), rgb.size() * sizeof(float))) {
@@ -112,25 +122,59 @@ WriterReply serveRequest(int socket, const std::exception_ptr& loadError, std::v
   }
 }
 
+// "killed by signal 9", "exit status 3": how the writer ended, reaped here.
+std::string describeEnd(pid_t pid) {
+  int status = 0;
+  pid_t reaped = 0;
+  do {
+    reaped = ::waitpid(pid, &status, 0);
+  } while (reaped < 0 && errno == EINTR);
+  if (reaped != pid) return "its end unknown";
+  if (WIFSIGNALED(status)) return "killed by signal " + std::to_string(WTERMSIG(status));
+  return "exit status " + std::to_string(WEXITSTATUS(status));
+}
+
+// A writer that died while writing leaves its AtomicFile's temporary file ("a.tmp-k3x9q2.png"):
+// those of `finalPath` made since `since` go (an older one may be another job's).
+void removeTemporariesSince(const fs::path& finalPath, fs::file_time_type since) {
+  const fs::path folder = finalPath.parent_path().empty() ? fs::path(".") : finalPath.parent_path();
+  const std::string pattern = temporarySibling(finalPath, "XXXXXX").filename().string();
+  const size_t suffixAt = pattern.find("XXXXXX");
+  std::error_code ec;
+  for (const fs::directory_entry& entry : fs::directory_iterator(folder, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() != pattern.size() || name.compare(0, suffixAt, pattern, 0, suffixAt) != 0 ||
+        name.compare(suffixAt + 6, std::string::npos, pattern, suffixAt + 6, std::string::npos) != 0)
+      continue;
+    std::error_code timeError;
+    if (entry.last_write_time(timeError) >= since && !timeError) fs::remove(entry.path(), timeError);
+  }
+}
+
 }  // namespace
 
-void offerImageWriterProcess(std::filesystem::path executable) {
+void offerImageWriterProcess(fs::path executable) {
   const std::lock_guard lock(offeredMutex);
   if (executable.empty()) offeredExecutable.reset();
   else offeredExecutable = std::move(executable);
 }
 
 int serveImageWriterProcess(int argc, char** argv) {
-  if (argc != 4) return 2;
-  const std::optional<pid_t> parent = parseNumber<pid_t>(argv[2]);
-  const std::optional<size_t> pixels = parseNumber<size_t>(argv[3]);
-  if (!parent || !pixels) return 2;
-  // Gone with the job: killed when the parent ends, and not started at all for one already gone.
-  prctl(PR_SET_PDEATHSIG, SIGKILL);
-  if (getppid() != *parent) return 0;
+  const std::optional<pid_t> parent = argc == 4 ? parseNumber<pid_t>(argv[2]) : std::nullopt;
+  const std::optional<size_t> pixels = argc == 4 ? parseNumber<size_t>(argv[3]) : std::nullopt;
+  if (!parent || !pixels) {
+    std::fprintf(stderr, "fracaleido: error: %s: only `fracaleido still` starts this, with a socket as descriptor 3\n",
+                 kImageWriterProcessFlag.data());
+    return 2;
+  }
+  // Gone with the job: killed when the thread that started it ends, and not started at all for
+  // a job already gone. Nothing it might run itself inherits the socket.
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (::getppid() != *parent) return 0;
+  ::fcntl(kSocketFd, F_SETFD, FD_CLOEXEC);
 
   // The load first, then the frame's buffer (its pages faulted in by the zeroing), one after
-  // the other: this process's address-space work on one thread at a time (header comment).
+  // the other, so that address-space work never runs on two threads at once (header comment).
   std::exception_ptr loadError;
   try {
     mediaApi();
@@ -142,26 +186,29 @@ int serveImageWriterProcess(int argc, char** argv) {
   bool parentGone = false;
   WriterReply reply = serveRequest(kSocketFd, loadError, rgb, parentGone);
   rusage usage{};
-  if (getrusage(RUSAGE_SELF, &usage) == 0) reply.peakRssKiB = usage.ru_maxrss;
+  if (::getrusage(RUSAGE_SELF, &usage) == 0) reply.peakRssKiB = usage.ru_maxrss;
   if (!parentGone) sendMessage(kSocketFd, encodeReply(reply));
   ::close(kSocketFd);
   return 0;
 }
 
 std::unique_ptr<ImageWriterProcess> ImageWriterProcess::start(size_t pixels) {
-  const std::optional<std::filesystem::path> executable = offered();
+  const std::optional<fs::path> executable = offered();
   if (!executable) return nullptr;
   if (const char* choice = std::getenv("FRACALEIDO_IMAGE_WRITER_PROCESS"); choice && std::string(choice) == "0")
     return nullptr;
 
   int ends[2];
   if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, ends) != 0) return nullptr;
-  // The child's end is moved to descriptor 3 by the spawn; from a number other than 3, so that
-  // the dup2 clears close-on-exec whatever socketpair returned.
+  // Both ends above 3: the parent's clear of the standard streams, the child's moved to 3 by
+  // the spawn from another number, so that the dup2 clears close-on-exec.
+  const int parentEnd = ::fcntl(ends[0], F_DUPFD_CLOEXEC, kSocketFd + 1);
   const int childEnd = ::fcntl(ends[1], F_DUPFD_CLOEXEC, kSocketFd + 1);
+  ::close(ends[0]);
   ::close(ends[1]);
-  if (childEnd < 0) {
-    ::close(ends[0]);
+  if (parentEnd < 0 || childEnd < 0) {
+    if (parentEnd >= 0) ::close(parentEnd);
+    if (childEnd >= 0) ::close(childEnd);
     return nullptr;
   }
 
@@ -172,26 +219,48 @@ std::unique_ptr<ImageWriterProcess> ImageWriterProcess::start(size_t pixels) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, childEnd, kSocketFd);
+  // No signal blocked, whatever this thread blocks (a job's stop signals, for instance).
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  sigset_t none;
+  sigemptyset(&none);
+  posix_spawnattr_setsigmask(&attributes, &none);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK);
   pid_t pid = 0;
-  const int spawned = ::posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
+  const int spawned = ::posix_spawn(&pid, program.c_str(), &actions, &attributes, argv.data(), environ);
+  posix_spawnattr_destroy(&attributes);
   posix_spawn_file_actions_destroy(&actions);
   ::close(childEnd);
   if (spawned != 0) {
-    ::close(ends[0]);
+    ::close(parentEnd);
     return nullptr;
   }
-  return std::unique_ptr<ImageWriterProcess>(new ImageWriterProcess(pid, ends[0]));
+  return std::unique_ptr<ImageWriterProcess>(new ImageWriterProcess(pid, parentEnd, fs::file_time_type::clock::now()));
 }
 
 ImageWriterProcess::~ImageWriterProcess() {
   ::close(socket_);
+  if (reaped_) return;
   // Reaped without waiting: after its answer the writer only exits, and the job need not
-  // wait for the kernel to take it down.
-  if (::waitpid(pid_, nullptr, WNOHANG) == 0) std::thread([pid = pid_] { ::waitpid(pid, nullptr, 0); }).detach();
+  // wait for the kernel to take it down. Left to init if no thread can be had.
+  if (::waitpid(pid_, nullptr, WNOHANG) != 0) return;
+  try {
+    std::thread([pid = pid_] {
+      while (::waitpid(pid, nullptr, 0) < 0 && errno == EINTR) {
+      }
+    }).detach();
+  } catch (const std::system_error&) {
+  }
 }
 
-bool ImageWriterProcess::writeImage(const std::filesystem::path& path, const FrameBuffers& frame,
-                                    const ImageWriteSettings& settings) {
+bool ImageWriterProcess::writeImage(const fs::path& path, const FrameBuffers& frame, const ImageWriteSettings& settings) {
+  if (asked_) throw InternalError("internal error: ImageWriterProcess::writeImage: a writer writes one image");
+  asked_ = true;
+  const size_t pixels = frame.pixelCount();
+  if (frame.width < 1 || frame.height < 1 || frame.rgba.size() != 4 * pixels ||
+      !(frame.background.empty() || frame.background.size() == 3 * pixels))
+    throw InternalError("internal error: writeImage: buffer sizes do not match " + std::to_string(frame.width) + "x" +
+                        std::to_string(frame.height));
   const DisplayFrame display = toDisplayFrame(frame, settings.backgroundLinear, settings.display);
   DisplayImageRequest request;
   request.path = path;
@@ -201,14 +270,16 @@ bool ImageWriterProcess::writeImage(const std::filesystem::path& path, const Fra
   request.encoding = settings.display.encoding;
   request.displayBits = settings.displayBits;
   request.metadata = settings.metadata;
-  if (display.rgb.size() != request.pixelValues())
-    throw InternalError("ImageWriterProcess: " + std::to_string(display.rgb.size()) + " values for " +
-                        std::to_string(display.width) + "x" + std::to_string(display.height) + " RGB");
-  if (!sendMessage(socket_, encodeRequest(request)) ||
-      !sendAll(socket_, display.rgb.data(), display.rgb.size() * sizeof(float)))
+  std::optional<std::string> answer;
+  if (sendMessage(socket_, encodeRequest(request)) &&
+      sendAll(socket_, display.rgb.data(), display.rgb.size() * sizeof(float)))
+    answer = receiveMessage(socket_);
+  if (!answer) {
+    endedWithoutAnswer_ = describeEnd(pid_);
+    reaped_ = true;
+    removeTemporariesSince(path, started_ - std::chrono::seconds(1));
     return false;
-  const std::optional<std::string> answer = receiveMessage(socket_);
-  if (!answer) return false;
+  }
   const WriterReply reply = decodeReply(*answer);
   peakRssKiB_ = reply.peakRssKiB;
   rethrowReply(reply);

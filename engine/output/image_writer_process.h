@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <string>
 #include <string_view>
 
 #include "output/display_frame.h"
@@ -36,38 +37,48 @@ inline constexpr std::string_view kImageWriterProcessFlag = "--image-writer-proc
 void offerImageWriterProcess(std::filesystem::path executable);
 
 // The writer process's whole life: opens the plug-in, takes one request from the socket on
-// descriptor 3, writes it, answers, returns the exit code. argv: the executable,
-// kImageWriterProcessFlag, the parent's pid, the frame's pixel count (its buffer is made
-// ready while the parent renders).
+// descriptor 3, writes it, answers, returns the exit code (2, with a message, for arguments
+// it was not started with). argv: the executable, kImageWriterProcessFlag, the parent's pid,
+// the frame's pixel count (its buffer is made ready while the parent renders).
 int serveImageWriterProcess(int argc, char** argv);
 
 class ImageWriterProcess {
  public:
   // Starts the writer for a frame of `pixels` pixels. nullptr, and the caller writes
   // in-process, when no executable was offered, FRACALEIDO_IMAGE_WRITER_PROCESS is 0, or the
-  // process cannot be started.
+  // process cannot be started. The writer is killed when the thread that started it ends
+  // (PR_SET_PDEATHSIG), so start it on the thread that will wait for its answer.
   static std::unique_ptr<ImageWriterProcess> start(size_t pixels);
 
-  // Closes the socket: a writer that got no request exits.
+  // Closes the socket: a writer that got no request exits. Reaps it without waiting.
   ~ImageWriterProcess();
   ImageWriterProcess(const ImageWriterProcess&) = delete;
   ImageWriterProcess& operator=(const ImageWriterProcess&) = delete;
 
   // writeImage's contract for a PNG, TIFF or JPEG path: toDisplayFrame here, the file there;
   // what the writer threw is thrown again here, of the same kind and with the same message.
-  // false, with nothing thrown, when the writer ended without answering (killed, crashed):
-  // the caller then writes the frame itself (the file is written atomically either way).
+  // One image per writer (a second call is an InternalError). false, with nothing thrown, when
+  // the writer ended without answering (killed, crashed): the temporary file it may have left
+  // is removed, endedWithoutAnswer() says how it ended, and the caller writes the frame itself.
   bool writeImage(const std::filesystem::path& path, const FrameBuffers& frame, const ImageWriteSettings& settings);
 
-  // The writer's peak resident memory (KiB) as it answered the last writeImage; 0 before.
+  // "killed by signal 9", "exit status 1" after writeImage returned false; empty otherwise.
+  const std::string& endedWithoutAnswer() const { return endedWithoutAnswer_; }
+
+  // The writer's peak resident memory (KiB) as it answered writeImage; 0 before.
   // A job's memory is this process's and the writer's together (tools/bench/run adds them).
   int64_t peakRssKiB() const { return peakRssKiB_; }
 
  private:
-  ImageWriterProcess(pid_t pid, int socket) : pid_(pid), socket_(socket) {}
+  ImageWriterProcess(pid_t pid, int socket, std::filesystem::file_time_type started)
+      : pid_(pid), socket_(socket), started_(started) {}
 
   pid_t pid_;
   int socket_;
+  std::filesystem::file_time_type started_;  // for the temporary files a dead writer leaves
+  bool asked_ = false;
+  bool reaped_ = false;
+  std::string endedWithoutAnswer_;
   int64_t peakRssKiB_ = 0;
 };
 

@@ -45,18 +45,20 @@ class Reader {
     return std::string(take(size));
   }
   void tag(uint32_t expected) {
-    if (number<uint32_t>() != expected) throw InternalError(std::string(what_) + ": not one (wrong tag)");
+    if (number<uint32_t>() != expected)
+      throw InternalError("internal error: " + std::string(what_) + ": not one (wrong tag)");
   }
   void end() const {
     if (!bytes_.empty())
-      throw InternalError(std::string(what_) + ": " + std::to_string(bytes_.size()) + " bytes left over");
+      throw InternalError("internal error: " + std::string(what_) + ": " + std::to_string(bytes_.size()) +
+                          " bytes left over");
   }
 
  private:
   std::string_view take(uint64_t size) {
     if (size > bytes_.size())
-      throw InternalError(std::string(what_) + ": cut short (" + std::to_string(bytes_.size()) + " bytes left, " +
-                          std::to_string(size) + " wanted)");
+      throw InternalError("internal error: " + std::string(what_) + ": cut short (" + std::to_string(bytes_.size()) +
+                          " bytes left, " + std::to_string(size) + " wanted)");
     const std::string_view part = bytes_.substr(0, static_cast<size_t>(size));
     bytes_.remove_prefix(static_cast<size_t>(size));
     return part;
@@ -95,7 +97,7 @@ DisplayImageRequest decodeRequest(std::string_view bytes) {
   request.colorSpace = in.text();
   const auto encoding = in.number<int32_t>();
   if (encoding < 0 || encoding > static_cast<int32_t>(DisplayEncoding::Other))
-    throw InternalError("image writer request: display encoding " + std::to_string(encoding));
+    throw InternalError("internal error: image writer request: display encoding " + std::to_string(encoding));
   request.encoding = static_cast<DisplayEncoding>(encoding);
   request.displayBits = in.number<int32_t>();
   request.metadata.toolVersion = in.text();
@@ -105,37 +107,55 @@ DisplayImageRequest decodeRequest(std::string_view bytes) {
   request.metadata.timeSeconds = in.number<double>();
   in.end();
   if (request.width < 1 || request.height < 1)
-    throw InternalError("image writer request: " + std::to_string(request.width) + "x" +
+    throw InternalError("internal error: image writer request: " + std::to_string(request.width) + "x" +
                         std::to_string(request.height) + " pixels");
   return request;
 }
 
 WriterReply replyForException(const std::exception_ptr& error) {
   // The most derived kinds first; each keeps what its constructor needs to be rebuilt.
+  WriterReply reply;
   try {
     std::rethrow_exception(error);
+  } catch (const InputError& e) {
+    reply.kind = WriterReply::Kind::InputError;
+    reply.flag = e.loc().flag;
+    reply.file = e.loc().file;
+    reply.line = e.loc().line;
+    reply.column = e.loc().column;
+    reply.key = e.key();
+    reply.message = e.message();
   } catch (const UsageError& e) {
-    return {WriterReply::Kind::UsageError, e.flag(), e.message(), 0};
+    reply.kind = WriterReply::Kind::UsageError;
+    reply.flag = e.flag();
+    reply.message = e.message();
   } catch (const InternalError& e) {
-    return {WriterReply::Kind::InternalError, "", e.what(), 0};
+    reply.kind = WriterReply::Kind::InternalError;
+    reply.message = e.what();
   } catch (const Failure& e) {
-    return {WriterReply::Kind::Failure, "", e.what(), 0};
+    reply.kind = WriterReply::Kind::Failure;
+    reply.message = e.what();
   } catch (const std::exception& e) {
-    return {WriterReply::Kind::OtherError, "", e.what(), 0};
+    reply.kind = WriterReply::Kind::OtherError;
+    reply.message = e.what();
   } catch (...) {
-    return {WriterReply::Kind::OtherError, "", "an exception that is not a std::exception", 0};
+    reply.kind = WriterReply::Kind::OtherError;
+    reply.message = "an exception that is not a std::exception";
   }
+  return reply;
 }
 
 void rethrowReply(const WriterReply& reply) {
   switch (reply.kind) {
     case WriterReply::Kind::Written: return;
+    case WriterReply::Kind::InputError:
+      throw InputError(FileLoc{reply.file, reply.line, reply.column, reply.flag}, reply.key, reply.message);
     case WriterReply::Kind::UsageError: throw UsageError(reply.flag, reply.message);
     case WriterReply::Kind::Failure: throw Failure(reply.message);
     case WriterReply::Kind::InternalError: throw InternalError(reply.message);
     case WriterReply::Kind::OtherError: throw std::runtime_error(reply.message);
   }
-  throw InternalError("image writer reply: kind " + std::to_string(static_cast<uint32_t>(reply.kind)));
+  throw InternalError("internal error: image writer reply: kind " + std::to_string(static_cast<uint32_t>(reply.kind)));
 }
 
 std::string encodeReply(const WriterReply& reply) {
@@ -144,6 +164,10 @@ std::string encodeReply(const WriterReply& reply) {
   out.number(static_cast<uint32_t>(reply.kind));
   out.text(reply.flag);
   out.text(reply.message);
+  out.text(reply.key);
+  out.text(reply.file);
+  out.number<int32_t>(reply.line);
+  out.number<int32_t>(reply.column);
   out.number(reply.peakRssKiB);
   return out.take();
 }
@@ -154,10 +178,14 @@ WriterReply decodeReply(std::string_view bytes) {
   WriterReply reply;
   const auto kind = in.number<uint32_t>();
   if (kind > static_cast<uint32_t>(WriterReply::Kind::OtherError))
-    throw InternalError("image writer reply: kind " + std::to_string(kind));
+    throw InternalError("internal error: image writer reply: kind " + std::to_string(kind));
   reply.kind = static_cast<WriterReply::Kind>(kind);
   reply.flag = in.text();
   reply.message = in.text();
+  reply.key = in.text();
+  reply.file = in.text();
+  reply.line = in.number<int32_t>();
+  reply.column = in.number<int32_t>();
   reply.peakRssKiB = in.number<int64_t>();
   in.end();
   return reply;

@@ -35,10 +35,14 @@ DisplayImageRequest decodeRequest(std::string_view bytes);
 // How the write ended: written, or the exception it threw, by kind, so that the caller can
 // throw the same one again (the kind decides the exit code, core/errors.h).
 struct WriterReply {
-  enum class Kind : uint32_t { Written, UsageError, Failure, InternalError, OtherError };
+  enum class Kind : uint32_t { Written, InputError, UsageError, Failure, InternalError, OtherError };
   Kind kind = Kind::Written;
-  std::string flag;     // UsageError's flag
-  std::string message;  // UsageError's message without the flag; what() of the others
+  std::string flag;     // UsageError's flag; InputError's FileLoc::flag
+  std::string message;  // the message of InputError and UsageError (without place or flag); what() of the others
+  std::string key;      // InputError's key
+  std::string file;     // InputError's place
+  int line = 0;
+  int column = 0;
   int64_t peakRssKiB = 0;  // the writer process's peak resident memory when it answered
 };
 

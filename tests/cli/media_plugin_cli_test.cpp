@@ -55,12 +55,14 @@ TEST(MediaPluginCli, AStillOpensThePluginsLibrariesLeavesFirstThenTheEmbeddedPlu
   EXPECT_TRUE(std::filesystem::exists(dir / "a.png"));
 }
 
-// The pid glibc's loader prints before its line "file=NAME [0];  dynamically loaded by", or -1.
+// The pid glibc's loader prints at the start of a line of its log: the line that says
+// "file=NAME [0];  dynamically loaded by", or (empty name) the first line, which is the
+// command's own process's. -1 when there is no such line.
 long pidThatLoaded(const std::string& log, const std::string& name) {
-  const size_t at = log.find("file=" + name + " [0];  dynamically loaded by ");
-  if (at == std::string::npos) return -1;
-  const size_t lineStart = log.rfind('\n', at) + 1;  // npos + 1 == 0 on the first line
-  return std::stol(log.substr(lineStart, at - lineStart));
+  const size_t at = name.empty() ? 0 : log.find("file=" + name + " [0];  dynamically loaded by ");
+  if (at == std::string::npos || log.empty()) return -1;
+  const size_t lineStart = name.empty() ? 0 : log.rfind('\n', at) + 1;  // npos + 1 == 0 on the first line
+  return std::stol(log.substr(lineStart, log.find(':', lineStart) - lineStart));
 }
 
 // A PNG still opens OpenImageIO in its writer process (engine/output/image_writer_process.h),
@@ -73,16 +75,20 @@ TEST(MediaPluginCli, APngStillIsWrittenByAProcessOfItsOwn) {
     std::string file, environment;
     bool ownProcess;
   };
+  // Started through the dynamic loader (the "environment" is the start of the shell's
+  // command line), /proc/self/exe is the loader, which cannot be the writer: in-process.
   for (const Case& c : {Case{"process.png", "LD_DEBUG=files", true},
                         Case{"here.png", "LD_DEBUG=files FRACALEIDO_IMAGE_WRITER_PROCESS=0", false},
+                        Case{"loader.png", "LD_DEBUG=files /lib64/ld-linux-x86-64.so.2", false},
                         Case{"a.exr", "LD_DEBUG=files", false}}) {
-    const CommandResult result = runFracaleido(still + (dir / c.file).string(), c.environment + " FRACALEIDO_TIMINGS=1");
+    const CommandResult result = runFracaleido(still + (dir / c.file).string(), "FRACALEIDO_TIMINGS=1 " + c.environment);
     ASSERT_EQ(result.exitCode, 0) << result.err.substr(result.err.size() - std::min<size_t>(2000, result.err.size()));
-    const long driver = pidThatLoaded(result.err, "/usr/lib/x86_64-linux-gnu/libvulkan_lvp.so");
+    const long job = pidThatLoaded(result.err, "");
     const long images = pidThatLoaded(result.err, "libOpenImageIO.so.2.4");
-    ASSERT_GT(driver, 0) << c.file;
+    ASSERT_GT(job, 0) << c.file;
     ASSERT_GT(images, 0) << c.file;
-    EXPECT_EQ(images != driver, c.ownProcess) << c.file;
+    EXPECT_EQ(images != job, c.ownProcess) << c.file;
+    EXPECT_EQ(result.err.find(std::string("--image-writer-process")), std::string::npos) << c.file;
     // The timings line says so too, with the writer's own memory (tools/bench/run adds it):
     // OpenImageIO's libraries alone are more than 20 MiB resident.
     const size_t timings = result.out.find("timings {");
@@ -102,6 +108,16 @@ TEST(MediaPluginCli, APngStillIsWrittenByAProcessOfItsOwn) {
   };
   EXPECT_GT(bytes("process.png").size(), 100u);
   EXPECT_EQ(bytes("process.png"), bytes("here.png"));
+  EXPECT_EQ(bytes("process.png"), bytes("loader.png"));
+}
+
+// The writer's argv[1] is no command of a user's: by hand it is refused with a message.
+TEST(MediaPluginCli, TheWriterProcessFlagByHandIsRefused) {
+  const CommandResult result = runFracaleido("--image-writer-process");
+  EXPECT_EQ(result.exitCode, 2);
+  EXPECT_EQ(result.err,
+            "fracaleido: error: --image-writer-process: only `fracaleido still` starts this, with a socket as "
+            "descriptor 3\n");
 }
 
 TEST(MediaPluginCli, TheEnvironmentLoadsThePluginFileItNames) {

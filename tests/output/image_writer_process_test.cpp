@@ -9,7 +9,9 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <algorithm>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <thread>
 #include <tuple>
@@ -79,9 +81,15 @@ WriterReply thrownBy(Write write) {
   return {};
 }
 
-// This process's children that are writer processes (argv[1] is the flag), from /proc.
-int writerChildren() {
-  int count = 0;
+// The pids of this process's children that are writer processes (argv[1] is the flag), and
+// of its zombie children (whose cmdline is empty: a writer nobody reaped), from /proc.
+struct Children {
+  std::set<long> writers;
+  std::set<long> zombies;
+};
+
+Children children() {
+  Children found;
   for (const fs::directory_entry& entry : fs::directory_iterator("/proc")) {
     const std::string pid = entry.path().filename().string();
     if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
@@ -95,13 +103,20 @@ int writerChildren() {
     long parent = 0;
     fields >> state >> parent;
     if (parent != static_cast<long>(getpid())) continue;
-    std::string cmdline = fileBytes(entry.path() / "cmdline");
+    if (state == "Z") found.zombies.insert(std::stol(pid));
+    const std::string cmdline = fileBytes(entry.path() / "cmdline");
     const size_t firstEnd = cmdline.find('\0');
-    if (firstEnd != std::string::npos && cmdline.compare(firstEnd + 1, kImageWriterProcessFlag.size(),
-                                                         kImageWriterProcessFlag) == 0)
-      ++count;
+    if (firstEnd != std::string::npos &&
+        cmdline.compare(firstEnd + 1, kImageWriterProcessFlag.size(), kImageWriterProcessFlag) == 0)
+      found.writers.insert(std::stol(pid));
   }
-  return count;
+  return found;
+}
+
+bool anyAlive(const std::set<long>& pids) {
+  for (long pid : pids)
+    if (fs::exists("/proc/" + std::to_string(pid))) return true;
+  return false;
 }
 
 class ImageWriterProcessTest : public ::testing::Test {
@@ -157,6 +172,12 @@ TEST(WriterMessages, EachKindOfErrorIsThrownAgainWithItsMessage) {
   const auto roundTrip = [](const auto& error) {
     return decodeReply(encodeReply(replyForException(std::make_exception_ptr(error))));
   };
+  try {
+    rethrowReply(roundTrip(InputError(FileLoc{"t.yaml", 3, 7, ""}, "output.resolution", "must be positive")));
+    FAIL() << "nothing thrown";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "t.yaml:3:7: error: output.resolution: must be positive");
+  }
   const WriterReply usage = roundTrip(UsageError("--bit-depth", "PNG takes 8 or 16 bits"));
   EXPECT_EQ(usage.kind, WriterReply::Kind::UsageError);
   try {
@@ -205,7 +226,11 @@ TEST_F(ImageWriterProcessTest, ThrowsTheWritersErrorsAgainOfTheSameKindAndText) 
   ImageWriteSettings twelveBits = srgbSettings();
   twelveBits.displayBits = 12;
   const auto throughProcess = [&](const fs::path& path, const ImageWriteSettings& settings) {
-    return thrownBy([&] { ASSERT_TRUE(ImageWriterProcess::start(frame.pixelCount())->writeImage(path, frame, settings)); });
+    return thrownBy([&] {
+      const std::unique_ptr<ImageWriterProcess> writer = ImageWriterProcess::start(frame.pixelCount());
+      ASSERT_NE(writer, nullptr);
+      ASSERT_TRUE(writer->writeImage(path, frame, settings));
+    });
   };
   const auto inProcess = [&](const fs::path& path, const ImageWriteSettings& settings) {
     return thrownBy([&] { writeImage(path, frame, settings); });
@@ -230,6 +255,7 @@ TEST_F(ImageWriterProcessTest, AWriterThatEndsWithoutAnAnswerIsReportedNotThrown
   const std::unique_ptr<ImageWriterProcess> writer = ImageWriterProcess::start(frame.pixelCount());
   ASSERT_NE(writer, nullptr);
   EXPECT_FALSE(writer->writeImage(dir / "a.png", frame, srgbSettings()));
+  EXPECT_EQ(writer->endedWithoutAnswer(), "exit status 0");
   EXPECT_TRUE(dir.names().empty());
 }
 
@@ -242,21 +268,56 @@ TEST_F(ImageWriterProcessTest, NothingStartsWithoutAnOfferOrWhenTheEnvironmentSa
   EXPECT_EQ(ImageWriterProcess::start(4), nullptr);
 }
 
-TEST_F(ImageWriterProcessTest, AWriterAskedNothingExitsWhenItsJobDoes) {
+TEST_F(ImageWriterProcessTest, AWriterAskedNothingExitsWhenItsJobDoesAndIsReaped) {
   // Started and dropped (a job that failed before its write): the destructor's close is the
-  // writer's end of input, and it is gone soon after (reaped), writing nothing.
-  ScratchDir dir;
+  // writer's end of input; it exits once it has loaded the plug-in, and is reaped (no zombie).
+  const std::set<long> before = children().writers;  // other tests' writers, in a shared process
+  std::set<long> mine;
   {
-    const int before = writerChildren();  // other tests' writers, when they share this process
     std::vector<std::unique_ptr<ImageWriterProcess>> writers;
     for (int i = 0; i < 3; ++i) writers.push_back(ImageWriterProcess::start(16));
-    EXPECT_EQ(writerChildren(), before + 3);
+    for (long pid : children().writers)
+      if (!before.contains(pid)) mine.insert(pid);
+    EXPECT_EQ(mine.size(), 3u);
   }
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-  while (writerChildren() > 0 && std::chrono::steady_clock::now() < deadline)
+  while (anyAlive(mine) && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  EXPECT_EQ(writerChildren(), 0);
-  EXPECT_TRUE(dir.names().empty());
+  EXPECT_FALSE(anyAlive(mine)) << "a writer is still there, or a zombie";
+}
+
+TEST_F(ImageWriterProcessTest, AWriterThatDiesMidWriteLeavesNoTemporaryFileAndSaysHowItEnded) {
+  // A stand-in writer that dies as a crashed one would: its AtomicFile's temporary file left
+  // behind, no answer. Another job's older temporary file of the same name must stay.
+  ScratchDir dir;
+  const fs::path output = dir / "a.png";
+  const fs::path olderTemporary = dir / "a.tmp-olderx.png";
+  std::ofstream(olderTemporary) << "another job's";
+  fs::last_write_time(olderTemporary, fs::file_time_type::clock::now() - std::chrono::hours(1));
+  const fs::path script = dir / "dying-writer";
+  std::ofstream(script) << "#!/bin/sh\ntouch '" << (dir / "a.tmp-k3x9q2.png").string() << "'\nexit 3\n";
+  fs::permissions(script, fs::perms::owner_all);
+  offerImageWriterProcess(script);
+  const FrameBuffers frame = rampFrame();
+  const std::unique_ptr<ImageWriterProcess> writer = ImageWriterProcess::start(frame.pixelCount());
+  ASSERT_NE(writer, nullptr);
+  EXPECT_FALSE(writer->writeImage(output, frame, srgbSettings()));
+  EXPECT_EQ(writer->endedWithoutAnswer(), "exit status 3");
+  EXPECT_EQ(dir.names(), (std::vector<std::string>{"a.tmp-olderx.png", "dying-writer"}));
+}
+
+TEST_F(ImageWriterProcessTest, AWriterWritesOneImage) {
+  ScratchDir dir;
+  const FrameBuffers frame = rampFrame();
+  const std::unique_ptr<ImageWriterProcess> writer = ImageWriterProcess::start(frame.pixelCount());
+  ASSERT_NE(writer, nullptr);
+  ASSERT_TRUE(writer->writeImage(dir / "a.png", frame, srgbSettings()));
+  EXPECT_THROW(writer->writeImage(dir / "b.png", frame, srgbSettings()), InternalError);
+  FrameBuffers wrong = frame;
+  wrong.rgba.pop_back();
+  EXPECT_THROW(ImageWriterProcess::start(frame.pixelCount())->writeImage(dir / "c.png", wrong, srgbSettings()),
+               InternalError);
+  EXPECT_EQ(dir.names(), std::vector<std::string>{"a.png"});
 }
 
 }  // namespace

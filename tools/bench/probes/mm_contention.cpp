@@ -71,6 +71,10 @@ void twoThreads() {
 
 void twoProcesses() {
   const pid_t child = fork();
+  if (child < 0) {
+    std::perror("fork");
+    std::exit(1);
+  }
   if (child == 0) {
     addressSpaceWork();
     _exit(0);
