@@ -86,9 +86,10 @@ StillResult renderStill(const StillRequest& request) {
   // A PNG, TIFF or JPEG is written by a process of its own that opens the media plug-in now,
   // beside the Vulkan context's creation (output/image_writer_process.h says why).
   std::unique_ptr<output::ImageWriterProcess> writer;
-  if (*output::imageFormatForPath(request.output) != output::ImageFormat::Exr)
-    writer = output::ImageWriterProcess::start(static_cast<size_t>(state.resolution.x) *
-                                               static_cast<size_t>(state.resolution.y));
+  if (const output::ImageFormat format = *output::imageFormatForPath(request.output); format != output::ImageFormat::Exr)
+    writer = output::ImageWriterProcess::start(
+        static_cast<size_t>(state.resolution.x) * static_cast<size_t>(state.resolution.y),
+        output::displayBitsOf(format, request.displayBits));
 
   FrameBuffers frame = renderOnDevice(request, timeline, state, !writer, result.renderSeconds);
   colors.toWorkingSpace(frame);

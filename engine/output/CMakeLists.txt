@@ -10,7 +10,7 @@
 # OIIO and libav stay inside the plug-in's .cpp files: the headers speak core types.
 add_library(fracaleido_output_files STATIC atomic_file.cpp frame_pattern.cpp display_frame.cpp image_format.cpp
   contact_sheet_layout.cpp)
-target_link_libraries(fracaleido_output_files PUBLIC fracaleido_core PRIVATE fracaleido_warnings)
+target_link_libraries(fracaleido_output_files PUBLIC fracaleido_core PRIVATE Threads::Threads fracaleido_warnings)
 
 add_library(fracaleido_output STATIC video_writer.cpp media_library.cpp media_opening.cpp media_calls.cpp
   image_writer_process.cpp writer_messages.cpp)

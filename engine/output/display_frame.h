@@ -3,6 +3,7 @@
 // composited under the fractal, then one colour transform supplied by the caller. The transform
 // is the colour module's OCIO display/view processor, handed over by the job as a callback, so
 // output itself knows no colour science and depends on core only.
+#include <cstdint>
 #include <functional>
 #include <span>
 #include <string>
@@ -43,5 +44,20 @@ struct DisplayFrame {
 // that plane (3 per pixel), else backgroundLinear everywhere. Throws InternalError when transform.encode is empty: a
 // display-referred output without a colour transform is a wiring bug, not a default.
 DisplayFrame toDisplayFrame(const FrameBuffers& frame, glm::vec3 backgroundLinear, const DisplayTransform& transform);
+
+// A display frame as a file's integer codes, 3 per pixel, row-major, top row first.
+struct DisplayCodes {
+  int width = 0;
+  int height = 0;
+  int bits = 8;                 // 8 or 16
+  std::vector<uint8_t> bytes;   // when bits is 8
+  std::vector<uint16_t> words;  // when bits is 16
+
+  size_t pixelCount() const { return static_cast<size_t>(width) * static_cast<size_t>(height); }
+};
+
+// 8 bits: a 4x4 ordered (Bayer) dither; 16 bits: rounded (display_frame.cpp says why).
+// InternalError for other depths or an RGB plane of the wrong size.
+DisplayCodes quantiseDisplayFrame(const DisplayFrame& frame, int bits);
 
 }  // namespace fracaleido::output

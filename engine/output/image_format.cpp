@@ -32,6 +32,11 @@ std::optional<ImageFormat> imageFormatForPath(const fs::path& path) {
 
 bool writesAovs(ImageFormat format) { return format == ImageFormat::Exr; }
 
+int displayBitsOf(ImageFormat format, int requested) {
+  if (requested != 0) return requested;
+  return format == ImageFormat::Tiff ? 16 : 8;
+}
+
 void checkDisplayBits(ImageFormat format, int bits) {
   if (bits == 0) return;
   if (format == ImageFormat::Exr)

@@ -215,47 +215,6 @@ bool writeExrBands(OIIO::ImageOutput& out, const FrameBuffers& frame, const std:
 
 // ---- PNG / TIFF / JPEG: display-referred ---------------------------------------------------
 
-// The pixels come display-encoded from toDisplayFrame (display_frame.h): the caller's OCIO
-// display/view transform, applied once, here at the end.
-int displayBitsOf(ImageFormat format, int requested) {
-  if (requested != 0) return requested;
-  return format == ImageFormat::Tiff ? 16 : 8;
-}
-
-// 8-bit output gets a 4x4 ordered (Bayer) dither: code = floor(v * 255 + t) with t in (0, 1)
-// from the pixel's place in the matrix. It averages to the exact value (no banding in smooth
-// gradients), never moves a value by a full code (|error| < 1), leaves values that are
-// exactly a code (0, 1, a flat background that lands on one) unchanged, and is the same on
-// every run. All channels of a pixel share t so the dither adds no colour noise. JPEG is
-// dithered too: at quality 95 the pattern survives well enough to keep gradients free of bands.
-// 16-bit codes are rounded: their steps are far below what a display shows.
-float bayerThreshold(size_t x, size_t y) {
-  static constexpr int kBayer4[4][4] = {{0, 8, 2, 10}, {12, 4, 14, 6}, {3, 11, 1, 9}, {15, 7, 13, 5}};
-  return (static_cast<float>(kBayer4[y % 4][x % 4]) + 0.5f) / 16.0f;
-}
-
-// Row by row, so that no value costs a division, and clamped before it is truncated: within
-// 0..max truncating is floor, which is a libm call per value without SSE4.1. The same codes in
-// two thirds of the time (1280x720: 13 -> 8.5 ms, each measured alone).
-template <typename Int>
-std::vector<Int> quantise(const std::vector<float>& values, size_t width, bool dither) {
-  constexpr float kMax = static_cast<float>(std::numeric_limits<Int>::max());
-  std::vector<Int> out(values.size());
-  const size_t rows = values.size() / (3 * width);
-  for (size_t y = 0; y < rows; ++y) {
-    float thresholds[4];  // this row's four Bayer thresholds; 0.5 rounds to nearest
-    for (size_t x = 0; x < 4; ++x) thresholds[x] = dither ? bayerThreshold(x, y) : 0.5f;
-    const float* in = &values[3 * width * y];
-    Int* codes = &out[3 * width * y];
-    for (size_t x = 0; x < width; ++x) {
-      const float threshold = thresholds[x % 4];
-      for (size_t c = 0; c < 3; ++c)
-        codes[3 * x + c] = static_cast<Int>(std::clamp(in[3 * x + c] * kMax + threshold, 0.0f, kMax));
-    }
-  }
-  return out;
-}
-
 // OIIO's names for the display encodings; PNG turns them into sRGB/cHRM or gAMA chunks.
 const char* oiioColorSpace(DisplayEncoding encoding) {
   switch (encoding) {
@@ -266,9 +225,11 @@ const char* oiioColorSpace(DisplayEncoding encoding) {
   return "";
 }
 
-ImageSpec displaySpec(const DisplayFrame& frame, ImageFormat format, int bits, const DisplayTransform& display,
+// The pixels come display-encoded from toDisplayFrame (display_frame.h): the caller's OCIO
+// display/view transform, applied once, then quantised (quantiseDisplayFrame).
+ImageSpec displaySpec(const DisplayCodes& codes, ImageFormat format, const DisplayTransform& display,
                       const ImageMetadata& metadata) {
-  ImageSpec spec(frame.width, frame.height, 3, bits == 16 ? TypeDesc::UINT16 : TypeDesc::UINT8);
+  ImageSpec spec(codes.width, codes.height, 3, codes.bits == 16 ? TypeDesc::UINT16 : TypeDesc::UINT8);
   if (*oiioColorSpace(display.encoding) != '\0') spec.attribute("oiio:ColorSpace", oiioColorSpace(display.encoding));
   // PNG rows through the Sub filter alone, not libpng's per-row choice among all five: measured
   // on 1280x720 renders at zlib level 6 (docs/performance.md), 28 -> 16 ms and 58 -> 42 ms a
@@ -367,19 +328,24 @@ void writeDisplayImage(const fs::path& path, const DisplayFrame& frame, const Di
   if (frame.rgb.size() != frame.pixelCount() * 3)
     throw InternalError("writeDisplayImage: " + std::to_string(frame.rgb.size()) + " values for " +
                         std::to_string(frame.width) + "x" + std::to_string(frame.height) + " RGB");
+  writeDisplayCodes(path, quantiseDisplayFrame(frame, displayBitsOf(format, displayBits)), display, metadata);
+}
+
+void writeDisplayCodes(const fs::path& path, const DisplayCodes& codes, const DisplayTransform& display,
+                       const ImageMetadata& metadata) {
+  const ImageFormat format = formatOrUsageError(path);
+  if (format == ImageFormat::Exr) throw InternalError("writeDisplayCodes: '" + path.string() + "' is scene-linear");
+  checkDisplayBits(format, codes.bits);
+  const size_t values = codes.pixelCount() * 3;
+  if (codes.width < 1 || codes.height < 1 || (codes.bits == 16 ? codes.words.size() : codes.bytes.size()) != values)
+    throw InternalError("writeDisplayCodes: " + std::to_string(codes.bits) + "-bit codes of the wrong size for " +
+                        std::to_string(codes.width) + "x" + std::to_string(codes.height) + " RGB");
   AtomicFile file(path);  // removes its temporary file again if anything below throws
-  const int bits = displayBitsOf(format, displayBits);
-  const ImageSpec spec = displaySpec(frame, format, bits, display, metadata);
-  const auto width = static_cast<size_t>(frame.width);
-  if (bits == 16) {
-    const std::vector<uint16_t> codes = quantise<uint16_t>(frame.rgb, width, false);
-    writeWithOiio(file, format, spec,
-                  [&](OIIO::ImageOutput& out) { return out.write_image(TypeDesc::UINT16, codes.data()); });
-  } else {
-    const std::vector<uint8_t> codes = quantise<uint8_t>(frame.rgb, width, true);
-    writeWithOiio(file, format, spec,
-                  [&](OIIO::ImageOutput& out) { return out.write_image(TypeDesc::UINT8, codes.data()); });
-  }
+  const ImageSpec spec = displaySpec(codes, format, display, metadata);
+  writeWithOiio(file, format, spec, [&](OIIO::ImageOutput& out) {
+    return codes.bits == 16 ? out.write_image(TypeDesc::UINT16, codes.words.data())
+                            : out.write_image(TypeDesc::UINT8, codes.bytes.data());
+  });
   file.commit();
 }
 

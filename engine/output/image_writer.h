@@ -64,6 +64,10 @@ struct ImageWriteSettings {
 // format's own) is always fine.
 void checkDisplayBits(ImageFormat format, int bits);
 
+// The bits per channel a display-referred file gets: `requested`, or when 0 the format's own
+// (TIFF 16, PNG and JPEG 8).
+int displayBitsOf(ImageFormat format, int requested);
+
 // Writes `frame` to `path` under a temporary name in the same folder, then renames it, so the
 // final name only ever holds a complete image; an existing file is replaced atomically.
 // Throws UsageError("-o", ...) for an unsupported extension and UsageError("--bit-depth", ...) for
@@ -78,5 +82,10 @@ void writeImage(const std::filesystem::path& path, const FrameBuffers& frame, co
 // InternalError for an EXR path or a frame whose sizes disagree; otherwise as writeImage.
 void writeDisplayImage(const std::filesystem::path& path, const DisplayFrame& frame, const DisplayTransform& display,
                        int displayBits, const ImageMetadata& metadata);
+
+// writeDisplayImage after its quantiseDisplayFrame (display_frame.h): the codes as the file's
+// pixels, `codes.bits` deep. The same checks and errors; the same bytes on disk.
+void writeDisplayCodes(const std::filesystem::path& path, const DisplayCodes& codes, const DisplayTransform& display,
+                       const ImageMetadata& metadata);
 
 }  // namespace fracaleido::output

@@ -98,8 +98,20 @@ std::optional<Number> parseNumber(const char* text) {
   return value;
 }
 
-// The writer's answer to the one request read from `socket`, its pixels into `rgb`.
-WriterReply serveRequest(int socket, const std::exception_ptr& loadError, std::vector<float>& rgb, bool& parentGone) {
+// The codes' buffer of a request's depth and size (made ready before the request comes).
+void sizeCodes(DisplayCodes& codes, int bits, size_t values) {
+  codes.bits = bits;
+  if (bits == 16) {
+    codes.words.resize(values);
+    codes.bytes.clear();
+  } else {
+    codes.bytes.resize(values);
+    codes.words.clear();
+  }
+}
+
+// The writer's answer to the one request read from `socket`, its codes into `codes`.
+WriterReply serveRequest(int socket, const std::exception_ptr& loadError, DisplayCodes& codes, bool& parentGone) {
   try {
     const std::optional<std::string> header = receiveMessage(socket);
     if (!header) {
@@ -107,15 +119,17 @@ WriterReply serveRequest(int socket, const std::exception_ptr& loadError, std::v
       return {};
     }
     const DisplayImageRequest request = decodeRequest(*header);
-    rgb.resize(request.pixelValues());
-    if (!receiveAll(socket, rgb.data(), rgb.size() * sizeof(float))) {
+    codes.width = request.width;
+    codes.height = request.height;
+    sizeCodes(codes, request.displayBits, request.pixelValues());
+    void* payload = request.displayBits == 16 ? static_cast<void*>(codes.words.data()) : codes.bytes.data();
+    if (!receiveAll(socket, payload, request.payloadBytes())) {
       parentGone = true;
       return {};
     }
     if (loadError) std::rethrow_exception(loadError);
-    const DisplayFrame frame{request.width, request.height, std::move(rgb)};
     const DisplayTransform display{{}, request.colorSpace, request.encoding};
-    writeDisplayImage(request.path, frame, display, request.displayBits, request.metadata);
+    writeDisplayCodes(request.path, codes, display, request.metadata);
     return {};
   } catch (...) {
     return replyForException(std::current_exception());
@@ -160,9 +174,10 @@ void offerImageWriterProcess(fs::path executable) {
 }
 
 int serveImageWriterProcess(int argc, char** argv) {
-  const std::optional<pid_t> parent = argc == 4 ? parseNumber<pid_t>(argv[2]) : std::nullopt;
-  const std::optional<size_t> pixels = argc == 4 ? parseNumber<size_t>(argv[3]) : std::nullopt;
-  if (!parent || !pixels) {
+  const std::optional<pid_t> parent = argc == 5 ? parseNumber<pid_t>(argv[2]) : std::nullopt;
+  const std::optional<size_t> pixels = argc == 5 ? parseNumber<size_t>(argv[3]) : std::nullopt;
+  const std::optional<int> bits = argc == 5 ? parseNumber<int>(argv[4]) : std::nullopt;
+  if (!parent || !pixels || !bits || (*bits != 8 && *bits != 16)) {
     std::fprintf(stderr, "fracaleido: error: %s: only `fracaleido still` starts this, with a socket as descriptor 3\n",
                  kImageWriterProcessFlag.data());
     return 2;
@@ -173,7 +188,7 @@ int serveImageWriterProcess(int argc, char** argv) {
   if (::getppid() != *parent) return 0;
   ::fcntl(kSocketFd, F_SETFD, FD_CLOEXEC);
 
-  // The load first, then the frame's buffer (its pages faulted in by the zeroing), one after
+  // The load first, then the codes' buffer (its pages faulted in by the zeroing), one after
   // the other, so that address-space work never runs on two threads at once (header comment).
   std::exception_ptr loadError;
   try {
@@ -181,10 +196,11 @@ int serveImageWriterProcess(int argc, char** argv) {
   } catch (...) {
     loadError = std::current_exception();
   }
-  std::vector<float> rgb(*pixels * 3);
+  DisplayCodes codes;
+  sizeCodes(codes, *bits, *pixels * 3);
 
   bool parentGone = false;
-  WriterReply reply = serveRequest(kSocketFd, loadError, rgb, parentGone);
+  WriterReply reply = serveRequest(kSocketFd, loadError, codes, parentGone);
   rusage usage{};
   if (::getrusage(RUSAGE_SELF, &usage) == 0) reply.peakRssKiB = usage.ru_maxrss;
   if (!parentGone) sendMessage(kSocketFd, encodeReply(reply));
@@ -192,7 +208,7 @@ int serveImageWriterProcess(int argc, char** argv) {
   return 0;
 }
 
-std::unique_ptr<ImageWriterProcess> ImageWriterProcess::start(size_t pixels) {
+std::unique_ptr<ImageWriterProcess> ImageWriterProcess::start(size_t pixels, int bits) {
   const std::optional<fs::path> executable = offered();
   if (!executable) return nullptr;
   if (const char* choice = std::getenv("FRACALEIDO_IMAGE_WRITER_PROCESS"); choice && std::string(choice) == "0")
@@ -214,8 +230,10 @@ std::unique_ptr<ImageWriterProcess> ImageWriterProcess::start(size_t pixels) {
 
   const std::string program = executable->string(), flag(kImageWriterProcessFlag);
   const std::string parentPid = std::to_string(::getpid()), pixelCount = std::to_string(pixels);
+  const std::string depth = std::to_string(bits == 16 ? 16 : 8);
   std::vector<char*> argv = {const_cast<char*>(program.c_str()), const_cast<char*>(flag.c_str()),
-                             const_cast<char*>(parentPid.c_str()), const_cast<char*>(pixelCount.c_str()), nullptr};
+                             const_cast<char*>(parentPid.c_str()), const_cast<char*>(pixelCount.c_str()),
+                             const_cast<char*>(depth.c_str()), nullptr};
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, childEnd, kSocketFd);
@@ -256,23 +274,30 @@ ImageWriterProcess::~ImageWriterProcess() {
 bool ImageWriterProcess::writeImage(const fs::path& path, const FrameBuffers& frame, const ImageWriteSettings& settings) {
   if (asked_) throw InternalError("internal error: ImageWriterProcess::writeImage: a writer writes one image");
   asked_ = true;
+  const std::optional<ImageFormat> format = imageFormatForPath(path);
+  if (!format || *format == ImageFormat::Exr)
+    throw InternalError("internal error: ImageWriterProcess: '" + path.string() + "' is not a PNG, TIFF or JPEG");
+  checkDisplayBits(*format, settings.displayBits);
   const size_t pixels = frame.pixelCount();
   if (frame.width < 1 || frame.height < 1 || frame.rgba.size() != 4 * pixels ||
       !(frame.background.empty() || frame.background.size() == 3 * pixels))
     throw InternalError("internal error: writeImage: buffer sizes do not match " + std::to_string(frame.width) + "x" +
                         std::to_string(frame.height));
-  const DisplayFrame display = toDisplayFrame(frame, settings.backgroundLinear, settings.display);
+  // Encoded and quantised here, on this process's idle cores, so that a quarter of the float
+  // frame's bytes cross (1280x720: 2.8 MB) into a quarter of the writer's memory.
+  const DisplayCodes codes = quantiseDisplayFrame(toDisplayFrame(frame, settings.backgroundLinear, settings.display),
+                                                  displayBitsOf(*format, settings.displayBits));
   DisplayImageRequest request;
   request.path = path;
-  request.width = display.width;
-  request.height = display.height;
+  request.width = codes.width;
+  request.height = codes.height;
   request.colorSpace = settings.display.colorSpace;
   request.encoding = settings.display.encoding;
-  request.displayBits = settings.displayBits;
+  request.displayBits = codes.bits;
   request.metadata = settings.metadata;
+  const void* payload = codes.bits == 16 ? static_cast<const void*>(codes.words.data()) : codes.bytes.data();
   std::optional<std::string> answer;
-  if (sendMessage(socket_, encodeRequest(request)) &&
-      sendAll(socket_, display.rgb.data(), display.rgb.size() * sizeof(float)))
+  if (sendMessage(socket_, encodeRequest(request)) && sendAll(socket_, payload, request.payloadBytes()))
     answer = receiveMessage(socket_);
   if (!answer) {
     endedWithoutAnswer_ = describeEnd(pid_);

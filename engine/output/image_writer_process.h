@@ -12,9 +12,10 @@
 // driver's own loading, and starting it early made a still slower; in a process of its own it
 // costs the frame little. A whole 1280x720 PNG still: see docs/performance.md.
 //
-// Only the display formats (PNG, TIFF, JPEG) go this way: their frame crosses as 3 floats a
-// pixel, encoded by the caller's OCIO transform here (toDisplayFrame). An EXR's planes are
-// five times that, fresh memory on both sides, and it stays in-process.
+// Only the display formats (PNG, TIFF, JPEG) go this way: their frame crosses as the file's
+// codes, 3 bytes (or 3 words at 16 bits) a pixel, encoded by the caller's OCIO transform and
+// quantised here (toDisplayFrame, quantiseDisplayFrame). An EXR's planes are 16 floats a
+// pixel, fresh memory on both sides, and it stays in-process.
 #include <sys/types.h>
 
 #include <cstdint>
@@ -39,23 +40,25 @@ void offerImageWriterProcess(std::filesystem::path executable);
 // The writer process's whole life: opens the plug-in, takes one request from the socket on
 // descriptor 3, writes it, answers, returns the exit code (2, with a message, for arguments
 // it was not started with). argv: the executable, kImageWriterProcessFlag, the parent's pid,
-// the frame's pixel count (its buffer is made ready while the parent renders).
+// the frame's pixel count and bits per channel (its buffer is made ready while the parent
+// renders).
 int serveImageWriterProcess(int argc, char** argv);
 
 class ImageWriterProcess {
  public:
-  // Starts the writer for a frame of `pixels` pixels. nullptr, and the caller writes
+  // Starts the writer for a frame of `pixels` pixels, `bits` (8 or 16) per channel in the
+  // file (displayBitsOf). nullptr, and the caller writes
   // in-process, when no executable was offered, FRACALEIDO_IMAGE_WRITER_PROCESS is 0, or the
   // process cannot be started. The writer is killed when the thread that started it ends
   // (PR_SET_PDEATHSIG), so start it on the thread that will wait for its answer.
-  static std::unique_ptr<ImageWriterProcess> start(size_t pixels);
+  static std::unique_ptr<ImageWriterProcess> start(size_t pixels, int bits);
 
   // Closes the socket: a writer that got no request exits. Reaps it without waiting.
   ~ImageWriterProcess();
   ImageWriterProcess(const ImageWriterProcess&) = delete;
   ImageWriterProcess& operator=(const ImageWriterProcess&) = delete;
 
-  // writeImage's contract for a PNG, TIFF or JPEG path: toDisplayFrame here, the file there;
+  // writeImage's contract for a PNG, TIFF or JPEG path: the display codes here, the file there;
   // what the writer threw is thrown again here, of the same kind and with the same message.
   // One image per writer (a second call is an InternalError). false, with nothing thrown, when
   // the writer ended without answering (killed, crashed): the temporary file it may have left

@@ -32,7 +32,7 @@ namespace fracaleido::output {
 
 // Raise when a member is added, removed or changes its type: a plug-in of another build is then
 // refused rather than called wrongly.
-inline constexpr int kMediaApiVersion = 1;
+inline constexpr int kMediaApiVersion = 2;
 inline constexpr const char* kMediaEntryPoint = "fracaleido_media_api";
 
 struct MediaApi {
@@ -41,6 +41,8 @@ struct MediaApi {
 
   void (*writeImage)(const std::filesystem::path&, const FrameBuffers&, const ImageWriteSettings&) = nullptr;
   void (*writeDisplayImage)(const std::filesystem::path&, const DisplayFrame&, const DisplayTransform&, int,
+                            const ImageMetadata&) = nullptr;
+  void (*writeDisplayCodes)(const std::filesystem::path&, const DisplayCodes&, const DisplayTransform&,
                             const ImageMetadata&) = nullptr;
   ImageInfo (*readImageInfo)(const std::filesystem::path&) = nullptr;
   FrameBuffers (*readSceneLinearImage)(const std::filesystem::path&) = nullptr;

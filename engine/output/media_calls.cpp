@@ -15,6 +15,11 @@ void writeDisplayImage(const std::filesystem::path& path, const DisplayFrame& fr
   mediaApi().writeDisplayImage(path, frame, display, displayBits, metadata);
 }
 
+void writeDisplayCodes(const std::filesystem::path& path, const DisplayCodes& codes, const DisplayTransform& display,
+                       const ImageMetadata& metadata) {
+  mediaApi().writeDisplayCodes(path, codes, display, metadata);
+}
+
 ImageInfo readImageInfo(const std::filesystem::path& path) { return mediaApi().readImageInfo(path); }
 
 FrameBuffers readSceneLinearImage(const std::filesystem::path& path) { return mediaApi().readSceneLinearImage(path); }

@@ -10,6 +10,7 @@ const fracaleido::output::MediaApi kApi = [] {
   api.buildVersion = fracaleido::kVersion;
   api.writeImage = &out::writeImage;
   api.writeDisplayImage = &out::writeDisplayImage;
+  api.writeDisplayCodes = &out::writeDisplayCodes;
   api.readImageInfo = &out::readImageInfo;
   api.readSceneLinearImage = &out::readSceneLinearImage;
   api.readDisplayImage = &out::readDisplayImage;

@@ -106,6 +106,8 @@ DisplayImageRequest decodeRequest(std::string_view bytes) {
   request.metadata.frame = in.number<int32_t>();
   request.metadata.timeSeconds = in.number<double>();
   in.end();
+  if (request.displayBits != 8 && request.displayBits != 16)
+    throw InternalError("internal error: image writer request: " + std::to_string(request.displayBits) + " bits");
   if (request.width < 1 || request.height < 1)
     throw InternalError("internal error: image writer request: " + std::to_string(request.width) + "x" +
                         std::to_string(request.height) + " pixels");

@@ -2,8 +2,8 @@
 // What a still's writer process (image_writer_process.h) is asked and what it answers, as
 // bytes on its socket. Both ends are the same executable, so numbers travel in the machine's
 // own layout; a message is a 64-bit length and that many bytes. A request is followed on the
-// socket by the frame's pixels (width x height x 3 floats, display-encoded RGB), sent from
-// and read into their own buffer rather than copied into the message.
+// socket by the frame's codes (width x height x 3, of displayBits each: quantiseDisplayFrame's
+// output), sent from and read into their own buffer rather than copied into the message.
 #include <cstdint>
 #include <exception>
 #include <filesystem>
@@ -15,21 +15,22 @@
 
 namespace fracaleido::output {
 
-// writeDisplayImage's arguments, less the pixels.
+// writeDisplayCodes's arguments, less the codes.
 struct DisplayImageRequest {
   std::filesystem::path path;
   int width = 0;
   int height = 0;
   std::string colorSpace;  // DisplayTransform's name and encoding: all writeDisplayImage reads of it
   DisplayEncoding encoding = DisplayEncoding::Other;
-  int displayBits = 0;
+  int displayBits = 8;  // the codes' depth, 8 or 16
   ImageMetadata metadata;
 
   size_t pixelValues() const { return static_cast<size_t>(width) * static_cast<size_t>(height) * 3; }
+  size_t payloadBytes() const { return pixelValues() * static_cast<size_t>(displayBits / 8); }
 };
 
 std::string encodeRequest(const DisplayImageRequest& request);
-// InternalError when the bytes are not a whole request.
+// InternalError when the bytes are not a whole request (or one of another depth than 8 or 16).
 DisplayImageRequest decodeRequest(std::string_view bytes);
 
 // How the write ended: written, or the exception it threw, by kind, so that the caller can

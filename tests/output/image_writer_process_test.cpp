@@ -205,7 +205,8 @@ TEST_F(ImageWriterProcessTest, WritesTheSameFileAsWriteImageInProcess) {
   ScratchDir dir;
   const FrameBuffers frame = rampFrame();
   for (const std::string name : {"a.png", "a.tif", "a.jpg"}) {
-    const std::unique_ptr<ImageWriterProcess> writer = ImageWriterProcess::start(frame.pixelCount());
+    const int bits = displayBitsOf(*imageFormatForPath(name), 0);  // TIFF 16, the others 8
+    const std::unique_ptr<ImageWriterProcess> writer = ImageWriterProcess::start(frame.pixelCount(), bits);
     ASSERT_NE(writer, nullptr);
     EXPECT_EQ(writer->peakRssKiB(), 0);
     ASSERT_TRUE(writer->writeImage(dir / ("process-" + name), frame, srgbSettings())) << name;
@@ -227,7 +228,7 @@ TEST_F(ImageWriterProcessTest, ThrowsTheWritersErrorsAgainOfTheSameKindAndText) 
   twelveBits.displayBits = 12;
   const auto throughProcess = [&](const fs::path& path, const ImageWriteSettings& settings) {
     return thrownBy([&] {
-      const std::unique_ptr<ImageWriterProcess> writer = ImageWriterProcess::start(frame.pixelCount());
+      const std::unique_ptr<ImageWriterProcess> writer = ImageWriterProcess::start(frame.pixelCount(), 8);
       ASSERT_NE(writer, nullptr);
       ASSERT_TRUE(writer->writeImage(path, frame, settings));
     });
@@ -252,7 +253,7 @@ TEST_F(ImageWriterProcessTest, AWriterThatEndsWithoutAnAnswerIsReportedNotThrown
   offerImageWriterProcess("/bin/true");  // exits at once, reading nothing
   ScratchDir dir;
   const FrameBuffers frame = rampFrame();
-  const std::unique_ptr<ImageWriterProcess> writer = ImageWriterProcess::start(frame.pixelCount());
+  const std::unique_ptr<ImageWriterProcess> writer = ImageWriterProcess::start(frame.pixelCount(), 8);
   ASSERT_NE(writer, nullptr);
   EXPECT_FALSE(writer->writeImage(dir / "a.png", frame, srgbSettings()));
   EXPECT_EQ(writer->endedWithoutAnswer(), "exit status 0");
@@ -261,11 +262,11 @@ TEST_F(ImageWriterProcessTest, AWriterThatEndsWithoutAnAnswerIsReportedNotThrown
 
 TEST_F(ImageWriterProcessTest, NothingStartsWithoutAnOfferOrWhenTheEnvironmentSaysZero) {
   setenv("FRACALEIDO_IMAGE_WRITER_PROCESS", "0", 1);
-  EXPECT_EQ(ImageWriterProcess::start(4), nullptr);
+  EXPECT_EQ(ImageWriterProcess::start(4, 8), nullptr);
   unsetenv("FRACALEIDO_IMAGE_WRITER_PROCESS");
-  EXPECT_NE(ImageWriterProcess::start(4), nullptr);
+  EXPECT_NE(ImageWriterProcess::start(4, 8), nullptr);
   offerImageWriterProcess({});
-  EXPECT_EQ(ImageWriterProcess::start(4), nullptr);
+  EXPECT_EQ(ImageWriterProcess::start(4, 8), nullptr);
 }
 
 TEST_F(ImageWriterProcessTest, AWriterAskedNothingExitsWhenItsJobDoesAndIsReaped) {
@@ -275,7 +276,7 @@ TEST_F(ImageWriterProcessTest, AWriterAskedNothingExitsWhenItsJobDoesAndIsReaped
   std::set<long> mine;
   {
     std::vector<std::unique_ptr<ImageWriterProcess>> writers;
-    for (int i = 0; i < 3; ++i) writers.push_back(ImageWriterProcess::start(16));
+    for (int i = 0; i < 3; ++i) writers.push_back(ImageWriterProcess::start(16, 8));
     for (long pid : children().writers)
       if (!before.contains(pid)) mine.insert(pid);
     EXPECT_EQ(mine.size(), 3u);
@@ -299,7 +300,7 @@ TEST_F(ImageWriterProcessTest, AWriterThatDiesMidWriteLeavesNoTemporaryFileAndSa
   fs::permissions(script, fs::perms::owner_all);
   offerImageWriterProcess(script);
   const FrameBuffers frame = rampFrame();
-  const std::unique_ptr<ImageWriterProcess> writer = ImageWriterProcess::start(frame.pixelCount());
+  const std::unique_ptr<ImageWriterProcess> writer = ImageWriterProcess::start(frame.pixelCount(), 8);
   ASSERT_NE(writer, nullptr);
   EXPECT_FALSE(writer->writeImage(output, frame, srgbSettings()));
   EXPECT_EQ(writer->endedWithoutAnswer(), "exit status 3");
@@ -309,13 +310,13 @@ TEST_F(ImageWriterProcessTest, AWriterThatDiesMidWriteLeavesNoTemporaryFileAndSa
 TEST_F(ImageWriterProcessTest, AWriterWritesOneImage) {
   ScratchDir dir;
   const FrameBuffers frame = rampFrame();
-  const std::unique_ptr<ImageWriterProcess> writer = ImageWriterProcess::start(frame.pixelCount());
+  const std::unique_ptr<ImageWriterProcess> writer = ImageWriterProcess::start(frame.pixelCount(), 8);
   ASSERT_NE(writer, nullptr);
   ASSERT_TRUE(writer->writeImage(dir / "a.png", frame, srgbSettings()));
   EXPECT_THROW(writer->writeImage(dir / "b.png", frame, srgbSettings()), InternalError);
   FrameBuffers wrong = frame;
   wrong.rgba.pop_back();
-  EXPECT_THROW(ImageWriterProcess::start(frame.pixelCount())->writeImage(dir / "c.png", wrong, srgbSettings()),
+  EXPECT_THROW(ImageWriterProcess::start(frame.pixelCount(), 8)->writeImage(dir / "c.png", wrong, srgbSettings()),
                InternalError);
   EXPECT_EQ(dir.names(), std::vector<std::string>{"a.png"});
 }

@@ -3,11 +3,14 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
 
 #include <unistd.h>
+
+#include <glm/vec2.hpp>
 
 #include "core/color_math.h"
 #include "core/errors.h"
@@ -381,6 +384,33 @@ TEST(WritePng, DitherAveragesToTheExactValue) {
   double sum = 0;
   for (size_t i = 0; i < 64; ++i) sum += image.pixels[3 * i] * 255.0;
   EXPECT_NEAR(sum / 64.0, linearToSrgb(0.2f) * 255.0, 1.0 / 32.0);
+}
+
+// quantiseDisplayFrame against the rule written out per value, on a frame large enough to be
+// split across two threads (and one too small to be), 8 bits dithered and 16 rounded.
+TEST(QuantiseDisplayFrame, EveryCodeIsTheDitheredOrRoundedValue) {
+  static constexpr int kBayer[4][4] = {{0, 8, 2, 10}, {12, 4, 14, 6}, {3, 11, 1, 9}, {15, 7, 13, 5}};
+  for (const glm::ivec2 size : {glm::ivec2(700, 400), glm::ivec2(13, 7)}) {
+    DisplayFrame frame{size.x, size.y, {}};
+    for (size_t i = 0; i < frame.pixelCount() * 3; ++i)
+      frame.rgb.push_back(static_cast<float>((i * 7919) % 1201) / 1100.0f - 0.05f);  // -0.05..1.04
+    const DisplayCodes bytes = quantiseDisplayFrame(frame, 8), words = quantiseDisplayFrame(frame, 16);
+    ASSERT_EQ(bytes.bytes.size(), frame.rgb.size());
+    ASSERT_EQ(words.words.size(), frame.rgb.size());
+    EXPECT_TRUE(bytes.words.empty());
+    EXPECT_TRUE(words.bytes.empty());
+    size_t wrong = 0;
+    for (size_t i = 0; i < frame.rgb.size(); ++i) {
+      const size_t pixel = i / 3, x = pixel % size_t(size.x), y = pixel / size_t(size.x);
+      const float threshold = (static_cast<float>(kBayer[y % 4][x % 4]) + 0.5f) / 16.0f;
+      const auto dithered = static_cast<int>(std::floor(std::clamp(frame.rgb[i] * 255.0f + threshold, 0.0f, 255.0f)));
+      const auto rounded = static_cast<int>(std::floor(std::clamp(frame.rgb[i] * 65535.0f + 0.5f, 0.0f, 65535.0f)));
+      if (bytes.bytes[i] != dithered || words.words[i] != rounded) ++wrong;
+    }
+    EXPECT_EQ(wrong, 0u) << size.x << "x" << size.y;
+  }
+  EXPECT_THROW(quantiseDisplayFrame(DisplayFrame{2, 2, std::vector<float>(11)}, 8), InternalError);
+  EXPECT_THROW(quantiseDisplayFrame(DisplayFrame{2, 2, std::vector<float>(12)}, 12), InternalError);
 }
 
 TEST(WritePng, MetadataAsText) {
