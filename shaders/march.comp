@@ -27,6 +27,7 @@ layout(push_constant) uniform PassBlock { PassPush push; };
 //@include "distance.glsl"
 //@include "ambient_occlusion_de.glsl"
 //@include "camera.glsl"
+//@include "simd_rows.glsl"
 
 // What the colouring needs from the hit point (gbuffer.glsl, gTrap).
 vec3 trapValues(vec3 position) {
@@ -188,7 +189,7 @@ void main() {
   // This invocation's FRAC_MARCH_RAYS pixels (render::marchRaysFor): that many rows of its
   // column of the tile, from row FRAC_MARCH_RAYS * y. Written out for each count, not as an
   // array of rays: lavapipe kept the array in memory (the march 15 % slower than two rays).
-  ivec2 cell = ivec2(scrambledWorkGroup() * gl_WorkGroupSize.xy + gl_LocalInvocationID.xy);
+  ivec2 cell = ivec2(scrambledWorkGroup() * gl_WorkGroupSize.xy + invocationInGroup());
   ivec2 first = ivec2(cell.x, FRAC_MARCH_RAYS * cell.y);
   if (any(greaterThanEqual(first, push.tile.zw))) return;
   ivec2 pixel = push.tile.xy + first;

@@ -26,6 +26,7 @@ layout(push_constant) uniform PassBlock { PassPush push; };
 
 //@include "distance.glsl"
 //@include "camera.glsl"
+//@include "simd_rows.glsl"
 
 // The hand-over: when the cone's next step would be less than this share of its DE. Near a
 // surface the cone's steps shrink towards nothing while each pixel's own step stays its whole
@@ -96,7 +97,7 @@ void main() {
   // with distanceEstimatePair, as march.comp marches two pixels (two dependency chains).
   ivec2 firstBlock = push.tile.xy / FRAC_CONE_BLOCK;
   ivec2 lastBlock = (push.tile.xy + push.tile.zw - 1) / FRAC_CONE_BLOCK;
-  ivec2 cell = ivec2(gl_GlobalInvocationID.xy);
+  ivec2 cell = ivec2(gl_WorkGroupID.xy * gl_WorkGroupSize.xy + invocationInGroup());
   ivec2 blockA = firstBlock + ivec2(cell.x, 2 * cell.y), blockB = blockA + ivec2(0, 1);
   if (any(greaterThan(blockA, lastBlock))) return;
   bool hasB = blockB.y <= lastBlock.y;
