@@ -1,8 +1,9 @@
 #version 450
 #extension GL_GOOGLE_cpp_style_line_directive : require
 // March pass: sphere-trace one ray per pixel of a tile, for one anti-aliasing sample, and
-// write the G-buffer (gbuffer.glsl). In `ao.mode: de` it also writes the AO image: DE-based
-// AO needs the distance estimator, which only the shaders generated for the stack have.
+// write gSurface (gbuffer.glsl) and the tile's hit list (hit_list.glsl), whose hits the surface
+// pass (surface.comp) gives their normals, trap values and, in `ao.mode: de`, their AO; a miss's
+// AO texel in that mode is written here.
 //
 // Each invocation marches FRAC_MARCH_RAYS pixels (2 or 4), one above the other, in one loop
 // whose DE evaluates all the points at once (distanceEstimatePair, distanceEstimateQuad): the
@@ -13,42 +14,20 @@
 // (march_cone.comp), whose image says where each 4x4 block's rays start.
 //@include "shared/frame_abi.h"
 //@inject MARCH_RAYS
+#define FRAC_HIT_LIST_BINDING 5
 layout(local_size_x = FRAC_WORKGROUP_SIZE, local_size_y = FRAC_WORKGROUP_SIZE) in;
 
 //@include "frame_blocks.glsl"
 layout(set = 0, binding = 2, rgba32f) uniform writeonly image2D gSurface;
-layout(set = 0, binding = 3, rgba16f) uniform writeonly image2D gNormal;
-layout(set = 0, binding = 4, rgba32f) uniform writeonly image2D gTrap;
-layout(set = 0, binding = 5, rgba16f) uniform writeonly image2D aoImage;
-layout(set = 0, binding = 6, rgba32f) uniform readonly image2D coneImage;  // march_cone.comp
+layout(set = 0, binding = 3, rgba16f) uniform writeonly image2D aoImage;
+layout(set = 0, binding = 4, rgba32f) uniform readonly image2D coneImage;  // march_cone.comp
 layout(push_constant) uniform PassBlock { PassPush push; };
 
 //@include "gbuffer.glsl"
+//@include "hit_list.glsl"
 //@include "distance.glsl"
-//@include "ambient_occlusion_de.glsl"
 //@include "camera.glsl"
 //@include "simd_rows.glsl"
-
-// What the colouring needs from the hit point (gbuffer.glsl, gTrap).
-vec3 trapValues(vec3 position) {
-  int mode = u.flags.y;
-  if (mode == FRAC_COLORING_ORBIT_TRAP) return orbitTrapWeights(position);
-  if (mode == FRAC_COLORING_SOLID) return vec3(0.0);
-  vec3 traps;
-  distanceEstimateTrapped(position, traps);
-  float value = mode == FRAC_COLORING_ORIGIN_TRAP ? traps.x : mode == FRAC_COLORING_PLANE_TRAP ? traps.y : traps.z;
-  return vec3(value, 0.0, 0.0);
-}
-
-// trapValues at two hit points; the orbit trap (the default colouring) in pairs, as the DE.
-void trapValuesPair(vec3 positionA, vec3 positionB, out vec3 trapA, out vec3 trapB) {
-  if (u.flags.y == FRAC_COLORING_ORBIT_TRAP) {
-    orbitTrapWeightsPair(positionA, positionB, trapA, trapB);
-  } else {
-    trapA = trapValues(positionA);
-    trapB = trapValues(positionB);
-  }
-}
 
 // Which block of the tile (8 columns by 8 pairs of rows) this workgroup marches. lavapipe
 // hands each of its worker threads one contiguous run of workgroup indices (lp_cs_tpool.c:
@@ -145,44 +124,18 @@ void advance(inout Ray r, float dist, float coneFactor) {
   r.done = r.steps >= r.budget;  // out of steps: a miss
 }
 
-// Where a hit ray's normal is taken: origin + t * dir, with the central differences' step
-// (fractal::normalStep).
-vec3 hitPoint(Ray r, vec3 origin) { return origin + r.t * r.dir; }
-float normalStep(Ray r, float coneFactor) { return max(0.5 * r.t * coneFactor, 1e-6); }
-
-// The G-buffer (and the DE-based AO) of a marched ray; `gradient` is surfaceGradient and
-// `trap` trapValues at its hit point (both unused for a miss).
-void writeSurface(Ray r, ivec2 pixel, vec4 gradient, vec3 trap) {
+// A marched ray's gSurface texel; a hit also goes on the tile's hit list for the surface pass.
+void writeSurface(Ray r, ivec2 pixel) {
   if (!r.hit) {  // no gNormal, gTrap: read only where gSurface says hit (gbuffer.glsl)
     imageStore(gSurface, pixel, vec4(r.t, infinity(), float(r.steps) + r.coneShare, 0.0));
     if (u.flags.z == FRAC_AO_DE) imageStore(aoImage, pixel, vec4(1.0, infinity(), 0.0, 0.0));
     return;
   }
-  vec3 position = hitPoint(r, perPixel.cameraPosition.xyz);
-  vec3 n = gradient.xyz;
   float depth = r.t * dot(r.dir, perPixel.cameraForward.xyz);
   imageStore(gSurface, pixel, vec4(r.t, depth, float(r.steps) + r.coneShare, 1.0));
-  imageStore(gNormal, pixel, vec4(n, 0.0));
-  imageStore(gTrap, pixel, vec4(trap, 0.0));
-  if (u.flags.z == FRAC_AO_DE) {
-    float ao = deAmbientOcclusion(position, n, gradient.w, perPixel.ao.x, u.aoCounts.y, perPixel.ao.y);
-    imageStore(aoImage, pixel, vec4(ao, depth, octEncode(n)));
-  }
-}
-
-// Normals and trap values of two marched rays at once (a hit ray waits no longer than the
-// pair's two would: devils-axis 1280x720, cone + march 230 -> 201 ms, pixels unchanged), then
-// their G-buffer texels: `pixel` and, where the tile has it (hasB), the one below it.
-void finishPair(Ray a, Ray b, ivec2 pixel, bool hasB, vec3 origin, float coneFactor) {
-  vec4 gradientA = vec4(0.0), gradientB = vec4(0.0);
-  vec3 trapA = vec3(0.0), trapB = vec3(0.0);
-  if (a.hit || b.hit) {
-    vec3 positionA = hitPoint(a, origin), positionB = hitPoint(b, origin);
-    surfaceGradientPair(positionA, normalStep(a, coneFactor), positionB, normalStep(b, coneFactor), gradientA, gradientB);
-    trapValuesPair(positionA, positionB, trapA, trapB);
-  }
-  writeSurface(a, pixel, gradientA, trapA);
-  if (hasB) writeSurface(b, pixel + ivec2(0, 1), gradientB, trapB);
+  uint slot = atomicAdd(hitList.header[3], 1u);
+  hitList.pixels[slot] = packPixel(pixel);
+  if (slot % uint(FRAC_SURFACE_WORKGROUP * FRAC_SURFACE_HITS) == 0u) atomicAdd(hitList.header[0], 1u);
 }
 
 void main() {
@@ -217,8 +170,10 @@ void main() {
     if (!c.done) advance(c, dist.z, coneFactor);
     if (!d.done) advance(d, dist.w, coneFactor);
   }
-  finishPair(a, b, pixel, hasB, origin, coneFactor);
-  if (hasC) finishPair(c, d, pixel + ivec2(0, 2), hasD, origin, coneFactor);
+  writeSurface(a, pixel);
+  if (hasB) writeSurface(b, pixel + ivec2(0, 1));
+  if (hasC) writeSurface(c, pixel + ivec2(0, 2));
+  if (hasD) writeSurface(d, pixel + ivec2(0, 3));
 #else
   for (int step = 0; step < u.sizes.z; ++step) {
     if (a.done && b.done) break;
@@ -226,6 +181,7 @@ void main() {
     if (!a.done) advance(a, dist.x, coneFactor);
     if (!b.done) advance(b, dist.y, coneFactor);
   }
-  finishPair(a, b, pixel, hasB, origin, coneFactor);
+  writeSurface(a, pixel);
+  if (hasB) writeSurface(b, pixel + ivec2(0, 1));
 #endif
 }

@@ -33,6 +33,8 @@ vk::BufferUsageFlags usageFlags(BufferUsage usage) {
     case BufferUsage::UniformAndStorage:
       return vk::BufferUsageFlagBits::eUniformBuffer | vk::BufferUsageFlagBits::eStorageBuffer;
     case BufferUsage::Storage: return vk::BufferUsageFlagBits::eStorageBuffer;
+    case BufferUsage::StorageAndIndirect:
+      return vk::BufferUsageFlagBits::eStorageBuffer | vk::BufferUsageFlagBits::eIndirectBuffer;
     case BufferUsage::Readback: return vk::BufferUsageFlagBits::eTransferDst;
     case BufferUsage::Upload: return vk::BufferUsageFlagBits::eTransferSrc;
   }
@@ -275,35 +277,57 @@ BindGroup Context::createBindGroup(const Pipeline& pipeline, std::span<const Res
 }
 
 // --- commands ---------------------------------------------------------------------------
-void Commands::dispatch(const Pipeline& pipeline, const BindGroup& group, WorkGroups groups,
-                        std::span<const std::byte> push) {
+namespace {
+// What every dispatch checks and binds before it records the dispatch itself.
+void bindForDispatch(const vk::raii::CommandBuffer& cb, const Pipeline& pipeline, const BindGroup& group,
+                     std::span<const std::byte> push) {
   const Pipeline::Impl& p = pipeline.impl();
   if (group.impl().pipeline != &p)
     throw InternalError("dispatch of pipeline '" + p.name + "' with bindings made for another pipeline");
   if (push.size() != p.pushConstantBytes)
     throw InternalError("dispatch of pipeline '" + p.name + "' with " + std::to_string(push.size()) +
                         " bytes of push constants, expected " + std::to_string(p.pushConstantBytes));
-  const uint32_t counts[3] = {groups.x, groups.y, groups.z};
-  for (int i = 0; i < 3; ++i)
-    if (counts[i] > impl_->limits.maxWorkGroupCount[i])
-      throw InternalError("dispatch of pipeline '" + p.name + "': " + std::to_string(counts[i]) +
-                          " workgroups exceed the device limit " + std::to_string(impl_->limits.maxWorkGroupCount[i]));
-  const vk::raii::CommandBuffer& cb = impl_->commandBuffer;
   cb.bindPipeline(vk::PipelineBindPoint::eCompute, *p.pipeline);
   const vk::DescriptorSet set = *group.impl().set;
   cb.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *p.layout, 0, set, {});
   if (!push.empty())
     cb.pushConstants<std::byte>(*p.layout, vk::ShaderStageFlagBits::eCompute, 0,
                                 vk::ArrayProxy<const std::byte>(static_cast<uint32_t>(push.size()), push.data()));
-  cb.dispatch(groups.x, groups.y, groups.z);
+}
+}  // namespace
+
+void Commands::dispatch(const Pipeline& pipeline, const BindGroup& group, WorkGroups groups,
+                        std::span<const std::byte> push) {
+  const uint32_t counts[3] = {groups.x, groups.y, groups.z};
+  for (int i = 0; i < 3; ++i)
+    if (counts[i] > impl_->limits.maxWorkGroupCount[i])
+      throw InternalError("dispatch of pipeline '" + pipeline.impl().name + "': " + std::to_string(counts[i]) +
+                          " workgroups exceed the device limit " + std::to_string(impl_->limits.maxWorkGroupCount[i]));
+  bindForDispatch(impl_->commandBuffer, pipeline, group, push);
+  impl_->commandBuffer.dispatch(groups.x, groups.y, groups.z);
+  ++impl_->stats.dispatches;
+}
+
+void Commands::dispatchIndirect(const Pipeline& pipeline, const BindGroup& group, const Buffer& counts, size_t offset,
+                                std::span<const std::byte> push) {
+  const Buffer::Impl& buf = counts.impl();
+  if (buf.usage != BufferUsage::StorageAndIndirect || offset % 4 != 0 || buf.size < offset ||
+      buf.size - offset < 3 * sizeof(uint32_t))
+    throw InternalError("indirect dispatch of pipeline '" + pipeline.impl().name +
+                        "': its counts need three uint32 at a multiple of 4 in a StorageAndIndirect buffer");
+  bindForDispatch(impl_->commandBuffer, pipeline, group, push);
+  impl_->commandBuffer.dispatchIndirect(*buf.buffer, offset);
   ++impl_->stats.dispatches;
 }
 
 void Commands::computeBarrier() {
-  const vk::MemoryBarrier barrier(vk::AccessFlagBits::eShaderWrite,
-                                  vk::AccessFlagBits::eShaderRead | vk::AccessFlagBits::eShaderWrite);
+  const vk::MemoryBarrier barrier(vk::AccessFlagBits::eShaderWrite, vk::AccessFlagBits::eShaderRead |
+                                                                        vk::AccessFlagBits::eShaderWrite |
+                                                                        vk::AccessFlagBits::eIndirectCommandRead);
   impl_->commandBuffer.pipelineBarrier(vk::PipelineStageFlagBits::eComputeShader,
-                                       vk::PipelineStageFlagBits::eComputeShader, {}, barrier, {}, {});
+                                       vk::PipelineStageFlagBits::eComputeShader |
+                                           vk::PipelineStageFlagBits::eDrawIndirect,
+                                       {}, barrier, {}, {});
 }
 
 void Commands::hostReadBarrier() {

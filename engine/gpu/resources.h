@@ -22,6 +22,7 @@ enum class BufferUsage {
   Uniform,   // a uniform block (std140)
   UniformAndStorage,  // a uniform block that shaders also read as a storage buffer (shaders/frame_blocks.glsl)
   Storage,   // a shader storage buffer (std430)
+  StorageAndIndirect,  // a storage buffer that also holds the workgroup counts of Commands::dispatchIndirect
   Readback,  // the destination of Commands::copyImageToBuffer
   Upload,    // the source of Commands::copyBufferToImage
 };
@@ -158,8 +159,21 @@ class Commands {
     dispatch(pipeline, group, groups, bytes);
   }
 
+  // Dispatches the workgroup counts (three uint32) that `counts` (BufferUsage::StorageAndIndirect)
+  // holds at `offset` when the dispatch runs: a pass before it may have written them.
+  void dispatchIndirect(const Pipeline& pipeline, const BindGroup& group, const Buffer& counts, size_t offset,
+                        std::span<const std::byte> push = {});
+  template <class T>
+    requires std::is_trivially_copyable_v<T>
+  void dispatchIndirect(const Pipeline& pipeline, const BindGroup& group, const Buffer& counts, size_t offset,
+                        const T& push) {
+    const std::span<const std::byte> bytes = std::as_bytes(std::span<const T, 1>(&push, 1));
+    dispatchIndirect(pipeline, group, counts, offset, bytes);
+  }
+
   // Makes compute-shader writes recorded (or submitted) before visible to compute shaders
-  // recorded after: between a pass that writes an image and one that reads it.
+  // recorded after, and to the workgroup counts of an indirect dispatch: between a pass that
+  // writes an image or buffer and one that reads it.
   void computeBarrier();
 
   // Makes compute-shader writes to buffers visible to the host once the submission returns

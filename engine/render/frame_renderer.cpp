@@ -79,8 +79,10 @@ struct FrameRenderer::Impl {
   std::optional<InjectedFault> fault = injectedFaultFromEnvironment();  // a test hook; normally none
 
   int marchRays = chosenMarchRays(context, resolution, options);  // pixels per march invocation
-  gpu::Pipeline cone, march, shade;
+  gpu::Pipeline cone, march, surfacePass, shade;
   gpu::Buffer uniforms;
+  // The march's hits of the tile being marched, for the surface pass (shaders/hit_list.glsl).
+  gpu::Buffer hitList;
   // One sample's G-buffer (shaders/gbuffer.glsl) and AO (aoBlurred is the blur's halfway image).
   gpu::Image surface, normal, trap, ao, aoBlurred;
   // Where each block's pixels start marching (shaders/march_cone.comp), a texel per block.
@@ -93,13 +95,13 @@ struct FrameRenderer::Impl {
   std::vector<gpu::Image*> outputs;
   int bandRows = 0;
   // Last: they refer to the pipelines and resources above.
-  gpu::BindGroup coneBindings, marchBindings, shadeBindings;
+  gpu::BindGroup coneBindings, marchBindings, surfaceBindings, shadeBindings;
   std::unique_ptr<AoPass> aoPass;
 
   gpu::Pipeline buildPipeline(const shader::ShaderCompiler& compiler, const shader::ShaderSource& source, int images,
-                              uint32_t pushBytes) {
+                              uint32_t pushBytes, bool withHitList = false) {
     ++compiles;
-    return render::buildPipeline(context, compiler, source, images, pushBytes);
+    return render::buildPipeline(context, compiler, source, images, pushBytes, withHitList);
   }
 
   void upload(const scene::FrameState& frame) {
@@ -108,7 +110,15 @@ struct FrameRenderer::Impl {
     std::memcpy(uniforms.bytes().data(), &u, sizeof u);
   }
 
+  // An empty list before each tile: no hits, a surface pass of no workgroups (x 0, y 1, z 1).
+  // Safe from the host: every submission has returned (Context::submit waits).
+  void clearHitList() {
+    const uint32_t empty[FRAC_HIT_LIST_HEADER] = {0, 1, 1, 0};
+    std::memcpy(hitList.bytes().data(), empty, sizeof empty);
+  }
+
   void marchTile(const abi::PassPush& push) {
+    clearHitList();
     context.submit("marching tile " + std::to_string(push.tile.x) + "," + std::to_string(push.tile.y),
                    [&](gpu::Commands& commands) {
                      clock.start(commands);
@@ -117,7 +127,8 @@ struct FrameRenderer::Impl {
     clock.collect(timings.gpu);
   }
 
-  // The cone pass, then the march it starts; each timed on `clock` when given one.
+  // The cone pass, the march it starts, and the surface pass over the march's hits; each timed
+  // on `clock` when given one. The hit list must be empty (clearHitList).
   void recordMarch(gpu::Commands& commands, const abi::PassPush& push, PassClock* timer) {
     commands.dispatch(cone, coneBindings, coneGroupsFor(push.tile), push);
     if (timer) timer->lap(commands, &GpuPassSeconds::cone);
@@ -127,6 +138,9 @@ struct FrameRenderer::Impl {
     ordered.order.x = static_cast<int>(workGroupStride(groups.x * groups.y));
     commands.dispatch(march, marchBindings, groups, ordered);
     if (timer) timer->lap(commands, &GpuPassSeconds::march);
+    commands.computeBarrier();
+    commands.dispatchIndirect(surfacePass, surfaceBindings, hitList, 0, push);
+    if (timer) timer->lap(commands, &GpuPassSeconds::surface);
   }
 
   // HBAO and its blur (when the frame asks for them), then shading: bounded work of a few
@@ -216,7 +230,9 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   // thread of its own (gpu/prefault.h) while this one compiles the shaders.
   // render/memory_budget.cpp counts these allocations (checked before this constructor runs).
   if (r.fault && !r.fault->frame) context.injectFault(r.fault->fault);
+  const FrameMemory memory = frameMemory(resolution, options);
   r.uniforms = context.createBuffer(sizeof(abi::FrameUniforms), gpu::BufferUsage::UniformAndStorage);
+  r.hitList = context.createBuffer(memory.hitListBytes, gpu::BufferUsage::StorageAndIndirect);
   for (gpu::Image* image : {&r.surface, &r.trap}) *image = context.createImage(width, height);
   // Half floats where they are plenty: the unit normal (within 2.5e-4 a component, and EXR
   // keeps normals as half anyway); AO, depth and an octahedral normal for the blur and shade.
@@ -226,19 +242,21 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   for (gpu::Image* output : r.outputs) *output = context.createImage(width, height);
   const glm::ivec2 blocks = coneBlocks(resolution);
   r.coneStart = context.createImage(static_cast<uint32_t>(blocks.x), static_cast<uint32_t>(blocks.y));
-  const FrameMemory memory = frameMemory(resolution, options);
   r.bandRows = memory.bandRows;
   r.staging = context.createBuffer(memory.stagingBytes, gpu::BufferUsage::Readback);
 
   constexpr uint32_t passPush = sizeof(abi::PassPush);
   r.cone = r.buildPipeline(compiler, shader::generateMarchConeShader(r.stack), 1, passPush);
-  r.march = r.buildPipeline(compiler, shader::generateMarchShader(r.stack, r.marchRays), 5, passPush);
+  r.march = r.buildPipeline(compiler, shader::generateMarchShader(r.stack, r.marchRays), 3, passPush, true);
+  r.surfacePass = r.buildPipeline(compiler, shader::generateSurfaceShader(r.stack), 4, passPush, true);
   const int shadeImages = 4 + static_cast<int>(r.outputs.size());  // G-buffer and AO, then the outputs
   r.shade = r.buildPipeline(compiler, shader::generateShadeShader(options.aovs), shadeImages, passPush);
 
   r.coneBindings = context.createBindGroup(r.cone, passResources(r.uniforms, {&r.coneStart}));
   r.marchBindings =
-      context.createBindGroup(r.march, passResources(r.uniforms, {&r.surface, &r.normal, &r.trap, &r.ao, &r.coneStart}));
+      context.createBindGroup(r.march, passResources(r.uniforms, {&r.surface, &r.ao, &r.coneStart}, &r.hitList));
+  r.surfaceBindings =
+      context.createBindGroup(r.surfacePass, passResources(r.uniforms, {&r.surface, &r.normal, &r.trap, &r.ao}, &r.hitList));
   std::vector<const gpu::Image*> shadeInputs = {&r.surface, &r.normal, &r.trap, &r.ao};
   shadeInputs.insert(shadeInputs.end(), r.outputs.begin(), r.outputs.end());
   r.shadeBindings = context.createBindGroup(r.shade, passResources(r.uniforms, shadeInputs));
@@ -299,6 +317,7 @@ void FrameRenderer::warmUp() {
   for (fractal::OperatorKind kind : r.stack) frame.fractal.operators.push_back(defaultOperator(kind));
   r.upload(frame);
   const abi::PassPush pixel{{0, 0, 1, 1}, {0.5f, 0.5f, 0, 1}, {}};
+  r.clearHitList();
   r.context.submit("warming up the shaders", [&](gpu::Commands& commands) {
     r.clock.start(commands);
     r.recordMarch(commands, pixel, nullptr);

@@ -55,12 +55,13 @@ struct RendererOptions {
 // summed over tiles and anti-aliasing samples. All 0 on a device without timestamps.
 struct GpuPassSeconds {
   double cone = 0;   // the cone pass before each march tile (shaders/march_cone.comp)
-  double march = 0;  // the march tiles (with DE-based AO in `ao.mode: de`)
+  double march = 0;  // the march tiles
+  double surface = 0;  // the surface pass after each tile's march: normals, trap values, DE-based AO at its hits
   double hbao = 0;
   double blur = 0;   // both axes
   double shade = 0;
   double copy = 0;   // the output images into the host-visible staging buffer, all bands
-  double total() const { return cone + march + hbao + blur + shade + copy; }
+  double total() const { return cone + march + surface + hbao + blur + shade + copy; }
 };
 
 // Seconds of the last render(), for progress output and benchmarks.

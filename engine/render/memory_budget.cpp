@@ -39,6 +39,8 @@ FrameMemory frameMemory(glm::ivec2 resolution, const RendererOptions& options) {
                                                  : std::max<uint64_t>(1, kStagingBudgetBytes / bandRowBytes);
   memory.bandRows = static_cast<int>(std::min(rows, height));
   memory.stagingBytes = bandRowBytes * static_cast<uint64_t>(memory.bandRows);
+  const auto tileSide = [&](int side) { return static_cast<uint64_t>(std::min(side, std::max(1, options.tileSize))); };
+  memory.hitListBytes = hitListBytes(tileSide(resolution.x) * tileSide(resolution.y));
   memory.fixedBytes = sizeof(abi::FrameUniforms);
   return memory;
 }

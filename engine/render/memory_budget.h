@@ -29,11 +29,12 @@ struct FrameMemory {
   uint64_t coneBytes = 0;     // the cone pass's image: a texel per block of FRAC_CONE_BLOCK pixels a side
   int bandRows = 0;           // rows of the frame per read-back band
   uint64_t stagingBytes = 0;  // the host-visible staging buffer: bandRows rows of every output
+  uint64_t hitListBytes = 0;  // the march's hits of one tile (render::hitListBytes)
   uint64_t fixedBytes = 0;    // the uniform block
   uint64_t imageBytes() const {
     return planeBytes * static_cast<uint64_t>(images) + halfPlaneBytes * static_cast<uint64_t>(halfImages) + coneBytes;
   }
-  uint64_t bufferBytes() const { return stagingBytes + fixedBytes; }
+  uint64_t bufferBytes() const { return stagingBytes + hitListBytes + fixedBytes; }
   uint64_t totalBytes() const { return imageBytes() + bufferBytes(); }
 };
 

@@ -35,17 +35,22 @@ gpu::WorkGroups coneGroupsFor(glm::ivec4 tile) {
 glm::ivec2 coneBlocks(glm::ivec2 resolution) { return (resolution + FRAC_CONE_BLOCK - 1) / FRAC_CONE_BLOCK; }
 
 gpu::Pipeline buildPipeline(gpu::Context& context, const shader::ShaderCompiler& compiler,
-                            const shader::ShaderSource& source, int images, uint32_t pushBytes) {
+                            const shader::ShaderSource& source, int images, uint32_t pushBytes, bool hitList) {
   std::vector<gpu::BindingKind> bindings{gpu::BindingKind::UniformBuffer, gpu::BindingKind::StorageBuffer};
   bindings.insert(bindings.end(), static_cast<size_t>(images), gpu::BindingKind::StorageImage);
+  if (hitList) bindings.push_back(gpu::BindingKind::StorageBuffer);
   const shader::CompiledShader compiled = compiler.compile(source);
   return context.createPipeline({source.name, compiled.spirv, std::move(bindings), pushBytes});
 }
 
-std::vector<gpu::Resource> passResources(const gpu::Buffer& frame, const std::vector<const gpu::Image*>& images) {
+std::vector<gpu::Resource> passResources(const gpu::Buffer& frame, const std::vector<const gpu::Image*>& images,
+                                         const gpu::Buffer* hitList) {
   std::vector<gpu::Resource> resources{&frame, &frame};
   resources.insert(resources.end(), images.begin(), images.end());
+  if (hitList) resources.push_back(hitList);
   return resources;
 }
+
+uint64_t hitListBytes(uint64_t tilePixels) { return (FRAC_HIT_LIST_HEADER + tilePixels) * sizeof(uint32_t); }
 
 }  // namespace fracaleido::render

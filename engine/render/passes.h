@@ -38,12 +38,17 @@ glm::ivec2 coneBlocks(glm::ivec2 resolution);
 
 // A compute pipeline for `source`: bindings 0 and 1 the frame's numbers, as a uniform block
 // and as a storage buffer (shaders/frame_blocks.glsl says why), then `images` storage images,
-// and `pushBytes` of push constants.
+// with `hitList` one storage buffer after them (shaders/hit_list.glsl), and `pushBytes` of
+// push constants.
 gpu::Pipeline buildPipeline(gpu::Context& context, const shader::ShaderCompiler& compiler,
-                            const shader::ShaderSource& source, int images, uint32_t pushBytes);
+                            const shader::ShaderSource& source, int images, uint32_t pushBytes, bool hitList = false);
 
 // The resources of such a pipeline: `frame` (gpu::BufferUsage::UniformAndStorage) for both
-// of its views, then the images in binding order.
-std::vector<gpu::Resource> passResources(const gpu::Buffer& frame, const std::vector<const gpu::Image*>& images);
+// of its views, then the images in binding order, then the hit list if it has one.
+std::vector<gpu::Resource> passResources(const gpu::Buffer& frame, const std::vector<const gpu::Image*>& images,
+                                         const gpu::Buffer* hitList = nullptr);
+
+// The hit list's bytes for tiles of at most `tilePixels` pixels (shaders/hit_list.glsl).
+uint64_t hitListBytes(uint64_t tilePixels);
 
 }  // namespace fracaleido::render

@@ -136,12 +136,28 @@ ShaderSource expandTemplate(const std::string& templateName, std::span<const Inj
   return source;
 }
 
-ShaderSource generateMarchShader(std::span<const fractal::OperatorKind> stack, int raysPerInvocation) {
+namespace {
+// A template that marches FRAC_MARCH_RAYS rays per invocation, for the stack.
+ShaderSource generateRaysShader(const std::string& templateName, std::span<const fractal::OperatorKind> stack,
+                                int raysPerInvocation) {
   if (raysPerInvocation != 2 && raysPerInvocation != 4)
-    throw InternalError("generateMarchShader: " + std::to_string(raysPerInvocation) + " rays per invocation (2 or 4)");
+    throw InternalError(templateName + ": " + std::to_string(raysPerInvocation) + " rays per invocation (2 or 4)");
   std::vector<Injection> injections = operatorInjections(stack);
   injections.push_back({"MARCH_RAYS", "#define FRAC_MARCH_RAYS " + std::to_string(raysPerInvocation) + "\n"});
-  return expandTemplate("march.comp", injections);
+  return expandTemplate(templateName, injections);
+}
+}  // namespace
+
+ShaderSource generateMarchShader(std::span<const fractal::OperatorKind> stack, int raysPerInvocation) {
+  return generateRaysShader("march.comp", stack, raysPerInvocation);
+}
+
+ShaderSource generateDeThroughputShader(std::span<const fractal::OperatorKind> stack, int raysPerInvocation) {
+  return generateRaysShader("de_throughput.comp", stack, raysPerInvocation);
+}
+
+ShaderSource generateSurfaceShader(std::span<const fractal::OperatorKind> stack) {
+  return expandTemplate("surface.comp", operatorInjections(stack));
 }
 
 ShaderSource generateMarchConeShader(std::span<const fractal::OperatorKind> stack) {

@@ -21,6 +21,8 @@ struct ShaderSource {
 // The march pass: G-buffer (hit distance, depth, steps, normal, albedo) for one tile, each
 // invocation marching `raysPerInvocation` pixels (2 or 4; render::marchRaysFor chooses).
 ShaderSource generateMarchShader(std::span<const fractal::OperatorKind> stack, int raysPerInvocation = 2);
+// The surface pass after it: normals, trap values and DE-based AO at the march's hits.
+ShaderSource generateSurfaceShader(std::span<const fractal::OperatorKind> stack);
 // The cone pass before it: where each block of pixels may start marching (march_cone.comp).
 ShaderSource generateMarchConeShader(std::span<const fractal::OperatorKind> stack);
 // The shade pass: Phong over the G-buffer, into the colour output and, with `aovOutputs`, the
@@ -28,6 +30,10 @@ ShaderSource generateMarchConeShader(std::span<const fractal::OperatorKind> stac
 ShaderSource generateShadeShader(bool aovOutputs = true);
 // A test/diagnostic kernel: the distance estimator and orbit-trap weights at given points.
 ShaderSource generateDistanceProbeShader(std::span<const fractal::OperatorKind> stack);
+
+// A benchmark kernel (tools/bench/harness/de_ceiling.h): the march's DE in chains of
+// `raysPerInvocation` (2 or 4) with no march logic around it.
+ShaderSource generateDeThroughputShader(std::span<const fractal::OperatorKind> stack, int raysPerInvocation);
 
 // Any template from shaders/ with includes resolved and the given injections applied
 // (exposed for tests). Unknown includes or injections are InternalErrors.

@@ -11,6 +11,9 @@
 #define FRAC_MAX_SAMPLES 64    // anti-aliasing samples per pixel
 #define FRAC_MAX_BLUR_RADIUS 16
 #define FRAC_CONE_BLOCK 4  // pixels a side of the blocks march_cone.comp marches one cone for
+#define FRAC_SURFACE_WORKGROUP 64  // surface.comp's invocations per workgroup
+#define FRAC_SURFACE_HITS 2        // hits per surface.comp invocation (two DE chains, as the march's)
+#define FRAC_HIT_LIST_HEADER 4     // uints before the hit list's pixels: indirect workgroup counts xyz, hit count
 
 // flags.y: how the march colours a hit (scene::ColoringMode).
 #define FRAC_COLORING_SOLID 0

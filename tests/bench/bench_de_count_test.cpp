@@ -84,10 +84,10 @@ int callsIn(const std::string& text, const std::string& function, const std::str
 
 TEST(BenchDeCount, NormalTapsAreTheDistanceCallsOfSurfaceGradient) {
   const std::vector<fractal::OperatorKind> stack = {fractal::OperatorKind::PlaneFold};
-  const std::string text = shader::generateMarchShader(stack).text;
+  const std::string text = shader::generateSurfaceShader(stack).text;
   EXPECT_EQ(callsIn(text, "vec4 surfaceGradient(", "distanceEstimate("), kNormalTaps);
   EXPECT_EQ(callsIn(text, "void surfaceGradientPair(", "distanceEstimatePair("), kNormalTaps);
-  EXPECT_NE(text.find("surfaceGradientPair(positionA"), std::string::npos) << "march.comp takes its normals in pairs";
+  EXPECT_NE(text.find("surfaceGradientPair(a.position"), std::string::npos) << "surface.comp takes its normals in pairs";
 }
 
 }  // namespace

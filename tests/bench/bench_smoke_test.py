@@ -46,9 +46,10 @@ class QuickRun(unittest.TestCase):
         self.assertEqual([s["scene"] for s in r["gpu"]], ["devils-axis.yaml", "flythrough.yaml"])
         for s in r["gpu"]:
             g = s["gpu_ms"]
-            for key in ("cone", "march", "hbao", "blur", "shade", "copy"):
+            passes = ("cone", "march", "surface", "hbao", "blur", "shade", "copy")
+            for key in passes:
                 self.assertTrue(positive(g[key]), (s["scene"], key))
-            self.assertAlmostEqual(g["total"], sum(g[k] for k in ("cone", "march", "hbao", "blur", "shade", "copy")),
+            self.assertAlmostEqual(g["total"], sum(g[k] for k in passes),
                                    delta=0.5 * g["total"])  # a median of sums vs a sum of medians
             self.assertGreaterEqual(s["wall_ms"], 0.5 * g["total"])
             de = s["de_per_frame"]

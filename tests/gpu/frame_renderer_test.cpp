@@ -383,8 +383,8 @@ TEST_F(GpuTest, NewParametersDoNotRecompile) {
   scene::FrameState frame = frameOf(testing::devilsHedronParams(), {64, 36});
   const uint64_t pipelinesBefore = context().stats().pipelinesCreated;
   FrameRenderer renderer(context(), compiler(), stackOf(frame.fractal), frame.resolution);
-  EXPECT_EQ(renderer.shaderCompiles(), 5);  // cone, march, HBAO, blur and shade, once
-  EXPECT_EQ(context().stats().pipelinesCreated, pipelinesBefore + 5);
+  EXPECT_EQ(renderer.shaderCompiles(), 6);  // cone, march, surface, HBAO, blur and shade, once
+  EXPECT_EQ(context().stats().pipelinesCreated, pipelinesBefore + 6);
   const FrameBuffers first = renderer.render(frame);
 
   // Every kind of number changes: operator parameters, scale, offset, camera, colours.
@@ -395,8 +395,8 @@ TEST_F(GpuTest, NewParametersDoNotRecompile) {
   frame.camera.position = {0.3f, 0.2f, 3.0f};
   frame.coloring.colors[0] = {0.9f, 0.1f, 0.1f};
   const FrameBuffers second = renderer.render(frame);
-  EXPECT_EQ(renderer.shaderCompiles(), 5);
-  EXPECT_EQ(context().stats().pipelinesCreated, pipelinesBefore + 5);
+  EXPECT_EQ(renderer.shaderCompiles(), 6);
+  EXPECT_EQ(context().stats().pipelinesCreated, pipelinesBefore + 6);
   EXPECT_FALSE(sameBuffers(first, second));
   // ... and the second frame is exactly what a fresh renderer makes of it: no stale state.
   EXPECT_TRUE(sameBuffers(second, renderOnce(frame)));

@@ -312,14 +312,15 @@ TEST_F(GpuTest, GpuTimestampsTimeEachPass) {
   renderer.render(frame);
   const GpuPassSeconds hbao = renderer.lastTimings().gpu;
   EXPECT_EQ(renderer.lastTimings().samples, 2);
-  for (double seconds : {hbao.cone, hbao.march, hbao.hbao, hbao.blur, hbao.shade, hbao.copy}) {
+  for (double seconds : {hbao.cone, hbao.march, hbao.surface, hbao.hbao, hbao.blur, hbao.shade, hbao.copy}) {
     EXPECT_GT(seconds, 0.0);
     EXPECT_LT(seconds, 10.0);
   }
-  EXPECT_NEAR(hbao.total(), hbao.cone + hbao.march + hbao.hbao + hbao.blur + hbao.shade + hbao.copy, 1e-12);
+  EXPECT_NEAR(hbao.total(),
+              hbao.cone + hbao.march + hbao.surface + hbao.hbao + hbao.blur + hbao.shade + hbao.copy, 1e-12);
   frame.ao.mode = scene::AoMode::De;
   renderer.render(frame);
-  EXPECT_EQ(renderer.lastTimings().gpu.hbao, 0.0) << "DE-based AO runs inside the march";
+  EXPECT_EQ(renderer.lastTimings().gpu.hbao, 0.0) << "DE-based AO runs inside the surface pass";
   EXPECT_EQ(renderer.lastTimings().gpu.blur, 0.0);
 }
 

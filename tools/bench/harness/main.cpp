@@ -1,11 +1,12 @@
 // fracaleido-bench: the slim benchmark binary. Renders benchmark timelines through the
 // engine's FrameRenderer and prints per-pass GPU-timestamp times, DE evaluations per second
-// and the march kernel's FLOP rate against the device's measured FMA peak. Links only
+// and the march kernel's FLOP rate against the device's measured FMA peak, and the ceiling of
+// that rate: each scene's DE alone, every lane busy (de_ceiling.h). Links only
 // core, fractal, scene, timeline, shader, gpu and render (no OIIO, OCIO or libav), glslang and
 // yaml-cpp statically, so it runs on a machine with nothing but a Vulkan loader and driver.
 //
 //   fracaleido-bench [--resolution WxH]... [--frames N] [--warm-up K] [--device D] [--no-peak]
-//                    [--json FILE] TIMELINE...
+//                    [--no-ceiling] [--json FILE] TIMELINE...
 //
 // Prints a Markdown table; --json writes the same figures as one JSON object (tools/bench/run
 // reads it). Exit 2 on bad flags or timelines, 1 on failures while rendering.
@@ -20,10 +21,12 @@
 #include <CLI/CLI.hpp>
 
 #include "core/errors.h"
+#include "de_ceiling.h"
 #include "fma_peak.h"
 #include "gpu/context.h"
 #include "scene_bench.h"
 #include "shader/compiler.h"
+#include "timeline/timeline.h"
 
 namespace fracaleido::bench {
 namespace {
@@ -61,7 +64,8 @@ std::string sceneJson(const SceneBench& r, double peak) {
   std::ostringstream s;
   s << "{\"scene\": " << jsonString(r.scene) << ", \"width\": " << r.resolution.x << ", \"height\": " << r.resolution.y
     << ", \"frames\": " << r.frames << ", \"wall_ms\": " << num(r.wallSeconds * ms) << ", \"wall_sum_ms\": " << num(r.wallSumSeconds * ms)
-    << ", \"gpu_ms\": {\"cone\": " << num(r.gpu.cone * ms) << ", \"march\": " << num(r.gpu.march * ms) << ", \"hbao\": " << num(r.gpu.hbao * ms)
+    << ", \"gpu_ms\": {\"cone\": " << num(r.gpu.cone * ms) << ", \"march\": " << num(r.gpu.march * ms)
+    << ", \"surface\": " << num(r.gpu.surface * ms) << ", \"hbao\": " << num(r.gpu.hbao * ms)
     << ", \"blur\": " << num(r.gpu.blur * ms) << ", \"shade\": " << num(r.gpu.shade * ms)
     << ", \"copy\": " << num(r.gpu.copy * ms) << ", \"total\": " << num(r.gpuTotalSeconds * ms) << "}"
     << ", \"gpu_frames_per_second\": " << num(r.gpuTotalSeconds > 0 ? 1 / r.gpuTotalSeconds : 0)
@@ -74,12 +78,46 @@ std::string sceneJson(const SceneBench& r, double peak) {
   return s.str();
 }
 
+struct SceneCeiling {
+  std::string scene;
+  DeCeiling ceiling;
+};
+
+std::string ceilingJson(const SceneCeiling& c, double peak) {
+  std::ostringstream s;
+  s << "{\"scene\": " << jsonString(c.scene) << ", \"rays\": " << c.ceiling.rays
+    << ", \"de_per_second\": " << num(c.ceiling.deRate()) << ", \"flops_per_de\": " << num(c.ceiling.flopsPerDe)
+    << ", \"flops_per_second\": " << num(c.ceiling.flopRate())
+    << ", \"share_of_peak\": " << num(peak > 0 ? c.ceiling.flopRate() / peak : 0) << "}";
+  return s.str();
+}
+
+// Each timeline's DE alone (at its first frame's parameters) in chains of two and of four.
+std::vector<SceneCeiling> measureCeilings(gpu::Context& context, const shader::ShaderCompiler& compiler,
+                                          const std::vector<std::string>& timelines, double peak) {
+  std::vector<SceneCeiling> ceilings;
+  std::printf("\nThe DE alone, every lane busy (the ceiling of the march's rate):\n"
+              "| scene | chains | DE/s | GFLOP/s | of peak |\n|---|---|---|---|---|\n");
+  for (const std::string& t : timelines) {
+    const timeline::Timeline timeline = timeline::loadTimelineFile(t);
+    const fractal::FractalParams params = timeline::evaluate(timeline, 0.0).fractal;
+    for (int rays : {2, 4}) {
+      const SceneCeiling c{std::filesystem::path(t).filename().string(), measureDeCeiling(context, compiler, params, rays)};
+      std::printf("| %s | %d | %.3g | %.2f | %.1f %% |\n", c.scene.c_str(), rays, c.ceiling.deRate(),
+                  c.ceiling.flopRate() * 1e-9, peak > 0 ? 100 * c.ceiling.flopRate() / peak : 0);
+      std::fflush(stdout);
+      ceilings.push_back(c);
+    }
+  }
+  return ceilings;
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"fracaleido-bench: GPU-timestamp times of benchmark timelines", "fracaleido-bench"};
   std::vector<std::string> timelines, resolutions;
   SceneBenchOptions options;
   std::string device, jsonPath;
-  bool noPeak = false;
+  bool noPeak = false, noCeiling = false;
   app.add_option("timelines", timelines, "benchmark timelines (tools/bench/scenes/*.yaml)")->required();
   // One value per --resolution: without this a repeated option swallows the timelines after it.
   app.add_option("--resolution", resolutions, "WxH, repeatable (default: 1280x720)")->allow_extra_args(false);
@@ -88,6 +126,7 @@ int run(int argc, char** argv) {
   app.add_option("--warm-up", options.warmUp, "untimed frames first")->check(CLI::Range(0, 1000));
   app.add_option("--device", device, "Vulkan device: index or part of its name");
   app.add_flag("--no-peak", noPeak, "skip the FMA peak measurement");
+  app.add_flag("--no-ceiling", noCeiling, "skip the DE-alone ceiling of each scene");
   app.add_option("--json", jsonPath, "also write the figures to FILE as JSON");
   try {
     app.parse(argc, argv);
@@ -107,20 +146,22 @@ int run(int argc, char** argv) {
     std::printf("%s; %d timed frames after %d warm-up; device milliseconds per frame (GPU timestamps), medians\n",
                 context.device().name.c_str(), options.frames, options.warmUp);
     if (!noPeak) std::printf("FMA peak: %.1f GFLOP/s\n", peak.flopsPerSecond * 1e-9);
-    std::printf("| scene | resolution | cone | march | hbao | blur | shade | copy | total | frames/s | wall ms | DE/s | "
-                "march GFLOP/s | of peak |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("| scene | resolution | cone | march | surface | hbao | blur | shade | copy | total | frames/s | wall ms | DE/s | "
+                "march GFLOP/s | of peak |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const std::string& t : timelines)
       for (const glm::ivec2 size : sizes) {
         options.resolution = size;
         const SceneBench r = benchScene(context, compiler, t, options);
         results.push_back(r);
-        std::printf("| %s | %dx%d | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.1f | %.1f | %.3g | %.2f | %.1f %% |\n",
-                    r.scene.c_str(), size.x, size.y, r.gpu.cone * 1e3, r.gpu.march * 1e3, r.gpu.hbao * 1e3, r.gpu.blur * 1e3,
+        std::printf("| %s | %dx%d | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.1f | %.1f | %.3g | %.2f | %.1f %% |\n",
+                    r.scene.c_str(), size.x, size.y, r.gpu.cone * 1e3, r.gpu.march * 1e3, r.gpu.surface * 1e3, r.gpu.hbao * 1e3, r.gpu.blur * 1e3,
                     r.gpu.shade * 1e3, r.gpu.copy * 1e3, r.gpuTotalSeconds * 1e3,
                     r.gpuTotalSeconds > 0 ? 1 / r.gpuTotalSeconds : 0, r.wallSeconds * 1e3, r.deRate(),
                     r.marchFlopRate() * 1e-9, peak.flopsPerSecond > 0 ? 100 * r.marchFlopRate() / peak.flopsPerSecond : 0);
         std::fflush(stdout);
       }
+    const std::vector<SceneCeiling> ceilings =
+        noCeiling ? std::vector<SceneCeiling>{} : measureCeilings(context, compiler, timelines, peak.flopsPerSecond);
     if (!jsonPath.empty()) {
       // Under a temporary name, then renamed: a reader never sees half a file.
       const std::string partial = jsonPath + ".partial";
@@ -128,6 +169,8 @@ int run(int argc, char** argv) {
       out << "{\"device\": " << jsonString(context.device().name) << ", \"driver\": " << jsonString(context.device().driver)
           << ", \"peak_flops_per_second\": " << num(peak.flopsPerSecond) << ", \"scenes\": [";
       for (size_t i = 0; i < results.size(); ++i) out << (i ? ", " : "") << sceneJson(results[i], peak.flopsPerSecond);
+      out << "], \"de_ceilings\": [";
+      for (size_t i = 0; i < ceilings.size(); ++i) out << (i ? ", " : "") << ceilingJson(ceilings[i], peak.flopsPerSecond);
       out << "]}\n";
       out.close();
       if (!out) throw Failure("writing " + partial + " failed");

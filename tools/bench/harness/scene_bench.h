@@ -30,7 +30,7 @@ struct SceneBench {
   // Sums over the timed frames.
   double wallSumSeconds = 0;
   DeCount de;
-  double marchSeconds = 0;      // device time of the cone and march passes (both evaluate the DE)
+  double marchSeconds = 0;      // device time of the cone, march and surface passes (all evaluate the DE)
   double flopsPerDe = 0;        // flop_table.h, longest path
   double deRate() const { return marchSeconds > 0 ? de.total() / marchSeconds : 0; }  // per device second
   double marchFlopRate() const { return deRate() * flopsPerDe; }

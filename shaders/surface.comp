@@ -1,0 +1,88 @@
+#version 450
+#extension GL_GOOGLE_cpp_style_line_directive : require
+// Surface pass: the rest of the G-buffer at the march's hits (hit_list.glsl says why a pass of
+// its own): the unit normal (gNormal, central differences of the DE), the colouring's trap
+// values (gTrap) and, in `ao.mode: de`, the AO image. Dispatched indirectly over the hit list
+// of one tile, after its march; each invocation takes FRAC_SURFACE_HITS hits, whose normals
+// and orbit traps go through the paired DE (two dependency chains, as the march's rays).
+// The hit point is origin + t * dir with gSurface's t and the ray the march took.
+//@include "shared/frame_abi.h"
+#define FRAC_HIT_LIST_BINDING 6
+layout(local_size_x = FRAC_SURFACE_WORKGROUP) in;
+
+//@include "frame_blocks.glsl"
+layout(set = 0, binding = 2, rgba32f) uniform readonly image2D gSurface;
+layout(set = 0, binding = 3, rgba16f) uniform writeonly image2D gNormal;
+layout(set = 0, binding = 4, rgba32f) uniform writeonly image2D gTrap;
+layout(set = 0, binding = 5, rgba16f) uniform writeonly image2D aoImage;
+layout(push_constant) uniform PassBlock { PassPush push; };
+
+//@include "gbuffer.glsl"
+//@include "hit_list.glsl"
+//@include "distance.glsl"
+//@include "ambient_occlusion_de.glsl"
+//@include "camera.glsl"
+
+// What the colouring needs from the hit point (gbuffer.glsl, gTrap).
+vec3 trapValues(vec3 position) {
+  int mode = u.flags.y;
+  if (mode == FRAC_COLORING_ORBIT_TRAP) return orbitTrapWeights(position);
+  if (mode == FRAC_COLORING_SOLID) return vec3(0.0);
+  vec3 traps;
+  distanceEstimateTrapped(position, traps);
+  float value = mode == FRAC_COLORING_ORIGIN_TRAP ? traps.x : mode == FRAC_COLORING_PLANE_TRAP ? traps.y : traps.z;
+  return vec3(value, 0.0, 0.0);
+}
+
+// trapValues at two hit points; the orbit trap (the default colouring) in pairs, as the DE.
+void trapValuesPair(vec3 positionA, vec3 positionB, out vec3 trapA, out vec3 trapB) {
+  if (u.flags.y == FRAC_COLORING_ORBIT_TRAP) {
+    orbitTrapWeightsPair(positionA, positionB, trapA, trapB);
+  } else {
+    trapA = trapValues(positionA);
+    trapB = trapValues(positionB);
+  }
+}
+
+// A hit's point and its central differences' step (fractal::normalStep), from gSurface's t.
+struct Hit {
+  ivec2 pixel;
+  vec4 surface;  // gSurface
+  vec3 position;
+  float step;
+};
+
+Hit hitAt(uint index) {
+  Hit h;
+  h.pixel = unpackPixel(hitList.pixels[index]);
+  h.surface = imageLoad(gSurface, h.pixel);
+  vec3 dir = primaryRay(vec2(h.pixel) + push.jitter.xy);
+  h.position = perPixel.cameraPosition.xyz + h.surface.x * dir;
+  h.step = max(0.5 * h.surface.x * perPixel.march.x, 1e-6);
+  return h;
+}
+
+void writeHit(Hit h, vec4 gradient, vec3 trap) {
+  vec3 n = gradient.xyz;
+  imageStore(gNormal, h.pixel, vec4(n, 0.0));
+  imageStore(gTrap, h.pixel, vec4(trap, 0.0));
+  if (u.flags.z == FRAC_AO_DE) {
+    float ao = deAmbientOcclusion(h.position, n, gradient.w, perPixel.ao.x, u.aoCounts.y, perPixel.ao.y);
+    imageStore(aoImage, h.pixel, vec4(ao, h.surface.y, octEncode(n)));
+  }
+}
+
+void main() {
+  uint first = FRAC_SURFACE_HITS * gl_GlobalInvocationID.x;
+  uint count = hitList.header[3];
+  if (first >= count) return;
+  bool hasB = first + 1u < count;
+  Hit a = hitAt(first);
+  Hit b = hitAt(min(first + 1u, count - 1u));  // a lone last hit: its own twin, not written twice
+  vec4 gradientA, gradientB;
+  surfaceGradientPair(a.position, a.step, b.position, b.step, gradientA, gradientB);
+  vec3 trapA, trapB;
+  trapValuesPair(a.position, b.position, trapA, trapB);
+  writeHit(a, gradientA, trapA);
+  if (hasB) writeHit(b, gradientB, trapB);
+}
