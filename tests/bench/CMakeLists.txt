@@ -1,6 +1,6 @@
 # The benchmark harness (tools/bench): its counters against the code and the CPU reference.
 fracaleido_test(bench_flops_tests SOURCES bench_flops_test.cpp LIBS fracaleido_bench)
-fracaleido_test(bench_gpu_tests SOURCES bench_de_count_test.cpp LIBS fracaleido_bench LABEL gpu)
+fracaleido_test(bench_gpu_tests SOURCES bench_de_count_test.cpp bench_de_ceiling_test.cpp LIBS fracaleido_bench LABEL gpu)
 target_include_directories(bench_gpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/gpu)
 
 # The scripts: the .fract generator against the matched pair, and a tiny run of

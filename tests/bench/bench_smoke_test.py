@@ -66,6 +66,14 @@ class QuickRun(unittest.TestCase):
             self.assertGreater(s["march_share_of_peak"], 0)
             self.assertLess(s["march_share_of_peak"], 2)
         self.assertEqual(r["gpu"][0]["flops_per_de"], 655)  # 12 x (3 x 12 + 10 + 8) + 7
+        # The DE-alone ceiling of each matched scene, in chains of two and of four.
+        self.assertEqual([(c["scene"], c["rays"]) for c in r["de_ceilings"]], [("devils-axis.yaml", 2), ("devils-axis.yaml", 4)])
+        for c in r["de_ceilings"]:
+            self.assertEqual(c["flops_per_de"], 655)
+            self.assertAlmostEqual(c["flops_per_second"], c["de_per_second"] * c["flops_per_de"],
+                                   delta=1e-4 * c["flops_per_second"])
+            self.assertAlmostEqual(c["share_of_peak"], c["flops_per_second"] / r["peak_flops_per_second"], delta=1e-4)
+            self.assertGreater(c["share_of_peak"], 0)
 
     def test_mandelbulber_comparison(self):
         (m,) = self.report["mandelbulber2"]
