@@ -182,3 +182,15 @@ void surfaceGradientPair(vec3 pA, float hA, vec3 pB, float hB, out vec4 gradient
   gradientA = gradientOf(vec3(xPlus.x - xMinus.x, yPlus.x - yMinus.x, zPlus.x - zMinus.x), hA);
   gradientB = gradientOf(vec3(xPlus.y - xMinus.y, yPlus.y - yMinus.y, zPlus.y - zMinus.y), hB);
 }
+
+// surfaceGradientPair with its twelve taps in three fours (distanceEstimateQuad): the same taps,
+// the same values, in four dependency chains instead of two, for a CPU device (surface.comp).
+void surfaceGradientPairInFours(vec3 pA, float hA, vec3 pB, float hB, out vec4 gradientA, out vec4 gradientB) {
+  vec3 xA = vec3(hA, 0, 0), yA = vec3(0, hA, 0), zA = vec3(0, 0, hA);
+  vec3 xB = vec3(hB, 0, 0), yB = vec3(0, hB, 0), zB = vec3(0, 0, hB);
+  vec4 first = distanceEstimateQuad(pA + xA, pA - xA, pA + yA, pA - yA);
+  vec4 second = distanceEstimateQuad(pA + zA, pA - zA, pB + xB, pB - xB);
+  vec4 third = distanceEstimateQuad(pB + yB, pB - yB, pB + zB, pB - zB);
+  gradientA = gradientOf(vec3(first.x - first.y, first.z - first.w, second.x - second.y), hA);
+  gradientB = gradientOf(vec3(second.z - second.w, third.x - third.y, third.z - third.w), hB);
+}

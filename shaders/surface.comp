@@ -4,9 +4,11 @@
 // its own): the unit normal (gNormal, central differences of the DE), the colouring's trap
 // values (gTrap) and, in `ao.mode: de`, the AO image. Dispatched indirectly over the hit list
 // of one tile, after its march; each invocation takes FRAC_SURFACE_HITS hits, whose normals
-// and orbit traps go through the paired DE (two dependency chains, as the march's rays).
+// and orbit traps go through the paired DE (two dependency chains, as the march's rays), the
+// normals' twelve taps in fours where FRAC_SURFACE_CHAINS is 4 (a CPU device).
 // The hit point is origin + t * dir with gSurface's t and the ray the march took.
 //@include "shared/frame_abi.h"
+//@inject SURFACE_CHAINS
 #define FRAC_HIT_LIST_BINDING 6
 layout(local_size_x = FRAC_SURFACE_WORKGROUP) in;
 
@@ -80,7 +82,11 @@ void main() {
   Hit a = hitAt(first);
   Hit b = hitAt(min(first + 1u, count - 1u));  // a lone last hit: its own twin, not written twice
   vec4 gradientA, gradientB;
+#if FRAC_SURFACE_CHAINS == 4
+  surfaceGradientPairInFours(a.position, a.step, b.position, b.step, gradientA, gradientB);
+#else
   surfaceGradientPair(a.position, a.step, b.position, b.step, gradientA, gradientB);
+#endif
   vec3 trapA, trapB;
   trapValuesPair(a.position, b.position, trapA, trapB);
   writeHit(a, gradientA, trapA);

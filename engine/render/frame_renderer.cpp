@@ -216,6 +216,8 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   if (options.readbackRows < 0) throw InternalError("FrameRenderer: read-back rows must be 0 (automatic) or more");
   if (options.marchRays != 0 && options.marchRays != 2 && options.marchRays != 4)
     throw InternalError("FrameRenderer: march rays must be 0 (automatic), 2 or 4");
+  if (options.surfaceChains != 0 && options.surfaceChains != 2 && options.surfaceChains != 4)
+    throw InternalError("FrameRenderer: surface chains must be 0 (automatic), 2 or 4");
   if (stack.size() > FRAC_MAX_OPERATORS)
     throw InternalError("FrameRenderer: " + std::to_string(stack.size()) + " operators, at most " +
                         std::to_string(FRAC_MAX_OPERATORS));
@@ -248,7 +250,8 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   constexpr uint32_t passPush = sizeof(abi::PassPush);
   r.cone = r.buildPipeline(compiler, shader::generateMarchConeShader(r.stack), 1, passPush);
   r.march = r.buildPipeline(compiler, shader::generateMarchShader(r.stack, r.marchRays), 3, passPush, true);
-  r.surfacePass = r.buildPipeline(compiler, shader::generateSurfaceShader(r.stack), 4, passPush, true);
+  const int surfaceChains = options.surfaceChains > 0 ? options.surfaceChains : surfaceChainsFor(context.device());
+  r.surfacePass = r.buildPipeline(compiler, shader::generateSurfaceShader(r.stack, surfaceChains), 4, passPush, true);
   const int shadeImages = 4 + static_cast<int>(r.outputs.size());  // G-buffer and AO, then the outputs
   r.shade = r.buildPipeline(compiler, shader::generateShadeShader(options.aovs), shadeImages, passPush);
 

@@ -49,6 +49,9 @@ struct RendererOptions {
   // How many frames this renderer is expected to render (a sequence's frame count): only
   // for that choice.
   int plannedFrames = 1;
+  // DE chains of the surface pass's normals, 2 or 4; 0 chooses by device
+  // (render::surfaceChainsFor). The pixels are the same either way; tests render both.
+  int surfaceChains = 0;
 };
 
 // Device time of each pass of the last render() from GPU timestamps (lavapipe: 1 ns ticks),

@@ -15,6 +15,8 @@ int marchRaysFor(const gpu::DeviceInfo& device, uint64_t plannedPixels) {
   return device.type == "cpu" && plannedPixels >= kFourRayPixels ? 4 : 2;
 }
 
+int surfaceChainsFor(const gpu::DeviceInfo& device) { return device.type == "cpu" ? 4 : 2; }
+
 gpu::WorkGroups marchGroupsFor(glm::ivec4 tile, int rays) {
   return groupsFor({tile.x, tile.y, tile.z, (tile.w + rays - 1) / rays});
 }

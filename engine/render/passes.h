@@ -22,6 +22,10 @@ gpu::WorkGroups groupsFor(glm::ivec4 tile);
 // `plannedPixels`: the frame's pixels times the frames this renderer is to render.
 inline constexpr uint64_t kFourRayPixels = uint64_t{2} << 20;  // ~25 ns saved a pixel against ~45 ms
 int marchRaysFor(const gpu::DeviceInfo& device, uint64_t plannedPixels);
+// The DE chains of the surface pass's normals (surface.comp): 4 on a CPU device, whose cores
+// wait on each result of a chain (moonflake 1280x720: surface pass 66 -> 54.5 ms), 2 on a GPU, which hides that
+// latency with other warps and pays for each chain in registers.
+int surfaceChainsFor(const gpu::DeviceInfo& device);
 // The workgroups covering a tile for march.comp, `rays` pixels per invocation.
 gpu::WorkGroups marchGroupsFor(glm::ivec4 tile, int rays);
 // The stride of march.comp's workgroup order for `groups` workgroups: the first integer from

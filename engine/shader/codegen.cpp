@@ -156,8 +156,12 @@ ShaderSource generateDeThroughputShader(std::span<const fractal::OperatorKind> s
   return generateRaysShader("de_throughput.comp", stack, raysPerInvocation);
 }
 
-ShaderSource generateSurfaceShader(std::span<const fractal::OperatorKind> stack) {
-  return expandTemplate("surface.comp", operatorInjections(stack));
+ShaderSource generateSurfaceShader(std::span<const fractal::OperatorKind> stack, int chains) {
+  if (chains != 2 && chains != 4)
+    throw InternalError("surface.comp: " + std::to_string(chains) + " DE chains for the normals (2 or 4)");
+  std::vector<Injection> injections = operatorInjections(stack);
+  injections.push_back({"SURFACE_CHAINS", "#define FRAC_SURFACE_CHAINS " + std::to_string(chains) + "\n"});
+  return expandTemplate("surface.comp", injections);
 }
 
 ShaderSource generateMarchConeShader(std::span<const fractal::OperatorKind> stack) {

@@ -21,8 +21,9 @@ struct ShaderSource {
 // The march pass: G-buffer (hit distance, depth, steps, normal, albedo) for one tile, each
 // invocation marching `raysPerInvocation` pixels (2 or 4; render::marchRaysFor chooses).
 ShaderSource generateMarchShader(std::span<const fractal::OperatorKind> stack, int raysPerInvocation = 2);
-// The surface pass after it: normals, trap values and DE-based AO at the march's hits.
-ShaderSource generateSurfaceShader(std::span<const fractal::OperatorKind> stack);
+// The surface pass after it: normals, trap values and DE-based AO at the march's hits, the
+// normals' DE taps in `chains` (2 or 4) dependency chains.
+ShaderSource generateSurfaceShader(std::span<const fractal::OperatorKind> stack, int chains = 2);
 // The cone pass before it: where each block of pixels may start marching (march_cone.comp).
 ShaderSource generateMarchConeShader(std::span<const fractal::OperatorKind> stack);
 // The shade pass: Phong over the G-buffer, into the colour output and, with `aovOutputs`, the

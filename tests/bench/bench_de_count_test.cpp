@@ -69,8 +69,8 @@ TEST_F(GpuTest, DeCountAddsTrapAndDeAoTapsPerHitSample) {
   EXPECT_DOUBLE_EQ(counted.total(), counted.march + (kNormalTaps + 1 + 5) * counted.hitSamples);
 }
 
-// kNormalTaps is read off the code: the DE calls of surfaceGradient, and of the paired version
-// march.comp uses (two points per call).
+// kNormalTaps is read off the code: the DE calls of surfaceGradient, and of the two-hit
+// versions surface.comp uses (two points per call in pairs, four in fours).
 int callsIn(const std::string& text, const std::string& function, const std::string& callee) {
   const size_t start = text.find(function);
   if (start == std::string::npos) return -1;
@@ -88,6 +88,9 @@ TEST(BenchDeCount, NormalTapsAreTheDistanceCallsOfSurfaceGradient) {
   EXPECT_EQ(callsIn(text, "vec4 surfaceGradient(", "distanceEstimate("), kNormalTaps);
   EXPECT_EQ(callsIn(text, "void surfaceGradientPair(", "distanceEstimatePair("), kNormalTaps);
   EXPECT_NE(text.find("surfaceGradientPair(a.position"), std::string::npos) << "surface.comp takes its normals in pairs";
+  // Two hits' 2 x 6 taps in fours: three calls of four points.
+  EXPECT_EQ(4 * callsIn(text, "void surfaceGradientPairInFours(", "distanceEstimateQuad("), 2 * kNormalTaps);
+  EXPECT_NE(shader::generateSurfaceShader(stack, 4).text.find("#define FRAC_SURFACE_CHAINS 4"), std::string::npos);
 }
 
 }  // namespace

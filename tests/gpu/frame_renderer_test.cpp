@@ -323,6 +323,28 @@ TEST_F(GpuTest, FourRaysPerInvocationGiveTheSameFrameAsTwo) {
                InternalError);
 }
 
+TEST_F(GpuTest, SurfaceNormalsInFoursGiveTheSameFrameAsInPairs) {
+  // Every output, AOVs included, bit for bit: the normals (and the colour they shade), the
+  // orbit-trap colours, and in ao.mode de the AO the normals aim. 24-pixel tiles: several
+  // hit lists, and odd hit counts (a lone last hit).
+  for (const scene::AoMode mode : {scene::AoMode::Hbao, scene::AoMode::De}) {
+    scene::FrameState frame = frameOf(testing::devilsHedronParams(), {100, 61});
+    frame.coloring.mode = scene::ColoringMode::OrbitTrap;
+    frame.ao.mode = mode;
+    const FrameBuffers pairs = renderOnce(frame, {.tileSize = 24, .surfaceChains = 2});
+    const FrameBuffers fours = renderOnce(frame, {.tileSize = 24, .surfaceChains = 4});
+    EXPECT_TRUE(sameBuffers(pairs, fours));
+    size_t unitNormals = 0;
+    for (size_t i = 0; i < fours.pixelCount(); ++i)
+      unitNormals += std::abs(glm::length(glm::vec3(fours.normal[3 * i], fours.normal[3 * i + 1], fours.normal[3 * i + 2])) -
+                              1.0f) < 1e-3f;
+    EXPECT_GT(unitNormals, 500u);
+  }
+  const scene::FrameState frame = frameOf(testing::devilsHedronParams(), {16, 16});
+  EXPECT_THROW(FrameRenderer(context(), compiler(), stackOf(frame.fractal), frame.resolution, {.surfaceChains = 3}),
+               InternalError);
+}
+
 TEST_F(GpuTest, BandedReadBackGivesTheSameFrame) {
   // 100x60 read back 7 rows at a time: 9 bands, the last one 4 rows; two samples, so every
   // output holds averages and front-most picks, not one sample's values.
