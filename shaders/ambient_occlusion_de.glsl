@@ -7,12 +7,13 @@ float deAmbientOcclusion(vec3 p, vec3 n, float slope, float radius, int samples,
   float d0 = distanceEstimate(p);
   float count = float(samples);
   float occlusion = 0.0, weights = 0.0;
-  for (int i = 0; i < samples; ++i) {
+  int i = 0;  // tested at the bottom (distance.glsl says why); samples >= 1 here
+  do {
     float fraction = (float(i) + 0.5) / count;  // s / R
     float s = radius * fraction;
     float weight = exp2(-5.0 * fraction);
     occlusion += weight * clamp(1.0 - (distanceEstimate(p + n * s) - d0) / (slope * s), 0.0, 1.0);
     weights += weight;
-  }
+  } while (++i < samples);
   return clamp(1.0 - strength * occlusion / weights, 0.0, 1.0);
 }

@@ -36,21 +36,23 @@ void main() {
   vec3 dirC = startDirection(index, 2u), dirD = startDirection(index, 3u);
   float tC = 0.0, tD = 0.0;
   vec4 d = vec4(0.0);
-  for (int step = 0; step < push.tile.x; ++step) {
+  int step = 0;
+  do {
     d = distanceEstimateQuad(dirA * (radius - tA), dirB * (radius - tB), dirC * (radius - tC), dirD * (radius - tD));
     tA += d.x;
     tB += d.y;
     tC += d.z;
     tD += d.w;
-  }
+  } while (++step < push.tile.x);  // tested at the bottom, as the march's (distance.glsl); steps >= 1
   sink[index] = d;
 #else
   vec2 d = vec2(0.0);
-  for (int step = 0; step < push.tile.x; ++step) {
+  int step = 0;
+  do {
     d = distanceEstimatePair(dirA * (radius - tA), dirB * (radius - tB));
     tA += d.x;
     tB += d.y;
-  }
+  } while (++step < push.tile.x);
   sink[index] = vec4(d, 0.0, 0.0);
 #endif
 }

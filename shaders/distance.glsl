@@ -1,6 +1,14 @@
 // The seed's distance estimator and orbit trap, the classic traps, with the operator stack
 // injected. Needs the uniform block `u` (FrameUniforms) declared before this file is included.
 // CPU twin: engine/fractal/distance_estimator.cpp.
+//
+// The loops here test at the bottom (do-while; their counts are at least 1, render's
+// checkCounts): lavapipe's compiler (gallivm) leaves a loop only at the end of a turn, once no
+// lane is left, so a loop that tests at the top runs its body once more, every lane masked
+// off, after the last lane has left: an iteration of the operator stack more per evaluation.
+// Devils-axis, the DE alone in fours (fracaleido-bench's ceiling): 52 -> 61 % of the FMA
+// peak; its march 71 -> 63 ms at 1280x720, the pixels the same. (The march's and the cone's
+// step loops keep their test on top: tested at the bottom the march took 72 ms, not 63.)
 
 //@inject OPERATOR_FUNCTIONS
 
@@ -15,12 +23,13 @@ float distanceEstimateTrapped(vec3 p, out vec3 trap) {
   float absScale = abs(scale);
   float dr = 1.0;
   trap = vec3(uintBitsToFloat(0x7f800000u));
-  for (int i = 0; i < u.sizes.w; ++i) {
+  int i = 0;
+  do {
     //@inject OPERATOR_CALLS
     p = p * scale + offset;
     dr = dr * absScale + 1.0;
     trap = min(trap, vec3(length(p), abs(dot(p, u.trapPlane.xyz) - u.trapPlane.w), length(p - u.trapPoint.xyz)));
-  }
+  } while (++i < u.sizes.w);
   return length(p) / abs(dr);
 }
 
@@ -34,7 +43,8 @@ vec2 distanceEstimatePair(vec3 pA, vec3 pB) {
   float scale = u.fractal.w;
   float absScale = abs(scale);
   float drA = 1.0, drB = 1.0;
-  for (int i = 0; i < u.sizes.w; ++i) {
+  int i = 0;
+  do {
     {
       vec3 p = pA;
       float dr = drA;
@@ -49,7 +59,7 @@ vec2 distanceEstimatePair(vec3 pA, vec3 pB) {
       pB = p * scale + offsetB;
       drB = dr * absScale + 1.0;
     }
-  }
+  } while (++i < u.sizes.w);
   return vec2(length(pA) / abs(drA), length(pB) / abs(drB));
 }
 
@@ -63,7 +73,8 @@ vec4 distanceEstimateQuad(vec3 pA, vec3 pB, vec3 pC, vec3 pD) {
   float scale = u.fractal.w;
   float absScale = abs(scale);
   float drA = 1.0, drB = 1.0, drC = 1.0, drD = 1.0;
-  for (int i = 0; i < u.sizes.w; ++i) {
+  int i = 0;
+  do {
     {
       vec3 p = pA;
       float dr = drA;
@@ -92,7 +103,7 @@ vec4 distanceEstimateQuad(vec3 pA, vec3 pB, vec3 pC, vec3 pD) {
       pD = p * scale + offsetD;
       drD = dr * absScale + 1.0;
     }
-  }
+  } while (++i < u.sizes.w);
   return vec4(length(pA) / abs(drA), length(pB) / abs(drB), length(pC) / abs(drC), length(pD) / abs(drD));
 }
 
@@ -124,9 +135,10 @@ vec3 orbitTrapWeightsOf(vec3 hit, vec3 p) {
 vec3 orbitTrapWeights(vec3 hit) {
   vec3 p = orbitTrapStart(hit);
   float dr = 1.0;
-  for (int i = 0; i < 8; ++i) {
+  int i = 0;
+  do {
     //@inject OPERATOR_CALLS
-  }
+  } while (++i < 8);
   return orbitTrapWeightsOf(hit, p);
 }
 
@@ -135,7 +147,8 @@ vec3 orbitTrapWeights(vec3 hit) {
 void orbitTrapWeightsPair(vec3 hitA, vec3 hitB, out vec3 weightsA, out vec3 weightsB) {
   vec3 pA = orbitTrapStart(hitA), pB = orbitTrapStart(hitB);
   float drA = 1.0, drB = 1.0;
-  for (int i = 0; i < 8; ++i) {
+  int i = 0;
+  do {
     {
       vec3 p = pA;
       float dr = drA;
@@ -150,7 +163,7 @@ void orbitTrapWeightsPair(vec3 hitA, vec3 hitB, out vec3 weightsA, out vec3 weig
       pB = p;
       drB = dr;
     }
-  }
+  } while (++i < 8);
   weightsA = orbitTrapWeightsOf(hitA, pA);
   weightsB = orbitTrapWeightsOf(hitB, pB);
 }

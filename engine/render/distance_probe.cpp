@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "core/errors.h"
 #include "render/uniforms.h"
 #include "shader/codegen.h"
 
@@ -15,6 +16,9 @@ constexpr size_t kInputVec4s = 2, kResultVec4s = 3;  // per point (distance_prob
 std::vector<ProbeResult> probeShading(gpu::Context& context, const shader::ShaderCompiler& compiler,
                                       const scene::FrameState& frame, std::span<const ProbeInput> inputs) {
   if (inputs.empty()) return {};
+  // The DE's loop runs at least once (shaders/distance.glsl), as the timeline asks.
+  if (frame.fractal.iterations < 1)
+    throw InternalError("probeShading: " + std::to_string(frame.fractal.iterations) + " fractal iterations (at least 1)");
   const shader::CompiledShader compiled =
       compiler.compile(shader::generateDistanceProbeShader(operatorStack(frame.fractal)));
   const gpu::Pipeline pipeline = context.createPipeline(

@@ -49,6 +49,9 @@ void checkCounts(const scene::FrameState& frame) {
                           std::to_string(lo) + ".." + std::to_string(hi) + ")");
   };
   check("samples per pixel", frame.march.samples, 1, FRAC_MAX_SAMPLES);
+  // The shaders' loops run at least once (shaders/distance.glsl): the timeline asks for >= 1 too.
+  check("fractal iterations", frame.fractal.iterations, 1, 1000);
+  check("march max steps", frame.march.maxSteps, 1, 100000);
   check("ao.directions", frame.ao.directions, 1, 32);
   check("ao.steps", frame.ao.steps, 1, 32);
   check("ao.blur_radius", frame.ao.blurRadius, 0, FRAC_MAX_BLUR_RADIUS);

@@ -334,6 +334,8 @@ TEST_F(GpuTest, CountsOutsideTheirRangesAreInternalErrors) {
   };
   rejects([](scene::FrameState& f) { f.march.samples = 0; });
   rejects([](scene::FrameState& f) { f.march.samples = 65; });
+  rejects([](scene::FrameState& f) { f.fractal.iterations = 0; });
+  rejects([](scene::FrameState& f) { f.march.maxSteps = 0; });
   rejects([](scene::FrameState& f) { f.ao.directions = 0; });
   rejects([](scene::FrameState& f) { f.ao.steps = 33; });
   rejects([](scene::FrameState& f) { f.ao.blurRadius = 17; });

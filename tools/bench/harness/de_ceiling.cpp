@@ -105,6 +105,7 @@ DeCeiling measureDeCeiling(gpu::Context& context, const shader::ShaderCompiler& 
 
 std::vector<glm::vec4> runDeThroughput(gpu::Context& context, const shader::ShaderCompiler& compiler,
                                        const fractal::FractalParams& params, int rays, int steps, uint32_t invocations) {
+  if (steps < 1) throw InternalError("runDeThroughput: " + std::to_string(steps) + " steps (at least 1)");
   const uint32_t groups = (invocations + kLocalSize - 1) / kLocalSize;
   DeThroughputKernel kernel(context, compiler, params, rays, groups * kLocalSize);
   context.submit("the DE ceiling shader", [&](gpu::Commands& commands) {
