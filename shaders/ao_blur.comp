@@ -10,6 +10,7 @@
 // DE-based reference than no blur at all: correlation 0.56 against 0.67 unblurred and 0.73
 // with normals, Devils Hedron at 640x360). Background taps are skipped.
 //@include "shared/frame_abi.h"
+#define FRAC_HIT_LIST_BINDING 4
 layout(local_size_x = FRAC_WORKGROUP_SIZE, local_size_y = FRAC_WORKGROUP_SIZE) in;
 
 //@include "frame_blocks.glsl"
@@ -18,11 +19,18 @@ layout(set = 0, binding = 3, rgba16f) uniform writeonly image2D aoOut;
 layout(push_constant) uniform BlurBlock { BlurPush push; };
 
 //@include "gbuffer.glsl"
+//@include "hit_list.glsl"
 
 void main() {
-  ivec2 local = ivec2(gl_GlobalInvocationID.xy);
-  if (any(greaterThanEqual(local, push.tile.zw))) return;
-  ivec2 pixel = push.tile.xy + local;
+  // Over the hit list (push.axis.z 1; the march wrote the misses' texels) or the tile.
+  ivec2 pixel;
+  if (push.axis.z != 0) {
+    if (!listedHit(pixel)) return;
+  } else {
+    ivec2 local = ivec2(gl_GlobalInvocationID.xy);
+    if (any(greaterThanEqual(local, push.tile.zw))) return;
+    pixel = push.tile.xy + local;
+  }
 
   vec4 centre = imageLoad(aoIn, pixel);
   if (isinf(centre.y)) {

@@ -14,6 +14,7 @@
 // counts 1), and ao = clamp(1 - strength * occlusion, 0, 1). Defaults tuned against the
 // DE-based AO: docs/shading.md, "How close HBAO gets".
 //@include "shared/frame_abi.h"
+#define FRAC_HIT_LIST_BINDING 5
 layout(local_size_x = FRAC_WORKGROUP_SIZE, local_size_y = FRAC_WORKGROUP_SIZE) in;
 
 //@include "frame_blocks.glsl"
@@ -24,6 +25,7 @@ layout(push_constant) uniform PassBlock { PassPush push; };
 
 //@include "gbuffer.glsl"
 //@include "camera.glsl"
+//@include "hit_list.glsl"
 
 // The fixed per-pixel pattern: interleaved gradient noise (Jimenez 2014), shifted per
 // anti-aliasing sample so that the samples' patterns average out. No random seed anywhere:
@@ -38,9 +40,15 @@ vec3 worldPosition(ivec2 pixel, float depth) {
 }
 
 void main() {
-  ivec2 local = ivec2(gl_GlobalInvocationID.xy);
-  if (any(greaterThanEqual(local, push.tile.zw))) return;
-  ivec2 pixel = push.tile.xy + local;
+  // Over the hit list (push.order.y 1; the march wrote the misses' texels) or the tile.
+  ivec2 pixel;
+  if (push.order.y != 0) {
+    if (!listedHit(pixel)) return;
+  } else {
+    ivec2 local = ivec2(gl_GlobalInvocationID.xy);
+    if (any(greaterThanEqual(local, push.tile.zw))) return;
+    pixel = push.tile.xy + local;
+  }
 
   vec4 surface = imageLoad(gSurface, pixel);
   if (surface.w == 0.0) {

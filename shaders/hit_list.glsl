@@ -1,14 +1,19 @@
-// The march's hits of one tile, for the surface pass (surface.comp). What the march would
-// otherwise do at a hit, the normal's six DE taps, the trap values and the DE-based AO, ran
-// for every SIMD row on lavapipe, hit or not: its compiler (gallivm) executes both sides of
-// every `if` under a lane mask and never branches around a block whose lanes are all off
-// (only loops end early, once all their lanes are done). So the march lists its hits and the
-// surface pass, dispatched indirectly over the list, gives every lane a hit.
+// The march's hits of one anti-aliasing sample, for the passes that only hits need: what the
+// march would otherwise do at a hit (the normal's six DE taps, the trap values, the DE-based
+// AO), HBAO and its blur ran for every SIMD row on lavapipe, hit or not: its compiler (gallivm)
+// executes both sides of every `if` under a lane mask and never branches around a block whose
+// lanes are all off (only loops end early, once all their lanes are done). Dispatched over the
+// list, every lane has a hit.
 //
-// header[0..2]: the surface pass's workgroup counts (vkCmdDispatchIndirect), x grown by one
-//               for every FRAC_SURFACE_WORKGROUP * FRAC_SURFACE_HITS hits (y, z stay 1);
-// header[3]:    the number of hits; pixels[i]: hit i's pixel, x | y << 16.
-// The host resets it to {0, 1, 1, 0} before each tile (render/frame_renderer.cpp).
+// header[0..2]: the surface pass's workgroup counts for the tile being marched
+//               (vkCmdDispatchIndirect): x grows by one for every FRAC_SURFACE_WORKGROUP *
+//               FRAC_SURFACE_HITS hits of the tile, y and z stay 1;
+// header[3]:    the number of hits; header[4]: the first of them that the tile being marched
+//               made (the host sets it before each tile); header[5..7] unused;
+// pixels[i]:    hit i's pixel, x | y << 16.
+// The host starts each sample at {0, 1, 1, 0, 0} (render/frame_renderer.cpp). Where a frame has
+// more pixels than one storage buffer holds, the list is of one tile at a time, and HBAO and
+// its blur run over the whole frame (render::hitListCovers).
 layout(std430, set = 0, binding = FRAC_HIT_LIST_BINDING) restrict buffer HitList {
   uint header[FRAC_HIT_LIST_HEADER];
   uint pixels[];
@@ -16,3 +21,12 @@ layout(std430, set = 0, binding = FRAC_HIT_LIST_BINDING) restrict buffer HitList
 
 uint packPixel(ivec2 pixel) { return uint(pixel.x) | (uint(pixel.y) << 16u); }
 ivec2 unpackPixel(uint packed) { return ivec2(int(packed & 0xffffu), int(packed >> 16u)); }
+
+// The pixel of a pass dispatched over the whole list (1D, workgroups of 64; see
+// render::hitGroupsFor): false past its end.
+bool listedHit(out ivec2 pixel) {
+  uint index = gl_WorkGroupID.x * 64u + gl_LocalInvocationIndex;
+  uint count = hitList.header[3];
+  pixel = unpackPixel(hitList.pixels[min(index, max(count, 1u) - 1u)]);
+  return index < count;
+}

@@ -1,9 +1,9 @@
 #version 450
 #extension GL_GOOGLE_cpp_style_line_directive : require
 // March pass: sphere-trace one ray per pixel of a tile, for one anti-aliasing sample, and
-// write gSurface (gbuffer.glsl) and the tile's hit list (hit_list.glsl), whose hits the surface
-// pass (surface.comp) gives their normals, trap values and, in `ao.mode: de`, their AO; a miss's
-// AO texel in that mode is written here.
+// write gSurface (gbuffer.glsl) and the sample's hit list (hit_list.glsl), whose hits the surface
+// pass (surface.comp) gives their normals, trap values and, in `ao.mode: de`, their AO. A miss's
+// AO texels are the renderer's clear value (render/frame_renderer.cpp).
 //
 // Each invocation marches FRAC_MARCH_RAYS pixels (2 or 4), one above the other, in one loop
 // whose DE evaluates all the points at once (distanceEstimatePair, distanceEstimateQuad): the
@@ -14,13 +14,12 @@
 // (march_cone.comp), whose image says where each 4x4 block's rays start.
 //@include "shared/frame_abi.h"
 //@inject MARCH_RAYS
-#define FRAC_HIT_LIST_BINDING 5
+#define FRAC_HIT_LIST_BINDING 4
 layout(local_size_x = FRAC_WORKGROUP_SIZE, local_size_y = FRAC_WORKGROUP_SIZE) in;
 
 //@include "frame_blocks.glsl"
 layout(set = 0, binding = 2, rgba32f) uniform writeonly image2D gSurface;
-layout(set = 0, binding = 3, rgba16f) uniform writeonly image2D aoImage;
-layout(set = 0, binding = 4, rgba32f) uniform readonly image2D coneImage;  // march_cone.comp
+layout(set = 0, binding = 3, rgba32f) uniform readonly image2D coneImage;  // march_cone.comp
 layout(push_constant) uniform PassBlock { PassPush push; };
 
 //@include "gbuffer.glsl"
@@ -128,14 +127,13 @@ void advance(inout Ray r, float dist, float coneFactor) {
 void writeSurface(Ray r, ivec2 pixel) {
   if (!r.hit) {  // no gNormal, gTrap: read only where gSurface says hit (gbuffer.glsl)
     imageStore(gSurface, pixel, vec4(r.t, infinity(), float(r.steps) + r.coneShare, 0.0));
-    if (u.flags.z == FRAC_AO_DE) imageStore(aoImage, pixel, vec4(1.0, infinity(), 0.0, 0.0));
     return;
   }
   float depth = r.t * dot(r.dir, perPixel.cameraForward.xyz);
   imageStore(gSurface, pixel, vec4(r.t, depth, float(r.steps) + r.coneShare, 1.0));
   uint slot = atomicAdd(hitList.header[3], 1u);
   hitList.pixels[slot] = packPixel(pixel);
-  if (slot % uint(FRAC_SURFACE_WORKGROUP * FRAC_SURFACE_HITS) == 0u) atomicAdd(hitList.header[0], 1u);
+  if ((slot - hitList.header[4]) % uint(FRAC_SURFACE_WORKGROUP * FRAC_SURFACE_HITS) == 0u) atomicAdd(hitList.header[0], 1u);
 }
 
 void main() {

@@ -75,7 +75,7 @@ void writeHit(Hit h, vec4 gradient, vec3 trap) {
 }
 
 void main() {
-  uint first = FRAC_SURFACE_HITS * gl_GlobalInvocationID.x;
+  uint first = hitList.header[4] + FRAC_SURFACE_HITS * gl_GlobalInvocationID.x;
   uint count = hitList.header[3];
   if (first >= count) return;
   bool hasB = first + 1u < count;

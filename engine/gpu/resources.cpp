@@ -128,14 +128,19 @@ Buffer Context::createBuffer(size_t bytes, BufferUsage usage) {
     const vk::MemoryRequirements needs = buffer.getMemoryRequirements();
     // Host-cached memory makes reading results back fast on GPUs whose host-visible memory is
     // otherwise write-combined; lavapipe has one type with every flag.
+    // A hit list (StorageAndIndirect) takes the shaders' atomics: in the GPU's own memory where
+    // some is host-visible (the host touches only its header).
     const vk::MemoryPropertyFlags preferred =
-        usage == BufferUsage::Readback ? vk::MemoryPropertyFlagBits::eHostCached : vk::MemoryPropertyFlags{};
+        usage == BufferUsage::Readback             ? vk::MemoryPropertyFlags(vk::MemoryPropertyFlagBits::eHostCached)
+        : usage == BufferUsage::StorageAndIndirect ? vk::MemoryPropertyFlags(vk::MemoryPropertyFlagBits::eDeviceLocal)
+                                                   : vk::MemoryPropertyFlags{};
     const uint32_t type = findMemoryType(
         ctx.memory, needs.memoryTypeBits,
         vk::MemoryPropertyFlagBits::eHostVisible | vk::MemoryPropertyFlagBits::eHostCoherent, preferred);
     ctx.fireInjectedFault({Context::Fault::OutOfMemoryAtAllocation}, "vkAllocateMemory");
     vk::raii::DeviceMemory memory(ctx.device, vk::MemoryAllocateInfo(needs.size, type));
-    prepareCpuDeviceMemory(ctx, memory, type, needs.size);
+    // A hit list (StorageAndIndirect) is touched only as far as a frame has hits: not faulted in ahead.
+    if (usage != BufferUsage::StorageAndIndirect) prepareCpuDeviceMemory(ctx, memory, type, needs.size);
     buffer.bindMemory(*memory, 0);
     ctx.stats.bufferBytesCreated += bytes;
     auto* mapped = static_cast<std::byte*>(memory.mapMemory(0, VK_WHOLE_SIZE));
@@ -393,6 +398,20 @@ void Commands::copyBufferToImage(const Buffer& buffer, const Image& image) {
   cb.pipelineBarrier(Stage::eTransfer, Stage::eComputeShader, {}, {}, {},
                      layoutBarrier(*img.image, vk::ImageLayout::eTransferDstOptimal, vk::ImageLayout::eGeneral,
                                    Access::eTransferWrite, Access::eShaderRead | Access::eShaderWrite));
+}
+
+void Commands::clearImage(const Image& image, glm::vec4 value) {
+  const Image::Impl& img = image.impl();
+  const vk::raii::CommandBuffer& cb = impl_->commandBuffer;
+  using Stage = vk::PipelineStageFlagBits;
+  using Access = vk::AccessFlagBits;
+  // In GENERAL, where storage images live; after earlier shader use, before later.
+  const vk::MemoryBarrier before(Access::eShaderRead | Access::eShaderWrite, Access::eTransferWrite);
+  cb.pipelineBarrier(Stage::eComputeShader, Stage::eTransfer, {}, before, {}, {});
+  cb.clearColorImage(*img.image, vk::ImageLayout::eGeneral,
+                     vk::ClearColorValue(std::array<float, 4>{value.x, value.y, value.z, value.w}), kColorRange);
+  const vk::MemoryBarrier after(Access::eTransferWrite, Access::eShaderRead | Access::eShaderWrite);
+  cb.pipelineBarrier(Stage::eTransfer, Stage::eComputeShader, {}, after, {}, {});
 }
 
 void Commands::resetTimestamps(const TimestampPool& pool) {

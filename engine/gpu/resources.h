@@ -14,6 +14,8 @@
 #include <variant>
 #include <vector>
 
+#include <glm/vec4.hpp>
+
 namespace fracaleido::gpu {
 
 // What a buffer is for; decides its Vulkan usage flags. All buffers are host-visible and
@@ -189,6 +191,10 @@ class Commands {
   // InternalError when the rows are not in the image or the buffer is too small for them.
   void copyImageRowsToBuffer(const Image& image, uint32_t firstRow, uint32_t rowCount, const Buffer& buffer,
                              size_t bufferOffset = 0);
+
+  // Sets every texel of the image to `value`, ordered after the compute shaders recorded before
+  // and before those recorded after.
+  void clearImage(const Image& image, glm::vec4 value);
 
   // Fills the whole image from `buffer` (BufferUsage::Upload, at least image.byteSize() bytes
   // of tightly packed rgba32f texels), for the compute shaders recorded after it.

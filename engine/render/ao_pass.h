@@ -3,6 +3,8 @@
 // shaders/ao_blur.comp; image layouts in shaders/gbuffer.glsl). Internal to engine/render:
 // the frame renderer records it between march and shade, and tests drive it directly on
 // G-buffers of known geometry.
+#include <optional>
+
 #include "gpu/context.h"
 #include "render/pass_clock.h"
 #include "shader/compiler.h"
@@ -14,13 +16,17 @@ class AoPass {
  public:
   // Compiles both shaders. `uniforms` holds abi::FrameUniforms; `surface` and `normal` are the
   // G-buffer; `ao` receives the result; `scratch` (the same size) holds the blur's halfway
-  // image. All of them must outlive the pass.
+  // image; `hitList` is the march's (shaders/hit_list.glsl). All of them must outlive the pass.
   AoPass(gpu::Context& context, const shader::ShaderCompiler& compiler, const gpu::Buffer& uniforms,
-         const gpu::Image& surface, const gpu::Image& normal, const gpu::Image& ao, const gpu::Image& scratch);
+         const gpu::Image& surface, const gpu::Image& normal, const gpu::Image& ao, const gpu::Image& scratch,
+         const gpu::Buffer& hitList);
 
-  // HBAO over push.tile, then the blur (horizontal, vertical) when `blur`. Record a
-  // computeBarrier before it (the G-buffer's writes) and after it (the readers of `ao`).
-  void record(gpu::Commands& commands, const abi::PassPush& push, bool blur, PassClock& clock) const;
+  // HBAO, then the blur (horizontal, vertical) when `blur`: over the `listedHits` hits of the
+  // hit list when given (the march wrote the misses' texels of `ao` and `scratch`), else over
+  // every pixel of push.tile. Record a computeBarrier before it (the G-buffer's writes) and
+  // after it (the readers of `ao`).
+  void record(gpu::Commands& commands, const abi::PassPush& push, bool blur, PassClock& clock,
+              std::optional<uint32_t> listedHits) const;
 
   static constexpr int kShaders = 2;
 

@@ -1,8 +1,11 @@
 #include "render/frame_renderer.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstring>
+#include <limits>
+#include <optional>
 
 #include "core/errors.h"
 #include "render/ao_pass.h"
@@ -84,8 +87,11 @@ struct FrameRenderer::Impl {
   int marchRays = chosenMarchRays(context, resolution, options);  // pixels per march invocation
   gpu::Pipeline cone, march, surfacePass, shade;
   gpu::Buffer uniforms;
-  // The march's hits of the tile being marched, for the surface pass (shaders/hit_list.glsl).
+  // The march's hits of the sample (or, where a frame's do not fit one buffer, of the tile)
+  // for the surface pass, HBAO and its blur (shaders/hit_list.glsl).
   gpu::Buffer hitList;
+  bool hitListCoversFrame = false;
+  bool aoClearPending = false;  // startSample, recordAoClear
   // One sample's G-buffer (shaders/gbuffer.glsl) and AO (aoBlurred is the blur's halfway image).
   gpu::Image surface, normal, trap, ao, aoBlurred;
   // Where each block's pixels start marching (shaders/march_cone.comp), a texel per block.
@@ -113,26 +119,63 @@ struct FrameRenderer::Impl {
     std::memcpy(uniforms.bytes().data(), &u, sizeof u);
   }
 
-  // An empty list before each tile: no hits, a surface pass of no workgroups (x 0, y 1, z 1).
-  // Safe from the host: every submission has returned (Context::submit waits).
-  void clearHitList() {
-    const uint32_t empty[FRAC_HIT_LIST_HEADER] = {0, 1, 1, 0};
-    std::memcpy(hitList.bytes().data(), empty, sizeof empty);
+  // The hit list's header (shaders/hit_list.glsl), from the host: safe between submissions,
+  // since every one has returned (Context::submit waits) and made its writes visible here.
+  std::array<uint32_t, FRAC_HIT_LIST_HEADER> hitListHeader() const {
+    std::array<uint32_t, FRAC_HIT_LIST_HEADER> header{};
+    std::memcpy(header.data(), hitList.bytes().data(), sizeof header);
+    return header;
+  }
+  void setHitListHeader(const std::array<uint32_t, FRAC_HIT_LIST_HEADER>& header) {
+    std::memcpy(hitList.bytes().data(), header.data(), sizeof header);
+  }
+
+  // Before a sample's first tile: no hits yet; with HBAO over the list, its first tile clears
+  // the AO images.
+  void startSample(bool hbaoOn) {
+    auto header = hitListHeader();
+    header[3] = 0;
+    setHitListHeader(header);
+    aoClearPending = hbaoOn && hitListCoversFrame;
+  }
+
+  // Every AO texel a miss's (unoccluded, at the background's depth), which HBAO and its blur
+  // over the hit list read as neighbours but write only at hits (gbuffer.glsl): a clear costs
+  // less than the march's stores in every SIMD row did (devils-axis 1280x720: 7 ms).
+  void recordAoClear(gpu::Commands& commands, PassClock* timer) {
+    if (!aoClearPending) return;
+    aoClearPending = false;
+    const glm::vec4 miss(1.0f, std::numeric_limits<float>::infinity(), 0.0f, 0.0f);
+    commands.clearImage(ao, miss);
+    commands.clearImage(aoBlurred, miss);
+    if (timer) timer->lap(commands, &GpuPassSeconds::hbao);  // counted as HBAO's, whose list it completes
+  }
+
+  // Before each tile: its surface pass has no workgroups until its hits come (x 0, y 1, z 1),
+  // and its hits start after the sample's so far (a list of one tile at a time starts empty).
+  void startTile() {
+    auto header = hitListHeader();
+    if (!hitListCoversFrame) header[3] = 0;
+    header[0] = 0, header[1] = 1, header[2] = 1;
+    header[4] = header[3];
+    setHitListHeader(header);
   }
 
   void marchTile(const abi::PassPush& push) {
-    clearHitList();
+    startTile();
     context.submit("marching tile " + std::to_string(push.tile.x) + "," + std::to_string(push.tile.y),
                    [&](gpu::Commands& commands) {
                      clock.start(commands);
                      recordMarch(commands, push, &clock);
+                     commands.hostReadBarrier();  // the hit count, read by the next startTile
                    });
     clock.collect(timings.gpu);
   }
 
   // The cone pass, the march it starts, and the surface pass over the march's hits; each timed
-  // on `clock` when given one. The hit list must be empty (clearHitList).
+  // on `clock` when given one. After startTile.
   void recordMarch(gpu::Commands& commands, const abi::PassPush& push, PassClock* timer) {
+    recordAoClear(commands, timer);
     commands.dispatch(cone, coneBindings, coneGroupsFor(push.tile), push);
     if (timer) timer->lap(commands, &GpuPassSeconds::cone);
     commands.computeBarrier();
@@ -146,17 +189,19 @@ struct FrameRenderer::Impl {
     if (timer) timer->lap(commands, &GpuPassSeconds::surface);
   }
 
-  // HBAO and its blur (when the frame asks for them), then shading: bounded work of a few
-  // hundred operations per pixel, one dispatch each over the whole frame.
+  // HBAO and its blur (when the frame asks for them; over the sample's hits where the list
+  // holds them all), then shading over the whole frame.
   void shadeSample(const scene::FrameState& frame, const abi::PassPush& push) {
     const bool hbaoOn = frame.ao.enabled && frame.ao.mode == scene::AoMode::Hbao;
     const bool blurOn = hbaoOn && frame.ao.blurRadius > 0;
     const gpu::WorkGroups groups = groupsFor(push.tile);
+    const std::optional<uint32_t> listedHits =
+        hitListCoversFrame ? std::optional<uint32_t>(hitListHeader()[3]) : std::nullopt;
     context.submit("shading sample " + std::to_string(static_cast<int>(push.jitter.z)), [&](gpu::Commands& commands) {
       clock.start(commands);
       commands.computeBarrier();  // the march tiles' G-buffer writes -> the reads below
       if (hbaoOn) {
-        aoPass->record(commands, push, blurOn, clock);
+        aoPass->record(commands, push, blurOn, clock, listedHits);
         commands.computeBarrier();
       }
       commands.dispatch(shade, shadeBindings, groups, push);
@@ -235,7 +280,9 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   // thread of its own (gpu/prefault.h) while this one compiles the shaders.
   // render/memory_budget.cpp counts these allocations (checked before this constructor runs).
   if (r.fault && !r.fault->frame) context.injectFault(r.fault->fault);
-  const FrameMemory memory = frameMemory(resolution, options);
+  const FrameMemory memory = frameMemory(resolution, options, context.limits().maxStorageBufferBytes);
+  r.hitListCoversFrame =
+      hitListCovers(resolution, hitListLimitBytes(context.limits().maxStorageBufferBytes, options.hitListBudgetBytes));
   r.uniforms = context.createBuffer(sizeof(abi::FrameUniforms), gpu::BufferUsage::UniformAndStorage);
   r.hitList = context.createBuffer(memory.hitListBytes, gpu::BufferUsage::StorageAndIndirect);
   for (gpu::Image* image : {&r.surface, &r.trap}) *image = context.createImage(width, height);
@@ -252,7 +299,7 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
 
   constexpr uint32_t passPush = sizeof(abi::PassPush);
   r.cone = r.buildPipeline(compiler, shader::generateMarchConeShader(r.stack), 1, passPush);
-  r.march = r.buildPipeline(compiler, shader::generateMarchShader(r.stack, r.marchRays), 3, passPush, true);
+  r.march = r.buildPipeline(compiler, shader::generateMarchShader(r.stack, r.marchRays), 2, passPush, true);
   const int surfaceChains = options.surfaceChains > 0 ? options.surfaceChains : surfaceChainsFor(context.device());
   r.surfacePass = r.buildPipeline(compiler, shader::generateSurfaceShader(r.stack, surfaceChains), 4, passPush, true);
   const int shadeImages = 4 + static_cast<int>(r.outputs.size());  // G-buffer and AO, then the outputs
@@ -260,13 +307,13 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
 
   r.coneBindings = context.createBindGroup(r.cone, passResources(r.uniforms, {&r.coneStart}));
   r.marchBindings =
-      context.createBindGroup(r.march, passResources(r.uniforms, {&r.surface, &r.ao, &r.coneStart}, &r.hitList));
+      context.createBindGroup(r.march, passResources(r.uniforms, {&r.surface, &r.coneStart}, &r.hitList));
   r.surfaceBindings =
       context.createBindGroup(r.surfacePass, passResources(r.uniforms, {&r.surface, &r.normal, &r.trap, &r.ao}, &r.hitList));
   std::vector<const gpu::Image*> shadeInputs = {&r.surface, &r.normal, &r.trap, &r.ao};
   shadeInputs.insert(shadeInputs.end(), r.outputs.begin(), r.outputs.end());
   r.shadeBindings = context.createBindGroup(r.shade, passResources(r.uniforms, shadeInputs));
-  r.aoPass = std::make_unique<AoPass>(context, compiler, r.uniforms, r.surface, r.normal, r.ao, r.aoBlurred);
+  r.aoPass = std::make_unique<AoPass>(context, compiler, r.uniforms, r.surface, r.normal, r.ao, r.aoBlurred, r.hitList);
   r.compiles += AoPass::kShaders;
 }
 
@@ -297,6 +344,7 @@ FrameBuffers FrameRenderer::render(const scene::FrameState& frame) {
   for (int s = 0; s < samples; ++s) {
     const glm::vec4 jitter(positions[static_cast<size_t>(s)], static_cast<float>(s), static_cast<float>(samples));
     auto start = Clock::now();
+    r.startSample(frame.ao.enabled && frame.ao.mode == scene::AoMode::Hbao);
     for (const glm::ivec4& tile : tiles) r.marchTile(abi::PassPush{tile, jitter, {}});
     r.timings.marchSeconds += secondsSince(start);
     start = Clock::now();
@@ -323,12 +371,13 @@ void FrameRenderer::warmUp() {
   for (fractal::OperatorKind kind : r.stack) frame.fractal.operators.push_back(defaultOperator(kind));
   r.upload(frame);
   const abi::PassPush pixel{{0, 0, 1, 1}, {0.5f, 0.5f, 0, 1}, {}};
-  r.clearHitList();
+  r.startSample(true);
+  r.startTile();
   r.context.submit("warming up the shaders", [&](gpu::Commands& commands) {
     r.clock.start(commands);
     r.recordMarch(commands, pixel, nullptr);
     commands.computeBarrier();
-    r.aoPass->record(commands, pixel, true, r.clock);
+    r.aoPass->record(commands, pixel, true, r.clock, std::nullopt);  // the same machine code either way
     commands.computeBarrier();
     commands.dispatch(r.shade, r.shadeBindings, groupsFor(pixel.tile), pixel);
   });

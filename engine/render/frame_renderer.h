@@ -52,6 +52,10 @@ struct RendererOptions {
   // DE chains of the surface pass's normals, 2 or 4; 0 chooses by device
   // (render::surfaceChainsFor). The pixels are the same either way; tests render both.
   int surfaceChains = 0;
+  // Bytes the hit list may take to hold a whole sample's hits (shaders/hit_list.glsl); 0:
+  // render::kHitListBudgetBytes. Beyond, it holds a tile's at a time and HBAO and its blur run
+  // over every pixel: the same image. Tests force that with a small budget.
+  uint64_t hitListBudgetBytes = 0;
 };
 
 // Device time of each pass of the last render() from GPU timestamps (lavapipe: 1 ns ticks),

@@ -23,7 +23,7 @@ std::string sizeText(glm::ivec2 resolution) { return std::to_string(resolution.x
 
 }  // namespace
 
-FrameMemory frameMemory(glm::ivec2 resolution, const RendererOptions& options) {
+FrameMemory frameMemory(glm::ivec2 resolution, const RendererOptions& options, uint64_t maxStorageBufferBytes) {
   FrameMemory memory;
   memory.resolution = resolution;
   const auto width = static_cast<uint64_t>(resolution.x), height = static_cast<uint64_t>(resolution.y);
@@ -39,8 +39,8 @@ FrameMemory frameMemory(glm::ivec2 resolution, const RendererOptions& options) {
                                                  : std::max<uint64_t>(1, kStagingBudgetBytes / bandRowBytes);
   memory.bandRows = static_cast<int>(std::min(rows, height));
   memory.stagingBytes = bandRowBytes * static_cast<uint64_t>(memory.bandRows);
-  const auto tileSide = [&](int side) { return static_cast<uint64_t>(std::min(side, std::max(1, options.tileSize))); };
-  memory.hitListBytes = hitListBytes(tileSide(resolution.x) * tileSide(resolution.y));
+  memory.hitListBytes = hitListBytes(hitListPixels(
+      resolution, options.tileSize, hitListLimitBytes(maxStorageBufferBytes, options.hitListBudgetBytes)));
   memory.fixedBytes = sizeof(abi::FrameUniforms);
   return memory;
 }

@@ -29,7 +29,7 @@ struct FrameMemory {
   uint64_t coneBytes = 0;     // the cone pass's image: a texel per block of FRAC_CONE_BLOCK pixels a side
   int bandRows = 0;           // rows of the frame per read-back band
   uint64_t stagingBytes = 0;  // the host-visible staging buffer: bandRows rows of every output
-  uint64_t hitListBytes = 0;  // the march's hits of one tile (render::hitListBytes)
+  uint64_t hitListBytes = 0;  // the march's hits of a sample, or of a tile (render::hitListPixels)
   uint64_t fixedBytes = 0;    // the uniform block
   uint64_t imageBytes() const {
     return planeBytes * static_cast<uint64_t>(images) + halfPlaneBytes * static_cast<uint64_t>(halfImages) + coneBytes;
@@ -42,7 +42,10 @@ struct FrameMemory {
 // options.readbackRows >= 0): its images (4 more with options.aovs), and a staging buffer of
 // options.readbackRows rows, or of as many rows as fit kStagingBudgetBytes (at least one; at
 // most the frame's height).
-FrameMemory frameMemory(glm::ivec2 resolution, const RendererOptions& options = {});
+// The hit list holds a whole sample's hits where that fits one storage buffer of
+// `maxStorageBufferBytes` (render::hitListCovers), else one tile's.
+FrameMemory frameMemory(glm::ivec2 resolution, const RendererOptions& options = {},
+                        uint64_t maxStorageBufferBytes = UINT64_MAX);
 
 // Why the device cannot hold the frame, as a sentence that starts with the resolution
 // ("16384x16384 needs 4 GiB per image, more than the 2 GiB ... allocates at once"), or nothing

@@ -1,5 +1,6 @@
 #include "render/passes.h"
 
+#include <algorithm>
 #include <numeric>
 
 #include "shaders/shared/frame_abi.h"
@@ -53,6 +54,23 @@ std::vector<gpu::Resource> passResources(const gpu::Buffer& frame, const std::ve
   return resources;
 }
 
-uint64_t hitListBytes(uint64_t tilePixels) { return (FRAC_HIT_LIST_HEADER + tilePixels) * sizeof(uint32_t); }
+uint64_t hitListBytes(uint64_t pixels) { return (FRAC_HIT_LIST_HEADER + pixels) * sizeof(uint32_t); }
+
+uint64_t hitListLimitBytes(uint64_t maxStorageBufferBytes, uint64_t budgetBytes) {
+  return std::min(maxStorageBufferBytes, budgetBytes > 0 ? budgetBytes : kHitListBudgetBytes);
+}
+
+bool hitListCovers(glm::ivec2 resolution, uint64_t limitBytes) {
+  return hitListBytes(static_cast<uint64_t>(resolution.x) * static_cast<uint64_t>(resolution.y)) <= limitBytes;
+}
+
+uint64_t hitListPixels(glm::ivec2 resolution, int tileSize, uint64_t limitBytes) {
+  const auto side = [&](int pixels) { return static_cast<uint64_t>(std::min(pixels, std::max(1, tileSize))); };
+  return hitListCovers(resolution, limitBytes)
+             ? static_cast<uint64_t>(resolution.x) * static_cast<uint64_t>(resolution.y)
+             : side(resolution.x) * side(resolution.y);
+}
+
+gpu::WorkGroups hitGroupsFor(uint32_t hits) { return {(hits + 63u) / 64u, 1, 1}; }
 
 }  // namespace fracaleido::render

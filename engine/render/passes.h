@@ -52,7 +52,18 @@ gpu::Pipeline buildPipeline(gpu::Context& context, const shader::ShaderCompiler&
 std::vector<gpu::Resource> passResources(const gpu::Buffer& frame, const std::vector<const gpu::Image*>& images,
                                          const gpu::Buffer* hitList = nullptr);
 
-// The hit list's bytes for tiles of at most `tilePixels` pixels (shaders/hit_list.glsl).
-uint64_t hitListBytes(uint64_t tilePixels);
+// The hit list (shaders/hit_list.glsl): whether it holds every pixel of the frame within
+// kHitListBudgetBytes and one storage buffer of `maxStorageBufferBytes` (then HBAO and its blur
+// run over it), how many pixels it holds (the frame's, or else a tile's of `tileSize` pixels a
+// side), and its bytes. 64 MiB: every pixel of a 5120x2880 frame; barely touched, since only
+// hits are listed (a CPU device does not fault it in ahead: gpu/prefault.h).
+inline constexpr uint64_t kHitListBudgetBytes = uint64_t{64} << 20;
+// `limitBytes`: hitListLimitBytes, the smaller of the two (budgetBytes 0: kHitListBudgetBytes).
+uint64_t hitListLimitBytes(uint64_t maxStorageBufferBytes, uint64_t budgetBytes = 0);
+bool hitListCovers(glm::ivec2 resolution, uint64_t limitBytes);
+uint64_t hitListPixels(glm::ivec2 resolution, int tileSize, uint64_t limitBytes);
+uint64_t hitListBytes(uint64_t pixels);
+// HBAO's and the blur's workgroups over `hits` listed hits (64 a workgroup, hit_list.glsl).
+gpu::WorkGroups hitGroupsFor(uint32_t hits);
 
 }  // namespace fracaleido::render

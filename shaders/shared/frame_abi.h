@@ -13,7 +13,7 @@
 #define FRAC_CONE_BLOCK 4  // pixels a side of the blocks march_cone.comp marches one cone for
 #define FRAC_SURFACE_WORKGROUP 64  // surface.comp's invocations per workgroup
 #define FRAC_SURFACE_HITS 2        // hits per surface.comp invocation (two DE chains, as the march's)
-#define FRAC_HIT_LIST_HEADER 4     // uints before the hit list's pixels: indirect workgroup counts xyz, hit count
+#define FRAC_HIT_LIST_HEADER 8     // uints before the hit list's pixels (shaders/hit_list.glsl)
 
 // flags.y: how the march colours a hit (scene::ColoringMode).
 #define FRAC_COLORING_SOLID 0
@@ -73,13 +73,15 @@ struct TilePush {
 struct PassPush {
   ivec4 tile;   // xy: first pixel of the tile; zw: tile size in pixels
   vec4 jitter;  // xy: the sample's position inside its pixel, in [0, 1)^2; z: sample index; w: sample count
-  ivec4 order;  // the march only: x the stride of its workgroup order (render::workGroupStride); yzw unused
+  ivec4 order;  // x: the march's workgroup order stride (render::workGroupStride); y: HBAO over the hit list
+                // (1) or the tile (0); zw unused
 };
 
 // Push constants of the AO blur: one axis of the separable filter per dispatch.
 struct BlurPush {
   ivec4 tile;  // as PassPush
-  ivec4 axis;  // xy: (1, 0) for the horizontal pass, (0, 1) for the vertical one; zw: unused
+  ivec4 axis;  // xy: (1, 0) for the horizontal pass, (0, 1) for the vertical one; z: over the hit list (1)
+               // or the tile (0); w unused
 };
 
 #ifdef __cplusplus

@@ -69,8 +69,15 @@ GBuffer traceWedge(const scene::FrameState& frame, Shape shape) {
 
 class AoPassTest : public GpuTest {
  protected:
-  // The AO image's x channel per pixel after the pass.
+  // The AO image's x channel per pixel after the pass, which gives the same over the whole
+  // tile as over a hit list of every pixel (in an order of its own: odd rows first).
   std::vector<float> run(const scene::FrameState& frame, const GBuffer& g) {
+    const std::vector<float> overTile = runOnce(frame, g, false);
+    EXPECT_EQ(overTile, runOnce(frame, g, true)) << "HBAO over the hit list";
+    return overTile;
+  }
+
+  std::vector<float> runOnce(const scene::FrameState& frame, const GBuffer& g, bool overHitList) {
     gpu::Context& ctx = context();
     const auto w = static_cast<uint32_t>(kSize.x), h = static_cast<uint32_t>(kSize.y);
     gpu::Buffer uniforms = ctx.createBuffer(sizeof(abi::FrameUniforms), gpu::BufferUsage::UniformAndStorage);
@@ -81,14 +88,23 @@ class AoPassTest : public GpuTest {
                scratch = ctx.createImage(w, h, gpu::ImagePrecision::Float16);
     gpu::Buffer surfaceUpload = upload(g.surface), normalUpload = uploadHalf(g.normal);
     gpu::Buffer readback = ctx.createBuffer(ao.byteSize(), gpu::BufferUsage::Readback);
-    const AoPass pass(ctx, compiler(), uniforms, surface, normal, ao, scratch);
+    std::vector<uint32_t> list(FRAC_HIT_LIST_HEADER, 0);
+    for (int parity : {1, 0})
+      for (int y = parity; y < kSize.y; y += 2)
+        for (int x = 0; x < kSize.x; ++x) list.push_back(static_cast<uint32_t>(x) | static_cast<uint32_t>(y) << 16);
+    const auto hits = static_cast<uint32_t>(list.size() - FRAC_HIT_LIST_HEADER);
+    list[3] = hits;
+    gpu::Buffer hitList = ctx.createBuffer(list.size() * sizeof(uint32_t), gpu::BufferUsage::StorageAndIndirect);
+    std::memcpy(hitList.bytes().data(), list.data(), list.size() * sizeof(uint32_t));
+    const AoPass pass(ctx, compiler(), uniforms, surface, normal, ao, scratch, hitList);
     PassClock clock(ctx);
     const abi::PassPush push{{0, 0, kSize.x, kSize.y}, {0.5f, 0.5f, 0, 1}, {}};
     ctx.submit("AO of a known G-buffer", [&](gpu::Commands& commands) {
       clock.start(commands);
       commands.copyBufferToImage(surfaceUpload, surface);
       commands.copyBufferToImage(normalUpload, normal);
-      pass.record(commands, push, frame.ao.blurRadius > 0, clock);
+      pass.record(commands, push, frame.ao.blurRadius > 0, clock,
+                  overHitList ? std::optional<uint32_t>(hits) : std::nullopt);
       commands.copyImageToBuffer(ao, readback);
     });
     GpuPassSeconds seconds;

@@ -12,6 +12,7 @@
 #include "gpu_test_support.h"
 #include "render/memory_budget.h"
 #include "scene/camera.h"
+#include "shaders/shared/frame_abi.h"
 
 namespace fracaleido::render {
 namespace {
@@ -343,6 +344,19 @@ TEST_F(GpuTest, SurfaceNormalsInFoursGiveTheSameFrameAsInPairs) {
   const scene::FrameState frame = frameOf(testing::devilsHedronParams(), {16, 16});
   EXPECT_THROW(FrameRenderer(context(), compiler(), stackOf(frame.fractal), frame.resolution, {.surfaceChains = 3}),
                InternalError);
+}
+
+TEST_F(GpuTest, AHitListOfATileAtATimeGivesTheSameFrame) {
+  // Beyond the hit list's budget it holds one tile's hits at a time, and HBAO and its blur run
+  // over every pixel instead of the listed hits; 24-pixel tiles, two samples, AOVs: bit for bit.
+  scene::FrameState frame = frameOf(testing::devilsHedronParams(), {100, 61});
+  frame.march.samples = 2;
+  const FrameBuffers listed = renderOnce(frame, {.tileSize = 24});
+  const FrameBuffers tiled = renderOnce(frame, {.tileSize = 24, .hitListBudgetBytes = 4096});
+  EXPECT_TRUE(sameBuffers(listed, tiled));
+  EXPECT_EQ(frameMemory(frame.resolution, {.tileSize = 24, .hitListBudgetBytes = 4096}).hitListBytes,
+            (FRAC_HIT_LIST_HEADER + 24u * 24u) * 4u);
+  EXPECT_EQ(frameMemory(frame.resolution, {.tileSize = 24}).hitListBytes, (FRAC_HIT_LIST_HEADER + 100u * 61u) * 4u);
 }
 
 TEST_F(GpuTest, BandedReadBackGivesTheSameFrame) {

@@ -32,13 +32,17 @@ TEST(MemoryBudget, CountsEveryImageAndTheStagingBufferOfTheRenderer) {
   EXPECT_EQ(m.stagingBytes, 218u * 153600u);
   EXPECT_LE(m.stagingBytes, kStagingBudgetBytes);
   EXPECT_GT(m.stagingBytes + 153600u, kStagingBudgetBytes);
-  // The hit list of a 512x512 tile: its 4 header words and a word a pixel.
-  EXPECT_EQ(m.hitListBytes, (4u + 512u * 512u) * 4u);
+  // The hit list of the whole frame: its 8 header words and a word a pixel.
+  EXPECT_EQ(m.hitListBytes, (8u + 1920u * 1080u) * 4u);
   EXPECT_EQ(m.totalBytes(),
             7u * 33177600u + 3u * 16588800u + m.coneBytes + 218u * 153600u + m.hitListBytes + m.fixedBytes);
   EXPECT_GT(m.fixedBytes, 0u);  // the uniform block
-  EXPECT_EQ(frameMemory({300, 200}).hitListBytes, (4u + 300u * 200u) * 4u);  // a frame smaller than a tile
-  EXPECT_EQ(frameMemory({1920, 1080}, {.tileSize = 100}).hitListBytes, (4u + 100u * 100u) * 4u);
+  // Beyond kHitListBudgetBytes or one storage buffer, one 512x512 (or smaller) tile's.
+  EXPECT_EQ(frameMemory({1920, 1080}, {}, 8294432u).hitListBytes, 8294432u);
+  EXPECT_EQ(frameMemory({1920, 1080}, {}, 8294431u).hitListBytes, (8u + 512u * 512u) * 4u);
+  EXPECT_EQ(frameMemory({7680, 4320}).hitListBytes, (8u + 512u * 512u) * 4u);
+  EXPECT_EQ(frameMemory({7680, 4320}, {.tileSize = 100}).hitListBytes, (8u + 100u * 100u) * 4u);
+  EXPECT_EQ(frameMemory({5120, 2880}).hitListBytes, (8u + 5120u * 2880u) * 4u);
   // 4K: each plane 126.6 MiB, 7 of them and 3 half planes 1.05 GiB; 8K four times the images, the same staging.
   const FrameMemory uhd = frameMemory({3840, 2160});
   EXPECT_EQ(uhd.planeBytes, 132710400u);
