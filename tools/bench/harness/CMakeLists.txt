@@ -5,7 +5,7 @@
 # libstdc++/libgcc are linked statically and yaml-cpp from its static archive (whole, so that
 # --as-needed drops the shared one the timeline module names): what is left is glibc and the
 # Vulkan loader.
-add_library(fracaleido_bench STATIC de_ceiling.cpp de_count.cpp flop_table.cpp fma_peak.cpp scene_bench.cpp)
+add_library(fracaleido_bench STATIC de_ceiling.cpp de_count.cpp flop_table.cpp fma_peak.cpp scene_bench.cpp timed_dispatch.cpp)
 target_include_directories(fracaleido_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fracaleido_bench
   PUBLIC fracaleido_core fracaleido_fractal fracaleido_scene fracaleido_timeline fracaleido_shader fracaleido_gpu

@@ -12,6 +12,7 @@
 #include "render/uniforms.h"
 #include "scene/frame_state.h"
 #include "shader/codegen.h"
+#include "timed_dispatch.h"
 
 namespace fracaleido::bench {
 namespace {
@@ -75,31 +76,16 @@ DeCeiling measureDeCeiling(gpu::Context& context, const shader::ShaderCompiler& 
   DeThroughputKernel kernel(context, compiler, params, rays, invocations);
   gpu::TimestampPool pool = context.createTimestampPool(2);
   const auto timed = [&](int steps) {
-    context.submit("the DE ceiling shader", [&](gpu::Commands& commands) {
-      commands.resetTimestamps(pool);
-      commands.writeTimestamp(pool, 0);
+    return timedDispatchSeconds(context, pool, "the DE ceiling shader", [&](gpu::Commands& commands) {
       commands.dispatch(kernel.pipeline, kernel.bindings, gpu::WorkGroups{kWorkGroups, 1, 1}, kernel.push(steps));
-      commands.writeTimestamp(pool, 1);
-      commands.hostReadBarrier();
     });
-    const std::vector<double> ns = pool.readNanoseconds(0, 2);
-    return (ns[1] - ns[0]) * 1e-9;
   };
-
-  int steps = 1;
-  timed(steps);  // lavapipe compiles the shader to machine code at its first dispatch
-  for (double seconds = timed(steps); seconds < minSeconds && steps < (1 << 20); seconds = timed(steps)) {
-    const double grow = seconds > 0 ? std::clamp(1.2 * minSeconds / seconds, 2.0, 64.0) : 64.0;
-    steps = static_cast<int>(std::min(steps * grow, double{1 << 20}));
-  }
+  const GrownTiming timing = growUntilLongEnough(timed, 1, 1 << 20, minSeconds, rounds);
   DeCeiling best;
   best.rays = rays;
-  best.evaluations = double{invocations} * rays * steps;
+  best.evaluations = double{invocations} * rays * timing.count;
   best.flopsPerDe = flopsPerDistanceEstimate(params);
-  for (int r = 0; r < rounds; ++r) {
-    const double seconds = timed(steps);
-    if (seconds > 0 && (best.seconds == 0 || seconds < best.seconds)) best.seconds = seconds;
-  }
+  best.seconds = timing.seconds;
   return best;
 }
 

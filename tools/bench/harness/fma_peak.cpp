@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "timed_dispatch.h"
 
 namespace fracaleido::bench {
 
@@ -57,29 +58,14 @@ PeakResult measureFmaPeak(gpu::Context& context, const shader::ShaderCompiler& c
   const auto timed = [&](int loops) {
     Push push;
     push.loops = loops;
-    context.submit("the FMA peak shader", [&](gpu::Commands& commands) {
-      commands.resetTimestamps(pool);
-      commands.writeTimestamp(pool, 0);
+    return timedDispatchSeconds(context, pool, "the FMA peak shader", [&](gpu::Commands& commands) {
       commands.dispatch(pipeline, group, gpu::WorkGroups{kWorkGroups, 1, 1}, push);
-      commands.writeTimestamp(pool, 1);
-      commands.hostReadBarrier();
     });
-    const std::vector<double> ns = pool.readNanoseconds(0, 2);
-    return (ns[1] - ns[0]) * 1e-9;
   };
-
-  int loops = 16;
-  timed(loops);  // lavapipe compiles the shader to machine code at its first dispatch
-  for (double seconds = timed(loops); seconds < minSeconds && loops < (1 << 24); seconds = timed(loops)) {
-    const double grow = seconds > 0 ? std::clamp(1.2 * minSeconds / seconds, 2.0, 64.0) : 64.0;
-    loops = static_cast<int>(std::min(loops * grow, double{1 << 24}));
-  }
+  const GrownTiming timing = growUntilLongEnough(timed, 16, 1 << 24, minSeconds, rounds);
   PeakResult best;
-  best.flops = double{invocations} * loops * kChains * 4 * 2;
-  for (int r = 0; r < rounds; ++r) {
-    const double seconds = timed(loops);
-    if (seconds > 0 && (best.seconds == 0 || seconds < best.seconds)) best.seconds = seconds;
-  }
+  best.flops = double{invocations} * timing.count * kChains * 4 * 2;
+  best.seconds = timing.seconds;
   best.flopsPerSecond = best.seconds > 0 ? best.flops / best.seconds : 0;
   return best;
 }
