@@ -17,6 +17,11 @@
 // need accColor alone, and without FRAC_AOV_OUTPUTS the images are neither bound nor written.
 //@inject AOV_OUTPUTS
 //@include "shared/frame_abi.h"
+#if FRAC_AOV_OUTPUTS
+#define FRAC_HIT_LIST_BINDING 11
+#else
+#define FRAC_HIT_LIST_BINDING 7
+#endif
 layout(local_size_x = FRAC_WORKGROUP_SIZE, local_size_y = FRAC_WORKGROUP_SIZE) in;
 
 //@include "frame_blocks.glsl"
@@ -37,6 +42,7 @@ layout(push_constant) uniform PassBlock { PassPush push; };
 //@include "camera.glsl"
 //@include "palette.glsl"
 //@include "coloring.glsl"
+//@include "hit_list.glsl"
 
 #if FRAC_AOV_OUTPUTS
 // This sample's AOVs into the AOV outputs: albedo and AO (w) and the steps summed (averaged
@@ -68,9 +74,16 @@ void accumulateAovs(ivec2 pixel, bool first, bool average, float inverse, vec4 a
 #endif
 
 void main() {
-  ivec2 local = ivec2(gl_GlobalInvocationID.xy);
-  if (any(greaterThanEqual(local, push.tile.zw))) return;
-  ivec2 pixel = push.tile.xy + local;
+  // Over the hit list (push.order.y 1: one sample and no AOVs, the misses' colour a clear to 0
+  // by the renderer; hit_list.glsl says why) or the tile.
+  ivec2 pixel;
+  if (push.order.y != 0) {
+    if (!listedHit(pixel)) return;
+  } else {
+    ivec2 local = ivec2(gl_GlobalInvocationID.xy);
+    if (any(greaterThanEqual(local, push.tile.zw))) return;
+    pixel = push.tile.xy + local;
+  }
 
   vec4 surface = imageLoad(gSurface, pixel);
   bool hit = surface.w != 0.0;

@@ -190,13 +190,15 @@ struct FrameRenderer::Impl {
   }
 
   // HBAO and its blur (when the frame asks for them; over the sample's hits where the list
-  // holds them all), then shading over the whole frame.
+  // holds them all), then shading: over the hits too for one sample without AOVs, else over
+  // the whole frame.
   void shadeSample(const scene::FrameState& frame, const abi::PassPush& push) {
     const bool hbaoOn = frame.ao.enabled && frame.ao.mode == scene::AoMode::Hbao;
     const bool blurOn = hbaoOn && frame.ao.blurRadius > 0;
     const gpu::WorkGroups groups = groupsFor(push.tile);
     const std::optional<uint32_t> listedHits =
         hitListCoversFrame ? std::optional<uint32_t>(hitListHeader()[3]) : std::nullopt;
+    const bool shadeOverHits = listedHits && !options.aovs && frame.march.samples == 1;
     context.submit("shading sample " + std::to_string(static_cast<int>(push.jitter.z)), [&](gpu::Commands& commands) {
       clock.start(commands);
       commands.computeBarrier();  // the march tiles' G-buffer writes -> the reads below
@@ -204,7 +206,16 @@ struct FrameRenderer::Impl {
         aoPass->record(commands, push, blurOn, clock, listedHits);
         commands.computeBarrier();
       }
-      commands.dispatch(shade, shadeBindings, groups, push);
+      if (shadeOverHits) {
+        // One sample, colour only: a miss's colour is 0 (premultiplied, no background), so
+        // only the hits are shaded, over the list, after a clear.
+        commands.clearImage(outColor, glm::vec4(0.0f));
+        abi::PassPush listed = push;
+        listed.order.y = 1;
+        if (*listedHits > 0) commands.dispatch(shade, shadeBindings, hitGroupsFor(*listedHits), listed);
+      } else {
+        commands.dispatch(shade, shadeBindings, groups, push);
+      }
       clock.lap(commands, &GpuPassSeconds::shade);
     });
     clock.collect(timings.gpu);
@@ -303,7 +314,7 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   const int surfaceChains = options.surfaceChains > 0 ? options.surfaceChains : surfaceChainsFor(context.device());
   r.surfacePass = r.buildPipeline(compiler, shader::generateSurfaceShader(r.stack, surfaceChains), 4, passPush, true);
   const int shadeImages = 4 + static_cast<int>(r.outputs.size());  // G-buffer and AO, then the outputs
-  r.shade = r.buildPipeline(compiler, shader::generateShadeShader(options.aovs), shadeImages, passPush);
+  r.shade = r.buildPipeline(compiler, shader::generateShadeShader(options.aovs), shadeImages, passPush, true);
 
   r.coneBindings = context.createBindGroup(r.cone, passResources(r.uniforms, {&r.coneStart}));
   r.marchBindings =
@@ -312,7 +323,7 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
       context.createBindGroup(r.surfacePass, passResources(r.uniforms, {&r.surface, &r.normal, &r.trap, &r.ao}, &r.hitList));
   std::vector<const gpu::Image*> shadeInputs = {&r.surface, &r.normal, &r.trap, &r.ao};
   shadeInputs.insert(shadeInputs.end(), r.outputs.begin(), r.outputs.end());
-  r.shadeBindings = context.createBindGroup(r.shade, passResources(r.uniforms, shadeInputs));
+  r.shadeBindings = context.createBindGroup(r.shade, passResources(r.uniforms, shadeInputs, &r.hitList));
   r.aoPass = std::make_unique<AoPass>(context, compiler, r.uniforms, r.surface, r.normal, r.ao, r.aoBlurred, r.hitList);
   r.compiles += AoPass::kShaders;
 }

@@ -347,13 +347,20 @@ TEST_F(GpuTest, SurfaceNormalsInFoursGiveTheSameFrameAsInPairs) {
 }
 
 TEST_F(GpuTest, AHitListOfATileAtATimeGivesTheSameFrame) {
-  // Beyond the hit list's budget it holds one tile's hits at a time, and HBAO and its blur run
-  // over every pixel instead of the listed hits; 24-pixel tiles, two samples, AOVs: bit for bit.
+  // Beyond the hit list's budget it holds one tile's hits at a time, and HBAO, its blur and
+  // (one sample, no AOVs) the shading run over every pixel instead of the listed hits;
+  // 24-pixel tiles; two samples with AOVs, one without: bit for bit.
   scene::FrameState frame = frameOf(testing::devilsHedronParams(), {100, 61});
-  frame.march.samples = 2;
-  const FrameBuffers listed = renderOnce(frame, {.tileSize = 24});
-  const FrameBuffers tiled = renderOnce(frame, {.tileSize = 24, .hitListBudgetBytes = 4096});
-  EXPECT_TRUE(sameBuffers(listed, tiled));
+  for (const bool aovs : {true, false}) {
+    frame.march.samples = aovs ? 2 : 1;
+    const FrameBuffers listed = renderOnce(frame, {.tileSize = 24, .aovs = aovs});
+    const FrameBuffers tiled = renderOnce(frame, {.tileSize = 24, .aovs = aovs, .hitListBudgetBytes = 4096});
+    EXPECT_TRUE(sameBuffers(listed, tiled)) << "aovs " << aovs;
+    size_t covered = 0;
+    for (size_t i = 0; i < listed.pixelCount(); ++i) covered += listed.rgba[4 * i + 3] > 0.0f ? 1u : 0u;
+    EXPECT_GT(covered, 500u);
+    EXPECT_LT(covered, listed.pixelCount() - 500u);
+  }
   EXPECT_EQ(frameMemory(frame.resolution, {.tileSize = 24, .hitListBudgetBytes = 4096}).hitListBytes,
             (FRAC_HIT_LIST_HEADER + 24u * 24u) * 4u);
   EXPECT_EQ(frameMemory(frame.resolution, {.tileSize = 24}).hitListBytes, (FRAC_HIT_LIST_HEADER + 100u * 61u) * 4u);
