@@ -5,11 +5,12 @@
 // lanes are all off (only loops end early, once all their lanes are done). Dispatched over the
 // list, every lane has a hit.
 //
-// header[0..2]: the surface pass's workgroup counts for the tile being marched
-//               (vkCmdDispatchIndirect): x grows by one for every FRAC_SURFACE_WORKGROUP *
+// header[FRAC_HIT_LIST_GROUPS + 0..2]: the surface pass's workgroup counts for the tile being
+//               marched (vkCmdDispatchIndirect): x grows by one for every FRAC_SURFACE_WORKGROUP *
 //               FRAC_SURFACE_HITS hits of the tile, y and z stay 1;
-// header[3]:    the number of hits; header[4]: the first of them that the tile being marched
-//               made (the host sets it before each tile); header[5..7] unused;
+// header[FRAC_HIT_LIST_COUNT]: the number of hits; header[FRAC_HIT_LIST_TILE_START]: the first of
+//               them that the tile being marched made (the host sets it before each tile);
+//               header[5..7] unused;
 // pixels[i]:    hit i's pixel, x | y << 16.
 // The host starts each sample at {0, 1, 1, 0, 0} (render/frame_renderer.cpp). Where a frame has
 // more pixels than one storage buffer holds, the list is of one tile at a time, and HBAO and
@@ -26,7 +27,7 @@ ivec2 unpackPixel(uint packed) { return ivec2(int(packed & 0xffffu), int(packed 
 // render::hitGroupsFor): false past its end.
 bool listedHit(out ivec2 pixel) {
   uint index = gl_WorkGroupID.x * 64u + gl_LocalInvocationIndex;
-  uint count = hitList.header[3];
+  uint count = hitList.header[FRAC_HIT_LIST_COUNT];
   pixel = unpackPixel(hitList.pixels[min(index, max(count, 1u) - 1u)]);
   return index < count;
 }

@@ -131,9 +131,10 @@ void writeSurface(Ray r, ivec2 pixel) {
   }
   float depth = r.t * dot(r.dir, perPixel.cameraForward.xyz);
   imageStore(gSurface, pixel, vec4(r.t, depth, float(r.steps) + r.coneShare, 1.0));
-  uint slot = atomicAdd(hitList.header[3], 1u);
+  uint slot = atomicAdd(hitList.header[FRAC_HIT_LIST_COUNT], 1u);
   hitList.pixels[slot] = packPixel(pixel);
-  if ((slot - hitList.header[4]) % uint(FRAC_SURFACE_WORKGROUP * FRAC_SURFACE_HITS) == 0u) atomicAdd(hitList.header[0], 1u);
+  if ((slot - hitList.header[FRAC_HIT_LIST_TILE_START]) % uint(FRAC_SURFACE_WORKGROUP * FRAC_SURFACE_HITS) == 0u)
+    atomicAdd(hitList.header[FRAC_HIT_LIST_GROUPS], 1u);
 }
 
 void main() {

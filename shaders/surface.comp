@@ -75,8 +75,8 @@ void writeHit(Hit h, vec4 gradient, vec3 trap) {
 }
 
 void main() {
-  uint first = hitList.header[4] + FRAC_SURFACE_HITS * gl_GlobalInvocationID.x;
-  uint count = hitList.header[3];
+  uint first = hitList.header[FRAC_HIT_LIST_TILE_START] + FRAC_SURFACE_HITS * gl_GlobalInvocationID.x;
+  uint count = hitList.header[FRAC_HIT_LIST_COUNT];
   if (first >= count) return;
   bool hasB = first + 1u < count;
   Hit a = hitAt(first);

@@ -134,7 +134,7 @@ struct FrameRenderer::Impl {
   // the AO images.
   void startSample(bool hbaoOn) {
     auto header = hitListHeader();
-    header[3] = 0;
+    header[FRAC_HIT_LIST_COUNT] = 0;
     setHitListHeader(header);
     aoClearPending = hbaoOn && hitListCoversFrame;
   }
@@ -155,9 +155,9 @@ struct FrameRenderer::Impl {
   // and its hits start after the sample's so far (a list of one tile at a time starts empty).
   void startTile() {
     auto header = hitListHeader();
-    if (!hitListCoversFrame) header[3] = 0;
-    header[0] = 0, header[1] = 1, header[2] = 1;
-    header[4] = header[3];
+    if (!hitListCoversFrame) header[FRAC_HIT_LIST_COUNT] = 0;
+    header[FRAC_HIT_LIST_GROUPS] = 0, header[FRAC_HIT_LIST_GROUPS + 1] = 1, header[FRAC_HIT_LIST_GROUPS + 2] = 1;
+    header[FRAC_HIT_LIST_TILE_START] = header[FRAC_HIT_LIST_COUNT];
     setHitListHeader(header);
   }
 
@@ -185,7 +185,7 @@ struct FrameRenderer::Impl {
     commands.dispatch(march, marchBindings, groups, ordered);
     if (timer) timer->lap(commands, &GpuPassSeconds::march);
     commands.computeBarrier();
-    commands.dispatchIndirect(surfacePass, surfaceBindings, hitList, 0, push);
+    commands.dispatchIndirect(surfacePass, surfaceBindings, hitList, FRAC_HIT_LIST_GROUPS * sizeof(uint32_t), push);
     if (timer) timer->lap(commands, &GpuPassSeconds::surface);
   }
 
@@ -197,7 +197,7 @@ struct FrameRenderer::Impl {
     const bool blurOn = hbaoOn && frame.ao.blurRadius > 0;
     const gpu::WorkGroups groups = groupsFor(push.tile);
     const std::optional<uint32_t> listedHits =
-        hitListCoversFrame ? std::optional<uint32_t>(hitListHeader()[3]) : std::nullopt;
+        hitListCoversFrame ? std::optional<uint32_t>(hitListHeader()[FRAC_HIT_LIST_COUNT]) : std::nullopt;
     const bool shadeOverHits = listedHits && !options.aovs && frame.march.samples == 1;
     context.submit("shading sample " + std::to_string(static_cast<int>(push.jitter.z)), [&](gpu::Commands& commands) {
       clock.start(commands);

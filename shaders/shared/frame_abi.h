@@ -13,7 +13,10 @@
 #define FRAC_CONE_BLOCK 4  // pixels a side of the blocks march_cone.comp marches one cone for
 #define FRAC_SURFACE_WORKGROUP 64  // surface.comp's invocations per workgroup
 #define FRAC_SURFACE_HITS 2        // hits per surface.comp invocation (two DE chains, as the march's)
-#define FRAC_HIT_LIST_HEADER 8     // uints before the hit list's pixels (shaders/hit_list.glsl)
+#define FRAC_HIT_LIST_HEADER 8     // uints before the hit list's pixels (shaders/hit_list.glsl):
+#define FRAC_HIT_LIST_GROUPS 0     //   [0..2] the surface pass's indirect workgroup counts
+#define FRAC_HIT_LIST_COUNT 3      //   [3] the hits so far
+#define FRAC_HIT_LIST_TILE_START 4 //   [4] the first hit of the tile being marched
 
 // flags.y: how the march colours a hit (scene::ColoringMode).
 #define FRAC_COLORING_SOLID 0

@@ -93,7 +93,7 @@ class AoPassTest : public GpuTest {
       for (int y = parity; y < kSize.y; y += 2)
         for (int x = 0; x < kSize.x; ++x) list.push_back(static_cast<uint32_t>(x) | static_cast<uint32_t>(y) << 16);
     const auto hits = static_cast<uint32_t>(list.size() - FRAC_HIT_LIST_HEADER);
-    list[3] = hits;
+    list[FRAC_HIT_LIST_COUNT] = hits;
     gpu::Buffer hitList = ctx.createBuffer(list.size() * sizeof(uint32_t), gpu::BufferUsage::StorageAndIndirect);
     std::memcpy(hitList.bytes().data(), list.data(), list.size() * sizeof(uint32_t));
     const AoPass pass(ctx, compiler(), uniforms, surface, normal, ao, scratch, hitList);
