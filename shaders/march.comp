@@ -123,7 +123,7 @@ void advance(inout Ray r, float dist, float coneFactor) {
   r.done = r.steps >= r.budget;  // out of steps: a miss
 }
 
-// A marched ray's gSurface texel; a hit also goes on the tile's hit list for the surface pass.
+// A marched ray's gSurface texel; a hit also goes on the sample's hit list (hit_list.glsl).
 void writeSurface(Ray r, ivec2 pixel) {
   if (!r.hit) {  // no gNormal, gTrap: read only where gSurface says hit (gbuffer.glsl)
     imageStore(gSurface, pixel, vec4(r.t, infinity(), float(r.steps) + r.coneShare, 0.0));
