@@ -24,13 +24,7 @@ layout(push_constant) uniform BlurBlock { BlurPush push; };
 void main() {
   // Over the hit list (push.axis.z 1; the march wrote the misses' texels) or the tile.
   ivec2 pixel;
-  if (push.axis.z != 0) {
-    if (!listedHit(pixel)) return;
-  } else {
-    ivec2 local = ivec2(gl_GlobalInvocationID.xy);
-    if (any(greaterThanEqual(local, push.tile.zw))) return;
-    pixel = push.tile.xy + local;
-  }
+  if (!passPixel(push.axis.z != 0, push.tile, pixel)) return;
 
   vec4 centre = imageLoad(aoIn, pixel);
   if (isinf(centre.y)) {

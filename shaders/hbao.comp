@@ -42,13 +42,7 @@ vec3 worldPosition(ivec2 pixel, float depth) {
 void main() {
   // Over the hit list (push.order.y 1; the march wrote the misses' texels) or the tile.
   ivec2 pixel;
-  if (push.order.y != 0) {
-    if (!listedHit(pixel)) return;
-  } else {
-    ivec2 local = ivec2(gl_GlobalInvocationID.xy);
-    if (any(greaterThanEqual(local, push.tile.zw))) return;
-    pixel = push.tile.xy + local;
-  }
+  if (!passPixel(push.order.y != 0, push.tile, pixel)) return;
 
   vec4 surface = imageLoad(gSurface, pixel);
   if (surface.w == 0.0) {

@@ -31,3 +31,12 @@ bool listedHit(out ivec2 pixel) {
   pixel = unpackPixel(hitList.pixels[min(index, max(count, 1u) - 1u)]);
   return index < count;
 }
+
+// This invocation's pixel in a pass that runs over the listed hits (`overList`) or over every
+// pixel of `tile` (xy first pixel, zw size; 2D dispatch): false where it has none.
+bool passPixel(bool overList, ivec4 tile, out ivec2 pixel) {
+  if (overList) return listedHit(pixel);
+  ivec2 local = ivec2(gl_GlobalInvocationID.xy);
+  pixel = tile.xy + local;
+  return all(lessThan(local, tile.zw));
+}

@@ -77,13 +77,7 @@ void main() {
   // Over the hit list (push.order.y 1: one sample and no AOVs, the misses' colour a clear to 0
   // by the renderer; hit_list.glsl says why) or the tile.
   ivec2 pixel;
-  if (push.order.y != 0) {
-    if (!listedHit(pixel)) return;
-  } else {
-    ivec2 local = ivec2(gl_GlobalInvocationID.xy);
-    if (any(greaterThanEqual(local, push.tile.zw))) return;
-    pixel = push.tile.xy + local;
-  }
+  if (!passPixel(push.order.y != 0, push.tile, pixel)) return;
 
   vec4 surface = imageLoad(gSurface, pixel);
   bool hit = surface.w != 0.0;

@@ -18,7 +18,7 @@ AoPass::AoPass(gpu::Context& context, const shader::ShaderCompiler& compiler, co
 
 void AoPass::record(gpu::Commands& commands, const abi::PassPush& push, bool blur, PassClock& clock,
                     std::optional<uint32_t> listedHits) const {
-  // No hits, nothing to occlude: the march wrote every texel.
+  // No hits, nothing to occlude: every texel is the miss's the renderer cleared them to.
   if (listedHits == 0u) {
     clock.lap(commands, &GpuPassSeconds::hbao);
     if (blur) clock.lap(commands, &GpuPassSeconds::blur);

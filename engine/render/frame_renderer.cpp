@@ -292,8 +292,7 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   // render/memory_budget.cpp counts these allocations (checked before this constructor runs).
   if (r.fault && !r.fault->frame) context.injectFault(r.fault->fault);
   const FrameMemory memory = frameMemory(resolution, options, context.limits().maxStorageBufferBytes);
-  r.hitListCoversFrame =
-      hitListCovers(resolution, hitListLimitBytes(context.limits().maxStorageBufferBytes, options.hitListBudgetBytes));
+  r.hitListCoversFrame = memory.hitListCoversFrame;
   r.uniforms = context.createBuffer(sizeof(abi::FrameUniforms), gpu::BufferUsage::UniformAndStorage);
   r.hitList = context.createBuffer(memory.hitListBytes, gpu::BufferUsage::StorageAndIndirect);
   for (gpu::Image* image : {&r.surface, &r.trap}) *image = context.createImage(width, height);

@@ -39,8 +39,9 @@ FrameMemory frameMemory(glm::ivec2 resolution, const RendererOptions& options, u
                                                  : std::max<uint64_t>(1, kStagingBudgetBytes / bandRowBytes);
   memory.bandRows = static_cast<int>(std::min(rows, height));
   memory.stagingBytes = bandRowBytes * static_cast<uint64_t>(memory.bandRows);
-  memory.hitListBytes = hitListBytes(hitListPixels(
-      resolution, options.tileSize, hitListLimitBytes(maxStorageBufferBytes, options.hitListBudgetBytes)));
+  const uint64_t hitListLimit = hitListLimitBytes(maxStorageBufferBytes, options.hitListBudgetBytes);
+  memory.hitListCoversFrame = hitListCovers(resolution, hitListLimit);
+  memory.hitListBytes = hitListBytes(hitListPixels(resolution, options.tileSize, hitListLimit));
   memory.fixedBytes = sizeof(abi::FrameUniforms);
   return memory;
 }
