@@ -15,13 +15,11 @@
 // The host starts each sample at {0, 1, 1, 0, 0} (render/frame_renderer.cpp). Where a frame has
 // more pixels than one storage buffer holds, the list is of one tile at a time, and HBAO and
 // its blur run over the whole frame (render::hitListCovers).
+//@include "packed_pixel.glsl"
 layout(std430, set = 0, binding = FRAC_HIT_LIST_BINDING) restrict buffer HitList {
   uint header[FRAC_HIT_LIST_HEADER];
   uint pixels[];
 } hitList;
-
-uint packPixel(ivec2 pixel) { return uint(pixel.x) | (uint(pixel.y) << 16u); }
-ivec2 unpackPixel(uint packed) { return ivec2(int(packed & 0xffffu), int(packed >> 16u)); }
 
 // The pixel of a pass dispatched over the whole list (1D, workgroups of 64; see
 // render::hitGroupsFor): false past its end.
@@ -36,7 +34,6 @@ bool listedHit(out ivec2 pixel) {
 // pixel of `tile` (xy first pixel, zw size; 2D dispatch): false where it has none.
 bool passPixel(bool overList, ivec4 tile, out ivec2 pixel) {
   if (overList) return listedHit(pixel);
-  ivec2 local = ivec2(gl_GlobalInvocationID.xy);
-  pixel = tile.xy + local;
-  return all(lessThan(local, tile.zw));
+  pixel = tile.xy + ivec2(gl_GlobalInvocationID.xy);
+  return inTile(pixel, tile);
 }

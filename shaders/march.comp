@@ -10,12 +10,15 @@
 // DE is one long chain of dependent operations, and a CPU core (lavapipe runs 8 invocations
 // per SIMD register) running one chain waits on each result; independent chains fill those
 // waits (devils-axis 1280x720: two rays 1.37x faster than one, four 1.12x faster than two,
-// the pixels unchanged). Dispatch with render::marchGroupsFor, after the cone pass
-// (march_cone.comp), whose image says where each 4x4 block's rays start.
+// the pixels unchanged). Dispatched indirectly over the block list (block_list.glsl) of the
+// cone pass (march_cone.comp), whose image says where each 4x4 block's rays start.
 //@include "shared/frame_abi.h"
 //@inject MARCH_RAYS
 #define FRAC_HIT_LIST_BINDING 4
-layout(local_size_x = FRAC_WORKGROUP_SIZE, local_size_y = FRAC_WORKGROUP_SIZE) in;
+#define FRAC_BLOCK_LIST_BINDING 5
+// A block's 16 pixels take 16 / FRAC_MARCH_RAYS invocations.
+#define FRAC_BLOCK_INVOCATIONS (FRAC_CONE_BLOCK * FRAC_CONE_BLOCK / FRAC_MARCH_RAYS)
+layout(local_size_x = FRAC_MARCH_GROUP_BLOCKS * FRAC_BLOCK_INVOCATIONS) in;
 
 //@include "frame_blocks.glsl"
 layout(set = 0, binding = 2, rgba32f) uniform writeonly image2D gSurface;
@@ -26,24 +29,8 @@ layout(push_constant) uniform PassBlock { PassPush push; };
 //@include "hit_list.glsl"
 //@include "distance.glsl"
 //@include "camera.glsl"
-//@include "simd_rows.glsl"
-
-// Which block of the tile (8 columns by 8 pairs of rows) this workgroup marches. lavapipe
-// hands each of its worker threads one contiguous run of workgroup indices (lp_cs_tpool.c:
-// num_iters / num_threads each), so with the identity mapping one thread gets the top of the
-// tile and another the bottom, and whoever got the sky idles while the other marches the
-// surface. A Weyl sequence (index * stride mod count, stride coprime to count near count /
-// golden ratio: push.order.x, render::workGroupStride) is a bijection that spreads every
-// contiguous run of indices evenly over the whole tile. The product stays below 2^32 up to
-// 65536 workgroups (the default 512-pixel tile has 2048); beyond, identity.
-uvec2 scrambledWorkGroup() {
-  uvec2 groups = gl_NumWorkGroups.xy;
-  uint count = groups.x * groups.y;
-  uint index = gl_WorkGroupID.y * groups.x + gl_WorkGroupID.x;
-  if (count > 65536u || count < 3u) return gl_WorkGroupID.xy;
-  uint block = index * uint(push.order.x) % count;
-  return uvec2(block % groups.x, block / groups.x);
-}
+//@include "ray_start.glsl"
+//@include "block_list.glsl"
 
 // One ray's march state. The stop rules of the seed: hit when the DE falls below the pixel
 // cone at t; miss beyond max_distance or when the steps run out. Over-relaxed (Keinert et al.
@@ -60,43 +47,27 @@ struct Ray {
   float stepLength;  // the last step taken
   float omega;       // over-relaxation; 1 after a fallback
   int steps;         // this ray's own DE evaluations
-  int budget;        // the steps it may take: max_steps less those of its block's cone
-  float coneShare;   // its share of the cone's evaluations (the steps AOV counts them)
+  int budget;        // RayStart's (ray_start.glsl)
+  float coneShare;
   bool hit;
   bool done;
 };
 
-// Only the stretch of the ray inside the fractal's bounding sphere (fractal::boundingRadius:
-// no hit outside it) is marched, from where the ray enters or where its block's cone handed
-// over (march_cone.comp), whichever is later; a ray that misses the sphere is sky at once,
-// with no steps.
 Ray startRay(vec3 origin, vec3 dir, float maxDistance, ivec2 pixel) {
+  ivec2 block = min(pixel, u.sizes.xy - 1) / FRAC_CONE_BLOCK;  // a ray outside the frame is never marched
+  RayStart start = rayStart(origin, dir, maxDistance, imageLoad(coneImage, block).xy, framePixelsOfBlock(block));
   Ray r;
   r.dir = dir;
-  r.t = 0.0;
-  r.end = maxDistance;
+  r.t = start.t;
+  r.end = start.end;
   r.previous = 0.0;
   r.stepLength = 0.0;
   r.omega = u.march.w;
   r.steps = 0;
+  r.budget = start.budget;
+  r.coneShare = start.coneShare;
   r.hit = false;
-  bool inside = true;
-  float radius = perPixel.cameraPosition.w;
-  if (radius > 0.0) {
-    float b = dot(origin, dir);
-    float disc = b * b - (dot(origin, origin) - radius * radius);
-    float root = sqrt(max(disc, 0.0));
-    inside = disc >= 0.0 && -b + root >= 0.0;
-    r.t = max(0.0, -b - root);
-    r.end = min(r.end, -b + root);
-  }
-  ivec2 block = min(pixel, u.sizes.xy - 1) / FRAC_CONE_BLOCK;  // the lower ray of a last odd row is outside
-  vec2 cone = imageLoad(coneImage, block).xy;
-  ivec2 blockPixels = min(ivec2(FRAC_CONE_BLOCK), u.sizes.xy - block * FRAC_CONE_BLOCK);
-  r.t = max(r.t, cone.x);
-  r.budget = u.sizes.z - int(cone.y);
-  r.coneShare = inside ? cone.y / float(blockPixels.x * blockPixels.y) : 0.0;
-  r.done = !inside || r.t >= r.end || r.budget <= 0;
+  r.done = start.done;
   return r;
 }
 
@@ -138,24 +109,29 @@ void writeSurface(Ray r, ivec2 pixel) {
 }
 
 void main() {
-  // This invocation's FRAC_MARCH_RAYS pixels (render::marchRaysFor): that many rows of its
-  // column of the tile, from row FRAC_MARCH_RAYS * y. Written out for each count, not as an
-  // array of rays: lavapipe kept the array in memory (the march 15 % slower than two rays).
-  ivec2 cell = ivec2(scrambledWorkGroup() * gl_WorkGroupSize.xy + invocationInGroup());
-  ivec2 first = ivec2(cell.x, FRAC_MARCH_RAYS * cell.y);
-  if (any(greaterThanEqual(first, push.tile.zw))) return;
-  ivec2 pixel = push.tile.xy + first;
-  bool hasB = first.y + 1 < push.tile.w;  // a tile's last rows may be fewer than FRAC_MARCH_RAYS
+  // This invocation's block (block_list.glsl) and, in it, its FRAC_MARCH_RAYS pixels
+  // (render::marchRaysFor): that many rows of one column, from row FRAC_MARCH_RAYS * (lane / 4).
+  // lavapipe runs 8 consecutive invocations as the lanes of one SIMD row, and a row runs as
+  // long as its slowest lane: so a row is one block (two rays) or two (four), rays that all
+  // start where their cone handed over, alike (against a row of 8 columns by 2 rows: the
+  // march 126 -> 119 ms, devils-axis 1280x720). Pixels outside the tile are not marched (a
+  // block that a tile edge cuts is listed by both tiles).
+  uint slot = gl_WorkGroupID.x * FRAC_MARCH_GROUP_BLOCKS + gl_LocalInvocationIndex / FRAC_BLOCK_INVOCATIONS;
+  if (slot >= blockList.header[FRAC_BLOCK_LIST_COUNT]) return;
+  int lane = int(gl_LocalInvocationIndex % FRAC_BLOCK_INVOCATIONS);
+  ivec2 pixel = unpackPixel(blockList.blocks[slot]) * FRAC_CONE_BLOCK + ivec2(lane & 3, (lane >> 2) * FRAC_MARCH_RAYS);
+  bool hasA = inTile(pixel, push.tile), hasB = inTile(pixel + ivec2(0, 1), push.tile);
   vec3 origin = perPixel.cameraPosition.xyz;
   float coneFactor = perPixel.march.x;
   float maxDistance = perPixel.march.y;
   Ray a = startRay(origin, primaryRay(vec2(pixel) + push.jitter.xy), maxDistance, pixel);
   Ray b = startRay(origin, primaryRay(vec2(pixel + ivec2(0, 1)) + push.jitter.xy), maxDistance, pixel + ivec2(0, 1));
+  a.done = a.done || !hasA;
   b.done = b.done || !hasB;
   // While one ray goes on, the others' chains evaluate points nobody reads. (The step count
   // alone ends each loop, so lavapipe can specialise it on it.)
 #if FRAC_MARCH_RAYS == 4
-  bool hasC = first.y + 2 < push.tile.w, hasD = first.y + 3 < push.tile.w;
+  bool hasC = inTile(pixel + ivec2(0, 2), push.tile), hasD = inTile(pixel + ivec2(0, 3), push.tile);
   Ray c = startRay(origin, primaryRay(vec2(pixel + ivec2(0, 2)) + push.jitter.xy), maxDistance, pixel + ivec2(0, 2));
   Ray d = startRay(origin, primaryRay(vec2(pixel + ivec2(0, 3)) + push.jitter.xy), maxDistance, pixel + ivec2(0, 3));
   c.done = c.done || !hasC;
@@ -169,7 +145,7 @@ void main() {
     if (!c.done) advance(c, dist.z, coneFactor);
     if (!d.done) advance(d, dist.w, coneFactor);
   }
-  writeSurface(a, pixel);
+  if (hasA) writeSurface(a, pixel);
   if (hasB) writeSurface(b, pixel + ivec2(0, 1));
   if (hasC) writeSurface(c, pixel + ivec2(0, 2));
   if (hasD) writeSurface(d, pixel + ivec2(0, 3));
@@ -180,7 +156,7 @@ void main() {
     if (!a.done) advance(a, dist.x, coneFactor);
     if (!b.done) advance(b, dist.y, coneFactor);
   }
-  writeSurface(a, pixel);
+  if (hasA) writeSurface(a, pixel);
   if (hasB) writeSurface(b, pixel + ivec2(0, 1));
 #endif
 }

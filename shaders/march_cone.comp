@@ -17,16 +17,23 @@
 // when it leaves the bounding sphere, or at max_distance. From there the pixels' samples lie
 // elsewhere along their rays than when they marched from the sphere, so a hit lands elsewhere
 // within its hit threshold, as with over-relaxation (docs/shading.md has the tolerance).
+//
+// Then it lists the blocks the march has to march (block_list.glsl; handOver).
 //@include "shared/frame_abi.h"
+#define FRAC_BLOCK_LIST_BINDING 4
 layout(local_size_x = FRAC_WORKGROUP_SIZE, local_size_y = FRAC_WORKGROUP_SIZE) in;
 
 //@include "frame_blocks.glsl"
 layout(set = 0, binding = 2, rgba32f) uniform writeonly image2D coneImage;
+layout(set = 0, binding = 3, rgba32f) uniform writeonly image2D gSurface;
 layout(push_constant) uniform PassBlock { PassPush push; };
 
+//@include "gbuffer.glsl"
 //@include "distance.glsl"
 //@include "camera.glsl"
 //@include "simd_rows.glsl"
+//@include "ray_start.glsl"
+//@include "block_list.glsl"
 
 // The hand-over: when the cone's next step would be less than this share of its DE. Near a
 // surface the cone's steps shrink towards nothing while each pixel's own step stays its whole
@@ -91,6 +98,32 @@ void advanceCone(inout Cone c, float d) {
   c.done = c.t >= c.end;
 }
 
+// The block goes on the march's list unless none of its rays can take a step: when its cone
+// used up the steps, or went on to where it leaves the bounding sphere grown by the block's
+// spread (startCone) or to max_distance, every pixel's ray is past its own end where it starts
+// (ray_start.glsl), by a margin of k * (|origin| + radius) for rounding. Else the renderer's
+// clear of gSurface (a miss, no steps; its t is read nowhere) is what the march would have
+// written, except where a pixel's ray enters the sphere and takes its share of the cone's
+// steps (the steps AOV): those texels are written here. Loops, not `if`s, keep the rows with
+// nothing to write from paying for it: only a loop ends early for a SIMD row (block_list.glsl).
+void handOver(ivec2 block, Cone c) {
+  if (push.order.x != 0 || (c.steps < u.sizes.z && c.t < c.end)) {
+    uint slot = atomicAdd(blockList.header[FRAC_BLOCK_LIST_COUNT], 1u);
+    blockList.blocks[slot] = packPixel(block);
+    if (slot % uint(FRAC_MARCH_GROUP_BLOCKS) == 0u) atomicAdd(blockList.header[FRAC_BLOCK_LIST_GROUPS], 1u);
+    return;
+  }
+  vec2 cone = vec2(c.t, float(c.steps));
+  int blockPixels = framePixelsOfBlock(block);
+  for (int i = 0; i < FRAC_CONE_BLOCK * FRAC_CONE_BLOCK && c.steps > 0; ++i) {
+    ivec2 pixel = block * FRAC_CONE_BLOCK + ivec2(i % FRAC_CONE_BLOCK, i / FRAC_CONE_BLOCK);
+    RayStart start = rayStart(perPixel.cameraPosition.xyz, primaryRay(vec2(pixel) + push.jitter.xy), perPixel.march.y,
+                              cone, blockPixels);
+    if (start.coneShare > 0.0 && inTile(pixel, push.tile))
+      imageStore(gSurface, pixel, vec4(start.t, infinity(), start.coneShare, 0.0));
+  }
+}
+
 void main() {
   // The blocks this tile's pixels fall in (the blocks are the frame's; a block a tile edge
   // cuts is marched by both tiles, alike). Each invocation marches two, one above the other,
@@ -115,6 +148,9 @@ void main() {
   }
   // The pixels count the cone's evaluations as theirs, shared out (march.comp).
   ivec2 frameBlocks = (u.sizes.xy + FRAC_CONE_BLOCK - 1) / FRAC_CONE_BLOCK;
-  if (all(lessThan(blockA, frameBlocks))) imageStore(coneImage, blockA, vec4(a.t, float(a.steps), 0.0, 0.0));
-  if (hasB && all(lessThan(blockB, frameBlocks))) imageStore(coneImage, blockB, vec4(b.t, float(b.steps), 0.0, 0.0));
+  hasB = hasB && all(lessThan(blockB, frameBlocks));
+  imageStore(coneImage, blockA, vec4(a.t, float(a.steps), 0.0, 0.0));
+  if (hasB) imageStore(coneImage, blockB, vec4(b.t, float(b.steps), 0.0, 0.0));
+  handOver(blockA, a);
+  if (hasB) handOver(blockB, b);
 }

@@ -8,12 +8,12 @@ namespace fracaleido::render {
 AoPass::AoPass(gpu::Context& context, const shader::ShaderCompiler& compiler, const gpu::Buffer& uniforms,
                const gpu::Image& surface, const gpu::Image& normal, const gpu::Image& ao, const gpu::Image& scratch,
                const gpu::Buffer& hitList)
-    : hbao_(buildPipeline(context, compiler, shader::expandTemplate("hbao.comp", {}), 3, sizeof(abi::PassPush), true)),
+    : hbao_(buildPipeline(context, compiler, shader::expandTemplate("hbao.comp", {}), 3, sizeof(abi::PassPush), 1)),
       blur_(buildPipeline(context, compiler, shader::expandTemplate("ao_blur.comp", {}), 2, sizeof(abi::BlurPush),
-                          true)) {
-  hbaoBindings_ = context.createBindGroup(hbao_, passResources(uniforms, {&surface, &normal, &ao}, &hitList));
-  blurAcross_ = context.createBindGroup(blur_, passResources(uniforms, {&ao, &scratch}, &hitList));
-  blurDown_ = context.createBindGroup(blur_, passResources(uniforms, {&scratch, &ao}, &hitList));
+                          1)) {
+  hbaoBindings_ = context.createBindGroup(hbao_, passResources(uniforms, {&surface, &normal, &ao}, {&hitList}));
+  blurAcross_ = context.createBindGroup(blur_, passResources(uniforms, {&ao, &scratch}, {&hitList}));
+  blurDown_ = context.createBindGroup(blur_, passResources(uniforms, {&scratch, &ao}, {&hitList}));
 }
 
 void AoPass::record(gpu::Commands& commands, const abi::PassPush& push, bool blur, PassClock& clock,

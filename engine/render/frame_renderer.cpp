@@ -91,7 +91,10 @@ struct FrameRenderer::Impl {
   // for the surface pass, HBAO and its blur (shaders/hit_list.glsl).
   gpu::Buffer hitList;
   bool hitListCoversFrame = false;
-  bool aoClearPending = false;  // startSample, recordAoClear
+  // The cone pass's blocks of a tile that the march marches (shaders/block_list.glsl).
+  gpu::Buffer blockList;
+  bool surfaceClearPending = false;  // startSample, recordSampleClears
+  bool aoClearPending = false;
   // One sample's G-buffer (shaders/gbuffer.glsl) and AO (aoBlurred is the blur's halfway image).
   gpu::Image surface, normal, trap, ao, aoBlurred;
   // Where each block's pixels start marching (shaders/march_cone.comp), a texel per block.
@@ -108,9 +111,9 @@ struct FrameRenderer::Impl {
   std::unique_ptr<AoPass> aoPass;
 
   gpu::Pipeline buildPipeline(const shader::ShaderCompiler& compiler, const shader::ShaderSource& source, int images,
-                              uint32_t pushBytes, bool withHitList = false) {
+                              uint32_t pushBytes, int buffers = 0) {
     ++compiles;
-    return render::buildPipeline(context, compiler, source, images, pushBytes, withHitList);
+    return render::buildPipeline(context, compiler, source, images, pushBytes, buffers);
   }
 
   void upload(const scene::FrameState& frame) {
@@ -130,25 +133,35 @@ struct FrameRenderer::Impl {
     std::memcpy(hitList.bytes().data(), header.data(), sizeof header);
   }
 
-  // Before a sample's first tile: no hits yet; with HBAO over the list, its first tile clears
-  // the AO images.
+  // Before a sample's first tile: no hits yet; its first tile clears gSurface and, with HBAO
+  // over the list, the AO images.
   void startSample(bool hbaoOn) {
     auto header = hitListHeader();
     header[FRAC_HIT_LIST_COUNT] = 0;
     setHitListHeader(header);
+    surfaceClearPending = true;
     aoClearPending = hbaoOn && hitListCoversFrame;
   }
 
-  // Every AO texel a miss's (unoccluded, at the background's depth), which HBAO and its blur
-  // over the hit list read as neighbours but write only at hits (gbuffer.glsl): a clear costs
-  // less than the march's stores in every SIMD row did (devils-axis 1280x720: 7 ms).
-  void recordAoClear(gpu::Commands& commands, PassClock* timer) {
-    if (!aoClearPending) return;
-    aoClearPending = false;
-    const glm::vec4 miss(1.0f, std::numeric_limits<float>::infinity(), 0.0f, 0.0f);
-    commands.clearImage(ao, miss);
-    commands.clearImage(aoBlurred, miss);
-    if (timer) timer->lap(commands, &GpuPassSeconds::hbao);  // counted as HBAO's, whose list it completes
+  // Every gSurface texel a miss with no steps, which the pixels of the blocks that the cone pass
+  // leaves off the march's list keep (shaders/march_cone.comp handOver; writing them there
+  // cost 5 ms at 1280x720 against this clear's 1); every AO texel a miss's (unoccluded, at the
+  // background's depth), which HBAO and its blur over the hit list read as neighbours but
+  // write only at hits (gbuffer.glsl): a clear costs less than the march's stores in every
+  // SIMD row did (devils-axis 1280x720: 7 ms).
+  void recordSampleClears(gpu::Commands& commands, PassClock* timer) {
+    if (surfaceClearPending) {
+      surfaceClearPending = false;
+      commands.clearImage(surface, glm::vec4(0.0f, std::numeric_limits<float>::infinity(), 0.0f, 0.0f));
+      if (timer) timer->lap(commands, &GpuPassSeconds::cone);  // the cone's, which relies on it
+    }
+    if (aoClearPending) {
+      aoClearPending = false;
+      const glm::vec4 miss(1.0f, std::numeric_limits<float>::infinity(), 0.0f, 0.0f);
+      commands.clearImage(ao, miss);
+      commands.clearImage(aoBlurred, miss);
+      if (timer) timer->lap(commands, &GpuPassSeconds::hbao);  // counted as HBAO's, whose list it completes
+    }
   }
 
   // Before each tile: its surface pass has no workgroups until its hits come (x 0, y 1, z 1),
@@ -159,6 +172,8 @@ struct FrameRenderer::Impl {
     header[FRAC_HIT_LIST_GROUPS] = 0, header[FRAC_HIT_LIST_GROUPS + 1] = 1, header[FRAC_HIT_LIST_GROUPS + 2] = 1;
     header[FRAC_HIT_LIST_TILE_START] = header[FRAC_HIT_LIST_COUNT];
     setHitListHeader(header);
+    const std::array<uint32_t, FRAC_BLOCK_LIST_HEADER> noBlocks{0, 1, 1, 0};
+    std::memcpy(blockList.bytes().data(), noBlocks.data(), sizeof noBlocks);
   }
 
   void marchTile(const abi::PassPush& push) {
@@ -167,22 +182,24 @@ struct FrameRenderer::Impl {
                    [&](gpu::Commands& commands) {
                      clock.start(commands);
                      recordMarch(commands, push, &clock);
-                     commands.hostReadBarrier();  // the hit count, read by the next startTile
+                     commands.hostReadBarrier();  // the hit and block counts, read below and by the next startTile
                    });
     clock.collect(timings.gpu);
+    uint32_t blocks = 0;
+    std::memcpy(&blocks, blockList.bytes().data() + FRAC_BLOCK_LIST_COUNT * sizeof(uint32_t), sizeof blocks);
+    timings.marchedBlocks += blocks;
   }
 
   // The cone pass, the march it starts, and the surface pass over the march's hits; each timed
   // on `clock` when given one. After startTile.
   void recordMarch(gpu::Commands& commands, const abi::PassPush& push, PassClock* timer) {
-    recordAoClear(commands, timer);
-    commands.dispatch(cone, coneBindings, coneGroupsFor(push.tile), push);
+    recordSampleClears(commands, timer);
+    abi::PassPush conePush = push;
+    conePush.order.x = options.marchEveryBlock ? 1 : 0;
+    commands.dispatch(cone, coneBindings, coneGroupsFor(push.tile), conePush);
     if (timer) timer->lap(commands, &GpuPassSeconds::cone);
     commands.computeBarrier();
-    const gpu::WorkGroups groups = marchGroupsFor(push.tile, marchRays);
-    abi::PassPush ordered = push;
-    ordered.order.x = static_cast<int>(workGroupStride(groups.x * groups.y));
-    commands.dispatch(march, marchBindings, groups, ordered);
+    commands.dispatchIndirect(march, marchBindings, blockList, FRAC_BLOCK_LIST_GROUPS * sizeof(uint32_t), push);
     if (timer) timer->lap(commands, &GpuPassSeconds::march);
     commands.computeBarrier();
     commands.dispatchIndirect(surfacePass, surfaceBindings, hitList, FRAC_HIT_LIST_GROUPS * sizeof(uint32_t), push);
@@ -295,6 +312,7 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   r.hitListCoversFrame = memory.hitListCoversFrame;
   r.uniforms = context.createBuffer(sizeof(abi::FrameUniforms), gpu::BufferUsage::UniformAndStorage);
   r.hitList = context.createBuffer(memory.hitListBytes, gpu::BufferUsage::StorageAndIndirect);
+  r.blockList = context.createBuffer(memory.blockListBytes, gpu::BufferUsage::StorageAndIndirect);
   for (gpu::Image* image : {&r.surface, &r.trap}) *image = context.createImage(width, height);
   // Half floats where they are plenty: the unit normal (within 2.5e-4 a component, and EXR
   // keeps normals as half anyway); AO, depth and an octahedral normal for the blur and shade.
@@ -308,21 +326,21 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   r.staging = context.createBuffer(memory.stagingBytes, gpu::BufferUsage::Readback);
 
   constexpr uint32_t passPush = sizeof(abi::PassPush);
-  r.cone = r.buildPipeline(compiler, shader::generateMarchConeShader(r.stack), 1, passPush);
-  r.march = r.buildPipeline(compiler, shader::generateMarchShader(r.stack, r.marchRays), 2, passPush, true);
+  r.cone = r.buildPipeline(compiler, shader::generateMarchConeShader(r.stack), 2, passPush, 1);
+  r.march = r.buildPipeline(compiler, shader::generateMarchShader(r.stack, r.marchRays), 2, passPush, 2);
   const int surfaceChains = options.surfaceChains > 0 ? options.surfaceChains : surfaceChainsFor(context.device());
-  r.surfacePass = r.buildPipeline(compiler, shader::generateSurfaceShader(r.stack, surfaceChains), 4, passPush, true);
+  r.surfacePass = r.buildPipeline(compiler, shader::generateSurfaceShader(r.stack, surfaceChains), 4, passPush, 1);
   const int shadeImages = 4 + static_cast<int>(r.outputs.size());  // G-buffer and AO, then the outputs
-  r.shade = r.buildPipeline(compiler, shader::generateShadeShader(options.aovs), shadeImages, passPush, true);
+  r.shade = r.buildPipeline(compiler, shader::generateShadeShader(options.aovs), shadeImages, passPush, 1);
 
-  r.coneBindings = context.createBindGroup(r.cone, passResources(r.uniforms, {&r.coneStart}));
-  r.marchBindings =
-      context.createBindGroup(r.march, passResources(r.uniforms, {&r.surface, &r.coneStart}, &r.hitList));
-  r.surfaceBindings =
-      context.createBindGroup(r.surfacePass, passResources(r.uniforms, {&r.surface, &r.normal, &r.trap, &r.ao}, &r.hitList));
+  r.coneBindings = context.createBindGroup(r.cone, passResources(r.uniforms, {&r.coneStart, &r.surface}, {&r.blockList}));
+  r.marchBindings = context.createBindGroup(
+      r.march, passResources(r.uniforms, {&r.surface, &r.coneStart}, {&r.hitList, &r.blockList}));
+  r.surfaceBindings = context.createBindGroup(
+      r.surfacePass, passResources(r.uniforms, {&r.surface, &r.normal, &r.trap, &r.ao}, {&r.hitList}));
   std::vector<const gpu::Image*> shadeInputs = {&r.surface, &r.normal, &r.trap, &r.ao};
   shadeInputs.insert(shadeInputs.end(), r.outputs.begin(), r.outputs.end());
-  r.shadeBindings = context.createBindGroup(r.shade, passResources(r.uniforms, shadeInputs, &r.hitList));
+  r.shadeBindings = context.createBindGroup(r.shade, passResources(r.uniforms, shadeInputs, {&r.hitList}));
   r.aoPass = std::make_unique<AoPass>(context, compiler, r.uniforms, r.surface, r.normal, r.ao, r.aoBlurred, r.hitList);
   r.compiles += AoPass::kShaders;
 }

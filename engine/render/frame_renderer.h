@@ -6,6 +6,7 @@
 // fixed per renderer: the shaders are compiled and the images allocated once, in the
 // constructor; every number of a FrameState (operator parameters, AO mode, sample count
 // included) goes through the uniform buffer and push constants, so a new frame never recompiles.
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -56,6 +57,10 @@ struct RendererOptions {
   // render::kHitListBudgetBytes. Beyond, it holds a tile's at a time and HBAO and its blur run
   // over every pixel: the same image. Tests force that with a small budget.
   uint64_t hitListBudgetBytes = 0;
+  // Whether the march marches every block of the cone pass, not only those with a ray that
+  // takes a step (shaders/block_list.glsl): the same image, more work. For the tests that
+  // show it is the same.
+  bool marchEveryBlock = false;
 };
 
 // Device time of each pass of the last render() from GPU timestamps (lavapipe: 1 ns ticks),
@@ -79,6 +84,7 @@ struct RenderTimings {
   GpuPassSeconds gpu;         // device time per pass
   int tiles = 0;              // march submissions per sample
   int samples = 0;
+  int64_t marchedBlocks = 0;  // cone blocks the march marched, all tiles and samples (block_list.glsl)
 };
 
 class FrameRenderer {

@@ -42,6 +42,7 @@ FrameMemory frameMemory(glm::ivec2 resolution, const RendererOptions& options, u
   const uint64_t hitListLimit = hitListLimitBytes(maxStorageBufferBytes, options.hitListBudgetBytes);
   memory.hitListCoversFrame = hitListCovers(resolution, hitListLimit);
   memory.hitListBytes = hitListBytes(hitListPixels(resolution, options.tileSize, hitListLimit));
+  memory.blockListBytes = blockListBytes(resolution, options.tileSize);
   memory.fixedBytes = sizeof(abi::FrameUniforms);
   return memory;
 }

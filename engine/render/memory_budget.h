@@ -31,11 +31,12 @@ struct FrameMemory {
   uint64_t stagingBytes = 0;  // the host-visible staging buffer: bandRows rows of every output
   uint64_t hitListBytes = 0;  // the march's hits of a sample, or of a tile (render::hitListPixels)
   bool hitListCoversFrame = false;  // a sample's hits (render::hitListCovers), not a tile's
+  uint64_t blockListBytes = 0;  // the cone pass's blocks of a tile for the march (render::blockListBytes)
   uint64_t fixedBytes = 0;    // the uniform block
   uint64_t imageBytes() const {
     return planeBytes * static_cast<uint64_t>(images) + halfPlaneBytes * static_cast<uint64_t>(halfImages) + coneBytes;
   }
-  uint64_t bufferBytes() const { return stagingBytes + hitListBytes + fixedBytes; }
+  uint64_t bufferBytes() const { return stagingBytes + hitListBytes + blockListBytes + fixedBytes; }
   uint64_t totalBytes() const { return imageBytes() + bufferBytes(); }
 };
 

@@ -18,16 +18,6 @@ int marchRaysFor(const gpu::DeviceInfo& device, uint64_t plannedPixels) {
 
 int surfaceChainsFor(const gpu::DeviceInfo& device) { return device.type == "cpu" ? 4 : 2; }
 
-gpu::WorkGroups marchGroupsFor(glm::ivec4 tile, int rays) {
-  return groupsFor({tile.x, tile.y, tile.z, (tile.w + rays - 1) / rays});
-}
-
-uint32_t workGroupStride(uint32_t groups) {
-  if (groups < 3) return 1;
-  for (auto stride = static_cast<uint32_t>(static_cast<double>(groups) * 0.618034);; ++stride)
-    if (std::gcd(stride, groups) == 1) return stride;
-}
-
 gpu::WorkGroups coneGroupsFor(glm::ivec4 tile) {
   const auto blockOf = [](int pixel) { return pixel / FRAC_CONE_BLOCK; };
   const int columns = blockOf(tile.x + tile.z - 1) - blockOf(tile.x) + 1;
@@ -37,20 +27,25 @@ gpu::WorkGroups coneGroupsFor(glm::ivec4 tile) {
 
 glm::ivec2 coneBlocks(glm::ivec2 resolution) { return (resolution + FRAC_CONE_BLOCK - 1) / FRAC_CONE_BLOCK; }
 
+uint64_t blockListBytes(glm::ivec2 resolution, int tileSize) {
+  const glm::ivec2 blocks = glm::min(coneBlocks(resolution), glm::ivec2(std::max(1, tileSize) / FRAC_CONE_BLOCK + 2));
+  return (FRAC_BLOCK_LIST_HEADER + static_cast<uint64_t>(blocks.x) * static_cast<uint64_t>(blocks.y)) * sizeof(uint32_t);
+}
+
 gpu::Pipeline buildPipeline(gpu::Context& context, const shader::ShaderCompiler& compiler,
-                            const shader::ShaderSource& source, int images, uint32_t pushBytes, bool hitList) {
+                            const shader::ShaderSource& source, int images, uint32_t pushBytes, int buffers) {
   std::vector<gpu::BindingKind> bindings{gpu::BindingKind::UniformBuffer, gpu::BindingKind::StorageBuffer};
   bindings.insert(bindings.end(), static_cast<size_t>(images), gpu::BindingKind::StorageImage);
-  if (hitList) bindings.push_back(gpu::BindingKind::StorageBuffer);
+  bindings.insert(bindings.end(), static_cast<size_t>(buffers), gpu::BindingKind::StorageBuffer);
   const shader::CompiledShader compiled = compiler.compile(source);
   return context.createPipeline({source.name, compiled.spirv, std::move(bindings), pushBytes});
 }
 
 std::vector<gpu::Resource> passResources(const gpu::Buffer& frame, const std::vector<const gpu::Image*>& images,
-                                         const gpu::Buffer* hitList) {
+                                         const std::vector<const gpu::Buffer*>& buffers) {
   std::vector<gpu::Resource> resources{&frame, &frame};
   resources.insert(resources.end(), images.begin(), images.end());
-  if (hitList) resources.push_back(hitList);
+  resources.insert(resources.end(), buffers.begin(), buffers.end());
   return resources;
 }
 

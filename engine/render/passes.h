@@ -26,31 +26,28 @@ int marchRaysFor(const gpu::DeviceInfo& device, uint64_t plannedPixels);
 // wait on each result of a chain (moonflake 1280x720: surface pass 66 -> 54.5 ms), 2 on a GPU, which hides that
 // latency with other warps and pays for each chain in registers.
 int surfaceChainsFor(const gpu::DeviceInfo& device);
-// The workgroups covering a tile for march.comp, `rays` pixels per invocation.
-gpu::WorkGroups marchGroupsFor(glm::ivec4 tile, int rays);
-// The stride of march.comp's workgroup order for `groups` workgroups: the first integer from
-// groups / golden ratio up that is coprime to groups (march.comp's scrambledWorkGroup says why),
-// worked out here once per dispatch because each lane of lavapipe would do the divisions of
-// Euclid's algorithm one at a time (36 ms of a 1280x720 frame's march). 1 for fewer than 3.
-uint32_t workGroupStride(uint32_t groups);
-// The same for march_cone.comp: one invocation per two blocks (one above the other) of
+// The workgroups of march_cone.comp for a tile: one invocation per two blocks (one above the other) of
 // FRAC_CONE_BLOCK pixels a side that the tile touches (blocks are the frame's, so a tile edge
 // may cut one).
 gpu::WorkGroups coneGroupsFor(glm::ivec4 tile);
 // The cone image's size: a texel per block of the frame.
 glm::ivec2 coneBlocks(glm::ivec2 resolution);
+// The block list's bytes (shaders/block_list.glsl): room for every block that a tile of
+// `tileSize` pixels a side touches, wherever it lies (a tile's side spans at most
+// tileSize / FRAC_CONE_BLOCK + 2 blocks), and no more than the frame has.
+uint64_t blockListBytes(glm::ivec2 resolution, int tileSize);
 
 // A compute pipeline for `source`: bindings 0 and 1 the frame's numbers, as a uniform block
 // and as a storage buffer (shaders/frame_blocks.glsl says why), then `images` storage images,
-// with `hitList` one storage buffer after them (shaders/hit_list.glsl), and `pushBytes` of
-// push constants.
+// then `buffers` storage buffers (the hit list, shaders/hit_list.glsl; the block list,
+// shaders/block_list.glsl), and `pushBytes` of push constants.
 gpu::Pipeline buildPipeline(gpu::Context& context, const shader::ShaderCompiler& compiler,
-                            const shader::ShaderSource& source, int images, uint32_t pushBytes, bool hitList = false);
+                            const shader::ShaderSource& source, int images, uint32_t pushBytes, int buffers = 0);
 
 // The resources of such a pipeline: `frame` (gpu::BufferUsage::UniformAndStorage) for both
-// of its views, then the images in binding order, then the hit list if it has one.
+// of its views, then the images and the buffers in binding order.
 std::vector<gpu::Resource> passResources(const gpu::Buffer& frame, const std::vector<const gpu::Image*>& images,
-                                         const gpu::Buffer* hitList = nullptr);
+                                         const std::vector<const gpu::Buffer*>& buffers = {});
 
 // The hit list (shaders/hit_list.glsl): whether it holds every pixel of the frame within
 // kHitListBudgetBytes and one storage buffer of `maxStorageBufferBytes` (then HBAO and its blur

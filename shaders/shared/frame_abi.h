@@ -17,6 +17,10 @@
 #define FRAC_HIT_LIST_GROUPS 0     //   [0..2] the surface pass's indirect workgroup counts
 #define FRAC_HIT_LIST_COUNT 3      //   [3] the hits so far
 #define FRAC_HIT_LIST_TILE_START 4 //   [4] the first hit of the tile being marched
+#define FRAC_BLOCK_LIST_HEADER 4   // uints before the block list's blocks (shaders/block_list.glsl):
+#define FRAC_BLOCK_LIST_GROUPS 0   //   [0..2] the march's indirect workgroup counts
+#define FRAC_BLOCK_LIST_COUNT 3    //   [3] the blocks so far
+#define FRAC_MARCH_GROUP_BLOCKS 8  // blocks per march.comp workgroup
 
 // flags.y: how the march colours a hit (scene::ColoringMode).
 #define FRAC_COLORING_SOLID 0
@@ -76,8 +80,8 @@ struct TilePush {
 struct PassPush {
   ivec4 tile;   // xy: first pixel of the tile; zw: tile size in pixels
   vec4 jitter;  // xy: the sample's position inside its pixel, in [0, 1)^2; z: sample index; w: sample count
-  ivec4 order;  // x: the march's workgroup order stride (render::workGroupStride); y: HBAO over the hit list
-                // (1) or the tile (0); zw unused
+  ivec4 order;  // x: the cone pass lists every block for the march (1; RendererOptions::marchEveryBlock);
+                // y: HBAO and shade over the hit list (1) or the tile (0); zw unused
 };
 
 // Push constants of the AO blur: one axis of the separable filter per dispatch.

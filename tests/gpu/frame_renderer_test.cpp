@@ -305,6 +305,52 @@ TEST_F(GpuTest, TileSplitGivesTheSameImage) {
   EXPECT_TRUE(sameBuffers(whole, pieces));
 }
 
+TEST_F(GpuTest, MarchingOnlyTheBlocksWithAStepGivesTheSameFrame) {
+  // The cone pass leaves off the march's list the blocks none of whose rays takes a step
+  // (shaders/block_list.glsl), and those pixels keep the clear or the cone's share of steps:
+  // every output, AOVs (steps) included, bit for bit against marching every block. From 6
+  // units the bounding sphere leaves the frame's sides (blocks whose cone misses it), from 3
+  // most cones cross it and leave (their pixels take their share of its steps); 22-pixel
+  // tiles cut blocks, and two samples, two and four rays.
+  for (const glm::vec3 position : {glm::vec3(0, 0, 6), glm::vec3(0, 0, 3), glm::vec3(0.3f, -3.2f, 0.4f)})
+    for (const int rays : {2, 4}) {
+      scene::FrameState frame = frameOf(testing::devilsHedronParams(), {100, 60});
+      frame.camera.position = position;
+      frame.march.samples = 2;
+      const std::vector<fractal::OperatorKind> stack = stackOf(frame.fractal);
+      FrameRenderer listed(context(), compiler(), stack, frame.resolution, {.tileSize = 22, .marchRays = rays});
+      FrameRenderer every(context(), compiler(), stack, frame.resolution,
+                          {.tileSize = 22, .marchRays = rays, .marchEveryBlock = true});
+      const FrameBuffers a = listed.render(frame), b = every.render(frame);
+      EXPECT_TRUE(sameBuffers(a, b)) << position.z << " " << rays;
+      // 22-pixel tiles from x = 0, 22, 44, 66, 88 touch 6, 6, 6, 6, 3 block columns, and from
+      // y = 0, 22, 44 6, 6, 4 block rows: 27 x 16 blocks a sample.
+      EXPECT_EQ(every.lastTimings().marchedBlocks, 2 * 27 * 16);
+      EXPECT_LT(listed.lastTimings().marchedBlocks, every.lastTimings().marchedBlocks * 9 / 10) << position.z;
+      EXPECT_GT(listed.lastTimings().marchedBlocks, 0);
+      size_t hits = 0, coneShares = 0;
+      for (size_t i = 0; i < a.pixelCount(); ++i) {
+        hits += a.rgba[4 * i + 3] > 0.0f ? 1u : 0u;
+        coneShares += a.steps[i] > 0.0f && a.steps[i] < 1.0f ? 1u : 0u;  // a miss with only its share
+      }
+      EXPECT_GT(hits, 100u);
+      if (position.z == 3) {
+        EXPECT_GT(coneShares, 100u);
+      }
+    }
+  // Looking away from the fractal: no block to march, every pixel a miss with no steps.
+  scene::FrameState frame = frameOf(testing::devilsHedronParams(), {64, 36});
+  frame.camera.position = {0, 0, 6};
+  frame.camera.lookAt = {0, 0, 12};
+  FrameRenderer away(context(), compiler(), stackOf(frame.fractal), frame.resolution);
+  const FrameBuffers sky = away.render(frame);
+  EXPECT_EQ(away.lastTimings().marchedBlocks, 0);
+  for (size_t i = 0; i < sky.pixelCount(); ++i) {
+    ASSERT_EQ(sky.rgba[4 * i + 3], 0.0f) << "pixel " << i;
+    ASSERT_EQ(sky.steps[i], 0.0f) << "pixel " << i;
+  }
+}
+
 TEST_F(GpuTest, FourRaysPerInvocationGiveTheSameFrameAsTwo) {
   // 24-pixel tiles over 61, 62 and 63 rows: the last tile's 13, 14 and 15 rows end in 1, 2
   // and 3 rows of a four (and a pair's lone row in two of them). Every output, AOVs included,

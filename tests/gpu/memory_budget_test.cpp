@@ -34,8 +34,10 @@ TEST(MemoryBudget, CountsEveryImageAndTheStagingBufferOfTheRenderer) {
   EXPECT_GT(m.stagingBytes + 153600u, kStagingBudgetBytes);
   // The hit list of the whole frame: its 8 header words and a word a pixel.
   EXPECT_EQ(m.hitListBytes, (8u + 1920u * 1080u) * 4u);
-  EXPECT_EQ(m.totalBytes(),
-            7u * 33177600u + 3u * 16588800u + m.coneBytes + 218u * 153600u + m.hitListBytes + m.fixedBytes);
+  // The block list of a 512-pixel tile: its 4 header words and a word for each of 130 x 130 blocks.
+  EXPECT_EQ(m.blockListBytes, (4u + 130u * 130u) * 4u);
+  EXPECT_EQ(m.totalBytes(), 7u * 33177600u + 3u * 16588800u + m.coneBytes + 218u * 153600u + m.hitListBytes +
+                                m.blockListBytes + m.fixedBytes);
   EXPECT_GT(m.fixedBytes, 0u);  // the uniform block
   // Beyond kHitListBudgetBytes or one storage buffer, one 512x512 (or smaller) tile's.
   EXPECT_EQ(frameMemory({1920, 1080}, {}, 8294432u).hitListBytes, 8294432u);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "render/passes.h"
+#include "shaders/shared/frame_abi.h"
 
 #include "core/errors.h"
 
@@ -39,9 +40,8 @@ TEST(Tiles, EdgeTilesAreSmaller) {
 }
 
 // march.comp's invocations take 4 pixels of a column on a CPU device with enough to march
-// to repay the larger shader's compilation, else 2, and always 2 on a GPU; the dispatch
-// covers the tile's rows in those groups (8x8 invocations a workgroup).
-TEST(MarchDispatch, RaysPerInvocationFollowTheDeviceAndTheWorkAndTheGroupsCoverTheTile) {
+// to repay the larger shader's compilation, else 2, and always 2 on a GPU.
+TEST(MarchDispatch, RaysPerInvocationFollowTheDeviceAndTheWork) {
   const gpu::DeviceInfo cpu{0, "llvmpipe (LLVM 15.0.6, 256 bits)", "cpu", "1.3.230", "llvmpipe"};
   EXPECT_EQ(marchRaysFor(cpu, 1280u * 720u), 2);        // a 1280x720 still
   EXPECT_EQ(marchRaysFor(cpu, 1920u * 1080u), 2);       // just under 2 Mi pixels
@@ -50,12 +50,24 @@ TEST(MarchDispatch, RaysPerInvocationFollowTheDeviceAndTheWorkAndTheGroupsCoverT
   EXPECT_EQ(marchRaysFor(cpu, 3840u * 2160u), 4);
   for (const char* type : {"discrete", "integrated", "virtual", "other"})
     EXPECT_EQ(marchRaysFor({0, "gpu", type, "1.3.0", "driver"}, 3840u * 2160u * 100u), 2) << type;
-  const gpu::WorkGroups fours = marchGroupsFor({0, 0, 100, 61}, 4), pairs = marchGroupsFor({0, 0, 100, 61}, 2);
-  EXPECT_EQ(fours.x, 13u);  // 100 columns
-  EXPECT_EQ(fours.y, 2u);   // 16 invocations of 4 rows (the last with one)
-  EXPECT_EQ(pairs.y, 4u);   // 31 invocations of 2 rows
-  EXPECT_EQ(marchGroupsFor({0, 0, 8, 64}, 4).y, 2u);
-  EXPECT_EQ(marchGroupsFor({0, 0, 8, 65}, 4).y, 3u);
+}
+
+// The block list has room for every block a tile touches wherever it lies (a tile's side
+// spans at most tileSize / 4 + 2 blocks), never more than the frame's.
+TEST(MarchDispatch, TheBlockListHoldsEveryBlockATileTouches) {
+  const auto entries = [](glm::ivec2 resolution, int tileSize) {
+    return blockListBytes(resolution, tileSize) / sizeof(uint32_t) - FRAC_BLOCK_LIST_HEADER;
+  };
+  EXPECT_EQ(entries({1280, 720}, 512), 130u * 130u);
+  EXPECT_EQ(entries({100, 61}, 512), 25u * 16u);  // the frame's 25 x 16
+  EXPECT_EQ(entries({100, 61}, 24), 8u * 8u);
+  // Tiles of 7 pixels from x = 0, 7, 14, ...: the one at 7 spans pixels 7..13, blocks 1..3.
+  EXPECT_EQ(entries({100, 61}, 7), 3u * 3u);
+  for (int tileSize = 1; tileSize < 40; ++tileSize)
+    for (int first = 0; first < 200; first += tileSize) {
+      const int spanned = (first + tileSize - 1) / FRAC_CONE_BLOCK - first / FRAC_CONE_BLOCK + 1;
+      EXPECT_LE(static_cast<uint64_t>(spanned * spanned), entries({4000, 4000}, tileSize)) << tileSize << " " << first;
+    }
 }
 
 }  // namespace fracaleido::render

@@ -1,0 +1,19 @@
+// The cone's blocks of one tile that the march has to march (march_cone.comp appends them,
+// march.comp runs over them): a block drops out when none of its pixels would take a step of
+// its own, every ray already done where it starts (it misses the bounding sphere, or its cone
+// took it to the far side or used up its steps); the cone pass writes those pixels' gSurface
+// texels itself. Why a list: lavapipe's compiler (gallivm) runs every SIMD row of the march
+// through the whole loop body at least once, the DE included, even when all its lanes are done
+// at the start (hit_list.glsl says more), so a frame of sky still cost ~18 ms of march at
+// 1280x720. Over the list, no row is all sky.
+//
+// header[FRAC_BLOCK_LIST_GROUPS + 0..2]: the march's workgroup counts (vkCmdDispatchIndirect):
+//               x grows by one for every FRAC_MARCH_GROUP_BLOCKS blocks, y and z stay 1;
+// header[FRAC_BLOCK_LIST_COUNT]: the number of blocks;
+// blocks[i]:    block i, in blocks of the frame, x | y << 16.
+// The host starts each tile at {0, 1, 1, 0} (render/frame_renderer.cpp).
+//@include "packed_pixel.glsl"
+layout(std430, set = 0, binding = FRAC_BLOCK_LIST_BINDING) restrict buffer BlockList {
+  uint header[FRAC_BLOCK_LIST_HEADER];
+  uint blocks[];
+} blockList;
