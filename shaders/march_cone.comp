@@ -20,6 +20,7 @@
 //
 // Then it lists the blocks the march has to march (block_list.glsl; handOver).
 //@include "shared/frame_abi.h"
+//@inject STEPS_AOV
 #define FRAC_BLOCK_LIST_BINDING 4
 layout(local_size_x = FRAC_WORKGROUP_SIZE, local_size_y = FRAC_WORKGROUP_SIZE) in;
 
@@ -104,8 +105,10 @@ void advanceCone(inout Cone c, float d) {
 // (ray_start.glsl), by a margin of k * (|origin| + radius) for rounding. Else the renderer's
 // clear of gSurface (a miss, no steps; its t is read nowhere) is what the march would have
 // written, except where a pixel's ray enters the sphere and takes its share of the cone's
-// steps (the steps AOV): those texels are written here. Loops, not `if`s, keep the rows with
-// nothing to write from paying for it: only a loop ends early for a SIMD row (block_list.glsl).
+// steps (the steps AOV): those texels are written here, when the frame has AOVs
+// (FRAC_STEPS_AOV; without, nothing reads a miss's steps: 3 ms of a 1280x720 devils-axis).
+// Loops, not `if`s, keep the rows with nothing to write from paying for it: only a loop ends
+// early for a SIMD row (block_list.glsl).
 void handOver(ivec2 block, Cone c) {
   if (push.order.x != 0 || (c.steps < u.sizes.z && c.t < c.end)) {
     uint slot = atomicAdd(blockList.header[FRAC_BLOCK_LIST_COUNT], 1u);
@@ -113,6 +116,7 @@ void handOver(ivec2 block, Cone c) {
     if (slot % uint(FRAC_MARCH_GROUP_BLOCKS) == 0u) atomicAdd(blockList.header[FRAC_BLOCK_LIST_GROUPS], 1u);
     return;
   }
+  if (FRAC_STEPS_AOV == 0) return;
   vec2 cone = vec2(c.t, float(c.steps));
   int blockPixels = framePixelsOfBlock(block);
   for (int i = 0; i < FRAC_CONE_BLOCK * FRAC_CONE_BLOCK && c.steps > 0; ++i) {

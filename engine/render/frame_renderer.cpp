@@ -326,7 +326,7 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   r.staging = context.createBuffer(memory.stagingBytes, gpu::BufferUsage::Readback);
 
   constexpr uint32_t passPush = sizeof(abi::PassPush);
-  r.cone = r.buildPipeline(compiler, shader::generateMarchConeShader(r.stack), 2, passPush, 1);
+  r.cone = r.buildPipeline(compiler, shader::generateMarchConeShader(r.stack, options.aovs), 2, passPush, 1);
   r.march = r.buildPipeline(compiler, shader::generateMarchShader(r.stack, r.marchRays), 2, passPush, 2);
   const int surfaceChains = options.surfaceChains > 0 ? options.surfaceChains : surfaceChainsFor(context.device());
   r.surfacePass = r.buildPipeline(compiler, shader::generateSurfaceShader(r.stack, surfaceChains), 4, passPush, 1);

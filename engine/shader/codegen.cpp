@@ -164,8 +164,10 @@ ShaderSource generateSurfaceShader(std::span<const fractal::OperatorKind> stack,
   return expandTemplate("surface.comp", injections);
 }
 
-ShaderSource generateMarchConeShader(std::span<const fractal::OperatorKind> stack) {
-  return expandTemplate("march_cone.comp", operatorInjections(stack));
+ShaderSource generateMarchConeShader(std::span<const fractal::OperatorKind> stack, bool stepsAov) {
+  std::vector<Injection> injections = operatorInjections(stack);
+  injections.push_back({"STEPS_AOV", std::string("#define FRAC_STEPS_AOV ") + (stepsAov ? "1" : "0") + "\n"});
+  return expandTemplate("march_cone.comp", injections);
 }
 
 ShaderSource generateShadeShader(bool aovOutputs) {

@@ -24,8 +24,9 @@ ShaderSource generateMarchShader(std::span<const fractal::OperatorKind> stack, i
 // The surface pass after it: normals, trap values and DE-based AO at the march's hits, the
 // normals' DE taps in `chains` (2 or 4) dependency chains.
 ShaderSource generateSurfaceShader(std::span<const fractal::OperatorKind> stack, int chains = 2);
-// The cone pass before it: where each block of pixels may start marching (march_cone.comp).
-ShaderSource generateMarchConeShader(std::span<const fractal::OperatorKind> stack);
+// The cone pass before it: where each block of pixels may start marching (march_cone.comp);
+// with `stepsAov`, the pixels that it keeps off the march get their share of its steps.
+ShaderSource generateMarchConeShader(std::span<const fractal::OperatorKind> stack, bool stepsAov = true);
 // The shade pass: Phong over the G-buffer, into the colour output and, with `aovOutputs`, the
 // four AOV outputs (bindings 6..9; without them the shader has bindings 0..5 only).
 ShaderSource generateShadeShader(bool aovOutputs = true);

@@ -124,6 +124,8 @@ int run(int argc, char** argv) {
   app.add_option("--frames", options.frames, "timed frames per scene and resolution (median reported)")
       ->check(CLI::Range(1, 100000));
   app.add_option("--warm-up", options.warmUp, "untimed frames first")->check(CLI::Range(0, 1000));
+  app.add_option("--march-rays", options.marchRays, "pixels per march invocation, 2 or 4 (default: the renderer's choice)")
+      ->check(CLI::IsMember({2, 4}));
   app.add_option("--device", device, "Vulkan device: index or part of its name");
   app.add_flag("--no-peak", noPeak, "skip the FMA peak measurement");
   app.add_flag("--no-ceiling", noCeiling, "skip the DE-alone ceiling of each scene");

@@ -26,7 +26,7 @@ SceneBench benchScene(gpu::Context& context, const shader::ShaderCompiler& compi
   timeline.output.resolution.value = options.resolution;
   const int frameCount = std::max(1, timeline::frameCount(timeline));
   // As `render` of that many frames would (the march's rays per invocation, render/passes.h).
-  const render::RendererOptions rendererOptions{.plannedFrames = options.warmUp + options.frames};
+  const render::RendererOptions rendererOptions{.marchRays = options.marchRays, .plannedFrames = options.warmUp + options.frames};
   render::FrameRenderer renderer(context, compiler, timeline::operatorStack(timeline), options.resolution,
                                  rendererOptions);
   renderer.warmUp();

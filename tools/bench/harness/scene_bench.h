@@ -17,6 +17,7 @@ struct SceneBenchOptions {
   glm::ivec2 resolution{1280, 720};
   int frames = 5;  // timed frames (an animation's frames in turn, cycling; a still repeated)
   int warmUp = 1;  // untimed frames first (after FrameRenderer::warmUp)
+  int marchRays = 0;  // render::RendererOptions::marchRays (0: the renderer's choice)
 };
 
 struct SceneBench {
