@@ -5,7 +5,7 @@
 // core, fractal, scene, timeline, shader, gpu and render (no OIIO, OCIO or libav), glslang and
 // yaml-cpp statically, so it runs on a machine with nothing but a Vulkan loader and driver.
 //
-//   fracaleido-bench [--resolution WxH]... [--frames N] [--warm-up K] [--device D] [--no-peak]
+//   fracaleido-bench [--resolution WxH]... [--frames N] [--warm-up K] [--march-rays 2|4] [--device D] [--no-peak]
 //                    [--no-ceiling] [--json FILE] TIMELINE...
 //
 // Prints a Markdown table; --json writes the same figures as one JSON object (tools/bench/run
