@@ -1,11 +1,12 @@
 // The cone's blocks of one tile that the march has to march (march_cone.comp appends them,
 // march.comp runs over them): a block drops out when none of its pixels would take a step of
 // its own, every ray already done where it starts (it misses the bounding sphere, or its cone
-// took it to the far side or used up its steps); the cone pass writes those pixels' gSurface
-// texels itself. Why a list: lavapipe's compiler (gallivm) runs every SIMD row of the march
+// took it to the far side or used up its steps); those pixels keep the renderer's clear of
+// gSurface at the start of the sample (a miss, no steps), and with AOVs the cone pass writes
+// the steps share of those whose ray entered the sphere. Why a list: lavapipe's compiler (gallivm) runs every SIMD row of the march
 // through the whole loop body at least once, the DE included, even when all its lanes are done
 // at the start (hit_list.glsl says more), so a frame of sky still cost ~18 ms of march at
-// 1280x720. Over the list, no row is all sky.
+// 1280x720. Over the list, a row is all sky only where its block's rays all end at once.
 //
 // header[FRAC_BLOCK_LIST_GROUPS + 0..2]: the march's workgroup counts (vkCmdDispatchIndirect):
 //               x grows by one for every FRAC_MARCH_GROUP_BLOCKS blocks, y and z stay 1;

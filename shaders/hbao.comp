@@ -40,9 +40,9 @@ vec3 worldPosition(ivec2 pixel, float depth) {
 }
 
 void main() {
-  // Over the hit list (push.order.y 1; the march wrote the misses' texels) or the tile.
+  // Over the hit list (push.modes.y 1; the march wrote the misses' texels) or the tile.
   ivec2 pixel;
-  if (!passPixel(push.order.y != 0, push.tile, pixel)) return;
+  if (!passPixel(push.modes.y != 0, push.tile, pixel)) return;
 
   vec4 surface = imageLoad(gSurface, pixel);
   if (surface.w == 0.0) {

@@ -1,9 +1,11 @@
 #version 450
 #extension GL_GOOGLE_cpp_style_line_directive : require
-// March pass: sphere-trace one ray per pixel of a tile, for one anti-aliasing sample, and
-// write gSurface (gbuffer.glsl) and the sample's hit list (hit_list.glsl), whose hits the surface
-// pass (surface.comp) gives their normals, trap values and, in `ao.mode: de`, their AO. A miss's
-// AO texels are the renderer's clear value (render/frame_renderer.cpp).
+// March pass: sphere-trace one ray per pixel of the tile's listed blocks (block_list.glsl), for
+// one anti-aliasing sample, and write gSurface (gbuffer.glsl) and the sample's hit list
+// (hit_list.glsl), whose hits the surface pass (surface.comp) gives their normals, trap values
+// and, in `ao.mode: de`, their AO. The pixels of the blocks not listed keep the renderer's
+// clear of gSurface (or the cone pass's steps share), and a miss's AO texels are the
+// renderer's clear value (render/frame_renderer.cpp).
 //
 // Each invocation marches FRAC_MARCH_RAYS pixels (2 or 4), one above the other, in one loop
 // whose DE evaluates all the points at once (distanceEstimatePair, distanceEstimateQuad): the
@@ -47,15 +49,15 @@ struct Ray {
   float stepLength;  // the last step taken
   float omega;       // over-relaxation; 1 after a fallback
   int steps;         // this ray's own DE evaluations
-  int budget;        // RayStart's (ray_start.glsl)
-  float coneShare;
+  int budget;        // as RayStart's (ray_start.glsl)
+  float coneShare;   // as RayStart's
   bool hit;
   bool done;
 };
 
-Ray startRay(vec3 origin, vec3 dir, float maxDistance, ivec2 pixel) {
-  ivec2 block = min(pixel, u.sizes.xy - 1) / FRAC_CONE_BLOCK;  // a ray outside the frame is never marched
-  RayStart start = rayStart(origin, dir, maxDistance, imageLoad(coneImage, block).xy, framePixelsOfBlock(block));
+// `cone`, `blockPixels`: the ray's block's cone texel and pixel count, as rayStart takes them.
+Ray startRay(vec3 origin, vec3 dir, float maxDistance, vec2 cone, int blockPixels) {
+  RayStart start = rayStart(origin, dir, maxDistance, cone, blockPixels);
   Ray r;
   r.dir = dir;
   r.t = start.t;
@@ -113,27 +115,30 @@ void main() {
   // (render::marchRaysFor): that many rows of one column, from row FRAC_MARCH_RAYS * (lane / 4).
   // lavapipe runs 8 consecutive invocations as the lanes of one SIMD row, and a row runs as
   // long as its slowest lane: so a row is one block (two rays) or two (four), rays that all
-  // start where their cone handed over, alike (against a row of 8 columns by 2 rows: the
-  // march 126 -> 119 ms, devils-axis 1280x720). Pixels outside the tile are not marched (a
-  // block that a tile edge cuts is listed by both tiles).
+  // start where their cone handed over, alike (step 9 of docs/shading.md, with two rays: the
+  // march 126 -> 119 ms against a row of 8 columns by 2 rows, devils-axis 1280x720). Pixels
+  // outside the tile are not marched (a block that a tile edge cuts is listed by both tiles).
   uint slot = gl_WorkGroupID.x * FRAC_MARCH_GROUP_BLOCKS + gl_LocalInvocationIndex / FRAC_BLOCK_INVOCATIONS;
   if (slot >= blockList.header[FRAC_BLOCK_LIST_COUNT]) return;
   int lane = int(gl_LocalInvocationIndex % FRAC_BLOCK_INVOCATIONS);
-  ivec2 pixel = unpackPixel(blockList.blocks[slot]) * FRAC_CONE_BLOCK + ivec2(lane & 3, (lane >> 2) * FRAC_MARCH_RAYS);
+  ivec2 block = unpackPixel(blockList.blocks[slot]);
+  ivec2 pixel = block * FRAC_CONE_BLOCK + ivec2(lane % FRAC_CONE_BLOCK, (lane / FRAC_CONE_BLOCK) * FRAC_MARCH_RAYS);
   bool hasA = inTile(pixel, push.tile), hasB = inTile(pixel + ivec2(0, 1), push.tile);
   vec3 origin = perPixel.cameraPosition.xyz;
   float coneFactor = perPixel.march.x;
   float maxDistance = perPixel.march.y;
-  Ray a = startRay(origin, primaryRay(vec2(pixel) + push.jitter.xy), maxDistance, pixel);
-  Ray b = startRay(origin, primaryRay(vec2(pixel + ivec2(0, 1)) + push.jitter.xy), maxDistance, pixel + ivec2(0, 1));
+  vec2 cone = imageLoad(coneImage, block).xy;
+  int blockPixels = framePixelsOfBlock(block);
+  Ray a = startRay(origin, primaryRay(vec2(pixel) + push.jitter.xy), maxDistance, cone, blockPixels);
+  Ray b = startRay(origin, primaryRay(vec2(pixel + ivec2(0, 1)) + push.jitter.xy), maxDistance, cone, blockPixels);
   a.done = a.done || !hasA;
   b.done = b.done || !hasB;
   // While one ray goes on, the others' chains evaluate points nobody reads. (The step count
   // alone ends each loop, so lavapipe can specialise it on it.)
 #if FRAC_MARCH_RAYS == 4
   bool hasC = inTile(pixel + ivec2(0, 2), push.tile), hasD = inTile(pixel + ivec2(0, 3), push.tile);
-  Ray c = startRay(origin, primaryRay(vec2(pixel + ivec2(0, 2)) + push.jitter.xy), maxDistance, pixel + ivec2(0, 2));
-  Ray d = startRay(origin, primaryRay(vec2(pixel + ivec2(0, 3)) + push.jitter.xy), maxDistance, pixel + ivec2(0, 3));
+  Ray c = startRay(origin, primaryRay(vec2(pixel + ivec2(0, 2)) + push.jitter.xy), maxDistance, cone, blockPixels);
+  Ray d = startRay(origin, primaryRay(vec2(pixel + ivec2(0, 3)) + push.jitter.xy), maxDistance, cone, blockPixels);
   c.done = c.done || !hasC;
   d.done = d.done || !hasD;
   for (int step = 0; step < u.sizes.z; ++step) {

@@ -18,7 +18,7 @@
 // elsewhere along their rays than when they marched from the sphere, so a hit lands elsewhere
 // within its hit threshold, as with over-relaxation (docs/shading.md has the tolerance).
 //
-// Then it lists the blocks the march has to march (block_list.glsl; handOver).
+// Then it lists the blocks the march has to march (block_list.glsl; listOrShare).
 //@include "shared/frame_abi.h"
 //@inject STEPS_AOV
 #define FRAC_BLOCK_LIST_BINDING 4
@@ -102,15 +102,17 @@ void advanceCone(inout Cone c, float d) {
 // The block goes on the march's list unless none of its rays can take a step: when its cone
 // used up the steps, or went on to where it leaves the bounding sphere grown by the block's
 // spread (startCone) or to max_distance, every pixel's ray is past its own end where it starts
-// (ray_start.glsl), by a margin of k * (|origin| + radius) for rounding. Else the renderer's
+// (ray_start.glsl): a pixel's ray lies within t * k of the axis, so it leaves the true sphere
+// before the axis leaves the grown one, with room to spare for rounding (k itself is taken
+// 0.1 % wide). Else the renderer's
 // clear of gSurface (a miss, no steps; its t is read nowhere) is what the march would have
 // written, except where a pixel's ray enters the sphere and takes its share of the cone's
 // steps (the steps AOV): those texels are written here, when the frame has AOVs
 // (FRAC_STEPS_AOV; without, nothing reads a miss's steps: 3 ms of a 1280x720 devils-axis).
 // Loops, not `if`s, keep the rows with nothing to write from paying for it: only a loop ends
 // early for a SIMD row (block_list.glsl).
-void handOver(ivec2 block, Cone c) {
-  if (push.order.x != 0 || (c.steps < u.sizes.z && c.t < c.end)) {
+void listOrShare(ivec2 block, Cone c) {
+  if (push.modes.x != 0 || (c.steps < u.sizes.z && c.t < c.end)) {
     uint slot = atomicAdd(blockList.header[FRAC_BLOCK_LIST_COUNT], 1u);
     blockList.blocks[slot] = packPixel(block);
     if (slot % uint(FRAC_MARCH_GROUP_BLOCKS) == 0u) atomicAdd(blockList.header[FRAC_BLOCK_LIST_GROUPS], 1u);
@@ -150,11 +152,10 @@ void main() {
     if (!a.done) advanceCone(a, d.x);
     if (!b.done) advanceCone(b, d.y);
   }
-  // The pixels count the cone's evaluations as theirs, shared out (march.comp).
-  ivec2 frameBlocks = (u.sizes.xy + FRAC_CONE_BLOCK - 1) / FRAC_CONE_BLOCK;
-  hasB = hasB && all(lessThan(blockB, frameBlocks));
+  // The pixels count the cone's evaluations as theirs, shared out (march.comp). The tile's
+  // last block lies in the frame, since the tile does.
   imageStore(coneImage, blockA, vec4(a.t, float(a.steps), 0.0, 0.0));
   if (hasB) imageStore(coneImage, blockB, vec4(b.t, float(b.steps), 0.0, 0.0));
-  handOver(blockA, a);
-  if (hasB) handOver(blockB, b);
+  listOrShare(blockA, a);
+  if (hasB) listOrShare(blockB, b);
 }

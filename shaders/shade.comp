@@ -74,10 +74,10 @@ void accumulateAovs(ivec2 pixel, bool first, bool average, float inverse, vec4 a
 #endif
 
 void main() {
-  // Over the hit list (push.order.y 1: one sample and no AOVs, the misses' colour a clear to 0
+  // Over the hit list (push.modes.y 1: one sample and no AOVs, the misses' colour a clear to 0
   // by the renderer; hit_list.glsl says why) or the tile.
   ivec2 pixel;
-  if (!passPixel(push.order.y != 0, push.tile, pixel)) return;
+  if (!passPixel(push.modes.y != 0, push.tile, pixel)) return;
 
   vec4 surface = imageLoad(gSurface, pixel);
   bool hit = surface.w != 0.0;

@@ -7,10 +7,11 @@ namespace fracaleido::render {
 
 AoPass::AoPass(gpu::Context& context, const shader::ShaderCompiler& compiler, const gpu::Buffer& uniforms,
                const gpu::Image& surface, const gpu::Image& normal, const gpu::Image& ao, const gpu::Image& scratch,
-               const gpu::Buffer& hitList)
+               const gpu::Buffer& hitList, uint32_t hitGroupsPerRow)
     : hbao_(buildPipeline(context, compiler, shader::expandTemplate("hbao.comp", {}), 3, sizeof(abi::PassPush), 1)),
       blur_(buildPipeline(context, compiler, shader::expandTemplate("ao_blur.comp", {}), 2, sizeof(abi::BlurPush),
-                          1)) {
+                          1)),
+      hitGroupsPerRow_(hitGroupsPerRow) {
   hbaoBindings_ = context.createBindGroup(hbao_, passResources(uniforms, {&surface, &normal, &ao}, {&hitList}));
   blurAcross_ = context.createBindGroup(blur_, passResources(uniforms, {&ao, &scratch}, {&hitList}));
   blurDown_ = context.createBindGroup(blur_, passResources(uniforms, {&scratch, &ao}, {&hitList}));
@@ -24,10 +25,10 @@ void AoPass::record(gpu::Commands& commands, const abi::PassPush& push, bool blu
     if (blur) clock.lap(commands, &GpuPassSeconds::blur);
     return;
   }
-  const gpu::WorkGroups groups = listedHits ? hitGroupsFor(*listedHits) : groupsFor(push.tile);
+  const gpu::WorkGroups groups = listedHits ? hitGroupsFor(*listedHits, hitGroupsPerRow_) : groupsFor(push.tile);
   const int overList = listedHits ? 1 : 0;
   abi::PassPush hbaoPush = push;
-  hbaoPush.order.y = overList;
+  hbaoPush.modes.y = overList;
   commands.dispatch(hbao_, hbaoBindings_, groups, hbaoPush);
   clock.lap(commands, &GpuPassSeconds::hbao);
   if (!blur) return;

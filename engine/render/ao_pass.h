@@ -17,9 +17,10 @@ class AoPass {
   // Compiles both shaders. `uniforms` holds abi::FrameUniforms; `surface` and `normal` are the
   // G-buffer; `ao` receives the result; `scratch` (the same size) holds the blur's halfway
   // image; `hitList` is the march's (shaders/hit_list.glsl). All of them must outlive the pass.
+  // `hitGroupsPerRow`: render::hitGroupsFor's row over the hit list.
   AoPass(gpu::Context& context, const shader::ShaderCompiler& compiler, const gpu::Buffer& uniforms,
          const gpu::Image& surface, const gpu::Image& normal, const gpu::Image& ao, const gpu::Image& scratch,
-         const gpu::Buffer& hitList);
+         const gpu::Buffer& hitList, uint32_t hitGroupsPerRow);
 
   // HBAO, then the blur (horizontal, vertical) when `blur`: over the `listedHits` hits of the
   // hit list when given (the march wrote the misses' texels of `ao` and `scratch`), else over
@@ -33,6 +34,7 @@ class AoPass {
  private:
   gpu::Pipeline hbao_, blur_;
   gpu::BindGroup hbaoBindings_, blurAcross_, blurDown_;
+  uint32_t hitGroupsPerRow_;
 };
 
 }  // namespace fracaleido::render

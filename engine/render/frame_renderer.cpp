@@ -91,6 +91,7 @@ struct FrameRenderer::Impl {
   // for the surface pass, HBAO and its blur (shaders/hit_list.glsl).
   gpu::Buffer hitList;
   bool hitListCoversFrame = false;
+  uint32_t hitGroupsPerRow = options.hitGroupsPerRow > 0 ? options.hitGroupsPerRow : context.limits().maxWorkGroupCount[0];
   // The cone pass's blocks of a tile that the march marches (shaders/block_list.glsl).
   gpu::Buffer blockList;
   bool surfaceClearPending = false;  // startSample, recordSampleClears
@@ -143,12 +144,12 @@ struct FrameRenderer::Impl {
     aoClearPending = hbaoOn && hitListCoversFrame;
   }
 
-  // Every gSurface texel a miss with no steps, which the pixels of the blocks that the cone pass
-  // leaves off the march's list keep (shaders/march_cone.comp handOver; writing them there
-  // cost 5 ms at 1280x720 against this clear's 1); every AO texel a miss's (unoccluded, at the
-  // background's depth), which HBAO and its blur over the hit list read as neighbours but
-  // write only at hits (gbuffer.glsl): a clear costs less than the march's stores in every
-  // SIMD row did (devils-axis 1280x720: 7 ms).
+  // Every gSurface texel a miss with no steps: the pixels of the blocks that the cone pass
+  // leaves off the march's list keep it (shaders/march_cone.comp listOrShare; writing them
+  // there cost 5-8 ms at 1280x720, this clear 2).
+  // Every AO texel a miss's (unoccluded, at the background's depth): HBAO and its blur over
+  // the hit list read the misses as neighbours but write only at hits (gbuffer.glsl), and the
+  // clear costs less than the march's stores in every SIMD row did (devils-axis 1280x720: 7 ms).
   void recordSampleClears(gpu::Commands& commands, PassClock* timer) {
     if (surfaceClearPending) {
       surfaceClearPending = false;
@@ -181,7 +182,7 @@ struct FrameRenderer::Impl {
     context.submit("marching tile " + std::to_string(push.tile.x) + "," + std::to_string(push.tile.y),
                    [&](gpu::Commands& commands) {
                      clock.start(commands);
-                     recordMarch(commands, push, &clock);
+                     recordMarch(commands, push, &clock, options.marchEveryBlock);
                      commands.hostReadBarrier();  // the hit and block counts, read below and by the next startTile
                    });
     clock.collect(timings.gpu);
@@ -191,11 +192,12 @@ struct FrameRenderer::Impl {
   }
 
   // The cone pass, the march it starts, and the surface pass over the march's hits; each timed
-  // on `clock` when given one. After startTile.
-  void recordMarch(gpu::Commands& commands, const abi::PassPush& push, PassClock* timer) {
+  // on `clock` when given one; with `listEveryBlock`, the march marches every block of the tile
+  // (RendererOptions::marchEveryBlock). After startTile.
+  void recordMarch(gpu::Commands& commands, const abi::PassPush& push, PassClock* timer, bool listEveryBlock) {
     recordSampleClears(commands, timer);
     abi::PassPush conePush = push;
-    conePush.order.x = options.marchEveryBlock ? 1 : 0;
+    conePush.modes.x = listEveryBlock ? 1 : 0;
     commands.dispatch(cone, coneBindings, coneGroupsFor(push.tile), conePush);
     if (timer) timer->lap(commands, &GpuPassSeconds::cone);
     commands.computeBarrier();
@@ -228,8 +230,8 @@ struct FrameRenderer::Impl {
         // only the hits are shaded, over the list, after a clear.
         commands.clearImage(outColor, glm::vec4(0.0f));
         abi::PassPush listed = push;
-        listed.order.y = 1;
-        if (*listedHits > 0) commands.dispatch(shade, shadeBindings, hitGroupsFor(*listedHits), listed);
+        listed.modes.y = 1;
+        if (*listedHits > 0) commands.dispatch(shade, shadeBindings, hitGroupsFor(*listedHits, hitGroupsPerRow), listed);
       } else {
         commands.dispatch(shade, shadeBindings, groups, push);
       }
@@ -289,6 +291,10 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
     throw InternalError("FrameRenderer: resolution " + std::to_string(resolution.x) + "x" +
                         std::to_string(resolution.y) + " has no pixels");
   if (options.tileSize < 1) throw InternalError("FrameRenderer: tile size must be at least 1");
+  if (largestTileGroups(resolution, options.tileSize) > kLeastMaxWorkGroups)
+    throw InternalError("FrameRenderer: tiles of " + std::to_string(options.tileSize) +
+                        " pixels a side need more than " + std::to_string(kLeastMaxWorkGroups) +
+                        " workgroups in one indirect dispatch (render::largestTileGroups)");
   if (options.readbackRows < 0) throw InternalError("FrameRenderer: read-back rows must be 0 (automatic) or more");
   if (options.marchRays != 0 && options.marchRays != 2 && options.marchRays != 4)
     throw InternalError("FrameRenderer: march rays must be 0 (automatic), 2 or 4");
@@ -341,7 +347,8 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   std::vector<const gpu::Image*> shadeInputs = {&r.surface, &r.normal, &r.trap, &r.ao};
   shadeInputs.insert(shadeInputs.end(), r.outputs.begin(), r.outputs.end());
   r.shadeBindings = context.createBindGroup(r.shade, passResources(r.uniforms, shadeInputs, {&r.hitList}));
-  r.aoPass = std::make_unique<AoPass>(context, compiler, r.uniforms, r.surface, r.normal, r.ao, r.aoBlurred, r.hitList);
+  r.aoPass = std::make_unique<AoPass>(context, compiler, r.uniforms, r.surface, r.normal, r.ao, r.aoBlurred, r.hitList,
+                                       r.hitGroupsPerRow);
   r.compiles += AoPass::kShaders;
 }
 
@@ -403,7 +410,7 @@ void FrameRenderer::warmUp() {
   r.startTile();
   r.context.submit("warming up the shaders", [&](gpu::Commands& commands) {
     r.clock.start(commands);
-    r.recordMarch(commands, pixel, nullptr);
+    r.recordMarch(commands, pixel, nullptr, true);  // the march runs whether or not the pixel has a step
     commands.computeBarrier();
     r.aoPass->record(commands, pixel, true, r.clock, std::nullopt);  // the same machine code either way
     commands.computeBarrier();

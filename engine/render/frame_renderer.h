@@ -61,6 +61,9 @@ struct RendererOptions {
   // takes a step (shaders/block_list.glsl): the same image, more work. For the tests that
   // show it is the same.
   bool marchEveryBlock = false;
+  // Workgroups per row of the passes over the hit list (render::hitGroupsFor); 0: the device's
+  // limit in x. Tests force a few to render a large list's rows of workgroups at a small size.
+  uint32_t hitGroupsPerRow = 0;
 };
 
 // Device time of each pass of the last render() from GPU timestamps (lavapipe: 1 ns ticks),

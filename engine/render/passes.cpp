@@ -66,6 +66,20 @@ uint64_t hitListPixels(glm::ivec2 resolution, int tileSize, uint64_t limitBytes)
              : side(resolution.x) * side(resolution.y);
 }
 
-gpu::WorkGroups hitGroupsFor(uint32_t hits) { return {(hits + 63u) / 64u, 1, 1}; }
+gpu::WorkGroups hitGroupsFor(uint32_t hits, uint32_t groupsPerRow) {
+  const uint32_t groups = (hits + 63u) / 64u, row = std::max(1u, groupsPerRow);
+  if (groups <= row) return {groups, 1, 1};
+  return {row, (groups + row - 1) / row, 1};
+}
+
+uint64_t largestTileGroups(glm::ivec2 resolution, int tileSize) {
+  const auto side = [&](int pixels) { return static_cast<uint64_t>(std::min(pixels, std::max(1, tileSize))); };
+  const uint64_t tilePixels = side(resolution.x) * side(resolution.y);
+  const uint64_t surfaceGroups = (tilePixels + FRAC_SURFACE_WORKGROUP * FRAC_SURFACE_HITS - 1) /
+                                 (FRAC_SURFACE_WORKGROUP * FRAC_SURFACE_HITS);
+  const uint64_t blocks = blockListBytes(resolution, tileSize) / sizeof(uint32_t) - FRAC_BLOCK_LIST_HEADER;
+  const uint64_t marchGroups = (blocks + FRAC_MARCH_GROUP_BLOCKS - 1) / FRAC_MARCH_GROUP_BLOCKS;
+  return std::max(surfaceGroups, marchGroups);
+}
 
 }  // namespace fracaleido::render

@@ -60,7 +60,14 @@ uint64_t hitListLimitBytes(uint64_t maxStorageBufferBytes, uint64_t budgetBytes 
 bool hitListCovers(glm::ivec2 resolution, uint64_t limitBytes);
 uint64_t hitListPixels(glm::ivec2 resolution, int tileSize, uint64_t limitBytes);
 uint64_t hitListBytes(uint64_t pixels);
-// HBAO's and the blur's workgroups over `hits` listed hits (64 a workgroup, hit_list.glsl).
-gpu::WorkGroups hitGroupsFor(uint32_t hits);
+// The workgroups of a pass over `hits` listed hits (HBAO, the blur, shade; 64 a workgroup,
+// hit_list.glsl): a row of at most `groupsPerRow` (the device's limit of workgroups in x, 65535
+// on lavapipe, which 4.2 M hits would pass), then as many rows as it takes.
+gpu::WorkGroups hitGroupsFor(uint32_t hits, uint32_t groupsPerRow);
+// The most workgroups one indirect dispatch of a tile can grow to (the march's over the block
+// list, the surface pass's over the tile's hits; x only): a tile of `tileSize` pixels a side.
+// Within 65535, the least a Vulkan device takes, up to tiles of 2888 pixels.
+uint64_t largestTileGroups(glm::ivec2 resolution, int tileSize);
+inline constexpr uint64_t kLeastMaxWorkGroups = 65535;  // Vulkan's minimum maxComputeWorkGroupCount
 
 }  // namespace fracaleido::render

@@ -80,7 +80,7 @@ struct TilePush {
 struct PassPush {
   ivec4 tile;   // xy: first pixel of the tile; zw: tile size in pixels
   vec4 jitter;  // xy: the sample's position inside its pixel, in [0, 1)^2; z: sample index; w: sample count
-  ivec4 order;  // x: the cone pass lists every block for the march (1; RendererOptions::marchEveryBlock);
+  ivec4 modes;  // x: the cone pass lists every block for the march (1; RendererOptions::marchEveryBlock);
                 // y: HBAO and shade over the hit list (1) or the tile (0); zw unused
 };
 

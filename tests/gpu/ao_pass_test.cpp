@@ -96,7 +96,7 @@ class AoPassTest : public GpuTest {
     list[FRAC_HIT_LIST_COUNT] = hits;
     gpu::Buffer hitList = ctx.createBuffer(list.size() * sizeof(uint32_t), gpu::BufferUsage::StorageAndIndirect);
     std::memcpy(hitList.bytes().data(), list.data(), list.size() * sizeof(uint32_t));
-    const AoPass pass(ctx, compiler(), uniforms, surface, normal, ao, scratch, hitList);
+    const AoPass pass(ctx, compiler(), uniforms, surface, normal, ao, scratch, hitList, 65535);
     PassClock clock(ctx);
     const abi::PassPush push{{0, 0, kSize.x, kSize.y}, {0.5f, 0.5f, 0, 1}, {}};
     ctx.submit("AO of a known G-buffer", [&](gpu::Commands& commands) {

@@ -310,32 +310,47 @@ TEST_F(GpuTest, MarchingOnlyTheBlocksWithAStepGivesTheSameFrame) {
   // (shaders/block_list.glsl), and those pixels keep the clear or the cone's share of steps:
   // every output, AOVs (steps) included, bit for bit against marching every block. From 6
   // units the bounding sphere leaves the frame's sides (blocks whose cone misses it), from 3
-  // most cones cross it and leave (their pixels take their share of its steps); 22-pixel
-  // tiles cut blocks, and two samples, two and four rays.
-  for (const glm::vec3 position : {glm::vec3(0, 0, 6), glm::vec3(0, 0, 3), glm::vec3(0.3f, -3.2f, 0.4f)})
+  // most cones cross it and leave (their pixels take their share of its steps); without the
+  // cone pass only the blocks that miss the sphere drop out; without a sphere (a Julia-style
+  // offset) those whose cone reaches max_distance; without AOVs the shares are not written.
+  // 22-pixel tiles cut blocks; two samples; two and four rays.
+  struct Case {
+    glm::vec3 position;
+    bool cone = true, sphere = true, aovs = true;
+  };
+  for (const Case& c : {Case{{0, 0, 6}}, Case{{0, 0, 3}}, Case{{0.3f, -3.2f, 0.4f}}, Case{{0, 0, 6}, false},
+                        Case{{0, 0, 3}, true, false}, Case{{0, 0, 3}, true, true, false}})
     for (const int rays : {2, 4}) {
-      scene::FrameState frame = frameOf(testing::devilsHedronParams(), {100, 60});
-      frame.camera.position = position;
+      fractal::FractalParams params = testing::devilsHedronParams();
+      params.offsetIsPosition = !c.sphere;
+      scene::FrameState frame = frameOf(params, {100, 60});
+      frame.camera.position = c.position;
       frame.march.samples = 2;
+      if (!c.sphere) frame.march.maxDistance = 5;
       const std::vector<fractal::OperatorKind> stack = stackOf(frame.fractal);
-      FrameRenderer listed(context(), compiler(), stack, frame.resolution, {.tileSize = 22, .marchRays = rays});
-      FrameRenderer every(context(), compiler(), stack, frame.resolution,
-                          {.tileSize = 22, .marchRays = rays, .marchEveryBlock = true});
+      const RendererOptions options{.tileSize = 22, .aovs = c.aovs, .coneMarch = c.cone, .marchRays = rays};
+      RendererOptions everyOptions = options;
+      everyOptions.marchEveryBlock = true;
+      FrameRenderer listed(context(), compiler(), stack, frame.resolution, options);
+      FrameRenderer every(context(), compiler(), stack, frame.resolution, everyOptions);
       const FrameBuffers a = listed.render(frame), b = every.render(frame);
-      EXPECT_TRUE(sameBuffers(a, b)) << position.z << " " << rays;
+      const std::string which = "from z " + std::to_string(c.position.z) + ", cone " + std::to_string(c.cone) +
+                                ", sphere " + std::to_string(c.sphere) + ", aovs " + std::to_string(c.aovs) +
+                                ", rays " + std::to_string(rays);
+      EXPECT_TRUE(sameBuffers(a, b)) << which;
       // 22-pixel tiles from x = 0, 22, 44, 66, 88 touch 6, 6, 6, 6, 3 block columns, and from
       // y = 0, 22, 44 6, 6, 4 block rows: 27 x 16 blocks a sample.
-      EXPECT_EQ(every.lastTimings().marchedBlocks, 2 * 27 * 16);
-      EXPECT_LT(listed.lastTimings().marchedBlocks, every.lastTimings().marchedBlocks * 9 / 10) << position.z;
-      EXPECT_GT(listed.lastTimings().marchedBlocks, 0);
+      EXPECT_EQ(every.lastTimings().marchedBlocks, 2 * 27 * 16) << which;
+      EXPECT_LT(listed.lastTimings().marchedBlocks, every.lastTimings().marchedBlocks * 19 / 20) << which;
+      EXPECT_GT(listed.lastTimings().marchedBlocks, 0) << which;
       size_t hits = 0, coneShares = 0;
       for (size_t i = 0; i < a.pixelCount(); ++i) {
         hits += a.rgba[4 * i + 3] > 0.0f ? 1u : 0u;
-        coneShares += a.steps[i] > 0.0f && a.steps[i] < 1.0f ? 1u : 0u;  // a miss with only its share
+        if (c.aovs) coneShares += a.steps[i] > 0.0f && a.steps[i] < 1.0f ? 1u : 0u;  // a miss with only its share
       }
-      EXPECT_GT(hits, 100u);
-      if (position.z == 3) {
-        EXPECT_GT(coneShares, 100u);
+      EXPECT_GT(hits, 50u) << which;
+      if (c.cone && c.sphere && c.aovs && c.position.z == 3) {
+        EXPECT_GT(coneShares, 100u) << which;
       }
     }
   // Looking away from the fractal: no block to march, every pixel a miss with no steps.
@@ -349,6 +364,27 @@ TEST_F(GpuTest, MarchingOnlyTheBlocksWithAStepGivesTheSameFrame) {
     ASSERT_EQ(sky.rgba[4 * i + 3], 0.0f) << "pixel " << i;
     ASSERT_EQ(sky.steps[i], 0.0f) << "pixel " << i;
   }
+}
+
+TEST_F(GpuTest, PassesOverTheHitListInRowsOfWorkgroupsGiveTheSameFrame) {
+  // HBAO, the blur and the shade pass over the hit list take rows of at most the device's
+  // workgroups in x (a 4K frame half covered passes lavapipe's 65535 in one row): rows of 3
+  // workgroups here, bit for bit against one row; one sample without AOVs (shade over the
+  // list too) and two with.
+  for (const bool aovs : {false, true}) {
+    scene::FrameState frame = frameOf(testing::devilsHedronParams(), {100, 60});
+    frame.march.samples = aovs ? 2 : 1;
+    const FrameBuffers oneRow = renderOnce(frame, {.aovs = aovs});
+    const FrameBuffers rows = renderOnce(frame, {.aovs = aovs, .hitGroupsPerRow = 3});
+    EXPECT_TRUE(sameBuffers(oneRow, rows)) << "aovs " << aovs;
+    size_t hits = 0;
+    for (size_t i = 0; i < rows.pixelCount(); ++i) hits += rows.rgba[4 * i + 3] > 0.0f ? 1u : 0u;
+    EXPECT_GT(hits, 3u * 64u * 2u);  // more than two rows of three workgroups
+  }
+  // A tile whose indirect dispatches could pass 65535 workgroups in x is refused up front.
+  const scene::FrameState frame = frameOf(testing::devilsHedronParams(), {4096, 4096});
+  EXPECT_THROW(FrameRenderer(context(), compiler(), stackOf(frame.fractal), frame.resolution, {.tileSize = 4096}),
+               InternalError);
 }
 
 TEST_F(GpuTest, FourRaysPerInvocationGiveTheSameFrameAsTwo) {

@@ -70,4 +70,25 @@ TEST(MarchDispatch, TheBlockListHoldsEveryBlockATileTouches) {
     }
 }
 
+// The passes over the hit list take their workgroups in rows of at most the device's limit
+// (65535 on lavapipe: 4.2 M hits, half a 4K frame, would pass it in one row).
+TEST(MarchDispatch, PassesOverTheHitListTakeRowsOfWorkgroups) {
+  const auto same = [](gpu::WorkGroups a, gpu::WorkGroups b) { return a.x == b.x && a.y == b.y && a.z == b.z; };
+  EXPECT_TRUE(same(hitGroupsFor(0, 65535), {0, 1, 1}));
+  EXPECT_TRUE(same(hitGroupsFor(64, 65535), {1, 1, 1}));
+  EXPECT_TRUE(same(hitGroupsFor(65, 65535), {2, 1, 1}));
+  EXPECT_TRUE(same(hitGroupsFor(3840u * 2160u, 65535), {65535, 2, 1}));  // 129600 workgroups
+  EXPECT_TRUE(same(hitGroupsFor(1000, 3), {3, 6, 1}));                   // 16 workgroups
+  EXPECT_TRUE(same(hitGroupsFor(1000, 0), {1, 16, 1}));
+}
+
+// One indirect dispatch of a tile (the march over its blocks, the surface pass over its hits)
+// grows in x alone; the renderer refuses tiles that could pass Vulkan's least limit.
+TEST(MarchDispatch, TheLargestTileStaysWithinOneRowOfWorkgroups) {
+  EXPECT_EQ(largestTileGroups({1280, 720}, 512), 2113u);  // 130 x 130 blocks, 8 a workgroup
+  EXPECT_EQ(largestTileGroups({100, 60}, 24), 8u);         // 8 x 8 blocks (24 x 24 hits: 5 workgroups)
+  EXPECT_LE(largestTileGroups({8192, 8192}, 2888), kLeastMaxWorkGroups);
+  EXPECT_GT(largestTileGroups({8192, 8192}, 2900), kLeastMaxWorkGroups);
+}
+
 }  // namespace fracaleido::render
