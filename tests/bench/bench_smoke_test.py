@@ -64,6 +64,8 @@ class QuickRun(unittest.TestCase):
             self.assertAlmostEqual(s["march_flops_per_second"], s["de_per_second"] * s["flops_per_de"],
                                    delta=1e-4 * s["march_flops_per_second"])
             self.assertGreater(s["march_share_of_peak"], 0)
+            self.assertGreater(s["marched_block_share"], 0)  # the cone's blocks the march marched
+            self.assertLessEqual(s["marched_block_share"], 1.0001)
             self.assertLess(s["march_share_of_peak"], 2)
         self.assertEqual(r["gpu"][0]["flops_per_de"], 655)  # 12 x (3 x 12 + 10 + 8) + 7
         # The DE-alone ceiling of each matched scene, in chains of two and of four.

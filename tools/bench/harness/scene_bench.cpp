@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "flop_table.h"
+#include "render/passes.h"
 #include "timeline/timeline.h"
 
 namespace fracaleido::bench {
@@ -53,6 +54,9 @@ SceneBench benchScene(gpu::Context& context, const shader::ShaderCompiler& compi
     result.de.march += count.march, result.de.normal += count.normal, result.de.trap += count.trap;
     result.de.deAo += count.deAo, result.de.hitSamples += count.hitSamples;
     result.marchSeconds += g.cone + g.march + g.surface;
+    result.marchedBlocks += static_cast<double>(renderer.lastTimings().marchedBlocks);
+    const glm::ivec2 blocks = render::coneBlocks(state.resolution);
+    result.frameBlocks += static_cast<double>(blocks.x) * blocks.y * state.march.samples;
     // Constant for a timeline: the iteration count and the stack are not animatable.
     result.flopsPerDe = flopsPerDistanceEstimate(state.fractal);
   }

@@ -31,6 +31,8 @@ struct SceneBench {
   // Sums over the timed frames.
   double wallSumSeconds = 0;
   DeCount de;
+  double marchedBlocks = 0;     // cone blocks the march marched (RenderTimings::marchedBlocks)
+  double frameBlocks = 0;       // the frames' cone blocks, times their samples
   double marchSeconds = 0;      // device time of the cone, march and surface passes (all evaluate the DE)
   double flopsPerDe = 0;        // flop_table.h, longest path
   double deRate() const { return marchSeconds > 0 ? de.total() / marchSeconds : 0; }  // per device second
