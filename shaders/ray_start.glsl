@@ -1,5 +1,6 @@
 // Where a pixel's ray starts marching, shared by the march (march.comp) and the cone pass,
-// which must know which of a block's rays would not march at all (block_list.glsl). Only the
+// which gives the pixels it keeps off the march (block_list.glsl) the steps share that the
+// march would have given them. Only the
 // stretch of the ray inside the fractal's bounding sphere (fractal::boundingRadius: no hit
 // outside it) is marched, from where the ray enters or where its block's cone handed over
 // (march_cone.comp), whichever is later; a ray that misses the sphere is sky at once, with no
