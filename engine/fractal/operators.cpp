@@ -1,5 +1,6 @@
 #include "fractal/operators.h"
 
+#include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
@@ -41,7 +42,7 @@ PackedOperator pack(const Operator& op) {
         } else if constexpr (std::is_same_v<T, BoxFold>) {
           slots[0] = glm::vec4(o.limit, 0, 0, 0);
         } else {
-          slots[0] = glm::vec4(o.minRadius2, o.fixedRadius2, 0, 0);
+          slots[0] = glm::vec4(o.minRadius2, o.fixedRadius2, o.fixedRadius2 / o.minRadius2, 0);
         }
       },
       op);
@@ -49,8 +50,9 @@ PackedOperator pack(const Operator& op) {
 }
 
 void apply(const PlaneFold& op, glm::vec3& p, float& /*dr*/) {
-  const float t = glm::dot(p, op.normal);
-  if (t < 0.0f) p -= 2.0f * t * op.normal;
+  // Reflects where dot(p, n) < 0; elsewhere it subtracts a zero: as the shader writes it
+  // (shaders/fractal/plane_fold.glsl).
+  p -= 2.0f * std::min(glm::dot(p, op.normal), 0.0f) * op.normal;
 }
 
 void apply(const Rotation& op, glm::vec3& p, float& /*dr*/) { p = rotationMatrix(op.axis, op.angleDegrees) * p; }
@@ -60,12 +62,9 @@ void apply(const BoxFold& op, glm::vec3& p, float& /*dr*/) {
 }
 
 void apply(const SphereFold& op, glm::vec3& p, float& dr) {
-  const float r2 = glm::dot(p, p);
-  float k = 1.0f;
-  if (r2 < op.minRadius2)
-    k = op.fixedRadius2 / op.minRadius2;  // linear inner scaling
-  else if (r2 < op.fixedRadius2)
-    k = op.fixedRadius2 / r2;  // sphere inversion
+  // fixed/min inside the inner sphere, fixed/r2 between the spheres, 1 outside: as the shader
+  // writes it (shaders/fractal/sphere_fold.glsl), the same k as the three cases.
+  const float k = std::clamp(op.fixedRadius2 / glm::dot(p, p), 1.0f, op.fixedRadius2 / op.minRadius2);
   p *= k;
   dr *= k;
 }

@@ -88,7 +88,7 @@ TEST(Operators, PackedRotationHoldsTheMatrixColumns) {
 TEST(Operators, PackedParametersFollowTheGlslLayout) {
   EXPECT_EQ(pack(PlaneFold{{0, 1, 0}})[0], glm::vec4(0, 1, 0, 0));
   EXPECT_EQ(pack(BoxFold{1.5f})[0], glm::vec4(1.5f, 0, 0, 0));
-  EXPECT_EQ(pack(SphereFold{0.25f, 1.0f})[0], glm::vec4(0.25f, 1.0f, 0, 0));
+  EXPECT_EQ(pack(SphereFold{0.25f, 1.0f})[0], glm::vec4(0.25f, 1.0f, 4.0f, 0));
 }
 
 }  // namespace fracaleido::fractal

@@ -15,7 +15,7 @@
 namespace fracaleido::bench {
 
 struct OperatorFlops {
-  int executed;  // the longest path through the operator (a plane fold that reflects)
+  int executed;  // the longest path through the operator (every arm of an `if` runs on lavapipe anyway)
   int allArms;   // every branch arm added up: what a walk over its SPIR-V counts
 };
 
