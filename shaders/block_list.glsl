@@ -11,8 +11,11 @@
 // header[FRAC_BLOCK_LIST_GROUPS + 0..2]: the march's workgroup counts (vkCmdDispatchIndirect):
 //               x grows by one for every FRAC_MARCH_GROUP_BLOCKS blocks, y and z stay 1;
 // header[FRAC_BLOCK_LIST_COUNT]: the number of blocks;
+// header[FRAC_BLOCK_LIST_RAY_GROUPS + 0..2], header[FRAC_BLOCK_LIST_RAYS]: the same for the
+//               rays that the first part of a march in two parts leaves going (march.comp),
+//               x growing by one for every FRAC_MARCH_GROUP_RAYS rays;
 // blocks[i]:    block i, in blocks of the frame, x | y << 16.
-// The host starts each tile at {0, 1, 1, 0} (render/frame_renderer.cpp).
+// The host starts each tile at {0, 1, 1, 0, 0, 1, 1, 0} (render/frame_renderer.cpp).
 //@include "packed_pixel.glsl"
 layout(std430, set = 0, binding = FRAC_BLOCK_LIST_BINDING) restrict buffer BlockList {
   uint header[FRAC_BLOCK_LIST_HEADER];

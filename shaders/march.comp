@@ -14,10 +14,28 @@
 // waits (devils-axis 1280x720: two rays 1.37x faster than one, four 1.12x faster than two,
 // the pixels unchanged). Dispatched indirectly over the block list (block_list.glsl) of the
 // cone pass (march_cone.comp), whose image says where each 4x4 block's rays start.
+//
+// With four rays an invocation the march comes in two parts, two pipelines of this template
+// (FRAC_MARCH_PHASE; render::marchesInTwoParts). A SIMD row of 32 rays runs as long as its
+// longest ray, and a few long rays (those that graze an edge) kept most lanes of their rows
+// idle. The first part (phase 1) stops after FRAC_MARCH_FIRST_TURNS turns and saves each ray
+// still going, exactly, to the continuation image; the second (phase 2), dispatched indirectly
+// over those, marches them on packed 32 to a row. Every pixel as one march makes it, bit for
+// bit (docs/shading.md, "Performance of the march", step 16). Phase 0 is the one march.
 //@include "shared/frame_abi.h"
 //@inject MARCH_RAYS
+//@inject MARCH_PHASE
+#if FRAC_MARCH_PHASE != 0 && FRAC_MARCH_RAYS != 4
+#error "the march comes in two parts only with four rays an invocation"
+#endif
+#if FRAC_MARCH_PHASE == 0
 #define FRAC_HIT_LIST_BINDING 4
 #define FRAC_BLOCK_LIST_BINDING 5
+#else
+#define FRAC_CONTINUATION_BINDING 4
+#define FRAC_HIT_LIST_BINDING 5
+#define FRAC_BLOCK_LIST_BINDING 6
+#endif
 // A block's 16 pixels take 16 / FRAC_MARCH_RAYS invocations.
 #define FRAC_BLOCK_INVOCATIONS (FRAC_CONE_BLOCK * FRAC_CONE_BLOCK / FRAC_MARCH_RAYS)
 layout(local_size_x = FRAC_MARCH_GROUP_BLOCKS * FRAC_BLOCK_INVOCATIONS) in;
@@ -25,6 +43,10 @@ layout(local_size_x = FRAC_MARCH_GROUP_BLOCKS * FRAC_BLOCK_INVOCATIONS) in;
 //@include "frame_blocks.glsl"
 layout(set = 0, binding = 2, rgba32f) uniform writeonly image2D gSurface;
 layout(set = 0, binding = 3, rgba32f) uniform readonly image2D coneImage;  // march_cone.comp
+#if FRAC_MARCH_PHASE != 0
+// The rays the first part left going, one texel each (saveRay), in the order they came.
+layout(set = 0, binding = FRAC_CONTINUATION_BINDING, rgba32f) uniform image2D continuation;
+#endif
 layout(push_constant) uniform PassBlock { PassPush push; };
 
 //@include "gbuffer.glsl"
@@ -110,6 +132,57 @@ void writeSurface(Ray r, ivec2 pixel) {
     atomicAdd(hitList.header[FRAC_HIT_LIST_GROUPS], 1u);
 }
 
+#if FRAC_MARCH_PHASE != 0
+// A continued ray's texel: its pixel in the tile (x + y * FRAC_CONTINUATION_PITCH, exact as a
+// float, tiles being smaller than the pitch), t, the previous DE, and the last step, negative
+// once the ray has fallen back to plain steps (omega 1; -0 for a step of 0, so the sign bit
+// says it). Its steps are FRAC_MARCH_FIRST_TURNS: a ray still going after that many turns took
+// a step in each; the rest of its state comes from rayStart again, as the first part had it.
+ivec2 continuationTexel(uint slot) {
+  int width = imageSize(continuation).x;
+  return ivec2(int(slot % uint(width)), int(slot / uint(width)));
+}
+
+void saveRay(Ray r, ivec2 pixel) {
+  uint slot = atomicAdd(blockList.header[FRAC_BLOCK_LIST_RAYS], 1u);
+  if (slot % uint(FRAC_MARCH_GROUP_RAYS) == 0u) atomicAdd(blockList.header[FRAC_BLOCK_LIST_RAY_GROUPS], 1u);
+  ivec2 local = pixel - push.tile.xy;
+  float step = r.omega == 1.0 ? -r.stepLength : r.stepLength;
+  imageStore(continuation, continuationTexel(slot),
+             vec4(float(local.x + local.y * FRAC_CONTINUATION_PITCH), r.t, r.previous, step));
+}
+
+// Continued ray `slot` of the list, or a ray that is done with no pixel past the list's end.
+Ray resumeRay(uint slot, vec3 origin, float maxDistance, out ivec2 pixel, out bool has) {
+  has = slot < blockList.header[FRAC_BLOCK_LIST_RAYS];
+  vec4 saved = imageLoad(continuation, continuationTexel(has ? slot : 0u));
+  int code = int(saved.x);
+  pixel = push.tile.xy + ivec2(code % FRAC_CONTINUATION_PITCH, code / FRAC_CONTINUATION_PITCH);
+  ivec2 block = pixel / FRAC_CONE_BLOCK;
+  Ray r = startRay(origin, primaryRay(vec2(pixel) + push.jitter.xy), maxDistance, imageLoad(coneImage, block).xy,
+                   framePixelsOfBlock(block));
+  r.t = saved.y;
+  r.previous = saved.z;
+  r.stepLength = abs(saved.w);
+  r.omega = floatBitsToUint(saved.w) >= 0x80000000u ? 1.0 : u.march.w;
+  r.steps = FRAC_MARCH_FIRST_TURNS;
+  r.done = !has;
+  return r;
+}
+#endif
+
+// After the loop: a ray of the tile writes its texel, or, in the first part, moves on to the
+// second if still going.
+void finish(Ray r, ivec2 pixel, bool has) {
+#if FRAC_MARCH_PHASE == 1
+  if (has && !r.done) {
+    saveRay(r, pixel);
+    return;
+  }
+#endif
+  if (has) writeSurface(r, pixel);
+}
+
 void main() {
   // This invocation's block (block_list.glsl) and, in it, its FRAC_MARCH_RAYS pixels
   // (render::marchRaysFor): that many rows of one column, from row FRAC_MARCH_RAYS * (lane / 4).
@@ -118,30 +191,51 @@ void main() {
   // start where their cone handed over, alike (step 9 of docs/shading.md, with two rays: the
   // march 126 -> 119 ms against a row of 8 columns by 2 rows, devils-axis 1280x720). Pixels
   // outside the tile are not marched (a block that a tile edge cuts is listed by both tiles).
+  vec3 origin = perPixel.cameraPosition.xyz;
+  float coneFactor = perPixel.march.x;
+  float maxDistance = perPixel.march.y;
+#if FRAC_MARCH_PHASE == 2
+  // Four continued rays of the list, in the order they came.
+  uint first = (gl_WorkGroupID.x * gl_WorkGroupSize.x + gl_LocalInvocationIndex) * 4u;
+  if (first >= blockList.header[FRAC_BLOCK_LIST_RAYS]) return;
+  ivec2 pixel, pixelB, pixelC, pixelD;
+  bool hasA, hasB, hasC, hasD;
+  Ray a = resumeRay(first, origin, maxDistance, pixel, hasA);
+  Ray b = resumeRay(first + 1u, origin, maxDistance, pixelB, hasB);
+  Ray c = resumeRay(first + 2u, origin, maxDistance, pixelC, hasC);
+  Ray d = resumeRay(first + 3u, origin, maxDistance, pixelD, hasD);
+#else
   uint slot = gl_WorkGroupID.x * FRAC_MARCH_GROUP_BLOCKS + gl_LocalInvocationIndex / FRAC_BLOCK_INVOCATIONS;
   if (slot >= blockList.header[FRAC_BLOCK_LIST_COUNT]) return;
   int lane = int(gl_LocalInvocationIndex % FRAC_BLOCK_INVOCATIONS);
   ivec2 block = unpackPixel(blockList.blocks[slot]);
   ivec2 pixel = block * FRAC_CONE_BLOCK + ivec2(lane % FRAC_CONE_BLOCK, (lane / FRAC_CONE_BLOCK) * FRAC_MARCH_RAYS);
-  bool hasA = inTile(pixel, push.tile), hasB = inTile(pixel + ivec2(0, 1), push.tile);
-  vec3 origin = perPixel.cameraPosition.xyz;
-  float coneFactor = perPixel.march.x;
-  float maxDistance = perPixel.march.y;
+  ivec2 pixelB = pixel + ivec2(0, 1);
+  bool hasA = inTile(pixel, push.tile), hasB = inTile(pixelB, push.tile);
   vec2 cone = imageLoad(coneImage, block).xy;
   int blockPixels = framePixelsOfBlock(block);
   Ray a = startRay(origin, primaryRay(vec2(pixel) + push.jitter.xy), maxDistance, cone, blockPixels);
-  Ray b = startRay(origin, primaryRay(vec2(pixel + ivec2(0, 1)) + push.jitter.xy), maxDistance, cone, blockPixels);
+  Ray b = startRay(origin, primaryRay(vec2(pixelB) + push.jitter.xy), maxDistance, cone, blockPixels);
   a.done = a.done || !hasA;
   b.done = b.done || !hasB;
-  // While one ray goes on, the others' chains evaluate points nobody reads. (The step count
-  // alone ends each loop, so lavapipe can specialise it on it.)
 #if FRAC_MARCH_RAYS == 4
-  bool hasC = inTile(pixel + ivec2(0, 2), push.tile), hasD = inTile(pixel + ivec2(0, 3), push.tile);
-  Ray c = startRay(origin, primaryRay(vec2(pixel + ivec2(0, 2)) + push.jitter.xy), maxDistance, cone, blockPixels);
-  Ray d = startRay(origin, primaryRay(vec2(pixel + ivec2(0, 3)) + push.jitter.xy), maxDistance, cone, blockPixels);
+  ivec2 pixelC = pixel + ivec2(0, 2), pixelD = pixel + ivec2(0, 3);
+  bool hasC = inTile(pixelC, push.tile), hasD = inTile(pixelD, push.tile);
+  Ray c = startRay(origin, primaryRay(vec2(pixelC) + push.jitter.xy), maxDistance, cone, blockPixels);
+  Ray d = startRay(origin, primaryRay(vec2(pixelD) + push.jitter.xy), maxDistance, cone, blockPixels);
   c.done = c.done || !hasC;
   d.done = d.done || !hasD;
-  for (int step = 0; step < u.sizes.z; ++step) {
+#endif
+#endif
+  // While one ray goes on, the others' chains evaluate points nobody reads. (The step count
+  // alone ends each loop, so lavapipe can specialise it on it.)
+#if FRAC_MARCH_PHASE == 1
+  const int turns = FRAC_MARCH_FIRST_TURNS;
+#else
+  int turns = u.sizes.z;
+#endif
+#if FRAC_MARCH_RAYS == 4
+  for (int step = 0; step < turns; ++step) {
     if (a.done && b.done && c.done && d.done) break;
     vec4 dist = distanceEstimateQuad(origin + a.t * a.dir, origin + b.t * b.dir, origin + c.t * c.dir,
                                      origin + d.t * d.dir);
@@ -150,18 +244,18 @@ void main() {
     if (!c.done) advance(c, dist.z, coneFactor);
     if (!d.done) advance(d, dist.w, coneFactor);
   }
-  if (hasA) writeSurface(a, pixel);
-  if (hasB) writeSurface(b, pixel + ivec2(0, 1));
-  if (hasC) writeSurface(c, pixel + ivec2(0, 2));
-  if (hasD) writeSurface(d, pixel + ivec2(0, 3));
+  finish(a, pixel, hasA);
+  finish(b, pixelB, hasB);
+  finish(c, pixelC, hasC);
+  finish(d, pixelD, hasD);
 #else
-  for (int step = 0; step < u.sizes.z; ++step) {
+  for (int step = 0; step < turns; ++step) {
     if (a.done && b.done) break;
     vec2 dist = distanceEstimatePair(origin + a.t * a.dir, origin + b.t * b.dir);
     if (!a.done) advance(a, dist.x, coneFactor);
     if (!b.done) advance(b, dist.y, coneFactor);
   }
-  if (hasA) writeSurface(a, pixel);
-  if (hasB) writeSurface(b, pixel + ivec2(0, 1));
+  finish(a, pixel, hasA);
+  finish(b, pixelB, hasB);
 #endif
 }

@@ -8,8 +8,11 @@ namespace fracaleido::job {
 void checkFrameFitsDevice(const gpu::Context& context, const timeline::Timeline& timeline, bool fromFlag,
                           const render::RendererOptions& options) {
   const timeline::Param<glm::ivec2>& resolution = timeline.output.resolution;
-  const std::optional<std::string> why = render::whyFrameDoesNotFit(render::frameMemory(resolution.value, options, context.limits().maxStorageBufferBytes),
-                                                                    context.limits(), context.device().name);
+  render::RendererOptions resolved = options;  // the march's rays decide what it allocates
+  resolved.marchRays = render::chosenMarchRays(context, resolution.value, options);
+  const std::optional<std::string> why = render::whyFrameDoesNotFit(
+      render::frameMemory(resolution.value, resolved, context.limits().maxStorageBufferBytes), context.limits(),
+      context.device().name);
   if (!why) return;
   const std::string advice = ": lower the resolution";
   if (fromFlag) throw UsageError("--resolution", *why + advice);

@@ -60,16 +60,14 @@ void checkCounts(const scene::FrameState& frame) {
   check("ao.blur_radius", frame.ao.blurRadius, 0, FRAC_MAX_BLUR_RADIUS);
 }
 
-// The options' rays per march invocation, or render::marchRaysFor's choice for the device and
-// the pixels the renderer plans to march.
+}  // namespace
+
 int chosenMarchRays(const gpu::Context& context, glm::ivec2 resolution, const RendererOptions& options) {
   if (options.marchRays > 0) return options.marchRays;
   const uint64_t plannedPixels = static_cast<uint64_t>(resolution.x) * static_cast<uint64_t>(resolution.y) *
                                  static_cast<uint64_t>(std::max(1, options.plannedFrames));
   return marchRaysFor(context.device(), plannedPixels);
 }
-
-}  // namespace
 
 struct FrameRenderer::Impl {
   Impl(gpu::Context& c, std::vector<fractal::OperatorKind> s, glm::ivec2 r, RendererOptions o)
@@ -85,7 +83,9 @@ struct FrameRenderer::Impl {
   std::optional<InjectedFault> fault = injectedFaultFromEnvironment();  // a test hook; normally none
 
   int marchRays = chosenMarchRays(context, resolution, options);  // pixels per march invocation
-  gpu::Pipeline cone, march, surfacePass, shade;
+  bool inTwoParts = marchesInTwoParts(marchRays, options.marchInTwoParts);
+  // `march` is the whole march, or its first part, and then `marchRest` its second (march.comp).
+  gpu::Pipeline cone, march, marchRest, surfacePass, shade;
   gpu::Buffer uniforms;
   // The march's hits of the sample (or, where a frame's do not fit one buffer, of the tile)
   // for the surface pass, HBAO and its blur (shaders/hit_list.glsl).
@@ -100,6 +100,8 @@ struct FrameRenderer::Impl {
   gpu::Image surface, normal, trap, ao, aoBlurred;
   // Where each block's pixels start marching (shaders/march_cone.comp), a texel per block.
   gpu::Image coneStart;
+  // The rays the first part of a march in two parts leaves going (march.comp saveRay).
+  gpu::Image continuation;
   // What the shade pass accumulates over the samples (shaders/shade.comp); the four AOV
   // images only with options.aovs (without, they stay empty and unbound).
   gpu::Image outColor, outAlbedo, outSurface, outNormal, outTrap;
@@ -108,7 +110,7 @@ struct FrameRenderer::Impl {
   std::vector<gpu::Image*> outputs;
   int bandRows = 0;
   // Last: they refer to the pipelines and resources above.
-  gpu::BindGroup coneBindings, marchBindings, surfaceBindings, shadeBindings;
+  gpu::BindGroup coneBindings, marchBindings, marchRestBindings, surfaceBindings, shadeBindings;
   std::unique_ptr<AoPass> aoPass;
 
   gpu::Pipeline buildPipeline(const shader::ShaderCompiler& compiler, const shader::ShaderSource& source, int images,
@@ -173,7 +175,7 @@ struct FrameRenderer::Impl {
     header[FRAC_HIT_LIST_GROUPS] = 0, header[FRAC_HIT_LIST_GROUPS + 1] = 1, header[FRAC_HIT_LIST_GROUPS + 2] = 1;
     header[FRAC_HIT_LIST_TILE_START] = header[FRAC_HIT_LIST_COUNT];
     setHitListHeader(header);
-    const std::array<uint32_t, FRAC_BLOCK_LIST_HEADER> noBlocks{0, 1, 1, 0};
+    const std::array<uint32_t, FRAC_BLOCK_LIST_HEADER> noBlocks{0, 1, 1, 0, 0, 1, 1, 0};
     std::memcpy(blockList.bytes().data(), noBlocks.data(), sizeof noBlocks);
   }
 
@@ -186,9 +188,10 @@ struct FrameRenderer::Impl {
                      commands.hostReadBarrier();  // the hit and block counts, read below and by the next startTile
                    });
     clock.collect(timings.gpu);
-    uint32_t blocks = 0;
-    std::memcpy(&blocks, blockList.bytes().data() + FRAC_BLOCK_LIST_COUNT * sizeof(uint32_t), sizeof blocks);
-    timings.marchedBlocks += blocks;
+    std::array<uint32_t, FRAC_BLOCK_LIST_HEADER> header{};
+    std::memcpy(header.data(), blockList.bytes().data(), sizeof header);
+    timings.marchedBlocks += header[FRAC_BLOCK_LIST_COUNT];
+    timings.continuedRays += header[FRAC_BLOCK_LIST_RAYS];
   }
 
   // The cone pass, the march it starts, and the surface pass over the march's hits; each timed
@@ -202,6 +205,11 @@ struct FrameRenderer::Impl {
     if (timer) timer->lap(commands, &GpuPassSeconds::cone);
     commands.computeBarrier();
     commands.dispatchIndirect(march, marchBindings, blockList, FRAC_BLOCK_LIST_GROUPS * sizeof(uint32_t), push);
+    if (inTwoParts) {
+      commands.computeBarrier();
+      commands.dispatchIndirect(marchRest, marchRestBindings, blockList, FRAC_BLOCK_LIST_RAY_GROUPS * sizeof(uint32_t),
+                                push);
+    }
     if (timer) timer->lap(commands, &GpuPassSeconds::march);
     commands.computeBarrier();
     commands.dispatchIndirect(surfacePass, surfaceBindings, hitList, FRAC_HIT_LIST_GROUPS * sizeof(uint32_t), push);
@@ -314,7 +322,9 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   // thread of its own (gpu/prefault.h) while this one compiles the shaders.
   // render/memory_budget.cpp counts these allocations (checked before this constructor runs).
   if (r.fault && !r.fault->frame) context.injectFault(r.fault->fault);
-  const FrameMemory memory = frameMemory(resolution, options, context.limits().maxStorageBufferBytes);
+  RendererOptions resolved = options;
+  resolved.marchRays = r.marchRays;
+  const FrameMemory memory = frameMemory(resolution, resolved, context.limits().maxStorageBufferBytes);
   r.hitListCoversFrame = memory.hitListCoversFrame;
   r.uniforms = context.createBuffer(sizeof(abi::FrameUniforms), gpu::BufferUsage::UniformAndStorage);
   r.hitList = context.createBuffer(memory.hitListBytes, gpu::BufferUsage::StorageAndIndirect);
@@ -328,20 +338,36 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   for (gpu::Image* output : r.outputs) *output = context.createImage(width, height);
   const glm::ivec2 blocks = coneBlocks(resolution);
   r.coneStart = context.createImage(static_cast<uint32_t>(blocks.x), static_cast<uint32_t>(blocks.y));
+  if (r.inTwoParts) {
+    const glm::ivec2 continuation = continuationSize(resolution, options.tileSize);
+    r.continuation = context.createImage(static_cast<uint32_t>(continuation.x), static_cast<uint32_t>(continuation.y));
+  }
   r.bandRows = memory.bandRows;
   r.staging = context.createBuffer(memory.stagingBytes, gpu::BufferUsage::Readback);
 
   constexpr uint32_t passPush = sizeof(abi::PassPush);
   r.cone = r.buildPipeline(compiler, shader::generateMarchConeShader(r.stack, options.aovs), 2, passPush, 1);
-  r.march = r.buildPipeline(compiler, shader::generateMarchShader(r.stack, r.marchRays), 2, passPush, 2);
+  if (r.inTwoParts) {
+    r.march = r.buildPipeline(compiler, shader::generateMarchShader(r.stack, 4, shader::MarchPart::First), 3, passPush, 2);
+    r.marchRest = r.buildPipeline(compiler, shader::generateMarchShader(r.stack, 4, shader::MarchPart::Rest), 3, passPush, 2);
+  } else {
+    r.march = r.buildPipeline(compiler, shader::generateMarchShader(r.stack, r.marchRays), 2, passPush, 2);
+  }
   const int surfaceChains = options.surfaceChains > 0 ? options.surfaceChains : surfaceChainsFor(context.device());
   r.surfacePass = r.buildPipeline(compiler, shader::generateSurfaceShader(r.stack, surfaceChains), 4, passPush, 1);
   const int shadeImages = 4 + static_cast<int>(r.outputs.size());  // G-buffer and AO, then the outputs
   r.shade = r.buildPipeline(compiler, shader::generateShadeShader(options.aovs), shadeImages, passPush, 1);
 
   r.coneBindings = context.createBindGroup(r.cone, passResources(r.uniforms, {&r.coneStart, &r.surface}, {&r.blockList}));
-  r.marchBindings = context.createBindGroup(
-      r.march, passResources(r.uniforms, {&r.surface, &r.coneStart}, {&r.hitList, &r.blockList}));
+  if (r.inTwoParts) {
+    const std::vector<gpu::Resource> marchResources =
+        passResources(r.uniforms, {&r.surface, &r.coneStart, &r.continuation}, {&r.hitList, &r.blockList});
+    r.marchBindings = context.createBindGroup(r.march, marchResources);
+    r.marchRestBindings = context.createBindGroup(r.marchRest, marchResources);
+  } else {
+    r.marchBindings = context.createBindGroup(
+        r.march, passResources(r.uniforms, {&r.surface, &r.coneStart}, {&r.hitList, &r.blockList}));
+  }
   r.surfaceBindings = context.createBindGroup(
       r.surfacePass, passResources(r.uniforms, {&r.surface, &r.normal, &r.trap, &r.ao}, {&r.hitList}));
   std::vector<const gpu::Image*> shadeInputs = {&r.surface, &r.normal, &r.trap, &r.ao};

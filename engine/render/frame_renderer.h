@@ -64,6 +64,11 @@ struct RendererOptions {
   // Workgroups per row of the passes over the hit list (render::hitGroupsFor); 0: the device's
   // limit in x. Tests force a few to render a large list's rows of workgroups at a small size.
   uint32_t hitGroupsPerRow = 0;
+  // With four rays per invocation, whether the march comes in two parts: the first stops
+  // after FRAC_MARCH_FIRST_TURNS turns and the rays still going are marched on packed, 32 to
+  // a SIMD row (shaders/march.comp; render::marchesInTwoParts). The same image, less time on a
+  // CPU device; off for the tests that show it is the same.
+  bool marchInTwoParts = true;
 };
 
 // Device time of each pass of the last render() from GPU timestamps (lavapipe: 1 ns ticks),
@@ -88,7 +93,12 @@ struct RenderTimings {
   int tiles = 0;              // march submissions per sample
   int samples = 0;
   int64_t marchedBlocks = 0;  // cone blocks the march marched, all tiles and samples (block_list.glsl)
+  int64_t continuedRays = 0;  // rays the march's second part marched on, all tiles and samples
 };
+
+// The options' rays per march invocation, or render::marchRaysFor's choice for the device and
+// the pixels a renderer with these options plans to march: what FrameRenderer takes.
+int chosenMarchRays(const gpu::Context& context, glm::ivec2 resolution, const RendererOptions& options);
 
 class FrameRenderer {
  public:

@@ -34,6 +34,11 @@ FrameMemory frameMemory(glm::ivec2 resolution, const RendererOptions& options, u
   memory.halfImages = kHalfImages;
   const glm::ivec2 blocks = coneBlocks(resolution);
   memory.coneBytes = static_cast<uint64_t>(blocks.x) * static_cast<uint64_t>(blocks.y) * kBytesPerTexel;
+  if (marchesInTwoParts(options.marchRays, options.marchInTwoParts)) {
+    const glm::ivec2 continuation = continuationSize(resolution, options.tileSize);
+    memory.continuationBytes =
+        static_cast<uint64_t>(continuation.x) * static_cast<uint64_t>(continuation.y) * kBytesPerTexel;
+  }
   const uint64_t bandRowBytes = width * kBytesPerTexel * static_cast<uint64_t>(memory.outputImages);
   const uint64_t rows = options.readbackRows > 0 ? static_cast<uint64_t>(options.readbackRows)
                                                  : std::max<uint64_t>(1, kStagingBudgetBytes / bandRowBytes);

@@ -27,6 +27,7 @@ struct FrameMemory {
   int halfImages = 0;           // rgba16f: AO and the blur's scratch
   int outputImages = 0;       // of those, the ones copied back: colour, and 4 more with AOVs
   uint64_t coneBytes = 0;     // the cone pass's image: a texel per block of FRAC_CONE_BLOCK pixels a side
+  uint64_t continuationBytes = 0;  // the two-part march's rays going on (render::continuationSize), or 0
   int bandRows = 0;           // rows of the frame per read-back band
   uint64_t stagingBytes = 0;  // the host-visible staging buffer: bandRows rows of every output
   uint64_t hitListBytes = 0;  // the march's hits of a sample, or of a tile (render::hitListPixels)
@@ -34,7 +35,8 @@ struct FrameMemory {
   uint64_t blockListBytes = 0;  // the cone pass's blocks of a tile for the march (render::blockListBytes)
   uint64_t fixedBytes = 0;    // the uniform block
   uint64_t imageBytes() const {
-    return planeBytes * static_cast<uint64_t>(images) + halfPlaneBytes * static_cast<uint64_t>(halfImages) + coneBytes;
+    return planeBytes * static_cast<uint64_t>(images) + halfPlaneBytes * static_cast<uint64_t>(halfImages) + coneBytes +
+           continuationBytes;
   }
   uint64_t bufferBytes() const { return stagingBytes + hitListBytes + blockListBytes + fixedBytes; }
   uint64_t totalBytes() const { return imageBytes() + bufferBytes(); }
@@ -45,7 +47,9 @@ struct FrameMemory {
 // options.readbackRows rows, or of as many rows as fit kStagingBudgetBytes (at least one; at
 // most the frame's height).
 // The hit list holds a whole sample's hits where that fits one storage buffer of
-// `maxStorageBufferBytes` (render::hitListCovers), else one tile's.
+// `maxStorageBufferBytes` (render::hitListCovers), else one tile's. The continuation image of
+// a march in two parts is counted where options.marchRays says 4 (render::marchesInTwoParts):
+// resolve 0 first (render::chosenMarchRays), as the renderer does.
 FrameMemory frameMemory(glm::ivec2 resolution, const RendererOptions& options = {},
                         uint64_t maxStorageBufferBytes = UINT64_MAX);
 

@@ -25,6 +25,12 @@ gpu::WorkGroups coneGroupsFor(glm::ivec4 tile) {
   return groupsFor({0, 0, columns, (rows + 1) / 2});  // two blocks per invocation, one above the other
 }
 
+bool marchesInTwoParts(int marchRays, bool allowed) { return allowed && marchRays == 4; }
+
+glm::ivec2 continuationSize(glm::ivec2 resolution, int tileSize) {
+  return glm::min(resolution, glm::ivec2(std::max(1, tileSize)));
+}
+
 glm::ivec2 coneBlocks(glm::ivec2 resolution) { return (resolution + FRAC_CONE_BLOCK - 1) / FRAC_CONE_BLOCK; }
 
 uint64_t blockListBytes(glm::ivec2 resolution, int tileSize) {
@@ -79,7 +85,8 @@ uint64_t largestTileGroups(glm::ivec2 resolution, int tileSize) {
                                  (FRAC_SURFACE_WORKGROUP * FRAC_SURFACE_HITS);
   const uint64_t blocks = blockListBytes(resolution, tileSize) / sizeof(uint32_t) - FRAC_BLOCK_LIST_HEADER;
   const uint64_t marchGroups = (blocks + FRAC_MARCH_GROUP_BLOCKS - 1) / FRAC_MARCH_GROUP_BLOCKS;
-  return std::max(surfaceGroups, marchGroups);
+  const uint64_t continuedGroups = (tilePixels + FRAC_MARCH_GROUP_RAYS - 1) / FRAC_MARCH_GROUP_RAYS;
+  return std::max({surfaceGroups, marchGroups, continuedGroups});
 }
 
 }  // namespace fracaleido::render

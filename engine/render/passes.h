@@ -36,6 +36,13 @@ glm::ivec2 coneBlocks(glm::ivec2 resolution);
 // `tileSize` pixels a side touches, wherever it lies (a tile's side spans at most
 // tileSize / FRAC_CONE_BLOCK + 2 blocks), and no more than the frame has.
 uint64_t blockListBytes(glm::ivec2 resolution, int tileSize);
+// Whether the march comes in two parts (march.comp, FRAC_MARCH_PHASE): with four rays per
+// invocation, where `allowed` (RendererOptions::marchInTwoParts). With two, a row is one
+// block of 16 rays, whose longest ray leaves fewer lanes idle (docs/shading.md, step 16).
+bool marchesInTwoParts(int marchRays, bool allowed);
+// The continuation image of the two-part march (march.comp saveRay): a texel per pixel of
+// the largest tile, which is how many rays of a tile can go on.
+glm::ivec2 continuationSize(glm::ivec2 resolution, int tileSize);
 
 // A compute pipeline for `source`: bindings 0 and 1 the frame's numbers, as a uniform block
 // and as a storage buffer (shaders/frame_blocks.glsl says why), then `images` storage images,

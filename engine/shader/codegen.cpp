@@ -139,17 +139,23 @@ ShaderSource expandTemplate(const std::string& templateName, std::span<const Inj
 namespace {
 // A template that marches FRAC_MARCH_RAYS rays per invocation, for the stack.
 ShaderSource generateRaysShader(const std::string& templateName, std::span<const fractal::OperatorKind> stack,
-                                int raysPerInvocation) {
+                                int raysPerInvocation, std::vector<Injection> more = {}) {
   if (raysPerInvocation != 2 && raysPerInvocation != 4)
     throw InternalError(templateName + ": " + std::to_string(raysPerInvocation) + " rays per invocation (2 or 4)");
   std::vector<Injection> injections = operatorInjections(stack);
   injections.push_back({"MARCH_RAYS", "#define FRAC_MARCH_RAYS " + std::to_string(raysPerInvocation) + "\n"});
+  injections.insert(injections.end(), more.begin(), more.end());
   return expandTemplate(templateName, injections);
 }
 }  // namespace
 
-ShaderSource generateMarchShader(std::span<const fractal::OperatorKind> stack, int raysPerInvocation) {
-  return generateRaysShader("march.comp", stack, raysPerInvocation);
+ShaderSource generateMarchShader(std::span<const fractal::OperatorKind> stack, int raysPerInvocation, MarchPart part) {
+  if (part != MarchPart::Whole && raysPerInvocation != 4)
+    throw InternalError("march.comp: in two parts only with four rays per invocation, not " +
+                        std::to_string(raysPerInvocation));
+  const int phase = part == MarchPart::Whole ? 0 : part == MarchPart::First ? 1 : 2;
+  return generateRaysShader("march.comp", stack, raysPerInvocation,
+                            {{"MARCH_PHASE", "#define FRAC_MARCH_PHASE " + std::to_string(phase) + "\n"}});
 }
 
 ShaderSource generateDeThroughputShader(std::span<const fractal::OperatorKind> stack, int raysPerInvocation) {

@@ -18,9 +18,15 @@ struct ShaderSource {
   std::string text;  // complete GLSL, ready for the compiler
 };
 
+// Which part of the march a march.comp pipeline makes: the whole march, or (four rays per
+// invocation only) its first FRAC_MARCH_FIRST_TURNS turns, which save the rays still going,
+// and the rest of those rays' march (render::marchesInTwoParts).
+enum class MarchPart { Whole, First, Rest };
+
 // The march pass: G-buffer (hit distance, depth, steps, normal, albedo) for one tile, each
 // invocation marching `raysPerInvocation` pixels (2 or 4; render::marchRaysFor chooses).
-ShaderSource generateMarchShader(std::span<const fractal::OperatorKind> stack, int raysPerInvocation = 2);
+ShaderSource generateMarchShader(std::span<const fractal::OperatorKind> stack, int raysPerInvocation = 2,
+                                 MarchPart part = MarchPart::Whole);
 // The surface pass after it: normals, trap values and DE-based AO at the march's hits, the
 // normals' DE taps in `chains` (2 or 4) dependency chains.
 ShaderSource generateSurfaceShader(std::span<const fractal::OperatorKind> stack, int chains = 2);

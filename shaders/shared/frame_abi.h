@@ -17,10 +17,15 @@
 #define FRAC_HIT_LIST_GROUPS 0     //   [0..2] the surface pass's indirect workgroup counts
 #define FRAC_HIT_LIST_COUNT 3      //   [3] the hits so far
 #define FRAC_HIT_LIST_TILE_START 4 //   [4] the first hit of the tile being marched
-#define FRAC_BLOCK_LIST_HEADER 4   // uints before the block list's blocks (shaders/block_list.glsl):
+#define FRAC_BLOCK_LIST_HEADER 8   // uints before the block list's blocks (shaders/block_list.glsl):
 #define FRAC_BLOCK_LIST_GROUPS 0   //   [0..2] the march's indirect workgroup counts
 #define FRAC_BLOCK_LIST_COUNT 3    //   [3] the blocks so far
+#define FRAC_BLOCK_LIST_RAY_GROUPS 4  // [4..6] the second march's indirect workgroup counts
+#define FRAC_BLOCK_LIST_RAYS 7     //   [7] the rays the first march left going (march.comp)
 #define FRAC_MARCH_GROUP_BLOCKS 8  // blocks per march.comp workgroup
+#define FRAC_MARCH_GROUP_RAYS 128  // rays per workgroup of the second march: 8 blocks' worth
+#define FRAC_MARCH_FIRST_TURNS 16  // turns of the first march before the rays still going move on
+#define FRAC_CONTINUATION_PITCH 4096  // a continued ray's pixel in its tile: x + y * this
 
 // flags.y: how the march colours a hit (scene::ColoringMode).
 #define FRAC_COLORING_SOLID 0

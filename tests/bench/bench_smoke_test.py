@@ -66,6 +66,9 @@ class QuickRun(unittest.TestCase):
             self.assertGreater(s["march_share_of_peak"], 0)
             self.assertGreater(s["marched_block_share"], 0)  # the cone's blocks the march marched
             self.assertLessEqual(s["marched_block_share"], 1.0001)
+            # The rays the march's second part marched on: none with two rays an invocation.
+            self.assertGreaterEqual(s["continued_ray_share"], 0)
+            self.assertLess(s["continued_ray_share"], 0.5)
             self.assertLess(s["march_share_of_peak"], 2)
         self.assertEqual(r["gpu"][0]["flops_per_de"], 655)  # 12 x (3 x 12 + 10 + 8) + 7
         # The DE-alone ceiling of each matched scene, in chains of two and of four.

@@ -366,6 +366,55 @@ TEST_F(GpuTest, MarchingOnlyTheBlocksWithAStepGivesTheSameFrame) {
   }
 }
 
+TEST_F(GpuTest, TheMarchInTwoPartsGivesTheSameFrame) {
+  // With four rays an invocation the march stops after FRAC_MARCH_FIRST_TURNS turns and saves
+  // the rays still going, which a second pipeline marches on packed (shaders/march.comp): every
+  // output, AOVs included, bit for bit against the one march. Without the cone pass the rays
+  // march from the bounding sphere (many go on); over-relaxed, some rays have fallen back to
+  // plain steps when they are saved (the sign of the saved step); 22-pixel tiles cut blocks and
+  // put continued rays' pixels at tile offsets; two samples; a Julia-style offset has no sphere.
+  struct Case {
+    glm::vec3 position;
+    bool cone = true, sphere = true;
+    float omega = 1.2f;
+    int tileSize = 22;
+  };
+  for (const Case& c : {Case{{0.3f, -3.2f, 0.4f}}, Case{{0, 0, 3}, false}, Case{{0, 0, 3}, true, true, 1.0f},
+                        Case{{0, 0, 3}, true, false}, Case{{0.3f, -3.2f, 0.4f}, true, true, 1.2f, 512}}) {
+    fractal::FractalParams params = testing::devilsHedronParams();
+    params.offsetIsPosition = !c.sphere;
+    scene::FrameState frame = frameOf(params, {100, 60});
+    frame.camera.position = c.position;
+    frame.march.samples = 2;
+    frame.march.overRelaxation = c.omega;
+    if (!c.sphere) frame.march.maxDistance = 5;
+    const std::vector<fractal::OperatorKind> stack = stackOf(frame.fractal);
+    const RendererOptions twoParts{.tileSize = c.tileSize, .coneMarch = c.cone, .marchRays = 4};
+    RendererOptions onePart = twoParts;
+    onePart.marchInTwoParts = false;
+    FrameRenderer split(context(), compiler(), stack, frame.resolution, twoParts);
+    FrameRenderer whole(context(), compiler(), stack, frame.resolution, onePart);
+    const FrameBuffers a = split.render(frame), b = whole.render(frame);
+    const std::string which = "from z " + std::to_string(c.position.z) + ", cone " + std::to_string(c.cone) +
+                              ", sphere " + std::to_string(c.sphere) + ", omega " + std::to_string(c.omega) +
+                              ", tiles " + std::to_string(c.tileSize);
+    EXPECT_TRUE(sameBuffers(a, b)) << which;
+    EXPECT_EQ(split.shaderCompiles(), whole.shaderCompiles() + 1) << which;  // the second part's pipeline
+    EXPECT_EQ(whole.lastTimings().continuedRays, 0) << which;
+    // Some rays (of the 2 x 100 x 60 marched) went on; not all. (The Julia-style set's rays
+    // all end within the first part's turns.)
+    if (c.sphere) {
+      EXPECT_GT(split.lastTimings().continuedRays, 40) << which;
+    }
+    EXPECT_LT(split.lastTimings().continuedRays, 2 * 100 * 60 / 2) << which;
+  }
+  // Two rays an invocation march in one part whatever the option says.
+  scene::FrameState frame = frameOf(testing::devilsHedronParams(), {64, 36});
+  FrameRenderer pairs(context(), compiler(), stackOf(frame.fractal), frame.resolution, {.marchRays = 2});
+  pairs.render(frame);
+  EXPECT_EQ(pairs.lastTimings().continuedRays, 0);
+}
+
 TEST_F(GpuTest, PassesOverTheHitListInRowsOfWorkgroupsGiveTheSameFrame) {
   // HBAO, the blur and the shade pass over the hit list take rows of at most the device's
   // workgroups in x (a 4K frame half covered passes lavapipe's 65535 in one row): rows of 3
@@ -491,7 +540,12 @@ TEST_F(GpuTest, WithoutAovsTheColourIsTheSameAndTheAovPlanesAreEmpty) {
 
 TEST_F(GpuTest, TheRendererAllocatesWhatTheMemoryBudgetCounts) {
   const scene::FrameState frame = frameOf(testing::devilsHedronParams(), {100, 60});
-  const RendererOptions variants[] = {{}, {.readbackRows = 7}, {.aovs = false}, {.readbackRows = 7, .aovs = false}};
+  const RendererOptions variants[] = {{},
+                                      {.readbackRows = 7},
+                                      {.aovs = false},
+                                      {.readbackRows = 7, .aovs = false},
+                                      {.tileSize = 48, .marchRays = 4},
+                                      {.marchRays = 4, .marchInTwoParts = false}};
   for (const RendererOptions& options : variants) {
     const gpu::ContextStats before = context().stats();
     const FrameRenderer renderer(context(), compiler(), stackOf(frame.fractal), frame.resolution, options);

@@ -102,4 +102,19 @@ TEST(Codegen, MarchShaderTakesTwoOrFourRaysPerInvocation) {
   EXPECT_THROW(generateMarchShader(kDevilsHedron, 1), InternalError);
 }
 
+// The march in two parts (render::marchesInTwoParts): two more texts, both compile; only in fours.
+TEST(Codegen, MarchShaderComesInTwoPartsWithFourRays) {
+  const std::string whole = generateMarchShader(kDevilsHedron, 4).text;
+  const std::string first = generateMarchShader(kDevilsHedron, 4, MarchPart::First).text;
+  const std::string rest = generateMarchShader(kDevilsHedron, 4, MarchPart::Rest).text;
+  EXPECT_NE(whole.find("#define FRAC_MARCH_PHASE 0"), std::string::npos);
+  EXPECT_NE(first.find("#define FRAC_MARCH_PHASE 1"), std::string::npos);
+  EXPECT_NE(rest.find("#define FRAC_MARCH_PHASE 2"), std::string::npos);
+  const ShaderCompiler compiler(std::nullopt);
+  EXPECT_FALSE(compiler.compile(generateMarchShader(kDevilsHedron, 4, MarchPart::First)).spirv.empty());
+  EXPECT_FALSE(compiler.compile(generateMarchShader(kDevilsHedron, 4, MarchPart::Rest)).spirv.empty());
+  EXPECT_THROW(generateMarchShader(kDevilsHedron, 2, MarchPart::First), InternalError);
+  EXPECT_THROW(generateMarchShader(kDevilsHedron, 2, MarchPart::Rest), InternalError);
+}
+
 }  // namespace fracaleido::shader

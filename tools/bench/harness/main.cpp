@@ -74,6 +74,7 @@ std::string sceneJson(const SceneBench& r, double peak) {
     << ", \"total\": " << num(r.de.total() / r.frames) << ", \"hit_samples\": " << num(r.de.hitSamples / r.frames) << "}"
     << ", \"de_per_second\": " << num(r.deRate()) << ", \"flops_per_de\": " << num(r.flopsPerDe)
     << ", \"marched_block_share\": " << num(r.frameBlocks > 0 ? r.marchedBlocks / r.frameBlocks : 0)
+    << ", \"continued_ray_share\": " << num(r.framePixels > 0 ? r.continuedRays / r.framePixels : 0)
     << ", \"march_flops_per_second\": " << num(r.marchFlopRate())
     << ", \"march_share_of_peak\": " << num(peak > 0 ? r.marchFlopRate() / peak : 0) << "}";
   return s.str();

@@ -57,6 +57,8 @@ SceneBench benchScene(gpu::Context& context, const shader::ShaderCompiler& compi
     result.marchedBlocks += static_cast<double>(renderer.lastTimings().marchedBlocks);
     const glm::ivec2 blocks = render::coneBlocks(state.resolution);
     result.frameBlocks += static_cast<double>(blocks.x) * blocks.y * state.march.samples;
+    result.continuedRays += static_cast<double>(renderer.lastTimings().continuedRays);
+    result.framePixels += static_cast<double>(state.resolution.x) * state.resolution.y * state.march.samples;
     // Constant for a timeline: the iteration count and the stack are not animatable.
     result.flopsPerDe = flopsPerDistanceEstimate(state.fractal);
   }

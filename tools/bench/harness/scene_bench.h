@@ -33,6 +33,8 @@ struct SceneBench {
   DeCount de;
   double marchedBlocks = 0;     // cone blocks the march marched (RenderTimings::marchedBlocks)
   double frameBlocks = 0;       // the frames' cone blocks, times their samples
+  double continuedRays = 0;     // rays the march's second part marched on (RenderTimings::continuedRays)
+  double framePixels = 0;       // the frames' pixels, times their samples
   double marchSeconds = 0;      // device time of the cone, march and surface passes (all evaluate the DE)
   double flopsPerDe = 0;        // flop_table.h, longest path
   double deRate() const { return marchSeconds > 0 ? de.total() / marchSeconds : 0; }  // per device second
