@@ -138,9 +138,10 @@ void writeSurface(Ray r, ivec2 pixel) {
 // once the ray has fallen back to plain steps (omega 1; -0 for a step of 0, so the sign bit
 // says it). Its steps are FRAC_MARCH_FIRST_TURNS: a ray still going after that many turns took
 // a step in each; the rest of its state comes from rayStart again, as the first part had it.
+// The image is FRAC_CONTINUATION_WIDTH texels wide, a power of two: lavapipe divides integers
+// one lane at a time, and the image's own width would have cost a division a ray.
 ivec2 continuationTexel(uint slot) {
-  int width = imageSize(continuation).x;
-  return ivec2(int(slot % uint(width)), int(slot / uint(width)));
+  return ivec2(int(slot % uint(FRAC_CONTINUATION_WIDTH)), int(slot / uint(FRAC_CONTINUATION_WIDTH)));
 }
 
 void saveRay(Ray r, ivec2 pixel) {

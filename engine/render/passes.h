@@ -41,7 +41,8 @@ uint64_t blockListBytes(glm::ivec2 resolution, int tileSize);
 // block of 16 rays, whose longest ray leaves fewer lanes idle (docs/shading.md, step 16).
 bool marchesInTwoParts(int marchRays, bool allowed);
 // The continuation image of the two-part march (march.comp saveRay): a texel per pixel of
-// the largest tile, which is how many rays of a tile can go on.
+// the largest tile, which is how many rays of a tile can go on, in rows of
+// FRAC_CONTINUATION_WIDTH texels.
 glm::ivec2 continuationSize(glm::ivec2 resolution, int tileSize);
 
 // A compute pipeline for `source`: bindings 0 and 1 the frame's numbers, as a uniform block

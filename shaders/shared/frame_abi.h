@@ -23,9 +23,10 @@
 #define FRAC_BLOCK_LIST_RAY_GROUPS 4  // [4..6] the second march's indirect workgroup counts
 #define FRAC_BLOCK_LIST_RAYS 7     //   [7] the rays the first march left going (march.comp)
 #define FRAC_MARCH_GROUP_BLOCKS 8  // blocks per march.comp workgroup
-#define FRAC_MARCH_GROUP_RAYS 128  // rays per workgroup of the second march: 8 blocks' worth
+#define FRAC_MARCH_GROUP_RAYS (FRAC_MARCH_GROUP_BLOCKS * FRAC_CONE_BLOCK * FRAC_CONE_BLOCK)  // rays per workgroup of the second march
 #define FRAC_MARCH_FIRST_TURNS 16  // turns of the first march before the rays still going move on
 #define FRAC_CONTINUATION_PITCH 4096  // a continued ray's pixel in its tile: x + y * this
+#define FRAC_CONTINUATION_WIDTH 1024  // texels a row of the continuation image (a power of two)
 
 // flags.y: how the march colours a hit (scene::ColoringMode).
 #define FRAC_COLORING_SOLID 0

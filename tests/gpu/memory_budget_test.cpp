@@ -40,7 +40,8 @@ TEST(MemoryBudget, CountsEveryImageAndTheStagingBufferOfTheRenderer) {
   EXPECT_EQ(m.continuationBytes, 0u);
   EXPECT_EQ(frameMemory({1920, 1080}, {.marchRays = 4}).continuationBytes, 512u * 512u * 16u);  // a texel a pixel of a tile
   EXPECT_EQ(frameMemory({1920, 1080}, {.marchRays = 4}).imageBytes(), m.imageBytes() + 512u * 512u * 16u);
-  EXPECT_EQ(frameMemory({300, 200}, {.marchRays = 4}).continuationBytes, 300u * 200u * 16u);  // no more than the frame
+  // No more than the frame's pixels, in rows of 1024 texels: 60000 in 59 rows.
+  EXPECT_EQ(frameMemory({300, 200}, {.marchRays = 4}).continuationBytes, 1024u * 59u * 16u);
   EXPECT_EQ(frameMemory({1920, 1080}, {.marchRays = 4, .marchInTwoParts = false}).continuationBytes, 0u);
   EXPECT_EQ(frameMemory({1920, 1080}, {.marchRays = 2}).continuationBytes, 0u);
   EXPECT_EQ(m.totalBytes(), 7u * 33177600u + 3u * 16588800u + m.coneBytes + 218u * 153600u + m.hitListBytes +
