@@ -305,6 +305,20 @@ TEST_F(GpuTest, TileSplitGivesTheSameImage) {
   EXPECT_TRUE(sameBuffers(whole, pieces));
 }
 
+namespace {
+// The Devils Hedron at 100x60, two samples, seen from `position`; without the bounding
+// sphere (a Julia-style offset), out to 5 units: the frames the march's equivalence tests render.
+scene::FrameState marchTestFrame(glm::vec3 position, bool sphere) {
+  fractal::FractalParams params = testing::devilsHedronParams();
+  params.offsetIsPosition = !sphere;
+  scene::FrameState frame = frameOf(params, {100, 60});
+  frame.camera.position = position;
+  frame.march.samples = 2;
+  if (!sphere) frame.march.maxDistance = 5;
+  return frame;
+}
+}  // namespace
+
 TEST_F(GpuTest, MarchingOnlyTheBlocksWithAStepGivesTheSameFrame) {
   // The cone pass leaves off the march's list the blocks none of whose rays takes a step
   // (shaders/block_list.glsl), and those pixels keep the clear or the cone's share of steps:
@@ -321,12 +335,7 @@ TEST_F(GpuTest, MarchingOnlyTheBlocksWithAStepGivesTheSameFrame) {
   for (const Case& c : {Case{{0, 0, 6}}, Case{{0, 0, 3}}, Case{{0.3f, -3.2f, 0.4f}}, Case{{0, 0, 6}, false},
                         Case{{0, 0, 3}, true, false}, Case{{0, 0, 3}, true, true, false}})
     for (const int rays : {2, 4}) {
-      fractal::FractalParams params = testing::devilsHedronParams();
-      params.offsetIsPosition = !c.sphere;
-      scene::FrameState frame = frameOf(params, {100, 60});
-      frame.camera.position = c.position;
-      frame.march.samples = 2;
-      if (!c.sphere) frame.march.maxDistance = 5;
+      const scene::FrameState frame = marchTestFrame(c.position, c.sphere);
       const std::vector<fractal::OperatorKind> stack = stackOf(frame.fractal);
       const RendererOptions options{.tileSize = 22, .aovs = c.aovs, .coneMarch = c.cone, .marchRays = rays};
       RendererOptions everyOptions = options;
@@ -381,13 +390,8 @@ TEST_F(GpuTest, TheMarchInTwoPartsGivesTheSameFrame) {
   };
   for (const Case& c : {Case{{0.3f, -3.2f, 0.4f}}, Case{{0, 0, 3}, false}, Case{{0, 0, 3}, true, true, 1.0f},
                         Case{{0, 0, 3}, true, false}, Case{{0.3f, -3.2f, 0.4f}, true, true, 1.2f, 512}}) {
-    fractal::FractalParams params = testing::devilsHedronParams();
-    params.offsetIsPosition = !c.sphere;
-    scene::FrameState frame = frameOf(params, {100, 60});
-    frame.camera.position = c.position;
-    frame.march.samples = 2;
+    scene::FrameState frame = marchTestFrame(c.position, c.sphere);
     frame.march.overRelaxation = c.omega;
-    if (!c.sphere) frame.march.maxDistance = 5;
     const std::vector<fractal::OperatorKind> stack = stackOf(frame.fractal);
     const RendererOptions twoParts{.tileSize = c.tileSize, .coneMarch = c.cone, .marchRays = 4};
     RendererOptions onePart = twoParts;
