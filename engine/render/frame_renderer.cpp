@@ -347,27 +347,24 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
 
   constexpr uint32_t passPush = sizeof(abi::PassPush);
   r.cone = r.buildPipeline(compiler, shader::generateMarchConeShader(r.stack, options.aovs), 2, passPush, 1);
-  if (r.inTwoParts) {
-    r.march = r.buildPipeline(compiler, shader::generateMarchShader(r.stack, 4, shader::MarchPart::First), 3, passPush, 2);
-    r.marchRest = r.buildPipeline(compiler, shader::generateMarchShader(r.stack, 4, shader::MarchPart::Rest), 3, passPush, 2);
-  } else {
-    r.march = r.buildPipeline(compiler, shader::generateMarchShader(r.stack, r.marchRays), 2, passPush, 2);
-  }
+  std::vector<const gpu::Image*> marchImages = {&r.surface, &r.coneStart};
+  if (r.inTwoParts) marchImages.push_back(&r.continuation);
+  const int marchImageCount = static_cast<int>(marchImages.size());
+  const shader::MarchPart firstPart = r.inTwoParts ? shader::MarchPart::First : shader::MarchPart::Whole;
+  r.march = r.buildPipeline(compiler, shader::generateMarchShader(r.stack, r.marchRays, firstPart), marchImageCount,
+                            passPush, 2);
+  if (r.inTwoParts)
+    r.marchRest = r.buildPipeline(compiler, shader::generateMarchShader(r.stack, r.marchRays, shader::MarchPart::Rest),
+                                  marchImageCount, passPush, 2);
   const int surfaceChains = options.surfaceChains > 0 ? options.surfaceChains : surfaceChainsFor(context.device());
   r.surfacePass = r.buildPipeline(compiler, shader::generateSurfaceShader(r.stack, surfaceChains), 4, passPush, 1);
   const int shadeImages = 4 + static_cast<int>(r.outputs.size());  // G-buffer and AO, then the outputs
   r.shade = r.buildPipeline(compiler, shader::generateShadeShader(options.aovs), shadeImages, passPush, 1);
 
   r.coneBindings = context.createBindGroup(r.cone, passResources(r.uniforms, {&r.coneStart, &r.surface}, {&r.blockList}));
-  if (r.inTwoParts) {
-    const std::vector<gpu::Resource> marchResources =
-        passResources(r.uniforms, {&r.surface, &r.coneStart, &r.continuation}, {&r.hitList, &r.blockList});
-    r.marchBindings = context.createBindGroup(r.march, marchResources);
-    r.marchRestBindings = context.createBindGroup(r.marchRest, marchResources);
-  } else {
-    r.marchBindings = context.createBindGroup(
-        r.march, passResources(r.uniforms, {&r.surface, &r.coneStart}, {&r.hitList, &r.blockList}));
-  }
+  const std::vector<gpu::Resource> marchResources = passResources(r.uniforms, marchImages, {&r.hitList, &r.blockList});
+  r.marchBindings = context.createBindGroup(r.march, marchResources);
+  if (r.inTwoParts) r.marchRestBindings = context.createBindGroup(r.marchRest, marchResources);
   r.surfaceBindings = context.createBindGroup(
       r.surfacePass, passResources(r.uniforms, {&r.surface, &r.normal, &r.trap, &r.ao}, {&r.hitList}));
   std::vector<const gpu::Image*> shadeInputs = {&r.surface, &r.normal, &r.trap, &r.ao};
