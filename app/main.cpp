@@ -7,6 +7,7 @@
 #include "cli.h"
 #include "gpu/driver_filter.h"
 #include "output/image_writer_process.h"
+#include "output/media_library.h"
 
 namespace {
 
@@ -16,6 +17,7 @@ namespace {
 // normally, as LeakSanitizer checks at exit.
 int leave(int code) {
 #if defined(__SANITIZE_ADDRESS__)
+  fracaleido::output::finishLoadingMedia();  // before exit() runs the libraries' destructors
   return code;
 #else
   std::cout.flush();

@@ -32,6 +32,11 @@ class MediaLoader {
     return *api_;
   }
 
+  // Waits for a load that was started; nothing if none was (called by the main thread at exit).
+  void finish() {
+    if (thread_.joinable()) std::call_once(joined_, [this] { thread_.join(); });
+  }
+
  private:
   void load() noexcept {
     try {
@@ -86,5 +91,7 @@ MediaLoader& loader() {
 void startLoadingMedia() { loader().start(); }
 
 const MediaApi& mediaApi() { return loader().api(); }
+
+void finishLoadingMedia() { loader().finish(); }
 
 }  // namespace fracaleido::output

@@ -16,4 +16,12 @@ void startLoadingMedia();
 // loaded or is of another build.
 const MediaApi& mediaApi();
 
+// Waits for a load startLoadingMedia began (none: returns at once), its errors kept for
+// mediaApi. For a process that exits through exit(): its handlers destroy the static objects
+// of libraries the thread has opened (log4cplus's context, of OpenImageIO's dependencies)
+// while the thread goes on opening more that use them ("log4cplus:ERROR Re-initializing
+// default context after it has already been destroyed"), so the thread must be done first;
+// the loader's own destructor runs too late for that.
+void finishLoadingMedia();
+
 }  // namespace fracaleido::output
