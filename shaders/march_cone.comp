@@ -46,6 +46,7 @@ const float kHandOver = 0.5;
 // cone) and how far it has come.
 struct Cone {
   vec3 axis;
+  float chord;   // the widest chord between the axis and the block's rays
   float spread;
   float t;
   float end;  // where no ray of the block can be inside the bounding sphere any more, or max_distance
@@ -65,6 +66,7 @@ Cone startCone(ivec2 block, bool coneOn) {
   k = max(k, distance(c.axis, primaryRay(vec2(first.x, last.y))));
   k = max(k, distance(c.axis, primaryRay(vec2(last.x, first.y))));
   k *= 1.001;  // rounding of the directions
+  c.chord = k;
   c.spread = k + perPixel.march.x;
 
   // Where a pixel of the block can be inside the bounding sphere: a pixel's point at t is
@@ -110,6 +112,23 @@ void advanceCone(inout Cone c, float d) {
 // has AOVs (FRAC_STEPS_AOV; without, nothing reads a miss's steps: 3 ms of a 1280x720
 // devils-axis). Loops, not `if`s, keep the rows with nothing to write from paying for it: only
 // a loop ends early for a SIMD row (block_list.glsl).
+// Whether every ray of the block enters the bounding sphere ahead of the camera (rayStart's
+// `inside`, ray_start.glsl), so that its pixels' shares need no ray of their own: a ray lies
+// within `chord` of the axis, so its line passes the centre within |origin| * chord of the
+// axis's line, and dot(origin, dir) is within |origin| * chord of the axis's. With room for
+// rounding (1 % of the radius; cameras within 100 radii, beyond which rayStart's
+// b * b - (|o|^2 - r^2) loses too much to cancellation); else every pixel asks rayStart.
+bool everyRayEnters(Cone c) {
+  float radius = perPixel.cameraPosition.w;
+  if (radius <= 0.0) return true;  // no sphere: rayStart takes every ray
+  vec3 origin = perPixel.cameraPosition.xyz;
+  float away = length(origin), spread = away * c.chord;
+  if (away < 0.99 * radius - spread) return true;  // inside the sphere: every ray leaves it ahead
+  float b = dot(origin, c.axis);
+  float pass = sqrt(max(dot(origin, origin) - b * b, 0.0));  // the centre from the axis's line
+  return away < 100.0 * radius && pass + spread < 0.99 * radius && b + spread < 0.0;
+}
+
 void listOrShare(ivec2 block, Cone c) {
   if (push.modes.x != 0 || (c.steps < u.sizes.z && c.t < c.end)) {
     uint slot = atomicAdd(blockList.header[FRAC_BLOCK_LIST_COUNT], 1u);
@@ -120,7 +139,14 @@ void listOrShare(ivec2 block, Cone c) {
   if (FRAC_STEPS_AOV == 0) return;
   vec2 cone = vec2(c.t, float(c.steps));
   int blockPixels = framePixelsOfBlock(block);
-  for (int i = 0; i < FRAC_CONE_BLOCK * FRAC_CONE_BLOCK && c.steps > 0; ++i) {
+  // Every ray enters: each pixel its share, as rayStart works it out (t is a miss's, read nowhere).
+  bool entering = everyRayEnters(c);
+  float share = cone.y / float(blockPixels);
+  for (int i = 0; i < FRAC_CONE_BLOCK * FRAC_CONE_BLOCK && c.steps > 0 && entering; ++i) {
+    ivec2 pixel = block * FRAC_CONE_BLOCK + ivec2(i % FRAC_CONE_BLOCK, i / FRAC_CONE_BLOCK);
+    if (inTile(pixel, push.tile)) imageStore(gSurface, pixel, vec4(0.0, infinity(), share, 0.0));
+  }
+  for (int i = 0; i < FRAC_CONE_BLOCK * FRAC_CONE_BLOCK && c.steps > 0 && !entering; ++i) {
     ivec2 pixel = block * FRAC_CONE_BLOCK + ivec2(i % FRAC_CONE_BLOCK, i / FRAC_CONE_BLOCK);
     RayStart start = rayStart(perPixel.cameraPosition.xyz, primaryRay(vec2(pixel) + push.jitter.xy), perPixel.march.y,
                               cone, blockPixels);

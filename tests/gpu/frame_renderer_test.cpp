@@ -362,6 +362,22 @@ TEST_F(GpuTest, MarchingOnlyTheBlocksWithAStepGivesTheSameFrame) {
         EXPECT_GT(coneShares, 100u) << which;
       }
     }
+  // From inside the bounding sphere, looking out of it: every ray enters the sphere (it starts
+  // in it), so the cone pass gives the pixels of the blocks it leaves off their shares without a
+  // ray of their own (march_cone.comp everyRayEnters); the same as marching every block.
+  {
+    scene::FrameState inside = marchTestFrame({0, 0, 1.5f}, true);
+    inside.camera.lookAt = {0, 0, 12};
+    const std::vector<fractal::OperatorKind> stack = stackOf(inside.fractal);
+    FrameRenderer listed(context(), compiler(), stack, inside.resolution, {.tileSize = 22});
+    FrameRenderer every(context(), compiler(), stack, inside.resolution, {.tileSize = 22, .marchEveryBlock = true});
+    const FrameBuffers a = listed.render(inside), b = every.render(inside);
+    EXPECT_TRUE(sameBuffers(a, b));
+    size_t shares = 0;
+    for (size_t i = 0; i < a.pixelCount(); ++i) shares += a.steps[i] > 0.0f && a.rgba[4 * i + 3] == 0.0f ? 1u : 0u;
+    EXPECT_GT(shares, 1000u);  // of 6000: misses that took their share of the cone's steps, or steps of their own
+    EXPECT_LT(listed.lastTimings().marchedBlocks, every.lastTimings().marchedBlocks);
+  }
   // Looking away from the fractal: no block to march, every pixel a miss with no steps.
   scene::FrameState frame = frameOf(testing::devilsHedronParams(), {64, 36});
   frame.camera.position = {0, 0, 6};
