@@ -101,17 +101,6 @@ void advanceCone(inout Cone c, float d) {
   c.done = c.t >= c.end;
 }
 
-// The block goes on the march's list unless none of its rays can take a step: when its cone
-// used up the steps, or went on to where it leaves the bounding sphere grown by the block's
-// spread (startCone) or to max_distance, every pixel's ray is past its own end where it starts
-// (ray_start.glsl): a pixel's ray lies within t * k of the axis, so it leaves the true sphere
-// before the axis leaves the grown one, with room to spare for rounding (k itself is taken
-// 0.1 % wide). Else the renderer's clear of gSurface (a miss, no steps; its t is read nowhere)
-// is what the march would have written, except where a pixel's ray enters the sphere and takes
-// its share of the cone's steps (the steps AOV): those texels are written here, when the frame
-// has AOVs (FRAC_STEPS_AOV; without, nothing reads a miss's steps: 3 ms of a 1280x720
-// devils-axis). Loops, not `if`s, keep the rows with nothing to write from paying for it: only
-// a loop ends early for a SIMD row (block_list.glsl).
 // Whether every ray of the block enters the bounding sphere ahead of the camera (rayStart's
 // `inside`, ray_start.glsl), so that its pixels' shares need no ray of their own: a ray lies
 // within `chord` of the axis, so its line passes the centre within |origin| * chord of the
@@ -129,6 +118,18 @@ bool everyRayEnters(Cone c) {
   return away < 100.0 * radius && pass + spread < 0.99 * radius && b + spread < 0.0;
 }
 
+// The block goes on the march's list unless none of its rays can take a step: when its cone
+// used up the steps, or went on to where it leaves the bounding sphere grown by the block's
+// spread (startCone) or to max_distance, every pixel's ray is past its own end where it starts
+// (ray_start.glsl): a pixel's ray lies within t * k of the axis, so it leaves the true sphere
+// before the axis leaves the grown one, with room to spare for rounding (k itself is taken
+// 0.1 % wide). Else the renderer's clear of gSurface (a miss, no steps; its t is read nowhere)
+// is what the march would have written, except where a pixel's ray enters the sphere and takes
+// its share of the cone's steps (the steps AOV): those texels are written here, when the frame
+// has AOVs (FRAC_STEPS_AOV; without, nothing reads a miss's steps: 2.5 ms of a 1280x720
+// devils-axis; everyRayEnters says when they need no ray each). Loops, not `if`s, keep the
+// rows with nothing to write from paying for it: only a loop ends early for a SIMD row
+// (block_list.glsl).
 void listOrShare(ivec2 block, Cone c) {
   if (push.modes.x != 0 || (c.steps < u.sizes.z && c.t < c.end)) {
     uint slot = atomicAdd(blockList.header[FRAC_BLOCK_LIST_COUNT], 1u);
