@@ -11,11 +11,12 @@
 // header[FRAC_BLOCK_LIST_GROUPS + 0..2]: the march's workgroup counts (vkCmdDispatchIndirect):
 //               x grows by one for every FRAC_MARCH_GROUP_BLOCKS blocks, y and z stay 1;
 // header[FRAC_BLOCK_LIST_COUNT]: the number of blocks;
-// header[FRAC_BLOCK_LIST_RAY_GROUPS + 0..2], header[FRAC_BLOCK_LIST_RAYS]: the same for the
-//               rays that the first part of a march in two parts leaves going (march.comp),
-//               x growing by one for every FRAC_MARCH_GROUP_RAYS rays;
+// header[FRAC_RAY_LIST_GROUPS(k) + 0..2], header[FRAC_RAY_LIST_COUNT(k)]: the same for list k
+//               of the rays that a march in parts leaves going (march.comp: the first part
+//               fills list 0, rest part k reads list k and fills list k + 1), x growing by one
+//               for every FRAC_MARCH_GROUP_RAYS rays;
 // blocks[i]:    block i, in blocks of the frame, x | y << 16.
-// The host starts each tile at {0, 1, 1, 0, 0, 1, 1, 0} (render/frame_renderer.cpp).
+// The host starts each tile with every count 0 and every y and z 1 (render/frame_renderer.cpp).
 //@include "packed_pixel.glsl"
 layout(std430, set = 0, binding = FRAC_BLOCK_LIST_BINDING) restrict buffer BlockList {
   uint header[FRAC_BLOCK_LIST_HEADER];

@@ -15,18 +15,20 @@
 // the pixels unchanged). Dispatched indirectly over the block list (block_list.glsl) of the
 // cone pass (march_cone.comp), whose image says where each 4x4 block's rays start.
 //
-// With four rays an invocation the march comes in two parts, two pipelines of this template
-// (FRAC_MARCH_PHASE; render::marchesInTwoParts). A SIMD row of 32 rays runs as long as its
+// With four rays an invocation the march comes in parts, two pipelines of this template
+// (FRAC_MARCH_PHASE; render::marchesInParts). A SIMD row of 32 rays runs as long as its
 // longest ray, and a few long rays (those that graze an edge) kept most lanes of their rows
 // idle. The first part (phase 1) stops after FRAC_MARCH_FIRST_TURNS turns and saves each ray
-// still going, exactly, to the continuation image; the second (phase 2), dispatched indirectly
-// over those, marches them on packed 32 to a row. Every pixel as one march makes it, bit for
-// bit (docs/shading.md, "Performance of the march", step 16). Phase 0 is the one march.
+// still going, exactly, to a list in the continuation image; the rest parts (phase 2, one
+// pipeline dispatched FRAC_MARCH_REST_PARTS times, indirectly over the list before each)
+// march them on packed 32 to a row, FRAC_MARCH_REST_TURNS turns each, saving the rays still
+// going to the next list, and the last to the end. Every pixel as one march makes it, bit for
+// bit (docs/shading.md, "Performance of the march", steps 16 and 18). Phase 0 is the one march.
 //@include "shared/frame_abi.h"
 //@inject MARCH_RAYS
 //@inject MARCH_PHASE
 #if FRAC_MARCH_PHASE != 0 && FRAC_MARCH_RAYS != 4
-#error "the march comes in two parts only with four rays an invocation"
+#error "the march comes in parts only with four rays an invocation"
 #endif
 #if FRAC_MARCH_PHASE == 0
 #define FRAC_HIT_LIST_BINDING 4
@@ -44,7 +46,8 @@ layout(local_size_x = FRAC_MARCH_GROUP_BLOCKS * FRAC_BLOCK_INVOCATIONS) in;
 layout(set = 0, binding = 2, rgba32f) uniform writeonly image2D gSurface;
 layout(set = 0, binding = 3, rgba32f) uniform readonly image2D coneImage;  // march_cone.comp
 #if FRAC_MARCH_PHASE != 0
-// The rays the first part left going, one texel each (saveRay), in the order they came.
+// The lists of the rays a part left going, one texel each (saveRay), in the order they came:
+// list k in the half k % 2 of the image (a list is read while the next is written).
 layout(set = 0, binding = FRAC_CONTINUATION_BINDING, rgba32f) uniform image2D continuation;
 #endif
 layout(push_constant) uniform PassBlock { PassPush push; };
@@ -136,27 +139,33 @@ void writeSurface(Ray r, ivec2 pixel) {
 // A continued ray's texel: its pixel in the tile (x + y * FRAC_CONTINUATION_PITCH, exact as a
 // float, tiles being smaller than the pitch), t, the previous DE, and the last step, negative
 // once the ray has fallen back to plain steps (omega 1; -0 for a step of 0, so the sign bit
-// says it). Its steps are FRAC_MARCH_FIRST_TURNS: a ray still going after that many turns took
-// a step in each; the rest of its state comes from rayStart again, as the first part had it.
-// The image is FRAC_CONTINUATION_WIDTH texels wide, a power of two: lavapipe divides integers
-// one lane at a time, and the image's own width would have cost a division a ray.
-ivec2 continuationTexel(uint slot) {
-  return ivec2(int(slot % uint(FRAC_CONTINUATION_WIDTH)), int(slot / uint(FRAC_CONTINUATION_WIDTH)));
+// says it). Its steps follow from its list (restartSteps): a ray still going after a part
+// took a step in each of its turns; the rest of its state comes from rayStart again, as the
+// first part had it. The image is FRAC_CONTINUATION_WIDTH texels wide, a power of two:
+// lavapipe divides integers one lane at a time, and the image's own width would have cost a
+// division a ray.
+ivec2 continuationTexel(int list, uint slot) {
+  int firstRow = (list & 1) * (imageSize(continuation).y / 2);
+  return ivec2(int(slot % uint(FRAC_CONTINUATION_WIDTH)), firstRow + int(slot / uint(FRAC_CONTINUATION_WIDTH)));
 }
 
-void saveRay(Ray r, ivec2 pixel) {
-  uint slot = atomicAdd(blockList.header[FRAC_BLOCK_LIST_RAYS], 1u);
-  if (slot % uint(FRAC_MARCH_GROUP_RAYS) == 0u) atomicAdd(blockList.header[FRAC_BLOCK_LIST_RAY_GROUPS], 1u);
+// The steps a ray of list `list` has taken: the first part's turns and those of the rest
+// parts before the list's.
+int restartSteps(int list) { return FRAC_MARCH_FIRST_TURNS + list * FRAC_MARCH_REST_TURNS; }
+
+void saveRay(Ray r, ivec2 pixel, int list) {
+  uint slot = atomicAdd(blockList.header[FRAC_RAY_LIST_COUNT(list)], 1u);
+  if (slot % uint(FRAC_MARCH_GROUP_RAYS) == 0u) atomicAdd(blockList.header[FRAC_RAY_LIST_GROUPS(list)], 1u);
   ivec2 local = pixel - push.tile.xy;
   float step = r.omega == 1.0 ? -r.stepLength : r.stepLength;
-  imageStore(continuation, continuationTexel(slot),
+  imageStore(continuation, continuationTexel(list, slot),
              vec4(float(local.x + local.y * FRAC_CONTINUATION_PITCH), r.t, r.previous, step));
 }
 
-// Continued ray `slot` of the list, or a ray that is done with no pixel past the list's end.
-Ray resumeRay(uint slot, vec3 origin, float maxDistance, out ivec2 pixel, out bool has) {
-  has = slot < blockList.header[FRAC_BLOCK_LIST_RAYS];
-  vec4 saved = imageLoad(continuation, continuationTexel(has ? slot : 0u));
+// Continued ray `slot` of list `list`, or a ray that is done with no pixel past the list's end.
+Ray resumeRay(int list, uint slot, vec3 origin, float maxDistance, out ivec2 pixel, out bool has) {
+  has = slot < blockList.header[FRAC_RAY_LIST_COUNT(list)];
+  vec4 saved = imageLoad(continuation, continuationTexel(list, has ? slot : 0u));
   int code = int(saved.x);
   pixel = push.tile.xy + ivec2(code % FRAC_CONTINUATION_PITCH, code / FRAC_CONTINUATION_PITCH);
   ivec2 block = pixel / FRAC_CONE_BLOCK;
@@ -166,18 +175,30 @@ Ray resumeRay(uint slot, vec3 origin, float maxDistance, out ivec2 pixel, out bo
   r.previous = saved.z;
   r.stepLength = abs(saved.w);
   r.omega = floatBitsToUint(saved.w) >= 0x80000000u ? 1.0 : u.march.w;
-  r.steps = FRAC_MARCH_FIRST_TURNS;
+  r.steps = restartSteps(list);
   r.done = !has;
   return r;
 }
 #endif
 
-// After the loop: a ray of the tile writes its texel, or, in the first part, moves on to the
-// second if still going.
-void finish(Ray r, ivec2 pixel, bool has) {
+// The list this dispatch saves the rays still going to (-1: none, they are done): the first
+// part's to list 0, rest part k's (push.modes.z) to list k + 1, the last part none.
+int nextList() {
 #if FRAC_MARCH_PHASE == 1
-  if (has && !r.done) {
-    saveRay(r, pixel);
+  return 0;
+#elif FRAC_MARCH_PHASE == 2
+  return push.modes.z + 1 < FRAC_MARCH_REST_PARTS ? push.modes.z + 1 : -1;
+#else
+  return -1;
+#endif
+}
+
+// After the loop: a ray of the tile writes its texel, or, if still going, moves on to the
+// next part.
+void finish(Ray r, ivec2 pixel, bool has, int next) {
+#if FRAC_MARCH_PHASE != 0
+  if (has && !r.done && next >= 0) {
+    saveRay(r, pixel, next);
     return;
   }
 #endif
@@ -196,15 +217,16 @@ void main() {
   float coneFactor = perPixel.march.x;
   float maxDistance = perPixel.march.y;
 #if FRAC_MARCH_PHASE == 2
-  // Four continued rays of the list, in the order they came.
+  // Four continued rays of this part's list (push.modes.z), in the order they came.
+  int list = push.modes.z;
   uint first = (gl_WorkGroupID.x * gl_WorkGroupSize.x + gl_LocalInvocationIndex) * 4u;
-  if (first >= blockList.header[FRAC_BLOCK_LIST_RAYS]) return;
+  if (first >= blockList.header[FRAC_RAY_LIST_COUNT(list)]) return;
   ivec2 pixel, pixelB, pixelC, pixelD;
   bool hasA, hasB, hasC, hasD;
-  Ray a = resumeRay(first, origin, maxDistance, pixel, hasA);
-  Ray b = resumeRay(first + 1u, origin, maxDistance, pixelB, hasB);
-  Ray c = resumeRay(first + 2u, origin, maxDistance, pixelC, hasC);
-  Ray d = resumeRay(first + 3u, origin, maxDistance, pixelD, hasD);
+  Ray a = resumeRay(list, first, origin, maxDistance, pixel, hasA);
+  Ray b = resumeRay(list, first + 1u, origin, maxDistance, pixelB, hasB);
+  Ray c = resumeRay(list, first + 2u, origin, maxDistance, pixelC, hasC);
+  Ray d = resumeRay(list, first + 3u, origin, maxDistance, pixelD, hasD);
 #else
   uint slot = gl_WorkGroupID.x * FRAC_MARCH_GROUP_BLOCKS + gl_LocalInvocationIndex / FRAC_BLOCK_INVOCATIONS;
   if (slot >= blockList.header[FRAC_BLOCK_LIST_COUNT]) return;
@@ -230,8 +252,11 @@ void main() {
 #endif
   // While one ray goes on, the others' chains evaluate points nobody reads. (The step count
   // alone ends each loop, so lavapipe can specialise it on it.)
+  const int next = nextList();
 #if FRAC_MARCH_PHASE == 1
   const int turns = FRAC_MARCH_FIRST_TURNS;
+#elif FRAC_MARCH_PHASE == 2
+  int turns = next >= 0 ? FRAC_MARCH_REST_TURNS : u.sizes.z;
 #else
   int turns = u.sizes.z;
 #endif
@@ -245,10 +270,10 @@ void main() {
     if (!c.done) advance(c, dist.z, coneFactor);
     if (!d.done) advance(d, dist.w, coneFactor);
   }
-  finish(a, pixel, hasA);
-  finish(b, pixelB, hasB);
-  finish(c, pixelC, hasC);
-  finish(d, pixelD, hasD);
+  finish(a, pixel, hasA, next);
+  finish(b, pixelB, hasB, next);
+  finish(c, pixelC, hasC, next);
+  finish(d, pixelD, hasD, next);
 #else
   for (int step = 0; step < turns; ++step) {
     if (a.done && b.done) break;
@@ -256,7 +281,7 @@ void main() {
     if (!a.done) advance(a, dist.x, coneFactor);
     if (!b.done) advance(b, dist.y, coneFactor);
   }
-  finish(a, pixel, hasA);
-  finish(b, pixelB, hasB);
+  finish(a, pixel, hasA, next);
+  finish(b, pixelB, hasB, next);
 #endif
 }

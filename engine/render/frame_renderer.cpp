@@ -83,7 +83,7 @@ struct FrameRenderer::Impl {
   std::optional<InjectedFault> fault = injectedFaultFromEnvironment();  // a test hook; normally none
 
   int marchRays = chosenMarchRays(context, resolution, options);  // pixels per march invocation
-  bool inTwoParts = marchesInTwoParts(marchRays, options.marchInTwoParts);
+  bool inParts = marchesInParts(marchRays, options.marchInParts);
   // `march` is the whole march, or its first part, and then `marchRest` its second (march.comp).
   gpu::Pipeline cone, march, marchRest, surfacePass, shade;
   gpu::Buffer uniforms;
@@ -175,7 +175,9 @@ struct FrameRenderer::Impl {
     header[FRAC_HIT_LIST_GROUPS] = 0, header[FRAC_HIT_LIST_GROUPS + 1] = 1, header[FRAC_HIT_LIST_GROUPS + 2] = 1;
     header[FRAC_HIT_LIST_TILE_START] = header[FRAC_HIT_LIST_COUNT];
     setHitListHeader(header);
-    const std::array<uint32_t, FRAC_BLOCK_LIST_HEADER> noBlocks{0, 1, 1, 0, 0, 1, 1, 0};
+    std::array<uint32_t, FRAC_BLOCK_LIST_HEADER> noBlocks{};  // every count 0, every y and z 1
+    noBlocks[FRAC_BLOCK_LIST_GROUPS + 1] = noBlocks[FRAC_BLOCK_LIST_GROUPS + 2] = 1;
+    for (size_t k = 0; k < FRAC_MARCH_REST_PARTS; ++k) noBlocks[FRAC_RAY_LIST_GROUPS(k) + 1] = noBlocks[FRAC_RAY_LIST_GROUPS(k) + 2] = 1;
     std::memcpy(blockList.bytes().data(), noBlocks.data(), sizeof noBlocks);
   }
 
@@ -191,7 +193,8 @@ struct FrameRenderer::Impl {
     std::array<uint32_t, FRAC_BLOCK_LIST_HEADER> header{};
     std::memcpy(header.data(), blockList.bytes().data(), sizeof header);
     timings.marchedBlocks += header[FRAC_BLOCK_LIST_COUNT];
-    timings.continuedRays += header[FRAC_BLOCK_LIST_RAYS];
+    timings.continuedRays += header[FRAC_RAY_LIST_COUNT(0)];
+    timings.lastPartRays += header[FRAC_RAY_LIST_COUNT(FRAC_MARCH_REST_PARTS - 1)];
   }
 
   // The cone pass, the march it starts, and the surface pass over the march's hits; each timed
@@ -205,12 +208,18 @@ struct FrameRenderer::Impl {
     if (timer) timer->lap(commands, &GpuPassSeconds::cone);
     commands.computeBarrier();
     commands.dispatchIndirect(march, marchBindings, blockList, FRAC_BLOCK_LIST_GROUPS * sizeof(uint32_t), push);
-    if (inTwoParts) {
-      commands.computeBarrier();
-      commands.dispatchIndirect(marchRest, marchRestBindings, blockList, FRAC_BLOCK_LIST_RAY_GROUPS * sizeof(uint32_t),
-                                push);
-    }
     if (timer) timer->lap(commands, &GpuPassSeconds::march);
+    if (inParts) {
+      // Each rest part over the list the part before it filled (push.modes.z: which).
+      for (int k = 0; k < FRAC_MARCH_REST_PARTS; ++k) {
+        abi::PassPush restPush = push;
+        restPush.modes.z = k;
+        const auto groupsOffset = static_cast<uint64_t>(FRAC_RAY_LIST_GROUPS(k)) * sizeof(uint32_t);
+        commands.computeBarrier();
+        commands.dispatchIndirect(marchRest, marchRestBindings, blockList, groupsOffset, restPush);
+      }
+      if (timer) timer->lap(commands, &GpuPassSeconds::marchRest);
+    }
     commands.computeBarrier();
     commands.dispatchIndirect(surfacePass, surfaceBindings, hitList, FRAC_HIT_LIST_GROUPS * sizeof(uint32_t), push);
     if (timer) timer->lap(commands, &GpuPassSeconds::surface);
@@ -338,7 +347,7 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   for (gpu::Image* output : r.outputs) *output = context.createImage(width, height);
   const glm::ivec2 blocks = coneBlocks(resolution);
   r.coneStart = context.createImage(static_cast<uint32_t>(blocks.x), static_cast<uint32_t>(blocks.y));
-  if (r.inTwoParts) {
+  if (r.inParts) {
     const glm::ivec2 continuation = continuationSize(resolution, options.tileSize);
     r.continuation = context.createImage(static_cast<uint32_t>(continuation.x), static_cast<uint32_t>(continuation.y));
   }
@@ -348,12 +357,12 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   constexpr uint32_t passPush = sizeof(abi::PassPush);
   r.cone = r.buildPipeline(compiler, shader::generateMarchConeShader(r.stack, options.aovs), 2, passPush, 1);
   std::vector<const gpu::Image*> marchImages = {&r.surface, &r.coneStart};
-  if (r.inTwoParts) marchImages.push_back(&r.continuation);
+  if (r.inParts) marchImages.push_back(&r.continuation);
   const int marchImageCount = static_cast<int>(marchImages.size());
-  const shader::MarchPart firstPart = r.inTwoParts ? shader::MarchPart::First : shader::MarchPart::Whole;
+  const shader::MarchPart firstPart = r.inParts ? shader::MarchPart::First : shader::MarchPart::Whole;
   r.march = r.buildPipeline(compiler, shader::generateMarchShader(r.stack, r.marchRays, firstPart), marchImageCount,
                             passPush, 2);
-  if (r.inTwoParts)
+  if (r.inParts)
     r.marchRest = r.buildPipeline(compiler, shader::generateMarchShader(r.stack, r.marchRays, shader::MarchPart::Rest),
                                   marchImageCount, passPush, 2);
   const int surfaceChains = options.surfaceChains > 0 ? options.surfaceChains : surfaceChainsFor(context.device());
@@ -364,7 +373,7 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   r.coneBindings = context.createBindGroup(r.cone, passResources(r.uniforms, {&r.coneStart, &r.surface}, {&r.blockList}));
   const std::vector<gpu::Resource> marchResources = passResources(r.uniforms, marchImages, {&r.hitList, &r.blockList});
   r.marchBindings = context.createBindGroup(r.march, marchResources);
-  if (r.inTwoParts) r.marchRestBindings = context.createBindGroup(r.marchRest, marchResources);
+  if (r.inParts) r.marchRestBindings = context.createBindGroup(r.marchRest, marchResources);
   r.surfaceBindings = context.createBindGroup(
       r.surfacePass, passResources(r.uniforms, {&r.surface, &r.normal, &r.trap, &r.ao}, {&r.hitList}));
   std::vector<const gpu::Image*> shadeInputs = {&r.surface, &r.normal, &r.trap, &r.ao};

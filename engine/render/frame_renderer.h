@@ -64,24 +64,26 @@ struct RendererOptions {
   // Workgroups per row of the passes over the hit list (render::hitGroupsFor); 0: the device's
   // limit in x. Tests force a few to render a large list's rows of workgroups at a small size.
   uint32_t hitGroupsPerRow = 0;
-  // With four rays per invocation, whether the march comes in two parts: the first stops
-  // after FRAC_MARCH_FIRST_TURNS turns and the rays still going are marched on packed, 32 to
-  // a SIMD row (shaders/march.comp; render::marchesInTwoParts). The same image, less time on a
-  // CPU device; off for the tests that show it is the same.
-  bool marchInTwoParts = true;
+  // With four rays per invocation, whether the march comes in parts: the first stops after
+  // FRAC_MARCH_FIRST_TURNS turns and the rays still going are marched on packed, 32 to a SIMD
+  // row, in FRAC_MARCH_REST_PARTS parts of FRAC_MARCH_REST_TURNS turns but the last
+  // (shaders/march.comp; render::marchesInParts). The same image, less time on a CPU device;
+  // off for the tests that show it is the same.
+  bool marchInParts = true;
 };
 
 // Device time of each pass of the last render() from GPU timestamps (lavapipe: 1 ns ticks),
 // summed over tiles and anti-aliasing samples. All 0 on a device without timestamps.
 struct GpuPassSeconds {
   double cone = 0;   // the cone pass before each march tile (shaders/march_cone.comp)
-  double march = 0;  // the march tiles
+  double march = 0;  // the march tiles; a march in parts: its first part
+  double marchRest = 0;  // the parts after the first of a march in parts (render::marchesInParts)
   double surface = 0;  // the surface pass after each tile's march: normals, trap values, DE-based AO at its hits
   double hbao = 0;
   double blur = 0;   // both axes
   double shade = 0;
   double copy = 0;   // the output images into the host-visible staging buffer, all bands
-  double total() const { return cone + march + surface + hbao + blur + shade + copy; }
+  double total() const { return cone + march + marchRest + surface + hbao + blur + shade + copy; }
 };
 
 // Seconds of the last render(), for progress output and benchmarks.
@@ -93,7 +95,8 @@ struct RenderTimings {
   int tiles = 0;              // march submissions per sample
   int samples = 0;
   int64_t marchedBlocks = 0;  // cone blocks the march marched, all tiles and samples (block_list.glsl)
-  int64_t continuedRays = 0;  // rays the march's second part marched on, all tiles and samples
+  int64_t continuedRays = 0;  // rays a march in parts marched on after its first, all tiles and samples
+  int64_t lastPartRays = 0;   // of those, the rays still going at the last part (FRAC_MARCH_REST_PARTS)
 };
 
 // The options' rays per march invocation, or render::marchRaysFor's choice for the device and

@@ -25,12 +25,13 @@ gpu::WorkGroups coneGroupsFor(glm::ivec4 tile) {
   return groupsFor({0, 0, columns, (rows + 1) / 2});  // two blocks per invocation, one above the other
 }
 
-bool marchesInTwoParts(int marchRays, bool allowed) { return allowed && marchRays == 4; }
+bool marchesInParts(int marchRays, bool allowed) { return allowed && marchRays == 4; }
 
 glm::ivec2 continuationSize(glm::ivec2 resolution, int tileSize) {
   const glm::ivec2 tile = glm::min(resolution, glm::ivec2(std::max(1, tileSize)));
   const int64_t pixels = int64_t{tile.x} * tile.y;
-  return {FRAC_CONTINUATION_WIDTH, static_cast<int>((pixels + FRAC_CONTINUATION_WIDTH - 1) / FRAC_CONTINUATION_WIDTH)};
+  const int rowsPerList = static_cast<int>((pixels + FRAC_CONTINUATION_WIDTH - 1) / FRAC_CONTINUATION_WIDTH);
+  return {FRAC_CONTINUATION_WIDTH, 2 * rowsPerList};
 }
 
 glm::ivec2 coneBlocks(glm::ivec2 resolution) { return (resolution + FRAC_CONE_BLOCK - 1) / FRAC_CONE_BLOCK; }

@@ -36,13 +36,14 @@ glm::ivec2 coneBlocks(glm::ivec2 resolution);
 // `tileSize` pixels a side touches, wherever it lies (a tile's side spans at most
 // tileSize / FRAC_CONE_BLOCK + 2 blocks), and no more than the frame has.
 uint64_t blockListBytes(glm::ivec2 resolution, int tileSize);
-// Whether the march comes in two parts (march.comp, FRAC_MARCH_PHASE): with four rays per
-// invocation, where `allowed` (RendererOptions::marchInTwoParts). With two, a row is one
+// Whether the march comes in parts (march.comp, FRAC_MARCH_PHASE): with four rays per
+// invocation, where `allowed` (RendererOptions::marchInParts). With two, a row is one
 // block of 16 rays, whose longest ray leaves fewer lanes idle (docs/shading.md, step 16).
-bool marchesInTwoParts(int marchRays, bool allowed);
-// The continuation image of the two-part march (march.comp saveRay): a texel per pixel of
-// the largest tile, which is how many rays of a tile can go on, in rows of
-// FRAC_CONTINUATION_WIDTH texels.
+bool marchesInParts(int marchRays, bool allowed);
+// The continuation image of the march in parts (march.comp saveRay): two halves, one list of
+// rays going on each (one is read while the next is written), each a texel per pixel of the
+// largest tile, which is how many rays of a tile can go on, in rows of FRAC_CONTINUATION_WIDTH
+// texels.
 glm::ivec2 continuationSize(glm::ivec2 resolution, int tileSize);
 
 // A compute pipeline for `source`: bindings 0 and 1 the frame's numbers, as a uniform block

@@ -20,7 +20,8 @@ struct ShaderSource {
 
 // Which part of the march a march.comp pipeline makes: the whole march, or (four rays per
 // invocation only) its first FRAC_MARCH_FIRST_TURNS turns, which save the rays still going,
-// and the rest of those rays' march (render::marchesInTwoParts).
+// and the rest parts of those rays' march, one pipeline dispatched once a part with the part
+// in its push constant (render::marchesInParts).
 enum class MarchPart { Whole, First, Rest };
 
 // The march pass: G-buffer (hit distance, depth, steps, normal, albedo) for one tile, each

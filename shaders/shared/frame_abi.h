@@ -17,14 +17,16 @@
 #define FRAC_HIT_LIST_GROUPS 0     //   [0..2] the surface pass's indirect workgroup counts
 #define FRAC_HIT_LIST_COUNT 3      //   [3] the hits so far
 #define FRAC_HIT_LIST_TILE_START 4 //   [4] the first hit of the tile being marched
-#define FRAC_BLOCK_LIST_HEADER 8   // uints before the block list's blocks (shaders/block_list.glsl):
+#define FRAC_MARCH_REST_PARTS 5    // parts of a march in parts after the first (march.comp)
+#define FRAC_BLOCK_LIST_HEADER (4 + 4 * FRAC_MARCH_REST_PARTS)  // uints before the block list's blocks (shaders/block_list.glsl):
 #define FRAC_BLOCK_LIST_GROUPS 0   //   [0..2] the march's indirect workgroup counts
 #define FRAC_BLOCK_LIST_COUNT 3    //   [3] the blocks so far
-#define FRAC_BLOCK_LIST_RAY_GROUPS 4  // [4..6] the second march's indirect workgroup counts
-#define FRAC_BLOCK_LIST_RAYS 7     //   [7] the rays the first march left going (march.comp)
+#define FRAC_RAY_LIST_GROUPS(k) (4 + 4 * (k))  // [4 + 4k + 0..2] rest part k's indirect workgroup counts
+#define FRAC_RAY_LIST_COUNT(k) (7 + 4 * (k))   // [7 + 4k] the rays the part before it left going
 #define FRAC_MARCH_GROUP_BLOCKS 8  // blocks per march.comp workgroup
-#define FRAC_MARCH_GROUP_RAYS (FRAC_MARCH_GROUP_BLOCKS * FRAC_CONE_BLOCK * FRAC_CONE_BLOCK)  // rays per workgroup of the second march
-#define FRAC_MARCH_FIRST_TURNS 16  // turns of the first march before the rays still going move on
+#define FRAC_MARCH_GROUP_RAYS (FRAC_MARCH_GROUP_BLOCKS * FRAC_CONE_BLOCK * FRAC_CONE_BLOCK)  // rays per workgroup of a rest part
+#define FRAC_MARCH_FIRST_TURNS 16  // turns of the first part before the rays still going move on
+#define FRAC_MARCH_REST_TURNS 8    // turns of each rest part but the last, which goes on to the end
 #define FRAC_CONTINUATION_PITCH 4096  // a continued ray's pixel in its tile: x + y * this
 #define FRAC_CONTINUATION_WIDTH 1024  // texels a row of the continuation image (a power of two)
 
@@ -87,7 +89,8 @@ struct PassPush {
   ivec4 tile;   // xy: first pixel of the tile; zw: tile size in pixels
   vec4 jitter;  // xy: the sample's position inside its pixel, in [0, 1)^2; z: sample index; w: sample count
   ivec4 modes;  // x: the cone pass lists every block for the march (1; RendererOptions::marchEveryBlock);
-                // y: HBAO and shade over the hit list (1) or the tile (0); zw unused
+                // y: HBAO and shade over the hit list (1) or the tile (0); z: which rest part of a
+                // march in parts (march.comp, phase 2); w unused
 };
 
 // Push constants of the AO blur: one axis of the separable filter per dispatch.

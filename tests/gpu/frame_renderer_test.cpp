@@ -391,36 +391,46 @@ TEST_F(GpuTest, MarchingOnlyTheBlocksWithAStepGivesTheSameFrame) {
   }
 }
 
-TEST_F(GpuTest, TheMarchInTwoPartsGivesTheSameFrame) {
+TEST_F(GpuTest, TheMarchInPartsGivesTheSameFrame) {
   // With four rays an invocation the march stops after FRAC_MARCH_FIRST_TURNS turns and saves
-  // the rays still going, which a second pipeline marches on packed (shaders/march.comp): every
-  // output, AOVs included, bit for bit against the one march. Without the cone pass the rays
-  // march from the bounding sphere (many go on); over-relaxed, some rays have fallen back to
-  // plain steps when they are saved (the sign of the saved step); 22-pixel tiles cut blocks and
-  // put continued rays' pixels at tile offsets; two samples; a Julia-style offset has no sphere.
+  // the rays still going, which the rest parts march on packed, saving those still going again
+  // after each part but the last (shaders/march.comp): every output, AOVs included, bit for bit
+  // against the one march. Without the cone pass the rays march from the bounding sphere (many
+  // go on; at 8 times the detail, some to the last part); over-relaxed, some rays have fallen
+  // back to plain steps when they are saved (the sign of the saved step); 22-pixel tiles cut
+  // blocks and put continued rays' pixels at tile offsets; two samples; a Julia-style offset
+  // has no sphere.
   struct Case {
     glm::vec3 position;
     bool cone = true, sphere = true;
     float omega = 1.2f;
     int tileSize = 22;
+    float detail = 1.0f;
   };
   for (const Case& c : {Case{{0.3f, -3.2f, 0.4f}}, Case{{0, 0, 3}, false}, Case{{0, 0, 3}, true, true, 1.0f},
-                        Case{{0, 0, 3}, true, false}, Case{{0.3f, -3.2f, 0.4f}, true, true, 1.2f, 512}}) {
+                        Case{{0, 0, 3}, true, false}, Case{{0.3f, -3.2f, 0.4f}, true, true, 1.2f, 512},
+                        Case{{0, 0, 3}, false, true, 1.2f, 22, 8.0f}}) {
     scene::FrameState frame = marchTestFrame(c.position, c.sphere);
     frame.march.overRelaxation = c.omega;
+    frame.march.detail = c.detail;
     const std::vector<fractal::OperatorKind> stack = stackOf(frame.fractal);
-    const RendererOptions twoParts{.tileSize = c.tileSize, .coneMarch = c.cone, .marchRays = 4};
-    RendererOptions onePart = twoParts;
-    onePart.marchInTwoParts = false;
-    FrameRenderer split(context(), compiler(), stack, frame.resolution, twoParts);
+    const RendererOptions inParts{.tileSize = c.tileSize, .coneMarch = c.cone, .marchRays = 4};
+    RendererOptions onePart = inParts;
+    onePart.marchInParts = false;
+    FrameRenderer split(context(), compiler(), stack, frame.resolution, inParts);
     FrameRenderer whole(context(), compiler(), stack, frame.resolution, onePart);
     const FrameBuffers a = split.render(frame), b = whole.render(frame);
     const std::string which = "from z " + std::to_string(c.position.z) + ", cone " + std::to_string(c.cone) +
                               ", sphere " + std::to_string(c.sphere) + ", omega " + std::to_string(c.omega) +
-                              ", tiles " + std::to_string(c.tileSize);
+                              ", tiles " + std::to_string(c.tileSize) + ", detail " + std::to_string(c.detail);
     EXPECT_TRUE(sameBuffers(a, b)) << which;
-    EXPECT_EQ(split.shaderCompiles(), whole.shaderCompiles() + 1) << which;  // the second part's pipeline
+    EXPECT_EQ(split.shaderCompiles(), whole.shaderCompiles() + 1) << which;  // the rest parts' pipeline
     EXPECT_EQ(whole.lastTimings().continuedRays, 0) << which;
+    EXPECT_EQ(whole.lastTimings().lastPartRays, 0) << which;
+    EXPECT_LE(split.lastTimings().lastPartRays, split.lastTimings().continuedRays / 2) << which;
+    if (c.detail > 1.0f) {
+      EXPECT_GT(split.lastTimings().lastPartRays, 10) << which << ": every part marched rays";
+    }
     // Some rays (of the 2 x 100 x 60 marched) went on; not all. (The Julia-style set's rays
     // all end within the first part's turns.)
     if (c.sphere) {
@@ -565,7 +575,7 @@ TEST_F(GpuTest, TheRendererAllocatesWhatTheMemoryBudgetCounts) {
                                       {.aovs = false},
                                       {.readbackRows = 7, .aovs = false},
                                       {.tileSize = 48, .marchRays = 4},
-                                      {.marchRays = 4, .marchInTwoParts = false}};
+                                      {.marchRays = 4, .marchInParts = false}};
   for (const RendererOptions& options : variants) {
     const gpu::ContextStats before = context().stats();
     const FrameRenderer renderer(context(), compiler(), stackOf(frame.fractal), frame.resolution, options);

@@ -34,15 +34,17 @@ TEST(MemoryBudget, CountsEveryImageAndTheStagingBufferOfTheRenderer) {
   EXPECT_GT(m.stagingBytes + 153600u, kStagingBudgetBytes);
   // The hit list of the whole frame: its 8 header words and a word a pixel.
   EXPECT_EQ(m.hitListBytes, (8u + 1920u * 1080u) * 4u);
-  // The block list of a 512-pixel tile: its 8 header words and a word for each of 130 x 130 blocks.
-  EXPECT_EQ(m.blockListBytes, (8u + 130u * 130u) * 4u);
-  // No continuation image unless the march has four rays an invocation (and two parts).
+  // The block list of a 512-pixel tile: its header (4 words, then 4 for each rest part of the
+  // march: 24) and a word for each of 130 x 130 blocks.
+  EXPECT_EQ(m.blockListBytes, (24u + 130u * 130u) * 4u);
+  // No continuation image unless the march has four rays an invocation (and comes in parts);
+  // two halves, each a texel a pixel of a tile.
   EXPECT_EQ(m.continuationBytes, 0u);
-  EXPECT_EQ(frameMemory({1920, 1080}, {.marchRays = 4}).continuationBytes, 512u * 512u * 16u);  // a texel a pixel of a tile
-  EXPECT_EQ(frameMemory({1920, 1080}, {.marchRays = 4}).imageBytes(), m.imageBytes() + 512u * 512u * 16u);
+  EXPECT_EQ(frameMemory({1920, 1080}, {.marchRays = 4}).continuationBytes, 2u * 512u * 512u * 16u);
+  EXPECT_EQ(frameMemory({1920, 1080}, {.marchRays = 4}).imageBytes(), m.imageBytes() + 2u * 512u * 512u * 16u);
   // No more than the frame's pixels, in rows of 1024 texels: 60000 in 59 rows.
-  EXPECT_EQ(frameMemory({300, 200}, {.marchRays = 4}).continuationBytes, 1024u * 59u * 16u);
-  EXPECT_EQ(frameMemory({1920, 1080}, {.marchRays = 4, .marchInTwoParts = false}).continuationBytes, 0u);
+  EXPECT_EQ(frameMemory({300, 200}, {.marchRays = 4}).continuationBytes, 1024u * 2u * 59u * 16u);
+  EXPECT_EQ(frameMemory({1920, 1080}, {.marchRays = 4, .marchInParts = false}).continuationBytes, 0u);
   EXPECT_EQ(frameMemory({1920, 1080}, {.marchRays = 2}).continuationBytes, 0u);
   EXPECT_EQ(m.totalBytes(), 7u * 33177600u + 3u * 16588800u + m.coneBytes + 218u * 153600u + m.hitListBytes +
                                 m.blockListBytes + m.fixedBytes);

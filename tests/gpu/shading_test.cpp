@@ -317,7 +317,7 @@ TEST_F(GpuTest, GpuTimestampsTimeEachPass) {
     EXPECT_LT(seconds, 10.0);
   }
   EXPECT_NEAR(hbao.total(),
-              hbao.cone + hbao.march + hbao.surface + hbao.hbao + hbao.blur + hbao.shade + hbao.copy, 1e-12);
+              hbao.cone + hbao.march + hbao.marchRest + hbao.surface + hbao.hbao + hbao.blur + hbao.shade + hbao.copy, 1e-12);
   frame.ao.mode = scene::AoMode::De;
   renderer.render(frame);
   EXPECT_EQ(renderer.lastTimings().gpu.hbao, 0.0) << "DE-based AO runs inside the surface pass";

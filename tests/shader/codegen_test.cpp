@@ -102,8 +102,9 @@ TEST(Codegen, MarchShaderTakesTwoOrFourRaysPerInvocation) {
   EXPECT_THROW(generateMarchShader(kDevilsHedron, 1), InternalError);
 }
 
-// The march in two parts (render::marchesInTwoParts): two more texts, both compile; only in fours.
-TEST(Codegen, MarchShaderComesInTwoPartsWithFourRays) {
+// The march in parts (render::marchesInParts): two more texts (the first part, the rest parts),
+// both compile; only in fours.
+TEST(Codegen, MarchShaderComesInPartsWithFourRays) {
   const std::string whole = generateMarchShader(kDevilsHedron, 4).text;
   const std::string first = generateMarchShader(kDevilsHedron, 4, MarchPart::First).text;
   const std::string rest = generateMarchShader(kDevilsHedron, 4, MarchPart::Rest).text;

@@ -64,7 +64,8 @@ std::string sceneJson(const SceneBench& r, double peak) {
   std::ostringstream s;
   s << "{\"scene\": " << jsonString(r.scene) << ", \"width\": " << r.resolution.x << ", \"height\": " << r.resolution.y
     << ", \"frames\": " << r.frames << ", \"wall_ms\": " << num(r.wallSeconds * ms) << ", \"wall_sum_ms\": " << num(r.wallSumSeconds * ms)
-    << ", \"gpu_ms\": {\"cone\": " << num(r.gpu.cone * ms) << ", \"march\": " << num(r.gpu.march * ms)
+    << ", \"gpu_ms\": {\"cone\": " << num(r.gpu.cone * ms) << ", \"march\": " << num((r.gpu.march + r.gpu.marchRest) * ms)
+    << ", \"march_rest\": " << num(r.gpu.marchRest * ms)
     << ", \"surface\": " << num(r.gpu.surface * ms) << ", \"hbao\": " << num(r.gpu.hbao * ms)
     << ", \"blur\": " << num(r.gpu.blur * ms) << ", \"shade\": " << num(r.gpu.shade * ms)
     << ", \"copy\": " << num(r.gpu.copy * ms) << ", \"total\": " << num(r.gpuTotalSeconds * ms) << "}"
@@ -150,15 +151,15 @@ int run(int argc, char** argv) {
     std::printf("%s; %d timed frames after %d warm-up; device milliseconds per frame (GPU timestamps), medians\n",
                 context.device().name.c_str(), options.frames, options.warmUp);
     if (!noPeak) std::printf("FMA peak: %.1f GFLOP/s\n", peak.flopsPerSecond * 1e-9);
-    std::printf("| scene | resolution | cone | march | surface | hbao | blur | shade | copy | total | frames/s | wall ms | DE/s | "
-                "march GFLOP/s | of peak |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("| scene | resolution | cone | march | rest | surface | hbao | blur | shade | copy | total | frames/s | wall ms | DE/s | "
+                "march GFLOP/s | of peak |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const std::string& t : timelines)
       for (const glm::ivec2 size : sizes) {
         options.resolution = size;
         const SceneBench r = benchScene(context, compiler, t, options);
         results.push_back(r);
-        std::printf("| %s | %dx%d | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.1f | %.1f | %.3g | %.2f | %.1f %% |\n",
-                    r.scene.c_str(), size.x, size.y, r.gpu.cone * 1e3, r.gpu.march * 1e3, r.gpu.surface * 1e3, r.gpu.hbao * 1e3, r.gpu.blur * 1e3,
+        std::printf("| %s | %dx%d | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.1f | %.1f | %.3g | %.2f | %.1f %% |\n",
+                    r.scene.c_str(), size.x, size.y, r.gpu.cone * 1e3, (r.gpu.march + r.gpu.marchRest) * 1e3, r.gpu.marchRest * 1e3, r.gpu.surface * 1e3, r.gpu.hbao * 1e3, r.gpu.blur * 1e3,
                     r.gpu.shade * 1e3, r.gpu.copy * 1e3, r.gpuTotalSeconds * 1e3,
                     r.gpuTotalSeconds > 0 ? 1 / r.gpuTotalSeconds : 0, r.wallSeconds * 1e3, r.deRate(),
                     r.marchFlopRate() * 1e-9, peak.flopsPerSecond > 0 ? 100 * r.marchFlopRate() / peak.flopsPerSecond : 0);

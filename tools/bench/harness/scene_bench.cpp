@@ -36,7 +36,7 @@ SceneBench benchScene(gpu::Context& context, const shader::ShaderCompiler& compi
   result.scene = path.filename().string();
   result.resolution = options.resolution;
   result.frames = options.frames;
-  std::vector<double> wall, total, cone, march, surface, hbao, blur, shade, copy;
+  std::vector<double> wall, total, cone, march, marchRest, surface, hbao, blur, shade, copy;
   for (int i = 0; i < options.warmUp + options.frames; ++i) {
     const int frame = std::max(0, i - options.warmUp) % frameCount;
     const scene::FrameState state = timeline::evaluate(timeline, timeline::frameTime(timeline, frame));
@@ -48,12 +48,12 @@ SceneBench benchScene(gpu::Context& context, const shader::ShaderCompiler& compi
     wall.push_back(seconds);
     result.wallSumSeconds += seconds;
     total.push_back(g.total());
-    cone.push_back(g.cone), march.push_back(g.march), surface.push_back(g.surface), hbao.push_back(g.hbao), blur.push_back(g.blur), shade.push_back(g.shade);
+    cone.push_back(g.cone), march.push_back(g.march), marchRest.push_back(g.marchRest), surface.push_back(g.surface), hbao.push_back(g.hbao), blur.push_back(g.blur), shade.push_back(g.shade);
     copy.push_back(g.copy);
     const DeCount count = countDeEvaluations(buffers, state);
     result.de.march += count.march, result.de.normal += count.normal, result.de.trap += count.trap;
     result.de.deAo += count.deAo, result.de.hitSamples += count.hitSamples;
-    result.marchSeconds += g.cone + g.march + g.surface;
+    result.marchSeconds += g.cone + g.march + g.marchRest + g.surface;
     result.marchedBlocks += static_cast<double>(renderer.lastTimings().marchedBlocks);
     const glm::ivec2 blocks = render::coneBlocks(state.resolution);
     result.frameBlocks += static_cast<double>(blocks.x) * blocks.y * state.march.samples;
@@ -64,7 +64,8 @@ SceneBench benchScene(gpu::Context& context, const shader::ShaderCompiler& compi
   }
   result.wallSeconds = median(wall);
   result.gpuTotalSeconds = median(total);
-  result.gpu = {median(cone), median(march), median(surface), median(hbao), median(blur), median(shade), median(copy)};
+  result.gpu = {.cone = median(cone), .march = median(march), .marchRest = median(marchRest), .surface = median(surface),
+                .hbao = median(hbao), .blur = median(blur), .shade = median(shade), .copy = median(copy)};
   return result;
 }
 
