@@ -18,8 +18,10 @@
 // With four rays an invocation the march comes in parts, two pipelines of this template
 // (FRAC_MARCH_PHASE; render::marchesInParts). A SIMD row of 32 rays runs as long as its
 // longest ray, and a few long rays (those that graze an edge) kept most lanes of their rows
-// idle. The first part (phase 1) stops after FRAC_MARCH_FIRST_TURNS turns and saves each ray
-// still going, exactly, to a list in the continuation image; the rest parts (phase 2, one
+// idle. The first part (phase 1) stops after FRAC_MARCH_FIRST_ROUNDS rounds of
+// FRAC_MARCH_ROUND_TURNS turns (with FRAC_MARCH_EARLY, from the second round on, as soon as
+// few of its row's rays still go, up to FRAC_MARCH_FIRST_ROUNDS_EARLY rounds) and saves each
+// ray still going, exactly, to a list in the continuation image; the rest parts (phase 2, one
 // pipeline dispatched FRAC_MARCH_REST_PARTS times, indirectly over the list before each)
 // march them on packed 32 to a row, FRAC_MARCH_REST_TURNS turns each, saving the rays still
 // going to the next list, and the last to the end. Every pixel as one march makes it, bit for
@@ -27,6 +29,10 @@
 //@include "shared/frame_abi.h"
 //@inject MARCH_RAYS
 //@inject MARCH_PHASE
+//@inject MARCH_EARLY
+#if FRAC_MARCH_EARLY
+#extension GL_KHR_shader_subgroup_arithmetic : require
+#endif
 #if FRAC_MARCH_PHASE != 0 && FRAC_MARCH_RAYS != 4
 #error "the march comes in parts only with four rays an invocation"
 #endif
@@ -75,6 +81,7 @@ struct Ray {
   float omega;       // over-relaxation; 1 after a fallback
   int steps;         // this ray's own DE evaluations
   int budget;        // as RayStart's (ray_start.glsl)
+  int firstRounds;   // a ray that went on after the first part: that part's rounds (restartSteps)
   float coneShare;   // as RayStart's
   bool hit;
   bool done;
@@ -91,6 +98,7 @@ Ray startRay(vec3 origin, vec3 dir, float maxDistance, vec2 cone, int blockPixel
   r.stepLength = 0.0;
   r.omega = u.march.w;
   r.steps = 0;
+  r.firstRounds = 0;
   r.budget = start.budget;
   r.coneShare = start.coneShare;
   r.hit = false;
@@ -136,14 +144,15 @@ void writeSurface(Ray r, ivec2 pixel) {
 }
 
 #if FRAC_MARCH_PHASE != 0
-// A continued ray's texel: its pixel in the tile (x + y * FRAC_CONTINUATION_PITCH, exact as a
-// float, tiles being smaller than the pitch), t, the previous DE, and the last step, negative
+// A continued ray's texel: its pixel in the tile and the first part's rounds ((x + y *
+// FRAC_CONTINUATION_PITCH) * 8 + rounds - 1, exact as a float: tiles are no larger than the
+// pitch, a ray goes on after 8 rounds at most), t, the previous DE, and the last step, negative
 // once the ray has fallen back to plain steps (omega 1; -0 for a step of 0, so the sign bit
-// says it). Its steps follow from its list (restartSteps): a ray still going after a part
-// took a step in each of its turns; the rest of its state comes from rayStart again, as the
-// first part had it. The image is FRAC_CONTINUATION_WIDTH texels wide, a power of two:
-// lavapipe divides integers one lane at a time, and the image's own width would have cost a
-// division a ray.
+// says it). Its steps follow from those rounds and its list (restartSteps): a ray still going
+// after a part took a step in each of its turns; the rest of its state comes from rayStart
+// again, as the first part had it. The image is FRAC_CONTINUATION_WIDTH texels wide, a power
+// of two: lavapipe divides integers one lane at a time, and the image's own width would have
+// cost a division a ray.
 ivec2 continuationTexel(int list, uint slot) {
   int firstRow = (list & 1) * (imageSize(continuation).y / 2);
   return ivec2(int(slot % uint(FRAC_CONTINUATION_WIDTH)), firstRow + int(slot / uint(FRAC_CONTINUATION_WIDTH)));
@@ -151,7 +160,9 @@ ivec2 continuationTexel(int list, uint slot) {
 
 // The steps a ray of list `list` has taken: the first part's turns and those of the rest
 // parts before the list's.
-int restartSteps(int list) { return FRAC_MARCH_FIRST_TURNS + list * FRAC_MARCH_REST_TURNS; }
+int restartSteps(int list, int firstRounds) {
+  return firstRounds * FRAC_MARCH_ROUND_TURNS + list * FRAC_MARCH_REST_TURNS;
+}
 
 void saveRay(Ray r, ivec2 pixel, int list) {
   uint slot = atomicAdd(blockList.header[FRAC_RAY_LIST_COUNT(list)], 1u);
@@ -159,15 +170,15 @@ void saveRay(Ray r, ivec2 pixel, int list) {
   ivec2 local = pixel - push.tile.xy;
   float step = r.omega == 1.0 ? -r.stepLength : r.stepLength;
   imageStore(continuation, continuationTexel(list, slot),
-             vec4(float(local.x + local.y * FRAC_CONTINUATION_PITCH), r.t, r.previous, step));
+             vec4(float((local.x + local.y * FRAC_CONTINUATION_PITCH) * 8 + r.firstRounds - 1), r.t, r.previous, step));
 }
 
 // Continued ray `slot` of list `list`, or a ray that is done with no pixel past the list's end.
 Ray resumeRay(int list, uint slot, vec3 origin, float maxDistance, out ivec2 pixel, out bool has) {
   has = slot < blockList.header[FRAC_RAY_LIST_COUNT(list)];
   vec4 saved = imageLoad(continuation, continuationTexel(list, has ? slot : 0u));
-  int code = int(saved.x);
-  pixel = push.tile.xy + ivec2(code % FRAC_CONTINUATION_PITCH, code / FRAC_CONTINUATION_PITCH);
+  int code = int(saved.x), local = code >> 3;
+  pixel = push.tile.xy + ivec2(local & (FRAC_CONTINUATION_PITCH - 1), local / FRAC_CONTINUATION_PITCH);
   ivec2 block = pixel / FRAC_CONE_BLOCK;
   Ray r = startRay(origin, primaryRay(vec2(pixel) + push.jitter.xy), maxDistance, imageLoad(coneImage, block).xy,
                    framePixelsOfBlock(block));
@@ -175,7 +186,8 @@ Ray resumeRay(int list, uint slot, vec3 origin, float maxDistance, out ivec2 pix
   r.previous = saved.z;
   r.stepLength = abs(saved.w);
   r.omega = floatBitsToUint(saved.w) >= 0x80000000u ? 1.0 : u.march.w;
-  r.steps = restartSteps(list);
+  r.firstRounds = (code & 7) + 1;
+  r.steps = restartSteps(list, r.firstRounds);
   r.done = !has;
   return r;
 }
@@ -204,6 +216,26 @@ void finish(Ray r, ivec2 pixel, bool has, int next) {
 #endif
   if (has) writeSurface(r, pixel);
 }
+
+#if FRAC_MARCH_PHASE == 1
+// The first part's rounds at most (FRAC_MARCH_ROUND_TURNS turns each).
+int firstRounds() { return FRAC_MARCH_EARLY != 0 ? FRAC_MARCH_FIRST_ROUNDS_EARLY : FRAC_MARCH_FIRST_ROUNDS; }
+
+// With FRAC_MARCH_EARLY, from the third round on, whether so few of the SIMD row's rays still
+// go (half of them at most: 16 of 32 on lavapipe) that the row should leave them to the rest
+// parts rather than run on for them. A row of four rays a lane ran as long as its longest ray;
+// the first part's fixed turns (FRAC_MARCH_FIRST_ROUNDS rounds) were too many for rows whose
+// rays end early and too few for those whose rays go on together (docs/shading.md, step 19).
+// The sum is uniform over the subgroup, so the row leaves the loop as one.
+bool fewStillGo(Ray a, Ray b, Ray c, Ray d) {
+#if FRAC_MARCH_EARLY
+  int going = int(!a.done) + int(!b.done) + int(!c.done) + int(!d.done);
+  return subgroupAdd(going) <= int(2u * gl_SubgroupSize);  // half the row's rays, four a lane
+#else
+  return false;
+#endif
+}
+#endif
 
 void main() {
   // This invocation's block (block_list.glsl) and, in it, its FRAC_MARCH_RAYS pixels
@@ -254,8 +286,24 @@ void main() {
   // alone ends each loop, so lavapipe can specialise it on it.)
   const int next = nextList();
 #if FRAC_MARCH_PHASE == 1
-  const int turns = FRAC_MARCH_FIRST_TURNS;
-#elif FRAC_MARCH_PHASE == 2
+  // Rounds of turns; a ray still going after the last took a step in each turn of each.
+  int rounds = 0;
+  for (; rounds < firstRounds(); ++rounds) {
+    if (a.done && b.done && c.done && d.done) break;
+    if (rounds >= 2 && fewStillGo(a, b, c, d)) break;
+    for (int step = 0; step < FRAC_MARCH_ROUND_TURNS; ++step) {
+      if (a.done && b.done && c.done && d.done) break;
+      vec4 dist = distanceEstimateQuad(origin + a.t * a.dir, origin + b.t * b.dir, origin + c.t * c.dir,
+                                       origin + d.t * d.dir);
+      if (!a.done) advance(a, dist.x, coneFactor);
+      if (!b.done) advance(b, dist.y, coneFactor);
+      if (!c.done) advance(c, dist.z, coneFactor);
+      if (!d.done) advance(d, dist.w, coneFactor);
+    }
+  }
+  a.firstRounds = b.firstRounds = c.firstRounds = d.firstRounds = rounds;
+#else
+#if FRAC_MARCH_PHASE == 2
   int turns = next >= 0 ? FRAC_MARCH_REST_TURNS : u.sizes.z;
 #else
   int turns = u.sizes.z;
@@ -270,6 +318,9 @@ void main() {
     if (!c.done) advance(c, dist.z, coneFactor);
     if (!d.done) advance(d, dist.w, coneFactor);
   }
+#endif
+#endif
+#if FRAC_MARCH_RAYS == 4
   finish(a, pixel, hasA, next);
   finish(b, pixelB, hasB, next);
   finish(c, pixelC, hasC, next);

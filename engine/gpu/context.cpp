@@ -122,11 +122,15 @@ uint64_t physicalMemoryBytes() {
 }
 
 DeviceLimits limitsOf(const vk::raii::PhysicalDevice& device) {
-  const auto chain = device.getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceMaintenance3Properties>();
+  const auto chain = device.getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceMaintenance3Properties,
+                                           vk::PhysicalDeviceSubgroupProperties>();
   const vk::PhysicalDeviceProperties& properties = chain.get<vk::PhysicalDeviceProperties2>().properties;
   const vk::PhysicalDeviceLimits& l = properties.limits;
   DeviceLimits limits;
   limits.maxMemoryAllocationBytes = chain.get<vk::PhysicalDeviceMaintenance3Properties>().maxMemoryAllocationSize;
+  const vk::PhysicalDeviceSubgroupProperties& subgroups = chain.get<vk::PhysicalDeviceSubgroupProperties>();
+  limits.subgroupArithmetic = (subgroups.supportedStages & vk::ShaderStageFlagBits::eCompute) &&
+                              (subgroups.supportedOperations & vk::SubgroupFeatureFlagBits::eArithmetic);
   // The memory types Context::createImage and createBuffer pick (any type bits: the real ones
   // are known only once an object exists).
   const vk::PhysicalDeviceMemoryProperties memory = device.getMemoryProperties();

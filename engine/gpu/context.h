@@ -79,6 +79,9 @@ struct DeviceLimits {
   uint64_t imageHeapBytes = 0;
   uint64_t bufferHeapBytes = 0;
   bool sharedHeap = false;
+  // Whether compute shaders have the subgroup arithmetic operations (subgroupAdd; lavapipe
+  // does): the march's first part uses them to end a SIMD row's turns early (march.comp).
+  bool subgroupArithmetic = false;
 };
 
 class Context {

@@ -83,8 +83,8 @@ struct FrameRenderer::Impl {
   std::optional<InjectedFault> fault = injectedFaultFromEnvironment();  // a test hook; normally none
 
   int marchRays = chosenMarchRays(context, resolution, options);  // pixels per march invocation
-  bool inParts = marchesInParts(marchRays, options.marchInParts);
-  // `march` is the whole march, or its first part, and then `marchRest` its second (march.comp).
+  bool inParts = marchesInParts(marchRays, options.marchInParts, options.tileSize);
+  // `march` is the whole march, or its first part, and then `marchRest` the rest parts (march.comp).
   gpu::Pipeline cone, march, marchRest, surfacePass, shade;
   gpu::Buffer uniforms;
   // The march's hits of the sample (or, where a frame's do not fit one buffer, of the tile)
@@ -360,8 +360,9 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   if (r.inParts) marchImages.push_back(&r.continuation);
   const int marchImageCount = static_cast<int>(marchImages.size());
   const shader::MarchPart firstPart = r.inParts ? shader::MarchPart::First : shader::MarchPart::Whole;
-  r.march = r.buildPipeline(compiler, shader::generateMarchShader(r.stack, r.marchRays, firstPart), marchImageCount,
-                            passPush, 2);
+  const bool endRowsEarly = options.endRowsEarly && context.limits().subgroupArithmetic;
+  r.march = r.buildPipeline(compiler, shader::generateMarchShader(r.stack, r.marchRays, firstPart, endRowsEarly),
+                            marchImageCount, passPush, 2);
   if (r.inParts)
     r.marchRest = r.buildPipeline(compiler, shader::generateMarchShader(r.stack, r.marchRays, shader::MarchPart::Rest),
                                   marchImageCount, passPush, 2);

@@ -70,6 +70,11 @@ struct RendererOptions {
   // (shaders/march.comp; render::marchesInParts). The same image, less time on a CPU device;
   // off for the tests that show it is the same.
   bool marchInParts = true;
+  // In a march in parts, whether a SIMD row may end its first part early, once few of its rays
+  // still go (up to FRAC_MARCH_FIRST_ROUNDS_EARLY rounds; shaders/march.comp fewStillGo), where
+  // the device has subgroup arithmetic (gpu::DeviceLimits::subgroupArithmetic). The same
+  // image; off for the tests that show it is the same.
+  bool endRowsEarly = true;
 };
 
 // Device time of each pass of the last render() from GPU timestamps (lavapipe: 1 ns ticks),

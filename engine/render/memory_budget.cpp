@@ -34,7 +34,7 @@ FrameMemory frameMemory(glm::ivec2 resolution, const RendererOptions& options, u
   memory.halfImages = kHalfImages;
   const glm::ivec2 blocks = coneBlocks(resolution);
   memory.coneBytes = static_cast<uint64_t>(blocks.x) * static_cast<uint64_t>(blocks.y) * kBytesPerTexel;
-  if (marchesInParts(options.marchRays, options.marchInParts)) {
+  if (marchesInParts(options.marchRays, options.marchInParts, options.tileSize)) {
     const glm::ivec2 continuation = continuationSize(resolution, options.tileSize);
     memory.continuationBytes =
         static_cast<uint64_t>(continuation.x) * static_cast<uint64_t>(continuation.y) * kBytesPerTexel;

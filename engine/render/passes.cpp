@@ -25,7 +25,9 @@ gpu::WorkGroups coneGroupsFor(glm::ivec4 tile) {
   return groupsFor({0, 0, columns, (rows + 1) / 2});  // two blocks per invocation, one above the other
 }
 
-bool marchesInParts(int marchRays, bool allowed) { return allowed && marchRays == 4; }
+bool marchesInParts(int marchRays, bool allowed, int tileSize) {
+  return allowed && marchRays == 4 && tileSize <= FRAC_CONTINUATION_PITCH;
+}
 
 glm::ivec2 continuationSize(glm::ivec2 resolution, int tileSize) {
   const glm::ivec2 tile = glm::min(resolution, glm::ivec2(std::max(1, tileSize)));

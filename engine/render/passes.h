@@ -37,9 +37,11 @@ glm::ivec2 coneBlocks(glm::ivec2 resolution);
 // tileSize / FRAC_CONE_BLOCK + 2 blocks), and no more than the frame has.
 uint64_t blockListBytes(glm::ivec2 resolution, int tileSize);
 // Whether the march comes in parts (march.comp, FRAC_MARCH_PHASE): with four rays per
-// invocation, where `allowed` (RendererOptions::marchInParts). With two, a row is one
-// block of 16 rays, whose longest ray leaves fewer lanes idle (docs/shading.md, step 16).
-bool marchesInParts(int marchRays, bool allowed);
+// invocation, where `allowed` (RendererOptions::marchInParts), in tiles no larger than
+// FRAC_CONTINUATION_PITCH (a continued ray's pixel in its tile is kept exact in a float). With
+// two rays, a row is one block of 16 rays, whose longest ray leaves fewer lanes idle
+// (docs/shading.md, step 16).
+bool marchesInParts(int marchRays, bool allowed, int tileSize);
 // The continuation image of the march in parts (march.comp saveRay): two halves, one list of
 // rays going on each (one is read while the next is written), each a texel per pixel of the
 // largest tile, which is how many rays of a tile can go on, in rows of FRAC_CONTINUATION_WIDTH

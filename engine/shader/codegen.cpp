@@ -149,13 +149,16 @@ ShaderSource generateRaysShader(const std::string& templateName, std::span<const
 }
 }  // namespace
 
-ShaderSource generateMarchShader(std::span<const fractal::OperatorKind> stack, int raysPerInvocation, MarchPart part) {
+ShaderSource generateMarchShader(std::span<const fractal::OperatorKind> stack, int raysPerInvocation, MarchPart part,
+                                 bool endRowsEarly) {
   if (part != MarchPart::Whole && raysPerInvocation != 4)
-    throw InternalError("march.comp: in two parts only with four rays per invocation, not " +
+    throw InternalError("march.comp: in parts only with four rays per invocation, not " +
                         std::to_string(raysPerInvocation));
   const int phase = part == MarchPart::Whole ? 0 : part == MarchPart::First ? 1 : 2;
+  const bool early = endRowsEarly && part == MarchPart::First;
   return generateRaysShader("march.comp", stack, raysPerInvocation,
-                            {{"MARCH_PHASE", "#define FRAC_MARCH_PHASE " + std::to_string(phase) + "\n"}});
+                            {{"MARCH_PHASE", "#define FRAC_MARCH_PHASE " + std::to_string(phase) + "\n"},
+                             {"MARCH_EARLY", std::string("#define FRAC_MARCH_EARLY ") + (early ? "1" : "0") + "\n"}});
 }
 
 ShaderSource generateDeThroughputShader(std::span<const fractal::OperatorKind> stack, int raysPerInvocation) {

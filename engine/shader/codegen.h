@@ -25,9 +25,11 @@ struct ShaderSource {
 enum class MarchPart { Whole, First, Rest };
 
 // The march pass: G-buffer (hit distance, depth, steps, normal, albedo) for one tile, each
-// invocation marching `raysPerInvocation` pixels (2 or 4; render::marchRaysFor chooses).
+// invocation marching `raysPerInvocation` pixels (2 or 4; render::marchRaysFor chooses). With
+// `endRowsEarly` (the first part only; the device must have subgroup arithmetic), a SIMD row
+// ends its first part once few of its rays still go (march.comp fewStillGo).
 ShaderSource generateMarchShader(std::span<const fractal::OperatorKind> stack, int raysPerInvocation = 2,
-                                 MarchPart part = MarchPart::Whole);
+                                 MarchPart part = MarchPart::Whole, bool endRowsEarly = false);
 // The surface pass after it: normals, trap values and DE-based AO at the march's hits, the
 // normals' DE taps in `chains` (2 or 4) dependency chains.
 ShaderSource generateSurfaceShader(std::span<const fractal::OperatorKind> stack, int chains = 2);

@@ -25,9 +25,11 @@
 #define FRAC_RAY_LIST_COUNT(k) (7 + 4 * (k))   // [7 + 4k] the rays the part before it left going
 #define FRAC_MARCH_GROUP_BLOCKS 8  // blocks per march.comp workgroup
 #define FRAC_MARCH_GROUP_RAYS (FRAC_MARCH_GROUP_BLOCKS * FRAC_CONE_BLOCK * FRAC_CONE_BLOCK)  // rays per workgroup of a rest part
-#define FRAC_MARCH_FIRST_TURNS 16  // turns of the first part before the rays still going move on
+#define FRAC_MARCH_ROUND_TURNS 4   // the first part's turns come in rounds of this many (march.comp)
+#define FRAC_MARCH_FIRST_ROUNDS 4  // its rounds before the rays still going move on (16 turns) ...
+#define FRAC_MARCH_FIRST_ROUNDS_EARLY 8  // ... or at most, where a SIMD row may end them early
 #define FRAC_MARCH_REST_TURNS 8    // turns of each rest part but the last, which goes on to the end
-#define FRAC_CONTINUATION_PITCH 4096  // a continued ray's pixel in its tile: x + y * this
+#define FRAC_CONTINUATION_PITCH 1024  // a continued ray's pixel in its tile: x + y * this (tiles no larger)
 #define FRAC_CONTINUATION_WIDTH 1024  // texels a row of the continuation image (a power of two)
 
 // flags.y: how the march colours a hit (scene::ColoringMode).

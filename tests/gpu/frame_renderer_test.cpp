@@ -392,6 +392,7 @@ TEST_F(GpuTest, MarchingOnlyTheBlocksWithAStepGivesTheSameFrame) {
 }
 
 TEST_F(GpuTest, TheMarchInPartsGivesTheSameFrame) {
+  ASSERT_TRUE(context().limits().subgroupArithmetic) << "lavapipe has it: rows end their first part early";
   // With four rays an invocation the march stops after FRAC_MARCH_FIRST_TURNS turns and saves
   // the rays still going, which the rest parts march on packed, saving those still going again
   // after each part but the last (shaders/march.comp): every output, AOVs included, bit for bit
@@ -415,21 +416,25 @@ TEST_F(GpuTest, TheMarchInPartsGivesTheSameFrame) {
     frame.march.detail = c.detail;
     const std::vector<fractal::OperatorKind> stack = stackOf(frame.fractal);
     const RendererOptions inParts{.tileSize = c.tileSize, .coneMarch = c.cone, .marchRays = 4};
-    RendererOptions onePart = inParts;
+    RendererOptions onePart = inParts, fixedFirstPart = inParts;
     onePart.marchInParts = false;
+    fixedFirstPart.endRowsEarly = false;
     FrameRenderer split(context(), compiler(), stack, frame.resolution, inParts);
+    FrameRenderer fixed(context(), compiler(), stack, frame.resolution, fixedFirstPart);
     FrameRenderer whole(context(), compiler(), stack, frame.resolution, onePart);
-    const FrameBuffers a = split.render(frame), b = whole.render(frame);
+    const FrameBuffers a = split.render(frame), b = whole.render(frame), f = fixed.render(frame);
     const std::string which = "from z " + std::to_string(c.position.z) + ", cone " + std::to_string(c.cone) +
                               ", sphere " + std::to_string(c.sphere) + ", omega " + std::to_string(c.omega) +
                               ", tiles " + std::to_string(c.tileSize) + ", detail " + std::to_string(c.detail);
     EXPECT_TRUE(sameBuffers(a, b)) << which;
+    EXPECT_TRUE(sameBuffers(f, b)) << which << ", the first part's 16 turns for every row";
+    EXPECT_NE(split.lastTimings().continuedRays, fixed.lastTimings().continuedRays) << which << ": rows ended early";
     EXPECT_EQ(split.shaderCompiles(), whole.shaderCompiles() + 1) << which;  // the rest parts' pipeline
     EXPECT_EQ(whole.lastTimings().continuedRays, 0) << which;
     EXPECT_EQ(whole.lastTimings().lastPartRays, 0) << which;
     EXPECT_LE(split.lastTimings().lastPartRays, split.lastTimings().continuedRays / 2) << which;
     if (c.detail > 1.0f) {
-      EXPECT_GT(split.lastTimings().lastPartRays, 10) << which << ": every part marched rays";
+      EXPECT_GT(split.lastTimings().lastPartRays, 0) << which << ": every part marched rays";
     }
     // Some rays (of the 2 x 100 x 60 marched) went on; not all. (The Julia-style set's rays
     // all end within the first part's turns.)

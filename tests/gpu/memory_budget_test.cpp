@@ -46,6 +46,9 @@ TEST(MemoryBudget, CountsEveryImageAndTheStagingBufferOfTheRenderer) {
   EXPECT_EQ(frameMemory({300, 200}, {.marchRays = 4}).continuationBytes, 1024u * 2u * 59u * 16u);
   EXPECT_EQ(frameMemory({1920, 1080}, {.marchRays = 4, .marchInParts = false}).continuationBytes, 0u);
   EXPECT_EQ(frameMemory({1920, 1080}, {.marchRays = 2}).continuationBytes, 0u);
+  // Tiles larger than FRAC_CONTINUATION_PITCH march in one part.
+  EXPECT_EQ(frameMemory({1920, 1080}, {.tileSize = 2048, .marchRays = 4}).continuationBytes, 0u);
+  EXPECT_GT(frameMemory({1920, 1080}, {.tileSize = 1024, .marchRays = 4}).continuationBytes, 0u);
   EXPECT_EQ(m.totalBytes(), 7u * 33177600u + 3u * 16588800u + m.coneBytes + 218u * 153600u + m.hitListBytes +
                                 m.blockListBytes + m.fixedBytes);
   EXPECT_GT(m.fixedBytes, 0u);  // the uniform block

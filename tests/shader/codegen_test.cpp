@@ -111,8 +111,14 @@ TEST(Codegen, MarchShaderComesInPartsWithFourRays) {
   EXPECT_NE(whole.find("#define FRAC_MARCH_PHASE 0"), std::string::npos);
   EXPECT_NE(first.find("#define FRAC_MARCH_PHASE 1"), std::string::npos);
   EXPECT_NE(rest.find("#define FRAC_MARCH_PHASE 2"), std::string::npos);
+  // Rows that end the first part early: that part only (the rest parts read the rounds back).
+  const std::string early = generateMarchShader(kDevilsHedron, 4, MarchPart::First, true).text;
+  EXPECT_NE(early.find("#define FRAC_MARCH_EARLY 1"), std::string::npos);
+  EXPECT_NE(first.find("#define FRAC_MARCH_EARLY 0"), std::string::npos);
+  EXPECT_EQ(generateMarchShader(kDevilsHedron, 4, MarchPart::Rest, true).text, rest);
   const ShaderCompiler compiler(std::nullopt);
   EXPECT_FALSE(compiler.compile(generateMarchShader(kDevilsHedron, 4, MarchPart::First)).spirv.empty());
+  EXPECT_FALSE(compiler.compile(generateMarchShader(kDevilsHedron, 4, MarchPart::First, true)).spirv.empty());
   EXPECT_FALSE(compiler.compile(generateMarchShader(kDevilsHedron, 4, MarchPart::Rest)).spirv.empty());
   EXPECT_THROW(generateMarchShader(kDevilsHedron, 2, MarchPart::First), InternalError);
   EXPECT_THROW(generateMarchShader(kDevilsHedron, 2, MarchPart::Rest), InternalError);
