@@ -65,10 +65,10 @@ struct RendererOptions {
   // limit in x. Tests force a few to render a large list's rows of workgroups at a small size.
   uint32_t hitGroupsPerRow = 0;
   // With four rays per invocation, whether the march comes in parts: the first stops after
-  // FRAC_MARCH_FIRST_TURNS turns and the rays still going are marched on packed, 32 to a SIMD
-  // row, in FRAC_MARCH_REST_PARTS parts of FRAC_MARCH_REST_TURNS turns but the last
-  // (shaders/march.comp; render::marchesInParts). The same image, less time on a CPU device;
-  // off for the tests that show it is the same.
+  // FRAC_MARCH_FIRST_ROUNDS rounds of turns (or earlier: endRowsEarly) and the rays still
+  // going are marched on packed, 32 to a SIMD row, in FRAC_MARCH_REST_PARTS parts of
+  // FRAC_MARCH_REST_TURNS turns but the last (shaders/march.comp; render::marchesInParts). The
+  // same image, less time on a CPU device; off for the tests that show it is the same.
   bool marchInParts = true;
   // In a march in parts, whether a SIMD row may end its first part early, once few of its rays
   // still go (up to FRAC_MARCH_FIRST_ROUNDS_EARLY rounds; shaders/march.comp fewStillGo), where

@@ -19,9 +19,9 @@ struct ShaderSource {
 };
 
 // Which part of the march a march.comp pipeline makes: the whole march, or (four rays per
-// invocation only) its first FRAC_MARCH_FIRST_TURNS turns, which save the rays still going,
-// and the rest parts of those rays' march, one pipeline dispatched once a part with the part
-// in its push constant (render::marchesInParts).
+// invocation only) its first part (FRAC_MARCH_FIRST_ROUNDS rounds of turns), which saves the
+// rays still going, and the rest parts of those rays' march, one pipeline dispatched once a
+// part with the part in its push constant (render::marchesInParts).
 enum class MarchPart { Whole, First, Rest };
 
 // The march pass: G-buffer (hit distance, depth, steps, normal, albedo) for one tile, each

@@ -393,7 +393,7 @@ TEST_F(GpuTest, MarchingOnlyTheBlocksWithAStepGivesTheSameFrame) {
 
 TEST_F(GpuTest, TheMarchInPartsGivesTheSameFrame) {
   ASSERT_TRUE(context().limits().subgroupArithmetic) << "lavapipe has it: rows end their first part early";
-  // With four rays an invocation the march stops after FRAC_MARCH_FIRST_TURNS turns and saves
+  // With four rays an invocation the march stops after its first part's rounds of turns and saves
   // the rays still going, which the rest parts march on packed, saving those still going again
   // after each part but the last (shaders/march.comp): every output, AOVs included, bit for bit
   // against the one march. Without the cone pass the rays march from the bounding sphere (many
