@@ -19,13 +19,14 @@
 // (FRAC_MARCH_PHASE; render::marchesInParts). A SIMD row of 32 rays runs as long as its
 // longest ray, and a few long rays (those that graze an edge) kept most lanes of their rows
 // idle. The first part (phase 1) stops after FRAC_MARCH_FIRST_ROUNDS rounds of
-// FRAC_MARCH_ROUND_TURNS turns (with FRAC_MARCH_EARLY, from the second round on, as soon as
+// FRAC_MARCH_ROUND_TURNS turns (with FRAC_MARCH_EARLY, after the second round, as soon as
 // few of its row's rays still go, up to FRAC_MARCH_FIRST_ROUNDS_EARLY rounds) and saves each
 // ray still going, exactly, to a list in the continuation image; the rest parts (phase 2, one
 // pipeline dispatched FRAC_MARCH_REST_PARTS times, indirectly over the list before each)
 // march them on packed 32 to a row, FRAC_MARCH_REST_TURNS turns each, saving the rays still
 // going to the next list, and the last to the end. Every pixel as one march makes it, bit for
-// bit (docs/shading.md, "Performance of the march", steps 16 and 18). Phase 0 is the one march.
+// bit (docs/shading.md, "Performance of the march", steps 16, 18 and 19). Phase 0 is the one
+// march.
 //@include "shared/frame_abi.h"
 //@inject MARCH_RAYS
 //@inject MARCH_PHASE
@@ -205,6 +206,23 @@ int nextList() {
 #endif
 }
 
+#if FRAC_MARCH_RAYS == 4
+// Up to `turns` turns of four rays, the DE of all four points at once (distanceEstimateQuad).
+// While one ray goes on, the others' chains evaluate points nobody reads. (The step count
+// alone ends each loop, so lavapipe can specialise it on it.)
+void marchQuad(inout Ray a, inout Ray b, inout Ray c, inout Ray d, vec3 origin, float coneFactor, int turns) {
+  for (int step = 0; step < turns; ++step) {
+    if (a.done && b.done && c.done && d.done) break;
+    vec4 dist = distanceEstimateQuad(origin + a.t * a.dir, origin + b.t * b.dir, origin + c.t * c.dir,
+                                     origin + d.t * d.dir);
+    if (!a.done) advance(a, dist.x, coneFactor);
+    if (!b.done) advance(b, dist.y, coneFactor);
+    if (!c.done) advance(c, dist.z, coneFactor);
+    if (!d.done) advance(d, dist.w, coneFactor);
+  }
+}
+#endif
+
 // After the loop: a ray of the tile writes its texel, or, if still going, moves on to the
 // next part.
 void finish(Ray r, ivec2 pixel, bool has, int next) {
@@ -282,8 +300,6 @@ void main() {
   d.done = d.done || !hasD;
 #endif
 #endif
-  // While one ray goes on, the others' chains evaluate points nobody reads. (The step count
-  // alone ends each loop, so lavapipe can specialise it on it.)
   const int next = nextList();
 #if FRAC_MARCH_PHASE == 1
   // Rounds of turns; a ray still going after the last took a step in each turn of each.
@@ -291,33 +307,15 @@ void main() {
   for (; rounds < firstRounds(); ++rounds) {
     if (a.done && b.done && c.done && d.done) break;
     if (rounds >= 2 && fewStillGo(a, b, c, d)) break;
-    for (int step = 0; step < FRAC_MARCH_ROUND_TURNS; ++step) {
-      if (a.done && b.done && c.done && d.done) break;
-      vec4 dist = distanceEstimateQuad(origin + a.t * a.dir, origin + b.t * b.dir, origin + c.t * c.dir,
-                                       origin + d.t * d.dir);
-      if (!a.done) advance(a, dist.x, coneFactor);
-      if (!b.done) advance(b, dist.y, coneFactor);
-      if (!c.done) advance(c, dist.z, coneFactor);
-      if (!d.done) advance(d, dist.w, coneFactor);
-    }
+    marchQuad(a, b, c, d, origin, coneFactor, FRAC_MARCH_ROUND_TURNS);
   }
   a.firstRounds = b.firstRounds = c.firstRounds = d.firstRounds = rounds;
-#else
-#if FRAC_MARCH_PHASE == 2
-  int turns = next >= 0 ? FRAC_MARCH_REST_TURNS : u.sizes.z;
+#elif FRAC_MARCH_PHASE == 2
+  marchQuad(a, b, c, d, origin, coneFactor, next >= 0 ? FRAC_MARCH_REST_TURNS : u.sizes.z);
 #else
   int turns = u.sizes.z;
-#endif
 #if FRAC_MARCH_RAYS == 4
-  for (int step = 0; step < turns; ++step) {
-    if (a.done && b.done && c.done && d.done) break;
-    vec4 dist = distanceEstimateQuad(origin + a.t * a.dir, origin + b.t * b.dir, origin + c.t * c.dir,
-                                     origin + d.t * d.dir);
-    if (!a.done) advance(a, dist.x, coneFactor);
-    if (!b.done) advance(b, dist.y, coneFactor);
-    if (!c.done) advance(c, dist.z, coneFactor);
-    if (!d.done) advance(d, dist.w, coneFactor);
-  }
+  marchQuad(a, b, c, d, origin, coneFactor, turns);
 #endif
 #endif
 #if FRAC_MARCH_RAYS == 4
