@@ -5,10 +5,15 @@
 // values (gTrap) and, in `ao.mode: de`, the AO image. Dispatched indirectly over the hit list
 // of one tile, after its march; each invocation takes FRAC_SURFACE_HITS hits, whose normals
 // and orbit traps go through the paired DE (two dependency chains, as the march's rays), the
-// normals' twelve taps in fours where FRAC_SURFACE_CHAINS is 4 (a CPU device).
+// normals' twelve taps in fours where FRAC_SURFACE_CHAINS is 4 (a CPU device). The colouring
+// (FRAC_SURFACE_COLORING, a FRAC_COLORING_*) and whether the AO is the DE's
+// (FRAC_SURFACE_DE_AO) are compiled in, not read from the frame block: lavapipe runs both
+// sides of every `if`, uniform ones too, and the arms a frame does not take cost 15 % of the
+// pass (shader::generateSurfaceShader).
 // The hit point is origin + t * dir with gSurface's t and the ray the march took.
 //@include "shared/frame_abi.h"
 //@inject SURFACE_CHAINS
+//@inject SURFACE_MODES
 #define FRAC_HIT_LIST_BINDING 6
 layout(local_size_x = FRAC_SURFACE_WORKGROUP) in;
 
@@ -25,25 +30,30 @@ layout(push_constant) uniform PassBlock { PassPush push; };
 //@include "ambient_occlusion_de.glsl"
 //@include "camera.glsl"
 
-// What the colouring needs from the hit point (gbuffer.glsl, gTrap).
-vec3 trapValues(vec3 position) {
-  int mode = u.flags.y;
-  if (mode == FRAC_COLORING_ORBIT_TRAP) return orbitTrapWeights(position);
-  if (mode == FRAC_COLORING_SOLID) return vec3(0.0);
+// What a classic trap's colouring needs from the hit point (gbuffer.glsl, gTrap).
+vec3 classicTrapValue(vec3 position) {
   vec3 traps;
   distanceEstimateTrapped(position, traps);
-  float value = mode == FRAC_COLORING_ORIGIN_TRAP ? traps.x : mode == FRAC_COLORING_PLANE_TRAP ? traps.y : traps.z;
-  return vec3(value, 0.0, 0.0);
+#if FRAC_SURFACE_COLORING == FRAC_COLORING_ORIGIN_TRAP
+  return vec3(traps.x, 0.0, 0.0);
+#elif FRAC_SURFACE_COLORING == FRAC_COLORING_PLANE_TRAP
+  return vec3(traps.y, 0.0, 0.0);
+#else
+  return vec3(traps.z, 0.0, 0.0);
+#endif
 }
 
-// trapValues at two hit points; the orbit trap (the default colouring) in pairs, as the DE.
+// What the colouring needs at two hit points; the orbit trap (the default colouring) in pairs,
+// as the DE.
 void trapValuesPair(vec3 positionA, vec3 positionB, out vec3 trapA, out vec3 trapB) {
-  if (u.flags.y == FRAC_COLORING_ORBIT_TRAP) {
-    orbitTrapWeightsPair(positionA, positionB, trapA, trapB);
-  } else {
-    trapA = trapValues(positionA);
-    trapB = trapValues(positionB);
-  }
+#if FRAC_SURFACE_COLORING == FRAC_COLORING_ORBIT_TRAP
+  orbitTrapWeightsPair(positionA, positionB, trapA, trapB);
+#elif FRAC_SURFACE_COLORING == FRAC_COLORING_SOLID
+  trapA = trapB = vec3(0.0);
+#else
+  trapA = classicTrapValue(positionA);
+  trapB = classicTrapValue(positionB);
+#endif
 }
 
 // A hit's point and its central differences' step (fractal::normalStep), from gSurface's t.
@@ -68,10 +78,10 @@ void writeHit(Hit h, vec4 gradient, vec3 trap) {
   vec3 n = gradient.xyz;
   imageStore(gNormal, h.pixel, vec4(n, 0.0));
   imageStore(gTrap, h.pixel, vec4(trap, 0.0));
-  if (u.flags.z == FRAC_AO_DE) {
-    float ao = deAmbientOcclusion(h.position, n, gradient.w, perPixel.ao.x, u.aoCounts.y, perPixel.ao.y);
-    imageStore(aoImage, h.pixel, vec4(ao, h.surface.y, octEncode(n)));
-  }
+#if FRAC_SURFACE_DE_AO
+  float ao = deAmbientOcclusion(h.position, n, gradient.w, perPixel.ao.x, u.aoCounts.y, perPixel.ao.y);
+  imageStore(aoImage, h.pixel, vec4(ao, h.surface.y, octEncode(n)));
+#endif
 }
 
 void main() {

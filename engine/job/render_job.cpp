@@ -194,7 +194,7 @@ RenderResult renderSequence(const RenderRequest& request, const RenderCallbacks&
   const shader::ShaderCompiler compiler;
   render::FrameRenderer renderer(context, compiler, timeline::operatorStack(timeline), result.plan.resolution, options);
   // Shaders are linked before the writers' libraries start loading (still_job.cpp says why).
-  renderer.warmUp();
+  renderer.warmUp(timeline::evaluate(timeline, 0.0));  // the colouring and AO every frame has
 
   // Every thread of the renderer and the Vulkan driver exists now; the output's start below,
   // the thread that loads the writers' libraries first (media_library.h), while the first

@@ -49,7 +49,7 @@ FrameBuffers renderOnDevice(const StillRequest& request, const timeline::Timelin
   // The image writer's libraries load while the frame renders (media_library.h). Shaders are
   // linked first: lavapipe's linking looks symbols up under the loader's lock, and waited for
   // the whole load when it came second (1280x720: 0.67 s started here unwarmed, 0.60 s warmed).
-  renderer.warmUp();
+  renderer.warmUp(state);
   if (loadMedia) output::startLoadingMedia();
   const Clock::time_point renderStart = Clock::now();
   FrameBuffers frame = renderer.render(state);

@@ -349,7 +349,7 @@ SweepResult runSweep(const SweepRequest& request, const SweepCallbacks& callback
         renderer.emplace(context, compiler, stack, resolution, options);
         ++result.renderers;
         // The writers' libraries load while the first variant renders (as in still_job.cpp).
-        renderer->warmUp();
+        renderer->warmUp(timeline::evaluate(t, sweep.timeSeconds));
         output::startLoadingMedia();
       }
       if (files.clips) {

@@ -86,6 +86,9 @@ struct FrameRenderer::Impl {
   bool inParts = marchesInParts(marchRays, options.marchInParts, options.tileSize);
   // `march` is the whole march, or its first part, and then `marchRest` the rest parts (march.comp).
   gpu::Pipeline cone, march, marchRest, surfacePass, shade;
+  const shader::ShaderCompiler* surfaceCompiler = nullptr;  // the constructor's, for buildSurfacePass
+  int surfaceColoring = -1;  // what surfacePass was built for (-1: not yet)
+  bool surfaceDeAo = false;
   gpu::Buffer uniforms;
   // The march's hits of the sample (or, where a frame's do not fit one buffer, of the tile)
   // for the surface pass, HBAO and its blur (shaders/hit_list.glsl).
@@ -123,6 +126,22 @@ struct FrameRenderer::Impl {
     abi::FrameUniforms u = packFrameUniforms(frame);
     u.cameraUp.w = options.coneMarch ? 1.0f : 0.0f;
     std::memcpy(uniforms.bytes().data(), &u, sizeof u);
+    buildSurfacePass(u.flags.y, u.flags.z == FRAC_AO_DE);
+  }
+
+  // The surface pass for the frame's colouring (FRAC_COLORING_*) and AO, which its shader
+  // compiles in (shader::generateSurfaceShader): built again only when they change, which in a
+  // timeline they do not (neither is animatable); the constructor builds the defaults'.
+  void buildSurfacePass(int coloring, bool deAo) {
+    if (coloring == surfaceColoring && deAo == surfaceDeAo) return;
+    const int chains = options.surfaceChains > 0 ? options.surfaceChains : surfaceChainsFor(context.device());
+    gpu::Pipeline pipeline = buildPipeline(*surfaceCompiler, shader::generateSurfaceShader(stack, chains, coloring, deAo), 4,
+                                           sizeof(abi::PassPush), 1);
+    gpu::BindGroup bindings =
+        context.createBindGroup(pipeline, passResources(uniforms, {&surface, &normal, &trap, &ao}, {&hitList}));
+    surfaceBindings = std::move(bindings);  // the old group before the old pipeline it was made for
+    surfacePass = std::move(pipeline);
+    surfaceColoring = coloring, surfaceDeAo = deAo;
   }
 
   // The hit list's header (shaders/hit_list.glsl), from the host: safe between submissions,
@@ -366,8 +385,8 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   if (r.inParts)
     r.marchRest = r.buildPipeline(compiler, shader::generateMarchShader(r.stack, r.marchRays, shader::MarchPart::Rest),
                                   marchImageCount, passPush, 2);
-  const int surfaceChains = options.surfaceChains > 0 ? options.surfaceChains : surfaceChainsFor(context.device());
-  r.surfacePass = r.buildPipeline(compiler, shader::generateSurfaceShader(r.stack, surfaceChains), 4, passPush, 1);
+  r.surfaceCompiler = &compiler;
+  r.buildSurfacePass(FRAC_COLORING_ORBIT_TRAP, false);  // the defaults' (scene::FrameState)
   const int shadeImages = 4 + static_cast<int>(r.outputs.size());  // G-buffer and AO, then the outputs
   r.shade = r.buildPipeline(compiler, shader::generateShadeShader(options.aovs), shadeImages, passPush, 1);
 
@@ -375,8 +394,6 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   const std::vector<gpu::Resource> marchResources = passResources(r.uniforms, marchImages, {&r.hitList, &r.blockList});
   r.marchBindings = context.createBindGroup(r.march, marchResources);
   if (r.inParts) r.marchRestBindings = context.createBindGroup(r.marchRest, marchResources);
-  r.surfaceBindings = context.createBindGroup(
-      r.surfacePass, passResources(r.uniforms, {&r.surface, &r.normal, &r.trap, &r.ao}, {&r.hitList}));
   std::vector<const gpu::Image*> shadeInputs = {&r.surface, &r.normal, &r.trap, &r.ao};
   shadeInputs.insert(shadeInputs.end(), r.outputs.begin(), r.outputs.end());
   r.shadeBindings = context.createBindGroup(r.shade, passResources(r.uniforms, shadeInputs, {&r.hitList}));
@@ -432,10 +449,12 @@ FrameBuffers FrameRenderer::render(const scene::FrameState& frame) {
   return out;
 }
 
-void FrameRenderer::warmUp() {
+void FrameRenderer::warmUp(const scene::FrameState& like) {
   Impl& r = *impl_;
   scene::FrameState frame;
   frame.resolution = r.resolution;
+  frame.coloring.mode = like.coloring.mode;
+  frame.ao = like.ao;
   for (fractal::OperatorKind kind : r.stack) frame.fractal.operators.push_back(defaultOperator(kind));
   r.upload(frame);
   const abi::PassPush pixel{{0, 0, 1, 1}, {0.5f, 0.5f, 0, 1}, {}};

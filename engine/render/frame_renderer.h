@@ -124,8 +124,10 @@ class FrameRenderer {
   FrameBuffers render(const scene::FrameState& frame);
 
   // Runs each pipeline once on one pixel: lavapipe compiles a shader to machine code at its
-  // first dispatch (0.1-0.2 s each), so call this before timing frames. Optional.
-  void warmUp();
+  // first dispatch (0.1-0.2 s each), so call this before timing frames. Optional. The surface
+  // pass is built for `like`'s colouring and AO (what a timeline's frames all have: neither is
+  // animatable; shader::generateSurfaceShader); its other values do not matter.
+  void warmUp(const scene::FrameState& like = {});
 
   // How many shaders this renderer has compiled (or loaded from the SPIR-V cache): 4 (march,
   // HBAO, blur, shade), all in the constructor. Timing-free evidence that frames do not recompile.

@@ -165,11 +165,16 @@ ShaderSource generateDeThroughputShader(std::span<const fractal::OperatorKind> s
   return generateRaysShader("de_throughput.comp", stack, raysPerInvocation);
 }
 
-ShaderSource generateSurfaceShader(std::span<const fractal::OperatorKind> stack, int chains) {
+ShaderSource generateSurfaceShader(std::span<const fractal::OperatorKind> stack, int chains, int coloringFlag,
+                                   bool deAo) {
   if (chains != 2 && chains != 4)
     throw InternalError("surface.comp: " + std::to_string(chains) + " DE chains for the normals (2 or 4)");
+  if (coloringFlag < FRAC_COLORING_SOLID || coloringFlag > FRAC_COLORING_POINT_TRAP)
+    throw InternalError("surface.comp: colouring " + std::to_string(coloringFlag));
   std::vector<Injection> injections = operatorInjections(stack);
   injections.push_back({"SURFACE_CHAINS", "#define FRAC_SURFACE_CHAINS " + std::to_string(chains) + "\n"});
+  injections.push_back({"SURFACE_MODES", "#define FRAC_SURFACE_COLORING " + std::to_string(coloringFlag) +
+                                             "\n#define FRAC_SURFACE_DE_AO " + (deAo ? "1" : "0") + "\n"});
   return expandTemplate("surface.comp", injections);
 }
 

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "fractal/operators.h"
+#include "shaders/shared/frame_abi.h"
 
 namespace fracaleido::shader {
 
@@ -32,7 +33,11 @@ ShaderSource generateMarchShader(std::span<const fractal::OperatorKind> stack, i
                                  MarchPart part = MarchPart::Whole, bool endRowsEarly = false);
 // The surface pass after it: normals, trap values and DE-based AO at the march's hits, the
 // normals' DE taps in `chains` (2 or 4) dependency chains.
-ShaderSource generateSurfaceShader(std::span<const fractal::OperatorKind> stack, int chains = 2);
+// `coloringFlag` (FRAC_COLORING_*) and `deAo` (ao.mode de, enabled) are compiled in: neither
+// is animatable, and lavapipe ran the other colourings' and the DE AO's arms under a zero mask
+// in every SIMD row (15 % of devils-axis's surface pass).
+ShaderSource generateSurfaceShader(std::span<const fractal::OperatorKind> stack, int chains = 2,
+                                   int coloringFlag = FRAC_COLORING_ORBIT_TRAP, bool deAo = false);
 // The cone pass before it: where each block of pixels may start marching (march_cone.comp);
 // with `stepsAov`, the pixels that it keeps off the march get their share of its steps.
 ShaderSource generateMarchConeShader(std::span<const fractal::OperatorKind> stack, bool stepsAov = true);

@@ -616,6 +616,40 @@ TEST_F(GpuTest, NewParametersDoNotRecompile) {
   EXPECT_TRUE(sameBuffers(second, renderOnce(frame)));
 }
 
+TEST_F(GpuTest, TheSurfacePassIsBuiltForTheFramesColouringAndAo) {
+  // The surface pass compiles the colouring and the AO mode in (neither is animatable): a frame
+  // with others builds it again, once, and renders what a fresh renderer makes of it.
+  scene::FrameState frame = frameOf(testing::devilsHedronParams(), {64, 36});
+  FrameRenderer renderer(context(), compiler(), stackOf(frame.fractal), frame.resolution);
+  const FrameBuffers orbit = renderer.render(frame);
+  EXPECT_EQ(renderer.shaderCompiles(), 6);
+  frame.coloring.mode = scene::ColoringMode::PlaneTrap;
+  const FrameBuffers plane = renderer.render(frame);
+  EXPECT_EQ(renderer.shaderCompiles(), 7);
+  EXPECT_TRUE(sameBuffers(plane, renderOnce(frame)));
+  EXPECT_FALSE(sameBuffers(plane, orbit));
+  renderer.render(frame);
+  EXPECT_EQ(renderer.shaderCompiles(), 7) << "the same modes: no build";
+  frame.ao.mode = scene::AoMode::De;
+  const FrameBuffers deAo = renderer.render(frame);
+  EXPECT_EQ(renderer.shaderCompiles(), 8);
+  EXPECT_TRUE(sameBuffers(deAo, renderOnce(frame)));
+  EXPECT_FALSE(sameBuffers(deAo, plane));
+  frame.coloring.mode = scene::ColoringMode::Solid;
+  frame.ao.enabled = false;
+  EXPECT_TRUE(sameBuffers(renderer.render(frame), renderOnce(frame)));
+  EXPECT_EQ(renderer.shaderCompiles(), 9);
+  // Warmed up like the timeline's frames, the renderer builds nothing at its first frame.
+  frame.coloring.mode = scene::ColoringMode::PointTrap;
+  frame.ao = {};
+  frame.ao.mode = scene::AoMode::De;
+  FrameRenderer warmed(context(), compiler(), stackOf(frame.fractal), frame.resolution);
+  warmed.warmUp(frame);
+  EXPECT_EQ(warmed.shaderCompiles(), 7);  // the constructor's six, the warm-up's surface pass
+  EXPECT_TRUE(sameBuffers(warmed.render(frame), renderOnce(frame)));
+  EXPECT_EQ(warmed.shaderCompiles(), 7);
+}
+
 TEST_F(GpuTest, FrameThatDoesNotFitTheRendererIsAnInternalError) {
   const scene::FrameState frame = frameOf(testing::devilsHedronParams(), {32, 18});
   FrameRenderer renderer(context(), compiler(), stackOf(frame.fractal), frame.resolution);

@@ -1,5 +1,7 @@
 #include "shader/codegen.h"
 
+#include <set>
+
 #include <gtest/gtest.h>
 
 #include "core/errors.h"
@@ -89,6 +91,24 @@ TEST(Codegen, EveryOperatorAndTemplateCompilesToSpirv) {
                                 OperatorKind::PlaneFold, OperatorKind::BoxFold};
   EXPECT_FALSE(compiler.compile(generateMarchShader(mixed)).spirv.empty());
   EXPECT_FALSE(compiler.compile(generateMarchShader(mixed, 4)).spirv.empty());
+}
+
+// The surface pass compiles the colouring and the DE AO in: a text per combination, each compiles;
+// a colouring the ABI does not name is a wiring bug.
+TEST(Codegen, SurfaceShaderPerColouringAndAo) {
+  const ShaderCompiler compiler(std::nullopt);
+  std::set<std::string> texts;
+  for (int coloring = FRAC_COLORING_SOLID; coloring <= FRAC_COLORING_POINT_TRAP; ++coloring)
+    for (bool deAo : {false, true}) {
+      const ShaderSource source = generateSurfaceShader(kDevilsHedron, 4, coloring, deAo);
+      EXPECT_NE(source.text.find("#define FRAC_SURFACE_COLORING " + std::to_string(coloring)), std::string::npos);
+      EXPECT_FALSE(compiler.compile(source).spirv.empty()) << coloring << " " << deAo;
+      texts.insert(source.text);
+    }
+  EXPECT_EQ(texts.size(), 10u);
+  EXPECT_EQ(generateSurfaceShader(kDevilsHedron, 4).text, generateSurfaceShader(kDevilsHedron, 4, FRAC_COLORING_ORBIT_TRAP, false).text);
+  EXPECT_THROW(generateSurfaceShader(kDevilsHedron, 4, FRAC_COLORING_POINT_TRAP + 1, false), InternalError);
+  EXPECT_THROW(generateSurfaceShader(kDevilsHedron, 4, -1, false), InternalError);
 }
 
 // march.comp in fours (CPU devices) is its own text, and so its own SPIR-V cache entry; other

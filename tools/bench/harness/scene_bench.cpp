@@ -30,7 +30,7 @@ SceneBench benchScene(gpu::Context& context, const shader::ShaderCompiler& compi
   const render::RendererOptions rendererOptions{.marchRays = options.marchRays, .plannedFrames = options.warmUp + options.frames};
   render::FrameRenderer renderer(context, compiler, timeline::operatorStack(timeline), options.resolution,
                                  rendererOptions);
-  renderer.warmUp();
+  renderer.warmUp(timeline::evaluate(timeline, 0.0));
 
   SceneBench result;
   result.scene = path.filename().string();
