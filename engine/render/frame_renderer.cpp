@@ -122,6 +122,7 @@ struct FrameRenderer::Impl {
     return render::buildPipeline(context, compiler, source, images, pushBytes, buffers);
   }
 
+  // The frame block, and the surface pass for the frame's colouring and AO if it has others.
   void upload(const scene::FrameState& frame) {
     abi::FrameUniforms u = packFrameUniforms(frame);
     u.cameraUp.w = options.coneMarch ? 1.0f : 0.0f;
@@ -135,8 +136,8 @@ struct FrameRenderer::Impl {
   void buildSurfacePass(int coloring, bool deAo) {
     if (coloring == surfaceColoring && deAo == surfaceDeAo) return;
     const int chains = options.surfaceChains > 0 ? options.surfaceChains : surfaceChainsFor(context.device());
-    gpu::Pipeline pipeline = buildPipeline(*surfaceCompiler, shader::generateSurfaceShader(stack, chains, coloring, deAo), 4,
-                                           sizeof(abi::PassPush), 1);
+    const shader::ShaderSource source = shader::generateSurfaceShader(stack, chains, coloring, deAo);
+    gpu::Pipeline pipeline = buildPipeline(*surfaceCompiler, source, 4, sizeof(abi::PassPush), 1);
     gpu::BindGroup bindings =
         context.createBindGroup(pipeline, passResources(uniforms, {&surface, &normal, &trap, &ao}, {&hitList}));
     surfaceBindings = std::move(bindings);  // the old group before the old pipeline it was made for
@@ -196,7 +197,8 @@ struct FrameRenderer::Impl {
     setHitListHeader(header);
     std::array<uint32_t, FRAC_BLOCK_LIST_HEADER> noBlocks{};  // every count 0, every y and z 1
     noBlocks[FRAC_BLOCK_LIST_GROUPS + 1] = noBlocks[FRAC_BLOCK_LIST_GROUPS + 2] = 1;
-    for (size_t k = 0; k < FRAC_MARCH_REST_PARTS; ++k) noBlocks[FRAC_RAY_LIST_GROUPS(k) + 1] = noBlocks[FRAC_RAY_LIST_GROUPS(k) + 2] = 1;
+    for (size_t k = 0; k < FRAC_MARCH_REST_PARTS; ++k)
+      noBlocks[FRAC_RAY_LIST_GROUPS(k) + 1] = noBlocks[FRAC_RAY_LIST_GROUPS(k) + 2] = 1;
     std::memcpy(blockList.bytes().data(), noBlocks.data(), sizeof noBlocks);
   }
 

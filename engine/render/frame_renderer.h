@@ -129,8 +129,9 @@ class FrameRenderer {
   // animatable; shader::generateSurfaceShader); its other values do not matter.
   void warmUp(const scene::FrameState& like = {});
 
-  // How many shaders this renderer has compiled (or loaded from the SPIR-V cache): 4 (march,
-  // HBAO, blur, shade), all in the constructor. Timing-free evidence that frames do not recompile.
+  // How many shaders this renderer has compiled (or loaded from the SPIR-V cache): those of the
+  // constructor, and the surface pass again for a frame whose colouring or AO mode differs from
+  // the last (buildSurfacePass). Timing-free evidence that frames do not recompile.
   int shaderCompiles() const;
   const RenderTimings& lastTimings() const;
   glm::ivec2 resolution() const;
