@@ -6,7 +6,8 @@
 // distanceEstimateQuad as march.comp, for push.tile.x steps, and never stops early: no lane
 // of a SIMD row waits for another, and no hit test, step logic or G-buffer store runs beside
 // the DE. Its FLOP rate is the ceiling of the march kernel's on the device. Each step depends
-// on the DE before it, as a ray's do. sink[i]: the rays' last DEs (x, y; z, w with four).
+// on the DE before it, as a ray's do. sink[i]: the rays' last DEs (x, y; z, w with four);
+// with eight, sink[2i] the first four's and sink[2i + 1] the last four's.
 //@include "shared/frame_abi.h"
 //@inject MARCH_RAYS
 layout(local_size_x = 64) in;
@@ -32,7 +33,29 @@ void main() {
   float radius = intBitsToFloat(push.tile.y);
   vec3 dirA = startDirection(index, 0u), dirB = startDirection(index, 1u);
   float tA = 0.0, tB = 0.0;
-#if FRAC_MARCH_RAYS == 4
+#if FRAC_MARCH_RAYS == 8
+  vec3 dirC = startDirection(index, 2u), dirD = startDirection(index, 3u);
+  vec3 dirE = startDirection(index, 4u), dirF = startDirection(index, 5u);
+  vec3 dirG = startDirection(index, 6u), dirH = startDirection(index, 7u);
+  float tC = 0.0, tD = 0.0, tE = 0.0, tF = 0.0, tG = 0.0, tH = 0.0;
+  vec4 d = vec4(0.0), last = vec4(0.0);
+  int step = 0;
+  do {
+    d = distanceEstimateOct(dirA * (radius - tA), dirB * (radius - tB), dirC * (radius - tC), dirD * (radius - tD),
+                            dirE * (radius - tE), dirF * (radius - tF), dirG * (radius - tG), dirH * (radius - tH),
+                            last);
+    tA += d.x;
+    tB += d.y;
+    tC += d.z;
+    tD += d.w;
+    tE += last.x;
+    tF += last.y;
+    tG += last.z;
+    tH += last.w;
+  } while (++step < push.tile.x);
+  sink[2u * index] = d;
+  sink[2u * index + 1u] = last;
+#elif FRAC_MARCH_RAYS == 4
   vec3 dirC = startDirection(index, 2u), dirD = startDirection(index, 3u);
   float tC = 0.0, tD = 0.0;
   vec4 d = vec4(0.0);

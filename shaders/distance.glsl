@@ -107,6 +107,83 @@ vec4 distanceEstimateQuad(vec3 pA, vec3 pB, vec3 pC, vec3 pD) {
   return vec4(length(pA) / abs(drA), length(pB) / abs(drB), length(pC) / abs(drC), length(pD) / abs(drD));
 }
 
+// distanceEstimate at eight points, each exactly as distanceEstimate computes it, in one loop:
+// eight independent dependency chains, for march.comp's rays in eights. On this CPU device four
+// chains still left the core waiting on results (fracaleido-bench, the DE alone on devils-axis:
+// 65 % of the FMA peak in fours, 79 % in eights). x..w of the result: the first four points'
+// DEs; `second`: the last four's.
+vec4 distanceEstimateOct(vec3 pA, vec3 pB, vec3 pC, vec3 pD, vec3 pE, vec3 pF, vec3 pG, vec3 pH, out vec4 second) {
+  bool atPosition = u.flags.x != 0;
+  vec3 offsetA = atPosition ? pA : u.fractal.xyz, offsetB = atPosition ? pB : u.fractal.xyz;
+  vec3 offsetC = atPosition ? pC : u.fractal.xyz, offsetD = atPosition ? pD : u.fractal.xyz;
+  vec3 offsetE = atPosition ? pE : u.fractal.xyz, offsetF = atPosition ? pF : u.fractal.xyz;
+  vec3 offsetG = atPosition ? pG : u.fractal.xyz, offsetH = atPosition ? pH : u.fractal.xyz;
+  float scale = u.fractal.w;
+  float absScale = abs(scale);
+  float drA = 1.0, drB = 1.0, drC = 1.0, drD = 1.0, drE = 1.0, drF = 1.0, drG = 1.0, drH = 1.0;
+  int i = 0;
+  do {
+    {
+      vec3 p = pA;
+      float dr = drA;
+      //@inject OPERATOR_CALLS
+      pA = p * scale + offsetA;
+      drA = dr * absScale + 1.0;
+    }
+    {
+      vec3 p = pB;
+      float dr = drB;
+      //@inject OPERATOR_CALLS
+      pB = p * scale + offsetB;
+      drB = dr * absScale + 1.0;
+    }
+    {
+      vec3 p = pC;
+      float dr = drC;
+      //@inject OPERATOR_CALLS
+      pC = p * scale + offsetC;
+      drC = dr * absScale + 1.0;
+    }
+    {
+      vec3 p = pD;
+      float dr = drD;
+      //@inject OPERATOR_CALLS
+      pD = p * scale + offsetD;
+      drD = dr * absScale + 1.0;
+    }
+    {
+      vec3 p = pE;
+      float dr = drE;
+      //@inject OPERATOR_CALLS
+      pE = p * scale + offsetE;
+      drE = dr * absScale + 1.0;
+    }
+    {
+      vec3 p = pF;
+      float dr = drF;
+      //@inject OPERATOR_CALLS
+      pF = p * scale + offsetF;
+      drF = dr * absScale + 1.0;
+    }
+    {
+      vec3 p = pG;
+      float dr = drG;
+      //@inject OPERATOR_CALLS
+      pG = p * scale + offsetG;
+      drG = dr * absScale + 1.0;
+    }
+    {
+      vec3 p = pH;
+      float dr = drH;
+      //@inject OPERATOR_CALLS
+      pH = p * scale + offsetH;
+      drH = dr * absScale + 1.0;
+    }
+  } while (++i < u.sizes.w);
+  second = vec4(length(pE) / abs(drE), length(pF) / abs(drF), length(pG) / abs(drG), length(pH) / abs(drH));
+  return vec4(length(pA) / abs(drA), length(pB) / abs(drB), length(pC) / abs(drC), length(pD) / abs(drD));
+}
+
 float distanceEstimate(vec3 p) {
   vec3 unusedTrap;
   return distanceEstimateTrapped(p, unusedTrap);

@@ -7,26 +7,27 @@
 // clear of gSurface (or the cone pass's steps share), and a miss's AO texels are the
 // renderer's clear value (render/frame_renderer.cpp).
 //
-// Each invocation marches FRAC_MARCH_RAYS pixels (2 or 4), one above the other, in one loop
-// whose DE evaluates all the points at once (distanceEstimatePair, distanceEstimateQuad): the
-// DE is one long chain of dependent operations, and a CPU core (lavapipe runs 8 invocations
-// per SIMD register) running one chain waits on each result; independent chains fill those
-// waits (devils-axis 1280x720: two rays 1.37x faster than one, four 1.12x faster than two,
-// the pixels unchanged). Dispatched indirectly over the block list (block_list.glsl) of the
-// cone pass (march_cone.comp), whose image says where each 4x4 block's rays start.
+// Each invocation marches FRAC_MARCH_RAYS pixels (2, 4 or 8) of one block in one loop whose DE
+// evaluates all the points at once (distanceEstimatePair, distanceEstimateQuad,
+// distanceEstimateOct): the DE is one long chain of dependent operations, and a CPU core
+// (lavapipe runs 8 invocations per SIMD register) running one chain waits on each result;
+// independent chains fill those waits (devils-axis 1280x720: two rays 1.37x faster than one,
+// four 1.12x faster than two, the pixels unchanged). Dispatched indirectly over the block list
+// (block_list.glsl) of the cone pass (march_cone.comp), whose image says where each 4x4
+// block's rays start.
 //
-// With four rays an invocation the march comes in parts, two pipelines of this template
-// (FRAC_MARCH_PHASE; render::marchesInParts). A SIMD row of 32 rays runs as long as its
-// longest ray, and a few long rays (those that graze an edge) kept most lanes of their rows
-// idle. The first part (phase 1) stops after FRAC_MARCH_FIRST_ROUNDS rounds of
+// With eight rays an invocation the march comes in parts, two pipelines of this template
+// (FRAC_MARCH_PHASE; render::marchesInParts). A SIMD row of 64 rays runs as long as its
+// longest ray, and a few long rays (those that graze an edge) would keep most lanes of their
+// rows idle. The first part (phase 1) stops after FRAC_MARCH_FIRST_ROUNDS rounds of
 // FRAC_MARCH_ROUND_TURNS turns (with FRAC_MARCH_EARLY, after the second round, as soon as
 // few of its row's rays still go, up to FRAC_MARCH_FIRST_ROUNDS_EARLY rounds) and saves each
 // ray still going, exactly, to a list in the continuation image; the rest parts (phase 2, one
 // pipeline dispatched FRAC_MARCH_REST_PARTS times, indirectly over the list before each)
-// march them on packed 32 to a row, FRAC_MARCH_REST_TURNS turns each, saving the rays still
+// march them on packed 64 to a row, FRAC_MARCH_REST_TURNS turns each, saving the rays still
 // going to the next list, and the last to the end. Every pixel as one march makes it, bit for
-// bit (docs/shading.md, "Performance of the march", steps 16, 18 and 19). Phase 0 is the one
-// march.
+// bit (docs/shading.md, "Performance of the march", steps 16, 18, 19 and 21). Phase 0 is the
+// one march.
 //@include "shared/frame_abi.h"
 //@inject MARCH_RAYS
 //@inject MARCH_PHASE
@@ -34,8 +35,8 @@
 #if FRAC_MARCH_EARLY
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #endif
-#if FRAC_MARCH_PHASE != 0 && FRAC_MARCH_RAYS != 4
-#error "the march comes in parts only with four rays an invocation"
+#if FRAC_MARCH_PHASE != 0 && FRAC_MARCH_RAYS != 8
+#error "the march comes in parts only with eight rays an invocation"
 #endif
 #if FRAC_MARCH_PHASE == 0
 #define FRAC_HIT_LIST_BINDING 4
@@ -221,6 +222,26 @@ void marchQuad(inout Ray a, inout Ray b, inout Ray c, inout Ray d, vec3 origin, 
     if (!d.done) advance(d, dist.w, coneFactor);
   }
 }
+#elif FRAC_MARCH_RAYS == 8
+// marchQuad for eight rays, through distanceEstimateOct.
+void marchOct(inout Ray a, inout Ray b, inout Ray c, inout Ray d, inout Ray e, inout Ray f, inout Ray g, inout Ray h,
+              vec3 origin, float coneFactor, int turns) {
+  for (int step = 0; step < turns; ++step) {
+    if (a.done && b.done && c.done && d.done && e.done && f.done && g.done && h.done) break;
+    vec4 last;
+    vec4 dist = distanceEstimateOct(origin + a.t * a.dir, origin + b.t * b.dir, origin + c.t * c.dir,
+                                    origin + d.t * d.dir, origin + e.t * e.dir, origin + f.t * f.dir,
+                                    origin + g.t * g.dir, origin + h.t * h.dir, last);
+    if (!a.done) advance(a, dist.x, coneFactor);
+    if (!b.done) advance(b, dist.y, coneFactor);
+    if (!c.done) advance(c, dist.z, coneFactor);
+    if (!d.done) advance(d, dist.w, coneFactor);
+    if (!e.done) advance(e, last.x, coneFactor);
+    if (!f.done) advance(f, last.y, coneFactor);
+    if (!g.done) advance(g, last.z, coneFactor);
+    if (!h.done) advance(h, last.w, coneFactor);
+  }
+}
 #endif
 
 // After the loop: a ray of the tile writes its texel, or, if still going, moves on to the
@@ -240,15 +261,16 @@ void finish(Ray r, ivec2 pixel, bool has, int next) {
 int firstRounds() { return FRAC_MARCH_EARLY != 0 ? FRAC_MARCH_FIRST_ROUNDS_EARLY : FRAC_MARCH_FIRST_ROUNDS; }
 
 // With FRAC_MARCH_EARLY, from the third round on, whether so few of the SIMD row's rays still
-// go (half of them at most: 16 of 32 on lavapipe) that the row should leave them to the rest
-// parts rather than run on for them. A row of four rays a lane ran as long as its longest ray;
-// the first part's fixed turns (FRAC_MARCH_FIRST_ROUNDS rounds) were too many for rows whose
-// rays end early and too few for those whose rays go on together (docs/shading.md, step 19).
-// The sum is uniform over the subgroup, so the row leaves the loop as one.
-bool fewStillGo(Ray a, Ray b, Ray c, Ray d) {
+// go (half of them at most: 32 of 64 on lavapipe) that the row should leave them to the rest
+// parts rather than run on for them. A row of several rays a lane ran as long as its longest
+// ray; the first part's fixed turns (FRAC_MARCH_FIRST_ROUNDS rounds) were too many for rows
+// whose rays end early and too few for those whose rays go on together (docs/shading.md,
+// step 19). The sum is uniform over the subgroup, so the row leaves the loop as one.
+bool fewStillGo(Ray a, Ray b, Ray c, Ray d, Ray e, Ray f, Ray g, Ray h) {
 #if FRAC_MARCH_EARLY
-  int going = int(!a.done) + int(!b.done) + int(!c.done) + int(!d.done);
-  return subgroupAdd(going) <= int(2u * gl_SubgroupSize);  // half the row's rays, four a lane
+  int going = int(!a.done) + int(!b.done) + int(!c.done) + int(!d.done) + int(!e.done) + int(!f.done) +
+              int(!g.done) + int(!h.done);
+  return subgroupAdd(going) <= int(4u * gl_SubgroupSize);  // half the row's rays, eight a lane
 #else
   return false;
 #endif
@@ -257,32 +279,41 @@ bool fewStillGo(Ray a, Ray b, Ray c, Ray d) {
 
 void main() {
   // This invocation's block (block_list.glsl) and, in it, its FRAC_MARCH_RAYS pixels
-  // (render::marchRaysFor): that many rows of one column, from row FRAC_MARCH_RAYS * (lane / 4).
-  // lavapipe runs 8 consecutive invocations as the lanes of one SIMD row, and a row runs as
-  // long as its slowest lane: so a row is one block (two rays) or two (four), rays that all
-  // start where their cone handed over, alike (step 9 of docs/shading.md, with two rays: the
-  // march 126 -> 119 ms against a row of 8 columns by 2 rows, devils-axis 1280x720). Pixels
-  // outside the tile are not marched (a block that a tile edge cuts is listed by both tiles).
+  // (render::marchRaysFor): with two or four, that many rows of one column, from row
+  // FRAC_MARCH_RAYS * (lane / 4); with eight, the four rows of two columns. lavapipe runs 8
+  // consecutive invocations as the lanes of one SIMD row, and a row runs as long as its slowest
+  // lane: so a row is one block (two rays), two (four) or four (eight), rays that all start
+  // where their cone handed over, alike (step 9 of docs/shading.md, with two rays: the march
+  // 126 -> 119 ms against a row of 8 columns by 2 rows, devils-axis 1280x720). Pixels outside
+  // the tile are not marched (a block that a tile edge cuts is listed by both tiles).
   vec3 origin = perPixel.cameraPosition.xyz;
   float coneFactor = perPixel.march.x;
   float maxDistance = perPixel.march.y;
 #if FRAC_MARCH_PHASE == 2
-  // Four continued rays of this part's list (push.modes.z), in the order they came.
+  // Eight continued rays of this part's list (push.modes.z), in the order they came.
   int list = push.modes.z;
-  uint first = (gl_WorkGroupID.x * gl_WorkGroupSize.x + gl_LocalInvocationIndex) * 4u;
+  uint first = (gl_WorkGroupID.x * gl_WorkGroupSize.x + gl_LocalInvocationIndex) * 8u;
   if (first >= blockList.header[FRAC_RAY_LIST_COUNT(list)]) return;
-  ivec2 pixel, pixelB, pixelC, pixelD;
-  bool hasA, hasB, hasC, hasD;
+  ivec2 pixel, pixelB, pixelC, pixelD, pixelE, pixelF, pixelG, pixelH;
+  bool hasA, hasB, hasC, hasD, hasE, hasF, hasG, hasH;
   Ray a = resumeRay(list, first, origin, maxDistance, pixel, hasA);
   Ray b = resumeRay(list, first + 1u, origin, maxDistance, pixelB, hasB);
   Ray c = resumeRay(list, first + 2u, origin, maxDistance, pixelC, hasC);
   Ray d = resumeRay(list, first + 3u, origin, maxDistance, pixelD, hasD);
+  Ray e = resumeRay(list, first + 4u, origin, maxDistance, pixelE, hasE);
+  Ray f = resumeRay(list, first + 5u, origin, maxDistance, pixelF, hasF);
+  Ray g = resumeRay(list, first + 6u, origin, maxDistance, pixelG, hasG);
+  Ray h = resumeRay(list, first + 7u, origin, maxDistance, pixelH, hasH);
 #else
   uint slot = gl_WorkGroupID.x * FRAC_MARCH_GROUP_BLOCKS + gl_LocalInvocationIndex / FRAC_BLOCK_INVOCATIONS;
   if (slot >= blockList.header[FRAC_BLOCK_LIST_COUNT]) return;
   int lane = int(gl_LocalInvocationIndex % FRAC_BLOCK_INVOCATIONS);
   ivec2 block = unpackPixel(blockList.blocks[slot]);
+#if FRAC_MARCH_RAYS == 8
+  ivec2 pixel = block * FRAC_CONE_BLOCK + ivec2(2 * lane, 0);  // rays a-d its first column, e-h the next
+#else
   ivec2 pixel = block * FRAC_CONE_BLOCK + ivec2(lane % FRAC_CONE_BLOCK, (lane / FRAC_CONE_BLOCK) * FRAC_MARCH_RAYS);
+#endif
   ivec2 pixelB = pixel + ivec2(0, 1);
   bool hasA = inTile(pixel, push.tile), hasB = inTile(pixelB, push.tile);
   vec2 cone = imageLoad(coneImage, block).xy;
@@ -291,7 +322,7 @@ void main() {
   Ray b = startRay(origin, primaryRay(vec2(pixelB) + push.jitter.xy), maxDistance, cone, blockPixels);
   a.done = a.done || !hasA;
   b.done = b.done || !hasB;
-#if FRAC_MARCH_RAYS == 4
+#if FRAC_MARCH_RAYS >= 4
   ivec2 pixelC = pixel + ivec2(0, 2), pixelD = pixel + ivec2(0, 3);
   bool hasC = inTile(pixelC, push.tile), hasD = inTile(pixelD, push.tile);
   Ray c = startRay(origin, primaryRay(vec2(pixelC) + push.jitter.xy), maxDistance, cone, blockPixels);
@@ -299,31 +330,55 @@ void main() {
   c.done = c.done || !hasC;
   d.done = d.done || !hasD;
 #endif
+#if FRAC_MARCH_RAYS == 8
+  ivec2 pixelE = pixel + ivec2(1, 0), pixelF = pixel + ivec2(1, 1);
+  ivec2 pixelG = pixel + ivec2(1, 2), pixelH = pixel + ivec2(1, 3);
+  bool hasE = inTile(pixelE, push.tile), hasF = inTile(pixelF, push.tile);
+  bool hasG = inTile(pixelG, push.tile), hasH = inTile(pixelH, push.tile);
+  Ray e = startRay(origin, primaryRay(vec2(pixelE) + push.jitter.xy), maxDistance, cone, blockPixels);
+  Ray f = startRay(origin, primaryRay(vec2(pixelF) + push.jitter.xy), maxDistance, cone, blockPixels);
+  Ray g = startRay(origin, primaryRay(vec2(pixelG) + push.jitter.xy), maxDistance, cone, blockPixels);
+  Ray h = startRay(origin, primaryRay(vec2(pixelH) + push.jitter.xy), maxDistance, cone, blockPixels);
+  e.done = e.done || !hasE;
+  f.done = f.done || !hasF;
+  g.done = g.done || !hasG;
+  h.done = h.done || !hasH;
+#endif
 #endif
   const int next = nextList();
 #if FRAC_MARCH_PHASE == 1
   // Rounds of turns; a ray still going after the last took a step in each turn of each.
   int rounds = 0;
   for (; rounds < firstRounds(); ++rounds) {
-    if (a.done && b.done && c.done && d.done) break;
-    if (rounds >= 2 && fewStillGo(a, b, c, d)) break;
-    marchQuad(a, b, c, d, origin, coneFactor, FRAC_MARCH_ROUND_TURNS);
+    if (a.done && b.done && c.done && d.done && e.done && f.done && g.done && h.done) break;
+    if (rounds >= 2 && fewStillGo(a, b, c, d, e, f, g, h)) break;
+    marchOct(a, b, c, d, e, f, g, h, origin, coneFactor, FRAC_MARCH_ROUND_TURNS);
   }
   a.firstRounds = b.firstRounds = c.firstRounds = d.firstRounds = rounds;
+  e.firstRounds = f.firstRounds = g.firstRounds = h.firstRounds = rounds;
 #elif FRAC_MARCH_PHASE == 2
-  marchQuad(a, b, c, d, origin, coneFactor, next >= 0 ? FRAC_MARCH_REST_TURNS : u.sizes.z);
+  marchOct(a, b, c, d, e, f, g, h, origin, coneFactor, next >= 0 ? FRAC_MARCH_REST_TURNS : u.sizes.z);
 #else
   int turns = u.sizes.z;
 #if FRAC_MARCH_RAYS == 4
   marchQuad(a, b, c, d, origin, coneFactor, turns);
+#elif FRAC_MARCH_RAYS == 8
+  marchOct(a, b, c, d, e, f, g, h, origin, coneFactor, turns);
 #endif
 #endif
-#if FRAC_MARCH_RAYS == 4
+#if FRAC_MARCH_RAYS >= 4
   finish(a, pixel, hasA, next);
   finish(b, pixelB, hasB, next);
   finish(c, pixelC, hasC, next);
   finish(d, pixelD, hasD, next);
-#else
+#endif
+#if FRAC_MARCH_RAYS == 8
+  finish(e, pixelE, hasE, next);
+  finish(f, pixelF, hasF, next);
+  finish(g, pixelG, hasG, next);
+  finish(h, pixelH, hasH, next);
+#endif
+#if FRAC_MARCH_RAYS == 2
   for (int step = 0; step < turns; ++step) {
     if (a.done && b.done) break;
     vec2 dist = distanceEstimatePair(origin + a.t * a.dir, origin + b.t * b.dir);

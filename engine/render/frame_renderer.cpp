@@ -334,8 +334,8 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
                         " pixels a side need more than " + std::to_string(kLeastMaxWorkGroups) +
                         " workgroups in one indirect dispatch (render::largestTileGroups)");
   if (options.readbackRows < 0) throw InternalError("FrameRenderer: read-back rows must be 0 (automatic) or more");
-  if (options.marchRays != 0 && options.marchRays != 2 && options.marchRays != 4)
-    throw InternalError("FrameRenderer: march rays must be 0 (automatic), 2 or 4");
+  if (options.marchRays != 0 && options.marchRays != 2 && options.marchRays != 4 && options.marchRays != 8)
+    throw InternalError("FrameRenderer: march rays must be 0 (automatic), 2, 4 or 8");
   if (options.surfaceChains != 0 && options.surfaceChains != 2 && options.surfaceChains != 4)
     throw InternalError("FrameRenderer: surface chains must be 0 (automatic), 2 or 4");
   if (stack.size() > FRAC_MAX_OPERATORS)

@@ -44,7 +44,7 @@ struct RendererOptions {
   // of the march", has the tolerance). Off: every pixel marches from where its ray enters the
   // bounding sphere, as the CPU reference march does (the tests that compare with it).
   bool coneMarch = true;
-  // Pixels per march invocation, 2 or 4; 0 chooses by device and plannedFrames
+  // Pixels per march invocation, 2, 4 or 8; 0 chooses by device and plannedFrames
   // (render::marchRaysFor). The pixels are the same either way; tests render both.
   int marchRays = 0;
   // How many frames this renderer is expected to render (a sequence's frame count): only
@@ -64,9 +64,9 @@ struct RendererOptions {
   // Workgroups per row of the passes over the hit list (render::hitGroupsFor); 0: the device's
   // limit in x. Tests force a few to render a large list's rows of workgroups at a small size.
   uint32_t hitGroupsPerRow = 0;
-  // With four rays per invocation, whether the march comes in parts: the first stops after
+  // With eight rays per invocation, whether the march comes in parts: the first stops after
   // FRAC_MARCH_FIRST_ROUNDS rounds of turns (or earlier: endRowsEarly) and the rays still
-  // going are marched on packed, 32 to a SIMD row, in FRAC_MARCH_REST_PARTS parts of
+  // going are marched on packed, 64 to a SIMD row, in FRAC_MARCH_REST_PARTS parts of
   // FRAC_MARCH_REST_TURNS turns but the last (shaders/march.comp; render::marchesInParts). The
   // same image, less time on a CPU device; off for the tests that show it is the same.
   bool marchInParts = true;

@@ -13,7 +13,7 @@ gpu::WorkGroups groupsFor(glm::ivec4 tile) {
 }
 
 int marchRaysFor(const gpu::DeviceInfo& device, uint64_t plannedPixels) {
-  return device.type == "cpu" && plannedPixels >= kFourRayPixels ? 4 : 2;
+  return device.type == "cpu" && plannedPixels >= kEightRayPixels ? 8 : 2;
 }
 
 int surfaceChainsFor(const gpu::DeviceInfo& device) { return device.type == "cpu" ? 4 : 2; }
@@ -26,7 +26,7 @@ gpu::WorkGroups coneGroupsFor(glm::ivec4 tile) {
 }
 
 bool marchesInParts(int marchRays, bool allowed, int tileSize) {
-  return allowed && marchRays == 4 && tileSize <= FRAC_CONTINUATION_PITCH;
+  return allowed && marchRays == 8 && tileSize <= FRAC_CONTINUATION_PITCH;
 }
 
 glm::ivec2 continuationSize(glm::ivec2 resolution, int tileSize) {

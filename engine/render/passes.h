@@ -12,15 +12,16 @@ namespace fracaleido::render {
 
 // Workgroups covering a tile (x, y, w, h) in pixels; the shaders skip invocations outside it.
 gpu::WorkGroups groupsFor(glm::ivec4 tile);
-// How many pixels each march.comp invocation marches, one above the other, their DEs in one
-// loop as independent chains (shaders/distance.glsl). On a CPU device 4 where the renderer
-// has at least kFourRayPixels pixels to march: a core fills the waits of one chain with the
-// others' work (lavapipe, 1280x720: the march 11 % faster than with 2, the pixels unchanged),
-// but LLVM compiles the larger shader anew in every process (30-55 ms more with Mesa's cache
-// warm: lavapipe caches NIR), which a 1280x720 still does not win back. 2 otherwise, and always on
-// a GPU, which hides latency with other warps, where each chain costs registers.
+// How many pixels each march.comp invocation marches, their DEs in one loop as independent
+// chains (shaders/distance.glsl). On a CPU device 8, in parts (marchesInParts), where the
+// renderer has at least kEightRayPixels pixels to march: a core fills the waits of one chain
+// with the others' work (lavapipe, 1280x720: four rays 11 % faster than two, eight in parts
+// faster again; the pixels unchanged), but LLVM compiles the larger shaders anew in every
+// process (30-55 ms more with Mesa's cache warm: lavapipe caches NIR), which a 1280x720 still
+// does not win back. 2 otherwise, and always on a GPU, which hides latency with other warps,
+// where each chain costs registers. (4, one march, is there for tests and benchmarks.)
 // `plannedPixels`: the frame's pixels times the frames this renderer is to render.
-inline constexpr uint64_t kFourRayPixels = uint64_t{2} << 20;  // ~25 ns saved a pixel against ~45 ms
+inline constexpr uint64_t kEightRayPixels = uint64_t{2} << 20;  // ~25 ns saved a pixel against ~45 ms
 int marchRaysFor(const gpu::DeviceInfo& device, uint64_t plannedPixels);
 // The DE chains of the surface pass's normals (surface.comp): 4 on a CPU device, whose cores
 // wait on each result of a chain (moonflake 1280x720: surface pass 66 -> 54.5 ms), 2 on a GPU, which hides that
@@ -36,7 +37,7 @@ glm::ivec2 coneBlocks(glm::ivec2 resolution);
 // `tileSize` pixels a side touches, wherever it lies (a tile's side spans at most
 // tileSize / FRAC_CONE_BLOCK + 2 blocks), and no more than the frame has.
 uint64_t blockListBytes(glm::ivec2 resolution, int tileSize);
-// Whether the march comes in parts (march.comp, FRAC_MARCH_PHASE): with four rays per
+// Whether the march comes in parts (march.comp, FRAC_MARCH_PHASE): with eight rays per
 // invocation, where `allowed` (RendererOptions::marchInParts), in tiles no larger than
 // FRAC_CONTINUATION_PITCH (a continued ray's pixel in its tile is kept exact in a float). With
 // two rays, a row is one block of 16 rays, whose longest ray leaves fewer lanes idle

@@ -140,8 +140,8 @@ namespace {
 // A template that marches FRAC_MARCH_RAYS rays per invocation, for the stack.
 ShaderSource generateRaysShader(const std::string& templateName, std::span<const fractal::OperatorKind> stack,
                                 int raysPerInvocation, std::vector<Injection> more = {}) {
-  if (raysPerInvocation != 2 && raysPerInvocation != 4)
-    throw InternalError(templateName + ": " + std::to_string(raysPerInvocation) + " rays per invocation (2 or 4)");
+  if (raysPerInvocation != 2 && raysPerInvocation != 4 && raysPerInvocation != 8)
+    throw InternalError(templateName + ": " + std::to_string(raysPerInvocation) + " rays per invocation (2, 4 or 8)");
   std::vector<Injection> injections = operatorInjections(stack);
   injections.push_back({"MARCH_RAYS", "#define FRAC_MARCH_RAYS " + std::to_string(raysPerInvocation) + "\n"});
   injections.insert(injections.end(), more.begin(), more.end());
@@ -151,8 +151,8 @@ ShaderSource generateRaysShader(const std::string& templateName, std::span<const
 
 ShaderSource generateMarchShader(std::span<const fractal::OperatorKind> stack, int raysPerInvocation, MarchPart part,
                                  bool endRowsEarly) {
-  if (part != MarchPart::Whole && raysPerInvocation != 4)
-    throw InternalError("march.comp: in parts only with four rays per invocation, not " +
+  if (part != MarchPart::Whole && raysPerInvocation != 8)
+    throw InternalError("march.comp: in parts only with eight rays per invocation, not " +
                         std::to_string(raysPerInvocation));
   const int phase = part == MarchPart::Whole ? 0 : part == MarchPart::First ? 1 : 2;
   const bool early = endRowsEarly && part == MarchPart::First;

@@ -19,14 +19,14 @@ struct ShaderSource {
   std::string text;  // complete GLSL, ready for the compiler
 };
 
-// Which part of the march a march.comp pipeline makes: the whole march, or (four rays per
+// Which part of the march a march.comp pipeline makes: the whole march, or (eight rays per
 // invocation only) its first part (FRAC_MARCH_FIRST_ROUNDS rounds of turns), which saves the
 // rays still going, and the rest parts of those rays' march, one pipeline dispatched once a
 // part with the part in its push constant (render::marchesInParts).
 enum class MarchPart { Whole, First, Rest };
 
 // The march pass: G-buffer (hit distance, depth, steps, normal, albedo) for one tile, each
-// invocation marching `raysPerInvocation` pixels (2 or 4; render::marchRaysFor chooses). With
+// invocation marching `raysPerInvocation` pixels (2, 4 or 8; render::marchRaysFor chooses). With
 // `endRowsEarly` (the first part only; the device must have subgroup arithmetic), a SIMD row
 // ends its first part once few of its rays still go (march.comp fewStillGo).
 ShaderSource generateMarchShader(std::span<const fractal::OperatorKind> stack, int raysPerInvocation = 2,
@@ -48,7 +48,7 @@ ShaderSource generateShadeShader(bool aovOutputs = true);
 ShaderSource generateDistanceProbeShader(std::span<const fractal::OperatorKind> stack);
 
 // A benchmark kernel (tools/bench/harness/de_ceiling.h): the march's DE in chains of
-// `raysPerInvocation` (2 or 4) with no march logic around it.
+// `raysPerInvocation` (2, 4 or 8) with no march logic around it.
 ShaderSource generateDeThroughputShader(std::span<const fractal::OperatorKind> stack, int raysPerInvocation);
 
 // Any template from shaders/ with includes resolved and the given injections applied

@@ -18,18 +18,15 @@ TEST_F(GpuTest, DeCeilingKernelMarchesTheScenesDistanceEstimator) {
   const fractal::FractalParams params = testing::devilsHedronParams();
   constexpr int kSteps = 4;
   constexpr uint32_t kInvocations = 100;  // not a whole workgroup: the sink holds exactly these
-  for (int rays : {2, 4}) {
-    const std::vector<glm::vec4> gpu = runDeThroughput(context(), compiler(), params, rays, kSteps, kInvocations);
-    ASSERT_EQ(gpu.size(), kInvocations);
+  for (int rays : {2, 4, 8}) {
+    const std::vector<float> gpu = runDeThroughput(context(), compiler(), params, rays, kSteps, kInvocations);
+    ASSERT_EQ(gpu.size(), size_t{kInvocations} * static_cast<size_t>(rays));
     int nearSurface = 0;
     for (uint32_t i = 0; i < kInvocations; ++i) {
-      const glm::vec4 cpu = deThroughputCpu(params, rays, kSteps, i);
-      for (int k = 0; k < 4; ++k) {
-        if (k >= rays) {
-          EXPECT_EQ(gpu[i][k], 0.0f) << "invocation " << i << " ray " << k;
-          continue;
-        }
-        EXPECT_NEAR(gpu[i][k], cpu[k], 1e-4f * std::max(1.0f, std::abs(cpu[k]))) << "invocation " << i << " ray " << k;
+      const std::vector<float> cpu = deThroughputCpu(params, rays, kSteps, i);
+      for (size_t k = 0; k < cpu.size(); ++k) {
+        const float g = gpu[i * static_cast<size_t>(rays) + k];
+        EXPECT_NEAR(g, cpu[k], 1e-4f * std::max(1.0f, std::abs(cpu[k]))) << "invocation " << i << " ray " << k;
         nearSurface += cpu[k] < 0.5f * deThroughputStartRadius(params) ? 1 : 0;
       }
     }

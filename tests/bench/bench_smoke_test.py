@@ -71,8 +71,9 @@ class QuickRun(unittest.TestCase):
             self.assertLess(s["continued_ray_share"], 0.5)
             self.assertLess(s["march_share_of_peak"], 2)
         self.assertEqual(r["gpu"][0]["flops_per_de"], 655)  # 12 x (3 x 12 + 10 + 8) + 7
-        # The DE-alone ceiling of each matched scene, in chains of two and of four.
-        self.assertEqual([(c["scene"], c["rays"]) for c in r["de_ceilings"]], [("devils-axis.yaml", 2), ("devils-axis.yaml", 4)])
+        # The DE-alone ceiling of each matched scene, in chains of two, four and eight.
+        self.assertEqual([(c["scene"], c["rays"]) for c in r["de_ceilings"]],
+                         [("devils-axis.yaml", 2), ("devils-axis.yaml", 4), ("devils-axis.yaml", 8)])
         for c in r["de_ceilings"]:
             self.assertEqual(c["flops_per_de"], 655)
             self.assertAlmostEqual(c["flops_per_second"], c["de_per_second"] * c["flops_per_de"],

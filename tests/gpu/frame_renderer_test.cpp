@@ -393,7 +393,7 @@ TEST_F(GpuTest, MarchingOnlyTheBlocksWithAStepGivesTheSameFrame) {
 
 TEST_F(GpuTest, TheMarchInPartsGivesTheSameFrame) {
   ASSERT_TRUE(context().limits().subgroupArithmetic) << "lavapipe has it: rows end their first part early";
-  // With four rays an invocation the march stops after its first part's rounds of turns and saves
+  // With eight rays an invocation the march stops after its first part's rounds of turns and saves
   // the rays still going, which the rest parts march on packed, saving those still going again
   // after each part but the last (shaders/march.comp): every output, AOVs included, bit for bit
   // against the one march. Without the cone pass the rays march from the bounding sphere (many
@@ -415,7 +415,7 @@ TEST_F(GpuTest, TheMarchInPartsGivesTheSameFrame) {
     frame.march.overRelaxation = c.omega;
     frame.march.detail = c.detail;
     const std::vector<fractal::OperatorKind> stack = stackOf(frame.fractal);
-    const RendererOptions inParts{.tileSize = c.tileSize, .coneMarch = c.cone, .marchRays = 4};
+    const RendererOptions inParts{.tileSize = c.tileSize, .coneMarch = c.cone, .marchRays = 8};
     RendererOptions onePart = inParts, fixedFirstPart = inParts;
     onePart.marchInParts = false;
     fixedFirstPart.endRowsEarly = false;
@@ -443,11 +443,13 @@ TEST_F(GpuTest, TheMarchInPartsGivesTheSameFrame) {
     }
     EXPECT_LT(split.lastTimings().continuedRays, 2 * 100 * 60 / 2) << which;
   }
-  // Two rays an invocation march in one part whatever the option says.
+  // Two or four rays an invocation march in one part whatever the option says.
   scene::FrameState frame = frameOf(testing::devilsHedronParams(), {64, 36});
-  FrameRenderer pairs(context(), compiler(), stackOf(frame.fractal), frame.resolution, {.marchRays = 2});
-  pairs.render(frame);
-  EXPECT_EQ(pairs.lastTimings().continuedRays, 0);
+  for (int rays : {2, 4}) {
+    FrameRenderer renderer(context(), compiler(), stackOf(frame.fractal), frame.resolution, {.marchRays = rays});
+    renderer.render(frame);
+    EXPECT_EQ(renderer.lastTimings().continuedRays, 0) << rays;
+  }
 }
 
 TEST_F(GpuTest, PassesOverTheHitListInRowsOfWorkgroupsGiveTheSameFrame) {
@@ -471,19 +473,23 @@ TEST_F(GpuTest, PassesOverTheHitListInRowsOfWorkgroupsGiveTheSameFrame) {
                InternalError);
 }
 
-TEST_F(GpuTest, FourRaysPerInvocationGiveTheSameFrameAsTwo) {
-  // 24-pixel tiles over 61, 62 and 63 rows: the last tile's 13, 14 and 15 rows end in 1, 2
-  // and 3 rows of a four (and a pair's lone row in two of them). Every output, AOVs included,
-  // bit for bit; two samples, so averages and front-most picks too.
-  for (int height : {61, 62, 63}) {
-    scene::FrameState frame = frameOf(testing::devilsHedronParams(), {100, height});
+TEST_F(GpuTest, FourOrEightRaysPerInvocationGiveTheSameFrameAsTwo) {
+  // 24-pixel tiles over 61, 62 and 63 rows and 99 or 100 columns: the last tile's 13, 14 and
+  // 15 rows end in 1, 2 and 3 rows of a four (and a pair's lone row in two of them), and 99
+  // columns leave an eight's second column (its rays e-h) out of the frame. Every output,
+  // AOVs included, bit for bit; two samples, so averages and front-most picks too. Eight
+  // rays in one march (in parts: TheMarchInPartsGivesTheSameFrame).
+  for (const glm::ivec2 size : {glm::ivec2(100, 61), glm::ivec2(100, 62), glm::ivec2(99, 63)}) {
+    scene::FrameState frame = frameOf(testing::devilsHedronParams(), size);
     frame.march.samples = 2;
     const FrameBuffers pairs = renderOnce(frame, {.tileSize = 24, .marchRays = 2});
-    const FrameBuffers fours = renderOnce(frame, {.tileSize = 24, .marchRays = 4});
-    EXPECT_TRUE(sameBuffers(pairs, fours)) << "100x" << height;
-    size_t hits = 0;
-    for (size_t i = 0; i < fours.pixelCount(); ++i) hits += fours.rgba[4 * i + 3] > 0.0f ? 1u : 0u;
-    EXPECT_GT(hits, 100u) << "100x" << height;
+    for (int rays : {4, 8}) {
+      const FrameBuffers more = renderOnce(frame, {.tileSize = 24, .marchRays = rays, .marchInParts = false});
+      EXPECT_TRUE(sameBuffers(pairs, more)) << size.x << "x" << size.y << ", " << rays << " rays";
+      size_t hits = 0;
+      for (size_t i = 0; i < more.pixelCount(); ++i) hits += more.rgba[4 * i + 3] > 0.0f ? 1u : 0u;
+      EXPECT_GT(hits, 100u) << size.x << "x" << size.y;
+    }
   }
   const scene::FrameState frame = frameOf(testing::devilsHedronParams(), {16, 16});
   EXPECT_THROW(FrameRenderer(context(), compiler(), stackOf(frame.fractal), frame.resolution, {.marchRays = 3}),
@@ -579,8 +585,8 @@ TEST_F(GpuTest, TheRendererAllocatesWhatTheMemoryBudgetCounts) {
                                       {.readbackRows = 7},
                                       {.aovs = false},
                                       {.readbackRows = 7, .aovs = false},
-                                      {.tileSize = 48, .marchRays = 4},
-                                      {.marchRays = 4, .marchInParts = false}};
+                                      {.tileSize = 48, .marchRays = 8},
+                                      {.marchRays = 8, .marchInParts = false}};
   for (const RendererOptions& options : variants) {
     const gpu::ContextStats before = context().stats();
     const FrameRenderer renderer(context(), compiler(), stackOf(frame.fractal), frame.resolution, options);

@@ -37,18 +37,19 @@ TEST(MemoryBudget, CountsEveryImageAndTheStagingBufferOfTheRenderer) {
   // The block list of a 512-pixel tile: its header (4 words, then 4 for each rest part of the
   // march: 24) and a word for each of 130 x 130 blocks.
   EXPECT_EQ(m.blockListBytes, (24u + 130u * 130u) * 4u);
-  // No continuation image unless the march has four rays an invocation (and comes in parts);
+  // No continuation image unless the march has eight rays an invocation (and comes in parts);
   // two halves, each a texel a pixel of a tile.
   EXPECT_EQ(m.continuationBytes, 0u);
-  EXPECT_EQ(frameMemory({1920, 1080}, {.marchRays = 4}).continuationBytes, 2u * 512u * 512u * 16u);
-  EXPECT_EQ(frameMemory({1920, 1080}, {.marchRays = 4}).imageBytes(), m.imageBytes() + 2u * 512u * 512u * 16u);
+  EXPECT_EQ(frameMemory({1920, 1080}, {.marchRays = 8}).continuationBytes, 2u * 512u * 512u * 16u);
+  EXPECT_EQ(frameMemory({1920, 1080}, {.marchRays = 8}).imageBytes(), m.imageBytes() + 2u * 512u * 512u * 16u);
   // No more than the frame's pixels, in rows of 1024 texels: 60000 in 59 rows.
-  EXPECT_EQ(frameMemory({300, 200}, {.marchRays = 4}).continuationBytes, 1024u * 2u * 59u * 16u);
-  EXPECT_EQ(frameMemory({1920, 1080}, {.marchRays = 4, .marchInParts = false}).continuationBytes, 0u);
+  EXPECT_EQ(frameMemory({300, 200}, {.marchRays = 8}).continuationBytes, 1024u * 2u * 59u * 16u);
+  EXPECT_EQ(frameMemory({1920, 1080}, {.marchRays = 8, .marchInParts = false}).continuationBytes, 0u);
   EXPECT_EQ(frameMemory({1920, 1080}, {.marchRays = 2}).continuationBytes, 0u);
+  EXPECT_EQ(frameMemory({1920, 1080}, {.marchRays = 4}).continuationBytes, 0u);
   // Tiles larger than FRAC_CONTINUATION_PITCH march in one part.
-  EXPECT_EQ(frameMemory({1920, 1080}, {.tileSize = 2048, .marchRays = 4}).continuationBytes, 0u);
-  EXPECT_GT(frameMemory({1920, 1080}, {.tileSize = 1024, .marchRays = 4}).continuationBytes, 0u);
+  EXPECT_EQ(frameMemory({1920, 1080}, {.tileSize = 2048, .marchRays = 8}).continuationBytes, 0u);
+  EXPECT_GT(frameMemory({1920, 1080}, {.tileSize = 1024, .marchRays = 8}).continuationBytes, 0u);
   EXPECT_EQ(m.totalBytes(), 7u * 33177600u + 3u * 16588800u + m.coneBytes + 218u * 153600u + m.hitListBytes +
                                 m.blockListBytes + m.fixedBytes);
   EXPECT_GT(m.fixedBytes, 0u);  // the uniform block

@@ -39,15 +39,15 @@ TEST(Tiles, EdgeTilesAreSmaller) {
   EXPECT_THROW(splitIntoTiles({10, 10}, 0), InternalError);
 }
 
-// march.comp's invocations take 4 pixels of a column on a CPU device with enough to march
-// to repay the larger shader's compilation, else 2, and always 2 on a GPU.
+// march.comp's invocations take 8 pixels (and march in parts) on a CPU device with enough to
+// march to repay the larger shaders' compilation, else 2, and always 2 on a GPU.
 TEST(MarchDispatch, RaysPerInvocationFollowTheDeviceAndTheWork) {
   const gpu::DeviceInfo cpu{0, "llvmpipe (LLVM 15.0.6, 256 bits)", "cpu", "1.3.230", "llvmpipe"};
   EXPECT_EQ(marchRaysFor(cpu, 1280u * 720u), 2);        // a 1280x720 still
   EXPECT_EQ(marchRaysFor(cpu, 1920u * 1080u), 2);       // just under 2 Mi pixels
-  EXPECT_EQ(marchRaysFor(cpu, kFourRayPixels), 4);
-  EXPECT_EQ(marchRaysFor(cpu, 3u * 1280u * 720u), 4);   // three frames of it
-  EXPECT_EQ(marchRaysFor(cpu, 3840u * 2160u), 4);
+  EXPECT_EQ(marchRaysFor(cpu, kEightRayPixels), 8);
+  EXPECT_EQ(marchRaysFor(cpu, 3u * 1280u * 720u), 8);   // three frames of it
+  EXPECT_EQ(marchRaysFor(cpu, 3840u * 2160u), 8);
   for (const char* type : {"discrete", "integrated", "virtual", "other"})
     EXPECT_EQ(marchRaysFor({0, "gpu", type, "1.3.0", "driver"}, 3840u * 2160u * 100u), 2) << type;
 }

@@ -40,8 +40,8 @@ TEST(Codegen, MarchShaderHoldsEachUsedOperatorOnceAndCallsTheStackInOrder) {
   EXPECT_EQ(countOf(source.text, "void rotation("), 0u);
   EXPECT_EQ(countOf(source.text, "void box_fold("), 0u);
   // Once in the distance estimator and in the orbit trap, twice in their paired versions,
-  // four times in the distance estimator's version in fours.
-  EXPECT_EQ(countOf(source.text, "sphere_fold(p, dr, u.operatorData[9], u.operatorData[10], u.operatorData[11]);"), 10u);
+  // four and eight times in the distance estimator's versions in fours and eights.
+  EXPECT_EQ(countOf(source.text, "sphere_fold(p, dr, u.operatorData[9], u.operatorData[10], u.operatorData[11]);"), 18u);
   const size_t first = source.text.find("plane_fold(p, dr, u.operatorData[0]");
   const size_t last = source.text.find("sphere_fold(p, dr, u.operatorData[9]");
   ASSERT_NE(first, std::string::npos);
@@ -123,25 +123,29 @@ TEST(Codegen, MarchShaderTakesTwoOrFourRaysPerInvocation) {
 }
 
 // The march in parts (render::marchesInParts): two more texts (the first part, the rest parts),
-// both compile; only in fours.
-TEST(Codegen, MarchShaderComesInPartsWithFourRays) {
-  const std::string whole = generateMarchShader(kDevilsHedron, 4).text;
-  const std::string first = generateMarchShader(kDevilsHedron, 4, MarchPart::First).text;
-  const std::string rest = generateMarchShader(kDevilsHedron, 4, MarchPart::Rest).text;
+// both compile; only in eights (and eight rays compile as one march too).
+TEST(Codegen, MarchShaderComesInPartsWithEightRays) {
+  const std::string whole = generateMarchShader(kDevilsHedron, 8).text;
+  const std::string first = generateMarchShader(kDevilsHedron, 8, MarchPart::First).text;
+  const std::string rest = generateMarchShader(kDevilsHedron, 8, MarchPart::Rest).text;
   EXPECT_NE(whole.find("#define FRAC_MARCH_PHASE 0"), std::string::npos);
   EXPECT_NE(first.find("#define FRAC_MARCH_PHASE 1"), std::string::npos);
   EXPECT_NE(rest.find("#define FRAC_MARCH_PHASE 2"), std::string::npos);
   // Rows that end the first part early: that part only (the rest parts read the rounds back).
-  const std::string early = generateMarchShader(kDevilsHedron, 4, MarchPart::First, true).text;
+  const std::string early = generateMarchShader(kDevilsHedron, 8, MarchPart::First, true).text;
   EXPECT_NE(early.find("#define FRAC_MARCH_EARLY 1"), std::string::npos);
   EXPECT_NE(first.find("#define FRAC_MARCH_EARLY 0"), std::string::npos);
-  EXPECT_EQ(generateMarchShader(kDevilsHedron, 4, MarchPart::Rest, true).text, rest);
+  EXPECT_EQ(generateMarchShader(kDevilsHedron, 8, MarchPart::Rest, true).text, rest);
   const ShaderCompiler compiler(std::nullopt);
-  EXPECT_FALSE(compiler.compile(generateMarchShader(kDevilsHedron, 4, MarchPart::First)).spirv.empty());
-  EXPECT_FALSE(compiler.compile(generateMarchShader(kDevilsHedron, 4, MarchPart::First, true)).spirv.empty());
-  EXPECT_FALSE(compiler.compile(generateMarchShader(kDevilsHedron, 4, MarchPart::Rest)).spirv.empty());
-  EXPECT_THROW(generateMarchShader(kDevilsHedron, 2, MarchPart::First), InternalError);
-  EXPECT_THROW(generateMarchShader(kDevilsHedron, 2, MarchPart::Rest), InternalError);
+  EXPECT_FALSE(compiler.compile(generateMarchShader(kDevilsHedron, 8, MarchPart::First)).spirv.empty());
+  EXPECT_FALSE(compiler.compile(generateMarchShader(kDevilsHedron, 8, MarchPart::First, true)).spirv.empty());
+  EXPECT_FALSE(compiler.compile(generateMarchShader(kDevilsHedron, 8, MarchPart::Rest)).spirv.empty());
+  EXPECT_FALSE(compiler.compile(generateMarchShader(kDevilsHedron, 8)).spirv.empty());
+  EXPECT_NE(whole.find("#define FRAC_MARCH_RAYS 8"), std::string::npos);
+  for (int rays : {2, 4}) {
+    EXPECT_THROW(generateMarchShader(kDevilsHedron, rays, MarchPart::First), InternalError) << rays;
+    EXPECT_THROW(generateMarchShader(kDevilsHedron, rays, MarchPart::Rest), InternalError) << rays;
+  }
 }
 
 }  // namespace fracaleido::shader

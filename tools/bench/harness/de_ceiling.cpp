@@ -30,6 +30,9 @@ glm::vec3 startDirection(uint32_t invocation, int rays, int k) {
   return {r * std::cos(phi), r * std::sin(phi), z};
 }
 
+// The sink's vec4s per invocation: the rays' last DEs, four to a vec4 (two rays: x, y).
+size_t sinkVectors(int rays) { return rays > 4 ? 2 : 1; }
+
 // The kernel for `params` with its uniforms and sink, ready to dispatch.
 struct DeThroughputKernel {
   DeThroughputKernel(gpu::Context& context, const shader::ShaderCompiler& compiler, const fractal::FractalParams& params,
@@ -40,7 +43,7 @@ struct DeThroughputKernel {
              {gpu::BindingKind::UniformBuffer, gpu::BindingKind::StorageBuffer},
              static_cast<uint32_t>(sizeof(abi::TilePush))})),
         uniforms(context.createBuffer(sizeof(abi::FrameUniforms), gpu::BufferUsage::Uniform)),
-        sink(context.createBuffer(size_t{invocations} * sizeof(glm::vec4), gpu::BufferUsage::Storage)),
+        sink(context.createBuffer(size_t{invocations} * sinkVectors(rays) * sizeof(glm::vec4), gpu::BufferUsage::Storage)),
         bindings(makeBindings(context)),
         radius(deThroughputStartRadius(params)) {
     scene::FrameState frame;  // the same packing as a frame's
@@ -89,8 +92,8 @@ DeCeiling measureDeCeiling(gpu::Context& context, const shader::ShaderCompiler& 
   return best;
 }
 
-std::vector<glm::vec4> runDeThroughput(gpu::Context& context, const shader::ShaderCompiler& compiler,
-                                       const fractal::FractalParams& params, int rays, int steps, uint32_t invocations) {
+std::vector<float> runDeThroughput(gpu::Context& context, const shader::ShaderCompiler& compiler,
+                                   const fractal::FractalParams& params, int rays, int steps, uint32_t invocations) {
   if (steps < 1) throw InternalError("runDeThroughput: " + std::to_string(steps) + " steps (at least 1)");
   const uint32_t groups = (invocations + kLocalSize - 1) / kLocalSize;
   DeThroughputKernel kernel(context, compiler, params, rays, groups * kLocalSize);
@@ -98,16 +101,20 @@ std::vector<glm::vec4> runDeThroughput(gpu::Context& context, const shader::Shad
     commands.dispatch(kernel.pipeline, kernel.bindings, gpu::WorkGroups{groups, 1, 1}, kernel.push(steps));
     commands.hostReadBarrier();
   });
-  const auto* out = reinterpret_cast<const glm::vec4*>(kernel.sink.bytes().data());
-  return {out, out + invocations};
+  const auto* sink = reinterpret_cast<const float*>(kernel.sink.bytes().data());
+  const size_t stride = 4 * sinkVectors(rays);
+  std::vector<float> last;
+  for (size_t i = 0; i < invocations; ++i)
+    for (size_t k = 0; k < static_cast<size_t>(rays); ++k) last.push_back(sink[i * stride + k]);
+  return last;
 }
 
-glm::vec4 deThroughputCpu(const fractal::FractalParams& params, int rays, int steps, uint32_t invocation) {
+std::vector<float> deThroughputCpu(const fractal::FractalParams& params, int rays, int steps, uint32_t invocation) {
   const fractal::DistanceEstimator de(params);
   const float radius = deThroughputStartRadius(params);
-  glm::vec4 last(0.0f);
-  for (int k = 0; k < rays; ++k) {
-    const glm::vec3 dir = startDirection(invocation, rays, k);
+  std::vector<float> last(static_cast<size_t>(rays), 0.0f);
+  for (size_t k = 0; k < last.size(); ++k) {
+    const glm::vec3 dir = startDirection(invocation, rays, static_cast<int>(k));
     float t = 0.0f;
     for (int step = 0; step < steps; ++step) {
       last[k] = de(dir * (radius - t));

@@ -5,7 +5,7 @@
 // core, fractal, scene, timeline, shader, gpu and render (no OIIO, OCIO or libav), glslang and
 // yaml-cpp statically, so it runs on a machine with nothing but a Vulkan loader and driver.
 //
-//   fracaleido-bench [--resolution WxH]... [--frames N] [--warm-up K] [--march-rays 2|4] [--device D] [--no-peak]
+//   fracaleido-bench [--resolution WxH]... [--frames N] [--warm-up K] [--march-rays 2|4|8] [--device D] [--no-peak]
 //                    [--no-ceiling] [--json FILE] TIMELINE...
 //
 // Prints a Markdown table; --json writes the same figures as one JSON object (tools/bench/run
@@ -95,7 +95,7 @@ std::string ceilingJson(const SceneCeiling& c, double peak) {
   return s.str();
 }
 
-// Each timeline's DE alone (at its first frame's parameters) in chains of two and of four.
+// Each timeline's DE alone (at its first frame's parameters) in chains of two, four and eight.
 std::vector<SceneCeiling> measureCeilings(gpu::Context& context, const shader::ShaderCompiler& compiler,
                                           const std::vector<std::string>& timelines, double peak) {
   std::vector<SceneCeiling> ceilings;
@@ -104,7 +104,7 @@ std::vector<SceneCeiling> measureCeilings(gpu::Context& context, const shader::S
   for (const std::string& t : timelines) {
     const timeline::Timeline timeline = timeline::loadTimelineFile(t);
     const fractal::FractalParams params = timeline::evaluate(timeline, 0.0).fractal;
-    for (int rays : {2, 4}) {
+    for (int rays : {2, 4, 8}) {
       const SceneCeiling c{std::filesystem::path(t).filename().string(), measureDeCeiling(context, compiler, params, rays)};
       std::printf("| %s | %d | %.3g | %.2f | %.1f %% |\n", c.scene.c_str(), rays, c.ceiling.deRate(),
                   c.ceiling.flopRate() * 1e-9, peak > 0 ? 100 * c.ceiling.flopRate() / peak : 0);
@@ -127,8 +127,8 @@ int run(int argc, char** argv) {
   app.add_option("--frames", options.frames, "timed frames per scene and resolution (median reported)")
       ->check(CLI::Range(1, 100000));
   app.add_option("--warm-up", options.warmUp, "untimed frames first")->check(CLI::Range(0, 1000));
-  app.add_option("--march-rays", options.marchRays, "pixels per march invocation, 2 or 4 (default: the renderer's choice)")
-      ->check(CLI::IsMember({2, 4}));
+  app.add_option("--march-rays", options.marchRays, "pixels per march invocation, 2, 4 or 8 (default: the renderer's choice)")
+      ->check(CLI::IsMember({2, 4, 8}));
   app.add_option("--device", device, "Vulkan device: index or part of its name");
   app.add_flag("--no-peak", noPeak, "skip the FMA peak measurement");
   app.add_flag("--no-ceiling", noCeiling, "skip the DE-alone ceiling of each scene");
