@@ -32,8 +32,12 @@
 //@inject MARCH_RAYS
 //@inject MARCH_PHASE
 //@inject MARCH_EARLY
-#if FRAC_MARCH_EARLY
+//@inject SUBGROUP_APPEND
+#if FRAC_MARCH_EARLY || FRAC_SUBGROUP_APPEND
 #extension GL_KHR_shader_subgroup_arithmetic : require
+#endif
+#if FRAC_SUBGROUP_APPEND
+#extension GL_KHR_shader_subgroup_ballot : require
 #endif
 #if FRAC_MARCH_PHASE != 0 && FRAC_MARCH_RAYS != 8
 #error "the march comes in parts only with eight rays an invocation"
@@ -131,18 +135,75 @@ void advance(inout Ray r, float dist, float coneFactor) {
   r.done = r.steps >= r.budget;  // out of steps: a miss
 }
 
-// A marched ray's gSurface texel; a hit also goes on the sample's hit list (hit_list.glsl).
-void writeSurface(Ray r, ivec2 pixel) {
+// How many of the list slots [first, first + count) begin a workgroup of `perGroup` slots: by
+// that many the workgroup count of the pass over the list grows.
+uint groupsBegun(uint first, uint count, uint perGroup) {
+  return (first + count + perGroup - 1u) / perGroup - (first + perGroup - 1u) / perGroup;
+}
+
+// Slots on the hit list and the lists of rays going on: each invocation asks for as many
+// consecutive slots as it has hits (rays to save) and gets the first. With FRAC_SUBGROUP_APPEND
+// (render: the device has subgroup arithmetic and ballots) one atomic a SIMD row takes the
+// row's, and the lanes share them out in lane order; else one a lane. lavapipe runs an atomic
+// one lane at a time, and the two threads' atomics on one counter pass its cache line between
+// the cores: one a ray cost 17 ns of the march's time (devils-axis 1280x720: ~2 ms for its
+// hits and saved rays). The lists' order is no one's concern: each hit, each saved ray, is
+// taken on by itself. Called by every invocation still running (uniform control flow).
+uint reserveHits(uint count) {
+  const uint perGroup = uint(FRAC_SURFACE_WORKGROUP * FRAC_SURFACE_HITS);
+  uint tileStart = hitList.header[FRAC_HIT_LIST_TILE_START];
+#if FRAC_SUBGROUP_APPEND
+  uint rowCount = subgroupAdd(count), first = 0u;
+  if (subgroupElect() && rowCount > 0u) {
+    first = atomicAdd(hitList.header[FRAC_HIT_LIST_COUNT], rowCount);
+    uint groups = groupsBegun(first - tileStart, rowCount, perGroup);
+    if (groups > 0u) atomicAdd(hitList.header[FRAC_HIT_LIST_GROUPS], groups);
+  }
+  return subgroupBroadcastFirst(first) + subgroupExclusiveAdd(count);
+#else
+  uint first = 0u;
+  if (count > 0u) {
+    first = atomicAdd(hitList.header[FRAC_HIT_LIST_COUNT], count);
+    uint groups = groupsBegun(first - tileStart, count, perGroup);
+    if (groups > 0u) atomicAdd(hitList.header[FRAC_HIT_LIST_GROUPS], groups);
+  }
+  return first;
+#endif
+}
+
+// reserveHits for list `list` of the rays going on (none: -1, no slots).
+uint reserveRays(int list, uint count) {
+  if (list < 0) return 0u;
+  const uint perGroup = uint(FRAC_MARCH_GROUP_RAYS);
+#if FRAC_SUBGROUP_APPEND
+  uint rowCount = subgroupAdd(count), first = 0u;
+  if (subgroupElect() && rowCount > 0u) {
+    first = atomicAdd(blockList.header[FRAC_RAY_LIST_COUNT(list)], rowCount);
+    uint groups = groupsBegun(first, rowCount, perGroup);
+    if (groups > 0u) atomicAdd(blockList.header[FRAC_RAY_LIST_GROUPS(list)], groups);
+  }
+  return subgroupBroadcastFirst(first) + subgroupExclusiveAdd(count);
+#else
+  uint first = 0u;
+  if (count > 0u) {
+    first = atomicAdd(blockList.header[FRAC_RAY_LIST_COUNT(list)], count);
+    uint groups = groupsBegun(first, count, perGroup);
+    if (groups > 0u) atomicAdd(blockList.header[FRAC_RAY_LIST_GROUPS(list)], groups);
+  }
+  return first;
+#endif
+}
+
+// A marched ray's gSurface texel; a hit also goes on the sample's hit list (hit_list.glsl), in
+// slot `hitSlot`, the next of the invocation's (reserveHits).
+void writeSurface(Ray r, ivec2 pixel, inout uint hitSlot) {
   if (!r.hit) {  // no gNormal, gTrap: read only where gSurface says hit (gbuffer.glsl)
     imageStore(gSurface, pixel, vec4(r.t, infinity(), float(r.steps) + r.coneShare, 0.0));
     return;
   }
   float depth = r.t * dot(r.dir, perPixel.cameraForward.xyz);
   imageStore(gSurface, pixel, vec4(r.t, depth, float(r.steps) + r.coneShare, 1.0));
-  uint slot = atomicAdd(hitList.header[FRAC_HIT_LIST_COUNT], 1u);
-  hitList.pixels[slot] = packPixel(pixel);
-  if ((slot - hitList.header[FRAC_HIT_LIST_TILE_START]) % uint(FRAC_SURFACE_WORKGROUP * FRAC_SURFACE_HITS) == 0u)
-    atomicAdd(hitList.header[FRAC_HIT_LIST_GROUPS], 1u);
+  hitList.pixels[hitSlot++] = packPixel(pixel);
 }
 
 #if FRAC_MARCH_PHASE != 0
@@ -166,12 +227,11 @@ int restartSteps(int list, int firstRounds) {
   return firstRounds * FRAC_MARCH_ROUND_TURNS + list * FRAC_MARCH_REST_TURNS;
 }
 
-void saveRay(Ray r, ivec2 pixel, int list) {
-  uint slot = atomicAdd(blockList.header[FRAC_RAY_LIST_COUNT(list)], 1u);
-  if (slot % uint(FRAC_MARCH_GROUP_RAYS) == 0u) atomicAdd(blockList.header[FRAC_RAY_LIST_GROUPS(list)], 1u);
+// In slot `slot` of list `list`, the next of the invocation's (reserveRays).
+void saveRay(Ray r, ivec2 pixel, int list, inout uint slot) {
   ivec2 local = pixel - push.tile.xy;
   float step = r.omega == 1.0 ? -r.stepLength : r.stepLength;
-  imageStore(continuation, continuationTexel(list, slot),
+  imageStore(continuation, continuationTexel(list, slot++),
              vec4(float((local.x + local.y * FRAC_CONTINUATION_PITCH) * 8 + r.firstRounds - 1), r.t, r.previous, step));
 }
 
@@ -207,7 +267,17 @@ int nextList() {
 #endif
 }
 
-#if FRAC_MARCH_RAYS == 4
+#if FRAC_MARCH_RAYS == 2
+// Up to `turns` turns of two rays, the DE of both points at once (distanceEstimatePair).
+void marchPair(inout Ray a, inout Ray b, vec3 origin, float coneFactor, int turns) {
+  for (int step = 0; step < turns; ++step) {
+    if (a.done && b.done) break;
+    vec2 dist = distanceEstimatePair(origin + a.t * a.dir, origin + b.t * b.dir);
+    if (!a.done) advance(a, dist.x, coneFactor);
+    if (!b.done) advance(b, dist.y, coneFactor);
+  }
+}
+#elif FRAC_MARCH_RAYS == 4
 // Up to `turns` turns of four rays, the DE of all four points at once (distanceEstimateQuad).
 // While one ray goes on, the others' chains evaluate points nobody reads. (The step count
 // alone ends each loop, so lavapipe can specialise it on it.)
@@ -244,16 +314,28 @@ void marchOct(inout Ray a, inout Ray b, inout Ray c, inout Ray d, inout Ray e, i
 }
 #endif
 
-// After the loop: a ray of the tile writes its texel, or, if still going, moves on to the
-// next part.
-void finish(Ray r, ivec2 pixel, bool has, int next) {
+// After the loop: whether a ray of the tile moves on to the next part (still going, and there
+// is one), else it writes its texel (finish).
+bool goesOn(Ray r, bool has, int next) { return has && !r.done && next >= 0; }
+
+// The slots a ray asks for (reserveRays, reserveHits): one on the next list, or one on the hit list.
+void countSlots(Ray r, bool has, int next, inout uint saves, inout uint hits) {
+  if (goesOn(r, has, next)) {
+    ++saves;
+  } else if (has && r.hit) {
+    ++hits;
+  }
+}
+
+// The ray's end of this dispatch, in the next of the invocation's slots.
+void finish(Ray r, ivec2 pixel, bool has, int next, inout uint saveSlot, inout uint hitSlot) {
 #if FRAC_MARCH_PHASE != 0
-  if (has && !r.done && next >= 0) {
-    saveRay(r, pixel, next);
+  if (goesOn(r, has, next)) {
+    saveRay(r, pixel, next, saveSlot);
     return;
   }
 #endif
-  if (has) writeSurface(r, pixel);
+  if (has) writeSurface(r, pixel, hitSlot);
 }
 
 #if FRAC_MARCH_PHASE == 1
@@ -360,32 +442,38 @@ void main() {
   marchOct(a, b, c, d, e, f, g, h, origin, coneFactor, next >= 0 ? FRAC_MARCH_REST_TURNS : u.sizes.z);
 #else
   int turns = u.sizes.z;
-#if FRAC_MARCH_RAYS == 4
+#if FRAC_MARCH_RAYS == 2
+  marchPair(a, b, origin, coneFactor, turns);
+#elif FRAC_MARCH_RAYS == 4
   marchQuad(a, b, c, d, origin, coneFactor, turns);
-#elif FRAC_MARCH_RAYS == 8
+#else
   marchOct(a, b, c, d, e, f, g, h, origin, coneFactor, turns);
 #endif
 #endif
+  uint saves = 0u, hits = 0u;
+  countSlots(a, hasA, next, saves, hits);
+  countSlots(b, hasB, next, saves, hits);
 #if FRAC_MARCH_RAYS >= 4
-  finish(a, pixel, hasA, next);
-  finish(b, pixelB, hasB, next);
-  finish(c, pixelC, hasC, next);
-  finish(d, pixelD, hasD, next);
+  countSlots(c, hasC, next, saves, hits);
+  countSlots(d, hasD, next, saves, hits);
 #endif
 #if FRAC_MARCH_RAYS == 8
-  finish(e, pixelE, hasE, next);
-  finish(f, pixelF, hasF, next);
-  finish(g, pixelG, hasG, next);
-  finish(h, pixelH, hasH, next);
+  countSlots(e, hasE, next, saves, hits);
+  countSlots(f, hasF, next, saves, hits);
+  countSlots(g, hasG, next, saves, hits);
+  countSlots(h, hasH, next, saves, hits);
 #endif
-#if FRAC_MARCH_RAYS == 2
-  for (int step = 0; step < turns; ++step) {
-    if (a.done && b.done) break;
-    vec2 dist = distanceEstimatePair(origin + a.t * a.dir, origin + b.t * b.dir);
-    if (!a.done) advance(a, dist.x, coneFactor);
-    if (!b.done) advance(b, dist.y, coneFactor);
-  }
-  finish(a, pixel, hasA, next);
-  finish(b, pixelB, hasB, next);
+  uint saveSlot = reserveRays(next, saves), hitSlot = reserveHits(hits);
+  finish(a, pixel, hasA, next, saveSlot, hitSlot);
+  finish(b, pixelB, hasB, next, saveSlot, hitSlot);
+#if FRAC_MARCH_RAYS >= 4
+  finish(c, pixelC, hasC, next, saveSlot, hitSlot);
+  finish(d, pixelD, hasD, next, saveSlot, hitSlot);
+#endif
+#if FRAC_MARCH_RAYS == 8
+  finish(e, pixelE, hasE, next, saveSlot, hitSlot);
+  finish(f, pixelF, hasF, next, saveSlot, hitSlot);
+  finish(g, pixelG, hasG, next, saveSlot, hitSlot);
+  finish(h, pixelH, hasH, next, saveSlot, hitSlot);
 #endif
 }

@@ -129,8 +129,10 @@ DeviceLimits limitsOf(const vk::raii::PhysicalDevice& device) {
   DeviceLimits limits;
   limits.maxMemoryAllocationBytes = chain.get<vk::PhysicalDeviceMaintenance3Properties>().maxMemoryAllocationSize;
   const vk::PhysicalDeviceSubgroupProperties& subgroups = chain.get<vk::PhysicalDeviceSubgroupProperties>();
-  limits.subgroupArithmetic = (subgroups.supportedStages & vk::ShaderStageFlagBits::eCompute) &&
-                              (subgroups.supportedOperations & vk::SubgroupFeatureFlagBits::eArithmetic);
+  const bool computeSubgroups = static_cast<bool>(subgroups.supportedStages & vk::ShaderStageFlagBits::eCompute);
+  limits.subgroupArithmetic =
+      computeSubgroups && (subgroups.supportedOperations & vk::SubgroupFeatureFlagBits::eArithmetic);
+  limits.subgroupBallot = computeSubgroups && (subgroups.supportedOperations & vk::SubgroupFeatureFlagBits::eBallot);
   // The memory types Context::createImage and createBuffer pick (any type bits: the real ones
   // are known only once an object exists).
   const vk::PhysicalDeviceMemoryProperties memory = device.getMemoryProperties();

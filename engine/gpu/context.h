@@ -82,6 +82,9 @@ struct DeviceLimits {
   // Whether compute shaders have the subgroup arithmetic operations (subgroupAdd; lavapipe
   // does): the march's first part uses them to end a SIMD row's turns early (march.comp).
   bool subgroupArithmetic = false;
+  // Whether they have the subgroup ballot operations (subgroupBroadcastFirst; lavapipe does):
+  // with arithmetic, the march appends to its lists one atomic a SIMD row (march.comp).
+  bool subgroupBallot = false;
 };
 
 class Context {

@@ -381,12 +381,16 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   if (r.inParts) marchImages.push_back(&r.continuation);
   const int marchImageCount = static_cast<int>(marchImages.size());
   const shader::MarchPart firstPart = r.inParts ? shader::MarchPart::First : shader::MarchPart::Whole;
-  const bool endRowsEarly = options.endRowsEarly && context.limits().subgroupArithmetic;
-  r.march = r.buildPipeline(compiler, shader::generateMarchShader(r.stack, r.marchRays, firstPart, endRowsEarly),
-                            marchImageCount, passPush, 2);
+  const gpu::DeviceLimits& limits = context.limits();
+  const bool endRowsEarly = options.endRowsEarly && limits.subgroupArithmetic;
+  const bool subgroupAppends = options.subgroupAppends && limits.subgroupArithmetic && limits.subgroupBallot;
+  r.march = r.buildPipeline(
+      compiler, shader::generateMarchShader(r.stack, r.marchRays, firstPart, endRowsEarly, subgroupAppends),
+      marchImageCount, passPush, 2);
   if (r.inParts)
-    r.marchRest = r.buildPipeline(compiler, shader::generateMarchShader(r.stack, r.marchRays, shader::MarchPart::Rest),
-                                  marchImageCount, passPush, 2);
+    r.marchRest = r.buildPipeline(
+        compiler, shader::generateMarchShader(r.stack, r.marchRays, shader::MarchPart::Rest, false, subgroupAppends),
+        marchImageCount, passPush, 2);
   r.surfaceCompiler = &compiler;
   r.buildSurfacePass(FRAC_COLORING_ORBIT_TRAP, false);  // the defaults' (scene::FrameState)
   const int shadeImages = 4 + static_cast<int>(r.outputs.size());  // G-buffer and AO, then the outputs

@@ -75,6 +75,11 @@ struct RendererOptions {
   // the device has subgroup arithmetic (gpu::DeviceLimits::subgroupArithmetic). The same
   // image; off for the tests that show it is the same.
   bool endRowsEarly = true;
+  // Whether a SIMD row of the march takes its slots on the hit list and the lists of rays going
+  // on with one atomic, where the device has subgroup arithmetic and ballots
+  // (gpu::DeviceLimits; shaders/march.comp reserveHits), not one an invocation. The same image;
+  // off for the tests that show it is the same.
+  bool subgroupAppends = true;
 };
 
 // Device time of each pass of the last render() from GPU timestamps (lavapipe: 1 ns ticks),

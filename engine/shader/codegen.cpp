@@ -150,7 +150,7 @@ ShaderSource generateRaysShader(const std::string& templateName, std::span<const
 }  // namespace
 
 ShaderSource generateMarchShader(std::span<const fractal::OperatorKind> stack, int raysPerInvocation, MarchPart part,
-                                 bool endRowsEarly) {
+                                 bool endRowsEarly, bool subgroupAppends) {
   if (part != MarchPart::Whole && raysPerInvocation != 8)
     throw InternalError("march.comp: in parts only with eight rays per invocation, not " +
                         std::to_string(raysPerInvocation));
@@ -158,7 +158,9 @@ ShaderSource generateMarchShader(std::span<const fractal::OperatorKind> stack, i
   const bool early = endRowsEarly && part == MarchPart::First;
   return generateRaysShader("march.comp", stack, raysPerInvocation,
                             {{"MARCH_PHASE", "#define FRAC_MARCH_PHASE " + std::to_string(phase) + "\n"},
-                             {"MARCH_EARLY", std::string("#define FRAC_MARCH_EARLY ") + (early ? "1" : "0") + "\n"}});
+                             {"MARCH_EARLY", std::string("#define FRAC_MARCH_EARLY ") + (early ? "1" : "0") + "\n"},
+                             {"SUBGROUP_APPEND",
+                              std::string("#define FRAC_SUBGROUP_APPEND ") + (subgroupAppends ? "1" : "0") + "\n"}});
 }
 
 ShaderSource generateDeThroughputShader(std::span<const fractal::OperatorKind> stack, int raysPerInvocation) {

@@ -28,9 +28,12 @@ enum class MarchPart { Whole, First, Rest };
 // The march pass: G-buffer (hit distance, depth, steps, normal, albedo) for one tile, each
 // invocation marching `raysPerInvocation` pixels (2, 4 or 8; render::marchRaysFor chooses). With
 // `endRowsEarly` (the first part only; the device must have subgroup arithmetic), a SIMD row
-// ends its first part once few of its rays still go (march.comp fewStillGo).
+// ends its first part once few of its rays still go (march.comp fewStillGo). With
+// `subgroupAppends` (the device must have subgroup arithmetic and ballots), a SIMD row takes its
+// slots on the hit list and the lists of rays going on with one atomic (march.comp reserveHits).
 ShaderSource generateMarchShader(std::span<const fractal::OperatorKind> stack, int raysPerInvocation = 2,
-                                 MarchPart part = MarchPart::Whole, bool endRowsEarly = false);
+                                 MarchPart part = MarchPart::Whole, bool endRowsEarly = false,
+                                 bool subgroupAppends = false);
 // The surface pass after it: normals, trap values and DE-based AO at the march's hits, the
 // normals' DE taps in `chains` (2 or 4) dependency chains.
 // `coloringFlag` (FRAC_COLORING_*) and `deAo` (ao.mode de, enabled) are compiled in: neither

@@ -452,6 +452,35 @@ TEST_F(GpuTest, TheMarchInPartsGivesTheSameFrame) {
   }
 }
 
+TEST_F(GpuTest, ListSlotsTakenARowAtATimeGiveTheSameFrame) {
+  ASSERT_TRUE(context().limits().subgroupArithmetic && context().limits().subgroupBallot)
+      << "lavapipe has both: a SIMD row takes its list slots with one atomic";
+  // The march's hits and its rays going on, their slots taken a SIMD row at a time against one
+  // invocation at a time (march.comp reserveHits): every output, AOVs included, bit for bit, and
+  // as many rays go on. Two and eight rays an invocation; 22-pixel tiles (a hit list's
+  // workgroups counted from its tile's first hit) and a list of a tile at a time.
+  scene::FrameState frame = frameOf(testing::devilsHedronParams(), {100, 60});
+  frame.march.samples = 2;
+  for (const int rays : {2, 8})
+    for (const uint64_t hitListBudget : {uint64_t{0}, uint64_t{4096}}) {
+      const RendererOptions rowAtATime{.tileSize = 22, .marchRays = rays, .hitListBudgetBytes = hitListBudget};
+      RendererOptions laneAtATime = rowAtATime;
+      laneAtATime.subgroupAppends = false;
+      FrameRenderer rows(context(), compiler(), stackOf(frame.fractal), frame.resolution, rowAtATime);
+      FrameRenderer lanes(context(), compiler(), stackOf(frame.fractal), frame.resolution, laneAtATime);
+      const FrameBuffers a = rows.render(frame), b = lanes.render(frame);
+      const std::string which = std::to_string(rays) + " rays, hit list budget " + std::to_string(hitListBudget);
+      EXPECT_TRUE(sameBuffers(a, b)) << which;
+      EXPECT_EQ(rows.lastTimings().continuedRays, lanes.lastTimings().continuedRays) << which;
+      if (rays == 8) {
+        EXPECT_GT(rows.lastTimings().continuedRays, 0) << which;
+      }
+      size_t hits = 0;
+      for (size_t i = 0; i < a.pixelCount(); ++i) hits += a.rgba[4 * i + 3] > 0.0f ? 1u : 0u;
+      EXPECT_GT(hits, 300u) << which;  // several of the surface pass's workgroups of 128 hits a tile
+    }
+}
+
 TEST_F(GpuTest, PassesOverTheHitListInRowsOfWorkgroupsGiveTheSameFrame) {
   // HBAO, the blur and the shade pass over the hit list take rows of at most the device's
   // workgroups in x (a 4K frame half covered passes lavapipe's 65535 in one row): rows of 3

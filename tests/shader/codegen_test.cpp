@@ -141,6 +141,14 @@ TEST(Codegen, MarchShaderComesInPartsWithEightRays) {
   EXPECT_FALSE(compiler.compile(generateMarchShader(kDevilsHedron, 8, MarchPart::First, true)).spirv.empty());
   EXPECT_FALSE(compiler.compile(generateMarchShader(kDevilsHedron, 8, MarchPart::Rest)).spirv.empty());
   EXPECT_FALSE(compiler.compile(generateMarchShader(kDevilsHedron, 8)).spirv.empty());
+  // List slots a SIMD row at a time: every part, each compiles.
+  EXPECT_NE(first.find("#define FRAC_SUBGROUP_APPEND 0"), std::string::npos);
+  for (const MarchPart part : {MarchPart::Whole, MarchPart::First, MarchPart::Rest}) {
+    const ShaderSource rows = generateMarchShader(kDevilsHedron, 8, part, part == MarchPart::First, true);
+    EXPECT_NE(rows.text.find("#define FRAC_SUBGROUP_APPEND 1"), std::string::npos);
+    EXPECT_FALSE(compiler.compile(rows).spirv.empty());
+  }
+  EXPECT_FALSE(compiler.compile(generateMarchShader(kDevilsHedron, 2, MarchPart::Whole, false, true)).spirv.empty());
   EXPECT_NE(whole.find("#define FRAC_MARCH_RAYS 8"), std::string::npos);
   for (int rays : {2, 4}) {
     EXPECT_THROW(generateMarchShader(kDevilsHedron, rays, MarchPart::First), InternalError) << rays;
