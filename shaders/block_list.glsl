@@ -22,3 +22,10 @@ layout(std430, set = 0, binding = FRAC_BLOCK_LIST_BINDING) restrict buffer Block
   uint header[FRAC_BLOCK_LIST_HEADER];
   uint blocks[];
 } blockList;
+
+// How many of the list slots [first, first + count) begin a workgroup of `perGroup` slots: by
+// that many the workgroup count of the pass over the list grows (the block list's, the lists
+// of rays going on, the hit list's).
+uint groupsBegun(uint first, uint count, uint perGroup) {
+  return (first + count + perGroup - 1u) / perGroup - (first + perGroup - 1u) / perGroup;
+}

@@ -135,12 +135,6 @@ void advance(inout Ray r, float dist, float coneFactor) {
   r.done = r.steps >= r.budget;  // out of steps: a miss
 }
 
-// How many of the list slots [first, first + count) begin a workgroup of `perGroup` slots: by
-// that many the workgroup count of the pass over the list grows.
-uint groupsBegun(uint first, uint count, uint perGroup) {
-  return (first + count + perGroup - 1u) / perGroup - (first + perGroup - 1u) / perGroup;
-}
-
 // Slots on the hit list and the lists of rays going on: each invocation asks for as many
 // consecutive slots as it has hits (rays to save) and gets the first. With FRAC_SUBGROUP_APPEND
 // (render: the device has subgroup arithmetic and ballots) one atomic a SIMD row takes the

@@ -130,11 +130,26 @@ bool everyRayEnters(Cone c) {
 // devils-axis; everyRayEnters says when they need no ray each). Loops, not `if`s, keep the
 // rows with nothing to write from paying for it: only a loop ends early for a SIMD row
 // (block_list.glsl).
-void listOrShare(ivec2 block, Cone c) {
-  if (push.modes.x != 0 || (c.steps < u.sizes.z && c.t < c.end)) {
-    uint slot = atomicAdd(blockList.header[FRAC_BLOCK_LIST_COUNT], 1u);
-    blockList.blocks[slot] = packPixel(block);
-    if (slot % uint(FRAC_MARCH_GROUP_BLOCKS) == 0u) atomicAdd(blockList.header[FRAC_BLOCK_LIST_GROUPS], 1u);
+bool listed(Cone c) { return push.modes.x != 0 || (c.steps < u.sizes.z && c.t < c.end); }
+
+// The first of `count` consecutive slots of the block list for this invocation's listed blocks
+// (one atomic an invocation: a lane's blocks stay together on the list, and the march's SIMD
+// row takes four consecutive ones, a 2x2 square of them).
+uint reserveBlocks(uint count) {
+  uint first = 0u;
+  if (count > 0u) {
+    first = atomicAdd(blockList.header[FRAC_BLOCK_LIST_COUNT], count);
+    uint groups = groupsBegun(first, count, uint(FRAC_MARCH_GROUP_BLOCKS));
+    if (groups > 0u) atomicAdd(blockList.header[FRAC_BLOCK_LIST_GROUPS], groups);
+  }
+  return first;
+}
+
+// A block of the tile that has handed over: its cone texel, and then its list slot (the next of
+// the invocation's) or, with AOVs, its pixels' shares.
+void listOrShare(ivec2 block, Cone c, inout uint slot) {
+  if (listed(c)) {
+    blockList.blocks[slot++] = packPixel(block);
     return;
   }
   if (FRAC_STEPS_AOV == 0) return;
@@ -156,32 +171,70 @@ void listOrShare(ivec2 block, Cone c) {
   }
 }
 
+// The cone of block `first + offset`, done at once where the block lies beyond `lastBlock`.
+Cone startConeAt(ivec2 first, ivec2 offset, ivec2 lastBlock, bool coneOn, out ivec2 block, out bool has) {
+  block = first + offset;
+  has = all(lessThanEqual(block, lastBlock));
+  Cone c = startCone(block, coneOn);
+  c.done = c.done || !has;
+  return c;
+}
+
+// A cone's texel of the cone image (the pixels count its evaluations as theirs, shared out:
+// march.comp), and whether it asks for a slot on the list.
+uint storeCone(ivec2 block, bool has, Cone c) {
+  if (has) imageStore(coneImage, block, vec4(c.t, float(c.steps), 0.0, 0.0));
+  return uint(has && listed(c));
+}
+
 void main() {
   // The blocks this tile's pixels fall in (the blocks are the frame's; a block a tile edge
-  // cuts is marched by both tiles, alike). Each invocation marches two, one above the other,
-  // with distanceEstimatePair, as march.comp marches two pixels (two dependency chains).
+  // cuts is marched by both tiles, alike). Each invocation marches eight, two columns of four,
+  // with distanceEstimateOct, as march.comp marches eight pixels (eight dependency chains;
+  // devils-axis 1280x720: the pass 16.7 -> 14.3 ms against two blocks an invocation, in pairs).
+  // Their order a-h is 2x2 squares, the top one first: the order they take on the list.
   ivec2 firstBlock = push.tile.xy / FRAC_CONE_BLOCK;
   ivec2 lastBlock = (push.tile.xy + push.tile.zw - 1) / FRAC_CONE_BLOCK;
   ivec2 cell = ivec2(gl_WorkGroupID.xy * gl_WorkGroupSize.xy + invocationInGroup());
-  ivec2 blockA = firstBlock + ivec2(cell.x, 2 * cell.y), blockB = blockA + ivec2(0, 1);
-  if (any(greaterThan(blockA, lastBlock))) return;
-  bool hasB = blockB.y <= lastBlock.y;
-
+  ivec2 first = firstBlock + cell * ivec2(2, 4);
+  if (any(greaterThan(first, lastBlock))) return;
   bool coneOn = perPixel.cameraUp.w != 0.0;
-  Cone a = startCone(blockA, coneOn);
-  Cone b = startCone(blockB, coneOn);
-  b.done = b.done || !hasB;
+  ivec2 blockA, blockB, blockC, blockD, blockE, blockF, blockG, blockH;
+  bool hasA, hasB, hasC, hasD, hasE, hasF, hasG, hasH;
+  Cone a = startConeAt(first, ivec2(0, 0), lastBlock, coneOn, blockA, hasA);
+  Cone b = startConeAt(first, ivec2(1, 0), lastBlock, coneOn, blockB, hasB);
+  Cone c = startConeAt(first, ivec2(0, 1), lastBlock, coneOn, blockC, hasC);
+  Cone d = startConeAt(first, ivec2(1, 1), lastBlock, coneOn, blockD, hasD);
+  Cone e = startConeAt(first, ivec2(0, 2), lastBlock, coneOn, blockE, hasE);
+  Cone f = startConeAt(first, ivec2(1, 2), lastBlock, coneOn, blockF, hasF);
+  Cone g = startConeAt(first, ivec2(0, 3), lastBlock, coneOn, blockG, hasG);
+  Cone h = startConeAt(first, ivec2(1, 3), lastBlock, coneOn, blockH, hasH);
   vec3 origin = perPixel.cameraPosition.xyz;
   for (int i = 0; i < u.sizes.z; ++i) {
-    if (a.done && b.done) break;
-    vec2 d = distanceEstimatePair(origin + a.t * a.axis, origin + b.t * b.axis);
-    if (!a.done) advanceCone(a, d.x);
-    if (!b.done) advanceCone(b, d.y);
+    if (a.done && b.done && c.done && d.done && e.done && f.done && g.done && h.done) break;
+    vec4 last;
+    vec4 dist = distanceEstimateOct(origin + a.t * a.axis, origin + b.t * b.axis, origin + c.t * c.axis,
+                                    origin + d.t * d.axis, origin + e.t * e.axis, origin + f.t * f.axis,
+                                    origin + g.t * g.axis, origin + h.t * h.axis, last);
+    if (!a.done) advanceCone(a, dist.x);
+    if (!b.done) advanceCone(b, dist.y);
+    if (!c.done) advanceCone(c, dist.z);
+    if (!d.done) advanceCone(d, dist.w);
+    if (!e.done) advanceCone(e, last.x);
+    if (!f.done) advanceCone(f, last.y);
+    if (!g.done) advanceCone(g, last.z);
+    if (!h.done) advanceCone(h, last.w);
   }
-  // The pixels count the cone's evaluations as theirs, shared out (march.comp). The tile's
-  // last block lies in the frame, since the tile does.
-  imageStore(coneImage, blockA, vec4(a.t, float(a.steps), 0.0, 0.0));
-  if (hasB) imageStore(coneImage, blockB, vec4(b.t, float(b.steps), 0.0, 0.0));
-  listOrShare(blockA, a);
-  if (hasB) listOrShare(blockB, b);
+  uint count = storeCone(blockA, hasA, a) + storeCone(blockB, hasB, b) + storeCone(blockC, hasC, c) +
+               storeCone(blockD, hasD, d) + storeCone(blockE, hasE, e) + storeCone(blockF, hasF, f) +
+               storeCone(blockG, hasG, g) + storeCone(blockH, hasH, h);
+  uint slot = reserveBlocks(count);
+  if (hasA) listOrShare(blockA, a, slot);
+  if (hasB) listOrShare(blockB, b, slot);
+  if (hasC) listOrShare(blockC, c, slot);
+  if (hasD) listOrShare(blockD, d, slot);
+  if (hasE) listOrShare(blockE, e, slot);
+  if (hasF) listOrShare(blockF, f, slot);
+  if (hasG) listOrShare(blockG, g, slot);
+  if (hasH) listOrShare(blockH, h, slot);
 }

@@ -3,7 +3,8 @@
 // fastest) as the lanes of one SIMD row, and a row runs as long as its slowest lane. With the
 // identity a row is 8 columns of one row of invocations: with two cones per invocation one
 // above the other, a strip of blocks 8 wide and 2 high. Here a row gets 4 columns of two rows
-// instead, a square of 4x4 blocks: neighbours whose cones are alike. (The march took its rows
+// instead, with two cones an invocation a square of 4x4 blocks, with eight (two columns of four)
+// one of 8x8: neighbours whose cones are alike. (The march took its rows
 // the same way, one 4x4 block each, until it ran over the cone's list of blocks, which gives it
 // a block a row directly: devils-axis 1280x720, two rays an invocation, march 126 -> 119 ms,
 // pixels the same.) A GPU's warp of 32 still covers 8 columns of 4 rows, as with the identity.

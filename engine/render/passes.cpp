@@ -22,7 +22,7 @@ gpu::WorkGroups coneGroupsFor(glm::ivec4 tile) {
   const auto blockOf = [](int pixel) { return pixel / FRAC_CONE_BLOCK; };
   const int columns = blockOf(tile.x + tile.z - 1) - blockOf(tile.x) + 1;
   const int rows = blockOf(tile.y + tile.w - 1) - blockOf(tile.y) + 1;
-  return groupsFor({0, 0, columns, (rows + 1) / 2});  // two blocks per invocation, one above the other
+  return groupsFor({0, 0, (columns + 1) / 2, (rows + 3) / 4});  // two columns of four blocks an invocation
 }
 
 bool marchesInParts(int marchRays, bool allowed, int tileSize) {

@@ -27,9 +27,9 @@ int marchRaysFor(const gpu::DeviceInfo& device, uint64_t plannedPixels);
 // wait on each result of a chain (moonflake 1280x720: surface pass 66 -> 54.5 ms), 2 on a GPU, which hides that
 // latency with other warps and pays for each chain in registers.
 int surfaceChainsFor(const gpu::DeviceInfo& device);
-// The workgroups of march_cone.comp for a tile: one invocation per two blocks (one above the other) of
-// FRAC_CONE_BLOCK pixels a side that the tile touches (blocks are the frame's, so a tile edge
-// may cut one).
+// The workgroups of march_cone.comp for a tile: one invocation per eight blocks (two columns of
+// four) of FRAC_CONE_BLOCK pixels a side that the tile touches (blocks are the frame's, so a
+// tile edge may cut one).
 gpu::WorkGroups coneGroupsFor(glm::ivec4 tile);
 // The cone image's size: a texel per block of the frame.
 glm::ivec2 coneBlocks(glm::ivec2 resolution);
