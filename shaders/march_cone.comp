@@ -21,6 +21,7 @@
 // Then it lists the blocks the march has to march (block_list.glsl; listOrShare).
 //@include "shared/frame_abi.h"
 //@inject STEPS_AOV
+//@inject CONE_CHAINS
 #define FRAC_BLOCK_LIST_BINDING 4
 layout(local_size_x = FRAC_WORKGROUP_SIZE, local_size_y = FRAC_WORKGROUP_SIZE) in;
 
@@ -134,7 +135,7 @@ bool listed(Cone c) { return push.modes.x != 0 || (c.steps < u.sizes.z && c.t < 
 
 // The first of `count` consecutive slots of the block list for this invocation's listed blocks
 // (one atomic an invocation: a lane's blocks stay together on the list, and the march's SIMD
-// row takes four consecutive ones, a 2x2 square of them).
+// row of eight rays a lane takes four consecutive ones, a 2x2 square of them).
 uint reserveBlocks(uint count) {
   uint first = 0u;
   if (count > 0u) {
@@ -189,16 +190,34 @@ uint storeCone(ivec2 block, bool has, Cone c) {
 
 void main() {
   // The blocks this tile's pixels fall in (the blocks are the frame's; a block a tile edge
-  // cuts is marched by both tiles, alike). Each invocation marches eight, two columns of four,
-  // with distanceEstimateOct, as march.comp marches eight pixels (eight dependency chains;
-  // devils-axis 1280x720: the pass 16.7 -> 14.3 ms against two blocks an invocation, in pairs).
-  // Their order a-h is 2x2 squares, the top one first: the order they take on the list.
+  // cuts is marched by both tiles, alike). Each invocation marches FRAC_CONE_CHAINS of them
+  // (render::coneChainsFor): on a CPU device eight, two columns of four, with
+  // distanceEstimateOct, as march.comp marches eight pixels (eight dependency chains;
+  // devils-axis 1280x720: the pass 16.7 -> 14.3 ms against two blocks an invocation), their
+  // order a-h 2x2 squares, the top one first, the order they take on the list; on a GPU two,
+  // one above the other, with distanceEstimatePair.
   ivec2 firstBlock = push.tile.xy / FRAC_CONE_BLOCK;
   ivec2 lastBlock = (push.tile.xy + push.tile.zw - 1) / FRAC_CONE_BLOCK;
   ivec2 cell = ivec2(gl_WorkGroupID.xy * gl_WorkGroupSize.xy + invocationInGroup());
-  ivec2 first = firstBlock + cell * ivec2(2, 4);
+  ivec2 first = firstBlock + cell * (FRAC_CONE_CHAINS == 8 ? ivec2(2, 4) : ivec2(1, 2));
   if (any(greaterThan(first, lastBlock))) return;
   bool coneOn = perPixel.cameraUp.w != 0.0;
+  vec3 origin = perPixel.cameraPosition.xyz;
+#if FRAC_CONE_CHAINS == 2
+  ivec2 blockA, blockB;
+  bool hasA, hasB;
+  Cone a = startConeAt(first, ivec2(0, 0), lastBlock, coneOn, blockA, hasA);
+  Cone b = startConeAt(first, ivec2(0, 1), lastBlock, coneOn, blockB, hasB);
+  for (int i = 0; i < u.sizes.z; ++i) {
+    if (a.done && b.done) break;
+    vec2 dist = distanceEstimatePair(origin + a.t * a.axis, origin + b.t * b.axis);
+    if (!a.done) advanceCone(a, dist.x);
+    if (!b.done) advanceCone(b, dist.y);
+  }
+  uint slot = reserveBlocks(storeCone(blockA, hasA, a) + storeCone(blockB, hasB, b));
+  if (hasA) listOrShare(blockA, a, slot);
+  if (hasB) listOrShare(blockB, b, slot);
+#else
   ivec2 blockA, blockB, blockC, blockD, blockE, blockF, blockG, blockH;
   bool hasA, hasB, hasC, hasD, hasE, hasF, hasG, hasH;
   Cone a = startConeAt(first, ivec2(0, 0), lastBlock, coneOn, blockA, hasA);
@@ -209,7 +228,6 @@ void main() {
   Cone f = startConeAt(first, ivec2(1, 2), lastBlock, coneOn, blockF, hasF);
   Cone g = startConeAt(first, ivec2(0, 3), lastBlock, coneOn, blockG, hasG);
   Cone h = startConeAt(first, ivec2(1, 3), lastBlock, coneOn, blockH, hasH);
-  vec3 origin = perPixel.cameraPosition.xyz;
   for (int i = 0; i < u.sizes.z; ++i) {
     if (a.done && b.done && c.done && d.done && e.done && f.done && g.done && h.done) break;
     vec4 last;
@@ -237,4 +255,5 @@ void main() {
   if (hasF) listOrShare(blockF, f, slot);
   if (hasG) listOrShare(blockG, g, slot);
   if (hasH) listOrShare(blockH, h, slot);
+#endif
 }

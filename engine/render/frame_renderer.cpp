@@ -84,6 +84,7 @@ struct FrameRenderer::Impl {
 
   int marchRays = chosenMarchRays(context, resolution, options);  // pixels per march invocation
   bool inParts = marchesInParts(marchRays, options.marchInParts, options.tileSize);
+  int coneChains = options.coneChains > 0 ? options.coneChains : coneChainsFor(context.device());
   // `march` is the whole march, or its first part, and then `marchRest` the rest parts (march.comp).
   gpu::Pipeline cone, march, marchRest, surfacePass, shade;
   const shader::ShaderCompiler* surfaceCompiler = nullptr;  // the constructor's, for buildSurfacePass
@@ -225,7 +226,7 @@ struct FrameRenderer::Impl {
     recordSampleClears(commands, timer);
     abi::PassPush conePush = push;
     conePush.modes.x = listEveryBlock ? 1 : 0;
-    commands.dispatch(cone, coneBindings, coneGroupsFor(push.tile), conePush);
+    commands.dispatch(cone, coneBindings, coneGroupsFor(push.tile, coneChains), conePush);
     if (timer) timer->lap(commands, &GpuPassSeconds::cone);
     commands.computeBarrier();
     commands.dispatchIndirect(march, marchBindings, blockList, FRAC_BLOCK_LIST_GROUPS * sizeof(uint32_t), push);
@@ -336,6 +337,8 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   if (options.readbackRows < 0) throw InternalError("FrameRenderer: read-back rows must be 0 (automatic) or more");
   if (options.marchRays != 0 && options.marchRays != 2 && options.marchRays != 4 && options.marchRays != 8)
     throw InternalError("FrameRenderer: march rays must be 0 (automatic), 2, 4 or 8");
+  if (options.coneChains != 0 && options.coneChains != 2 && options.coneChains != 8)
+    throw InternalError("FrameRenderer: cone chains must be 0 (automatic), 2 or 8");
   if (options.surfaceChains != 0 && options.surfaceChains != 2 && options.surfaceChains != 4)
     throw InternalError("FrameRenderer: surface chains must be 0 (automatic), 2 or 4");
   if (stack.size() > FRAC_MAX_OPERATORS)
@@ -376,7 +379,8 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   r.staging = context.createBuffer(memory.stagingBytes, gpu::BufferUsage::Readback);
 
   constexpr uint32_t passPush = sizeof(abi::PassPush);
-  r.cone = r.buildPipeline(compiler, shader::generateMarchConeShader(r.stack, options.aovs), 2, passPush, 1);
+  r.cone = r.buildPipeline(compiler, shader::generateMarchConeShader(r.stack, options.aovs, r.coneChains), 2, passPush,
+                           1);
   std::vector<const gpu::Image*> marchImages = {&r.surface, &r.coneStart};
   if (r.inParts) marchImages.push_back(&r.continuation);
   const int marchImageCount = static_cast<int>(marchImages.size());

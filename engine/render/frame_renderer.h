@@ -50,6 +50,9 @@ struct RendererOptions {
   // How many frames this renderer is expected to render (a sequence's frame count): only
   // for that choice.
   int plannedFrames = 1;
+  // Cones (DE chains) per invocation of the cone pass, 2 or 8; 0 chooses by device
+  // (render::coneChainsFor). The pixels are the same either way; tests render both.
+  int coneChains = 0;
   // DE chains of the surface pass's normals, 2 or 4; 0 chooses by device
   // (render::surfaceChainsFor). The pixels are the same either way; tests render both.
   int surfaceChains = 0;

@@ -18,11 +18,14 @@ int marchRaysFor(const gpu::DeviceInfo& device, uint64_t plannedPixels) {
 
 int surfaceChainsFor(const gpu::DeviceInfo& device) { return device.type == "cpu" ? 4 : 2; }
 
-gpu::WorkGroups coneGroupsFor(glm::ivec4 tile) {
+int coneChainsFor(const gpu::DeviceInfo& device) { return device.type == "cpu" ? 8 : 2; }
+
+gpu::WorkGroups coneGroupsFor(glm::ivec4 tile, int chains) {
   const auto blockOf = [](int pixel) { return pixel / FRAC_CONE_BLOCK; };
   const int columns = blockOf(tile.x + tile.z - 1) - blockOf(tile.x) + 1;
   const int rows = blockOf(tile.y + tile.w - 1) - blockOf(tile.y) + 1;
-  return groupsFor({0, 0, (columns + 1) / 2, (rows + 3) / 4});  // two columns of four blocks an invocation
+  if (chains == 8) return groupsFor({0, 0, (columns + 1) / 2, (rows + 3) / 4});  // two columns of four blocks
+  return groupsFor({0, 0, columns, (rows + 1) / 2});                               // two blocks, one above the other
 }
 
 bool marchesInParts(int marchRays, bool allowed, int tileSize) {

@@ -27,10 +27,15 @@ int marchRaysFor(const gpu::DeviceInfo& device, uint64_t plannedPixels);
 // wait on each result of a chain (moonflake 1280x720: surface pass 66 -> 54.5 ms), 2 on a GPU, which hides that
 // latency with other warps and pays for each chain in registers.
 int surfaceChainsFor(const gpu::DeviceInfo& device);
-// The workgroups of march_cone.comp for a tile: one invocation per eight blocks (two columns of
-// four) of FRAC_CONE_BLOCK pixels a side that the tile touches (blocks are the frame's, so a
-// tile edge may cut one).
-gpu::WorkGroups coneGroupsFor(glm::ivec4 tile);
+// The cones each march_cone.comp invocation marches, as that many DE chains: 8 (two columns of
+// four blocks) on a CPU device, whose cores wait on each result of a chain (devils-axis
+// 1280x720: the pass 16.7 -> 14.3 ms against 2), 2 (one above the other) on a GPU, where each
+// chain costs registers and a frame's blocks are few threads already.
+int coneChainsFor(const gpu::DeviceInfo& device);
+// The workgroups of march_cone.comp for a tile: one invocation per `chains` blocks of
+// FRAC_CONE_BLOCK pixels a side that the tile touches (blocks are the frame's, so a tile edge
+// may cut one).
+gpu::WorkGroups coneGroupsFor(glm::ivec4 tile, int chains);
 // The cone image's size: a texel per block of the frame.
 glm::ivec2 coneBlocks(glm::ivec2 resolution);
 // The block list's bytes (shaders/block_list.glsl): room for every block that a tile of

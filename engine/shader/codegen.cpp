@@ -180,8 +180,11 @@ ShaderSource generateSurfaceShader(std::span<const fractal::OperatorKind> stack,
   return expandTemplate("surface.comp", injections);
 }
 
-ShaderSource generateMarchConeShader(std::span<const fractal::OperatorKind> stack, bool stepsAov) {
+ShaderSource generateMarchConeShader(std::span<const fractal::OperatorKind> stack, bool stepsAov, int chains) {
+  if (chains != 2 && chains != 8)
+    throw InternalError("march_cone.comp: " + std::to_string(chains) + " cones per invocation (2 or 8)");
   std::vector<Injection> injections = operatorInjections(stack);
+  injections.push_back({"CONE_CHAINS", "#define FRAC_CONE_CHAINS " + std::to_string(chains) + "\n"});
   injections.push_back({"STEPS_AOV", std::string("#define FRAC_STEPS_AOV ") + (stepsAov ? "1" : "0") + "\n"});
   return expandTemplate("march_cone.comp", injections);
 }

@@ -42,8 +42,10 @@ ShaderSource generateMarchShader(std::span<const fractal::OperatorKind> stack, i
 ShaderSource generateSurfaceShader(std::span<const fractal::OperatorKind> stack, int chains = 2,
                                    int coloringFlag = FRAC_COLORING_ORBIT_TRAP, bool deAo = false);
 // The cone pass before it: where each block of pixels may start marching (march_cone.comp);
-// with `stepsAov`, the pixels that it keeps off the march get their share of its steps.
-ShaderSource generateMarchConeShader(std::span<const fractal::OperatorKind> stack, bool stepsAov = true);
+// with `stepsAov`, the pixels that it keeps off the march get their share of its steps. Each
+// invocation marches `chains` (2 or 8; render::coneChainsFor) cones as that many DE chains.
+ShaderSource generateMarchConeShader(std::span<const fractal::OperatorKind> stack, bool stepsAov = true,
+                                     int chains = 2);
 // The shade pass: Phong over the G-buffer, into the colour output and, with `aovOutputs`, the
 // four AOV outputs (bindings 6..9; without them the shader has bindings 0..5 only).
 ShaderSource generateShadeShader(bool aovOutputs = true);

@@ -525,6 +525,33 @@ TEST_F(GpuTest, FourOrEightRaysPerInvocationGiveTheSameFrameAsTwo) {
                InternalError);
 }
 
+TEST_F(GpuTest, ConesInEightsGiveTheSameFrameAsInPairs) {
+  // The cone pass with eight cones an invocation (two columns of four blocks) against two (one
+  // above the other): 22-pixel tiles over 100 or 99 columns and 61 or 63 rows cut the eights
+  // and the pairs at the tile and frame edges; a camera outside the bounding sphere and one
+  // inside it (every ray enters: the steps shares without rays). Every output, AOVs included,
+  // bit for bit, and the same blocks marched.
+  for (const glm::ivec2 size : {glm::ivec2(100, 61), glm::ivec2(99, 63)})
+    for (const glm::vec3 position : {glm::vec3(0.3f, -3.2f, 0.4f), glm::vec3(0.2f, -0.9f, 0.3f)}) {
+      scene::FrameState frame = frameOf(testing::devilsHedronParams(), size);
+      frame.camera.position = position;
+      frame.march.samples = 2;
+      FrameRenderer pairs(context(), compiler(), stackOf(frame.fractal), frame.resolution,
+                          {.tileSize = 22, .coneChains = 2});
+      FrameRenderer eights(context(), compiler(), stackOf(frame.fractal), frame.resolution,
+                           {.tileSize = 22, .coneChains = 8});
+      const FrameBuffers a = pairs.render(frame), b = eights.render(frame);
+      const std::string which = std::to_string(size.x) + "x" + std::to_string(size.y) + " from y " +
+                                std::to_string(position.y);
+      EXPECT_TRUE(sameBuffers(a, b)) << which;
+      EXPECT_EQ(pairs.lastTimings().marchedBlocks, eights.lastTimings().marchedBlocks) << which;
+      EXPECT_GT(eights.lastTimings().marchedBlocks, 0) << which;
+    }
+  const scene::FrameState frame = frameOf(testing::devilsHedronParams(), {16, 16});
+  EXPECT_THROW(FrameRenderer(context(), compiler(), stackOf(frame.fractal), frame.resolution, {.coneChains = 4}),
+               InternalError);
+}
+
 TEST_F(GpuTest, SurfaceNormalsInFoursGiveTheSameFrameAsInPairs) {
   // Every output, AOVs included, bit for bit: the normals (and the colour they shade), the
   // orbit-trap colours, and in ao.mode de the AO the normals aim. 24-pixel tiles: several

@@ -52,6 +52,22 @@ TEST(MarchDispatch, RaysPerInvocationFollowTheDeviceAndTheWork) {
     EXPECT_EQ(marchRaysFor({0, "gpu", type, "1.3.0", "driver"}, 3840u * 2160u * 100u), 2) << type;
 }
 
+// The cone pass marches eight cones an invocation on a CPU device, two on a GPU; its workgroups
+// (8x8 invocations) cover the tile's blocks, two columns of four or two rows of one.
+TEST(MarchDispatch, ConeChainsAndWorkgroupsFollowTheDevice) {
+  EXPECT_EQ(coneChainsFor({0, "llvmpipe (LLVM 15.0.6, 256 bits)", "cpu", "1.3.230", "llvmpipe"}), 8);
+  for (const char* type : {"discrete", "integrated", "virtual", "other"})
+    EXPECT_EQ(coneChainsFor({0, "gpu", type, "1.3.0", "driver"}), 2) << type;
+  // 1280x720: 320x180 blocks, 160x45 invocations of eight (20x6 workgroups), 320x90 of two (40x12).
+  EXPECT_EQ(coneGroupsFor({0, 0, 1280, 720}, 8).x, 20u);
+  EXPECT_EQ(coneGroupsFor({0, 0, 1280, 720}, 8).y, 6u);
+  EXPECT_EQ(coneGroupsFor({0, 0, 1280, 720}, 2).x, 40u);
+  EXPECT_EQ(coneGroupsFor({0, 0, 1280, 720}, 2).y, 12u);
+  // A 22-pixel tile at (22, 22) touches blocks 5..10 both ways: 6x6 blocks, 3x2 or 6x3 invocations.
+  EXPECT_EQ(coneGroupsFor({22, 22, 22, 22}, 8).x, 1u);
+  EXPECT_EQ(coneGroupsFor({22, 22, 22, 22}, 8).y, 1u);
+}
+
 // The block list has room for every block a tile touches wherever it lies (a tile's side
 // spans at most tileSize / 4 + 2 blocks), never more than the frame's.
 TEST(MarchDispatch, TheBlockListHoldsEveryBlockATileTouches) {

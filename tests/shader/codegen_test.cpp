@@ -156,4 +156,15 @@ TEST(Codegen, MarchShaderComesInPartsWithEightRays) {
   }
 }
 
+// The cone pass marches two or eight cones an invocation (render::coneChainsFor); both compile.
+TEST(Codegen, ConeShaderInPairsOrEights) {
+  const ShaderCompiler compiler(std::nullopt);
+  for (const int chains : {2, 8}) {
+    const ShaderSource source = generateMarchConeShader(kDevilsHedron, true, chains);
+    EXPECT_NE(source.text.find("#define FRAC_CONE_CHAINS " + std::to_string(chains) + "\n"), std::string::npos);
+    EXPECT_FALSE(compiler.compile(source).spirv.empty()) << chains;
+  }
+  EXPECT_THROW(generateMarchConeShader(kDevilsHedron, true, 4), InternalError);
+}
+
 }  // namespace fracaleido::shader
