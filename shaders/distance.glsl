@@ -245,6 +245,49 @@ void orbitTrapWeightsPair(vec3 hitA, vec3 hitB, out vec3 weightsA, out vec3 weig
   weightsB = orbitTrapWeightsOf(hitB, pB);
 }
 
+// orbitTrapWeights at four points, each exactly as orbitTrapWeights computes it, in one loop
+// (four independent chains, for surface.comp's hits in fours).
+void orbitTrapWeightsQuad(vec3 hitA, vec3 hitB, vec3 hitC, vec3 hitD, out vec3 weightsA, out vec3 weightsB,
+                          out vec3 weightsC, out vec3 weightsD) {
+  vec3 pA = orbitTrapStart(hitA), pB = orbitTrapStart(hitB), pC = orbitTrapStart(hitC), pD = orbitTrapStart(hitD);
+  float drA = 1.0, drB = 1.0, drC = 1.0, drD = 1.0;
+  int i = 0;
+  do {
+    {
+      vec3 p = pA;
+      float dr = drA;
+      //@inject OPERATOR_CALLS
+      pA = p;
+      drA = dr;
+    }
+    {
+      vec3 p = pB;
+      float dr = drB;
+      //@inject OPERATOR_CALLS
+      pB = p;
+      drB = dr;
+    }
+    {
+      vec3 p = pC;
+      float dr = drC;
+      //@inject OPERATOR_CALLS
+      pC = p;
+      drC = dr;
+    }
+    {
+      vec3 p = pD;
+      float dr = drD;
+      //@inject OPERATOR_CALLS
+      pD = p;
+      drD = dr;
+    }
+  } while (++i < 8);
+  weightsA = orbitTrapWeightsOf(hitA, pA);
+  weightsB = orbitTrapWeightsOf(hitB, pB);
+  weightsC = orbitTrapWeightsOf(hitC, pC);
+  weightsD = orbitTrapWeightsOf(hitD, pD);
+}
+
 // The gradient of central differences g with step h: xyz the unit normal, as the CPU
 // reference's normal(); w the gradient's length, fractal::gradientLength (DE-based AO needs it).
 vec4 gradientOf(vec3 g, float h) {
@@ -283,4 +326,22 @@ void surfaceGradientPairInFours(vec3 pA, float hA, vec3 pB, float hB, out vec4 g
   vec4 third = distanceEstimateQuad(pB + yB, pB - yB, pB + zB, pB - zB);
   gradientA = gradientOf(vec3(first.x - first.y, first.z - first.w, second.x - second.y), hA);
   gradientB = gradientOf(vec3(second.z - second.w, third.x - third.y, third.z - third.w), hB);
+}
+
+// surfaceGradient at four points, each exactly as surfaceGradient computes it: their 24 taps in
+// three eights (distanceEstimateOct), for surface.comp's hits in fours on a CPU device.
+void surfaceGradientQuadInEights(vec3 pA, float hA, vec3 pB, float hB, vec3 pC, float hC, vec3 pD, float hD,
+                                 out vec4 gradientA, out vec4 gradientB, out vec4 gradientC, out vec4 gradientD) {
+  vec3 xA = vec3(hA, 0, 0), yA = vec3(0, hA, 0), zA = vec3(0, 0, hA);
+  vec3 xB = vec3(hB, 0, 0), yB = vec3(0, hB, 0), zB = vec3(0, 0, hB);
+  vec3 xC = vec3(hC, 0, 0), yC = vec3(0, hC, 0), zC = vec3(0, 0, hC);
+  vec3 xD = vec3(hD, 0, 0), yD = vec3(0, hD, 0), zD = vec3(0, 0, hD);
+  vec4 a1, a2, b1, b2, c1, c2;  // taps 0-3 and 4-7 of each eight
+  a1 = distanceEstimateOct(pA + xA, pA - xA, pA + yA, pA - yA, pA + zA, pA - zA, pB + xB, pB - xB, a2);
+  b1 = distanceEstimateOct(pB + yB, pB - yB, pB + zB, pB - zB, pC + xC, pC - xC, pC + yC, pC - yC, b2);
+  c1 = distanceEstimateOct(pC + zC, pC - zC, pD + xD, pD - xD, pD + yD, pD - yD, pD + zD, pD - zD, c2);
+  gradientA = gradientOf(vec3(a1.x - a1.y, a1.z - a1.w, a2.x - a2.y), hA);
+  gradientB = gradientOf(vec3(a2.z - a2.w, b1.x - b1.y, b1.z - b1.w), hB);
+  gradientC = gradientOf(vec3(b2.x - b2.y, b2.z - b2.w, c1.x - c1.y), hC);
+  gradientD = gradientOf(vec3(c1.z - c1.w, c2.x - c2.y, c2.z - c2.w), hD);
 }

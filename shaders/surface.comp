@@ -3,9 +3,12 @@
 // Surface pass: the rest of the G-buffer at the march's hits (hit_list.glsl says why a pass of
 // its own): the unit normal (gNormal, central differences of the DE), the colouring's trap
 // values (gTrap) and, in `ao.mode: de`, the AO image. Dispatched indirectly over the hit list
-// of one tile, after its march; each invocation takes FRAC_SURFACE_HITS hits, whose normals
-// and orbit traps go through the paired DE (two dependency chains, as the march's rays), the
-// normals' twelve taps in fours where FRAC_SURFACE_CHAINS is 4 (a CPU device). The colouring
+// of one tile, after its march; each invocation takes FRAC_SURFACE_LANE_HITS hits: with
+// FRAC_SURFACE_CHAINS 2 (a GPU) two, whose normals and orbit traps go through the paired DE
+// (two dependency chains, as the march's rays), with 4 the same two, the normals' twelve taps
+// in fours, with 8 (a CPU device) four, their normals' 24 taps in eights and their orbit traps
+// in fours. A workgroup takes FRAC_SURFACE_WORKGROUP * FRAC_SURFACE_HITS hits whatever the
+// chains (the hit list's workgroup count: hit_list.glsl). The colouring
 // (FRAC_SURFACE_COLORING, a FRAC_COLORING_*) and whether the AO is the DE's
 // (FRAC_SURFACE_DE_AO) are compiled in, not read from the frame block: lavapipe runs both
 // sides of every `if`, uniform ones too, and the arms a frame does not take cost 15 % of the
@@ -15,7 +18,12 @@
 //@inject SURFACE_CHAINS
 //@inject SURFACE_MODES
 #define FRAC_HIT_LIST_BINDING 6
-layout(local_size_x = FRAC_SURFACE_WORKGROUP) in;
+#if FRAC_SURFACE_CHAINS == 8
+#define FRAC_SURFACE_LANE_HITS 4
+#else
+#define FRAC_SURFACE_LANE_HITS 2
+#endif
+layout(local_size_x = FRAC_SURFACE_WORKGROUP * FRAC_SURFACE_HITS / FRAC_SURFACE_LANE_HITS) in;
 
 //@include "frame_blocks.glsl"
 layout(set = 0, binding = 2, rgba32f) uniform readonly image2D gSurface;
@@ -56,6 +64,17 @@ void trapValuesPair(vec3 positionA, vec3 positionB, out vec3 trapA, out vec3 tra
 #endif
 }
 
+// The same at four hit points.
+void trapValuesQuad(vec3 positionA, vec3 positionB, vec3 positionC, vec3 positionD, out vec3 trapA, out vec3 trapB,
+                    out vec3 trapC, out vec3 trapD) {
+#if FRAC_SURFACE_COLORING == FRAC_COLORING_ORBIT_TRAP
+  orbitTrapWeightsQuad(positionA, positionB, positionC, positionD, trapA, trapB, trapC, trapD);
+#else
+  trapValuesPair(positionA, positionB, trapA, trapB);
+  trapValuesPair(positionC, positionD, trapC, trapD);
+#endif
+}
+
 // A hit's point and its central differences' step (fractal::normalStep), from gSurface's t.
 struct Hit {
   ivec2 pixel;
@@ -85,12 +104,27 @@ void writeHit(Hit h, vec4 gradient, vec3 trap) {
 }
 
 void main() {
-  uint first = hitList.header[FRAC_HIT_LIST_TILE_START] + FRAC_SURFACE_HITS * gl_GlobalInvocationID.x;
+  uint first = hitList.header[FRAC_HIT_LIST_TILE_START] + FRAC_SURFACE_LANE_HITS * gl_GlobalInvocationID.x;
   uint count = hitList.header[FRAC_HIT_LIST_COUNT];
   if (first >= count) return;
+  // The last hits of the list: their own twins (the last hit again), not written twice.
   bool hasB = first + 1u < count;
   Hit a = hitAt(first);
-  Hit b = hitAt(min(first + 1u, count - 1u));  // a lone last hit: its own twin, not written twice
+  Hit b = hitAt(min(first + 1u, count - 1u));
+#if FRAC_SURFACE_LANE_HITS == 4
+  bool hasC = first + 2u < count, hasD = first + 3u < count;
+  Hit c = hitAt(min(first + 2u, count - 1u));
+  Hit d = hitAt(min(first + 3u, count - 1u));
+  vec4 gradientA, gradientB, gradientC, gradientD;
+  surfaceGradientQuadInEights(a.position, a.step, b.position, b.step, c.position, c.step, d.position, d.step,
+                              gradientA, gradientB, gradientC, gradientD);
+  vec3 trapA, trapB, trapC, trapD;
+  trapValuesQuad(a.position, b.position, c.position, d.position, trapA, trapB, trapC, trapD);
+  writeHit(a, gradientA, trapA);
+  if (hasB) writeHit(b, gradientB, trapB);
+  if (hasC) writeHit(c, gradientC, trapC);
+  if (hasD) writeHit(d, gradientD, trapD);
+#else
   vec4 gradientA, gradientB;
 #if FRAC_SURFACE_CHAINS == 4
   surfaceGradientPairInFours(a.position, a.step, b.position, b.step, gradientA, gradientB);
@@ -101,4 +135,5 @@ void main() {
   trapValuesPair(a.position, b.position, trapA, trapB);
   writeHit(a, gradientA, trapA);
   if (hasB) writeHit(b, gradientB, trapB);
+#endif
 }

@@ -339,8 +339,9 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
     throw InternalError("FrameRenderer: march rays must be 0 (automatic), 2, 4 or 8");
   if (options.coneChains != 0 && options.coneChains != 2 && options.coneChains != 8)
     throw InternalError("FrameRenderer: cone chains must be 0 (automatic), 2 or 8");
-  if (options.surfaceChains != 0 && options.surfaceChains != 2 && options.surfaceChains != 4)
-    throw InternalError("FrameRenderer: surface chains must be 0 (automatic), 2 or 4");
+  if (options.surfaceChains != 0 && options.surfaceChains != 2 && options.surfaceChains != 4 &&
+      options.surfaceChains != 8)
+    throw InternalError("FrameRenderer: surface chains must be 0 (automatic), 2, 4 or 8");
   if (stack.size() > FRAC_MAX_OPERATORS)
     throw InternalError("FrameRenderer: " + std::to_string(stack.size()) + " operators, at most " +
                         std::to_string(FRAC_MAX_OPERATORS));

@@ -53,7 +53,7 @@ struct RendererOptions {
   // Cones (DE chains) per invocation of the cone pass, 2 or 8; 0 chooses by device
   // (render::coneChainsFor). The pixels are the same either way; tests render both.
   int coneChains = 0;
-  // DE chains of the surface pass's normals, 2 or 4; 0 chooses by device
+  // DE chains of the surface pass's normals, 2, 4 or 8; 0 chooses by device
   // (render::surfaceChainsFor). The pixels are the same either way; tests render both.
   int surfaceChains = 0;
   // Bytes the hit list may take to hold a whole sample's hits (shaders/hit_list.glsl); 0:

@@ -16,7 +16,7 @@ int marchRaysFor(const gpu::DeviceInfo& device, uint64_t plannedPixels) {
   return device.type == "cpu" && plannedPixels >= kEightRayPixels ? 8 : 2;
 }
 
-int surfaceChainsFor(const gpu::DeviceInfo& device) { return device.type == "cpu" ? 4 : 2; }
+int surfaceChainsFor(const gpu::DeviceInfo& device) { return device.type == "cpu" ? 8 : 2; }
 
 int coneChainsFor(const gpu::DeviceInfo& device) { return device.type == "cpu" ? 8 : 2; }
 

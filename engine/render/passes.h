@@ -23,9 +23,11 @@ gpu::WorkGroups groupsFor(glm::ivec4 tile);
 // `plannedPixels`: the frame's pixels times the frames this renderer is to render.
 inline constexpr uint64_t kEightRayPixels = uint64_t{2} << 20;  // ~25 ns saved a pixel against ~45 ms
 int marchRaysFor(const gpu::DeviceInfo& device, uint64_t plannedPixels);
-// The DE chains of the surface pass's normals (surface.comp): 4 on a CPU device, whose cores
-// wait on each result of a chain (moonflake 1280x720: surface pass 66 -> 54.5 ms), 2 on a GPU, which hides that
-// latency with other warps and pays for each chain in registers.
+// The DE chains of the surface pass's normals (surface.comp): 8 on a CPU device (four hits an
+// invocation, their 24 taps in eights), whose cores wait on each result of a chain (moonflake
+// 1280x720: surface pass 66 -> 54.5 ms with 4 against 2), 2 on a GPU, which hides that latency
+// with other warps and pays for each chain in registers. (4, the two hits' twelve taps in fours,
+// is there for tests.)
 int surfaceChainsFor(const gpu::DeviceInfo& device);
 // The cones each march_cone.comp invocation marches, as that many DE chains: 8 (two columns of
 // four blocks) on a CPU device, whose cores wait on each result of a chain (devils-axis

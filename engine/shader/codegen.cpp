@@ -169,8 +169,8 @@ ShaderSource generateDeThroughputShader(std::span<const fractal::OperatorKind> s
 
 ShaderSource generateSurfaceShader(std::span<const fractal::OperatorKind> stack, int chains, int coloringFlag,
                                    bool deAo) {
-  if (chains != 2 && chains != 4)
-    throw InternalError("surface.comp: " + std::to_string(chains) + " DE chains for the normals (2 or 4)");
+  if (chains != 2 && chains != 4 && chains != 8)
+    throw InternalError("surface.comp: " + std::to_string(chains) + " DE chains for the normals (2, 4 or 8)");
   if (coloringFlag < FRAC_COLORING_SOLID || coloringFlag > FRAC_COLORING_POINT_TRAP)
     throw InternalError("surface.comp: colouring " + std::to_string(coloringFlag));
   std::vector<Injection> injections = operatorInjections(stack);

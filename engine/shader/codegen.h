@@ -35,7 +35,7 @@ ShaderSource generateMarchShader(std::span<const fractal::OperatorKind> stack, i
                                  MarchPart part = MarchPart::Whole, bool endRowsEarly = false,
                                  bool subgroupAppends = false);
 // The surface pass after it: normals, trap values and DE-based AO at the march's hits, the
-// normals' DE taps in `chains` (2 or 4) dependency chains.
+// normals' DE taps in `chains` (2, 4 or 8; render::surfaceChainsFor) dependency chains.
 // `coloringFlag` (FRAC_COLORING_*) and `deAo` (ao.mode de, enabled) are compiled in: neither
 // is animatable, and lavapipe ran the other colourings' and the DE AO's arms under a zero mask
 // in every SIMD row (15 % of devils-axis's surface pass).

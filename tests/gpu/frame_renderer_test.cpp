@@ -552,23 +552,28 @@ TEST_F(GpuTest, ConesInEightsGiveTheSameFrameAsInPairs) {
                InternalError);
 }
 
-TEST_F(GpuTest, SurfaceNormalsInFoursGiveTheSameFrameAsInPairs) {
+TEST_F(GpuTest, SurfaceNormalsInFoursOrEightsGiveTheSameFrameAsInPairs) {
   // Every output, AOVs included, bit for bit: the normals (and the colour they shade), the
-  // orbit-trap colours, and in ao.mode de the AO the normals aim. 24-pixel tiles: several
-  // hit lists, and odd hit counts (a lone last hit).
-  for (const scene::AoMode mode : {scene::AoMode::Hbao, scene::AoMode::De}) {
-    scene::FrameState frame = frameOf(testing::devilsHedronParams(), {100, 61});
-    frame.coloring.mode = scene::ColoringMode::OrbitTrap;
-    frame.ao.mode = mode;
-    const FrameBuffers pairs = renderOnce(frame, {.tileSize = 24, .surfaceChains = 2});
-    const FrameBuffers fours = renderOnce(frame, {.tileSize = 24, .surfaceChains = 4});
-    EXPECT_TRUE(sameBuffers(pairs, fours));
-    size_t unitNormals = 0;
-    for (size_t i = 0; i < fours.pixelCount(); ++i)
-      unitNormals += std::abs(glm::length(glm::vec3(fours.normal[3 * i], fours.normal[3 * i + 1], fours.normal[3 * i + 2])) -
-                              1.0f) < 1e-3f;
-    EXPECT_GT(unitNormals, 500u);
-  }
+  // orbit-trap colours (in eights, four hits an invocation: their traps in fours), a classic
+  // trap's, and in ao.mode de the AO the normals aim. 24-pixel tiles: several hit lists, and
+  // hit counts that end a four in one, two or three hits (the last hit its own twin).
+  for (const scene::AoMode mode : {scene::AoMode::Hbao, scene::AoMode::De})
+    for (const scene::ColoringMode coloring : {scene::ColoringMode::OrbitTrap, scene::ColoringMode::PointTrap}) {
+      scene::FrameState frame = frameOf(testing::devilsHedronParams(), {100, 61});
+      frame.coloring.mode = coloring;
+      frame.ao.mode = mode;
+      const FrameBuffers pairs = renderOnce(frame, {.tileSize = 24, .surfaceChains = 2});
+      for (const int chains : {4, 8}) {
+        const FrameBuffers more = renderOnce(frame, {.tileSize = 24, .surfaceChains = chains});
+        EXPECT_TRUE(sameBuffers(pairs, more)) << chains << " chains";
+        size_t unitNormals = 0;
+        for (size_t i = 0; i < more.pixelCount(); ++i)
+          unitNormals +=
+              std::abs(glm::length(glm::vec3(more.normal[3 * i], more.normal[3 * i + 1], more.normal[3 * i + 2])) -
+                       1.0f) < 1e-3f;
+        EXPECT_GT(unitNormals, 500u);
+      }
+    }
   const scene::FrameState frame = frameOf(testing::devilsHedronParams(), {16, 16});
   EXPECT_THROW(FrameRenderer(context(), compiler(), stackOf(frame.fractal), frame.resolution, {.surfaceChains = 3}),
                InternalError);

@@ -40,8 +40,9 @@ TEST(Codegen, MarchShaderHoldsEachUsedOperatorOnceAndCallsTheStackInOrder) {
   EXPECT_EQ(countOf(source.text, "void rotation("), 0u);
   EXPECT_EQ(countOf(source.text, "void box_fold("), 0u);
   // Once in the distance estimator and in the orbit trap, twice in their paired versions,
-  // four and eight times in the distance estimator's versions in fours and eights.
-  EXPECT_EQ(countOf(source.text, "sphere_fold(p, dr, u.operatorData[9], u.operatorData[10], u.operatorData[11]);"), 18u);
+  // four and eight times in the distance estimator's versions in fours and eights, four times
+  // in the orbit trap's in fours.
+  EXPECT_EQ(countOf(source.text, "sphere_fold(p, dr, u.operatorData[9], u.operatorData[10], u.operatorData[11]);"), 22u);
   const size_t first = source.text.find("plane_fold(p, dr, u.operatorData[0]");
   const size_t last = source.text.find("sphere_fold(p, dr, u.operatorData[9]");
   ASSERT_NE(first, std::string::npos);
@@ -98,14 +99,16 @@ TEST(Codegen, EveryOperatorAndTemplateCompilesToSpirv) {
 TEST(Codegen, SurfaceShaderPerColouringAndAo) {
   const ShaderCompiler compiler(std::nullopt);
   std::set<std::string> texts;
-  for (int coloring = FRAC_COLORING_SOLID; coloring <= FRAC_COLORING_POINT_TRAP; ++coloring)
-    for (bool deAo : {false, true}) {
-      const ShaderSource source = generateSurfaceShader(kDevilsHedron, 4, coloring, deAo);
-      EXPECT_NE(source.text.find("#define FRAC_SURFACE_COLORING " + std::to_string(coloring)), std::string::npos);
-      EXPECT_FALSE(compiler.compile(source).spirv.empty()) << coloring << " " << deAo;
-      texts.insert(source.text);
-    }
-  EXPECT_EQ(texts.size(), 10u);
+  for (int chains : {4, 8})
+    for (int coloring = FRAC_COLORING_SOLID; coloring <= FRAC_COLORING_POINT_TRAP; ++coloring)
+      for (bool deAo : {false, true}) {
+        const ShaderSource source = generateSurfaceShader(kDevilsHedron, chains, coloring, deAo);
+        EXPECT_NE(source.text.find("#define FRAC_SURFACE_COLORING " + std::to_string(coloring)), std::string::npos);
+        EXPECT_FALSE(compiler.compile(source).spirv.empty()) << chains << " " << coloring << " " << deAo;
+        texts.insert(source.text);
+      }
+  EXPECT_EQ(texts.size(), 20u);
+  EXPECT_THROW(generateSurfaceShader(kDevilsHedron, 6), InternalError);
   EXPECT_EQ(generateSurfaceShader(kDevilsHedron, 4).text, generateSurfaceShader(kDevilsHedron, 4, FRAC_COLORING_ORBIT_TRAP, false).text);
   EXPECT_THROW(generateSurfaceShader(kDevilsHedron, 4, FRAC_COLORING_POINT_TRAP + 1, false), InternalError);
   EXPECT_THROW(generateSurfaceShader(kDevilsHedron, 4, -1, false), InternalError);
