@@ -8,8 +8,8 @@ namespace fracaleido::job {
 void checkFrameFitsDevice(const gpu::Context& context, const timeline::Timeline& timeline, bool fromFlag,
                           const render::RendererOptions& options) {
   const timeline::Param<glm::ivec2>& resolution = timeline.output.resolution;
-  render::RendererOptions resolved = options;  // the march's rays decide what it allocates
-  resolved.marchRays = render::chosenMarchRays(context, resolution.value, options);
+  // The march's rays and the tile size decide what it allocates.
+  const render::RendererOptions resolved = render::resolvedOptions(context, resolution.value, options);
   const std::optional<std::string> why = render::whyFrameDoesNotFit(
       render::frameMemory(resolution.value, resolved, context.limits().maxStorageBufferBytes), context.limits(),
       context.device().name);

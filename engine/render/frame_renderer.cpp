@@ -62,6 +62,12 @@ void checkCounts(const scene::FrameState& frame) {
 
 }  // namespace
 
+RendererOptions resolvedOptions(const gpu::Context& context, glm::ivec2 resolution, RendererOptions options) {
+  if (options.tileSize == 0) options.tileSize = tileSizeFor(context.device());
+  options.marchRays = chosenMarchRays(context, resolution, options);
+  return options;
+}
+
 int chosenMarchRays(const gpu::Context& context, glm::ivec2 resolution, const RendererOptions& options) {
   if (options.marchRays > 0) return options.marchRays;
   const uint64_t plannedPixels = static_cast<uint64_t>(resolution.x) * static_cast<uint64_t>(resolution.y) *
@@ -326,10 +332,11 @@ struct FrameRenderer::Impl {
 
 FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler& compiler,
                              std::vector<fractal::OperatorKind> stack, glm::ivec2 resolution, RendererOptions options) {
+  if (options.tileSize == 0) options.tileSize = tileSizeFor(context.device());
   if (resolution.x < 1 || resolution.y < 1)
     throw InternalError("FrameRenderer: resolution " + std::to_string(resolution.x) + "x" +
                         std::to_string(resolution.y) + " has no pixels");
-  if (options.tileSize < 1) throw InternalError("FrameRenderer: tile size must be at least 1");
+  if (options.tileSize < 1) throw InternalError("FrameRenderer: tile size must be 0 (automatic) or at least 1");
   if (largestTileGroups(resolution, options.tileSize) > kLeastMaxWorkGroups)
     throw InternalError("FrameRenderer: tiles of " + std::to_string(options.tileSize) +
                         " pixels a side need more than " + std::to_string(kLeastMaxWorkGroups) +

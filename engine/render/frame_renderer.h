@@ -21,12 +21,15 @@
 namespace fracaleido::render {
 
 struct RendererOptions {
-  // Edge of the march pass's square tiles, in pixels. Each tile is its own submission, so a
-  // huge frame is many bounded pieces of work and never one dispatch that holds the queue for
-  // minutes: a 512x512 Devils Hedron tile is ~0.25 s on lavapipe, a tile of surface at 200
-  // steps ~1.5 s. Smaller tiles cost more: lavapipe spends ~4 ms per march submission (we
-  // measured 1280x720 at ~1.15 s with 256-pixel tiles, ~1.0 s with 512).
-  int tileSize = 512;
+  // Edge of the march pass's square tiles, in pixels; 0 chooses by device
+  // (render::tileSizeFor: 1024 on a CPU device, 512 on a GPU). Each tile is its own submission,
+  // so a huge frame is many bounded pieces of work and never one dispatch that holds the queue
+  // for minutes: a 512x512 Devils Hedron tile is ~0.25 s on lavapipe, a tile of surface at 200
+  // steps ~1.5 s. Smaller tiles cost more: each tile's eight or more dispatches (cone, march and
+  // its parts, surface) pay lavapipe's start and end of a dispatch (devils-axis 1280x720: cone +
+  // march + surface 56.4 -> 52.7 ms with 1024 against 512; long ago 1.15 s with 256-pixel tiles,
+  // ~1.0 s with 512).
+  int tileSize = 0;
   // Rows of the frame per read-back band. The output images reach host memory through one
   // staging buffer, a band of rows at a time, each band unpacked into FrameBuffers before the
   // next is copied: a full-frame copy of every output would be 0.66 GB more at 4K. 0: as many
@@ -115,6 +118,9 @@ struct RenderTimings {
 // The options' rays per march invocation, or render::marchRaysFor's choice for the device and
 // the pixels a renderer with these options plans to march: what FrameRenderer takes.
 int chosenMarchRays(const gpu::Context& context, glm::ivec2 resolution, const RendererOptions& options);
+// The options with every automatic choice the memory depends on made for the device (the
+// march's rays, the tile size): what FrameRenderer allocates for, what render::frameMemory counts.
+RendererOptions resolvedOptions(const gpu::Context& context, glm::ivec2 resolution, RendererOptions options);
 
 class FrameRenderer {
  public:

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/errors.h"
 #include "render/passes.h"
 #include "shaders/shared/frame_abi.h"
 
@@ -24,6 +25,9 @@ std::string sizeText(glm::ivec2 resolution) { return std::to_string(resolution.x
 }  // namespace
 
 FrameMemory frameMemory(glm::ivec2 resolution, const RendererOptions& options, uint64_t maxStorageBufferBytes) {
+  if (options.tileSize < 1)
+    throw InternalError("frameMemory: tile size " + std::to_string(options.tileSize) +
+                        " (resolve the automatic choice first: render::resolvedOptions)");
   FrameMemory memory;
   memory.resolution = resolution;
   const auto width = static_cast<uint64_t>(resolution.x), height = static_cast<uint64_t>(resolution.y);

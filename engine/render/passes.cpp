@@ -12,6 +12,8 @@ gpu::WorkGroups groupsFor(glm::ivec4 tile) {
   return {cover(tile.z), cover(tile.w), 1};
 }
 
+int tileSizeFor(const gpu::DeviceInfo& device) { return device.type == "cpu" ? FRAC_CONTINUATION_PITCH : 512; }
+
 int marchRaysFor(const gpu::DeviceInfo& device, uint64_t plannedPixels) {
   return device.type == "cpu" && plannedPixels >= kEightRayPixels ? 8 : 2;
 }

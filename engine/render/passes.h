@@ -10,6 +10,11 @@
 
 namespace fracaleido::render {
 
+// The march's tile edge (RendererOptions::tileSize) for a device: FRAC_CONTINUATION_PITCH (1024,
+// the largest a march in parts takes) on a CPU device, where every tile's dispatches pay
+// lavapipe's start and end of a dispatch and no watchdog limits a submission; 512 on a GPU,
+// whose driver may reset a submission that runs for seconds.
+int tileSizeFor(const gpu::DeviceInfo& device);
 // Workgroups covering a tile (x, y, w, h) in pixels; the shaders skip invocations outside it.
 gpu::WorkGroups groupsFor(glm::ivec4 tile);
 // How many pixels each march.comp invocation marches, their DEs in one loop as independent

@@ -640,6 +640,16 @@ TEST_F(GpuTest, WithoutAovsTheColourIsTheSameAndTheAovPlanesAreEmpty) {
   EXPECT_FALSE(all.trap.empty());
 }
 
+TEST_F(GpuTest, TheAutomaticTileSizeIsTheDevices) {
+  // On lavapipe 1024-pixel tiles: a 1100x60 frame in two, what tiles of 1024 give, bit for bit.
+  const scene::FrameState frame = frameOf(testing::devilsHedronParams(), {1100, 60});
+  FrameRenderer automatic(context(), compiler(), stackOf(frame.fractal), frame.resolution);
+  const FrameBuffers a = automatic.render(frame);
+  EXPECT_EQ(automatic.lastTimings().tiles, 2);
+  EXPECT_EQ(resolvedOptions(context(), frame.resolution, {}).tileSize, 1024);
+  EXPECT_TRUE(sameBuffers(a, renderOnce(frame, {.tileSize = 1024})));
+}
+
 TEST_F(GpuTest, TheRendererAllocatesWhatTheMemoryBudgetCounts) {
   const scene::FrameState frame = frameOf(testing::devilsHedronParams(), {100, 60});
   const RendererOptions variants[] = {{},
@@ -652,7 +662,7 @@ TEST_F(GpuTest, TheRendererAllocatesWhatTheMemoryBudgetCounts) {
     const gpu::ContextStats before = context().stats();
     const FrameRenderer renderer(context(), compiler(), stackOf(frame.fractal), frame.resolution, options);
     const gpu::ContextStats after = context().stats();
-    const FrameMemory expected = frameMemory(frame.resolution, options);
+    const FrameMemory expected = frameMemory(frame.resolution, resolvedOptions(context(), frame.resolution, options));
     EXPECT_EQ(after.imageBytesCreated - before.imageBytesCreated, expected.imageBytes())
         << options.readbackRows << " " << options.aovs;
     EXPECT_EQ(after.bufferBytesCreated - before.bufferBytesCreated, expected.bufferBytes())

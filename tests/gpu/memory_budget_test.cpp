@@ -1,12 +1,15 @@
 // The memory a frame needs, and the refusals, against made-up device limits (no device).
 #include <gtest/gtest.h>
 
+#include "core/errors.h"
 #include "render/memory_budget.h"
 
 namespace fracaleido::render {
 namespace {
 
 constexpr uint64_t kGiB = uint64_t{1} << 30;
+// The figures below are of a GPU's 512-pixel tiles (render::tileSizeFor; a CPU device's are 1024).
+constexpr RendererOptions kTiles512{.tileSize = 512};
 
 // lavapipe as Mesa 22 reports it, with the host's memory as its heap (here: 16 GiB).
 gpu::DeviceLimits lavapipeLike() {
@@ -19,7 +22,7 @@ gpu::DeviceLimits lavapipeLike() {
 }
 
 TEST(MemoryBudget, CountsEveryImageAndTheStagingBufferOfTheRenderer) {
-  const FrameMemory m = frameMemory({1920, 1080});
+  const FrameMemory m = frameMemory({1920, 1080}, kTiles512);
   EXPECT_EQ(m.planeBytes, 1920u * 1080u * 16u);  // rgba32f
   EXPECT_EQ(m.images, 7);                        // surface, trap and the 5 outputs
   EXPECT_EQ(m.halfPlaneBytes, 1920u * 1080u * 8u);  // rgba16f
@@ -40,13 +43,13 @@ TEST(MemoryBudget, CountsEveryImageAndTheStagingBufferOfTheRenderer) {
   // No continuation image unless the march has eight rays an invocation (and comes in parts);
   // two halves, each a texel a pixel of a tile.
   EXPECT_EQ(m.continuationBytes, 0u);
-  EXPECT_EQ(frameMemory({1920, 1080}, {.marchRays = 8}).continuationBytes, 2u * 512u * 512u * 16u);
-  EXPECT_EQ(frameMemory({1920, 1080}, {.marchRays = 8}).imageBytes(), m.imageBytes() + 2u * 512u * 512u * 16u);
+  EXPECT_EQ(frameMemory({1920, 1080}, {.tileSize = 512, .marchRays = 8}).continuationBytes, 2u * 512u * 512u * 16u);
+  EXPECT_EQ(frameMemory({1920, 1080}, {.tileSize = 512, .marchRays = 8}).imageBytes(), m.imageBytes() + 2u * 512u * 512u * 16u);
   // No more than the frame's pixels, in rows of 1024 texels: 60000 in 59 rows.
-  EXPECT_EQ(frameMemory({300, 200}, {.marchRays = 8}).continuationBytes, 1024u * 2u * 59u * 16u);
-  EXPECT_EQ(frameMemory({1920, 1080}, {.marchRays = 8, .marchInParts = false}).continuationBytes, 0u);
-  EXPECT_EQ(frameMemory({1920, 1080}, {.marchRays = 2}).continuationBytes, 0u);
-  EXPECT_EQ(frameMemory({1920, 1080}, {.marchRays = 4}).continuationBytes, 0u);
+  EXPECT_EQ(frameMemory({300, 200}, {.tileSize = 512, .marchRays = 8}).continuationBytes, 1024u * 2u * 59u * 16u);
+  EXPECT_EQ(frameMemory({1920, 1080}, {.tileSize = 512, .marchRays = 8, .marchInParts = false}).continuationBytes, 0u);
+  EXPECT_EQ(frameMemory({1920, 1080}, {.tileSize = 512, .marchRays = 2}).continuationBytes, 0u);
+  EXPECT_EQ(frameMemory({1920, 1080}, {.tileSize = 512, .marchRays = 4}).continuationBytes, 0u);
   // Tiles larger than FRAC_CONTINUATION_PITCH march in one part.
   EXPECT_EQ(frameMemory({1920, 1080}, {.tileSize = 2048, .marchRays = 8}).continuationBytes, 0u);
   EXPECT_GT(frameMemory({1920, 1080}, {.tileSize = 1024, .marchRays = 8}).continuationBytes, 0u);
@@ -54,59 +57,67 @@ TEST(MemoryBudget, CountsEveryImageAndTheStagingBufferOfTheRenderer) {
                                 m.blockListBytes + m.fixedBytes);
   EXPECT_GT(m.fixedBytes, 0u);  // the uniform block
   // Beyond kHitListBudgetBytes or one storage buffer, one 512x512 (or smaller) tile's.
-  EXPECT_EQ(frameMemory({1920, 1080}, {}, 8294432u).hitListBytes, 8294432u);
-  EXPECT_EQ(frameMemory({1920, 1080}, {}, 8294431u).hitListBytes, (8u + 512u * 512u) * 4u);
-  EXPECT_EQ(frameMemory({7680, 4320}).hitListBytes, (8u + 512u * 512u) * 4u);
+  EXPECT_EQ(frameMemory({1920, 1080}, kTiles512, 8294432u).hitListBytes, 8294432u);
+  EXPECT_EQ(frameMemory({1920, 1080}, kTiles512, 8294431u).hitListBytes, (8u + 512u * 512u) * 4u);
+  EXPECT_EQ(frameMemory({7680, 4320}, kTiles512).hitListBytes, (8u + 512u * 512u) * 4u);
   EXPECT_EQ(frameMemory({7680, 4320}, {.tileSize = 100}).hitListBytes, (8u + 100u * 100u) * 4u);
-  EXPECT_EQ(frameMemory({5120, 2880}).hitListBytes, (8u + 5120u * 2880u) * 4u);
+  EXPECT_EQ(frameMemory({5120, 2880}, kTiles512).hitListBytes, (8u + 5120u * 2880u) * 4u);
   // 4K: each plane 126.6 MiB, 7 of them and 3 half planes 1.05 GiB; 8K four times the images, the same staging.
-  const FrameMemory uhd = frameMemory({3840, 2160});
+  const FrameMemory uhd = frameMemory({3840, 2160}, kTiles512);
   EXPECT_EQ(uhd.planeBytes, 132710400u);
   EXPECT_EQ(uhd.bandRows, 109);
-  const FrameMemory eightK = frameMemory({7680, 4320});
+  const FrameMemory eightK = frameMemory({7680, 4320}, kTiles512);
   EXPECT_EQ(eightK.imageBytes(), uint64_t{7} * 530841600u + uint64_t{3} * 265420800u + 1920u * 1080u * 16u);
   EXPECT_EQ(eightK.stagingBytes, uint64_t{54} * 7680u * 16u * 5u);
 }
 
+// The automatic tile size (0) is the device's to choose (render::resolvedOptions): counting
+// memory without that choice would count the wrong tiles.
+TEST(MemoryBudget, RefusesATileSizeLeftToTheDevice) {
+  EXPECT_THROW(frameMemory({1920, 1080}), InternalError);
+  EXPECT_THROW(frameMemory({1920, 1080}, {.tileSize = -1}), InternalError);
+  EXPECT_NO_THROW(frameMemory({1920, 1080}, kTiles512));
+}
+
 TEST(MemoryBudget, WithoutAovsOnlyTheColourOutputIsAllocatedAndCopied) {
-  const FrameMemory m = frameMemory({3840, 2160}, {.aovs = false});
+  const FrameMemory m = frameMemory({3840, 2160}, {.tileSize = 512, .aovs = false});
   EXPECT_EQ(m.images, 3);  // surface, trap and the colour; normal, AO and the blur's scratch are half floats
   EXPECT_EQ(m.outputImages, 1);
   EXPECT_EQ(m.imageBytes(), 3u * 132710400u + 3u * 66355200u + 960u * 540u * 16u);  // and the cone pass's image
   EXPECT_EQ(m.bandRows, 546);  // 61440 bytes a row
   EXPECT_EQ(m.stagingBytes, 546u * 61440u);
-  EXPECT_EQ(frameMemory({1280, 720}, {.aovs = false}).bandRows, 720);  // all of it in 14 MiB
+  EXPECT_EQ(frameMemory({1280, 720}, {.tileSize = 512, .aovs = false}).bandRows, 720);  // all of it in 14 MiB
 }
 
 TEST(MemoryBudget, TheStagingBufferHoldsAtLeastOneRowAndAtMostTheFrame) {
-  EXPECT_EQ(frameMemory({64, 36}).bandRows, 36);  // the whole frame in one band
-  EXPECT_EQ(frameMemory({64, 36}).stagingBytes, 64u * 36u * 16u * 5u);
-  EXPECT_EQ(frameMemory({500000, 4}).bandRows, 1);  // one row of 5 outputs is 40 MB: still one row
-  EXPECT_EQ(frameMemory({500000, 4}).stagingBytes, 500000u * 16u * 5u);
+  EXPECT_EQ(frameMemory({64, 36}, kTiles512).bandRows, 36);  // the whole frame in one band
+  EXPECT_EQ(frameMemory({64, 36}, kTiles512).stagingBytes, 64u * 36u * 16u * 5u);
+  EXPECT_EQ(frameMemory({500000, 4}, kTiles512).bandRows, 1);  // one row of 5 outputs is 40 MB: still one row
+  EXPECT_EQ(frameMemory({500000, 4}, kTiles512).stagingBytes, 500000u * 16u * 5u);
   // A forced band size (as tests use) is what the staging buffer holds, up to the frame's height.
-  EXPECT_EQ(frameMemory({100, 60}, {.readbackRows = 7}).stagingBytes, 7u * 100u * 16u * 5u);
-  EXPECT_EQ(frameMemory({100, 60}, {.readbackRows = 7}).bandRows, 7);
-  EXPECT_EQ(frameMemory({100, 60}, {.readbackRows = 1000}).bandRows, 60);
+  EXPECT_EQ(frameMemory({100, 60}, {.tileSize = 512, .readbackRows = 7}).stagingBytes, 7u * 100u * 16u * 5u);
+  EXPECT_EQ(frameMemory({100, 60}, {.tileSize = 512, .readbackRows = 7}).bandRows, 7);
+  EXPECT_EQ(frameMemory({100, 60}, {.tileSize = 512, .readbackRows = 1000}).bandRows, 60);
 }
 
 TEST(MemoryBudget, SaneFramesFit) {
   for (const glm::ivec2 size : {glm::ivec2(64, 36), glm::ivec2(3840, 2160), glm::ivec2(7680, 4320)})
-    EXPECT_EQ(whyFrameDoesNotFit(frameMemory(size), lavapipeLike(), "llvmpipe"), std::nullopt) << size.x;
+    EXPECT_EQ(whyFrameDoesNotFit(frameMemory(size, kTiles512), lavapipeLike(), "llvmpipe"), std::nullopt) << size.x;
 }
 
 TEST(MemoryBudget, ASideBeyondTheLargestImageIsRefused) {
   gpu::DeviceLimits limits = lavapipeLike();
   limits.maxImageDimension2D = 8192;
-  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({8193, 16}), limits, "gpu0"),
+  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({8193, 16}, kTiles512), limits, "gpu0"),
             "8193x16 is larger than the largest image gpu0 makes (8192 pixels a side)");
 }
 
 TEST(MemoryBudget, APlaneBeyondOneAllocationIsRefused) {
   // 16384x16384 rgba32f is 4 GiB per image; lavapipe allocates at most 2 GiB at once.
-  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 16384}), lavapipeLike(), "llvmpipe"),
+  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 16384}, kTiles512), lavapipeLike(), "llvmpipe"),
             "16384x16384 needs 4 GiB per image, more than the 2 GiB llvmpipe allocates at once");
   // 16384x8192 is exactly 2 GiB per image: allowed by that rule, but 17 GiB in all.
-  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 8192}), lavapipeLike(), "llvmpipe"),
+  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 8192}, kTiles512), lavapipeLike(), "llvmpipe"),
             "16384x8192 needs 17 GiB of device memory (7 images of 2 GiB, 3 of 1 GiB and a 31 MiB read-back buffer), "
             "llvmpipe "
             "has 16 GiB");
@@ -118,25 +129,25 @@ TEST(MemoryBudget, SeparateHeapsAreCheckedEachForItsOwnAllocations) {
   limits.imageHeapBytes = 8 * kGiB;    // VRAM
   limits.bufferHeapBytes = 64 * kGiB;  // system memory
   // 7680x4320: 7 images of 506 MiB and 3 of 253 MiB = 4.2 GiB of VRAM, fine; 16384x8192: 17 GiB, not.
-  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({7680, 4320}), limits, "gpu0"), std::nullopt);
-  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 8192}), limits, "gpu0"),
+  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({7680, 4320}, kTiles512), limits, "gpu0"), std::nullopt);
+  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 8192}, kTiles512), limits, "gpu0"),
             "16384x8192 needs 17 GiB of device memory (7 images of 2 GiB, 3 of 1 GiB and a 31 MiB read-back buffer), "
             "gpu0 has "
             "8 GiB for images");
   limits.imageHeapBytes = 64 * kGiB;
   limits.bufferHeapBytes = 16 << 20;  // a 16 MiB window of host-visible memory: less than the staging buffer
-  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 8192}), limits, "gpu0"),
+  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 8192}, kTiles512), limits, "gpu0"),
             "16384x8192 needs 17 GiB of device memory (7 images of 2 GiB, 3 of 1 GiB and a 31 MiB read-back buffer), "
             "gpu0 has "
             "16 MiB for host-visible buffers");
-  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 8192}, {.readbackRows = 8}), limits, "gpu0"), std::nullopt);
+  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 8192}, {.tileSize = 512, .readbackRows = 8}), limits, "gpu0"), std::nullopt);
 }
 
 TEST(MemoryBudget, ASharedHeapHoldsImagesAndBuffersTogether) {
   gpu::DeviceLimits limits = lavapipeLike();
   limits.imageHeapBytes = limits.bufferHeapBytes = 2 * kGiB;  // the heap lavapipe reports, taken literally
-  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({3840, 2160}), limits, "llvmpipe"), std::nullopt);  // 1.09 GiB
-  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({5760, 3240}), limits, "llvmpipe"),
+  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({3840, 2160}, kTiles512), limits, "llvmpipe"), std::nullopt);  // 1.09 GiB
+  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({5760, 3240}, kTiles512), limits, "llvmpipe"),
             "5760x3240 needs 2.4 GiB of device memory (7 images of 285 MiB, 3 of 142 MiB and a 32 MiB read-back "
             "buffer), llvmpipe has 2 GiB");
 }
@@ -144,7 +155,7 @@ TEST(MemoryBudget, ASharedHeapHoldsImagesAndBuffersTogether) {
 TEST(MemoryBudget, UnknownLimitsAreNotChecked) {
   gpu::DeviceLimits limits;
   limits.maxImageDimension2D = 16384;  // zero heap and allocation sizes: the device did not say
-  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 16384}), limits, "gpu0"), std::nullopt);
+  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 16384}, kTiles512), limits, "gpu0"), std::nullopt);
 }
 
 TEST(MemoryBudget, DescribesSizesForPeople) {

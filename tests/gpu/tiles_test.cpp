@@ -52,6 +52,14 @@ TEST(MarchDispatch, RaysPerInvocationFollowTheDeviceAndTheWork) {
     EXPECT_EQ(marchRaysFor({0, "gpu", type, "1.3.0", "driver"}, 3840u * 2160u * 100u), 2) << type;
 }
 
+// The march's tiles: 1024 pixels a side on a CPU device (the most a march in parts takes), 512 on a GPU.
+TEST(MarchDispatch, TileSizeFollowsTheDevice) {
+  EXPECT_EQ(tileSizeFor({0, "llvmpipe (LLVM 15.0.6, 256 bits)", "cpu", "1.3.230", "llvmpipe"}), 1024);
+  EXPECT_EQ(tileSizeFor({0, "llvmpipe (LLVM 15.0.6, 256 bits)", "cpu", "1.3.230", "llvmpipe"}), FRAC_CONTINUATION_PITCH);
+  for (const char* type : {"discrete", "integrated", "virtual", "other"})
+    EXPECT_EQ(tileSizeFor({0, "gpu", type, "1.3.0", "driver"}), 512) << type;
+}
+
 // The cone pass marches eight cones an invocation on a CPU device, two on a GPU; its workgroups
 // (8x8 invocations) cover the tile's blocks, two columns of four or two rows of one.
 TEST(MarchDispatch, ConeChainsAndWorkgroupsFollowTheDevice) {
