@@ -1,5 +1,11 @@
 // Conventions shared by the passes that read the G-buffer.
-//   gSurface: x ray distance t; y camera-space depth (+inf on a miss); z march steps; w 1 hit, 0 miss
+//   gSurface: x ray distance t; y camera-space depth (+inf on a miss); z march steps; w the
+//             sample's stamp (PassPush.modes.w) for a hit of this sample, minus the stamp for a
+//             miss this sample wrote (the march's misses, the cone pass's steps shares); any
+//             other w is an earlier sample's texel, which this one reads as a miss with no steps.
+//             So no clear of gSurface at the start of a sample (2.2 ms of a 1280x720 frame on
+//             lavapipe, one thread filling 14.7 MB): the renderer clears it once, then at each
+//             sample's new stamp every texel of the sample before reads as not written.
 //   gNormal:  xyz world-space unit normal
 //   gTrap:    xyz orbit-trap weights (orbit_trap), or x the trap distance (classic traps)
 //   (gNormal and gTrap are written only where gSurface.w says hit; read nowhere else)
@@ -8,6 +14,11 @@
 
 // (A function: GLSL does not take uintBitsToFloat as a constant initialiser.)
 float infinity() { return uintBitsToFloat(0x7f800000u); }
+
+// Whether a gSurface texel is a hit of the sample stamped `stamp` (PassPush.modes.w).
+bool surfaceHit(vec4 surface, int stamp) { return surface.w == float(stamp); }
+// Its steps: those this sample wrote, else none (an earlier sample's texel: a miss with no steps).
+float surfaceSteps(vec4 surface, int stamp) { return abs(surface.w) == float(stamp) ? surface.z : 0.0; }
 
 // Octahedral normal encoding (Meyer et al. 2010, "On floating-point normal vectors").
 vec2 octWrap(vec2 v) { return (1.0 - abs(v.yx)) * vec2(v.x >= 0.0 ? 1.0 : -1.0, v.y >= 0.0 ? 1.0 : -1.0); }

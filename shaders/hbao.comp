@@ -45,7 +45,7 @@ void main() {
   if (!passPixel(push.modes.y != 0, push.tile, pixel)) return;
 
   vec4 surface = imageLoad(gSurface, pixel);
-  if (surface.w == 0.0) {
+  if (!surfaceHit(surface, push.modes.w)) {
     imageStore(aoImage, pixel, vec4(1.0, infinity(), 0.0, 0.0));
     return;
   }
@@ -76,7 +76,7 @@ void main() {
         ivec2 q = ivec2(floor(vec2(pixel) + 0.5 + direction * distancePixels));
         if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) break;  // off screen: unknown
         vec4 other = imageLoad(gSurface, q);
-        if (other.w == 0.0) continue;  // background occludes nothing
+        if (!surfaceHit(other, push.modes.w)) continue;  // background occludes nothing
         vec3 v = worldPosition(q, other.y) - p;
         float r2 = dot(v, v);
         if (r2 >= radius * radius || r2 == 0.0) continue;

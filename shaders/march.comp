@@ -192,11 +192,11 @@ uint reserveRays(int list, uint count) {
 // slot `hitSlot`, the next of the invocation's (reserveHits).
 void writeSurface(Ray r, ivec2 pixel, inout uint hitSlot) {
   if (!r.hit) {  // no gNormal, gTrap: read only where gSurface says hit (gbuffer.glsl)
-    imageStore(gSurface, pixel, vec4(r.t, infinity(), float(r.steps) + r.coneShare, 0.0));
+    imageStore(gSurface, pixel, vec4(r.t, infinity(), float(r.steps) + r.coneShare, -float(push.modes.w)));
     return;
   }
   float depth = r.t * dot(r.dir, perPixel.cameraForward.xyz);
-  imageStore(gSurface, pixel, vec4(r.t, depth, float(r.steps) + r.coneShare, 1.0));
+  imageStore(gSurface, pixel, vec4(r.t, depth, float(r.steps) + r.coneShare, float(push.modes.w)));
   hitList.pixels[hitSlot++] = packPixel(pixel);
 }
 

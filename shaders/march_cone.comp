@@ -161,14 +161,14 @@ void listOrShare(ivec2 block, Cone c, inout uint slot) {
   float share = cone.y / float(blockPixels);
   for (int i = 0; i < FRAC_CONE_BLOCK * FRAC_CONE_BLOCK && c.steps > 0 && entering; ++i) {
     ivec2 pixel = block * FRAC_CONE_BLOCK + ivec2(i % FRAC_CONE_BLOCK, i / FRAC_CONE_BLOCK);
-    if (inTile(pixel, push.tile)) imageStore(gSurface, pixel, vec4(0.0, infinity(), share, 0.0));
+    if (inTile(pixel, push.tile)) imageStore(gSurface, pixel, vec4(0.0, infinity(), share, -float(push.modes.w)));
   }
   for (int i = 0; i < FRAC_CONE_BLOCK * FRAC_CONE_BLOCK && c.steps > 0 && !entering; ++i) {
     ivec2 pixel = block * FRAC_CONE_BLOCK + ivec2(i % FRAC_CONE_BLOCK, i / FRAC_CONE_BLOCK);
     RayStart start = rayStart(perPixel.cameraPosition.xyz, primaryRay(vec2(pixel) + push.jitter.xy), perPixel.march.y,
                               cone, blockPixels);
     if (start.coneShare > 0.0 && inTile(pixel, push.tile))
-      imageStore(gSurface, pixel, vec4(start.t, infinity(), start.coneShare, 0.0));
+      imageStore(gSurface, pixel, vec4(start.t, infinity(), start.coneShare, -float(push.modes.w)));
   }
 }
 

@@ -80,7 +80,7 @@ void main() {
   if (!passPixel(push.modes.y != 0, push.tile, pixel)) return;
 
   vec4 surface = imageLoad(gSurface, pixel);
-  bool hit = surface.w != 0.0;
+  bool hit = surfaceHit(surface, push.modes.w);
   vec4 color = vec4(0.0);
   vec3 albedo = vec3(0.0);
   float ao = 1.0;  // 1 = unoccluded
@@ -111,7 +111,7 @@ void main() {
   if (average) sumColor *= inverse;
   imageStore(accColor, pixel, sumColor);
 #if FRAC_AOV_OUTPUTS
-  accumulateAovs(pixel, first, average, inverse, vec4(albedo, ao), vec2(hit ? surface.y : infinity(), surface.z), n,
-                 trap);
+  accumulateAovs(pixel, first, average, inverse, vec4(albedo, ao),
+                 vec2(hit ? surface.y : infinity(), surfaceSteps(surface, push.modes.w)), n, trap);
 #endif
 }

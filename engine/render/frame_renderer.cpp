@@ -105,6 +105,10 @@ struct FrameRenderer::Impl {
   // The cone pass's blocks of a tile that the march marches (shaders/block_list.glsl).
   gpu::Buffer blockList;
   bool surfaceClearPending = false;  // startSample, recordSampleClears
+  // The current sample's stamp of gSurface (shaders/gbuffer.glsl, PassPush.modes.w); 0 before the first.
+  int32_t surfaceStamp = 0;
+  // The last stamp before they start again at 1: floats hold every integer up to 2^24 exactly.
+  static constexpr int32_t kLastSurfaceStamp = int32_t{1} << 24;
   bool aoClearPending = false;
   // One sample's G-buffer (shaders/gbuffer.glsl) and AO (aoBlurred is the blur's halfway image).
   gpu::Image surface, normal, trap, ao, aoBlurred;
@@ -163,19 +167,36 @@ struct FrameRenderer::Impl {
     std::memcpy(hitList.bytes().data(), header.data(), sizeof header);
   }
 
-  // Before a sample's first tile: no hits yet; its first tile clears gSurface and, with HBAO
-  // over the list, the AO images.
+  // Before a sample's first tile: no hits yet, the sample's stamp of gSurface (gbuffer.glsl);
+  // with HBAO over the list, its first tile clears the AO images.
   void startSample(bool hbaoOn) {
     auto header = hitListHeader();
     header[FRAC_HIT_LIST_COUNT] = 0;
     setHitListHeader(header);
-    surfaceClearPending = true;
+    nextSurfaceStamp();
     aoClearPending = hbaoOn && hitListCoversFrame;
   }
 
-  // Every gSurface texel a miss with no steps: the pixels of the blocks that the cone pass
-  // leaves off the march's list keep it (shaders/march_cone.comp listOrShare; writing them
-  // there cost 5-8 ms at 1280x720, this clear 2).
+  // A stamp no texel of gSurface holds: one more than the last sample's, or, at the first
+  // sample (the image's contents undefined) and once the stamps would leave the floats'
+  // exact integers, 1 after a clear.
+  void nextSurfaceStamp() {
+    if (surfaceStamp > 0 && surfaceStamp < kLastSurfaceStamp) {
+      ++surfaceStamp;
+      return;
+    }
+    surfaceStamp = 1;
+    surfaceClearPending = true;
+  }
+
+  // A pass's push constants for `tile` in the current sample.
+  abi::PassPush passPush(glm::ivec4 tile, glm::vec4 jitter) const { return {tile, jitter, {0, 0, 0, surfaceStamp}}; }
+
+  // Every gSurface texel a miss with no steps, no stamp: at the first sample and when the stamps
+  // start again (nextSurfaceStamp). Before the stamps (step 26 of docs/shading.md) this clear
+  // came before every sample: the pixels of the blocks that the cone pass leaves off the
+  // march's list keep it (shaders/march_cone.comp listOrShare; writing them there cost 5-8 ms
+  // at 1280x720, this clear 2.2).
   // Every AO texel a miss's (unoccluded, at the background's depth): HBAO and its blur over
   // the hit list read the misses as neighbours but write only at hits (gbuffer.glsl), and the
   // clear costs less than the march's stores in every SIMD row did (devils-axis 1280x720: 7 ms).
@@ -448,10 +469,10 @@ FrameBuffers FrameRenderer::render(const scene::FrameState& frame) {
     const glm::vec4 jitter(positions[static_cast<size_t>(s)], static_cast<float>(s), static_cast<float>(samples));
     auto start = Clock::now();
     r.startSample(frame.ao.enabled && frame.ao.mode == scene::AoMode::Hbao);
-    for (const glm::ivec4& tile : tiles) r.marchTile(abi::PassPush{tile, jitter, {}});
+    for (const glm::ivec4& tile : tiles) r.marchTile(r.passPush(tile, jitter));
     r.timings.marchSeconds += secondsSince(start);
     start = Clock::now();
-    r.shadeSample(frame, abi::PassPush{whole, jitter, {}});
+    r.shadeSample(frame, r.passPush(whole, jitter));
     r.timings.shadeSeconds += secondsSince(start);
   }
   FrameBuffers out;
@@ -475,8 +496,8 @@ void FrameRenderer::warmUp(const scene::FrameState& like) {
   frame.ao = like.ao;
   for (fractal::OperatorKind kind : r.stack) frame.fractal.operators.push_back(defaultOperator(kind));
   r.upload(frame);
-  const abi::PassPush pixel{{0, 0, 1, 1}, {0.5f, 0.5f, 0, 1}, {}};
   r.startSample(true);
+  const abi::PassPush pixel = r.passPush({0, 0, 1, 1}, {0.5f, 0.5f, 0, 1});
   r.startTile();
   r.context.submit("warming up the shaders", [&](gpu::Commands& commands) {
     r.clock.start(commands);

@@ -92,7 +92,7 @@ struct PassPush {
   vec4 jitter;  // xy: the sample's position inside its pixel, in [0, 1)^2; z: sample index; w: sample count
   ivec4 modes;  // x: the cone pass lists every block for the march (1; RendererOptions::marchEveryBlock);
                 // y: HBAO and shade over the hit list (1) or the tile (0); z: which rest part of a
-                // march in parts (march.comp, phase 2); w unused
+                // march in parts (march.comp, phase 2); w: the sample's stamp of gSurface (gbuffer.glsl)
 };
 
 // Push constants of the AO blur: one axis of the separable filter per dispatch.

@@ -98,7 +98,7 @@ class AoPassTest : public GpuTest {
     std::memcpy(hitList.bytes().data(), list.data(), list.size() * sizeof(uint32_t));
     const AoPass pass(ctx, compiler(), uniforms, surface, normal, ao, scratch, hitList, 65535);
     PassClock clock(ctx);
-    const abi::PassPush push{{0, 0, kSize.x, kSize.y}, {0.5f, 0.5f, 0, 1}, {}};
+    const abi::PassPush push{{0, 0, kSize.x, kSize.y}, {0.5f, 0.5f, 0, 1}, {0, 0, 0, 1}};  // stamp 1: the hits' w
     ctx.submit("AO of a known G-buffer", [&](gpu::Commands& commands) {
       clock.start(commands);
       commands.copyBufferToImage(surfaceUpload, surface);
