@@ -108,7 +108,7 @@ struct FrameRenderer::Impl {
   // The current sample's stamp of gSurface (shaders/gbuffer.glsl, PassPush.modes.w); 0 before the first.
   int32_t surfaceStamp = 0;
   // The last stamp before they start again at 1: floats hold every integer up to 2^24 exactly.
-  static constexpr int32_t kLastSurfaceStamp = int32_t{1} << 24;
+  int32_t lastSurfaceStamp = options.lastSurfaceStamp > 0 ? options.lastSurfaceStamp : int32_t{1} << 24;
   bool aoClearPending = false;
   // One sample's G-buffer (shaders/gbuffer.glsl) and AO (aoBlurred is the blur's halfway image).
   gpu::Image surface, normal, trap, ao, aoBlurred;
@@ -181,7 +181,7 @@ struct FrameRenderer::Impl {
   // sample (the image's contents undefined) and once the stamps would leave the floats'
   // exact integers, 1 after a clear.
   void nextSurfaceStamp() {
-    if (surfaceStamp > 0 && surfaceStamp < kLastSurfaceStamp) {
+    if (surfaceStamp > 0 && surfaceStamp < lastSurfaceStamp) {
       ++surfaceStamp;
       return;
     }

@@ -86,6 +86,9 @@ struct RendererOptions {
   // (gpu::DeviceLimits; shaders/march.comp reserveHits), not one an invocation. The same image;
   // off for the tests that show it is the same.
   bool subgroupAppends = true;
+  // The last stamp of gSurface before the stamps start again at 1 with a clear
+  // (shaders/gbuffer.glsl); 0: 2^24, the floats' last exact integer. Tests force a few.
+  int32_t lastSurfaceStamp = 0;
 };
 
 // Device time of each pass of the last render() from GPU timestamps (lavapipe: 1 ns ticks),

@@ -640,6 +640,28 @@ TEST_F(GpuTest, WithoutAovsTheColourIsTheSameAndTheAovPlanesAreEmpty) {
   EXPECT_FALSE(all.trap.empty());
 }
 
+TEST_F(GpuTest, EarlierSamplesTexelsReadAsMissesAndTheStampsStartAgain) {
+  // gSurface is not cleared before a sample: a texel an earlier sample or frame wrote, with its
+  // stamp, reads as a miss with no steps (shaders/gbuffer.glsl). Frames of two cameras one after
+  // the other, four samples each, against fresh renderers: every output, AOVs (steps, depth)
+  // included, bit for bit; with the stamps starting again every 3 samples (a clear), too. The
+  // second camera's frame is half sky beside the fractal, whose blocks the march never writes.
+  scene::FrameState near = frameOf(testing::devilsHedronParams(), {100, 60});
+  near.march.samples = 4;
+  scene::FrameState far = near;
+  far.camera.lookAt = near.camera.lookAt + glm::vec3(1.6f, 0.0f, 0.0f);
+  // Without AOVs the cone pass writes no steps shares: only the march writes gSurface.
+  for (const bool aovs : {true, false})
+    for (const int32_t lastStamp : {0, 3}) {
+      FrameRenderer renderer(context(), compiler(), stackOf(near.fractal), near.resolution,
+                             {.aovs = aovs, .lastSurfaceStamp = lastStamp});
+      for (const scene::FrameState* frame : {&near, &far, &near}) {
+        const FrameBuffers a = renderer.render(*frame);
+        EXPECT_TRUE(sameBuffers(a, renderOnce(*frame, {.aovs = aovs}))) << "aovs " << aovs << ", last stamp " << lastStamp;
+      }
+    }
+}
+
 TEST_F(GpuTest, TheAutomaticTileSizeIsTheDevices) {
   // On lavapipe 1024-pixel tiles: a 1100x60 frame in two, what tiles of 1024 give, bit for bit.
   const scene::FrameState frame = frameOf(testing::devilsHedronParams(), {1100, 60});
