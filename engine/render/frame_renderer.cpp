@@ -90,7 +90,7 @@ struct FrameRenderer::Impl {
 
   int marchRays = chosenMarchRays(context, resolution, options);  // pixels per march invocation
   bool inParts = marchesInParts(marchRays, options.marchInParts, options.tileSize);
-  int coneChains = options.coneChains > 0 ? options.coneChains : coneChainsFor(context.device());
+  int coneChains = options.coneChains > 0 ? options.coneChains : coneChainsFor(marchRays);
   // `march` is the whole march, or its first part, and then `marchRest` the rest parts (march.comp).
   gpu::Pipeline cone, march, marchRest, surfacePass, shade;
   const shader::ShaderCompiler* surfaceCompiler = nullptr;  // the constructor's, for buildSurfacePass
@@ -146,7 +146,7 @@ struct FrameRenderer::Impl {
   // timeline they do not (neither is animatable); the constructor builds the defaults'.
   void buildSurfacePass(int coloring, bool deAo) {
     if (coloring == surfaceColoring && deAo == surfaceDeAo) return;
-    const int chains = options.surfaceChains > 0 ? options.surfaceChains : surfaceChainsFor(context.device());
+    const int chains = options.surfaceChains > 0 ? options.surfaceChains : surfaceChainsFor(context.device(), marchRays);
     const shader::ShaderSource source = shader::generateSurfaceShader(stack, chains, coloring, deAo);
     gpu::Pipeline pipeline = buildPipeline(*surfaceCompiler, source, 4, sizeof(abi::PassPush), 1);
     gpu::BindGroup bindings =

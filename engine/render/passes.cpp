@@ -18,9 +18,12 @@ int marchRaysFor(const gpu::DeviceInfo& device, uint64_t plannedPixels) {
   return device.type == "cpu" && plannedPixels >= kEightRayPixels ? 8 : 2;
 }
 
-int surfaceChainsFor(const gpu::DeviceInfo& device) { return device.type == "cpu" ? 8 : 2; }
+int surfaceChainsFor(const gpu::DeviceInfo& device, int marchRays) {
+  if (device.type != "cpu") return 2;
+  return marchRays == 8 ? 8 : 4;
+}
 
-int coneChainsFor(const gpu::DeviceInfo& device) { return device.type == "cpu" ? 8 : 2; }
+int coneChainsFor(int marchRays) { return marchRays == 8 ? 8 : 2; }
 
 gpu::WorkGroups coneGroupsFor(glm::ivec4 tile, int chains) {
   const auto blockOf = [](int pixel) { return pixel / FRAC_CONE_BLOCK; };

@@ -28,17 +28,20 @@ gpu::WorkGroups groupsFor(glm::ivec4 tile);
 // `plannedPixels`: the frame's pixels times the frames this renderer is to render.
 inline constexpr uint64_t kEightRayPixels = uint64_t{2} << 20;  // ~25 ns saved a pixel against ~45 ms
 int marchRaysFor(const gpu::DeviceInfo& device, uint64_t plannedPixels);
-// The DE chains of the surface pass's normals (surface.comp): 8 on a CPU device (four hits an
-// invocation, their 24 taps in eights), whose cores wait on each result of a chain (moonflake
-// 1280x720: surface pass 66 -> 54.5 ms with 4 against 2), 2 on a GPU, which hides that latency
-// with other warps and pays for each chain in registers. (4, the two hits' twelve taps in fours,
-// is there for tests.)
-int surfaceChainsFor(const gpu::DeviceInfo& device);
+// The DE chains of the surface pass's normals (surface.comp) on a CPU device, whose cores wait
+// on each result of a chain: 8 (four hits an invocation, their 24 taps in eights) where the
+// march takes eight rays (`marchRays`, marchRaysFor: enough work planned to repay compiling the
+// larger shaders), else 4 (two hits' twelve taps in fours; moonflake 1280x720: surface pass
+// 66 -> 54.5 ms against 2); 2 on a GPU, which hides that latency with other warps and pays for
+// each chain in registers.
+int surfaceChainsFor(const gpu::DeviceInfo& device, int marchRays);
 // The cones each march_cone.comp invocation marches, as that many DE chains: 8 (two columns of
-// four blocks) on a CPU device, whose cores wait on each result of a chain (devils-axis
-// 1280x720: the pass 16.7 -> 14.3 ms against 2), 2 (one above the other) on a GPU, where each
-// chain costs registers and a frame's blocks are few threads already.
-int coneChainsFor(const gpu::DeviceInfo& device);
+// four blocks) where the march takes eight rays (a CPU device with enough work planned;
+// devils-axis 1280x720: the pass 16.7 -> 14.3 ms against 2), else 2 (one above the other): on a
+// GPU each chain costs registers and a frame's blocks are few threads already, and a CPU
+// device's single 1280x720 still does not win back compiling the larger shader (the whole
+// `still` 0.352 -> 0.367 s with eight cones and four hits a surface invocation, 8 rounds).
+int coneChainsFor(int marchRays);
 // The workgroups of march_cone.comp for a tile: one invocation per `chains` blocks of
 // FRAC_CONE_BLOCK pixels a side that the tile touches (blocks are the frame's, so a tile edge
 // may cut one).

@@ -60,12 +60,19 @@ TEST(MarchDispatch, TileSizeFollowsTheDevice) {
     EXPECT_EQ(tileSizeFor({0, "gpu", type, "1.3.0", "driver"}), 512) << type;
 }
 
-// The cone pass marches eight cones an invocation on a CPU device, two on a GPU; its workgroups
-// (8x8 invocations) cover the tile's blocks, two columns of four or two rows of one.
-TEST(MarchDispatch, ConeChainsAndWorkgroupsFollowTheDevice) {
-  EXPECT_EQ(coneChainsFor({0, "llvmpipe (LLVM 15.0.6, 256 bits)", "cpu", "1.3.230", "llvmpipe"}), 8);
+// The cone pass marches eight cones an invocation where the march takes eight rays (a CPU
+// device with enough work planned), else two; the surface pass's normals go in eights there,
+// in fours on a CPU device otherwise, in pairs on a GPU. The cone pass's workgroups (8x8
+// invocations) cover the tile's blocks, two columns of four or two rows of one.
+TEST(MarchDispatch, ConeAndSurfaceChainsFollowTheMarchAndTheDevice) {
+  EXPECT_EQ(coneChainsFor(8), 8);
+  EXPECT_EQ(coneChainsFor(4), 2);
+  EXPECT_EQ(coneChainsFor(2), 2);
+  const gpu::DeviceInfo cpu{0, "llvmpipe (LLVM 15.0.6, 256 bits)", "cpu", "1.3.230", "llvmpipe"};
+  EXPECT_EQ(surfaceChainsFor(cpu, 8), 8);
+  EXPECT_EQ(surfaceChainsFor(cpu, 2), 4);
   for (const char* type : {"discrete", "integrated", "virtual", "other"})
-    EXPECT_EQ(coneChainsFor({0, "gpu", type, "1.3.0", "driver"}), 2) << type;
+    EXPECT_EQ(surfaceChainsFor({0, "gpu", type, "1.3.0", "driver"}, 2), 2) << type;
   // 1280x720: 320x180 blocks, 160x45 invocations of eight (20x6 workgroups), 320x90 of two (40x12).
   EXPECT_EQ(coneGroupsFor({0, 0, 1280, 720}, 8).x, 20u);
   EXPECT_EQ(coneGroupsFor({0, 0, 1280, 720}, 8).y, 6u);
