@@ -1,8 +1,8 @@
 // The cone's blocks of one tile that the march has to march (march_cone.comp appends them,
 // march.comp runs over them): a block drops out when none of its pixels would take a step of
 // its own, every ray already done where it starts (it misses the bounding sphere, or its cone
-// took it to the far side or used up its steps); those pixels keep the renderer's clear of
-// gSurface at the start of the sample (a miss, no steps), and with AOVs the cone pass writes
+// took it to the far side or used up its steps); those pixels read as a miss with no steps (their
+// gSurface texels lack the sample's stamp: gbuffer.glsl), and with AOVs the cone pass writes
 // the steps share of those whose ray entered the sphere. Why a list: lavapipe's compiler (gallivm) runs every SIMD row of the march
 // through the whole loop body at least once, the DE included, even when all its lanes are done
 // at the start (hit_list.glsl says more), so a frame of sky still cost ~18 ms of march at

@@ -3,9 +3,9 @@
 // March pass: sphere-trace one ray per pixel of the tile's listed blocks (block_list.glsl), for
 // one anti-aliasing sample, and write gSurface (gbuffer.glsl) and the sample's hit list
 // (hit_list.glsl), whose hits the surface pass (surface.comp) gives their normals, trap values
-// and, in `ao.mode: de`, their AO. The pixels of the blocks not listed keep the renderer's
-// clear of gSurface (or the cone pass's steps share), and a miss's AO texels are the
-// renderer's clear value (render/frame_renderer.cpp).
+// and, in `ao.mode: de`, their AO. The pixels of the blocks not listed read as misses with no
+// steps (texels without this sample's stamp, gbuffer.glsl) or get the cone pass's steps share,
+// and a miss's AO texels are the renderer's clear value (render/frame_renderer.cpp).
 //
 // Each invocation marches FRAC_MARCH_RAYS pixels (2, 4 or 8) of one block in one loop whose DE
 // evaluates all the points at once (distanceEstimatePair, distanceEstimateQuad,

@@ -124,8 +124,9 @@ bool everyRayEnters(Cone c) {
 // spread (startCone) or to max_distance, every pixel's ray is past its own end where it starts
 // (ray_start.glsl): a pixel's ray lies within t * k of the axis, so it leaves the true sphere
 // before the axis leaves the grown one, with room to spare for rounding (k itself is taken
-// 0.1 % wide). Else the renderer's clear of gSurface (a miss, no steps; its t is read nowhere)
-// is what the march would have written, except where a pixel's ray enters the sphere and takes
+// 0.1 % wide). Else what its pixels' texels read as (an earlier sample's texel, or the
+// renderer's clear: a miss, no steps; gbuffer.glsl; its t is read nowhere) is what the march
+// would have written, except where a pixel's ray enters the sphere and takes
 // its share of the cone's steps (the steps AOV): those texels are written here, when the frame
 // has AOVs (FRAC_STEPS_AOV; without, nothing reads a miss's steps: 2.5 ms of a 1280x720
 // devils-axis; everyRayEnters says when they need no ray each). Loops, not `if`s, keep the
@@ -191,11 +192,11 @@ uint storeCone(ivec2 block, bool has, Cone c) {
 void main() {
   // The blocks this tile's pixels fall in (the blocks are the frame's; a block a tile edge
   // cuts is marched by both tiles, alike). Each invocation marches FRAC_CONE_CHAINS of them
-  // (render::coneChainsFor): on a CPU device eight, two columns of four, with
-  // distanceEstimateOct, as march.comp marches eight pixels (eight dependency chains;
-  // devils-axis 1280x720: the pass 16.7 -> 14.3 ms against two blocks an invocation), their
-  // order a-h 2x2 squares, the top one first, the order they take on the list; on a GPU two,
-  // one above the other, with distanceEstimatePair.
+  // (render::coneChainsFor): where the march takes eight rays (a CPU device with enough work
+  // planned) eight, two columns of four, with distanceEstimateOct, as march.comp marches eight
+  // pixels (eight dependency chains; devils-axis 1280x720: the pass 16.7 -> 14.3 ms against two
+  // blocks an invocation), their order a-h 2x2 squares, the top one first, the order they take
+  // on the list; else two, one above the other, with distanceEstimatePair.
   ivec2 firstBlock = push.tile.xy / FRAC_CONE_BLOCK;
   ivec2 lastBlock = (push.tile.xy + push.tile.zw - 1) / FRAC_CONE_BLOCK;
   ivec2 cell = ivec2(gl_WorkGroupID.xy * gl_WorkGroupSize.xy + invocationInGroup());
