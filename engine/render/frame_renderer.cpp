@@ -353,15 +353,9 @@ struct FrameRenderer::Impl {
 
 FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler& compiler,
                              std::vector<fractal::OperatorKind> stack, glm::ivec2 resolution, RendererOptions options) {
-  if (options.tileSize == 0) options.tileSize = tileSizeFor(context.device());
   if (resolution.x < 1 || resolution.y < 1)
     throw InternalError("FrameRenderer: resolution " + std::to_string(resolution.x) + "x" +
                         std::to_string(resolution.y) + " has no pixels");
-  if (options.tileSize < 1) throw InternalError("FrameRenderer: tile size must be 0 (automatic) or at least 1");
-  if (largestTileGroups(resolution, options.tileSize) > kLeastMaxWorkGroups)
-    throw InternalError("FrameRenderer: tiles of " + std::to_string(options.tileSize) +
-                        " pixels a side need more than " + std::to_string(kLeastMaxWorkGroups) +
-                        " workgroups in one indirect dispatch (render::largestTileGroups)");
   if (options.readbackRows < 0) throw InternalError("FrameRenderer: read-back rows must be 0 (automatic) or more");
   if (options.marchRays != 0 && options.marchRays != 2 && options.marchRays != 4 && options.marchRays != 8)
     throw InternalError("FrameRenderer: march rays must be 0 (automatic), 2, 4 or 8");
@@ -373,6 +367,12 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   if (stack.size() > FRAC_MAX_OPERATORS)
     throw InternalError("FrameRenderer: " + std::to_string(stack.size()) + " operators, at most " +
                         std::to_string(FRAC_MAX_OPERATORS));
+  if (options.tileSize < 0) throw InternalError("FrameRenderer: tile size must be 0 (automatic) or at least 1");
+  options = resolvedOptions(context, resolution, options);  // what render::frameMemory counts
+  if (largestTileGroups(resolution, options.tileSize) > kLeastMaxWorkGroups)
+    throw InternalError("FrameRenderer: tiles of " + std::to_string(options.tileSize) +
+                        " pixels a side need more than " + std::to_string(kLeastMaxWorkGroups) +
+                        " workgroups in one indirect dispatch (render::largestTileGroups)");
 
   const auto width = static_cast<uint32_t>(resolution.x), height = static_cast<uint32_t>(resolution.y);
   impl_ = std::make_unique<Impl>(context, std::move(stack), resolution, options);
@@ -384,9 +384,7 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   // thread of its own (gpu/prefault.h) while this one compiles the shaders.
   // render/memory_budget.cpp counts these allocations (checked before this constructor runs).
   if (r.fault && !r.fault->frame) context.injectFault(r.fault->fault);
-  RendererOptions resolved = options;
-  resolved.marchRays = r.marchRays;
-  const FrameMemory memory = frameMemory(resolution, resolved, context.limits().maxStorageBufferBytes);
+  const FrameMemory memory = frameMemory(resolution, options, context.limits().maxStorageBufferBytes);
   r.hitListCoversFrame = memory.hitListCoversFrame;
   r.uniforms = context.createBuffer(sizeof(abi::FrameUniforms), gpu::BufferUsage::UniformAndStorage);
   r.hitList = context.createBuffer(memory.hitListBytes, gpu::BufferUsage::StorageAndIndirect);

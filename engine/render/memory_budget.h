@@ -48,8 +48,9 @@ struct FrameMemory {
 // most the frame's height).
 // The hit list holds a whole sample's hits where that fits one storage buffer of
 // `maxStorageBufferBytes` (render::hitListCovers), else one tile's. The continuation image of
-// a march in parts is counted where options.marchRays says 8 (render::marchesInParts):
-// resolve 0 first (render::chosenMarchRays), as the renderer does.
+// a march in parts is counted where options.marchRays says 8 (render::marchesInParts). The
+// tile size and the march's rays must be resolved first (render::resolvedOptions), as the
+// renderer does: an automatic tile size (0, the default) is an InternalError here.
 FrameMemory frameMemory(glm::ivec2 resolution, const RendererOptions& options = {},
                         uint64_t maxStorageBufferBytes = UINT64_MAX);
 
