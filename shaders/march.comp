@@ -5,7 +5,8 @@
 // (hit_list.glsl), whose hits the surface pass (surface.comp) gives their normals, trap values
 // and, in `ao.mode: de`, their AO. The pixels of the blocks not listed read as misses with no
 // steps (texels without this sample's stamp, gbuffer.glsl) or get the cone pass's steps share,
-// and a miss's AO texels are the renderer's clear value (render/frame_renderer.cpp).
+// and a miss's AO texels are the renderer's clear value (render/frame_renderer.cpp). Without
+// the steps AOV (FRAC_STEPS_AOV 0) a miss writes no texel at all (writeSurface).
 //
 // Each invocation marches FRAC_MARCH_RAYS pixels (2, 4 or 8) of one block in one loop whose DE
 // evaluates all the points at once (distanceEstimatePair, distanceEstimateQuad,
@@ -33,6 +34,7 @@
 //@inject MARCH_PHASE
 //@inject MARCH_EARLY
 //@inject SUBGROUP_APPEND
+//@inject STEPS_AOV
 #if FRAC_MARCH_EARLY || FRAC_SUBGROUP_APPEND
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #endif
@@ -189,9 +191,14 @@ uint reserveRays(int list, uint count) {
 }
 
 // A marched ray's gSurface texel; a hit also goes on the sample's hit list (hit_list.glsl), in
-// slot `hitSlot`, the next of the invocation's (reserveHits).
+// slot `hitSlot`, the next of the invocation's (reserveHits). A miss writes its texel only for
+// the steps AOV (FRAC_STEPS_AOV), the one reader of a miss's steps: without, the texel it leaves
+// (an earlier sample's, or the renderer's clear) reads as a miss all the same (gbuffer.glsl), and
+// the stores of two thirds of the marched rays are saved (lavapipe stores a texel one lane at a
+// time: devils-axis 1280x720 without AOVs, the march 36.0 -> 33.7 ms).
 void writeSurface(Ray r, ivec2 pixel, inout uint hitSlot) {
   if (!r.hit) {  // no gNormal, gTrap: read only where gSurface says hit (gbuffer.glsl)
+    if (FRAC_STEPS_AOV == 0) return;
     imageStore(gSurface, pixel, vec4(r.t, infinity(), float(r.steps) + r.coneShare, -float(push.modes.w)));
     return;
   }

@@ -2,10 +2,11 @@
 #extension GL_GOOGLE_cpp_style_line_directive : require
 // Cone pass, before each march tile: one cone per block of FRAC_CONE_BLOCK x FRAC_CONE_BLOCK
 // pixels (cone marching: one coarse ray whose cone holds all of the block's rays) marches the
-// stretch of ray that the block's pixels share, and writes where they may start (coneImage:
-// x the distance t, y the cone's DE evaluations). Most pixels of a KIFS frame pass close to a
-// thin fractal and miss it; without this pass each of them took the same long steps through
-// empty space as its 15 neighbours (devils-axis 1280x720: DE evaluations 7.2 M -> 2.6 M).
+// stretch of ray that the block's pixels share, and writes where they may start (coneImage,
+// the listed blocks' texels: x the distance t, y the cone's DE evaluations). Most pixels of a
+// KIFS frame pass close to a thin fractal and miss it; without this pass each of them took the
+// same long steps through empty space as its 15 neighbours (devils-axis 1280x720: DE
+// evaluations 7.2 M -> 2.6 M).
 //
 // Why no pixel would have stopped before the hand-over: a pixel's ray at distance t lies
 // within t * k of the cone's axis at the same t (k: the largest chord between the axis and the
@@ -182,11 +183,13 @@ Cone startConeAt(ivec2 first, ivec2 offset, ivec2 lastBlock, bool coneOn, out iv
   return c;
 }
 
-// A cone's texel of the cone image (the pixels count its evaluations as theirs, shared out:
-// march.comp), and whether it asks for a slot on the list.
+// A listed block's cone texel, for the march (the pixels count its evaluations as theirs,
+// shared out: march.comp), and whether it asks for a slot on the list. Nothing reads the texel
+// of a block that is not listed (listOrShare works from the cone itself).
 uint storeCone(ivec2 block, bool has, Cone c) {
-  if (has) imageStore(coneImage, block, vec4(c.t, float(c.steps), 0.0, 0.0));
-  return uint(has && listed(c));
+  bool listing = has && listed(c);
+  if (listing) imageStore(coneImage, block, vec4(c.t, float(c.steps), 0.0, 0.0));
+  return uint(listing);
 }
 
 void main() {

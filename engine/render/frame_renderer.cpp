@@ -411,17 +411,21 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   std::vector<const gpu::Image*> marchImages = {&r.surface, &r.coneStart};
   if (r.inParts) marchImages.push_back(&r.continuation);
   const int marchImageCount = static_cast<int>(marchImages.size());
-  const shader::MarchPart firstPart = r.inParts ? shader::MarchPart::First : shader::MarchPart::Whole;
   const gpu::DeviceLimits& limits = context.limits();
   const bool endRowsEarly = options.endRowsEarly && limits.subgroupArithmetic;
   const bool subgroupAppends = options.subgroupAppends && limits.subgroupArithmetic && limits.subgroupBallot;
-  r.march = r.buildPipeline(
-      compiler, shader::generateMarchShader(r.stack, r.marchRays, firstPart, endRowsEarly, subgroupAppends),
-      marchImageCount, passPush, 2);
-  if (r.inParts)
-    r.marchRest = r.buildPipeline(
-        compiler, shader::generateMarchShader(r.stack, r.marchRays, shader::MarchPart::Rest, false, subgroupAppends),
-        marchImageCount, passPush, 2);
+  const shader::MarchShaderChoices marchChoices{.raysPerInvocation = r.marchRays,
+                                                .part = r.inParts ? shader::MarchPart::First : shader::MarchPart::Whole,
+                                                .endRowsEarly = endRowsEarly,
+                                                .subgroupAppends = subgroupAppends,
+                                                .stepsAov = options.aovs};
+  r.march = r.buildPipeline(compiler, shader::generateMarchShader(r.stack, marchChoices), marchImageCount, passPush, 2);
+  if (r.inParts) {
+    shader::MarchShaderChoices rest = marchChoices;
+    rest.part = shader::MarchPart::Rest;
+    rest.endRowsEarly = false;
+    r.marchRest = r.buildPipeline(compiler, shader::generateMarchShader(r.stack, rest), marchImageCount, passPush, 2);
+  }
   r.surfaceCompiler = &compiler;
   r.buildSurfacePass(FRAC_COLORING_ORBIT_TRAP, false);  // the defaults' (scene::FrameState)
   const int shadeImages = 4 + static_cast<int>(r.outputs.size());  // G-buffer and AO, then the outputs

@@ -149,18 +149,19 @@ ShaderSource generateRaysShader(const std::string& templateName, std::span<const
 }
 }  // namespace
 
-ShaderSource generateMarchShader(std::span<const fractal::OperatorKind> stack, int raysPerInvocation, MarchPart part,
-                                 bool endRowsEarly, bool subgroupAppends) {
-  if (part != MarchPart::Whole && raysPerInvocation != 8)
+ShaderSource generateMarchShader(std::span<const fractal::OperatorKind> stack, const MarchShaderChoices& choices) {
+  const MarchPart part = choices.part;
+  if (part != MarchPart::Whole && choices.raysPerInvocation != 8)
     throw InternalError("march.comp: in parts only with eight rays per invocation, not " +
-                        std::to_string(raysPerInvocation));
+                        std::to_string(choices.raysPerInvocation));
   const int phase = part == MarchPart::Whole ? 0 : part == MarchPart::First ? 1 : 2;
-  const bool early = endRowsEarly && part == MarchPart::First;
-  return generateRaysShader("march.comp", stack, raysPerInvocation,
+  const bool early = choices.endRowsEarly && part == MarchPart::First;
+  const auto flag = [](const char* name, bool on) { return std::string("#define ") + name + (on ? " 1\n" : " 0\n"); };
+  return generateRaysShader("march.comp", stack, choices.raysPerInvocation,
                             {{"MARCH_PHASE", "#define FRAC_MARCH_PHASE " + std::to_string(phase) + "\n"},
-                             {"MARCH_EARLY", std::string("#define FRAC_MARCH_EARLY ") + (early ? "1" : "0") + "\n"},
-                             {"SUBGROUP_APPEND",
-                              std::string("#define FRAC_SUBGROUP_APPEND ") + (subgroupAppends ? "1" : "0") + "\n"}});
+                             {"MARCH_EARLY", flag("FRAC_MARCH_EARLY", early)},
+                             {"SUBGROUP_APPEND", flag("FRAC_SUBGROUP_APPEND", choices.subgroupAppends)},
+                             {"STEPS_AOV", flag("FRAC_STEPS_AOV", choices.stepsAov)}});
 }
 
 ShaderSource generateDeThroughputShader(std::span<const fractal::OperatorKind> stack, int raysPerInvocation) {

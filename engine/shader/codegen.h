@@ -25,15 +25,23 @@ struct ShaderSource {
 // part with the part in its push constant (render::marchesInParts).
 enum class MarchPart { Whole, First, Rest };
 
-// The march pass: G-buffer (hit distance, depth, steps, normal, albedo) for one tile, each
-// invocation marching `raysPerInvocation` pixels (2, 4 or 8; render::marchRaysFor chooses). With
-// `endRowsEarly` (the first part only; the device must have subgroup arithmetic), a SIMD row
-// ends its first part once few of its rays still go (march.comp fewStillGo). With
-// `subgroupAppends` (the device must have subgroup arithmetic and ballots), a SIMD row takes its
-// slots on the hit list and the lists of rays going on with one atomic (march.comp reserveHits).
-ShaderSource generateMarchShader(std::span<const fractal::OperatorKind> stack, int raysPerInvocation = 2,
-                                 MarchPart part = MarchPart::Whole, bool endRowsEarly = false,
-                                 bool subgroupAppends = false);
+// What a march.comp pipeline is built for (the choices are compiled in; render chooses them).
+struct MarchShaderChoices {
+  int raysPerInvocation = 2;  // pixels an invocation marches: 2, 4 or 8 (render::marchRaysFor)
+  MarchPart part = MarchPart::Whole;
+  // The first part only, the device with subgroup arithmetic: a SIMD row ends its first part
+  // once few of its rays still go (march.comp fewStillGo).
+  bool endRowsEarly = false;
+  // The device with subgroup arithmetic and ballots: a SIMD row takes its slots on the hit list
+  // and the lists of rays going on with one atomic (march.comp reserveHits).
+  bool subgroupAppends = false;
+  // Whether the misses write their gSurface texels: only the steps AOV reads a miss's (its
+  // steps); without, an unwritten texel reads as a miss all the same (gbuffer.glsl).
+  bool stepsAov = true;
+};
+
+// The march pass: G-buffer (hit distance, depth, steps) and the hit list for one tile.
+ShaderSource generateMarchShader(std::span<const fractal::OperatorKind> stack, const MarchShaderChoices& choices = {});
 // The surface pass after it: normals, trap values and DE-based AO at the march's hits, the
 // normals' DE taps in `chains` (2, 4 or 8; render::surfaceChainsFor) dependency chains.
 // `coloringFlag` (FRAC_COLORING_*) and `deAo` (ao.mode de, enabled) are compiled in: neither

@@ -619,12 +619,16 @@ TEST_F(GpuTest, BandedReadBackGivesTheSameFrame) {
 
 TEST_F(GpuTest, WithoutAovsTheColourIsTheSameAndTheAovPlanesAreEmpty) {
   // Two samples with HBAO and its blur: AO shades the colour, and the last sample averages.
+  // Without AOVs the march's misses write no gSurface texel (march.comp writeSurface): so the
+  // second sample's misses leave the first's texels, hits among them, and with eight rays the
+  // march in parts leaves them in every part.
   scene::FrameState frame = frameOf(testing::devilsHedronParams(), {100, 60});
   frame.march.samples = 2;
   frame.backgroundBottom = glm::vec3(0.5f, 0.2f, 0.1f);
   const FrameBuffers all = renderOnce(frame);
   for (const RendererOptions options :
-       {RendererOptions{.aovs = false}, RendererOptions{.readbackRows = 7, .aovs = false}}) {
+       {RendererOptions{.aovs = false}, RendererOptions{.readbackRows = 7, .aovs = false},
+        RendererOptions{.aovs = false, .marchRays = 8}}) {
     FrameRenderer renderer(context(), compiler(), stackOf(frame.fractal), frame.resolution, options);
     const uint64_t submissionsBefore = context().stats().submissions;
     const FrameBuffers display = renderer.render(frame);
@@ -650,16 +654,19 @@ TEST_F(GpuTest, EarlierSamplesTexelsReadAsMissesAndTheStampsStartAgain) {
   near.march.samples = 4;
   scene::FrameState far = near;
   far.camera.lookAt = near.camera.lookAt + glm::vec3(1.6f, 0.0f, 0.0f);
-  // Without AOVs the cone pass writes no steps shares: only the march writes gSurface.
+  // Without AOVs the cone pass writes no steps shares and the march only its hits' texels; with
+  // eight rays the march comes in parts.
   for (const bool aovs : {true, false})
-    for (const int32_t lastStamp : {0, 3}) {
-      FrameRenderer renderer(context(), compiler(), stackOf(near.fractal), near.resolution,
-                             {.aovs = aovs, .lastSurfaceStamp = lastStamp});
-      for (const scene::FrameState* frame : {&near, &far, &near}) {
-        const FrameBuffers a = renderer.render(*frame);
-        EXPECT_TRUE(sameBuffers(a, renderOnce(*frame, {.aovs = aovs}))) << "aovs " << aovs << ", last stamp " << lastStamp;
+    for (const int rays : {2, 8})
+      for (const int32_t lastStamp : {0, 3}) {
+        FrameRenderer renderer(context(), compiler(), stackOf(near.fractal), near.resolution,
+                               {.aovs = aovs, .marchRays = rays, .lastSurfaceStamp = lastStamp});
+        for (const scene::FrameState* frame : {&near, &far, &near}) {
+          const FrameBuffers a = renderer.render(*frame);
+          EXPECT_TRUE(sameBuffers(a, renderOnce(*frame, {.aovs = aovs})))
+              << "aovs " << aovs << ", rays " << rays << ", last stamp " << lastStamp;
+        }
       }
-    }
 }
 
 TEST_F(GpuTest, TheAutomaticTileSizeIsTheDevices) {

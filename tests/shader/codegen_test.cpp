@@ -91,7 +91,7 @@ TEST(Codegen, EveryOperatorAndTemplateCompilesToSpirv) {
   const OperatorKind mixed[] = {OperatorKind::BoxFold, OperatorKind::SphereFold, OperatorKind::Rotation,
                                 OperatorKind::PlaneFold, OperatorKind::BoxFold};
   EXPECT_FALSE(compiler.compile(generateMarchShader(mixed)).spirv.empty());
-  EXPECT_FALSE(compiler.compile(generateMarchShader(mixed, 4)).spirv.empty());
+  EXPECT_FALSE(compiler.compile(generateMarchShader(mixed, {.raysPerInvocation = 4})).spirv.empty());
 }
 
 // The surface pass compiles the colouring and the DE AO in: a text per combination, each compiles;
@@ -117,45 +117,68 @@ TEST(Codegen, SurfaceShaderPerColouringAndAo) {
 // march.comp in fours (CPU devices) is its own text, and so its own SPIR-V cache entry; other
 // counts are a wiring bug.
 TEST(Codegen, MarchShaderTakesTwoOrFourRaysPerInvocation) {
-  const std::string pairs = generateMarchShader(kDevilsHedron).text, fours = generateMarchShader(kDevilsHedron, 4).text;
+  const std::string pairs = generateMarchShader(kDevilsHedron).text, fours = generateMarchShader(kDevilsHedron, {.raysPerInvocation = 4}).text;
   EXPECT_NE(pairs.find("#define FRAC_MARCH_RAYS 2"), std::string::npos);
   EXPECT_NE(fours.find("#define FRAC_MARCH_RAYS 4"), std::string::npos);
-  EXPECT_EQ(generateMarchShader(kDevilsHedron, 2).text, pairs);
-  EXPECT_THROW(generateMarchShader(kDevilsHedron, 3), InternalError);
-  EXPECT_THROW(generateMarchShader(kDevilsHedron, 1), InternalError);
+  EXPECT_EQ(generateMarchShader(kDevilsHedron, {.raysPerInvocation = 2}).text, pairs);
+  EXPECT_THROW(generateMarchShader(kDevilsHedron, {.raysPerInvocation = 3}), InternalError);
+  EXPECT_THROW(generateMarchShader(kDevilsHedron, {.raysPerInvocation = 1}), InternalError);
 }
 
 // The march in parts (render::marchesInParts): two more texts (the first part, the rest parts),
 // both compile; only in eights (and eight rays compile as one march too).
 TEST(Codegen, MarchShaderComesInPartsWithEightRays) {
-  const std::string whole = generateMarchShader(kDevilsHedron, 8).text;
-  const std::string first = generateMarchShader(kDevilsHedron, 8, MarchPart::First).text;
-  const std::string rest = generateMarchShader(kDevilsHedron, 8, MarchPart::Rest).text;
+  const std::string whole = generateMarchShader(kDevilsHedron, {.raysPerInvocation = 8}).text;
+  const std::string first = generateMarchShader(kDevilsHedron, {.raysPerInvocation = 8, .part = MarchPart::First}).text;
+  const std::string rest = generateMarchShader(kDevilsHedron, {.raysPerInvocation = 8, .part = MarchPart::Rest}).text;
   EXPECT_NE(whole.find("#define FRAC_MARCH_PHASE 0"), std::string::npos);
   EXPECT_NE(first.find("#define FRAC_MARCH_PHASE 1"), std::string::npos);
   EXPECT_NE(rest.find("#define FRAC_MARCH_PHASE 2"), std::string::npos);
   // Rows that end the first part early: that part only (the rest parts read the rounds back).
-  const std::string early = generateMarchShader(kDevilsHedron, 8, MarchPart::First, true).text;
+  const std::string early = generateMarchShader(kDevilsHedron, {.raysPerInvocation = 8, .part = MarchPart::First, .endRowsEarly = true}).text;
   EXPECT_NE(early.find("#define FRAC_MARCH_EARLY 1"), std::string::npos);
   EXPECT_NE(first.find("#define FRAC_MARCH_EARLY 0"), std::string::npos);
-  EXPECT_EQ(generateMarchShader(kDevilsHedron, 8, MarchPart::Rest, true).text, rest);
+  EXPECT_EQ(generateMarchShader(kDevilsHedron, {.raysPerInvocation = 8, .part = MarchPart::Rest, .endRowsEarly = true}).text, rest);
   const ShaderCompiler compiler(std::nullopt);
-  EXPECT_FALSE(compiler.compile(generateMarchShader(kDevilsHedron, 8, MarchPart::First)).spirv.empty());
-  EXPECT_FALSE(compiler.compile(generateMarchShader(kDevilsHedron, 8, MarchPart::First, true)).spirv.empty());
-  EXPECT_FALSE(compiler.compile(generateMarchShader(kDevilsHedron, 8, MarchPart::Rest)).spirv.empty());
-  EXPECT_FALSE(compiler.compile(generateMarchShader(kDevilsHedron, 8)).spirv.empty());
+  EXPECT_FALSE(compiler.compile(generateMarchShader(kDevilsHedron, {.raysPerInvocation = 8, .part = MarchPart::First})).spirv.empty());
+  EXPECT_FALSE(compiler.compile(generateMarchShader(kDevilsHedron, {.raysPerInvocation = 8, .part = MarchPart::First, .endRowsEarly = true})).spirv.empty());
+  EXPECT_FALSE(compiler.compile(generateMarchShader(kDevilsHedron, {.raysPerInvocation = 8, .part = MarchPart::Rest})).spirv.empty());
+  EXPECT_FALSE(compiler.compile(generateMarchShader(kDevilsHedron, {.raysPerInvocation = 8})).spirv.empty());
   // List slots a SIMD row at a time: every part, each compiles.
   EXPECT_NE(first.find("#define FRAC_SUBGROUP_APPEND 0"), std::string::npos);
   for (const MarchPart part : {MarchPart::Whole, MarchPart::First, MarchPart::Rest}) {
-    const ShaderSource rows = generateMarchShader(kDevilsHedron, 8, part, part == MarchPart::First, true);
+    const ShaderSource rows = generateMarchShader(
+        kDevilsHedron, {.raysPerInvocation = 8, .part = part, .endRowsEarly = part == MarchPart::First, .subgroupAppends = true});
     EXPECT_NE(rows.text.find("#define FRAC_SUBGROUP_APPEND 1"), std::string::npos);
     EXPECT_FALSE(compiler.compile(rows).spirv.empty());
   }
-  EXPECT_FALSE(compiler.compile(generateMarchShader(kDevilsHedron, 2, MarchPart::Whole, false, true)).spirv.empty());
+  EXPECT_FALSE(
+      compiler.compile(generateMarchShader(kDevilsHedron, {.raysPerInvocation = 2, .subgroupAppends = true})).spirv.empty());
   EXPECT_NE(whole.find("#define FRAC_MARCH_RAYS 8"), std::string::npos);
   for (int rays : {2, 4}) {
-    EXPECT_THROW(generateMarchShader(kDevilsHedron, rays, MarchPart::First), InternalError) << rays;
-    EXPECT_THROW(generateMarchShader(kDevilsHedron, rays, MarchPart::Rest), InternalError) << rays;
+    EXPECT_THROW(generateMarchShader(kDevilsHedron, {.raysPerInvocation = rays, .part = MarchPart::First}), InternalError)
+        << rays;
+    EXPECT_THROW(generateMarchShader(kDevilsHedron, {.raysPerInvocation = rays, .part = MarchPart::Rest}), InternalError)
+        << rays;
+  }
+}
+
+// Without the steps AOV the march's misses write no texel (march.comp writeSurface): a text of
+// its own for every part and ray count, each compiles; the default writes them.
+TEST(Codegen, MarchShaderWithoutTheStepsAovWritesNoMissTexels) {
+  const ShaderCompiler compiler(std::nullopt);
+  EXPECT_NE(generateMarchShader(kDevilsHedron).text.find("#define FRAC_STEPS_AOV 1\n"), std::string::npos);
+  const MarchShaderChoices variants[] = {{.raysPerInvocation = 2},
+                                         {.raysPerInvocation = 4},
+                                         {.raysPerInvocation = 8, .part = MarchPart::First},
+                                         {.raysPerInvocation = 8, .part = MarchPart::Rest}};
+  for (MarchShaderChoices choices : variants) {
+    const std::string with = generateMarchShader(kDevilsHedron, choices).text;
+    choices.stepsAov = false;
+    const ShaderSource without = generateMarchShader(kDevilsHedron, choices);
+    EXPECT_NE(without.text.find("#define FRAC_STEPS_AOV 0\n"), std::string::npos) << choices.raysPerInvocation;
+    EXPECT_NE(without.text, with);
+    EXPECT_FALSE(compiler.compile(without).spirv.empty()) << choices.raysPerInvocation;
   }
 }
 
