@@ -1,6 +1,7 @@
 #pragma once
 // Times one benchmark timeline at one resolution through the engine's FrameRenderer, exactly
-// as a render does (same shaders, same passes), and counts its distance-estimator work.
+// as a render to PNG or video does (same shaders, same passes, no AOVs), and counts its
+// distance-estimator work from a second, untimed render of each frame with the AOVs.
 #include <filesystem>
 #include <string>
 
