@@ -117,7 +117,8 @@ TEST(Codegen, SurfaceShaderPerColouringAndAo) {
 // march.comp in fours (CPU devices) is its own text, and so its own SPIR-V cache entry; other
 // counts are a wiring bug.
 TEST(Codegen, MarchShaderTakesTwoOrFourRaysPerInvocation) {
-  const std::string pairs = generateMarchShader(kDevilsHedron).text, fours = generateMarchShader(kDevilsHedron, {.raysPerInvocation = 4}).text;
+  const std::string pairs = generateMarchShader(kDevilsHedron).text;
+  const std::string fours = generateMarchShader(kDevilsHedron, {.raysPerInvocation = 4}).text;
   EXPECT_NE(pairs.find("#define FRAC_MARCH_RAYS 2"), std::string::npos);
   EXPECT_NE(fours.find("#define FRAC_MARCH_RAYS 4"), std::string::npos);
   EXPECT_EQ(generateMarchShader(kDevilsHedron, {.raysPerInvocation = 2}).text, pairs);
@@ -128,39 +129,40 @@ TEST(Codegen, MarchShaderTakesTwoOrFourRaysPerInvocation) {
 // The march in parts (render::marchesInParts): two more texts (the first part, the rest parts),
 // both compile; only in eights (and eight rays compile as one march too).
 TEST(Codegen, MarchShaderComesInPartsWithEightRays) {
-  const std::string whole = generateMarchShader(kDevilsHedron, {.raysPerInvocation = 8}).text;
-  const std::string first = generateMarchShader(kDevilsHedron, {.raysPerInvocation = 8, .part = MarchPart::First}).text;
-  const std::string rest = generateMarchShader(kDevilsHedron, {.raysPerInvocation = 8, .part = MarchPart::Rest}).text;
+  const MarchShaderChoices wholeChoices{.raysPerInvocation = 8};
+  const MarchShaderChoices firstChoices{.raysPerInvocation = 8, .part = MarchPart::First};
+  const MarchShaderChoices restChoices{.raysPerInvocation = 8, .part = MarchPart::Rest};
+  MarchShaderChoices earlyChoices = firstChoices, earlyRestChoices = restChoices;
+  earlyChoices.endRowsEarly = earlyRestChoices.endRowsEarly = true;
+  const std::string whole = generateMarchShader(kDevilsHedron, wholeChoices).text;
+  const std::string first = generateMarchShader(kDevilsHedron, firstChoices).text;
+  const std::string rest = generateMarchShader(kDevilsHedron, restChoices).text;
   EXPECT_NE(whole.find("#define FRAC_MARCH_PHASE 0"), std::string::npos);
   EXPECT_NE(first.find("#define FRAC_MARCH_PHASE 1"), std::string::npos);
   EXPECT_NE(rest.find("#define FRAC_MARCH_PHASE 2"), std::string::npos);
   // Rows that end the first part early: that part only (the rest parts read the rounds back).
-  const std::string early = generateMarchShader(kDevilsHedron, {.raysPerInvocation = 8, .part = MarchPart::First, .endRowsEarly = true}).text;
+  const std::string early = generateMarchShader(kDevilsHedron, earlyChoices).text;
   EXPECT_NE(early.find("#define FRAC_MARCH_EARLY 1"), std::string::npos);
   EXPECT_NE(first.find("#define FRAC_MARCH_EARLY 0"), std::string::npos);
-  EXPECT_EQ(generateMarchShader(kDevilsHedron, {.raysPerInvocation = 8, .part = MarchPart::Rest, .endRowsEarly = true}).text, rest);
+  EXPECT_EQ(generateMarchShader(kDevilsHedron, earlyRestChoices).text, rest);
   const ShaderCompiler compiler(std::nullopt);
-  EXPECT_FALSE(compiler.compile(generateMarchShader(kDevilsHedron, {.raysPerInvocation = 8, .part = MarchPart::First})).spirv.empty());
-  EXPECT_FALSE(compiler.compile(generateMarchShader(kDevilsHedron, {.raysPerInvocation = 8, .part = MarchPart::First, .endRowsEarly = true})).spirv.empty());
-  EXPECT_FALSE(compiler.compile(generateMarchShader(kDevilsHedron, {.raysPerInvocation = 8, .part = MarchPart::Rest})).spirv.empty());
-  EXPECT_FALSE(compiler.compile(generateMarchShader(kDevilsHedron, {.raysPerInvocation = 8})).spirv.empty());
+  for (const MarchShaderChoices& choices : {firstChoices, earlyChoices, restChoices, wholeChoices})
+    EXPECT_FALSE(compiler.compile(generateMarchShader(kDevilsHedron, choices)).spirv.empty());
   // List slots a SIMD row at a time: every part, each compiles.
   EXPECT_NE(first.find("#define FRAC_SUBGROUP_APPEND 0"), std::string::npos);
   for (const MarchPart part : {MarchPart::Whole, MarchPart::First, MarchPart::Rest}) {
-    const ShaderSource rows = generateMarchShader(
-        kDevilsHedron, {.raysPerInvocation = 8, .part = part, .endRowsEarly = part == MarchPart::First, .subgroupAppends = true});
+    const MarchShaderChoices choices{
+        .raysPerInvocation = 8, .part = part, .endRowsEarly = part == MarchPart::First, .subgroupAppends = true};
+    const ShaderSource rows = generateMarchShader(kDevilsHedron, choices);
     EXPECT_NE(rows.text.find("#define FRAC_SUBGROUP_APPEND 1"), std::string::npos);
     EXPECT_FALSE(compiler.compile(rows).spirv.empty());
   }
-  EXPECT_FALSE(
-      compiler.compile(generateMarchShader(kDevilsHedron, {.raysPerInvocation = 2, .subgroupAppends = true})).spirv.empty());
+  const MarchShaderChoices pairsInRows{.raysPerInvocation = 2, .subgroupAppends = true};
+  EXPECT_FALSE(compiler.compile(generateMarchShader(kDevilsHedron, pairsInRows)).spirv.empty());
   EXPECT_NE(whole.find("#define FRAC_MARCH_RAYS 8"), std::string::npos);
-  for (int rays : {2, 4}) {
-    EXPECT_THROW(generateMarchShader(kDevilsHedron, {.raysPerInvocation = rays, .part = MarchPart::First}), InternalError)
-        << rays;
-    EXPECT_THROW(generateMarchShader(kDevilsHedron, {.raysPerInvocation = rays, .part = MarchPart::Rest}), InternalError)
-        << rays;
-  }
+  for (int rays : {2, 4})
+    for (const MarchPart part : {MarchPart::First, MarchPart::Rest})
+      EXPECT_THROW(generateMarchShader(kDevilsHedron, {.raysPerInvocation = rays, .part = part}), InternalError) << rays;
 }
 
 // Without the steps AOV the march's misses write no texel (march.comp writeSurface): a text of
