@@ -246,7 +246,9 @@ void orbitTrapWeightsPair(vec3 hitA, vec3 hitB, out vec3 weightsA, out vec3 weig
 }
 
 // orbitTrapWeights at four points, each exactly as orbitTrapWeights computes it, in one loop
-// (four independent chains, for surface.comp's hits in fours).
+// (four independent chains, for surface.comp's hits in fours). Written out chain by chain, not
+// as two orbitTrapWeightsPair calls (two loops, only two chains in flight) nor over arrays
+// (kept in memory by lavapipe), as distanceEstimateQuad is.
 void orbitTrapWeightsQuad(vec3 hitA, vec3 hitB, vec3 hitC, vec3 hitD, out vec3 weightsA, out vec3 weightsB,
                           out vec3 weightsC, out vec3 weightsD) {
   vec3 pA = orbitTrapStart(hitA), pB = orbitTrapStart(hitB), pC = orbitTrapStart(hitC), pD = orbitTrapStart(hitD);
