@@ -3,30 +3,19 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <variant>
+#include <optional>
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
 namespace fracaleido::fractal {
 
 DistanceEstimator::DistanceEstimator(FractalParams params) : params_(std::move(params)) {
-  rotations_.reserve(params_.operators.size());
-  for (const Operator& op : params_.operators) {
-    if (const auto* rotation = std::get_if<Rotation>(&op))
-      rotations_.push_back(rotationMatrix(rotation->axis, rotation->angleDegrees));
-    else
-      rotations_.emplace_back(1.0f);
-  }
+  packed_.reserve(params_.operators.size());
+  for (const Operator& op : params_.operators) packed_.push_back(pack(op));
 }
 
 void DistanceEstimator::applyOperators(glm::vec3& p, float& dr) const {
-  for (size_t k = 0; k < params_.operators.size(); ++k) {
-    const Operator& op = params_.operators[k];
-    if (std::holds_alternative<Rotation>(op))
-      p = rotations_[k] * p;  // same matrix as apply(Rotation), computed once
-    else
-      apply(op, p, dr);
-  }
+  for (size_t k = 0; k < params_.operators.size(); ++k) params_.operators[k].descriptor->apply(packed_[k], p, dr);
 }
 
 float DistanceEstimator::operator()(glm::vec3 p) const {
@@ -91,8 +80,10 @@ float boundingRadius(const FractalParams& params, float maxThreshold) {
   if (!(s > 1.0f) || params.offsetIsPosition) return 0.0f;
   float shrink = 0.0f, foldRadius = 0.0f;
   for (const Operator& op : params.operators) {
-    if (const auto* box = std::get_if<BoxFold>(&op)) shrink += 2.0f * std::abs(box->limit) * std::sqrt(3.0f);
-    if (const auto* sphere = std::get_if<SphereFold>(&op)) foldRadius = std::max(foldRadius, std::sqrt(sphere->fixedRadius2));
+    const std::optional<NormBound> bound = op.descriptor->bound(op.values);
+    if (!bound) return 0.0f;
+    shrink += bound->shrink;
+    foldRadius = std::max(foldRadius, bound->radius);
   }
   const float r0 = (s * shrink + glm::length(params.offset)) / (s - 1.0f);
   const float radius = std::max(r0 + maxThreshold * s / (s - 1.0f), foldRadius + shrink);

@@ -6,7 +6,7 @@
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 
-#include "fractal/operators.h"
+#include "fractal/operator.h"
 #include "fractal/orbit_traps.h"
 
 namespace fracaleido::fractal {
@@ -45,7 +45,7 @@ class DistanceEstimator {
   void applyOperators(glm::vec3& p, float& dr) const;
 
   FractalParams params_;
-  std::vector<glm::mat3> rotations_;  // one per operator (identity where not a rotation)
+  std::vector<PackedOperator> packed_;  // one per operator: what its GLSL twin reads, packed once
 };
 
 // The recommended `render.over_relaxation` omega (docs/shading.md, Performance). Of 1.2, 1.4 and 1.6
@@ -69,11 +69,13 @@ struct MarchResult {
 
 // The radius of a sphere about the origin outside which no point is a hit: DE(p) >= threshold
 // wherever |p| >= the radius, for any hit threshold up to `maxThreshold` (max_distance times
-// the cone factor); 0 where no bound is known (|scale| <= 1 or `offset: position`). Why it
-// holds: plane folds and rotations keep |p|, a box fold shrinks it by at most B = 2 limit
-// sqrt(3), a sphere fold is the identity (k = 1) outside sqrt(fixed_radius2); so outside
-// R0 = (|s| B + |offset|) / (|s| - 1) the orbit grows, |p_n| - R0 >= |s|^n (|p| - R0), while
-// dr_n <= |s|^(n+1) / (|s| - 1): DE >= (|p| - R0) (|s| - 1) / |s|.
+// the cone factor); 0 where no bound is known (|scale| <= 1, `offset: position`, or an operator
+// without a NormBound). Why it holds: each operator promises |op(p)| >= |p| - shrink with dr
+// unchanged wherever |p| >= its radius (NormBound: plane folds and rotations keep |p|, a box
+// fold shrinks it by at most 2 limit sqrt(3), a sphere fold is the identity outside
+// sqrt(fixed_radius2)). With B the shrinks added up, outside max(radius) + B every operator
+// keeps its promise, and outside R0 = (|s| B + |offset|) / (|s| - 1) the orbit grows,
+// |p_n| - R0 >= |s|^n (|p| - R0), while dr_n <= |s|^(n+1) / (|s| - 1): DE >= (|p| - R0) (|s| - 1) / |s|.
 float boundingRadius(const FractalParams& params, float maxThreshold);
 
 // Sphere tracing from t = 0 with the stop rules of ../shared/design.md; with omega > 1

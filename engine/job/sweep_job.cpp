@@ -337,7 +337,7 @@ SweepResult runSweep(const SweepRequest& request, const SweepCallbacks& callback
     Clock::time_point previous = renderingBegan;
     for (const Work& w : work) {
       const timeline::Timeline& t = timelines.at(w.index);
-      const std::vector<fractal::OperatorKind> stack = timeline::operatorStack(t);
+      const fractal::OperatorStack stack = timeline::operatorStack(t);
       const glm::ivec2 resolution = t.output.resolution.value;
       // Shaders compile per operator stack and images are sized per resolution: both are
       // usually the same for every variant, so one renderer serves the whole sweep.

@@ -27,21 +27,12 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-std::string describeStack(const std::vector<fractal::OperatorKind>& stack) {
+std::string describeStack(const fractal::OperatorStack& stack) {
   std::string out = "[";
-  for (size_t i = 0; i < stack.size(); ++i) out += (i ? ", " : "") + std::string(fractal::operatorName(stack[i]));
+  for (size_t i = 0; i < stack.size(); ++i) out += (i ? ", " : "") + std::string(stack[i]->name);
   return out + "]";
 }
 
-fractal::Operator defaultOperator(fractal::OperatorKind kind) {
-  switch (kind) {
-    case fractal::OperatorKind::PlaneFold: return fractal::PlaneFold{};
-    case fractal::OperatorKind::Rotation: return fractal::Rotation{};
-    case fractal::OperatorKind::BoxFold: return fractal::BoxFold{};
-    case fractal::OperatorKind::SphereFold: return fractal::SphereFold{};
-  }
-  throw InternalError("unknown operator kind");
-}
 
 // The counts the shaders loop over; the timeline rejects values outside these ranges, so one
 // here is a caller's bug.
@@ -76,11 +67,11 @@ int chosenMarchRays(const gpu::Context& context, glm::ivec2 resolution, const Re
 }
 
 struct FrameRenderer::Impl {
-  Impl(gpu::Context& c, std::vector<fractal::OperatorKind> s, glm::ivec2 r, RendererOptions o)
+  Impl(gpu::Context& c, fractal::OperatorStack s, glm::ivec2 r, RendererOptions o)
       : context(c), stack(std::move(s)), resolution(r), options(o), clock(c) {}
 
   gpu::Context& context;
-  std::vector<fractal::OperatorKind> stack;
+  fractal::OperatorStack stack;
   glm::ivec2 resolution;
   RendererOptions options;
   int compiles = 0;
@@ -352,7 +343,7 @@ struct FrameRenderer::Impl {
 };
 
 FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler& compiler,
-                             std::vector<fractal::OperatorKind> stack, glm::ivec2 resolution, RendererOptions options) {
+                             fractal::OperatorStack stack, glm::ivec2 resolution, RendererOptions options) {
   if (resolution.x < 1 || resolution.y < 1)
     throw InternalError("FrameRenderer: resolution " + std::to_string(resolution.x) + "x" +
                         std::to_string(resolution.y) + " has no pixels");
@@ -496,7 +487,7 @@ void FrameRenderer::warmUp(const scene::FrameState& like) {
   frame.resolution = r.resolution;
   frame.coloring.mode = like.coloring.mode;
   frame.ao = like.ao;
-  for (fractal::OperatorKind kind : r.stack) frame.fractal.operators.push_back(defaultOperator(kind));
+  for (const fractal::OperatorDescriptor* op : r.stack) frame.fractal.operators.push_back(fractal::makeOperator(*op));
   r.upload(frame);
   r.startSample(true);
   const abi::PassPush pixel = r.passPush({0, 0, 1, 1}, {0.5f, 0.5f, 0, 1});
@@ -516,6 +507,6 @@ void FrameRenderer::warmUp(const scene::FrameState& like) {
 int FrameRenderer::shaderCompiles() const { return impl_->compiles; }
 const RenderTimings& FrameRenderer::lastTimings() const { return impl_->timings; }
 glm::ivec2 FrameRenderer::resolution() const { return impl_->resolution; }
-const std::vector<fractal::OperatorKind>& FrameRenderer::stack() const { return impl_->stack; }
+const fractal::OperatorStack& FrameRenderer::stack() const { return impl_->stack; }
 
 }  // namespace fracaleido::render

@@ -13,7 +13,7 @@
 #include <glm/vec2.hpp>
 
 #include "core/frame_buffers.h"
-#include "fractal/operators.h"
+#include "fractal/operator.h"
 #include "gpu/context.h"
 #include "scene/frame_state.h"
 #include "shader/compiler.h"
@@ -129,7 +129,7 @@ class FrameRenderer {
  public:
   // `context` and `compiler` must outlive the renderer. Compiles march.comp for `stack` and
   // shade.comp (through the compiler's SPIR-V cache) and allocates the images.
-  FrameRenderer(gpu::Context& context, const shader::ShaderCompiler& compiler, std::vector<fractal::OperatorKind> stack,
+  FrameRenderer(gpu::Context& context, const shader::ShaderCompiler& compiler, fractal::OperatorStack stack,
                 glm::ivec2 resolution, RendererOptions options = {});
   ~FrameRenderer();
   FrameRenderer(FrameRenderer&&) noexcept;
@@ -152,7 +152,7 @@ class FrameRenderer {
   int shaderCompiles() const;
   const RenderTimings& lastTimings() const;
   glm::ivec2 resolution() const;
-  const std::vector<fractal::OperatorKind>& stack() const;
+  const fractal::OperatorStack& stack() const;
 
  private:
   struct Impl;

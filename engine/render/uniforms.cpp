@@ -111,10 +111,8 @@ abi::FrameUniforms packFrameUniforms(const scene::FrameState& frame) {
   return u;
 }
 
-std::vector<fractal::OperatorKind> operatorStack(const fractal::FractalParams& params) {
-  std::vector<fractal::OperatorKind> stack;
-  for (const fractal::Operator& op : params.operators) stack.push_back(fractal::kindOf(op));
-  return stack;
+fractal::OperatorStack operatorStack(const fractal::FractalParams& params) {
+  return fractal::stackOf(params.operators);
 }
 
 }  // namespace fracaleido::render

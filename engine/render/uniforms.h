@@ -14,6 +14,6 @@ namespace fracaleido::render {
 abi::FrameUniforms packFrameUniforms(const scene::FrameState& frame);
 
 // The operator kinds of `params`, in order: the stack a shader must be generated for.
-std::vector<fractal::OperatorKind> operatorStack(const fractal::FractalParams& params);
+fractal::OperatorStack operatorStack(const fractal::FractalParams& params);
 
 }  // namespace fracaleido::render

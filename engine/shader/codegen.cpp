@@ -1,5 +1,6 @@
 #include "shader/codegen.h"
 
+#include <algorithm>
 #include <set>
 #include <sstream>
 
@@ -100,26 +101,26 @@ class Expander {
 };
 
 // The GLSL function of each distinct operator in the stack, in a fixed order.
-std::string operatorFunctions(std::span<const fractal::OperatorKind> stack) {
-  const std::set<fractal::OperatorKind> kinds(stack.begin(), stack.end());
+std::string operatorFunctions(fractal::OperatorStackView stack) {
   std::string code;
-  for (fractal::OperatorKind kind : kinds)
-    code += "//@include \"fractal/" + std::string(fractal::operatorName(kind)) + ".glsl\"\n";
+  for (const fractal::OperatorDescriptor* op : fractal::operatorDescriptors())
+    if (std::find(stack.begin(), stack.end(), op) != stack.end())
+      code += "//@include \"fractal/" + std::string(op->name) + ".glsl\"\n";
   return code;
 }
 
-std::vector<Injection> operatorInjections(std::span<const fractal::OperatorKind> stack) {
+std::vector<Injection> operatorInjections(fractal::OperatorStackView stack) {
   return {{"OPERATOR_FUNCTIONS", operatorFunctions(stack)}, {"OPERATOR_CALLS", operatorCalls(stack)}};
 }
 
 }  // namespace
 
-std::string operatorCalls(std::span<const fractal::OperatorKind> stack) {
+std::string operatorCalls(fractal::OperatorStackView stack) {
   if (stack.empty()) return "// (no operators)\n";
   std::string code;
   for (size_t i = 0; i < stack.size(); ++i) {
     const size_t slot = i * fractal::kOperatorSlots;
-    code += std::string(fractal::operatorName(stack[i])) + "(p, dr";
+    code += std::string(stack[i]->name) + "(p, dr";
     for (size_t k = 0; k < fractal::kOperatorSlots; ++k) code += ", u.operatorData[" + std::to_string(slot + k) + "]";
     code += ");\n";
   }
@@ -138,7 +139,7 @@ ShaderSource expandTemplate(const std::string& templateName, std::span<const Inj
 
 namespace {
 // A template that marches FRAC_MARCH_RAYS rays per invocation, for the stack.
-ShaderSource generateRaysShader(const std::string& templateName, std::span<const fractal::OperatorKind> stack,
+ShaderSource generateRaysShader(const std::string& templateName, fractal::OperatorStackView stack,
                                 int raysPerInvocation, std::vector<Injection> more = {}) {
   if (raysPerInvocation != 2 && raysPerInvocation != 4 && raysPerInvocation != 8)
     throw InternalError(templateName + ": " + std::to_string(raysPerInvocation) + " rays per invocation (2, 4 or 8)");
@@ -149,7 +150,7 @@ ShaderSource generateRaysShader(const std::string& templateName, std::span<const
 }
 }  // namespace
 
-ShaderSource generateMarchShader(std::span<const fractal::OperatorKind> stack, const MarchShaderChoices& choices) {
+ShaderSource generateMarchShader(fractal::OperatorStackView stack, const MarchShaderChoices& choices) {
   const MarchPart part = choices.part;
   if (part != MarchPart::Whole && choices.raysPerInvocation != 8)
     throw InternalError("march.comp: in parts only with eight rays per invocation, not " +
@@ -164,11 +165,11 @@ ShaderSource generateMarchShader(std::span<const fractal::OperatorKind> stack, c
                              {"STEPS_AOV", flag("FRAC_STEPS_AOV", choices.stepsAov)}});
 }
 
-ShaderSource generateDeThroughputShader(std::span<const fractal::OperatorKind> stack, int raysPerInvocation) {
+ShaderSource generateDeThroughputShader(fractal::OperatorStackView stack, int raysPerInvocation) {
   return generateRaysShader("de_throughput.comp", stack, raysPerInvocation);
 }
 
-ShaderSource generateSurfaceShader(std::span<const fractal::OperatorKind> stack, int chains, int coloringFlag,
+ShaderSource generateSurfaceShader(fractal::OperatorStackView stack, int chains, int coloringFlag,
                                    bool deAo) {
   if (chains != 2 && chains != 4 && chains != 8)
     throw InternalError("surface.comp: " + std::to_string(chains) + " DE chains for the normals (2, 4 or 8)");
@@ -181,7 +182,7 @@ ShaderSource generateSurfaceShader(std::span<const fractal::OperatorKind> stack,
   return expandTemplate("surface.comp", injections);
 }
 
-ShaderSource generateMarchConeShader(std::span<const fractal::OperatorKind> stack, bool stepsAov, int chains) {
+ShaderSource generateMarchConeShader(fractal::OperatorStackView stack, bool stepsAov, int chains) {
   if (chains != 2 && chains != 8)
     throw InternalError("march_cone.comp: " + std::to_string(chains) + " cones per invocation (2 or 8)");
   std::vector<Injection> injections = operatorInjections(stack);
@@ -195,7 +196,7 @@ ShaderSource generateShadeShader(bool aovOutputs) {
   return expandTemplate("shade.comp", {&aovs, 1});
 }
 
-ShaderSource generateDistanceProbeShader(std::span<const fractal::OperatorKind> stack) {
+ShaderSource generateDistanceProbeShader(fractal::OperatorStackView stack) {
   return expandTemplate("distance_probe.comp", operatorInjections(stack));
 }
 

@@ -9,7 +9,7 @@
 #include <span>
 #include <string>
 
-#include "fractal/operators.h"
+#include "fractal/operator.h"
 #include "shaders/shared/frame_abi.h"
 
 namespace fracaleido::shader {
@@ -41,28 +41,28 @@ struct MarchShaderChoices {
 };
 
 // The march pass: G-buffer (hit distance, depth, steps) and the hit list for one tile.
-ShaderSource generateMarchShader(std::span<const fractal::OperatorKind> stack, const MarchShaderChoices& choices = {});
+ShaderSource generateMarchShader(fractal::OperatorStackView stack, const MarchShaderChoices& choices = {});
 // The surface pass after it: normals, trap values and DE-based AO at the march's hits, the
 // normals' DE taps in `chains` (2, 4 or 8; render::surfaceChainsFor) dependency chains.
 // `coloringFlag` (FRAC_COLORING_*) and `deAo` (ao.mode de, enabled) are compiled in: neither
 // is animatable, and lavapipe ran the other colourings' and the DE AO's arms under a zero mask
 // in every SIMD row (15 % of devils-axis's surface pass).
-ShaderSource generateSurfaceShader(std::span<const fractal::OperatorKind> stack, int chains = 2,
+ShaderSource generateSurfaceShader(fractal::OperatorStackView stack, int chains = 2,
                                    int coloringFlag = FRAC_COLORING_ORBIT_TRAP, bool deAo = false);
 // The cone pass before it: where each block of pixels may start marching (march_cone.comp);
 // with `stepsAov`, the pixels that it keeps off the march get their share of its steps. Each
 // invocation marches `chains` (2 or 8; render::coneChainsFor) cones as that many DE chains.
-ShaderSource generateMarchConeShader(std::span<const fractal::OperatorKind> stack, bool stepsAov = true,
+ShaderSource generateMarchConeShader(fractal::OperatorStackView stack, bool stepsAov = true,
                                      int chains = 2);
 // The shade pass: Phong over the G-buffer, into the colour output and, with `aovOutputs`, the
 // four AOV outputs (bindings 6..9; without them the shader has bindings 0..5 only).
 ShaderSource generateShadeShader(bool aovOutputs = true);
 // A test/diagnostic kernel: the distance estimator and orbit-trap weights at given points.
-ShaderSource generateDistanceProbeShader(std::span<const fractal::OperatorKind> stack);
+ShaderSource generateDistanceProbeShader(fractal::OperatorStackView stack);
 
 // A benchmark kernel (tools/bench/harness/de_ceiling.h): the march's DE in chains of
 // `raysPerInvocation` (2, 4 or 8) with no march logic around it.
-ShaderSource generateDeThroughputShader(std::span<const fractal::OperatorKind> stack, int raysPerInvocation);
+ShaderSource generateDeThroughputShader(fractal::OperatorStackView stack, int raysPerInvocation);
 
 // Any template from shaders/ with includes resolved and the given injections applied
 // (exposed for tests). Unknown includes or injections are InternalErrors.
@@ -73,6 +73,6 @@ struct Injection {
 ShaderSource expandTemplate(const std::string& templateName, std::span<const Injection> injections);
 
 // The generated call sequence for a stack: "plane_fold(p, dr, u.operatorData[0], ...);" per operator.
-std::string operatorCalls(std::span<const fractal::OperatorKind> stack);
+std::string operatorCalls(fractal::OperatorStackView stack);
 
 }  // namespace fracaleido::shader

@@ -3,8 +3,6 @@
 // timeline is written in (degrees, sRGB-encoded colours, unit directions, seconds).
 #include <cmath>
 #include <string>
-#include <type_traits>
-#include <variant>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -34,22 +32,16 @@ std::string object(const Entries& entries) {
   return out + "}";
 }
 
+// {"sphere_fold": {"min_radius2": 0.25, "fixed_radius2": 1}}: the parameters in the
+// descriptor's order.
 std::string operatorJson(const fractal::Operator& op) {
-  return std::visit(
-      [](const auto& o) -> std::string {
-        using O = std::decay_t<decltype(o)>;
-        if constexpr (std::is_same_v<O, fractal::PlaneFold>) {
-          return object({{"plane_fold", object({{"normal", vector(o.normal)}})}});
-        } else if constexpr (std::is_same_v<O, fractal::Rotation>) {
-          return object({{"rotation", object({{"axis", vector(o.axis)}, {"angle", number(o.angleDegrees)}})}});
-        } else if constexpr (std::is_same_v<O, fractal::BoxFold>) {
-          return object({{"box_fold", object({{"limit", number(o.limit)}})}});
-        } else {
-          return object({{"sphere_fold",
-                          object({{"min_radius2", number(o.minRadius2)}, {"fixed_radius2", number(o.fixedRadius2)}})}});
-        }
-      },
-      op);
+  Entries params;
+  for (size_t i = 0; i < op.descriptor->params.size(); ++i) {
+    const fractal::ParamSpec& spec = op.descriptor->params[i];
+    const bool isNumber = spec.kind == fractal::ParamKind::Number || spec.kind == fractal::ParamKind::Angle;
+    params.emplace_back(std::string(spec.key), isNumber ? number(op.values[i].x) : vector(op.values[i]));
+  }
+  return object({{std::string(op.name()), object(params)}});
 }
 
 }  // namespace

@@ -31,10 +31,24 @@ int frameCount(const Timeline& timeline) {
 
 double frameTime(const Timeline& timeline, int frame) { return frame / timeline.output.fps.value; }
 
-std::vector<fractal::OperatorKind> operatorStack(const Timeline& timeline) {
-  std::vector<fractal::OperatorKind> kinds;
-  for (const OperatorItem& item : timeline.fractal.operators) kinds.push_back(item.kind());
-  return kinds;
+fractal::OperatorStack operatorStack(const Timeline& timeline) {
+  fractal::OperatorStack stack;
+  for (const OperatorItem& item : timeline.fractal.operators) stack.push_back(item.descriptor);
+  return stack;
+}
+
+template <class T>
+static const Param<T>& operatorParam(const OperatorItem& item, std::string_view key) {
+  const int index = fractal::paramIndex(*item.descriptor, key);
+  const Param<T>* param = index < 0 ? nullptr : std::get_if<Param<T>>(&item.params[static_cast<size_t>(index)]);
+  if (!param)
+    throw InternalError(std::string(item.descriptor->name) + " has no parameter '" + std::string(key) + "' of that type");
+  return *param;
+}
+
+const Param<float>& OperatorItem::number(std::string_view key) const { return operatorParam<float>(*this, key); }
+const Param<glm::vec3>& OperatorItem::vector(std::string_view key) const {
+  return operatorParam<glm::vec3>(*this, key);
 }
 
 // The frame showing time t. The 1e-9 keeps frameTime(f) in frame f despite rounding
@@ -48,33 +62,37 @@ static int frameAt(const Timeline& timeline, double t) {
 
 static glm::vec3 unit(glm::vec3 v) { return glm::vec3(glm::normalize(glm::dvec3(v))); }
 
-// With tracks the two radii can cross at some times only; the parser checks static ones.
-static void checkSphereFoldAt(const SphereFoldParams& p, float minRadius2, float fixedRadius2, size_t index,
-                              double t) {
-  if (minRadius2 <= fixedRadius2) return;
-  const std::string path = "fractal.operators[" + std::to_string(index) + "].sphere_fold.min_radius2";
-  throw InputError(p.minRadius2.loc, path,
-                   "must be at most fixed_radius2 (" + formatNumber(fixedRadius2) + "), got " + formatNumber(minRadius2) +
-                       " at " + formatNumber(t) + " s");
+// With tracks a parameter and its atMost bound can cross at some times only; the parser checks
+// constant ones.
+static void checkAtMostAt(const OperatorItem& item, const fractal::Operator& op, size_t index, double t) {
+  for (const fractal::ParamSpec& spec : item.descriptor->params) {
+    if (spec.atMost.empty()) continue;
+    const float low = op.number(spec.key), high = op.number(spec.atMost);
+    if (low <= high) continue;
+    const std::string path =
+        "fractal.operators[" + std::to_string(index) + "]." + std::string(item.descriptor->name) + "." + std::string(spec.key);
+    throw InputError(item.number(spec.key).loc, path,
+                     "must be at most " + std::string(spec.atMost) + " (" + formatNumber(high) + "), got " +
+                         formatNumber(low) + " at " + formatNumber(t) + " s");
+  }
 }
 
 static fractal::Operator evaluateOperator(const OperatorItem& item, size_t index, double t) {
-  return std::visit(
-      [t, index](const auto& p) -> fractal::Operator {
-        using P = std::decay_t<decltype(p)>;
-        if constexpr (std::is_same_v<P, PlaneFoldParams>) {
-          return fractal::PlaneFold{unit(p.normal.at(t))};
-        } else if constexpr (std::is_same_v<P, RotationParams>) {
-          return fractal::Rotation{unit(p.axis.at(t)), p.angleDegrees.at(t)};
-        } else if constexpr (std::is_same_v<P, BoxFoldParams>) {
-          return fractal::BoxFold{p.limit.at(t)};
-        } else {
-          const float minRadius2 = p.minRadius2.at(t), fixedRadius2 = p.fixedRadius2.at(t);
-          checkSphereFoldAt(p, minRadius2, fixedRadius2, index, t);
-          return fractal::SphereFold{minRadius2, fixedRadius2};
-        }
-      },
-      item.params);
+  fractal::Operator op{item.descriptor, {}};
+  for (size_t i = 0; i < item.params.size(); ++i) {
+    const fractal::ParamKind kind = item.descriptor->params[i].kind;
+    op.values[i] = std::visit(
+        [&](const auto& p) -> glm::vec3 {
+          using T = std::decay_t<decltype(p)>;
+          if constexpr (std::is_same_v<T, Param<float>>)
+            return glm::vec3(p.at(t), 0, 0);
+          else
+            return kind == fractal::ParamKind::Direction ? unit(p.at(t)) : p.at(t);
+        },
+        item.params[i]);
+  }
+  checkAtMostAt(item, op, index, t);
+  return op;
 }
 
 static fractal::FractalParams evaluateFractal(const FractalSettings& f, double t) {

@@ -45,14 +45,6 @@ constexpr std::string_view kFogKeys[] = {"enabled", "density"};
 constexpr std::string_view kGradientKeys[] = {"top", "bottom"};
 constexpr std::string_view kColorManagementKeys[] = {"config", "display", "view", "look", "exposure"};
 
-constexpr std::string_view kPlaneFoldKeys[] = {"normal"};
-constexpr std::string_view kRotationKeys[] = {"axis", "angle"};
-constexpr std::string_view kBoxFoldKeys[] = {"limit"};
-constexpr std::string_view kSphereFoldKeys[] = {"min_radius2", "fixed_radius2"};
-// Indexed by fractal::OperatorKind.
-constexpr std::span<const std::string_view> kOperatorKeys[] = {kPlaneFoldKeys, kRotationKeys, kBoxFoldKeys,
-                                                              kSphereFoldKeys};
-
 // The words of the enumerations, in the order messages list them, and what they mean.
 constexpr std::string_view kColoringModes[] = {"orbit_trap", "solid", "origin_trap", "plane_trap", "point_trap"};
 constexpr scene::ColoringMode kColoringModeValues[] = {scene::ColoringMode::OrbitTrap, scene::ColoringMode::Solid,
@@ -86,12 +78,6 @@ static Param<T> given(T value, const Field& field) {
 template <class... P>
 static void locateDefaults(const FileLoc& loc, P&... params) {
   ((params.loc = loc), ...);
-}
-
-static bool contains(std::span<const std::string_view> names, std::string_view name) {
-  for (std::string_view n : names)
-    if (n == name) return true;
-  return false;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -221,75 +207,99 @@ static RenderSettings readRender(const Field& map) {
   return render;
 }
 
-static PlaneFoldParams readPlaneFold(const Field& map) {
-  PlaneFoldParams fold;
-  bool hasNormal = false;
-  forEachEntry(map, kPlaneFoldKeys, [&](std::string_view, const Field& value) {
-    fold.normal = readDirectionParam(value);
-    hasNormal = true;
-  });
-  if (!hasNormal) failMissingKey(map, "normal");
-  return fold;
+static ValueRule ruleOf(const fractal::NumberRange& range) {
+  switch (range.kind) {
+    case fractal::NumberRange::Kind::Any: return ValueRule::any();
+    case fractal::NumberRange::Kind::Greater: return ValueRule::greater(range.low);
+    case fractal::NumberRange::Kind::AtLeast: return ValueRule::atLeast(range.low);
+    case fractal::NumberRange::Kind::Between: return ValueRule::between(range.low, range.high);
+  }
+  return ValueRule::any();
 }
 
-static RotationParams readRotation(const Field& map) {
-  RotationParams rotation;
-  bool hasAxis = false, hasAngle = false;
-  forEachEntry(map, kRotationKeys, [&](std::string_view key, const Field& value) {
-    if (key == "axis") {
-      rotation.axis = readDirectionParam(value);
-      hasAxis = true;
-    } else {
-      rotation.angleDegrees = readNumberParam(value, ValueRule::any());
-      hasAngle = true;
-    }
-  });
-  if (!hasAxis) failMissingKey(map, "axis");
-  if (!hasAngle) failMissingKey(map, "angle");
-  return rotation;
+static OperatorParam readOperatorParam(const fractal::ParamSpec& spec, const Field& value) {
+  switch (spec.kind) {
+    case fractal::ParamKind::Number:
+    case fractal::ParamKind::Angle: return readNumberParam(value, ruleOf(spec.range));
+    case fractal::ParamKind::Vector: return readVectorParam(value);
+    case fractal::ParamKind::Direction: return readDirectionParam(value);
+  }
+  throw InternalError("unknown parameter kind");
 }
 
-static BoxFoldParams readBoxFold(const Field& map) {
-  BoxFoldParams fold;
-  locateDefaults(map.loc, fold.limit);
-  forEachEntry(map, kBoxFoldKeys, [&](std::string_view, const Field& value) {
-    fold.limit = readNumberParam(value, ValueRule::greater(0));
-  });
-  return fold;
+static OperatorParam defaultOperatorParam(const fractal::ParamSpec& spec, const FileLoc& mapLoc) {
+  OperatorParam param;
+  if (spec.kind == fractal::ParamKind::Number || spec.kind == fractal::ParamKind::Angle)
+    param = Param<float>(spec.defaultValue.x);
+  else
+    param = Param<glm::vec3>(spec.defaultValue);
+  std::visit([&](auto& p) { p.loc = mapLoc; }, param);
+  return param;
 }
 
-// 0 < min_radius2 <= fixed_radius2, reported at whichever of the two is written later (so,
-// with both written, as soon as the second is read: still in document order).
-static void checkSphereFoldRadii(const SphereFoldParams& fold, const std::string& path, bool minIsLater) {
+// `low` <= `high` (a ParamSpec's atMost), reported at whichever of the two is written later
+// (so, with both written, as soon as the second is read: still in document order).
+static void checkAtMost(const OperatorItem& op, const fractal::ParamSpec& lowSpec, const std::string& path,
+                        bool lowIsLater) {
+  const Param<float>& low = op.number(lowSpec.key);
+  const Param<float>& high = op.number(lowSpec.atMost);
   // With a track the two can cross at some times only: evaluate() checks every time.
-  if (fold.minRadius2.animated() || fold.fixedRadius2.animated()) return;
-  if (fold.minRadius2.value <= fold.fixedRadius2.value) return;
+  if (low.animated() || high.animated()) return;
+  if (low.value <= high.value) return;
   // One of them set by --set: that one made the pair wrong, wherever it sits in the file.
-  if (fold.minRadius2.loc.fromFlag() != fold.fixedRadius2.loc.fromFlag()) minIsLater = fold.minRadius2.loc.fromFlag();
+  if (low.loc.fromFlag() != high.loc.fromFlag()) lowIsLater = low.loc.fromFlag();
   const auto described = [](const Param<float>& p) {
     return formatNumber(p.value) + (p.defaulted ? ", the default" : "");
   };
-  if (minIsLater)
-    fail(fold.minRadius2.loc, childPath(path, "min_radius2"),
-         "must be at most fixed_radius2 (" + described(fold.fixedRadius2) + "), got " +
-             formatNumber(fold.minRadius2.value));
-  fail(fold.fixedRadius2.loc, childPath(path, "fixed_radius2"),
-       "must be at least min_radius2 (" + described(fold.minRadius2) + "), got " +
-           formatNumber(fold.fixedRadius2.value));
+  if (lowIsLater)
+    fail(low.loc, childPath(path, lowSpec.key),
+         "must be at most " + std::string(lowSpec.atMost) + " (" + described(high) + "), got " +
+             formatNumber(low.value));
+  fail(high.loc, childPath(path, lowSpec.atMost),
+       "must be at least " + std::string(lowSpec.key) + " (" + described(low) + "), got " + formatNumber(high.value));
 }
 
-static SphereFoldParams readSphereFold(const Field& map) {
-  SphereFoldParams fold;
-  locateDefaults(map.loc, fold.minRadius2, fold.fixedRadius2);
-  forEachEntry(map, kSphereFoldKeys, [&](std::string_view key, const Field& value) {
-    const bool isMin = key == "min_radius2";
-    (isMin ? fold.minRadius2 : fold.fixedRadius2) = readNumberParam(value, ValueRule::greater(0));
-    if (!fold.minRadius2.defaulted && !fold.fixedRadius2.defaulted) checkSphereFoldRadii(fold, map.path, isMin);
+static bool isDefaulted(const OperatorParam& param) {
+  return std::visit([](const auto& p) { return p.defaulted; }, param);
+}
+
+// An operator's parameters, in document order; the ones not written take the descriptor's
+// defaults (located at the map), the required ones missing are an error.
+static OperatorItem readOperatorBody(const fractal::OperatorDescriptor& descriptor, const Field& map,
+                                     const FileLoc& itemLoc) {
+  OperatorItem op{&descriptor, {}, itemLoc};
+  std::vector<std::string_view> keys;
+  for (const fractal::ParamSpec& spec : descriptor.params) {
+    keys.push_back(spec.key);
+    op.params.push_back(defaultOperatorParam(spec, map.loc));
+  }
+  const auto checkPairs = [&](std::string_view justRead, bool afterAll) {
+    for (const fractal::ParamSpec& spec : descriptor.params) {
+      if (spec.atMost.empty()) continue;
+      const bool lowWritten = !isDefaulted(op.params[static_cast<size_t>(fractal::paramIndex(descriptor, spec.key))]);
+      const bool highWritten =
+          !isDefaulted(op.params[static_cast<size_t>(fractal::paramIndex(descriptor, spec.atMost))]);
+      if (!afterAll && lowWritten && highWritten && (justRead == spec.key || justRead == spec.atMost))
+        checkAtMost(op, spec, map.path, justRead == spec.key);
+      // One of them written, the other a default: located at the written one.
+      if (afterAll && lowWritten != highWritten) checkAtMost(op, spec, map.path, lowWritten);
+    }
+  };
+  forEachEntry(map, keys, [&](std::string_view key, const Field& value) {
+    const size_t index = static_cast<size_t>(fractal::paramIndex(descriptor, key));
+    op.params[index] = readOperatorParam(descriptor.params[index], value);
+    checkPairs(key, false);
   });
-  // One of them written, the other a default: located at the written one.
-  if (fold.minRadius2.defaulted != fold.fixedRadius2.defaulted)
-    checkSphereFoldRadii(fold, map.path, !fold.minRadius2.defaulted);
-  return fold;
+  for (size_t i = 0; i < descriptor.params.size(); ++i)
+    if (descriptor.params[i].required && isDefaulted(op.params[i])) failMissingKey(map, descriptor.params[i].key);
+  checkPairs("", true);
+  return op;
+}
+
+static std::vector<std::string_view> paramKeys(const fractal::OperatorDescriptor& descriptor) {
+  std::vector<std::string_view> keys;
+  for (const fractal::ParamSpec& spec : descriptor.params) keys.push_back(spec.key);
+  return keys;
 }
 
 static const std::string kOperatorForm = "a map with one operator name as its key (plane_fold: {...})";
@@ -299,7 +309,7 @@ static const std::string kOperatorForm = "a map with one operator name as its ke
 // its indentation, and that is the message the user needs.
 static OperatorItem readOperator(const Field& item) {
   const YAML::Node& node = item.node;
-  if (node.IsScalar() && fractal::operatorFromName(node.Scalar()))
+  if (node.IsScalar() && fractal::findOperator(node.Scalar()))
     fail(item, "expected a map with one operator name as its key (" + node.Scalar() + ": {...}), got '" +
                    node.Scalar() + "'");
   if (!node.IsMap()) fail(item, "expected " + kOperatorForm + ", got " + describe(node));
@@ -309,10 +319,11 @@ static OperatorItem readOperator(const Field& item) {
   const FileLoc nameLoc = locate(entry->first, item.loc, item.context);
   if (!entry->first.IsScalar()) fail(nameLoc, item.path, "expected an operator name, got " + describe(entry->first));
   const std::string name = entry->first.Scalar();
-  const std::optional<fractal::OperatorKind> kind = fractal::operatorFromName(name);
-  if (!kind) {
-    std::string hint = didYouMean(name, fractal::kOperatorNames);
-    if (hint.empty()) hint = " (expected " + quotedAlternatives(fractal::kOperatorNames) + ")";
+  const fractal::OperatorDescriptor* descriptor = fractal::findOperator(name);
+  if (!descriptor) {
+    const std::vector<std::string_view> names = fractal::operatorNames();
+    std::string hint = didYouMean(name, names);
+    if (hint.empty()) hint = " (expected " + quotedAlternatives(names) + ")";
     fail(nameLoc, item.path, "unknown operator '" + name + "'" + hint);
   }
   const Field body{entry->second, childPath(item.path, name), locate(entry->second, nameLoc, item.context),
@@ -326,32 +337,17 @@ static OperatorItem readOperator(const Field& item) {
     if (secondLoc.fromFlag() && secondLoc.flag != nameLoc.flag)
       fail(secondLoc, childPath(item.path, second),
            "not in this operator: " + item.path + " is " + name + " (set " + body.path + "." +
-               joinAlternatives(kOperatorKeys[static_cast<size_t>(*kind)], " or ") + ")");
+               joinAlternatives(paramKeys(*descriptor), " or ") + ")");
     if (second == name)
       fail(secondLoc, body.path, "duplicate key '" + name + "' (first defined " + whereWritten(nameLoc) + ")");
-    if (contains(kOperatorKeys[static_cast<size_t>(*kind)], second))
+    if (fractal::paramIndex(*descriptor, second) >= 0)
       fail(secondLoc, childPath(item.path, second),
            "'" + second + "' is a parameter of " + name + ": indent it under '" + name + "'");
     fail(secondLoc, item.path,
          "expected one operator per item, got a second key '" + second + "' (start each operator with its own '- ')");
   }
 
-  OperatorItem op{PlaneFoldParams{}, item.loc};
-  switch (*kind) {
-    case fractal::OperatorKind::PlaneFold:
-      op.params = readPlaneFold(body);
-      break;
-    case fractal::OperatorKind::Rotation:
-      op.params = readRotation(body);
-      break;
-    case fractal::OperatorKind::BoxFold:
-      op.params = readBoxFold(body);
-      break;
-    case fractal::OperatorKind::SphereFold:
-      op.params = readSphereFold(body);
-      break;
-  }
-  return op;
+  return readOperatorBody(*descriptor, body, item.loc);
 }
 
 static std::vector<OperatorItem> readOperators(const Field& field) {

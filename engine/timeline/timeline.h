@@ -21,7 +21,7 @@
 #include <glm/vec3.hpp>
 
 #include "core/errors.h"
-#include "fractal/operators.h"
+#include "fractal/operator.h"
 #include "scene/frame_state.h"
 #include "timeline/overrides.h"
 #include "timeline/track.h"
@@ -86,28 +86,19 @@ struct RenderSettings {
   Param<float> overRelaxation{1.0f};
 };
 
-// Operator parameters as authored. Directions are stored normalised (normalised on load).
-struct PlaneFoldParams {
-  Param<glm::vec3> normal;  // required, unit
-};
-struct RotationParams {
-  Param<glm::vec3> axis;      // required, unit
-  Param<float> angleDegrees;  // required; counter-clockwise about axis (right-hand rule)
-};
-struct BoxFoldParams {
-  Param<float> limit{1.0f};  // > 0
-};
-struct SphereFoldParams {
-  Param<float> minRadius2{0.25f};   // SQUARED radius, 0 < min_radius2 <= fixed_radius2
-  Param<float> fixedRadius2{1.0f};  // SQUARED radius
-};
+// One operator as authored: its descriptor and its parameters, in the descriptor's order.
+// Numbers and angles are Param<float>, vectors and directions Param<glm::vec3> (directions
+// normalised on load).
+using OperatorParam = std::variant<Param<float>, Param<glm::vec3>>;
 
 struct OperatorItem {
-  // The alternatives are in fractal::OperatorKind order, so index() is the kind.
-  std::variant<PlaneFoldParams, RotationParams, BoxFoldParams, SphereFoldParams> params;
+  const fractal::OperatorDescriptor* descriptor = nullptr;
+  std::vector<OperatorParam> params;
   FileLoc loc;  // the item in fractal.operators
 
-  fractal::OperatorKind kind() const { return static_cast<fractal::OperatorKind>(params.index()); }
+  // The parameter of that key (InternalError if the operator has none, or it is the other type).
+  const Param<float>& number(std::string_view key) const;
+  const Param<glm::vec3>& vector(std::string_view key) const;
 };
 
 struct FractalSettings {
@@ -226,7 +217,7 @@ int frameCount(const Timeline& timeline);
 double frameTime(const Timeline& timeline, int frame);
 
 // Which operators, in order: fixed for a timeline (changing it recompiles the shader).
-std::vector<fractal::OperatorKind> operatorStack(const Timeline& timeline);
+fractal::OperatorStack operatorStack(const Timeline& timeline);
 
 // Every field of the FrameState at timeSeconds: frame = floor(t * fps + 1e-9) clamped to the
 // timeline's frames; max_distance resolved; colours decoded sRGB -> linear; directions

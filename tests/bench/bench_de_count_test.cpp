@@ -83,7 +83,7 @@ int callsIn(const std::string& text, const std::string& function, const std::str
 }
 
 TEST(BenchDeCount, NormalTapsAreTheDistanceCallsOfSurfaceGradient) {
-  const std::vector<fractal::OperatorKind> stack = {fractal::OperatorKind::PlaneFold};
+  const fractal::OperatorStack stack = {&fractal::operatorNamed("plane_fold")};
   const std::string text = shader::generateSurfaceShader(stack).text;
   EXPECT_EQ(callsIn(text, "vec4 surfaceGradient(", "distanceEstimate("), kNormalTaps);
   EXPECT_EQ(callsIn(text, "void surfaceGradientPair(", "distanceEstimatePair("), kNormalTaps);

@@ -13,17 +13,15 @@
 namespace fracaleido::bench {
 namespace {
 
-using fractal::OperatorKind;
-
-TEST(BenchFlops, TableMatchesTheCompiledOperatorFunctions) {
-  const std::vector<OperatorKind> stack = {OperatorKind::PlaneFold, OperatorKind::Rotation, OperatorKind::BoxFold,
-                                           OperatorKind::SphereFold};
+// Every operator's descriptor counts what its compiled GLSL function does.
+TEST(BenchFlops, DescriptorsMatchTheCompiledOperatorFunctions) {
+  const fractal::OperatorStack stack(fractal::operatorDescriptors().begin(), fractal::operatorDescriptors().end());
   const shader::ShaderCompiler compiler(std::nullopt);
   const shader::CompiledShader probe = compiler.compile(shader::generateDistanceProbeShader(stack));
-  for (const OperatorKind kind : stack) {
-    const std::string name(fractal::operatorName(kind));
-    EXPECT_EQ(spirvFunctionFlops(probe.spirv, name), operatorFlops(kind).allArms) << name;
-    EXPECT_LE(operatorFlops(kind).executed, operatorFlops(kind).allArms) << name;
+  for (const fractal::OperatorDescriptor* op : stack) {
+    const std::string name(op->name);
+    EXPECT_EQ(spirvFunctionFlops(probe.spirv, name), op->flops.allArms) << name;
+    EXPECT_LE(op->flops.executed, op->flops.allArms) << name;
   }
   EXPECT_EQ(spirvFunctionFlops(probe.spirv, "no_such_function"), -1);
 }
@@ -31,7 +29,8 @@ TEST(BenchFlops, TableMatchesTheCompiledOperatorFunctions) {
 TEST(BenchFlops, DevilsHedronDistanceEstimate) {
   fractal::FractalParams params;
   params.iterations = 12;
-  params.operators = {fractal::PlaneFold{}, fractal::PlaneFold{}, fractal::PlaneFold{}, fractal::SphereFold{}};
+  const fractal::Operator fold = fractal::makeOperator("plane_fold");
+  params.operators = {fold, fold, fold, fractal::makeOperator("sphere_fold")};
   // 12 x (3 x 12 + 10 + 8) + 7
   EXPECT_DOUBLE_EQ(flopsPerDistanceEstimate(params), 655.0);
 }

@@ -13,9 +13,10 @@ FractalParams devilsHedron(int iterations = 12) {
   params.iterations = iterations;
   params.scale = 2;
   params.offset = {-1, -1, -1};
-  params.operators = {PlaneFold{glm::normalize(glm::vec3(0.71f, 0.71f, 0))},
-                      PlaneFold{glm::normalize(glm::vec3(0.71f, 0, 0.71f))},
-                      PlaneFold{glm::normalize(glm::vec3(0, 0.71f, 0.71f))}, SphereFold{0.25f, 1.0f}};
+  params.operators = {makeOperator("plane_fold", {glm::normalize(glm::vec3(0.71f, 0.71f, 0))}),
+                      makeOperator("plane_fold", {glm::normalize(glm::vec3(0.71f, 0, 0.71f))}),
+                      makeOperator("plane_fold", {glm::normalize(glm::vec3(0, 0.71f, 0.71f))}),
+                      makeOperator("sphere_fold", {0.25f, 1.0f})};
   return params;
 }
 
@@ -50,7 +51,7 @@ TEST(DistanceEstimator, SphereFoldFeedsTheDerivative) {
   params.iterations = 1;
   params.scale = 2;
   params.offset = {0, 0, 0};
-  params.operators = {SphereFold{0.25f, 1.0f}};
+  params.operators = {makeOperator("sphere_fold", {0.25f, 1.0f})};
   const DistanceEstimator de(params);
   // |p|^2 = 0.01 < 0.25: p *= 4, dr = 4; then p *= 2, dr = 4*2 + 1.
   EXPECT_FLOAT_EQ(de({0.1f, 0, 0}), 0.8f / 9.0f);
@@ -144,7 +145,8 @@ TEST(BoundingRadius, NothingOutsideItIsAHit) {
   // the DE never falls below the largest hit threshold it was computed for.
   FractalParams boxed = devilsHedron();
   boxed.operators.insert(boxed.operators.begin() + 3,
-                         {Rotation{glm::normalize(glm::vec3(1, 1, 0)), 30.0f}, BoxFold{0.5f}});
+                         {makeOperator("rotation", {glm::normalize(glm::vec3(1, 1, 0)), 30.0f}),
+                          makeOperator("box_fold", {0.5f})});
   FractalParams negative = devilsHedron(8);
   negative.scale = -2.5f;
   negative.offset = {0.5f, -2, 1};

@@ -1,7 +1,14 @@
-#include "fractal/operators.h"
+#include "fractal/operator.h"
+
+#include <fstream>
+#include <iterator>
+#include <string>
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+
+#include "core/errors.h"
+#include "fractal/operator_table.h"
 
 namespace fracaleido::fractal {
 namespace {
@@ -15,16 +22,64 @@ void expectNear(glm::vec3 actual, glm::vec3 expected, float tolerance = 1e-6f) {
 }  // namespace
 
 TEST(Operators, NamesRoundTrip) {
-  for (std::string_view name : kOperatorNames) {
-    const auto kind = operatorFromName(name);
-    ASSERT_TRUE(kind.has_value()) << name;
-    EXPECT_EQ(operatorName(*kind), name);
+  for (std::string_view name : operatorNames()) {
+    const OperatorDescriptor* op = findOperator(name);
+    ASSERT_NE(op, nullptr) << name;
+    EXPECT_EQ(op->name, name);
   }
-  EXPECT_FALSE(operatorFromName("plane-fold").has_value());
+  EXPECT_EQ(findOperator("plane-fold"), nullptr);
+  EXPECT_THROW(operatorNamed("plane-fold"), InternalError);
+}
+
+// Every descriptor is complete: functions set, parameters that fit the value array, atMost
+// naming a number of the same operator, and a default for each parameter within its range.
+TEST(Operators, DescriptorsAreComplete) {
+  for (const OperatorDescriptor* op : operatorDescriptors()) {
+    SCOPED_TRACE(std::string(op->name));
+    EXPECT_NE(op->pack, nullptr);
+    EXPECT_NE(op->apply, nullptr);
+    EXPECT_NE(op->bound, nullptr);
+    EXPECT_GT(op->flops.executed, 0);
+    EXPECT_LE(op->flops.executed, op->flops.allArms);
+    EXPECT_LE(op->params.size(), static_cast<size_t>(kMaxOperatorParams));
+    for (const ParamSpec& p : op->params) {
+      EXPECT_FALSE(p.meaning.empty()) << p.key;
+      if (p.range.kind == NumberRange::Kind::Greater) {
+        EXPECT_GT(p.defaultValue.x, p.range.low) << p.key;
+      }
+      if (!p.atMost.empty()) {
+        const int other = paramIndex(*op, p.atMost);
+        ASSERT_GE(other, 0) << p.key;
+        EXPECT_LE(p.defaultValue.x, op->params[static_cast<size_t>(other)].defaultValue.x) << p.key;
+      }
+    }
+  }
+}
+
+// The CPU twin of each operator reads the packed slots, as its GLSL function does: packing and
+// applying by hand gives what apply(Operator) gives.
+TEST(Operators, ApplyReadsThePackedSlots) {
+  for (const OperatorDescriptor* op : operatorDescriptors()) {
+    const Operator o = makeOperator(*op);
+    glm::vec3 p(0.3f, -0.7f, 0.2f), q = p;
+    float dr = 1.5f, dq = 1.5f;
+    apply(o, p, dr);
+    op->apply(op->pack(o.values), q, dq);
+    EXPECT_EQ(p, q) << op->name;
+    EXPECT_EQ(dr, dq) << op->name;
+  }
+}
+
+TEST(Operators, MakeOperatorTakesValuesInOrderAndDefaultsTheRest) {
+  const Operator sphere = makeOperator("sphere_fold", {0.3f});
+  EXPECT_EQ(sphere.number("min_radius2"), 0.3f);
+  EXPECT_EQ(sphere.number("fixed_radius2"), 1.0f);
+  EXPECT_THROW(sphere.number("limit"), InternalError);
+  EXPECT_THROW(makeOperator("box_fold", {1.0f, 2.0f}), InternalError);
 }
 
 TEST(Operators, PlaneFoldReflectsOnlyTheNegativeSide) {
-  const PlaneFold fold{glm::normalize(glm::vec3(1, 1, 0))};
+  const Operator fold = makeOperator("plane_fold", {glm::normalize(glm::vec3(1, 1, 0))});
   glm::vec3 p(-1, 0, 2);
   float dr = 3;
   apply(fold, p, dr);
@@ -38,25 +93,25 @@ TEST(Operators, PlaneFoldReflectsOnlyTheNegativeSide) {
 TEST(Operators, RotationIsCounterClockwiseAboutTheAxis) {
   glm::vec3 p(1, 0, 0);
   float dr = 1;
-  apply(Rotation{{0, 0, 1}, 90}, p, dr);
+  apply(makeOperator("rotation", {glm::vec3(0, 0, 1), 90.0f}), p, dr);
   expectNear(p, {0, 1, 0});
   glm::vec3 q(0, 1, 0);
-  apply(Rotation{{1, 0, 0}, 90}, q, dr);  // +y -> +z about +x
+  apply(makeOperator("rotation", {glm::vec3(1, 0, 0), 90.0f}), q, dr);  // +y -> +z about +x
   expectNear(q, {0, 0, 1});
   glm::vec3 r(1, 2, 3);
-  apply(Rotation{glm::normalize(glm::vec3(1, 1, 1)), 120}, r, dr);  // cycles the axes
+  apply(makeOperator("rotation", {glm::normalize(glm::vec3(1, 1, 1)), 120.0f}), r, dr);  // cycles the axes
   expectNear(r, {3, 1, 2}, 1e-5f);
 }
 
 TEST(Operators, BoxFoldMirrorsAtTheLimit) {
   glm::vec3 p(1.5f, -0.5f, -3.0f);
   float dr = 1;
-  apply(BoxFold{1}, p, dr);
+  apply(makeOperator("box_fold", {1.0f}), p, dr);
   expectNear(p, {0.5f, -0.5f, 1.0f});
 }
 
 TEST(Operators, SphereFoldScalesPointAndDerivative) {
-  const SphereFold fold{0.25f, 1.0f};
+  const Operator fold = makeOperator("sphere_fold", {0.25f, 1.0f});
   glm::vec3 inner(0.1f, 0, 0);  // r2 = 0.01 < min: linear scaling by fixed/min = 4
   float dr = 1;
   apply(fold, inner, dr);
@@ -75,7 +130,7 @@ TEST(Operators, SphereFoldScalesPointAndDerivative) {
 }
 
 TEST(Operators, PackedRotationHoldsTheMatrixColumns) {
-  const Rotation rotation{glm::normalize(glm::vec3(0.3f, -0.2f, 0.9f)), 37};
+  const Operator rotation = makeOperator("rotation", {glm::normalize(glm::vec3(0.3f, -0.2f, 0.9f)), 37.0f});
   const PackedOperator slots = pack(rotation);
   const glm::mat3 m{glm::vec3(slots[0]), glm::vec3(slots[1]), glm::vec3(slots[2])};
   glm::vec3 p(0.4f, 1.1f, -0.7f);
@@ -86,9 +141,25 @@ TEST(Operators, PackedRotationHoldsTheMatrixColumns) {
 }
 
 TEST(Operators, PackedParametersFollowTheGlslLayout) {
-  EXPECT_EQ(pack(PlaneFold{{0, 1, 0}})[0], glm::vec4(0, 1, 0, 0));
-  EXPECT_EQ(pack(BoxFold{1.5f})[0], glm::vec4(1.5f, 0, 0, 0));
-  EXPECT_EQ(pack(SphereFold{0.25f, 1.0f})[0], glm::vec4(0.25f, 1.0f, 4.0f, 0));
+  EXPECT_EQ(pack(makeOperator("plane_fold", {glm::vec3(0, 1, 0)}))[0], glm::vec4(0, 1, 0, 0));
+  EXPECT_EQ(pack(makeOperator("box_fold", {1.5f}))[0], glm::vec4(1.5f, 0, 0, 0));
+  EXPECT_EQ(pack(makeOperator("sphere_fold", {0.25f, 1.0f}))[0], glm::vec4(0.25f, 1.0f, 4.0f, 0));
+}
+
+}  // namespace fracaleido::fractal
+
+namespace fracaleido::fractal {
+
+// docs/timeline-format.md's operator table is the one the descriptors make: a new or changed
+// operator cannot leave the documentation behind.
+TEST(Operators, DocumentationTableIsTheDescriptors) {
+  std::ifstream file(std::string(FRACALEIDO_SOURCE_DIR) + "/docs/timeline-format.md");
+  ASSERT_TRUE(file) << "docs/timeline-format.md";
+  const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  const std::string table = operatorTableMarkdown();
+  EXPECT_NE(text.find("\n\n" + table + "\n"), std::string::npos)
+      << "docs/timeline-format.md should hold this table (made by fractal::operatorTableMarkdown()):\n"
+      << table;
 }
 
 }  // namespace fracaleido::fractal

@@ -30,7 +30,7 @@ FractalParams twoPoints() {
   params.iterations = 1;
   params.scale = 1;
   params.offset = {-1, 0, 0};
-  params.operators = {PlaneFold{{1, 0, 0}}};
+  params.operators = {makeOperator("plane_fold", {glm::vec3(1, 0, 0)})};
   return params;
 }
 
@@ -57,7 +57,7 @@ TEST(OrbitTraps, ZeroIterationsTrapNothing) {
 
 TEST(OrbitTraps, FollowTheOperatorsAndOffsetPosition) {
   FractalParams params = doubling(1);
-  params.operators = {PlaneFold{{0, 1, 0}}};  // y -> |y|
+  params.operators = {makeOperator("plane_fold", {glm::vec3(0, 1, 0)})};  // y -> |y|
   params.offsetIsPosition = true;             // z_1 = 2 fold(p) + p
   TrapShapes shapes;
   shapes.point = {0, 1, 0};

@@ -16,7 +16,7 @@ namespace fracaleido::render {
 namespace {
 
 using fractal::FractalParams;
-using fractal::OperatorKind;
+using Op = const fractal::OperatorDescriptor*;
 using testing::GpuTest;
 
 constexpr float kRelativeTolerance = 1e-4f;
@@ -41,27 +41,38 @@ glm::vec3 randomUnit(std::mt19937& rng) {
 
 float uniform(std::mt19937& rng, float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(rng); }
 
-fractal::Operator randomOperator(OperatorKind kind, std::mt19937& rng) {
-  switch (kind) {
-    case OperatorKind::PlaneFold: return fractal::PlaneFold{randomUnit(rng)};
-    case OperatorKind::Rotation: return fractal::Rotation{randomUnit(rng), uniform(rng, -180, 180)};
-    case OperatorKind::BoxFold: return fractal::BoxFold{uniform(rng, 0.5f, 2.0f)};
-    case OperatorKind::SphereFold: {
-      const float minRadius2 = uniform(rng, 0.05f, 0.5f);
-      return fractal::SphereFold{minRadius2, uniform(rng, minRadius2, 1.5f)};
+// Values in the ranges that make an interesting fractal; an operator without its own line here
+// gets values drawn from its parameters' kinds.
+fractal::Operator randomOperator(Op kind, std::mt19937& rng) {
+  const std::string_view name = kind->name;
+  if (name == "plane_fold") return fractal::makeOperator(*kind, {randomUnit(rng)});
+  if (name == "rotation") return fractal::makeOperator(*kind, {randomUnit(rng), uniform(rng, -180, 180)});
+  if (name == "box_fold") return fractal::makeOperator(*kind, {uniform(rng, 0.5f, 2.0f)});
+  if (name == "sphere_fold") {
+    const float minRadius2 = uniform(rng, 0.05f, 0.5f);
+    return fractal::makeOperator(*kind, {minRadius2, uniform(rng, minRadius2, 1.5f)});
+  }
+  fractal::Operator op = fractal::makeOperator(*kind);
+  for (size_t i = 0; i < kind->params.size(); ++i) {
+    const fractal::ParamSpec& spec = kind->params[i];
+    switch (spec.kind) {
+      case fractal::ParamKind::Direction: op.values[i] = randomUnit(rng); break;
+      case fractal::ParamKind::Vector: op.values[i] = {uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1)}; break;
+      case fractal::ParamKind::Angle: op.values[i].x = uniform(rng, -180, 180); break;
+      case fractal::ParamKind::Number: op.values[i].x = spec.defaultValue.x * uniform(rng, 0.5f, 1.5f); break;
     }
   }
-  return fractal::PlaneFold{};
+  return op;
 }
 
-FractalParams randomParams(std::vector<OperatorKind> stack, std::mt19937& rng) {
+FractalParams randomParams(const std::vector<Op>& stack, std::mt19937& rng) {
   FractalParams params;
   params.iterations = std::uniform_int_distribution<int>(6, 16)(rng);
   const float magnitude = uniform(rng, 1.5f, 3.0f);
   params.scale = uniform(rng, 0, 1) < 0.2f ? -magnitude : magnitude;
   params.offsetIsPosition = uniform(rng, 0, 1) < 0.25f;
   params.offset = {uniform(rng, -1.5f, 1.5f), uniform(rng, -1.5f, 1.5f), uniform(rng, -1.5f, 1.5f)};
-  for (OperatorKind kind : stack) params.operators.push_back(randomOperator(kind, rng));
+  for (Op kind : stack) params.operators.push_back(randomOperator(kind, rng));
   return params;
 }
 
@@ -103,7 +114,7 @@ std::vector<glm::vec3> pointsWithStableTrap(const fractal::DistanceEstimator& de
 
 std::string describe(const FractalParams& params) {
   std::string out;
-  for (const auto& op : params.operators) out += std::string(fractal::operatorName(fractal::kindOf(op))) + " ";
+  for (const auto& op : params.operators) out += std::string(op.name()) + " ";
   return out + "scale " + std::to_string(params.scale) + ", " + std::to_string(params.iterations) + " iterations" +
          (params.offsetIsPosition ? ", offset position" : "");
 }
@@ -182,8 +193,7 @@ class DistanceProbe : public GpuTest {
 TEST_F(DistanceProbe, EachOperatorAloneMatchesTheCpuReference) {
   // Alone, each operator's DE is well conditioned everywhere in the box: every point counts.
   std::mt19937 rng(7);
-  for (OperatorKind kind : {OperatorKind::PlaneFold, OperatorKind::Rotation, OperatorKind::BoxFold,
-                            OperatorKind::SphereFold}) {
+  for (Op kind : fractal::operatorDescriptors()) {
     for (int trial = 0; trial < 3; ++trial) {
       const FractalParams params = randomParams({kind}, rng);
       expectDistanceAgrees(params, randomPoints(rng, kPoints));
@@ -201,11 +211,11 @@ TEST_F(DistanceProbe, DevilsHedronMatchesTheCpuReference) {
 
 TEST_F(DistanceProbe, RandomStacksMatchTheCpuReference) {
   std::mt19937 rng(2024);
-  std::uniform_int_distribution<int> length(2, 6), kind(0, 3);
+  std::uniform_int_distribution<int> length(2, 6), kind(0, static_cast<int>(fractal::operatorDescriptors().size()) - 1);
   int distanceChecked = 0, trapChecked = 0;
   for (int draw = 0; draw < 40 && (distanceChecked < 10 || trapChecked < 10); ++draw) {
-    std::vector<OperatorKind> stack(static_cast<size_t>(length(rng)));
-    for (OperatorKind& k : stack) k = static_cast<OperatorKind>(kind(rng));
+    std::vector<Op> stack(static_cast<size_t>(length(rng)));
+    for (Op& k : stack) k = fractal::operatorDescriptors()[static_cast<size_t>(kind(rng))];
     const FractalParams params = randomParams(stack, rng);
     const fractal::DistanceEstimator de(params);
     // A set that fills the whole box leaves nothing well conditioned to compare: draw again.
@@ -246,7 +256,8 @@ TEST_F(DistanceProbe, ClassicTrapsMatchTheCpuReference) {
   std::mt19937 rng(11);
   std::vector<FractalParams> cases = {testing::devilsHedronParams()};
   for (int i = 0; i < 4; ++i)
-    cases.push_back(randomParams({OperatorKind::PlaneFold, OperatorKind::Rotation, OperatorKind::SphereFold}, rng));
+    cases.push_back(randomParams({&fractal::operatorNamed("plane_fold"), &fractal::operatorNamed("rotation"),
+                                  &fractal::operatorNamed("sphere_fold")}, rng));
   for (const FractalParams& params : cases) {
     scene::FrameState frame;
     frame.fractal = params;

@@ -127,7 +127,8 @@ void expectMatchesCpu(const FrameBuffers& gpu, const scene::FrameState& frame) {
 fractal::FractalParams rotatedBoxParams() {
   fractal::FractalParams params = testing::devilsHedronParams();
   params.operators.insert(params.operators.begin() + 3,
-                          {fractal::Rotation{glm::normalize(glm::vec3(1, 1, 0)), 30.0f}, fractal::BoxFold{0.5f}});
+                          {fractal::makeOperator("rotation", {glm::normalize(glm::vec3(1, 1, 0)), 30.0f}),
+                           fractal::makeOperator("box_fold", {0.5f})});
   return params;
 }
 
@@ -336,7 +337,7 @@ TEST_F(GpuTest, MarchingOnlyTheBlocksWithAStepGivesTheSameFrame) {
                         Case{{0, 0, 3}, true, false}, Case{{0, 0, 3}, true, true, false}})
     for (const int rays : {2, 4}) {
       const scene::FrameState frame = marchTestFrame(c.position, c.sphere);
-      const std::vector<fractal::OperatorKind> stack = stackOf(frame.fractal);
+      const fractal::OperatorStack stack = stackOf(frame.fractal);
       const RendererOptions options{.tileSize = 22, .aovs = c.aovs, .coneMarch = c.cone, .marchRays = rays};
       RendererOptions everyOptions = options;
       everyOptions.marchEveryBlock = true;
@@ -368,7 +369,7 @@ TEST_F(GpuTest, MarchingOnlyTheBlocksWithAStepGivesTheSameFrame) {
   {
     scene::FrameState inside = marchTestFrame({0, 0, 1.5f}, true);
     inside.camera.lookAt = {0, 0, 12};
-    const std::vector<fractal::OperatorKind> stack = stackOf(inside.fractal);
+    const fractal::OperatorStack stack = stackOf(inside.fractal);
     FrameRenderer listed(context(), compiler(), stack, inside.resolution, {.tileSize = 22});
     FrameRenderer every(context(), compiler(), stack, inside.resolution, {.tileSize = 22, .marchEveryBlock = true});
     const FrameBuffers a = listed.render(inside), b = every.render(inside);
@@ -414,7 +415,7 @@ TEST_F(GpuTest, TheMarchInPartsGivesTheSameFrame) {
     scene::FrameState frame = marchTestFrame(c.position, c.sphere);
     frame.march.overRelaxation = c.omega;
     frame.march.detail = c.detail;
-    const std::vector<fractal::OperatorKind> stack = stackOf(frame.fractal);
+    const fractal::OperatorStack stack = stackOf(frame.fractal);
     const RendererOptions inParts{.tileSize = c.tileSize, .coneMarch = c.cone, .marchRays = 8};
     RendererOptions onePart = inParts, fixedFirstPart = inParts;
     onePart.marchInParts = false;
@@ -710,8 +711,8 @@ TEST_F(GpuTest, NewParametersDoNotRecompile) {
   // Every kind of number changes: operator parameters, scale, offset, camera, colours.
   frame.fractal.scale = 2.1f;
   frame.fractal.offset = {-1.1f, -0.9f, -1.0f};
-  std::get<fractal::PlaneFold>(frame.fractal.operators[0]).normal = glm::normalize(glm::vec3(0.6f, 0.8f, 0.1f));
-  std::get<fractal::SphereFold>(frame.fractal.operators[3]) = {0.3f, 1.1f};
+  frame.fractal.operators[0].at("normal") = glm::normalize(glm::vec3(0.6f, 0.8f, 0.1f));
+  frame.fractal.operators[3] = fractal::makeOperator("sphere_fold", {0.3f, 1.1f});
   frame.camera.position = {0.3f, 0.2f, 3.0f};
   frame.coloring.colors[0] = {0.9f, 0.1f, 0.1f};
   const FrameBuffers second = renderer.render(frame);

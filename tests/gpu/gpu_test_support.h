@@ -48,10 +48,10 @@ inline fractal::FractalParams devilsHedronParams() {
   params.iterations = 12;
   params.scale = 2;
   params.offset = {-1, -1, -1};
-  params.operators = {fractal::PlaneFold{glm::normalize(glm::vec3(0.71f, 0.71f, 0))},
-                      fractal::PlaneFold{glm::normalize(glm::vec3(0.71f, 0, 0.71f))},
-                      fractal::PlaneFold{glm::normalize(glm::vec3(0, 0.71f, 0.71f))},
-                      fractal::SphereFold{0.25f, 1.0f}};
+  params.operators = {fractal::makeOperator("plane_fold", {glm::normalize(glm::vec3(0.71f, 0.71f, 0))}),
+                      fractal::makeOperator("plane_fold", {glm::normalize(glm::vec3(0.71f, 0, 0.71f))}),
+                      fractal::makeOperator("plane_fold", {glm::normalize(glm::vec3(0, 0.71f, 0.71f))}),
+                      fractal::makeOperator("sphere_fold", {0.25f, 1.0f})};
   return params;
 }
 
@@ -68,11 +68,7 @@ inline scene::FrameState frameOf(fractal::FractalParams params, glm::ivec2 resol
   return frame;
 }
 
-inline std::vector<fractal::OperatorKind> stackOf(const fractal::FractalParams& params) {
-  std::vector<fractal::OperatorKind> stack;
-  for (const auto& op : params.operators) stack.push_back(fractal::kindOf(op));
-  return stack;
-}
+inline fractal::OperatorStack stackOf(const fractal::FractalParams& params) { return fractal::stackOf(params.operators); }
 
 // One frame from a fresh renderer.
 // The CPU reference march's settings for `frame` as the GPU marches it: the same step limit,

@@ -10,10 +10,13 @@
 namespace fracaleido::shader {
 namespace {
 
-using fractal::OperatorKind;
+using Op = const fractal::OperatorDescriptor*;
 
-constexpr OperatorKind kDevilsHedron[] = {OperatorKind::PlaneFold, OperatorKind::PlaneFold, OperatorKind::PlaneFold,
-                                          OperatorKind::SphereFold};
+const fractal::OperatorDescriptor* const kPlaneFold = &fractal::operatorNamed("plane_fold");
+const fractal::OperatorDescriptor* const kRotation = &fractal::operatorNamed("rotation");
+const fractal::OperatorDescriptor* const kBoxFold = &fractal::operatorNamed("box_fold");
+const fractal::OperatorDescriptor* const kSphereFold = &fractal::operatorNamed("sphere_fold");
+const Op kDevilsHedron[] = {kPlaneFold, kPlaneFold, kPlaneFold, kSphereFold};
 
 size_t countOf(const std::string& text, const std::string& needle) {
   size_t count = 0;
@@ -24,7 +27,7 @@ size_t countOf(const std::string& text, const std::string& needle) {
 }  // namespace
 
 TEST(Codegen, OperatorCallsNameEachOperatorsUniformSlots) {
-  const OperatorKind stack[] = {OperatorKind::PlaneFold, OperatorKind::Rotation};
+  const Op stack[] = {kPlaneFold, kRotation};
   EXPECT_EQ(operatorCalls(stack),
             "plane_fold(p, dr, u.operatorData[0], u.operatorData[1], u.operatorData[2]);\n"
             "rotation(p, dr, u.operatorData[3], u.operatorData[4], u.operatorData[5]);\n");
@@ -59,9 +62,9 @@ TEST(Codegen, IncludesCarryLineDirectivesNamingTheTemplateFiles) {
   EXPECT_NE(source.text.find("#line 3 \"march.comp\"\n"), std::string::npos);
 }
 
-TEST(Codegen, TextDependsOnlyOnTheOperatorKinds) {
+TEST(Codegen, TextDependsOnlyOnTheOperatorStack) {
   EXPECT_EQ(generateMarchShader(kDevilsHedron).text, generateMarchShader(kDevilsHedron).text);
-  const OperatorKind other[] = {OperatorKind::SphereFold, OperatorKind::PlaneFold};
+  const Op other[] = {kSphereFold, kPlaneFold};
   EXPECT_NE(generateMarchShader(kDevilsHedron).text, generateMarchShader(other).text);
 }
 
@@ -76,9 +79,8 @@ TEST(Codegen, UnknownTemplatesAndUnusedInjectionsAreInternalErrors) {
 // Every generated shader must compile: a GLSL error reaching a user would be a bug.
 TEST(Codegen, EveryOperatorAndTemplateCompilesToSpirv) {
   const ShaderCompiler compiler(std::nullopt);
-  for (OperatorKind kind : {OperatorKind::PlaneFold, OperatorKind::Rotation, OperatorKind::BoxFold,
-                            OperatorKind::SphereFold}) {
-    const OperatorKind stack[] = {kind};
+  for (Op kind : fractal::operatorDescriptors()) {
+    const Op stack[] = {kind};
     for (const ShaderSource& source : {generateMarchShader(stack), generateDistanceProbeShader(stack)}) {
       const CompiledShader compiled = compiler.compile(source);
       ASSERT_FALSE(compiled.spirv.empty()) << source.name;
@@ -88,8 +90,8 @@ TEST(Codegen, EveryOperatorAndTemplateCompilesToSpirv) {
   EXPECT_EQ(compiler.compile(generateShadeShader()).spirv.at(0), 0x07230203u);
   EXPECT_EQ(compiler.compile(generateShadeShader(false)).spirv.at(0), 0x07230203u);
   EXPECT_NE(generateShadeShader(true).text, generateShadeShader(false).text);  // two SPIR-V cache entries
-  const OperatorKind mixed[] = {OperatorKind::BoxFold, OperatorKind::SphereFold, OperatorKind::Rotation,
-                                OperatorKind::PlaneFold, OperatorKind::BoxFold};
+  const Op mixed[] = {kBoxFold, kSphereFold, kRotation,
+                                kPlaneFold, kBoxFold};
   EXPECT_FALSE(compiler.compile(generateMarchShader(mixed)).spirv.empty());
   EXPECT_FALSE(compiler.compile(generateMarchShader(mixed, {.raysPerInvocation = 4})).spirv.empty());
 }

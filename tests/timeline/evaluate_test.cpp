@@ -58,17 +58,17 @@ TEST(TimelineEvaluate, OperatorsComeOutInOrderWithUnitDirections) {
       "t.yaml");
   const scene::FrameState s = evaluate(t, 0);
   ASSERT_EQ(s.fractal.operators.size(), 3u);
-  const auto& rotation = std::get<fractal::Rotation>(s.fractal.operators[0]);
-  EXPECT_EQ(rotation.axis, glm::vec3(0, 0, 1));
-  EXPECT_EQ(rotation.angleDegrees, 90.0f);
+  const fractal::Operator& rotation = s.fractal.operators[0];
+  EXPECT_EQ(rotation.vector("axis"), glm::vec3(0, 0, 1));
+  EXPECT_EQ(rotation.number("angle"), 90.0f);
   // A tiny non-zero normal is normalised without underflow.
-  EXPECT_EQ(std::get<fractal::PlaneFold>(s.fractal.operators[1]).normal, glm::vec3(1, 0, 0));
-  EXPECT_EQ(std::get<fractal::BoxFold>(s.fractal.operators[2]).limit, 2.0f);
+  EXPECT_EQ(s.fractal.operators[1].vector("normal"), glm::vec3(1, 0, 0));
+  EXPECT_EQ(s.fractal.operators[2].number("limit"), 2.0f);
   EXPECT_EQ(s.camera.up, glm::vec3(0, 1, 0));
   EXPECT_EQ(s.light.direction, glm::vec3(0, 0, -1));
-  EXPECT_EQ(operatorStack(t), (std::vector<fractal::OperatorKind>{fractal::OperatorKind::Rotation,
-                                                                 fractal::OperatorKind::PlaneFold,
-                                                                 fractal::OperatorKind::BoxFold}));
+  EXPECT_EQ(operatorStack(t), (fractal::OperatorStack{&fractal::operatorNamed("rotation"),
+                                                     &fractal::operatorNamed("plane_fold"),
+                                                     &fractal::operatorNamed("box_fold")}));
 }
 
 TEST(TimelineEvaluate, CameraAtLookAtNamesCameraPosition) {

@@ -85,9 +85,9 @@ TEST(Overrides, ReplaceScalarsVectorsEnumsAndOperatorParameters) {
   EXPECT_FALSE(t.fractal.scale.defaulted);
   EXPECT_EQ(t.camera.position.value, glm::vec3(1, 2, 3));
   EXPECT_EQ(t.coloring.mode.value, scene::ColoringMode::Solid);
-  const auto& fold = std::get<SphereFoldParams>(t.fractal.operators[1].params);
-  EXPECT_FLOAT_EQ(fold.minRadius2.value, 0.5f);
-  EXPECT_FLOAT_EQ(fold.fixedRadius2.value, 1.0f);  // its neighbour is the file's
+  const OperatorItem& fold = t.fractal.operators[1];
+  EXPECT_FLOAT_EQ(fold.number("min_radius2").value, 0.5f);
+  EXPECT_FLOAT_EQ(fold.number("fixed_radius2").value, 1.0f);  // its neighbour is the file's
   // What was not overridden is the file's, at its place.
   EXPECT_EQ(t.camera.fovDegrees.loc.line, 12);
   EXPECT_TRUE(t.camera.fovDegrees.animated());
@@ -125,7 +125,7 @@ TEST(Overrides, AConstantReplacesAKeyframeTrackAndATrackAConstant) {
 TEST(Overrides, AWholeListIsSetLikeAnyValue) {
   const Timeline t = withSets({"fractal.operators=[{box_fold: {limit: 2}}]"});
   ASSERT_EQ(t.fractal.operators.size(), 1u);
-  EXPECT_FLOAT_EQ(std::get<BoxFoldParams>(t.fractal.operators[0].params).limit.value, 2.0f);
+  EXPECT_FLOAT_EQ(t.fractal.operators[0].number("limit").value, 2.0f);
 }
 
 TEST(Overrides, AWarningAboutAValueFromAFlagNamesTheFlag) {

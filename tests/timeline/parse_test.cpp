@@ -28,9 +28,7 @@ void expectVec3(glm::vec3 actual, glm::vec3 expected, float tolerance = 1e-6f) {
   EXPECT_NEAR(actual.z, expected.z, tolerance);
 }
 
-const fractal::PlaneFold& planeFold(const scene::FrameState& s, size_t i) {
-  return std::get<fractal::PlaneFold>(s.fractal.operators.at(i));
-}
+glm::vec3 planeNormal(const scene::FrameState& s, size_t i) { return s.fractal.operators.at(i).vector("normal"); }
 
 // sRGB-decoded defaults, from the IEC 61966-2-1 formula (computed outside the code under test).
 constexpr float kLinear03 = 0.0732389559f, kLinear01 = 0.0100228256f, kLinear02 = 0.0331047666f,
@@ -49,7 +47,7 @@ TEST(TimelineParse, MinimalTimelineResolvesEveryFrameStateField) {
   EXPECT_FALSE(s.fractal.offsetIsPosition);
   expectVec3(s.fractal.offset, {-1, -1, -1});
   ASSERT_EQ(s.fractal.operators.size(), 1u);
-  EXPECT_EQ(std::get<fractal::BoxFold>(s.fractal.operators[0]).limit, 1.0f);
+  EXPECT_EQ(s.fractal.operators[0].number("limit"), 1.0f);
 
   expectVec3(s.camera.position, {0, 0, 4});
   expectVec3(s.camera.lookAt, {0, 0, 0});
@@ -118,7 +116,7 @@ TEST(TimelineParse, WrittenValuesKeepTheirLineAndColumn) {
   EXPECT_EQ(t.camera.fovDegrees.loc.toString(), file + ":26:8");
   EXPECT_EQ(t.coloring.colors[1].loc.toString(), file + ":39:23");
   EXPECT_EQ(t.fractal.operators[1].loc.toString(), file + ":19:7");
-  EXPECT_EQ(std::get<RotationParams>(t.fractal.operators[1].params).angleDegrees.loc.toString(), file + ":19:42");
+  EXPECT_EQ(t.fractal.operators[1].number("angle").loc.toString(), file + ":19:42");
   EXPECT_EQ(t.colorManagement.exposure.loc.toString(), file + ":53:13");
   EXPECT_EQ(t.render.overRelaxation.loc.toString(), file + ":12:20");
 }
@@ -132,16 +130,14 @@ TEST(TimelineParse, DevilsHedronPresetParsesToTheSeedNumbers) {
   EXPECT_FALSE(s.fractal.offsetIsPosition);
   ASSERT_EQ(s.fractal.operators.size(), 4u);
   // 0.71 normalised: 1/sqrt(2).
-  expectVec3(planeFold(s, 0).normal, {0.70710678f, 0.70710678f, 0});
-  expectVec3(planeFold(s, 1).normal, {0.70710678f, 0, 0.70710678f});
-  expectVec3(planeFold(s, 2).normal, {0, 0.70710678f, 0.70710678f});
-  const auto& sphere = std::get<fractal::SphereFold>(s.fractal.operators[3]);
-  EXPECT_FLOAT_EQ(sphere.minRadius2, 0.25f);
-  EXPECT_FLOAT_EQ(sphere.fixedRadius2, 1.0f);
-  EXPECT_EQ(operatorStack(t), (std::vector<fractal::OperatorKind>{fractal::OperatorKind::PlaneFold,
-                                                                 fractal::OperatorKind::PlaneFold,
-                                                                 fractal::OperatorKind::PlaneFold,
-                                                                 fractal::OperatorKind::SphereFold}));
+  expectVec3(planeNormal(s, 0), {0.70710678f, 0.70710678f, 0});
+  expectVec3(planeNormal(s, 1), {0.70710678f, 0, 0.70710678f});
+  expectVec3(planeNormal(s, 2), {0, 0.70710678f, 0.70710678f});
+  const fractal::Operator& sphere = s.fractal.operators[3];
+  EXPECT_FLOAT_EQ(sphere.number("min_radius2"), 0.25f);
+  EXPECT_FLOAT_EQ(sphere.number("fixed_radius2"), 1.0f);
+  const fractal::OperatorDescriptor* fold = &fractal::operatorNamed("plane_fold");
+  EXPECT_EQ(operatorStack(t), (fractal::OperatorStack{fold, fold, fold, &fractal::operatorNamed("sphere_fold")}));
   EXPECT_EQ(s.resolution, glm::ivec2(640, 360));
   EXPECT_EQ(frameCount(t), 48);
 }
@@ -152,12 +148,12 @@ TEST(TimelineParse, MoonflakePresetParsesToTheSeedNumbers) {
   EXPECT_EQ(s.fractal.scale, 2.5f);
   expectVec3(s.fractal.offset, {-2, -1, 0});
   ASSERT_EQ(s.fractal.operators.size(), 4u);
-  expectVec3(planeFold(s, 0).normal, {0.70710678f, -0.70710678f, 0});
-  expectVec3(planeFold(s, 1).normal, {0.70710678f, 0, -0.70710678f});
-  expectVec3(planeFold(s, 2).normal, {0, 0.70710678f, -0.70710678f});
-  const auto& sphere = std::get<fractal::SphereFold>(s.fractal.operators[3]);
-  EXPECT_FLOAT_EQ(sphere.minRadius2, 0.25f);
-  EXPECT_FLOAT_EQ(sphere.fixedRadius2, 1.0f);
+  expectVec3(planeNormal(s, 0), {0.70710678f, -0.70710678f, 0});
+  expectVec3(planeNormal(s, 1), {0.70710678f, 0, -0.70710678f});
+  expectVec3(planeNormal(s, 2), {0, 0.70710678f, -0.70710678f});
+  const fractal::Operator& sphere = s.fractal.operators[3];
+  EXPECT_FLOAT_EQ(sphere.number("min_radius2"), 0.25f);
+  EXPECT_FLOAT_EQ(sphere.number("fixed_radius2"), 1.0f);
   EXPECT_FLOAT_EQ(s.march.maxDistance, 30.0f);  // auto: |(3,4,0)| + 25
 }
 
@@ -179,14 +175,14 @@ TEST(TimelineParse, EveryKeyIsRead) {
   EXPECT_FLOAT_EQ(s.fractal.scale, -1.5f);
   EXPECT_TRUE(s.fractal.offsetIsPosition);
   ASSERT_EQ(s.fractal.operators.size(), 4u);
-  expectVec3(planeFold(s, 0).normal, {0, 0.6f, 0.8f});
-  const auto& rotation = std::get<fractal::Rotation>(s.fractal.operators[1]);
-  expectVec3(rotation.axis, {0, 0, 1});
-  EXPECT_FLOAT_EQ(rotation.angleDegrees, 90.0f);
-  EXPECT_FLOAT_EQ(std::get<fractal::BoxFold>(s.fractal.operators[2]).limit, 0.5f);
-  const auto& sphere = std::get<fractal::SphereFold>(s.fractal.operators[3]);
-  EXPECT_FLOAT_EQ(sphere.minRadius2, 0.5f);
-  EXPECT_FLOAT_EQ(sphere.fixedRadius2, 2.0f);
+  expectVec3(planeNormal(s, 0), {0, 0.6f, 0.8f});
+  const fractal::Operator& rotation = s.fractal.operators[1];
+  expectVec3(rotation.vector("axis"), {0, 0, 1});
+  EXPECT_FLOAT_EQ(rotation.number("angle"), 90.0f);
+  EXPECT_FLOAT_EQ(s.fractal.operators[2].number("limit"), 0.5f);
+  const fractal::Operator& sphere = s.fractal.operators[3];
+  EXPECT_FLOAT_EQ(sphere.number("min_radius2"), 0.5f);
+  EXPECT_FLOAT_EQ(sphere.number("fixed_radius2"), 2.0f);
 
   expectVec3(s.camera.position, {1, 2, 3});
   expectVec3(s.camera.lookAt, {0, 1, 0});
@@ -253,9 +249,9 @@ TEST(TimelineParse, AnEmptySectionTakesEveryDefault) {
   const scene::FrameState s = evaluate(t, 0);
   expectVec3(s.light.direction, {-0.577350269f, -0.577350269f, -0.577350269f});
   EXPECT_EQ(s.ao.directions, 8);
-  const auto& sphere = std::get<fractal::SphereFold>(s.fractal.operators.at(0));
-  EXPECT_EQ(sphere.minRadius2, 0.25f);
-  EXPECT_EQ(sphere.fixedRadius2, 1.0f);
+  const fractal::Operator& sphere = s.fractal.operators.at(0);
+  EXPECT_EQ(sphere.number("min_radius2"), 0.25f);
+  EXPECT_EQ(sphere.number("fixed_radius2"), 1.0f);
 }
 
 TEST(TimelineParse, NumbersInYamlSpellings) {
@@ -265,7 +261,7 @@ TEST(TimelineParse, NumbersInYamlSpellings) {
       "t.yaml");
   EXPECT_EQ(t.fractal.scale.value, 1.5f);
   EXPECT_EQ(t.fractal.iterations.value, 10);  // an integral value in exponent form is an integer
-  EXPECT_EQ(std::get<BoxFoldParams>(t.fractal.operators[0].params).limit.value, 0.5f);
+  EXPECT_EQ(t.fractal.operators[0].number("limit").value, 0.5f);
   EXPECT_EQ(t.camera.fovDegrees.value, 90.0f);
 }
 

@@ -97,12 +97,12 @@ TEST(Tracks, OperatorParametersAreTracksToo) {
       "    - sphere_fold: {min_radius2: {keys: [{time: 0, value: 0.1}, {time: 1, value: 0.5}]}, fixed_radius2: 1}\n" +
       kCamera);
   const scene::FrameState s = evaluate(t, 0.5);
-  const glm::vec3 normal = std::get<fractal::PlaneFold>(s.fractal.operators[0]).normal;
+  const glm::vec3 normal = s.fractal.operators[0].vector("normal");
   EXPECT_NEAR(glm::length(normal), 1.0f, 1e-6);
   EXPECT_NEAR(normal.x, std::cos(0.15625f * std::numbers::pi_v<float> / 2), 1e-6)
       << "smoothstep(0.25) of a quarter turn";
-  EXPECT_EQ(std::get<fractal::Rotation>(s.fractal.operators[1]).angleDegrees, 180.0f) << "angles as written";
-  EXPECT_NEAR(std::get<fractal::SphereFold>(s.fractal.operators[2]).minRadius2, 0.3f, 1e-6);
+  EXPECT_EQ(s.fractal.operators[1].number("angle"), 180.0f) << "angles as written";
+  EXPECT_NEAR(s.fractal.operators[2].number("min_radius2"), 0.3f, 1e-6);
 }
 
 TEST(Tracks, PerKeyInterpolationAndEaseOverrideTheTrackDefault) {

@@ -7,23 +7,9 @@
 
 namespace fracaleido::bench {
 
-OperatorFlops operatorFlops(fractal::OperatorKind kind) {
-  switch (kind) {
-    // t = dot(p, n) (5); p -= 2*min(t, 0)*n (1 + 3 + 3).
-    case fractal::OperatorKind::PlaneFold: return {12, 12};
-    // r2 = dot(p, p) (5); k = clamp(fixed / r2, ...) (1); p *= k (3); dr *= k (1).
-    case fractal::OperatorKind::SphereFold: return {10, 10};
-    // clamp (0); * 2 (3); - p (3).
-    case fractal::OperatorKind::BoxFold: return {6, 6};
-    // d0*p.x + d1*p.y + d2*p.z: 3 vector-by-scalar products (9), 2 vector sums (6).
-    case fractal::OperatorKind::Rotation: return {15, 15};
-  }
-  throw InternalError("operatorFlops: unknown operator kind");
-}
-
 double flopsPerDistanceEstimate(const fractal::FractalParams& params) {
   int perIteration = kFlopsPerIterationStep;
-  for (const fractal::Operator& op : params.operators) perIteration += operatorFlops(fractal::kindOf(op)).executed;
+  for (const fractal::Operator& op : params.operators) perIteration += op.descriptor->flops.executed;
   return static_cast<double>(params.iterations) * perIteration + kFlopsPerEvaluationTail;
 }
 

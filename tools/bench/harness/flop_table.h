@@ -1,25 +1,18 @@
 #pragma once
-// Floating-point operations of the distance estimator, counted from the code: a per-operator
-// table written from shaders/fractal/*.glsl and held to the compiled SPIR-V by
-// tests/bench/flop_table_test.cpp (so an edited operator cannot silently leave the table
-// behind). An FMA counts 2, a dot product of n components 2n-1, a sqrt 1, a division 1;
-// comparisons, min/max/clamp/abs and selects count 0 (the usual FLOP convention).
+// Floating-point operations of the distance estimator, counted from the code: each operator's
+// OperatorDescriptor::flops, written from shaders/fractal/*.glsl and held to the compiled
+// SPIR-V by tests/bench (so an edited operator cannot silently leave its count behind). An FMA
+// counts 2, a dot product of n components 2n-1, a sqrt 1, a division 1; comparisons,
+// min/max/clamp/abs and selects count 0 (the usual FLOP convention).
 #include <cstdint>
 #include <span>
 #include <string_view>
 #include <vector>
 
 #include "fractal/distance_estimator.h"
-#include "fractal/operators.h"
+#include "fractal/operator.h"
 
 namespace fracaleido::bench {
-
-struct OperatorFlops {
-  int executed;  // the longest path through the operator (every arm of an `if` runs on lavapipe anyway)
-  int allArms;   // every branch arm added up: what a walk over its SPIR-V counts
-};
-
-OperatorFlops operatorFlops(fractal::OperatorKind kind);
 
 // Per iteration after the operators: p = p*scale + offset (3 mul, 3 add), dr = dr*|scale| + 1 (2).
 constexpr int kFlopsPerIterationStep = 8;

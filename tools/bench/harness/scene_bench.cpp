@@ -36,7 +36,7 @@ SceneBench benchScene(gpu::Context& context, const shader::ShaderCompiler& compi
       .aovs = false, .marchRays = options.marchRays, .plannedFrames = options.warmUp + options.frames};
   render::RendererOptions countingOptions = rendererOptions;
   countingOptions.aovs = true;
-  const std::vector<fractal::OperatorKind> stack = timeline::operatorStack(timeline);
+  const fractal::OperatorStack stack = timeline::operatorStack(timeline);
   render::FrameRenderer renderer(context, compiler, stack, options.resolution, rendererOptions);
   render::FrameRenderer counter(context, compiler, stack, options.resolution, countingOptions);
   renderer.warmUp(timeline::evaluate(timeline, 0.0));
