@@ -1,6 +1,7 @@
 #include "fractal/distance_estimator.h"
 
 #include <cmath>
+#include <optional>
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -209,6 +210,68 @@ TEST(OrbitTrap, WithoutOperatorsIsTheSphericalCoordinates) {
   EXPECT_NEAR(w.x, 0, 1e-6f);
   EXPECT_NEAR(w.y, 0, 1e-6f);
   EXPECT_NEAR(w.z, 1, 1e-6f);
+}
+
+}  // namespace fracaleido::fractal
+
+namespace fracaleido::fractal {
+namespace {
+
+// Operators the registry does not have, as a new one would be written: one that moves p
+// (its NormBound says by how much), and one that promises nothing.
+constexpr ParamSpec kShiftParams[] = {
+    {.key = "offset", .kind = ParamKind::Vector, .required = true, .defaultValue = {0, 0, 0}, .meaning = "p += offset"}};
+const OperatorDescriptor kShift{
+    .name = "test_shift",
+    .params = kShiftParams,
+    .pack = [](const OperatorValues& v) { return PackedOperator{glm::vec4(v[0], 0), glm::vec4(0), glm::vec4(0)}; },
+    .apply = [](const PackedOperator& d, glm::vec3& p, float&) { p += glm::vec3(d[0]); },
+    .bound = [](const OperatorValues& v) -> std::optional<NormBound> { return NormBound{glm::length(v[0]), 0}; },
+    .flops = {3, 3}};
+const OperatorDescriptor kUnbounded{
+    .name = "test_unbounded",
+    .params = kShiftParams,
+    .pack = kShift.pack,
+    .apply = kShift.apply,
+    .bound = [](const OperatorValues&) -> std::optional<NormBound> { return std::nullopt; },
+    .flops = {3, 3}};
+
+}  // namespace
+
+// The bounding sphere reads each operator's NormBound: a translation's shrink grows the
+// sphere (a radius that assumed |p| kept would cut real geometry off), and an operator with
+// no bound leaves the march without one.
+TEST(BoundingRadius, ReadsEachOperatorsNormBound) {
+  FractalParams shifted = devilsHedron();
+  shifted.operators.push_back(makeOperator(kShift, {glm::vec3(0.9f, -0.6f, 0.4f)}));
+  const float threshold = 0.05f;
+  const float radius = boundingRadius(shifted, threshold);
+  EXPECT_GT(radius, boundingRadius(devilsHedron(), threshold) + 1.0f);
+  const DistanceEstimator de(shifted);
+  float smallest = 1e30f;
+  for (int i = 0; i < 4000; ++i) {
+    const float u = float(i) * 0.618034f, v = float(i % 89) / 89.0f;
+    const float ring = std::sqrt(1 - (2 * v - 1) * (2 * v - 1));
+    const glm::vec3 dir(std::cos(6.2831853f * u) * ring, std::sin(6.2831853f * u) * ring, 2 * v - 1);
+    smallest = std::min(smallest, de(radius * dir));
+  }
+  EXPECT_GE(smallest, threshold);
+  // p -> 2 (p + c) has its fixed point at -2c, a hit however far out c puts it: the sphere
+  // computed as if the shift kept |p| (its NormBound with no shrink) would cut it off.
+  FractalParams fixedPoint;
+  fixedPoint.iterations = 20;
+  fixedPoint.scale = 2;
+  fixedPoint.offset = {0, 0, 0};
+  const glm::vec3 c(1.5f, 0, 0);
+  fixedPoint.operators = {makeOperator(kShift, {c})};
+  EXPECT_LT(DistanceEstimator(fixedPoint)(-2.0f * c), threshold);
+  EXPECT_GT(boundingRadius(fixedPoint, threshold), glm::length(2.0f * c));
+  FractalParams keptNorm = fixedPoint;
+  keptNorm.operators = {makeOperator(kShift, {glm::vec3(0)})};
+  EXPECT_LT(boundingRadius(keptNorm, threshold), glm::length(2.0f * c));
+  FractalParams unbounded = devilsHedron();
+  unbounded.operators.push_back(makeOperator(kUnbounded, {glm::vec3(0.1f, 0, 0)}));
+  EXPECT_EQ(boundingRadius(unbounded, threshold), 0.0f);
 }
 
 }  // namespace fracaleido::fractal
