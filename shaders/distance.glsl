@@ -12,11 +12,20 @@
 
 //@inject OPERATOR_FUNCTIONS
 
-// p0 = p; dr = 1; per iteration: the operators in order, then p = p*scale + offset and
-// dr = dr*|scale| + 1; DE = length(p) / |dr|. Along the way, the classic traps: the smallest
-// distance of the iterates (after each whole iteration) to the origin (x), the plane (y) and
-// the point (z) (fractal::DistanceEstimator::trapDistances). Callers that ignore `trap` pay
-// nothing for it: the driver inlines the function and drops the unused minima.
+// One iteration of the distance estimator: the operators in order, then p = p*scale + offset
+// and dr = dr*|scale| + 1. The only place the operator stack is applied in the estimator: every
+// DE below, in one chain or in several, is a loop of this step (the driver inlines it).
+void distanceEstimateStep(inout vec3 p, inout float dr, vec3 offset, float scale, float absScale) {
+  //@inject OPERATOR_CALLS
+  p = p * scale + offset;
+  dr = dr * absScale + 1.0;
+}
+
+// p0 = p; dr = 1; per iteration: distanceEstimateStep; DE = length(p) / |dr|. Along the way,
+// the classic traps: the smallest distance of the iterates (after each whole iteration) to the
+// origin (x), the plane (y) and the point (z) (fractal::DistanceEstimator::trapDistances).
+// Callers that ignore `trap` pay nothing for it: the driver inlines the function and drops the
+// unused minima.
 float distanceEstimateTrapped(vec3 p, out vec3 trap) {
   vec3 offset = u.flags.x != 0 ? p : u.fractal.xyz;  // `offset: position` uses p0
   float scale = u.fractal.w;
@@ -25,163 +34,16 @@ float distanceEstimateTrapped(vec3 p, out vec3 trap) {
   trap = vec3(uintBitsToFloat(0x7f800000u));
   int i = 0;
   do {
-    //@inject OPERATOR_CALLS
-    p = p * scale + offset;
-    dr = dr * absScale + 1.0;
+    distanceEstimateStep(p, dr, offset, scale, absScale);
     trap = min(trap, vec3(length(p), abs(dot(p, u.trapPlane.xyz) - u.trapPlane.w), length(p - u.trapPoint.xyz)));
   } while (++i < u.sizes.w);
   return length(p) / abs(dr);
 }
 
-
-// distanceEstimate at two points, each exactly as distanceEstimate computes it, in one loop:
-// two independent dependency chains, for march.comp's pairs of rays. Each point runs the
-// operator calls in its own block, so the injected code sees the `p` and `dr` it expects.
-vec2 distanceEstimatePair(vec3 pA, vec3 pB) {
-  vec3 offsetA = u.flags.x != 0 ? pA : u.fractal.xyz;
-  vec3 offsetB = u.flags.x != 0 ? pB : u.fractal.xyz;
-  float scale = u.fractal.w;
-  float absScale = abs(scale);
-  float drA = 1.0, drB = 1.0;
-  int i = 0;
-  do {
-    {
-      vec3 p = pA;
-      float dr = drA;
-      //@inject OPERATOR_CALLS
-      pA = p * scale + offsetA;
-      drA = dr * absScale + 1.0;
-    }
-    {
-      vec3 p = pB;
-      float dr = drB;
-      //@inject OPERATOR_CALLS
-      pB = p * scale + offsetB;
-      drB = dr * absScale + 1.0;
-    }
-  } while (++i < u.sizes.w);
-  return vec2(length(pA) / abs(drA), length(pB) / abs(drB));
-}
-
-// distanceEstimate at four points, each exactly as distanceEstimate computes it, in one loop:
-// four independent dependency chains, for march.comp's rays in fours. Written out chain by
-// chain like the pair: points in an array, looped over, were kept in memory by lavapipe.
-vec4 distanceEstimateQuad(vec3 pA, vec3 pB, vec3 pC, vec3 pD) {
-  bool atPosition = u.flags.x != 0;
-  vec3 offsetA = atPosition ? pA : u.fractal.xyz, offsetB = atPosition ? pB : u.fractal.xyz;
-  vec3 offsetC = atPosition ? pC : u.fractal.xyz, offsetD = atPosition ? pD : u.fractal.xyz;
-  float scale = u.fractal.w;
-  float absScale = abs(scale);
-  float drA = 1.0, drB = 1.0, drC = 1.0, drD = 1.0;
-  int i = 0;
-  do {
-    {
-      vec3 p = pA;
-      float dr = drA;
-      //@inject OPERATOR_CALLS
-      pA = p * scale + offsetA;
-      drA = dr * absScale + 1.0;
-    }
-    {
-      vec3 p = pB;
-      float dr = drB;
-      //@inject OPERATOR_CALLS
-      pB = p * scale + offsetB;
-      drB = dr * absScale + 1.0;
-    }
-    {
-      vec3 p = pC;
-      float dr = drC;
-      //@inject OPERATOR_CALLS
-      pC = p * scale + offsetC;
-      drC = dr * absScale + 1.0;
-    }
-    {
-      vec3 p = pD;
-      float dr = drD;
-      //@inject OPERATOR_CALLS
-      pD = p * scale + offsetD;
-      drD = dr * absScale + 1.0;
-    }
-  } while (++i < u.sizes.w);
-  return vec4(length(pA) / abs(drA), length(pB) / abs(drB), length(pC) / abs(drC), length(pD) / abs(drD));
-}
-
-// distanceEstimate at eight points, each exactly as distanceEstimate computes it, in one loop:
-// eight independent dependency chains, for march.comp's rays in eights. On this CPU device four
-// chains still left the core waiting on results (fracaleido-bench, the DE alone on devils-axis:
-// 65 % of the FMA peak in fours, 79 % in eights). x..w of the result: the first four points'
-// DEs; `second`: the last four's.
-vec4 distanceEstimateOct(vec3 pA, vec3 pB, vec3 pC, vec3 pD, vec3 pE, vec3 pF, vec3 pG, vec3 pH, out vec4 second) {
-  bool atPosition = u.flags.x != 0;
-  vec3 offsetA = atPosition ? pA : u.fractal.xyz, offsetB = atPosition ? pB : u.fractal.xyz;
-  vec3 offsetC = atPosition ? pC : u.fractal.xyz, offsetD = atPosition ? pD : u.fractal.xyz;
-  vec3 offsetE = atPosition ? pE : u.fractal.xyz, offsetF = atPosition ? pF : u.fractal.xyz;
-  vec3 offsetG = atPosition ? pG : u.fractal.xyz, offsetH = atPosition ? pH : u.fractal.xyz;
-  float scale = u.fractal.w;
-  float absScale = abs(scale);
-  float drA = 1.0, drB = 1.0, drC = 1.0, drD = 1.0, drE = 1.0, drF = 1.0, drG = 1.0, drH = 1.0;
-  int i = 0;
-  do {
-    {
-      vec3 p = pA;
-      float dr = drA;
-      //@inject OPERATOR_CALLS
-      pA = p * scale + offsetA;
-      drA = dr * absScale + 1.0;
-    }
-    {
-      vec3 p = pB;
-      float dr = drB;
-      //@inject OPERATOR_CALLS
-      pB = p * scale + offsetB;
-      drB = dr * absScale + 1.0;
-    }
-    {
-      vec3 p = pC;
-      float dr = drC;
-      //@inject OPERATOR_CALLS
-      pC = p * scale + offsetC;
-      drC = dr * absScale + 1.0;
-    }
-    {
-      vec3 p = pD;
-      float dr = drD;
-      //@inject OPERATOR_CALLS
-      pD = p * scale + offsetD;
-      drD = dr * absScale + 1.0;
-    }
-    {
-      vec3 p = pE;
-      float dr = drE;
-      //@inject OPERATOR_CALLS
-      pE = p * scale + offsetE;
-      drE = dr * absScale + 1.0;
-    }
-    {
-      vec3 p = pF;
-      float dr = drF;
-      //@inject OPERATOR_CALLS
-      pF = p * scale + offsetF;
-      drF = dr * absScale + 1.0;
-    }
-    {
-      vec3 p = pG;
-      float dr = drG;
-      //@inject OPERATOR_CALLS
-      pG = p * scale + offsetG;
-      drG = dr * absScale + 1.0;
-    }
-    {
-      vec3 p = pH;
-      float dr = drH;
-      //@inject OPERATOR_CALLS
-      pH = p * scale + offsetH;
-      drH = dr * absScale + 1.0;
-    }
-  } while (++i < u.sizes.w);
-  second = vec4(length(pE) / abs(drE), length(pF) / abs(drF), length(pG) / abs(drG), length(pH) / abs(drH));
-  return vec4(length(pA) / abs(drA), length(pB) / abs(drB), length(pC) / abs(drC), length(pD) / abs(drD));
+// One pass of the original shader's orbit trap: the operator stack without the scale/offset
+// step (dr unused).
+void orbitTrapStep(inout vec3 p, inout float dr) {
+  //@inject OPERATOR_CALLS
 }
 
 float distanceEstimate(vec3 p) {
@@ -214,81 +76,18 @@ vec3 orbitTrapWeights(vec3 hit) {
   float dr = 1.0;
   int i = 0;
   do {
-    //@inject OPERATOR_CALLS
+    orbitTrapStep(p, dr);
   } while (++i < 8);
   return orbitTrapWeightsOf(hit, p);
 }
 
-// orbitTrapWeights at two points, each exactly as orbitTrapWeights computes it, in one loop
-// (two independent chains, as distanceEstimatePair).
-void orbitTrapWeightsPair(vec3 hitA, vec3 hitB, out vec3 weightsA, out vec3 weightsB) {
-  vec3 pA = orbitTrapStart(hitA), pB = orbitTrapStart(hitB);
-  float drA = 1.0, drB = 1.0;
-  int i = 0;
-  do {
-    {
-      vec3 p = pA;
-      float dr = drA;
-      //@inject OPERATOR_CALLS
-      pA = p;
-      drA = dr;
-    }
-    {
-      vec3 p = pB;
-      float dr = drB;
-      //@inject OPERATOR_CALLS
-      pB = p;
-      drB = dr;
-    }
-  } while (++i < 8);
-  weightsA = orbitTrapWeightsOf(hitA, pA);
-  weightsB = orbitTrapWeightsOf(hitB, pB);
-}
-
-// orbitTrapWeights at four points, each exactly as orbitTrapWeights computes it, in one loop
-// (four independent chains, for surface.comp's hits in fours). Written out chain by chain, not
-// as two orbitTrapWeightsPair calls (two loops, only two chains in flight) nor over arrays
-// (kept in memory by lavapipe), as distanceEstimateQuad is.
-void orbitTrapWeightsQuad(vec3 hitA, vec3 hitB, vec3 hitC, vec3 hitD, out vec3 weightsA, out vec3 weightsB,
-                          out vec3 weightsC, out vec3 weightsD) {
-  vec3 pA = orbitTrapStart(hitA), pB = orbitTrapStart(hitB), pC = orbitTrapStart(hitC), pD = orbitTrapStart(hitD);
-  float drA = 1.0, drB = 1.0, drC = 1.0, drD = 1.0;
-  int i = 0;
-  do {
-    {
-      vec3 p = pA;
-      float dr = drA;
-      //@inject OPERATOR_CALLS
-      pA = p;
-      drA = dr;
-    }
-    {
-      vec3 p = pB;
-      float dr = drB;
-      //@inject OPERATOR_CALLS
-      pB = p;
-      drB = dr;
-    }
-    {
-      vec3 p = pC;
-      float dr = drC;
-      //@inject OPERATOR_CALLS
-      pC = p;
-      drC = dr;
-    }
-    {
-      vec3 p = pD;
-      float dr = drD;
-      //@inject OPERATOR_CALLS
-      pD = p;
-      drD = dr;
-    }
-  } while (++i < 8);
-  weightsA = orbitTrapWeightsOf(hitA, pA);
-  weightsB = orbitTrapWeightsOf(hitB, pB);
-  weightsC = orbitTrapWeightsOf(hitC, pC);
-  weightsD = orbitTrapWeightsOf(hitD, pD);
-}
+// The estimator and the orbit trap in 2, 4 and 8 independent dependency chains, generated
+// (shader::distanceChains): distanceEstimatePair / Quad / Oct and orbitTrapWeightsPair / Quad,
+// each point computed exactly as the one-chain function computes it, in one loop. On this CPU
+// device four chains still left the core waiting on results (fracaleido-bench, the DE alone on
+// devils-axis: 65 % of the FMA peak in fours, 79 % in eights); points in an array, looped
+// over, were kept in memory by lavapipe, hence a chain written out per point.
+//@inject DISTANCE_CHAINS
 
 // The gradient of central differences g with step h: xyz the unit normal, as the CPU
 // reference's normal(); w the gradient's length, fractal::gradientLength (DE-based AO needs it).

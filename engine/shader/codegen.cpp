@@ -110,10 +110,79 @@ std::string operatorFunctions(fractal::OperatorStackView stack) {
 }
 
 std::vector<Injection> operatorInjections(fractal::OperatorStackView stack) {
-  return {{"OPERATOR_FUNCTIONS", operatorFunctions(stack)}, {"OPERATOR_CALLS", operatorCalls(stack)}};
+  return {{"OPERATOR_FUNCTIONS", operatorFunctions(stack)},
+          {"OPERATOR_CALLS", operatorCalls(stack)},
+          {"DISTANCE_CHAINS", distanceChains()}};
+}
+
+// "A", "B", ...: the suffix of chain k's variables.
+std::string chainName(int k) { return std::string(1, static_cast<char>('A' + k)); }
+
+// One statement per chain, `pattern` with every '#' replaced by the chain's name.
+std::string perChain(int chains, std::string_view pattern, std::string_view indent = "  ") {
+  std::string code;
+  for (int k = 0; k < chains; ++k) {
+    std::string line(pattern);
+    for (size_t at = line.find('#'); at != std::string::npos; at = line.find('#', at)) line.replace(at, 1, chainName(k));
+    code += std::string(indent) + line + "\n";
+  }
+  return code;
+}
+
+// "vec3 pA, vec3 pB": the chains' names after `prefix`, each with `type`.
+std::string chainList(int chains, std::string_view type, std::string_view prefix) {
+  std::string list;
+  for (int k = 0; k < chains; ++k)
+    list += (k ? ", " : "") + std::string(type) + (type.empty() ? "" : " ") + std::string(prefix) + chainName(k);
+  return list;
+}
+
+// length(p#) / abs(dr#) of chains first..first+count-1, as one vector.
+std::string chainDistances(int first, int count) {
+  std::string list;
+  for (int k = first; k < first + count; ++k)
+    list += std::string(k > first ? ", " : "") + "length(p" + chainName(k) + ") / abs(dr" + chainName(k) + ")";
+  return "vec" + std::to_string(count) + "(" + list + ")";
+}
+
+// distanceEstimate at `chains` points in one loop of distanceEstimateStep, chain by chain.
+std::string distanceEstimateChains(int chains, std::string_view name) {
+  const bool eight = chains == 8;
+  const std::string result = eight ? "vec4" : "vec" + std::to_string(chains);
+  std::string code = result + " " + std::string(name) + "(" + chainList(chains, "vec3", "p") +
+                     (eight ? ", out vec4 second" : "") + ") {\n";
+  code += "  bool atPosition = u.flags.x != 0;\n";
+  code += perChain(chains, "vec3 offset# = atPosition ? p# : u.fractal.xyz;");
+  code += "  float scale = u.fractal.w;\n  float absScale = abs(scale);\n";
+  code += perChain(chains, "float dr# = 1.0;");
+  code += "  int i = 0;\n  do {\n";
+  code += perChain(chains, "distanceEstimateStep(p#, dr#, offset#, scale, absScale);", "    ");
+  code += "  } while (++i < u.sizes.w);\n";
+  if (eight) code += "  second = " + chainDistances(4, 4) + ";\n";
+  code += "  return " + chainDistances(0, eight ? 4 : chains) + ";\n}\n\n";
+  return code;
+}
+
+// orbitTrapWeights at `chains` points in one loop of orbitTrapStep, chain by chain.
+std::string orbitTrapChains(int chains, std::string_view name) {
+  std::string code = "void " + std::string(name) + "(" + chainList(chains, "vec3", "hit") + ", " +
+                     chainList(chains, "out vec3", "weights") + ") {\n";
+  code += perChain(chains, "vec3 p# = orbitTrapStart(hit#);");
+  code += perChain(chains, "float dr# = 1.0;");
+  code += "  int i = 0;\n  do {\n";
+  code += perChain(chains, "orbitTrapStep(p#, dr#);", "    ");
+  code += "  } while (++i < 8);\n";
+  code += perChain(chains, "weights# = orbitTrapWeightsOf(hit#, p#);");
+  return code + "}\n\n";
 }
 
 }  // namespace
+
+std::string distanceChains() {
+  return distanceEstimateChains(2, "distanceEstimatePair") + distanceEstimateChains(4, "distanceEstimateQuad") +
+         distanceEstimateChains(8, "distanceEstimateOct") + orbitTrapChains(2, "orbitTrapWeightsPair") +
+         orbitTrapChains(4, "orbitTrapWeightsQuad");
+}
 
 std::string operatorCalls(fractal::OperatorStackView stack) {
   if (stack.empty()) return "// (no operators)\n";

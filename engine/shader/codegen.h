@@ -72,6 +72,12 @@ struct Injection {
 };
 ShaderSource expandTemplate(const std::string& templateName, std::span<const Injection> injections);
 
+// The distance estimator and the orbit trap in several dependency chains (DISTANCE_CHAINS in
+// distance.glsl): distanceEstimatePair / Quad / Oct (2, 4, 8 points; Oct returns the first four
+// DEs and the last four in `second`) and orbitTrapWeightsPair / Quad, each a loop of the one
+// step function (distanceEstimateStep, orbitTrapStep) per point.
+std::string distanceChains();
+
 // The generated call sequence for a stack: "plane_fold(p, dr, u.operatorData[0], ...);" per operator.
 std::string operatorCalls(fractal::OperatorStackView stack);
 

@@ -42,15 +42,44 @@ TEST(Codegen, MarchShaderHoldsEachUsedOperatorOnceAndCallsTheStackInOrder) {
   EXPECT_EQ(countOf(source.text, "void sphere_fold("), 1u);
   EXPECT_EQ(countOf(source.text, "void rotation("), 0u);
   EXPECT_EQ(countOf(source.text, "void box_fold("), 0u);
-  // Once in the distance estimator and in the orbit trap, twice in their paired versions,
-  // four and eight times in the distance estimator's versions in fours and eights, four times
-  // in the orbit trap's in fours.
-  EXPECT_EQ(countOf(source.text, "sphere_fold(p, dr, u.operatorData[9], u.operatorData[10], u.operatorData[11]);"), 22u);
+  // Once in the distance estimator's step and once in the orbit trap's: every chain of either
+  // is a loop of that one step.
+  EXPECT_EQ(countOf(source.text, "sphere_fold(p, dr, u.operatorData[9], u.operatorData[10], u.operatorData[11]);"), 2u);
   const size_t first = source.text.find("plane_fold(p, dr, u.operatorData[0]");
   const size_t last = source.text.find("sphere_fold(p, dr, u.operatorData[9]");
   ASSERT_NE(first, std::string::npos);
   EXPECT_LT(first, last);
   EXPECT_EQ(source.text.find("//@"), std::string::npos) << "a directive was left unexpanded";
+}
+
+// The estimator in 2, 4 and 8 chains and the orbit trap in 2 and 4 are generated: each point
+// one call of the step a loop turn, its own variables, and the results in chain order.
+TEST(Codegen, DistanceChainsStepEachPointOnceATurn) {
+  const std::string chains = distanceChains();
+  const auto body = [&](const std::string& signature) {
+    const size_t start = chains.find(signature);
+    EXPECT_NE(start, std::string::npos) << signature;
+    return chains.substr(start, chains.find("\n}\n", start) - start);
+  };
+  const std::string pair = body("vec2 distanceEstimatePair(vec3 pA, vec3 pB) {");
+  EXPECT_EQ(countOf(pair, "distanceEstimateStep("), 2u);
+  EXPECT_NE(pair.find("distanceEstimateStep(pB, drB, offsetB, scale, absScale);"), std::string::npos);
+  EXPECT_NE(pair.find("return vec2(length(pA) / abs(drA), length(pB) / abs(drB));"), std::string::npos);
+  EXPECT_EQ(countOf(body("vec4 distanceEstimateQuad(vec3 pA, vec3 pB, vec3 pC, vec3 pD) {"), "distanceEstimateStep("),
+            4u);
+  const std::string oct = body(
+      "vec4 distanceEstimateOct(vec3 pA, vec3 pB, vec3 pC, vec3 pD, vec3 pE, vec3 pF, vec3 pG, vec3 pH, out vec4 "
+      "second) {");
+  EXPECT_EQ(countOf(oct, "distanceEstimateStep("), 8u);
+  EXPECT_NE(oct.find("second = vec4(length(pE) / abs(drE), length(pF) / abs(drF), length(pG) / abs(drG), "
+                     "length(pH) / abs(drH));"),
+            std::string::npos);
+  const std::string traps = body(
+      "void orbitTrapWeightsQuad(vec3 hitA, vec3 hitB, vec3 hitC, vec3 hitD, out vec3 weightsA, out vec3 weightsB, "
+      "out vec3 weightsC, out vec3 weightsD) {");
+  EXPECT_EQ(countOf(traps, "orbitTrapStep("), 4u);
+  EXPECT_NE(traps.find("weightsD = orbitTrapWeightsOf(hitD, pD);"), std::string::npos);
+  EXPECT_EQ(countOf(body("void orbitTrapWeightsPair("), "orbitTrapStep("), 2u);
 }
 
 TEST(Codegen, IncludesCarryLineDirectivesNamingTheTemplateFiles) {
