@@ -4,7 +4,7 @@
 // constructors, LLVM compiling lavapipe's shaders, and the frame's own buffers each touch tens
 // of megabytes once, and on a VM every 4 KiB page fault costs several microseconds. With
 // glibc's malloc, a 1280x720 `still` took 32,700 page faults; jemalloc with transparent huge
-// pages takes 10,000, and the whole process went 0.89 -> 0.74 s (issue 8, docs/performance.md).
+// pages takes 10,000, and the whole process went 0.89 -> 0.74 s (docs/performance.md).
 // glibc can do the same only through GLIBC_TUNABLES=glibc.malloc.hugetlb=1, which has to be in
 // the environment before the process starts; jemalloc reads this string at its first call.
 //

@@ -25,7 +25,7 @@ struct ConfigSource {
   std::string describe() const;
 };
 
-// design.md, "OCIO config precedence": --ocio, then color_management.config, then $OCIO, then the
+// The config precedence (docs/color.md): --ocio, then color_management.config, then $OCIO, then the
 // built-in config. `timelineConfig` is passed only when the key is written in the timeline: its
 // documented default (`builtin`) stands for "not chosen", so that $OCIO still applies to a
 // timeline that says nothing; writing `config: builtin` pins the built-in config even when $OCIO

@@ -1,7 +1,7 @@
 #pragma once
 // Which display, view and look a display-referred output goes through: the user's names checked
 // against the config (an unknown name is an error with a did-you-mean, before any rendering), and
-// the defaults of design.md where nothing was asked for.
+// the documented defaults (docs/color.md) where nothing was asked for.
 #include <optional>
 #include <string>
 

@@ -78,7 +78,7 @@ struct MarchResult {
 // |p_n| - R0 >= |s|^n (|p| - R0), while dr_n <= |s|^(n+1) / (|s| - 1): DE >= (|p| - R0) (|s| - 1) / |s|.
 float boundingRadius(const FractalParams& params, float maxThreshold);
 
-// Sphere tracing from t = 0 with the stop rules of ../shared/design.md; with omega > 1
+// Sphere tracing from t = 0 with the seed's stop rules (docs/shading.md); with omega > 1
 // over-relaxed (Keinert et al. 2014) with its fallback: when the DE spheres of two samples do
 // not overlap by the hit threshold t * coneFactor, back to the plain step from the previous
 // one, and plain steps from there on. With a bounding radius, only the ray's stretch inside

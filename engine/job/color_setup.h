@@ -1,6 +1,6 @@
 #pragma once
 // The colour side of a job, settled once before anything is rendered: which OCIO config
-// (design.md's precedence), its working space, and the display, view and look that
+// (the precedence of docs/color.md), its working space, and the display, view and look that
 // display-referred outputs go through. Every bad name is bad input (exit 2) found here.
 // The job ties engine/color to engine/output: output gets a callback and names, never OCIO.
 // docs/color.md.

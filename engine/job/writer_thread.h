@@ -1,7 +1,7 @@
 #pragma once
 // A FrameSink on a thread of its own, so frame N is written (colour-converted, compressed,
-// encoded) while frame N+1 renders: design.md, "keep the GPU busy while the CPU converts and
-// encodes the previous frame". consume() hands a frame over and returns at once unless
+// encoded) while frame N+1 renders: the GPU is kept busy while the CPU converts and encodes the
+// previous frame. consume() hands a frame over and returns at once unless
 // `capacity` frames already wait, so memory stays bounded: the frame being written, `capacity`
 // waiting, and the one rendering. Capacity 0 starts no thread: consume() writes the frame
 // before it returns (no overlap; what a benchmark compares the overlap against).

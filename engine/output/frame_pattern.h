@@ -1,6 +1,6 @@
 #pragma once
 // The name of an image sequence: one file per frame, the frame number written into the file
-// name (design.md, "Command line"):
+// name (docs/cli.md):
 //   out/f_####.exr  ->  out/f_0000.exr, out/f_0001.exr, ...   (padding = the number of #)
 //   out/f_%04d.exr  ->  the same, printf style (%d: no padding)
 // The frame field is part of the file name, never of the folder. Frame numbers wider than the

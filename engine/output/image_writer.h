@@ -1,6 +1,6 @@
 #pragma once
 // Still images and image-sequence frames, through OpenImageIO (kept out of this header).
-// The format follows the extension; see design.md, "Output contract":
+// The format follows the extension; see docs/output.md:
 //  - EXR is scene-linear with AOVs: R G B A (half, RGB premultiplied, no background),
 //    Z (float, +inf on a miss), AO (half), steps (float), N.X N.Y N.Z (half), albedo.R
 //    albedo.G albedo.B (half), trap.X trap.Y trap.Z (float); AO, albedo and trap only when the

@@ -28,7 +28,7 @@ struct MarchState {
   float detail = 1.0f;    // higher = finer
   int samples = 1;        // anti-aliasing: 1..64 stratified sub-pixel samples per pixel
   // render.over_relaxation: the step multiplier of over-relaxed sphere tracing (fractal::march).
-  // 1 = the seed's plain steps (design.md's march, the default); fractal::kOverRelaxation is
+  // 1 = the seed's plain steps (the march of docs/shading.md, the default); fractal::kOverRelaxation is
   // the measured best: the same image within a pixel cone, 12-14 % fewer DE evaluations.
   float overRelaxation = 1.0f;
 };

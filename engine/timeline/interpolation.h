@@ -1,5 +1,5 @@
 #pragma once
-// Keyframe curves of one number: the interpolations of design.md ("The timeline contract"),
+// Keyframe curves of one number: the interpolations of docs/timeline-format.md,
 // pure maths, no YAML. Vectors are three of these (engine/timeline/track.cpp); directions
 // and camera paths have their own curves (spherical.h, camera_path.h) built from the same
 // pieces.

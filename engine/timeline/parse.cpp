@@ -1,4 +1,4 @@
-// YAML text -> Timeline: one reader per section of the timeline contract (design.md), each
+// YAML text -> Timeline: one reader per section of the timeline (docs/timeline-format.md), each
 // walking its map in document order so the first error in the file is the one reported.
 #include <cmath>
 #include <optional>

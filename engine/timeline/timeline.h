@@ -1,7 +1,7 @@
 #pragma once
 // engine/timeline: YAML text -> a typed Timeline in which every value keeps the file:line:column
-// it was written at -> scene::FrameState at a time. The format is docs/timeline-format.md; the
-// contract is design.md, "The timeline contract". yaml-cpp stays inside this module's .cpp files.
+// it was written at -> scene::FrameState at a time. The format (key names and
+// semantics, a contract) is docs/timeline-format.md. yaml-cpp stays inside this module's .cpp files.
 //
 // Every user error is a core InputError whose what() reads "PATH:LINE:COL: error: KEY: message"
 // (1-based; KEY is the dotted path such as "fractal.operators[2].plane_fold.normal").
@@ -80,7 +80,7 @@ struct RenderSettings {
   std::optional<Param<float>> maxDistance;
   Param<float> detail{1.0f};  // > 0; higher = finer (the hit threshold is pixel_angle / detail)
   Param<int> samples{1};      // 1..64 per pixel
-  // Over-relaxed sphere tracing's omega, 1..2. 1 is design.md's march (`t += dist`); above 1
+  // Over-relaxed sphere tracing's omega, 1..2. 1 is the seed's march (`t += dist`); above 1
   // the march steps omega*dist with Keinert et al.'s fallback: fewer steps, nearly the same
   // image (docs/shading.md, Performance).
   Param<float> overRelaxation{1.0f};

@@ -2,7 +2,7 @@
 // A keyframe track: the keys of one timeline value, how they are interpolated, and the rule
 // its evaluated values must keep. No YAML here (engine/timeline/track_reader.cpp reads one).
 //
-// What the value is decides the maths (design.md, "The timeline contract"):
+// What the value is decides the maths (docs/timeline-format.md):
 //   Number, Integer, Vector   component by component (interpolation.h); Integer is rounded
 //                             to the nearest integer after interpolation
 //   Point                     a vector whose catmull_rom is centripetal (camera_path.h):

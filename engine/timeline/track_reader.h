@@ -1,6 +1,6 @@
 #pragma once
 // Values that may be keyframe tracks: each reader takes a plain value (with the messages of
-// yaml_reader.h) or a map with `keys` (design.md, "The timeline contract"):
+// yaml_reader.h) or a map with `keys` (docs/timeline-format.md, "Tracks"):
 //
 //   fov:
 //     interpolation: catmull_rom     # default of the keys (else linear; catmull_rom for points)

@@ -7,7 +7,8 @@
 
 #define FRAC_MAX_OPERATORS 32
 #define FRAC_OPERATOR_SLOTS 3  // vec4s per operator; must equal fractal::kOperatorSlots
-#define FRAC_WORKGROUP_SIZE 8  // 8x8 workgroups measured best on lavapipe (stack.md section 3)
+#define FRAC_EXTENSION_SLOTS 16  // vec4s reserved for new frame fields (FrameUniforms::extension)
+#define FRAC_WORKGROUP_SIZE 8  // 8x8 workgroups measured best on lavapipe (docs/performance.md)
 #define FRAC_MAX_SAMPLES 64    // anti-aliasing samples per pixel
 #define FRAC_MAX_BLUR_RADIUS 16
 #define FRAC_CONE_BLOCK 4  // pixels a side of the blocks march_cone.comp marches one cone for
@@ -77,6 +78,9 @@ struct FrameUniforms {
   ivec4 aoCounts;       // x: HBAO directions; y: steps (HBAO: per direction; DE: along the normal);
                         // z: blur radius; w: unused
   vec4 fog;             // x: density per world unit; yzw: unused
+  // Room to grow: a new camera, light or shading field takes the next of these slots (and
+  // renames it), so adding one never moves the operator data or any field before it.
+  vec4 extension[FRAC_EXTENSION_SLOTS];
   vec4 operatorData[FRAC_MAX_OPERATORS * FRAC_OPERATOR_SLOTS];
 };
 
@@ -103,7 +107,7 @@ struct BlurPush {
 };
 
 #ifdef __cplusplus
-static_assert(sizeof(FrameUniforms) == 16 * (24 + FRAC_MAX_OPERATORS * FRAC_OPERATOR_SLOTS));
+static_assert(sizeof(FrameUniforms) == 16 * (24 + FRAC_EXTENSION_SLOTS + FRAC_MAX_OPERATORS * FRAC_OPERATOR_SLOTS));
 static_assert(sizeof(TilePush) == 16 && sizeof(PassPush) == 48 && sizeof(BlurPush) == 32);
 }  // namespace fracaleido::abi
 #endif

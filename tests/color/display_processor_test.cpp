@@ -43,7 +43,7 @@ TEST(DisplayProcessor, SrgbStandardIsTheIec61966Curve) {
   for (size_t i = 0; i < rgb.size(); ++i) EXPECT_NEAR(rgb[i], linearToSrgb(linear[i]), kCurveTolerance) << linear[i];
   std::vector<float> grey = {0.18f, 0.18f, 0.18f};
   processor.apply(grey, 0.0f);
-  EXPECT_NEAR(grey[0], 0.461356f, kCurveTolerance);  // stack.md: 0.18 -> 0.461356
+  EXPECT_NEAR(grey[0], 0.461356f, kCurveTolerance);  // the sRGB curve: 0.18 -> 0.461356
 }
 
 TEST(DisplayProcessor, Rec1886StandardIsTheInverseOfGamma24) {

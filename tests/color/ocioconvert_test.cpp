@@ -1,5 +1,5 @@
 // The real tool as the client: OpenColorIO's own ocioconvert, applied to our EXR with the same
-// config and display/view, must give the pixels of our PNG (design.md: one transform, applied
+// config and display/view, must give the pixels of our PNG (docs/color.md: one transform, applied
 // once at the end, is the OCIO display/view transform and nothing else).
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>

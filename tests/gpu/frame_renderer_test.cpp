@@ -56,7 +56,7 @@ glm::vec3 gpuNormal(const FrameBuffers& f, size_t i) {
   return {f.normal[3 * i], f.normal[3 * i + 1], f.normal[3 * i + 2]};
 }
 
-// The output contract of ../shared/design.md for every pixel: A exactly 1 or 0; a miss has
+// The output contract (docs/output.md) for every pixel: A exactly 1 or 0; a miss has
 // RGB 0, normal 0 and depth +inf; a hit a unit normal and a finite positive depth.
 // Steps: 1..max_steps for a hit, 0..max_steps for a miss (0: outside the bounding sphere).
 void expectOutputContract(const FrameBuffers& f, int maxSteps) {

@@ -1,4 +1,4 @@
-// Whole frames with the shading of issue 3: the AO modes against each other and against no
+// Whole frames with the shading of docs/shading.md: the AO modes against each other and against no
 // AO, trap colours against the CPU twins, anti-aliasing against a 16-sample reference, fog,
 // the background plane, the AOVs' conventions, GPU timestamps, and bit-identical reruns.
 #include <cmath>

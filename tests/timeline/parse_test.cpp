@@ -59,7 +59,7 @@ TEST(TimelineParse, MinimalTimelineResolvesEveryFrameStateField) {
   EXPECT_FLOAT_EQ(s.march.maxDistance, 29.0f);  // auto: |(0,0,4)| + 25
   EXPECT_EQ(s.march.detail, 1.0f);
   EXPECT_EQ(s.march.samples, 1);
-  EXPECT_EQ(s.march.overRelaxation, 1.0f);  // design.md's plain march unless asked
+  EXPECT_EQ(s.march.overRelaxation, 1.0f);  // the seed's plain march unless asked
 
   expectVec3(s.light.direction, {-0.577350269f, -0.577350269f, -0.577350269f});
   expectVec3(s.light.color, {1, 1, 1});
