@@ -71,15 +71,22 @@ void checkOutputFolder(const fs::path& folder, const std::string& flag) {
   std::error_code ec;
   if (!fs::exists(where, ec)) throw UsageError(flag, "the folder " + quoted(folder) + " does not exist");
   if (!fs::is_directory(where, ec)) throw UsageError(flag, quoted(folder) + " is not a folder");
-  int error = EEXIST;
-  fs::path probe;
-  for (int attempt = 0; attempt < kCreateAttempts && error == EEXIST; ++attempt) {
-    probe = where / (".fracaleido-probe-" + randomSuffix());
-    error = createExclusive(probe);
+  // An unnamed file first: a process killed right here leaves nothing behind. Where the file
+  // system has no O_TMPFILE, a named probe, removed at once.
+  const int unnamed = ::open(where.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0600);
+  int error = unnamed >= 0 ? 0 : errno;
+  if (unnamed >= 0) ::close(unnamed);
+  if (error == EOPNOTSUPP || error == EISDIR || error == EINVAL) {
+    error = EEXIST;
+    fs::path probe;
+    for (int attempt = 0; attempt < kCreateAttempts && error == EEXIST; ++attempt) {
+      probe = where / (".fracaleido-probe-" + randomSuffix());
+      error = createExclusive(probe);
+    }
+    if (error == 0) ::unlink(probe.c_str());
   }
   if (error != 0)
     throw UsageError(flag, "cannot create files in the folder " + quoted(folder) + ": " + std::strerror(error));
-  ::unlink(probe.c_str());
 }
 
 AtomicFile::AtomicFile(fs::path finalPath) : finalPath_(std::move(finalPath)) {

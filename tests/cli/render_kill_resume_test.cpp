@@ -18,8 +18,6 @@
 #include <fstream>
 #include <iterator>
 #include <map>
-#include <random>
-#include <thread>
 
 #include "run_command.h"
 
@@ -103,34 +101,52 @@ bool killAndReap(pid_t pid) {
   return running;
 }
 
-// Waits until the render creates a temporary file in `dir` (it is then encoding or writing a
-// frame) and kills it at once; returns whether that left the temporary file behind, i.e. the
-// kill landed before the rename.
-bool killWhileWriting(const fs::path& dir, const std::string& pattern) {
+// Starts a render into `dir` and kills it at once when `killNow(file)` holds for a file the
+// render creates there or renames into place (inotify: no clock, so a loaded machine kills at
+// the same point of the run as an idle one); returns whether it was killed before it ended.
+template <class Predicate>
+bool killAt(const fs::path& dir, const std::string& pattern, Predicate killNow) {
   const int watch = ::inotify_init1(IN_CLOEXEC);
   EXPECT_GE(watch, 0);
-  ::inotify_add_watch(watch, dir.c_str(), IN_CREATE);
+  ::inotify_add_watch(watch, dir.c_str(), IN_CREATE | IN_MOVED_TO);
   const pid_t pid = spawnRender(pattern);
   alignas(inotify_event) char buffer[4096];
   bool seen = false, exited = false;
-  const Clock::time_point give_up = Clock::now() + std::chrono::seconds(20);
+  // Only a guard against a render that hangs; the kill itself waits for no time.
+  const Clock::time_point give_up = Clock::now() + std::chrono::seconds(60);
   while (!seen && Clock::now() < give_up) {
     pollfd fd{watch, POLLIN, 0};
     if (::poll(&fd, 1, 100) <= 0) {
       int status = 0;
-      if ((exited = ::waitpid(pid, &status, WNOHANG) == pid)) break;  // done before we saw a write
+      if ((exited = ::waitpid(pid, &status, WNOHANG) == pid)) break;  // done before the event
       continue;
     }
     const ssize_t n = ::read(watch, buffer, sizeof buffer);
     for (ssize_t at = 0; at < n;) {
       const auto* event = reinterpret_cast<const inotify_event*>(buffer + at);
-      if (event->len > 0 && std::string(event->name).find(".tmp-") != std::string::npos) seen = true;
+      if (event->len > 0 && killNow(std::string(event->name))) seen = true;
       at += static_cast<ssize_t>(sizeof(inotify_event) + event->len);
     }
   }
   if (!exited) killAndReap(pid);
   ::close(watch);
-  return seen && !contentsOf(dir).temporaries.empty();
+  return seen;
+}
+
+bool isTemporary(const std::string& name) { return name.find(".tmp-") != std::string::npos; }
+
+// Kills the render the moment it creates a temporary file (it is then encoding or writing a
+// frame); returns whether that left the temporary file behind, i.e. the kill landed before the
+// rename.
+bool killWhileWriting(const fs::path& dir, const std::string& pattern) {
+  return killAt(dir, pattern, isTemporary) && !contentsOf(dir).temporaries.empty();
+}
+
+// Kills the render once `frames` more frames than `dir` holds now are in place (it is then
+// rendering the next one).
+void killAfterFrames(const fs::path& dir, const std::string& pattern, int frames) {
+  int renamed = 0;
+  killAt(dir, pattern, [&](const std::string& name) { return !isTemporary(name) && ++renamed >= frames; });
 }
 
 std::string dateTimeOf(const fs::path& path) {
@@ -176,42 +192,32 @@ TEST(RenderDeterminism, DateTimeOnlyFromSourceDateEpoch) {
   EXPECT_EQ(fileCount(dir.path()), 0u);
 }
 
-// SIGKILL at seeded random moments over the run, and once the moment a temporary file appears
-// (mid-write); after each, the folder holds only complete frames; --resume finishes the set.
+// SIGKILL while starting up, while rendering (after a frame is in place), in the middle of
+// writing a file and later in the run (three frames on); after each, the folder holds only
+// complete frames; --resume finishes the set.
 TEST(RenderKillResume, KilledAnywhereThenResumedMatchesAnUninterruptedRender) {
-  const char* seedText = std::getenv("FRACALEIDO_KILL_SEED");
-  const unsigned seed = seedText ? static_cast<unsigned>(std::atoi(seedText)) : 20261215u;
-  std::mt19937 random(seed);
-  SCOPED_TRACE("seed " + std::to_string(seed) + " (set FRACALEIDO_KILL_SEED to replay)");
   int caughtWriting = 0;
   for (const std::string extension : {"exr", "png"}) {
     TempDir referenceDir, dir;
     const std::string name = "f_####." + extension;
-    const Clock::time_point start = Clock::now();
     const CommandResult reference = runFracaleido(renderCommand((referenceDir / name).string(), ""));
     ASSERT_EQ(reference.exitCode, 0) << reference.err;
-    const double referenceSeconds = std::chrono::duration<double>(Clock::now() - start).count();
     const FolderContents expected = contentsOf(referenceDir.path());
     ASSERT_EQ(expected.frames.size(), static_cast<size_t>(kFrames));
 
-    // Each round resumes what the previous kills left; the delays cover start-up, rendering
-    // and writing of the whole run.
+    // Each round resumes what the previous kills left.
     const std::string pattern = (dir / name).string();
-    std::uniform_real_distribution<double> delay(0.05 * referenceSeconds, 0.5 * referenceSeconds);
-    for (int round = 0; round < 3; ++round) {
-      const std::string label = extension + " round " + std::to_string(round);
-      if (round == 1) {
-        // The write of a 64x36 frame is short: a few tries, so the test does not hang on luck.
-        for (int attempt = 0; attempt < 3 && !killWhileWriting(dir.path(), pattern); ++attempt) {
-        }
-        caughtWriting += contentsOf(dir.path()).temporaries.empty() ? 0 : 1;
-      } else {
-        const pid_t pid = spawnRender(pattern);
-        std::this_thread::sleep_for(std::chrono::duration<double>(delay(random)));
-        killAndReap(pid);
-      }
-      expectOnlyCompleteFrames(dir.path(), expected, label);
+    killAndReap(spawnRender(pattern));
+    expectOnlyCompleteFrames(dir.path(), expected, extension + " starting up");
+    killAfterFrames(dir.path(), pattern, 1);
+    expectOnlyCompleteFrames(dir.path(), expected, extension + " after a frame");
+    // The write of a 64x36 frame is short: a few tries, so the test does not hang on luck.
+    for (int attempt = 0; attempt < 3 && !killWhileWriting(dir.path(), pattern); ++attempt) {
     }
+    caughtWriting += contentsOf(dir.path()).temporaries.empty() ? 0 : 1;
+    expectOnlyCompleteFrames(dir.path(), expected, extension + " writing");
+    killAfterFrames(dir.path(), pattern, 3);
+    expectOnlyCompleteFrames(dir.path(), expected, extension + " three frames on");
     const size_t leftovers = contentsOf(dir.path()).temporaries.size();
     const CommandResult resumed = runFracaleido(renderCommand(pattern, "--resume"));
     ASSERT_EQ(resumed.exitCode, 0) << resumed.err;

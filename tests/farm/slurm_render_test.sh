@@ -69,7 +69,8 @@ frames=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream
 check '[ "$frames" -eq 24 ]' "the video has $frames frames, not 24"
 
 "$source_dir/tools/farm/slurm-local" down "$state"
-sleep 0.5
+# The daemons take a moment to exit after `down`: wait for them (at most 30 s), not a fixed time.
+for _ in $(seq 300); do pgrep -f -- "$state" > /dev/null || break; sleep 0.1; done
 leftover=$(pgrep -f -- "$state" || true)
 check '[ -z "$leftover" ]' "processes left behind: $leftover"
 echo "farm render of 24 frames: ${farm} s (4 tasks, one killed and retried); single process: ${single} s"

@@ -134,10 +134,9 @@ TEST(GpuDevices, UnknownDeviceIsAUsageErrorNamingTheAvailableOnes) {
     EXPECT_EQ(std::string(e.what()), expected);
     EXPECT_EQ(e.flag(), "--device");
   }
-  if (devices.size() == 1 && devices[0].name == "llvmpipe (LLVM 15.0.6, 256 bits)") {  // this project's CI machine
-    EXPECT_EQ(expected, "fracaleido: error: --device: no Vulkan device matches 'foo' "
-                        "(available: 0: llvmpipe (LLVM 15.0.6, 256 bits))");
-  }
+  // The list names each device by its index and full name, as `devices` does.
+  for (const DeviceInfo& d : devices)
+    EXPECT_NE(expected.find(std::to_string(d.index) + ": " + d.name), std::string::npos) << expected;
   EXPECT_THROW(Context(ContextOptions{.device = std::to_string(devices.size())}), UsageError);
 }
 

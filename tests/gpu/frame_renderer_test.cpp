@@ -11,6 +11,7 @@
 #include "core/errors.h"
 #include "gpu_test_support.h"
 #include "render/memory_budget.h"
+#include "render/passes.h"
 #include "scene/camera.h"
 #include "shaders/shared/frame_abi.h"
 
@@ -671,13 +672,15 @@ TEST_F(GpuTest, EarlierSamplesTexelsReadAsMissesAndTheStampsStartAgain) {
 }
 
 TEST_F(GpuTest, TheAutomaticTileSizeIsTheDevices) {
-  // On lavapipe 1024-pixel tiles: a 1100x60 frame in two, what tiles of 1024 give, bit for bit.
-  const scene::FrameState frame = frameOf(testing::devilsHedronParams(), {1100, 60});
+  // A frame wider than the device's tiles (1024 pixels on a CPU device, 512 on a GPU) in as
+  // many tiles as that size gives, bit for bit what tiles of that size given by hand give.
+  const int tile = tileSizeFor(context().device());
+  EXPECT_EQ(resolvedOptions(context(), {tile + 76, 60}, {}).tileSize, tile);
+  const scene::FrameState frame = frameOf(testing::devilsHedronParams(), {tile + 76, 60});
   FrameRenderer automatic(context(), compiler(), stackOf(frame.fractal), frame.resolution);
   const FrameBuffers a = automatic.render(frame);
   EXPECT_EQ(automatic.lastTimings().tiles, 2);
-  EXPECT_EQ(resolvedOptions(context(), frame.resolution, {}).tileSize, 1024);
-  EXPECT_TRUE(sameBuffers(a, renderOnce(frame, {.tileSize = 1024})));
+  EXPECT_TRUE(sameBuffers(a, renderOnce(frame, {.tileSize = tile})));
 }
 
 TEST_F(GpuTest, TheRendererAllocatesWhatTheMemoryBudgetCounts) {
