@@ -34,15 +34,12 @@ int runStill(const StillOptions& options) {
   options.when.resolve(request.timeSeconds, request.frame);
   if (!options.resolution.empty()) request.resolution = parseResolution(options.resolution);
   const job::StillResult result = job::renderStill(request);
-  for (const std::string& warning : result.warnings) std::fprintf(stderr, "%s\n", warning.c_str());
   std::printf("wrote %s (%dx%d, frame %d, t=%g s) in %.2f s (render %.2f s)\n", options.output.c_str(),
               result.resolution.x, result.resolution.y, result.frame, result.timeSeconds, result.totalSeconds,
               result.renderSeconds);
-  // FRACALEIDO_TIMINGS=1: one JSON line for benchmarks (tools/bench/run adds the writer's memory).
+  // FRACALEIDO_TIMINGS=1: one JSON line for benchmarks.
   if (const char* timings = std::getenv("FRACALEIDO_TIMINGS"); timings && std::string(timings) == "1")
-    std::printf("timings {\"total_s\": %.4f, \"render_s\": %.4f, \"writer_process\": %s, \"writer_peak_rss_kib\": %lld}\n",
-                result.totalSeconds, result.renderSeconds, result.writerProcess ? "true" : "false",
-                static_cast<long long>(result.writerPeakRssKiB));
+    std::printf("timings {\"total_s\": %.4f, \"render_s\": %.4f}\n", result.totalSeconds, result.renderSeconds);
   return 0;
 }
 

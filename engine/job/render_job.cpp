@@ -18,7 +18,6 @@
 #include "output/atomic_file.h"
 #include "output/frame_pattern.h"
 #include "output/image_writer.h"
-#include "output/media_library.h"
 #include "render/frame_renderer.h"
 #include "shader/compiler.h"
 #include "timeline/timeline.h"
@@ -193,14 +192,10 @@ RenderResult renderSequence(const RenderRequest& request, const RenderCallbacks&
   checkFrameFitsDevice(context, timeline, request.resolution.has_value(), options);
   const shader::ShaderCompiler compiler;
   render::FrameRenderer renderer(context, compiler, timeline::operatorStack(timeline), result.plan.resolution, options);
-  // Shaders are linked before the writers' libraries start loading (still_job.cpp says why).
   renderer.warmUp(timeline::evaluate(timeline, 0.0));  // the colouring and AO every frame has
 
-  // Every thread of the renderer and the Vulkan driver exists now; the output's start below,
-  // the thread that loads the writers' libraries first (media_library.h), while the first
-  // frame renders. A video's encoder opens below and waits for them.
+  // Every thread of the renderer and the Vulkan driver exists now; the output's start below.
   const LaterThreadsCpu outputCpu;
-  output::startLoadingMedia();
   std::unique_ptr<FrameSink> sink;
   if (pattern)
     sink = std::make_unique<ImageSequenceSink>(

@@ -11,8 +11,6 @@
 #include "gpu/device_selection.h"
 #include "output/atomic_file.h"
 #include "output/image_writer.h"
-#include "output/image_writer_process.h"
-#include "output/media_library.h"
 #include "render/frame_renderer.h"
 #include "shader/compiler.h"
 #include "timeline/timeline.h"
@@ -38,19 +36,14 @@ void checkOutputPath(const std::filesystem::path& output, int displayBits) {
 
 // The frame on a device of its own, released on return: its images (0.8 GB at 4K, 1.3 GB
 // with AOVs) are gone before the file's own buffers are allocated, not under them.
-// `loadMedia`: open the plug-in in this process while the frame renders (no writer process).
 FrameBuffers renderOnDevice(const StillRequest& request, const timeline::Timeline& timeline,
-                            const scene::FrameState& state, bool loadMedia, double& renderSeconds) {
+                            const scene::FrameState& state, double& renderSeconds) {
   gpu::Context context(gpu::ContextOptions{request.device.device, request.device.validation});
   const render::RendererOptions options{.aovs = output::writesAovs(*output::imageFormatForPath(request.output))};
   checkFrameFitsDevice(context, timeline, request.resolution.has_value(), options);
   const shader::ShaderCompiler compiler;
   render::FrameRenderer renderer(context, compiler, timeline::operatorStack(timeline), state.resolution, options);
-  // The image writer's libraries load while the frame renders (media_library.h). Shaders are
-  // linked first: lavapipe's linking looks symbols up under the loader's lock, and waited for
-  // the whole load when it came second (1280x720: 0.67 s started here unwarmed, 0.60 s warmed).
   renderer.warmUp(state);
-  if (loadMedia) output::startLoadingMedia();
   const Clock::time_point renderStart = Clock::now();
   FrameBuffers frame = renderer.render(state);
   renderSeconds = secondsSince(renderStart);
@@ -83,29 +76,13 @@ StillResult renderStill(const StillRequest& request) {
   result.frame = request.frame.value_or(state.frame);
   result.resolution = state.resolution;
 
-  // A PNG, TIFF or JPEG is written by a process of its own that opens the media plug-in now,
-  // beside the Vulkan context's creation (output/image_writer_process.h says why).
-  std::unique_ptr<output::ImageWriterProcess> writer;
-  if (const output::ImageFormat format = *output::imageFormatForPath(request.output); format != output::ImageFormat::Exr)
-    writer = output::ImageWriterProcess::start(
-        static_cast<size_t>(state.resolution.x) * static_cast<size_t>(state.resolution.y),
-        output::displayBitsOf(format, request.displayBits));
-
-  FrameBuffers frame = renderOnDevice(request, timeline, state, !writer, result.renderSeconds);
+  FrameBuffers frame = renderOnDevice(request, timeline, state, result.renderSeconds);
   colors.toWorkingSpace(frame);
 
   const output::ImageWriteSettings settings =
       imageWriteSettings(colors, state.background, state.exposure, request.displayBits,
                          {kVersion, timeline.contentHash, timeline.displayPath, result.frame, result.timeSeconds});
-  result.writerProcess = writer && writer->writeImage(request.output, frame, settings);
-  if (result.writerProcess) {
-    result.writerPeakRssKiB = writer->peakRssKiB();
-  } else {
-    if (writer)
-      result.warnings.push_back("fracaleido: warning: the image writer process ended without answering (" +
-                                writer->endedWithoutAnswer() + "); this process writes the image instead");
-    output::writeImage(request.output, frame, settings);
-  }
+  output::writeImage(request.output, frame, settings);
   result.totalSeconds = secondsSince(start);
   return result;
 }

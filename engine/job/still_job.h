@@ -38,9 +38,6 @@ struct StillResult {
   int frame = 0;
   double renderSeconds = 0;  // device work, from the first dispatch to the read-back
   double totalSeconds = 0;   // including device start, shader compile and writing the file
-  bool writerProcess = false;       // the image was written by a writer process (output/image_writer_process.h)
-  int64_t writerPeakRssKiB = 0;     // that process's peak resident memory
-  std::vector<std::string> warnings;  // for stderr: a writer process that ended without answering
 };
 
 StillResult renderStill(const StillRequest& request);

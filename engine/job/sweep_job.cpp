@@ -18,7 +18,6 @@
 #include "output/contact_sheet.h"
 #include "output/frame_pattern.h"
 #include "output/image_writer.h"
-#include "output/media_library.h"
 #include "render/frame_renderer.h"
 #include "shader/compiler.h"
 #include "timeline/timeline.h"
@@ -348,9 +347,7 @@ SweepResult runSweep(const SweepRequest& request, const SweepCallbacks& callback
         options.plannedFrames = static_cast<int>(work.size());  // at most: the renderer may serve fewer
         renderer.emplace(context, compiler, stack, resolution, options);
         ++result.renderers;
-        // The writers' libraries load while the first variant renders (as in still_job.cpp).
         renderer->warmUp(timeline::evaluate(t, sweep.timeSeconds));
-        output::startLoadingMedia();
       }
       if (files.clips) {
         const output::FramePattern pattern = files.clip(w.index);

@@ -1,5 +1,5 @@
-// The contact sheet's geometry (contact_sheet.h): arithmetic only, so it lives in the engine
-// itself; the drawing is in the media plug-in (media_api.h).
+// The contact sheet's geometry (contact_sheet.h): arithmetic only; the drawing, through
+// OpenImageIO, is in contact_sheet.cpp.
 #include <algorithm>
 #include <cmath>
 #include <string>

@@ -1,6 +1,5 @@
 // The image formats by extension and what each can hold: the checks a job makes before any
-// work. This part of image_writer.h needs no OpenImageIO, so it lives in the engine itself;
-// the writing is in the media plug-in (media_api.h).
+// work. This part of image_writer.h needs no OpenImageIO; the writing is in image_writer.cpp.
 #include <algorithm>
 #include <cctype>
 #include <string>

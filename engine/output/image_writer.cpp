@@ -301,6 +301,18 @@ void writeWithOiio(const AtomicFile& file, ImageFormat format, const ImageSpec& 
   writeAllBytes(file.tempPath(), bytes, where);
 }
 
+// The codes of quantiseDisplayFrame as the file's pixels, `codes.bits` deep.
+void writeDisplayCodes(const fs::path& path, ImageFormat format, const DisplayCodes& codes,
+                       const DisplayTransform& display, const ImageMetadata& metadata) {
+  AtomicFile file(path);  // removes its temporary file again if anything below throws
+  const ImageSpec spec = displaySpec(codes, format, display, metadata);
+  writeWithOiio(file, format, spec, [&](OIIO::ImageOutput& out) {
+    return codes.bits == 16 ? out.write_image(TypeDesc::UINT16, codes.words.data())
+                            : out.write_image(TypeDesc::UINT8, codes.bytes.data());
+  });
+  file.commit();
+}
+
 }  // namespace
 
 void writeImage(const fs::path& path, const FrameBuffers& frame, const ImageWriteSettings& settings) {
@@ -328,25 +340,7 @@ void writeDisplayImage(const fs::path& path, const DisplayFrame& frame, const Di
   if (frame.rgb.size() != frame.pixelCount() * 3)
     throw InternalError("writeDisplayImage: " + std::to_string(frame.rgb.size()) + " values for " +
                         std::to_string(frame.width) + "x" + std::to_string(frame.height) + " RGB");
-  writeDisplayCodes(path, quantiseDisplayFrame(frame, displayBitsOf(format, displayBits)), display, metadata);
-}
-
-void writeDisplayCodes(const fs::path& path, const DisplayCodes& codes, const DisplayTransform& display,
-                       const ImageMetadata& metadata) {
-  const ImageFormat format = formatOrUsageError(path);
-  if (format == ImageFormat::Exr) throw InternalError("writeDisplayCodes: '" + path.string() + "' is scene-linear");
-  checkDisplayBits(format, codes.bits);
-  const size_t values = codes.pixelCount() * 3;
-  if (codes.width < 1 || codes.height < 1 || (codes.bits == 16 ? codes.words.size() : codes.bytes.size()) != values)
-    throw InternalError("writeDisplayCodes: " + std::to_string(codes.bits) + "-bit codes of the wrong size for " +
-                        std::to_string(codes.width) + "x" + std::to_string(codes.height) + " RGB");
-  AtomicFile file(path);  // removes its temporary file again if anything below throws
-  const ImageSpec spec = displaySpec(codes, format, display, metadata);
-  writeWithOiio(file, format, spec, [&](OIIO::ImageOutput& out) {
-    return codes.bits == 16 ? out.write_image(TypeDesc::UINT16, codes.words.data())
-                            : out.write_image(TypeDesc::UINT8, codes.bytes.data());
-  });
-  file.commit();
+  writeDisplayCodes(path, format, quantiseDisplayFrame(frame, displayBitsOf(format, displayBits)), display, metadata);
 }
 
 }  // namespace fracaleido::output

@@ -83,9 +83,4 @@ void writeImage(const std::filesystem::path& path, const FrameBuffers& frame, co
 void writeDisplayImage(const std::filesystem::path& path, const DisplayFrame& frame, const DisplayTransform& display,
                        int displayBits, const ImageMetadata& metadata);
 
-// writeDisplayImage after its quantiseDisplayFrame (display_frame.h): the codes as the file's
-// pixels, `codes.bits` deep. The same checks and errors; the same bytes on disk.
-void writeDisplayCodes(const std::filesystem::path& path, const DisplayCodes& codes, const DisplayTransform& display,
-                       const ImageMetadata& metadata);
-
 }  // namespace fracaleido::output

@@ -1,8 +1,8 @@
 #pragma once
 // Private to VideoWriter: the encoder behind its queue, single-threaded (the writer's encoder
-// thread calls it). The libav implementation lives in the media plug-in
-// (video_writer_encoder.cpp, media_api.h); VideoWriter reaches it through this interface, so
-// the engine itself links no libav.
+// thread calls it). The libav implementation is video_writer_encoder.cpp, the only file that
+// includes libav's headers; video_writer.cpp (the queue and its thread) reaches it through
+// this interface.
 #include <filesystem>
 #include <memory>
 #include <string>

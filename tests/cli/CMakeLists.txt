@@ -1,12 +1,10 @@
 # End-to-end tests of the fracaleido executable: exit codes, messages, files written.
 fracaleido_test(cli_tests SOURCES cli_test.cpp render_timelines_test.cpp fuzz_regressions_test.cpp color_cli_test.cpp
                           render_cli_test.cpp render_farm_flags_test.cpp render_kill_resume_test.cpp disk_full_test.cpp
-                          set_cli_test.cpp faults_test.cpp media_plugin_cli_test.cpp driver_filter_cli_test.cpp
+                          set_cli_test.cpp faults_test.cpp driver_filter_cli_test.cpp
                 LIBS fracaleido_core fracaleido_gpu OpenImageIO::OpenImageIO
                 LABEL gpu)
 add_dependencies(cli_tests fracaleido)
-# media_plugin_cli_test.cpp loads the plug-in file itself through FRACALEIDO_MEDIA_PLUGIN.
-target_compile_definitions(cli_tests PRIVATE FRACALEIDO_MEDIA_FILE="${PROJECT_BINARY_DIR}/lib/fracaleido/fracaleido-media.so")
 # `encode` needs no device: its sequences are written by the tests; ffprobe and libav read the result.
 fracaleido_test(encode_cli_tests SOURCES encode_cli_test.cpp LIBS fracaleido_core OpenImageIO::OpenImageIO PkgConfig::AV)
 add_dependencies(encode_cli_tests fracaleido)

@@ -4,9 +4,10 @@
 // Why it exists (issue 8, docs/performance.md "Where a still's CPU goes"): on the VMs this
 // project is measured on, every mmap, first touch, mprotect and munmap of a process with a
 // second running thread pays for TLB shootdowns between its CPUs, which the hypervisor makes
-// dear. The media plug-in's ~260 libraries are that kind of work, and so is the driver's
-// loading; this probe shows in isolation why loading them on a thread beside the frame costs
-// more than the same loading in another process would.
+// dear. Loading OpenImageIO's ~260 libraries is that kind of work, and so is the driver's
+// loading; this probe shows in isolation why loading them on a thread beside the frame cost
+// more than the same loading in another process (the measurement behind the media plug-in's
+// writer process, since removed: docs/performance.md says why).
 //
 // Each "round" maps 64 KiB, touches two pages, write-protects one, and unmaps it.
 #include <pthread.h>
