@@ -76,12 +76,8 @@ std::vector<int> askedFrames(const RenderRequest& request, int frameCount, const
 
 output::FramePattern checkPattern(const std::string& text, int displayBits) {
   output::FramePattern pattern = output::FramePattern::parse(text);
-  const std::filesystem::path first = pattern.pathFor(0);
-  const std::optional<output::ImageFormat> format = output::imageFormatForPath(first);
-  if (!format)
-    throw UsageError(
-        "-o", "unsupported output extension '" + first.extension().string() + "' (expected .exr, .png, .tif or .jpg)");
-  output::checkDisplayBits(*format, displayBits);
+  // The pattern as the user wrote it: its extension is every frame's.
+  output::checkDisplayBits(output::imageFormatOrUsageError(pattern.text()), displayBits);
   output::checkOutputFolder(pattern.folder(), "-o");
   return pattern;
 }

@@ -26,11 +26,7 @@ double secondsSince(Clock::time_point start) {
 
 // Everything about `-o` that can be refused before any work: the format, its bit depth and the folder.
 void checkOutputPath(const std::filesystem::path& output, int displayBits) {
-  const std::optional<output::ImageFormat> format = output::imageFormatForPath(output);
-  if (!format)
-    throw UsageError("-o", "unsupported output extension '" + output.extension().string() +
-                               "' (expected .exr, .png, .tif or .jpg)");
-  output::checkDisplayBits(*format, displayBits);
+  output::checkDisplayBits(output::imageFormatOrUsageError(output), displayBits);
   output::checkOutputFolder(output.parent_path(), "-o");
 }
 

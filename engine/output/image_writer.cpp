@@ -30,26 +30,7 @@ namespace fs = std::filesystem;
 using OIIO::ImageSpec;
 using OIIO::TypeDesc;
 
-// ---- Formats ---------------------------------------------------------------------------
-
-// OIIO's plugin names (ImageOutput::create accepts them in place of a file name).
-const char* oiioFormatName(ImageFormat format) {
-  switch (format) {
-    case ImageFormat::Exr: return "openexr";
-    case ImageFormat::Png: return "png";
-    case ImageFormat::Tiff: return "tiff";
-    case ImageFormat::Jpeg: return "jpeg";
-  }
-  return "";
-}
-
-ImageFormat formatOrUsageError(const fs::path& path) {
-  if (auto format = imageFormatForPath(path)) return *format;
-  const std::string expected = " (expected .exr, .png, .tif or .jpg)";
-  const std::string extension = path.extension().string();
-  if (extension.empty()) throw UsageError("-o", "output file '" + path.string() + "' has no extension" + expected);
-  throw UsageError("-o", "unsupported output extension '" + extension + "'" + expected);
-}
+// ---- Checks ------------------------------------------------------------------------------
 
 // A caller bug, not a user error: the renderer hands over planes of the wrong size.
 void checkBufferSizes(const FrameBuffers& frame, ImageFormat format) {
@@ -59,7 +40,7 @@ void checkBufferSizes(const FrameBuffers& frame, ImageFormat format) {
   const auto emptyOr = [](const std::vector<float>& plane, size_t size) {
     return plane.empty() || plane.size() == size;
   };
-  if (format == ImageFormat::Exr)
+  if (writesAovs(format))
     ok = ok && frame.depth.size() == pixels && frame.normal.size() == 3 * pixels && frame.steps.size() == pixels &&
          emptyOr(frame.ao, pixels) && emptyOr(frame.albedo, 3 * pixels) && emptyOr(frame.trap, 3 * pixels);
   if (!ok)
@@ -279,7 +260,7 @@ void verifyWrittenFile(const fs::path& path, const ImageSpec& spec, const std::s
 void writeWithOiio(const AtomicFile& file, ImageFormat format, const ImageSpec& spec,
                    const std::function<bool(OIIO::ImageOutput&)>& writePixels) {
   const std::string where = "cannot write '" + file.finalPath().string() + "': ";
-  auto out = OIIO::ImageOutput::create(oiioFormatName(format));
+  auto out = OIIO::ImageOutput::create(std::string(imageFormatInfo(format).oiioName));
   if (!out) throw Failure(where + OIIO::geterror());
   const bool viaMemory = format != ImageFormat::Tiff && out->supports("ioproxy");
   std::vector<unsigned char> bytes;
@@ -316,11 +297,11 @@ void writeDisplayCodes(const fs::path& path, ImageFormat format, const DisplayCo
 }  // namespace
 
 void writeImage(const fs::path& path, const FrameBuffers& frame, const ImageWriteSettings& settings) {
-  const ImageFormat format = formatOrUsageError(path);
+  const ImageFormat format = imageFormatOrUsageError(path);
   checkDisplayBits(format, settings.displayBits);
   checkBufferSizes(frame, format);
 
-  if (format == ImageFormat::Exr) {
+  if (imageFormatInfo(format).sceneLinear) {
     AtomicFile file(path);  // removes its temporary file again if anything below throws
     const std::vector<ExrChannel> channels = exrChannels(frame);
     writeWithOiio(file, format, exrSpec(frame, channels, settings.sceneColorSpace, settings.metadata),
@@ -334,8 +315,9 @@ void writeImage(const fs::path& path, const FrameBuffers& frame, const ImageWrit
 
 void writeDisplayImage(const fs::path& path, const DisplayFrame& frame, const DisplayTransform& display,
                        int displayBits, const ImageMetadata& metadata) {
-  const ImageFormat format = formatOrUsageError(path);
-  if (format == ImageFormat::Exr) throw InternalError("writeDisplayImage: '" + path.string() + "' is scene-linear");
+  const ImageFormat format = imageFormatOrUsageError(path);
+  if (imageFormatInfo(format).sceneLinear)
+    throw InternalError("writeDisplayImage: '" + path.string() + "' is scene-linear");
   checkDisplayBits(format, displayBits);
   if (frame.rgb.size() != frame.pixelCount() * 3)
     throw InternalError("writeDisplayImage: " + std::to_string(frame.rgb.size()) + " values for " +

@@ -20,18 +20,9 @@
 
 #include "core/frame_buffers.h"
 #include "output/display_frame.h"
+#include "output/image_format.h"
 
 namespace fracaleido::output {
-
-enum class ImageFormat { Exr, Png, Tiff, Jpeg };
-
-// By extension, case-insensitive: .exr .png .tif .tiff .jpg .jpeg; nullopt otherwise.
-std::optional<ImageFormat> imageFormatForPath(const std::filesystem::path& path);
-
-// Whether the format writes FrameBuffers' AOV planes (depth, normal, steps, ao, albedo, trap):
-// EXR only. The display formats read rgba and background alone, so a job that writes them
-// renders without AOVs (render::RendererOptions::aovs).
-bool writesAovs(ImageFormat format);
 
 // Written into every image (as typed attributes in EXR, as text where the format allows).
 struct ImageMetadata {
@@ -58,15 +49,6 @@ struct ImageWriteSettings {
   SceneColorSpace sceneColorSpace;  // EXR only
   ImageMetadata metadata;
 };
-
-// Bits per channel of a display-referred image: PNG and TIFF take 8 or 16, JPEG 8 only; EXR has
-// none to choose (half and float channels). UsageError("--bit-depth", ...) otherwise; 0 (the
-// format's own) is always fine.
-void checkDisplayBits(ImageFormat format, int bits);
-
-// The bits per channel a display-referred file gets: `requested`, or when 0 the format's own
-// (TIFF 16, PNG and JPEG 8).
-int displayBitsOf(ImageFormat format, int requested);
 
 // Writes `frame` to `path` under a temporary name in the same folder, then renames it, so the
 // final name only ever holds a complete image; an existing file is replaced atomically.

@@ -7,6 +7,9 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <string>
+#include <string_view>
+#include <vector>
 
 #include <unistd.h>
 
@@ -14,6 +17,7 @@
 
 #include "core/color_math.h"
 #include "core/errors.h"
+#include "output/image_reader.h"
 #include "scratch_dir.h"
 
 namespace fracaleido::output {
@@ -125,6 +129,55 @@ TEST(ImageFormatForPath, ByExtensionCaseInsensitive) {
   EXPECT_EQ(imageFormatForPath("exr"), std::nullopt);
 }
 
+// One row per format (image_format.cpp): every format has one, each extension leads to its row,
+// and the list every message gives is made from the rows' first extensions.
+TEST(ImageFormatTable, EveryFormatHasARowAndTheMessageListsTheirExtensions) {
+  std::vector<ImageFormat> formats;
+  for (const ImageFormatInfo& info : imageFormats()) {
+    formats.push_back(info.format);
+    EXPECT_EQ(&imageFormatInfo(info.format), &info);
+    for (std::string_view extension : info.extensions) {
+      if (!extension.empty()) {
+        EXPECT_EQ(imageFormatForPath("a" + std::string(extension)), info.format) << extension;
+      }
+    }
+    EXPECT_EQ(writesAovs(info.format), info.sceneLinear);
+    EXPECT_EQ(displayBitsOf(info.format, 0), info.bits[0]) << info.name;
+  }
+  EXPECT_EQ(formats, (std::vector<ImageFormat>{ImageFormat::Exr, ImageFormat::Png, ImageFormat::Tiff, ImageFormat::Jpeg}));
+  EXPECT_EQ(supportedImageExtensions(), ".exr, .png, .tif or .jpg");
+  EXPECT_EQ(displayBitsOf(ImageFormat::Png, 16), 16);
+}
+
+TEST(ImageFormatTable, ThePathsWithoutAFormatAreUsageErrorsNamingWhatIsMissing) {
+  const auto message = [](const fs::path& path) {
+    try {
+      imageFormatOrUsageError(path);
+    } catch (const UsageError& e) {
+      EXPECT_EQ(e.flag(), "-o");
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("out/still.BMP"),
+            "fracaleido: error: -o: unsupported output extension '.BMP' (expected .exr, .png, .tif or .jpg)");
+  EXPECT_EQ(message("out/f_####"),
+            "fracaleido: error: -o: output file 'out/f_####' has no extension (expected .exr, .png, .tif or .jpg)");
+  EXPECT_EQ(message("out/still.Tiff"), "no error");
+}
+
+// The reader names the same extensions (`encode` of a sequence that is not one of them).
+TEST(ReadImageInfo, AnUnsupportedExtensionIsAnInputErrorListingTheFormats) {
+  try {
+    readImageInfo("frames/f_0000.gif");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "frames/f_0000.gif: error: cannot read image: unsupported extension '.gif' (expected .exr, .png, .tif "
+                 "or .jpg)");
+  }
+}
+
 TEST(WriteImage, UnsupportedExtensionIsAUsageErrorAndWritesNothing) {
   ScratchDir dir;
   try {
@@ -135,7 +188,14 @@ TEST(WriteImage, UnsupportedExtensionIsAUsageErrorAndWritesNothing) {
     EXPECT_STREQ(error.what(), "fracaleido: error: -o: unsupported output extension '.bmp' (expected .exr, .png, .tif or .jpg)");
   }
   EXPECT_TRUE(dir.names().empty());
-  EXPECT_THROW(writeImage(dir / "still", patternFrame(), testSettings()), UsageError);
+  try {
+    writeImage(dir / "still", patternFrame(), testSettings());
+    FAIL() << "expected UsageError";
+  } catch (const UsageError& error) {
+    EXPECT_EQ(std::string(error.what()), "fracaleido: error: -o: output file '" + (dir / "still").string() +
+                                             "' has no extension (expected .exr, .png, .tif or .jpg)");
+  }
+  EXPECT_TRUE(dir.names().empty());
 }
 
 TEST(WriteImage, MismatchedBuffersAreAnInternalError) {
