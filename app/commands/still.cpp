@@ -6,6 +6,7 @@
 #include "commands/command.h"
 #include "core/errors.h"
 #include "job/still_job.h"
+#include "output/image_format.h"
 
 namespace fracaleido::cli {
 namespace {
@@ -34,15 +35,12 @@ int runStill(const StillOptions& options) {
   options.when.resolve(request.timeSeconds, request.frame);
   if (!options.resolution.empty()) request.resolution = parseResolution(options.resolution);
   const job::StillResult result = job::renderStill(request);
-  for (const std::string& warning : result.warnings) std::fprintf(stderr, "%s\n", warning.c_str());
   std::printf("wrote %s (%dx%d, frame %d, t=%g s) in %.2f s (render %.2f s)\n", options.output.c_str(),
               result.resolution.x, result.resolution.y, result.frame, result.timeSeconds, result.totalSeconds,
               result.renderSeconds);
-  // FRACALEIDO_TIMINGS=1: one JSON line for benchmarks (tools/bench/run adds the writer's memory).
+  // FRACALEIDO_TIMINGS=1: one JSON line for benchmarks.
   if (const char* timings = std::getenv("FRACALEIDO_TIMINGS"); timings && std::string(timings) == "1")
-    std::printf("timings {\"total_s\": %.4f, \"render_s\": %.4f, \"writer_process\": %s, \"writer_peak_rss_kib\": %lld}\n",
-                result.totalSeconds, result.renderSeconds, result.writerProcess ? "true" : "false",
-                static_cast<long long>(result.writerPeakRssKiB));
+    std::printf("timings {\"total_s\": %.4f, \"render_s\": %.4f}\n", result.totalSeconds, result.renderSeconds);
   return 0;
 }
 
@@ -54,7 +52,9 @@ Command addStillCommand(CLI::App& app) {
   command->add_option("timeline", options->timeline, "Timeline YAML file")->required();
   addTimeOrFrameOptions(*command, options->when, "Time to render");
   addSetOption(*command, options->set);
-  command->add_option("-o,--output", options->output, "Output image: .exr (scene-linear + AOVs), .png, .tif, .jpg")
+  command->add_option("-o,--output", options->output,
+                      "Output image: " + output::supportedImageExtensions() +
+                          " (EXR scene-linear with AOVs, the others display-referred)")
       ->required();
   command->add_option("--resolution", options->resolution, "Override the timeline's resolution, WIDTHxHEIGHT");
   addDeviceOptions(*command, options->device);

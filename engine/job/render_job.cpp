@@ -18,7 +18,6 @@
 #include "output/atomic_file.h"
 #include "output/frame_pattern.h"
 #include "output/image_writer.h"
-#include "output/media_library.h"
 #include "render/frame_renderer.h"
 #include "shader/compiler.h"
 #include "timeline/timeline.h"
@@ -77,12 +76,8 @@ std::vector<int> askedFrames(const RenderRequest& request, int frameCount, const
 
 output::FramePattern checkPattern(const std::string& text, int displayBits) {
   output::FramePattern pattern = output::FramePattern::parse(text);
-  const std::filesystem::path first = pattern.pathFor(0);
-  const std::optional<output::ImageFormat> format = output::imageFormatForPath(first);
-  if (!format)
-    throw UsageError(
-        "-o", "unsupported output extension '" + first.extension().string() + "' (expected .exr, .png, .tif or .jpg)");
-  output::checkDisplayBits(*format, displayBits);
+  // The pattern as the user wrote it: its extension is every frame's.
+  output::checkDisplayBits(output::imageFormatOrUsageError(pattern.text()), displayBits);
   output::checkOutputFolder(pattern.folder(), "-o");
   return pattern;
 }
@@ -193,14 +188,10 @@ RenderResult renderSequence(const RenderRequest& request, const RenderCallbacks&
   checkFrameFitsDevice(context, timeline, request.resolution.has_value(), options);
   const shader::ShaderCompiler compiler;
   render::FrameRenderer renderer(context, compiler, timeline::operatorStack(timeline), result.plan.resolution, options);
-  // Shaders are linked before the writers' libraries start loading (still_job.cpp says why).
   renderer.warmUp(timeline::evaluate(timeline, 0.0));  // the colouring and AO every frame has
 
-  // Every thread of the renderer and the Vulkan driver exists now; the output's start below,
-  // the thread that loads the writers' libraries first (media_library.h), while the first
-  // frame renders. A video's encoder opens below and waits for them.
+  // Every thread of the renderer and the Vulkan driver exists now; the output's start below.
   const LaterThreadsCpu outputCpu;
-  output::startLoadingMedia();
   std::unique_ptr<FrameSink> sink;
   if (pattern)
     sink = std::make_unique<ImageSequenceSink>(

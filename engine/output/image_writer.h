@@ -20,18 +20,9 @@
 
 #include "core/frame_buffers.h"
 #include "output/display_frame.h"
+#include "output/image_format.h"
 
 namespace fracaleido::output {
-
-enum class ImageFormat { Exr, Png, Tiff, Jpeg };
-
-// By extension, case-insensitive: .exr .png .tif .tiff .jpg .jpeg; nullopt otherwise.
-std::optional<ImageFormat> imageFormatForPath(const std::filesystem::path& path);
-
-// Whether the format writes FrameBuffers' AOV planes (depth, normal, steps, ao, albedo, trap):
-// EXR only. The display formats read rgba and background alone, so a job that writes them
-// renders without AOVs (render::RendererOptions::aovs).
-bool writesAovs(ImageFormat format);
 
 // Written into every image (as typed attributes in EXR, as text where the format allows).
 struct ImageMetadata {
@@ -59,15 +50,6 @@ struct ImageWriteSettings {
   ImageMetadata metadata;
 };
 
-// Bits per channel of a display-referred image: PNG and TIFF take 8 or 16, JPEG 8 only; EXR has
-// none to choose (half and float channels). UsageError("--bit-depth", ...) otherwise; 0 (the
-// format's own) is always fine.
-void checkDisplayBits(ImageFormat format, int bits);
-
-// The bits per channel a display-referred file gets: `requested`, or when 0 the format's own
-// (TIFF 16, PNG and JPEG 8).
-int displayBitsOf(ImageFormat format, int requested);
-
 // Writes `frame` to `path` under a temporary name in the same folder, then renames it, so the
 // final name only ever holds a complete image; an existing file is replaced atomically.
 // Throws UsageError("-o", ...) for an unsupported extension and UsageError("--bit-depth", ...) for
@@ -82,10 +64,5 @@ void writeImage(const std::filesystem::path& path, const FrameBuffers& frame, co
 // InternalError for an EXR path or a frame whose sizes disagree; otherwise as writeImage.
 void writeDisplayImage(const std::filesystem::path& path, const DisplayFrame& frame, const DisplayTransform& display,
                        int displayBits, const ImageMetadata& metadata);
-
-// writeDisplayImage after its quantiseDisplayFrame (display_frame.h): the codes as the file's
-// pixels, `codes.bits` deep. The same checks and errors; the same bytes on disk.
-void writeDisplayCodes(const std::filesystem::path& path, const DisplayCodes& codes, const DisplayTransform& display,
-                       const ImageMetadata& metadata);
 
 }  // namespace fracaleido::output
