@@ -9,7 +9,7 @@ namespace {
 
 // Everything is written and closed by now (files are committed before their jobs return), so
 // the exit skips the teardown: the destructors of some 270 shared libraries and OpenImageIO's
-// thread pools took 20-25 ms of a 0.7 s `still` (issue 8). Sanitizer builds exit normally,
+// thread pools took 20-25 ms of a 0.7 s `still` (docs/performance.md). Sanitizer builds exit normally,
 // as LeakSanitizer checks at exit.
 int leave(int code) {
 #if defined(__SANITIZE_ADDRESS__)
