@@ -7,19 +7,16 @@
 
 #include "core/errors.h"
 #include "core/version.h"
-#include "gpu/context.h"
-#include "job/frame_fit.h"
 #include "job/frame_sink.h"
 #include "job/frame_spec.h"
 #include "job/later_threads_cpu.h"
+#include "job/render_session.h"
 #include "job/stop_signals.h"
 #include "job/video_sink.h"
 #include "job/writer_thread.h"
 #include "output/atomic_file.h"
 #include "output/frame_pattern.h"
 #include "output/image_writer.h"
-#include "render/frame_renderer.h"
-#include "shader/compiler.h"
 #include "timeline/timeline.h"
 
 namespace fracaleido::job {
@@ -180,15 +177,13 @@ RenderResult renderSequence(const RenderRequest& request, const RenderCallbacks&
   }
 
   const StopSignals stopSignals;
-  gpu::Context context(gpu::ContextOptions{request.device.device, request.device.validation});
   // A video is display-referred: AOVs only for an EXR sequence.
-  const render::RendererOptions options{
-      .aovs = pattern && output::writesAovs(*output::imageFormatForPath(pattern->pathFor(0))),
-      .plannedFrames = static_cast<int>(result.plan.frames.size())};
-  checkFrameFitsDevice(context, timeline, request.resolution.has_value(), options);
-  const shader::ShaderCompiler compiler;
-  render::FrameRenderer renderer(context, compiler, timeline::operatorStack(timeline), result.plan.resolution, options);
-  renderer.warmUp(timeline::evaluate(timeline, 0.0));  // the colouring and AO every frame has
+  RenderSession session(request.device,
+                        {.aovs = pattern && output::writesAovs(*output::imageFormatForPath(pattern->pathFor(0))),
+                         .plannedFrames = static_cast<int>(result.plan.frames.size())});
+  // Warmed up for time 0: the colouring and AO mode every frame has.
+  render::FrameRenderer& renderer =
+      session.rendererFor(timeline, request.resolution.has_value(), timeline::evaluate(timeline, 0.0));
 
   // Every thread of the renderer and the Vulkan driver exists now; the output's start below.
   const LaterThreadsCpu outputCpu;
@@ -242,7 +237,7 @@ RenderResult renderSequence(const RenderRequest& request, const RenderCallbacks&
   result.tailSeconds = secondsBetween(lastRendered, Clock::now());
   result.stallSeconds = writer.blockedSeconds();
   result.outputCpuSeconds = outputCpu.seconds() + inlineOutputCpu;
-  result.validationErrors = context.validationCounts().errors;
+  result.validationErrors = session.validationErrors();
   result.totalSeconds = secondsBetween(start, Clock::now());
   return result;
 }

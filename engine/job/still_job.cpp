@@ -6,13 +6,10 @@
 
 #include "core/errors.h"
 #include "core/version.h"
-#include "gpu/context.h"
-#include "job/frame_fit.h"
 #include "gpu/device_selection.h"
+#include "job/render_session.h"
 #include "output/atomic_file.h"
 #include "output/image_writer.h"
-#include "render/frame_renderer.h"
-#include "shader/compiler.h"
 #include "timeline/timeline.h"
 
 namespace fracaleido::job {
@@ -34,12 +31,8 @@ void checkOutputPath(const std::filesystem::path& output, int displayBits) {
 // with AOVs) are gone before the file's own buffers are allocated, not under them.
 FrameBuffers renderOnDevice(const StillRequest& request, const timeline::Timeline& timeline,
                             const scene::FrameState& state, double& renderSeconds) {
-  gpu::Context context(gpu::ContextOptions{request.device.device, request.device.validation});
-  const render::RendererOptions options{.aovs = output::writesAovs(*output::imageFormatForPath(request.output))};
-  checkFrameFitsDevice(context, timeline, request.resolution.has_value(), options);
-  const shader::ShaderCompiler compiler;
-  render::FrameRenderer renderer(context, compiler, timeline::operatorStack(timeline), state.resolution, options);
-  renderer.warmUp(state);
+  RenderSession session(request.device, {.aovs = output::writesAovs(*output::imageFormatForPath(request.output))});
+  render::FrameRenderer& renderer = session.rendererFor(timeline, request.resolution.has_value(), state);
   const Clock::time_point renderStart = Clock::now();
   FrameBuffers frame = renderer.render(state);
   renderSeconds = secondsSince(renderStart);

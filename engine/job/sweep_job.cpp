@@ -9,17 +9,14 @@
 
 #include "core/errors.h"
 #include "core/version.h"
-#include "gpu/context.h"
-#include "job/frame_fit.h"
 #include "job/frame_sink.h"
 #include "job/frame_spec.h"
+#include "job/render_session.h"
 #include "job/stop_signals.h"
 #include "job/sweep_manifest.h"
 #include "output/contact_sheet.h"
 #include "output/frame_pattern.h"
 #include "output/image_writer.h"
-#include "render/frame_renderer.h"
-#include "shader/compiler.h"
 #include "timeline/timeline.h"
 
 namespace fracaleido::job {
@@ -329,26 +326,18 @@ SweepResult runSweep(const SweepRequest& request, const SweepCallbacks& callback
 
   if (!work.empty()) {
     const StopSignals stopSignals;
-    gpu::Context context(gpu::ContextOptions{request.device.device, request.device.validation});
-    const shader::ShaderCompiler compiler;
-    std::optional<render::FrameRenderer> renderer;
+    render::RendererOptions options = kDisplayOnly;
+    options.plannedFrames = static_cast<int>(work.size());  // at most: a renderer may serve fewer
+    // Usually one renderer serves the whole sweep: variants seldom change the operator stack
+    // or the resolution.
+    RenderSession session(request.device, options);
     const Clock::time_point renderingBegan = Clock::now();
     Clock::time_point previous = renderingBegan;
     for (const Work& w : work) {
       const timeline::Timeline& t = timelines.at(w.index);
-      const fractal::OperatorStack stack = timeline::operatorStack(t);
-      const glm::ivec2 resolution = t.output.resolution.value;
-      // Shaders compile per operator stack and images are sized per resolution: both are
-      // usually the same for every variant, so one renderer serves the whole sweep.
-      if (!renderer || renderer->stack() != stack || renderer->resolution() != resolution) {
-        renderer.reset();  // the old images go before the new ones are allocated
-        checkFrameFitsDevice(context, t, request.resolution.has_value(), kDisplayOnly);
-        render::RendererOptions options = kDisplayOnly;
-        options.plannedFrames = static_cast<int>(work.size());  // at most: the renderer may serve fewer
-        renderer.emplace(context, compiler, stack, resolution, options);
-        ++result.renderers;
-        renderer->warmUp(timeline::evaluate(t, sweep.timeSeconds));
-      }
+      render::FrameRenderer* renderer =
+          &session.rendererFor(t, request.resolution.has_value(), timeline::evaluate(t, sweep.timeSeconds));
+      result.renderers = session.renderersMade();
       if (files.clips) {
         const output::FramePattern pattern = files.clip(w.index);
         fs::create_directory(pattern.folder(), ec);
@@ -376,7 +365,7 @@ SweepResult runSweep(const SweepRequest& request, const SweepCallbacks& callback
                                secondsBetween(renderingBegan, now)});
       previous = now;
     }
-    result.validationErrors = context.validationCounts().errors;
+    result.validationErrors = session.validationErrors();
   }
 
   if (!result.stoppedBySignal) {
