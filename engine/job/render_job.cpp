@@ -7,6 +7,7 @@
 
 #include "core/errors.h"
 #include "core/version.h"
+#include "job/frame_plan.h"
 #include "job/frame_sink.h"
 #include "job/frame_spec.h"
 #include "job/later_threads_cpu.h"
@@ -85,24 +86,10 @@ std::vector<int> framesToRender(const output::FramePattern& pattern, const std::
   const std::vector<int> there = pattern.existingFrames();
   if (there.empty() || existing == ExistingFrames::Overwrite) return asked;
   if (existing == ExistingFrames::Refuse)
-    throw UsageError("-o", "'" + pattern.folder().string() + "' already holds " + std::to_string(there.size()) +
-                               " frame" + (there.size() == 1 ? "" : "s") + " of '" + pattern.text() + "' (" +
-                               describeFrames(there) +
-                               "): give --resume to render only the missing frames, or --overwrite to replace them");
-  std::vector<int> missing;
-  std::set_difference(asked.begin(), asked.end(), there.begin(), there.end(), std::back_inserter(missing));
-  return missing;
-}
-
-// Temporary files a killed run left for the frames about to be rendered; other frames' are
-// left alone, since another job (a farm node) may be writing them right now.
-int removeLeftovers(const output::FramePattern& pattern, const std::vector<int>& frames) {
-  int removed = 0;
-  for (const std::filesystem::path& leftover : pattern.leftoverTemporaries(frames)) {
-    std::error_code ec;
-    if (std::filesystem::remove(leftover, ec)) ++removed;
-  }
-  return removed;
+    refuseExisting(pattern.folder(),
+                   std::to_string(there.size()) + " frame" + (there.size() == 1 ? "" : "s") + " of '" + pattern.text() + "'",
+                   there, "frames");
+  return framesMissing(asked, there);
 }
 
 output::VideoOptions videoOptions(const RenderRequest& request, const timeline::Timeline& timeline,

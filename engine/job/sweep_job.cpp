@@ -9,6 +9,7 @@
 
 #include "core/errors.h"
 #include "core/version.h"
+#include "job/frame_plan.h"
 #include "job/frame_sink.h"
 #include "job/frame_spec.h"
 #include "job/render_session.h"
@@ -217,36 +218,25 @@ std::vector<Work> plan(const SweepFile& sweep, const VariantFiles& files, const 
     const std::vector<int> there = presentFrames(files, sweep, index, stills);
     if (!there.empty()) present.push_back(index);
     Work w{index, wanted};
-    if (request.existing == ExistingFrames::Resume) {
-      w.frames.clear();
-      std::set_difference(wanted.begin(), wanted.end(), there.begin(), there.end(), std::back_inserter(w.frames));
-    }
+    if (request.existing == ExistingFrames::Resume) w.frames = framesMissing(wanted, there);
     if (w.frames.empty()) ++result.skipped;
     else work.push_back(std::move(w));
   }
   if (!present.empty() && request.existing == ExistingFrames::Refuse)
-    throw UsageError("-o", "'" + files.folder.string() + "' already holds " + std::to_string(present.size()) +
-                               " of this sweep's variants (" + describeFrames(present) +
-                               "): give --resume to render only the missing ones, or --overwrite to replace them");
+    refuseExisting(files.folder, std::to_string(present.size()) + " of this sweep's variants", present, "ones");
   return work;
 }
 
+// A clip's leftovers are its frames'; a still's is the stills pattern's "frame" of its index.
 int removeLeftovers(const VariantFiles& files, const std::vector<Work>& work) {
-  std::vector<fs::path> leftovers;
   if (files.clips) {
-    for (const Work& w : work)
-      for (const fs::path& p : files.clip(w.index).leftoverTemporaries(w.frames)) leftovers.push_back(p);
-  } else {
-    std::vector<int> indices;
-    for (const Work& w : work) indices.push_back(w.index);
-    leftovers = files.stills().leftoverTemporaries(indices);
+    int removed = 0;
+    for (const Work& w : work) removed += job::removeLeftovers(files.clip(w.index), w.frames);
+    return removed;
   }
-  int removed = 0;
-  for (const fs::path& p : leftovers) {
-    std::error_code ec;
-    if (fs::remove(p, ec)) ++removed;
-  }
-  return removed;
+  std::vector<int> indices;
+  for (const Work& w : work) indices.push_back(w.index);
+  return job::removeLeftovers(files.stills(), indices);
 }
 
 // Every variant of the sweep complete in the folder (this shard's and the others').
