@@ -13,15 +13,16 @@
 //   accTrap:    xyz trap values of the front-most hit, w 0
 // Averages for what filters like colour; the front-most sample for what is data (depth,
 // normals, trap values), which an average across a silhouette would turn into nonsense.
-// The four AOV outputs exist only where the renderer wants AOVs (an EXR); display outputs
-// need accColor alone, and without FRAC_AOV_OUTPUTS the images are neither bound nor written.
+// The AOV outputs are the images of engine/core/aovs.h's table (each row says which image and
+// components hold it and how its samples combine), in its numbering: binding 7 + Aov::image.
+// They exist only where the renderer wants AOVs (an EXR); display outputs need accColor
+// alone, and without FRAC_AOV_OUTPUTS the images are neither bound nor written.
 //@inject AOV_OUTPUTS
 //@include "shared/frame_abi.h"
-#if FRAC_AOV_OUTPUTS
-#define FRAC_HIT_LIST_BINDING 11
-#else
-#define FRAC_HIT_LIST_BINDING 7
+#if FRAC_AOV_OUTPUTS && FRAC_AOV_IMAGES != 4
+#error "shade.comp declares 4 AOV output images; engine/core/aovs.h's table has FRAC_AOV_IMAGES"
 #endif
+#define FRAC_HIT_LIST_BINDING (7 + FRAC_AOV_IMAGES)  // after the images (render::buildPipeline)
 layout(local_size_x = FRAC_WORKGROUP_SIZE, local_size_y = FRAC_WORKGROUP_SIZE) in;
 
 //@include "frame_blocks.glsl"

@@ -1,22 +1,23 @@
 #pragma once
 // What a rendered frame hands to its sinks: plain float planes, row-major, top row first.
-// With anti-aliasing (render.samples > 1) the colour-like planes are averages over a pixel's
-// samples and the data-like ones come from its front-most hit (docs/shading.md, "AOVs").
+// With anti-aliasing (render.samples > 1) the colour is an average over a pixel's samples;
+// each AOV plane combines them by its row's rule (core/aovs.h; docs/shading.md, "AOVs").
+#include <array>
 #include <cstddef>
 #include <vector>
+
+#include "core/aovs.h"
 
 namespace fracaleido {
 
 struct FrameBuffers {
   int width = 0;
   int height = 0;
-  std::vector<float> rgba;    // scene-linear RGB premultiplied by A; A = coverage. 4 per pixel. Average.
-  std::vector<float> depth;   // camera-space depth along the view axis; +inf where nothing was hit. Front-most.
-  std::vector<float> normal;  // world-space unit normal, 3 per pixel; 0 where nothing was hit. Front-most.
-  std::vector<float> steps;   // march steps taken, 1 per pixel. Average.
-  std::vector<float> ao;      // ambient occlusion, 1 = unoccluded (also where nothing was hit). Average.
-  std::vector<float> albedo;  // linear surface colour before lighting, 3 per pixel; 0 on a miss. Average.
-  std::vector<float> trap;    // orbit-trap weights, or the trap distance in the first of 3; 0 on a miss. Front-most.
+  std::vector<float> rgba;  // scene-linear RGB premultiplied by A; A = coverage. 4 per pixel. Average.
+  // One plane per row of kAovs (aovs[aov::kDepth] is Z, ...): kAovs[i].components() floats a
+  // pixel, interleaved; what each holds is the row's meaning. An empty plane: the frame has no
+  // such AOV (a frame rendered without AOVs, render::RendererOptions::aovs, has none).
+  std::array<std::vector<float>, kAovs.size()> aovs;
   // Scene-linear colour behind the fractal, 3 per pixel: display outputs composite RGB over
   // it (rgb + (1 - A) * background); the EXR's RGB never contains it. Filled for a gradient;
   // empty for a uniform background, which the sinks take from the frame's colour instead.

@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "color/builtin_config.h"
+#include "core/aovs.h"
 #include "core/errors.h"
 #include "output/atomic_file.h"
 #include "timeline/timeline.h"
@@ -106,7 +107,8 @@ void ColorSetup::toWorkingSpace(FrameBuffers& frame) const {
   if (!convertsFromRec709_) return;
   const glm::mat3& m = config_.workingSpace().fromLinearRec709;
   convertColors(frame.rgba, 4, m);  // premultiplied stays premultiplied: the matrix is linear
-  convertColors(frame.albedo, 3, m);
+  for (size_t row = 0; row < kAovs.size(); ++row)
+    if (kAovs[row].color) convertColors(frame.aovs[row], 3, m);  // albedo; not positions or normals
   convertColors(frame.background, 3, m);
 }
 

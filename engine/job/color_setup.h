@@ -49,8 +49,9 @@ class ColorSetup {
   const color::DisplayView& displayView() const { return processor_.displayView(); }
 
   // The renderer shades in linear Rec.709 (a timeline's colours are Rec.709); a studio config's
-  // working space may differ, so its pixels (colour, albedo, background plane) are converted
-  // once after rendering. No-ops for a Rec.709 working space.
+  // working space may differ, so its pixels (colour, the AOVs that are colours: Aov::color in
+  // core/aovs.h, the background plane) are converted once after rendering. No-ops for a
+  // Rec.709 working space.
   void toWorkingSpace(FrameBuffers& frame) const;
   glm::vec3 toWorkingSpace(glm::vec3 linearRec709) const;
 

@@ -19,6 +19,7 @@
 #include <limits>
 #include <vector>
 
+#include "core/aovs.h"
 #include "core/errors.h"
 #include "core/version.h"
 #include "output/atomic_file.h"
@@ -55,13 +56,12 @@ ImageFormat formatOrUsageError(const fs::path& path) {
 void checkBufferSizes(const FrameBuffers& frame, ImageFormat format) {
   const size_t pixels = frame.pixelCount();
   bool ok = frame.width > 0 && frame.height > 0 && frame.rgba.size() == 4 * pixels;
-  // The AOV planes (ao, albedo, trap) are optional: an empty one writes no channels.
-  const auto emptyOr = [](const std::vector<float>& plane, size_t size) {
-    return plane.empty() || plane.size() == size;
-  };
-  if (format == ImageFormat::Exr)
-    ok = ok && frame.depth.size() == pixels && frame.normal.size() == 3 * pixels && frame.steps.size() == pixels &&
-         emptyOr(frame.ao, pixels) && emptyOr(frame.albedo, 3 * pixels) && emptyOr(frame.trap, 3 * pixels);
+  // Every AOV plane but Z (the EXR's z channel) is optional: an empty one writes no channels.
+  if (format == ImageFormat::Exr) {
+    ok = ok && frame.aovs[aov::kDepth].size() == pixels;
+    for (size_t row = 0; row < kAovs.size(); ++row)
+      ok = ok && (frame.aovs[row].empty() || frame.aovs[row].size() == size_t(kAovs[row].components()) * pixels);
+  }
   if (!ok)
     throw InternalError("internal error: writeImage: buffer sizes do not match " + std::to_string(frame.width) +
                         "x" + std::to_string(frame.height));
@@ -137,31 +137,28 @@ void addTextMetadata(ImageSpec& spec, const ImageMetadata& metadata, const char*
 // One EXR channel: its name, its storage format, and where its values come from (element
 // `offset` of every `stride` floats of `plane`).
 struct ExrChannel {
-  const char* name;
+  std::string_view name;
   TypeDesc format;
   const std::vector<float>* plane;
   size_t stride, offset;
 };
 
-// OpenEXR stores channels sorted by name whatever order they are written in; OIIO reads them
-// back as R G B A Z, then other unlayered channels (AO, steps), then layers (N., albedo.,
-// trap.). Writing in that same order keeps the written and the read-back ImageSpec identical.
-// Depth and step counts need more than half's 11 bits of mantissa (and its 65504 limit).
+// R G B A, then the channels of each AOV plane the frame has, as core/aovs.h's table lists
+// them: in the order OIIO reads an EXR back (R G B A Z, the unlayered channels, the layers;
+// OpenEXR stores them sorted by name whatever order they are written in), which keeps the
+// written and the read-back ImageSpec identical.
 std::vector<ExrChannel> exrChannels(const FrameBuffers& frame) {
+  static_assert(kAovs[0].name == "Z", "exrSpec's z_channel is the first after R G B A");
   const TypeDesc h = TypeDesc::HALF, f = TypeDesc::FLOAT;
   std::vector<ExrChannel> channels = {{"R", h, &frame.rgba, 4, 0}, {"G", h, &frame.rgba, 4, 1},
-                                      {"B", h, &frame.rgba, 4, 2}, {"A", h, &frame.rgba, 4, 3},
-                                      {"Z", f, &frame.depth, 1, 0}};
-  if (!frame.ao.empty()) channels.push_back({"AO", h, &frame.ao, 1, 0});
-  channels.push_back({"steps", f, &frame.steps, 1, 0});
-  for (size_t c = 0; c < 3; ++c) channels.push_back({std::array{"N.X", "N.Y", "N.Z"}[c], h, &frame.normal, 3, c});
-  if (!frame.albedo.empty())
-    for (size_t c = 0; c < 3; ++c)
-      channels.push_back({std::array{"albedo.R", "albedo.G", "albedo.B"}[c], h, &frame.albedo, 3, c});
-  // Trap distances can be large and small at once; weights are 0..1: float keeps both exact enough.
-  if (!frame.trap.empty())
-    for (size_t c = 0; c < 3; ++c)
-      channels.push_back({std::array{"trap.X", "trap.Y", "trap.Z"}[c], f, &frame.trap, 3, c});
+                                      {"B", h, &frame.rgba, 4, 2}, {"A", h, &frame.rgba, 4, 3}};
+  for (size_t row = 0; row < kAovs.size(); ++row) {
+    if (frame.aovs[row].empty()) continue;
+    const auto components = static_cast<size_t>(kAovs[row].components());
+    for (size_t c = 0; c < components; ++c)
+      channels.push_back({kAovs[row].channels[c], kAovs[row].precision == AovPrecision::Half ? h : f,
+                          &frame.aovs[row], components, c});
+  }
   return channels;
 }
 

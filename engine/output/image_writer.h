@@ -1,10 +1,9 @@
 #pragma once
 // Still images and image-sequence frames, through OpenImageIO (kept out of this header).
 // The format follows the extension; see docs/output.md:
-//  - EXR is scene-linear with AOVs: R G B A (half, RGB premultiplied, no background),
-//    Z (float, +inf on a miss), AO (half), steps (float), N.X N.Y N.Z (half), albedo.R
-//    albedo.G albedo.B (half), trap.X trap.Y trap.Z (float); AO, albedo and trap only when the
-//    frame has those planes (docs/shading.md, "AOVs"); zip compression;
+//  - EXR is scene-linear with AOVs: R G B A (half, RGB premultiplied, no background), then
+//    the channels of each AOV plane the frame has, as core/aovs.h's table names and types
+//    them (Z, float, +inf on a miss, is required; docs/shading.md, "AOVs"); zip compression;
 //    the working space's chromaticities and name, and fracaleido:* metadata.
 //  - PNG (8 or 16-bit), TIFF (16-bit), JPEG (8-bit, quality 95) are display-referred RGB: the
 //    fractal composited over the background, then the caller's display transform (the OCIO
@@ -28,7 +27,7 @@ enum class ImageFormat { Exr, Png, Tiff, Jpeg };
 // By extension, case-insensitive: .exr .png .tif .tiff .jpg .jpeg; nullopt otherwise.
 std::optional<ImageFormat> imageFormatForPath(const std::filesystem::path& path);
 
-// Whether the format writes FrameBuffers' AOV planes (depth, normal, steps, ao, albedo, trap):
+// Whether the format writes FrameBuffers' AOV planes (FrameBuffers::aovs):
 // EXR only. The display formats read rgba and background alone, so a job that writes them
 // renders without AOVs (render::RendererOptions::aovs).
 bool writesAovs(ImageFormat format);

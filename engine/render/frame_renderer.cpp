@@ -7,6 +7,7 @@
 #include <limits>
 #include <optional>
 
+#include "core/aovs.h"
 #include "core/errors.h"
 #include "render/ao_pass.h"
 #include "render/background.h"
@@ -107,9 +108,11 @@ struct FrameRenderer::Impl {
   gpu::Image coneStart;
   // The rays the first part of a march in two parts leaves going (march.comp saveRay).
   gpu::Image continuation;
-  // What the shade pass accumulates over the samples (shaders/shade.comp); the four AOV
-  // images only with options.aovs (without, they stay empty and unbound).
-  gpu::Image outColor, outAlbedo, outSurface, outNormal, outTrap;
+  // What the shade pass accumulates over the samples (shaders/shade.comp); the AOV images
+  // (core/aovs.h's numbering, Aov::image) only with options.aovs (without, they stay empty
+  // and unbound).
+  gpu::Image outColor;
+  std::array<gpu::Image, kAovImages> outAovs;
   // One band of rows of every output image, in the order of `outputs`, reused band after band.
   gpu::Buffer staging;
   std::vector<gpu::Image*> outputs;
@@ -320,10 +323,7 @@ struct FrameRenderer::Impl {
     OutputTexels texels;
     texels.color = bandTexels(0, rows);
     if (!options.aovs) return texels;
-    texels.albedo = bandTexels(1, rows);
-    texels.surface = bandTexels(2, rows);
-    texels.normal = bandTexels(3, rows);
-    texels.trap = bandTexels(4, rows);
+    for (size_t i = 0; i < kAovImages; ++i) texels.aovImages[i] = bandTexels(1 + i, rows);
     return texels;
   }
 
@@ -369,7 +369,8 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   impl_ = std::make_unique<Impl>(context, std::move(stack), resolution, options);
   Impl& r = *impl_;
   r.outputs = {&r.outColor};
-  if (options.aovs) r.outputs.insert(r.outputs.end(), {&r.outAlbedo, &r.outSurface, &r.outNormal, &r.outTrap});
+  if (options.aovs)
+    for (gpu::Image& image : r.outAovs) r.outputs.push_back(&image);
 
   // Memory first, pipelines after: on a CPU device the context faults the new memory in on a
   // thread of its own (gpu/prefault.h) while this one compiles the shaders.

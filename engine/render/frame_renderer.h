@@ -35,10 +35,10 @@ struct RendererOptions {
   // next is copied: a full-frame copy of every output would be 0.66 GB more at 4K. 0: as many
   // rows as fit render/memory_budget.h's kStagingBudgetBytes (32 MiB). Tests force a few rows.
   int readbackRows = 0;
-  // Whether render() fills the AOV planes of FrameBuffers (depth, normal, steps, ao, albedo,
-  // trap) besides rgba and background. Only EXR writes them; without them the shade pass has
-  // no AOV output images to allocate, write or copy back (0.53 GB less on the device at 4K) and
-  // those planes stay empty. The colour is the same either way, bit for bit.
+  // Whether render() fills the AOV planes of FrameBuffers (one per row of core/aovs.h's table)
+  // besides rgba and background. Only EXR writes them; without them the shade pass has no AOV
+  // output images to allocate, write or copy back (kAovImages: 0.53 GB less on the device at
+  // 4K) and those planes stay empty. The colour is the same either way, bit for bit.
   bool aovs = true;
   // Whether each march tile starts with the cone pass (shaders/march_cone.comp): one cone per
   // 4x4 block of pixels marches the stretch of ray the block shares, and the pixels march on

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/aovs.h"
 #include "core/errors.h"
 #include "render/passes.h"
 #include "shaders/shared/frame_abi.h"
@@ -12,11 +13,11 @@ namespace fracaleido::render {
 namespace {
 
 // Keep in step with FrameRenderer::Impl: surface and trap (rgba32f), normal, ao and aoBlurred
-// (rgba16f), then the shade pass's outputs (rgba32f): colour, and with AOVs albedo, surface,
-// normal and trap.
+// (rgba16f), then the shade pass's outputs (rgba32f): colour, and with AOVs the AOV images of
+// core/aovs.h's table.
 constexpr int kWorkImages = 2;
 constexpr int kHalfImages = 3;
-constexpr int kAovImages = 4;
+constexpr int kAovOutputs = static_cast<int>(kAovImages);
 constexpr uint64_t kBytesPerTexel = gpu::texelBytes(gpu::ImagePrecision::Float32);
 constexpr uint64_t kBytesPerHalfTexel = gpu::texelBytes(gpu::ImagePrecision::Float16);
 
@@ -32,7 +33,7 @@ FrameMemory frameMemory(glm::ivec2 resolution, const RendererOptions& options, u
   memory.resolution = resolution;
   const auto width = static_cast<uint64_t>(resolution.x), height = static_cast<uint64_t>(resolution.y);
   memory.planeBytes = width * height * kBytesPerTexel;
-  memory.outputImages = 1 + (options.aovs ? kAovImages : 0);
+  memory.outputImages = 1 + (options.aovs ? kAovOutputs : 0);
   memory.images = kWorkImages + memory.outputImages;
   memory.halfPlaneBytes = width * height * kBytesPerHalfTexel;
   memory.halfImages = kHalfImages;

@@ -15,8 +15,8 @@
 namespace fracaleido::render {
 
 // The most the read-back staging buffer holds: one band of rows of every output image. Small
-// next to the frame's images (1.24 GiB at 4K), big enough that a 4K frame is 20 copies (each
-// its own submission) rather than 2160.
+// next to the frame's images (1.06 GiB at 4K with AOVs), big enough that a 4K frame with AOVs
+// is 20 copies (each its own submission) rather than 2160.
 inline constexpr uint64_t kStagingBudgetBytes = uint64_t{32} << 20;
 
 struct FrameMemory {
@@ -25,7 +25,7 @@ struct FrameMemory {
   int images = 0;             // rgba32f: the G-buffer (surface, normal, trap) and the shade pass's outputs
   uint64_t halfPlaneBytes = 0;  // one rgba16f image of the frame: width * height * 8
   int halfImages = 0;           // rgba16f: AO and the blur's scratch
-  int outputImages = 0;       // of those, the ones copied back: colour, and 4 more with AOVs
+  int outputImages = 0;       // of those, the ones copied back: colour, and kAovImages more with AOVs
   uint64_t coneBytes = 0;     // the cone pass's image: a texel per block of FRAC_CONE_BLOCK pixels a side
   uint64_t continuationBytes = 0;  // the two-part march's rays going on (render::continuationSize), or 0
   int bandRows = 0;           // rows of the frame per read-back band
@@ -43,9 +43,9 @@ struct FrameMemory {
 };
 
 // The device memory a FrameRenderer of this resolution and these options allocates (sides >= 1,
-// options.readbackRows >= 0): its images (4 more with options.aovs), and a staging buffer of
-// options.readbackRows rows, or of as many rows as fit kStagingBudgetBytes (at least one; at
-// most the frame's height).
+// options.readbackRows >= 0): its images (kAovImages more with options.aovs), and a staging
+// buffer of options.readbackRows rows, or of as many rows as fit kStagingBudgetBytes (at least
+// one; at most the frame's height).
 // The hit list holds a whole sample's hits where that fits one storage buffer of
 // `maxStorageBufferBytes` (render::hitListCovers), else one tile's. The continuation image of
 // a march in parts is counted where options.marchRays says 8 (render::marchesInParts). The

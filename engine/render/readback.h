@@ -3,25 +3,25 @@
 // planes (internal to engine/render). They reach host memory a band of rows at a time through
 // one staging buffer (FrameRenderer), and each band is appended to the planes here before the
 // next is copied, so no full-frame copy of an output ever exists on the host.
+#include <array>
 #include <span>
 
+#include "core/aovs.h"
 #include "core/frame_buffers.h"
 
 namespace fracaleido::render {
 
 // One band of rows of each output image, as Commands::copyImageRowsToBuffer leaves them: the
 // same number of tightly packed rgba32f texels in each span (whole rows of the frame). Without
-// AOVs only `color` is there and the other spans are empty.
+// AOVs only `color` is there and the AOV images' spans are empty.
 struct OutputTexels {
-  std::span<const float> color;    // rgb premultiplied, a coverage
-  std::span<const float> albedo;   // rgb albedo, w AO
-  std::span<const float> surface;  // x front-most depth, y steps
-  std::span<const float> normal;   // xyz
-  std::span<const float> trap;     // xyz
+  std::span<const float> color;  // rgb premultiplied, a coverage
+  // The AOV images in kAovs' numbering (Aov::image): each row's components where it says.
+  std::array<std::span<const float>, kAovImages> aovImages;
 };
 
-// Reserves the planes the bands will fill (rgba; with `aovs` also depth, normal, steps, ao,
-// albedo and trap) for out.width x out.height, empty, so appending never reallocates.
+// Reserves the planes the bands will fill (rgba; with `aovs` also one plane per row of kAovs)
+// for out.width x out.height, empty, so appending never reallocates.
 void reserveOutputPlanes(FrameBuffers& out, bool aovs);
 
 // Appends the band's pixels to the planes of `out`: bands must come top row first, each

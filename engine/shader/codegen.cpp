@@ -4,6 +4,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/aovs.h"
 #include "core/errors.h"
 #include "embedded_shaders.h"
 
@@ -261,7 +262,9 @@ ShaderSource generateMarchConeShader(fractal::OperatorStackView stack, bool step
 }
 
 ShaderSource generateShadeShader(bool aovOutputs) {
-  const Injection aovs{"AOV_OUTPUTS", std::string("#define FRAC_AOV_OUTPUTS ") + (aovOutputs ? "1" : "0") + "\n"};
+  const Injection aovs{"AOV_OUTPUTS", std::string("#define FRAC_AOV_OUTPUTS ") + (aovOutputs ? "1" : "0") +
+                                          "\n#define FRAC_AOV_IMAGES " + std::to_string(aovOutputs ? kAovImages : 0) +
+                                          "\n"};
   return expandTemplate("shade.comp", {&aovs, 1});
 }
 

@@ -54,8 +54,8 @@ ShaderSource generateSurfaceShader(fractal::OperatorStackView stack, int chains 
 // invocation marches `chains` (2 or 8; render::coneChainsFor) cones as that many DE chains.
 ShaderSource generateMarchConeShader(fractal::OperatorStackView stack, bool stepsAov = true,
                                      int chains = 2);
-// The shade pass: Phong over the G-buffer, into the colour output and, with `aovOutputs`, the
-// four AOV outputs (bindings 6..9; without them the shader has bindings 0..5 only).
+// The shade pass: Phong over the G-buffer, into the colour output (binding 6) and, with
+// `aovOutputs`, the kAovImages AOV outputs of core/aovs.h (bindings 7..), then the hit list.
 ShaderSource generateShadeShader(bool aovOutputs = true);
 // A test/diagnostic kernel: the distance estimator and orbit-trap weights at given points.
 ShaderSource generateDistanceProbeShader(fractal::OperatorStackView stack);

@@ -41,9 +41,9 @@ FrameBuffers testFrame() {
       const float g = level * (0.5f + 0.5f * std::cos(6.2832f * (hue - 0.33f)));
       const float b = level * (0.5f + 0.5f * std::cos(6.2832f * (hue - 0.67f)));
       frame.rgba.insert(frame.rgba.end(), {r * a, g * a, b * a, a});
-      frame.depth.push_back(a > 0 ? 2.0f : std::numeric_limits<float>::infinity());
-      frame.normal.insert(frame.normal.end(), {0.0f, 0.0f, a > 0 ? 1.0f : 0.0f});
-      frame.steps.push_back(10.0f);
+      frame.aovs[aov::kDepth].push_back(a > 0 ? 2.0f : std::numeric_limits<float>::infinity());
+      frame.aovs[aov::kNormal].insert(frame.aovs[aov::kNormal].end(), {0.0f, 0.0f, a > 0 ? 1.0f : 0.0f});
+      frame.aovs[aov::kSteps].push_back(10.0f);
     }
   }
   return frame;

@@ -58,9 +58,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   FrameBuffers frame = output::readSceneLinearImage(argv[1]);
-  frame.depth.assign(frame.pixelCount(), 1.0f);
-  frame.normal.assign(frame.pixelCount() * 3, 0.0f);
-  frame.steps.assign(frame.pixelCount(), 10.0f);
+  frame.aovs[aov::kDepth].assign(frame.pixelCount(), 1.0f);
+  frame.aovs[aov::kNormal].assign(frame.pixelCount() * 3, 0.0f);
+  frame.aovs[aov::kSteps].assign(frame.pixelCount(), 10.0f);
   std::printf("frame %dx%d (%s)\n", frame.width, frame.height, argv[1]);
 
   std::printf("colour transform (composite + OCIO), median of 7:\n");

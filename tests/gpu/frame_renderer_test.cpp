@@ -54,7 +54,8 @@ std::vector<ReferencePixel> cpuMarch(const scene::FrameState& frame) {
 
 bool gpuHit(const FrameBuffers& f, size_t i) { return f.rgba[4 * i + 3] == 1.0f; }
 glm::vec3 gpuNormal(const FrameBuffers& f, size_t i) {
-  return {f.normal[3 * i], f.normal[3 * i + 1], f.normal[3 * i + 2]};
+  const std::vector<float>& normal = f.aovs[aov::kNormal];
+  return {normal[3 * i], normal[3 * i + 1], normal[3 * i + 2]};
 }
 
 // The output contract (docs/output.md) for every pixel: A exactly 1 or 0; a miss has
@@ -62,21 +63,22 @@ glm::vec3 gpuNormal(const FrameBuffers& f, size_t i) {
 // Steps: 1..max_steps for a hit, 0..max_steps for a miss (0: outside the bounding sphere).
 void expectOutputContract(const FrameBuffers& f, int maxSteps) {
   ASSERT_EQ(f.rgba.size(), 4 * f.pixelCount());
-  ASSERT_EQ(f.depth.size(), f.pixelCount());
-  ASSERT_EQ(f.normal.size(), 3 * f.pixelCount());
-  ASSERT_EQ(f.steps.size(), f.pixelCount());
+  const std::vector<float> &depth = f.aovs[aov::kDepth], &steps = f.aovs[aov::kSteps];
+  ASSERT_EQ(depth.size(), f.pixelCount());
+  ASSERT_EQ(f.aovs[aov::kNormal].size(), 3 * f.pixelCount());
+  ASSERT_EQ(steps.size(), f.pixelCount());
   for (size_t i = 0; i < f.pixelCount(); ++i) {
     const float alpha = f.rgba[4 * i + 3];
     ASSERT_TRUE(alpha == 0.0f || alpha == 1.0f) << "pixel " << i << " alpha " << alpha;
-    ASSERT_GE(f.steps[i], alpha == 0.0f ? 0.0f : 1.0f);  // 0: the ray missed the bounding sphere
-    ASSERT_LE(f.steps[i], float(maxSteps));
+    ASSERT_GE(steps[i], alpha == 0.0f ? 0.0f : 1.0f);  // 0: the ray missed the bounding sphere
+    ASSERT_LE(steps[i], float(maxSteps));
     if (alpha == 0.0f) {
       for (int c = 0; c < 3; ++c) ASSERT_EQ(f.rgba[4 * i + size_t(c)], 0.0f) << "pixel " << i;
       ASSERT_EQ(gpuNormal(f, i), glm::vec3(0)) << "pixel " << i;
-      ASSERT_TRUE(std::isinf(f.depth[i]) && f.depth[i] > 0) << "pixel " << i << " depth " << f.depth[i];
+      ASSERT_TRUE(std::isinf(depth[i]) && depth[i] > 0) << "pixel " << i << " depth " << depth[i];
     } else {
       ASSERT_NEAR(glm::length(gpuNormal(f, i)), 1.0f, 1e-4f) << "pixel " << i;
-      ASSERT_TRUE(std::isfinite(f.depth[i]) && f.depth[i] > 0) << "pixel " << i << " depth " << f.depth[i];
+      ASSERT_TRUE(std::isfinite(depth[i]) && depth[i] > 0) << "pixel " << i << " depth " << depth[i];
       for (int c = 0; c < 3; ++c) ASSERT_GE(f.rgba[4 * i + size_t(c)], 0.0f);
     }
   }
@@ -96,7 +98,7 @@ Comparison compare(const FrameBuffers& gpu, const std::vector<ReferencePixel>& c
     if (hit != cpu[i].hit) ++c.maskDiffers;
     if (!hit || !cpu[i].hit) continue;
     ++c.bothHit;
-    const float depthError = std::abs(gpu.depth[i] - cpu[i].depth) / cpu[i].depth;
+    const float depthError = std::abs(gpu.aovs[aov::kDepth][i] - cpu[i].depth) / cpu[i].depth;
     c.worstDepthError = std::max(c.worstDepthError, depthError);
     c.depthAgrees += depthError <= 1e-3f;
     c.normalAgrees += glm::dot(gpuNormal(gpu, i), cpu[i].normal) > 0.99f;
@@ -177,12 +179,12 @@ TEST_F(GpuTest, OverRelaxedMarchKeepsThePlainImageWithFewerSteps) {
   size_t maskDiffers = 0, both = 0, depthAgrees = 0;
   double plainSteps = 0, relaxedSteps = 0;
   for (size_t i = 0; i < a.pixelCount(); ++i) {
-    plainSteps += a.steps[i];
-    relaxedSteps += b.steps[i];
+    plainSteps += a.aovs[aov::kSteps][i];
+    relaxedSteps += b.aovs[aov::kSteps][i];
     maskDiffers += gpuHit(a, i) != gpuHit(b, i);
     if (!gpuHit(a, i) || !gpuHit(b, i)) continue;
     ++both;
-    depthAgrees += std::abs(b.depth[i] - a.depth[i]) <= 1.5f * cone * a.depth[i];
+    depthAgrees += std::abs(b.aovs[aov::kDepth][i] - a.aovs[aov::kDepth][i]) <= 1.5f * cone * a.aovs[aov::kDepth][i];
   }
   std::cout << "  masks differ on " << maskDiffers << ", depth within a cone on " << depthAgrees << " of " << both
             << ", steps " << plainSteps / double(a.pixelCount()) << " -> " << relaxedSteps / double(a.pixelCount())
@@ -209,13 +211,13 @@ TEST_F(GpuTest, ConePassKeepsTheImageWithFewerSteps) {
     size_t maskDiffers = 0, both = 0;
     double depthError = 0, rgbError = 0, plainSteps = 0, coneSteps = 0;
     for (size_t i = 0; i < plain.pixelCount(); ++i) {
-      plainSteps += plain.steps[i];
-      coneSteps += cone.steps[i];
+      plainSteps += plain.aovs[aov::kSteps][i];
+      coneSteps += cone.aovs[aov::kSteps][i];
       for (size_t c = 0; c < 3; ++c) rgbError += std::abs(cone.rgba[4 * i + c] - plain.rgba[4 * i + c]) / 3.0;
       maskDiffers += gpuHit(plain, i) != gpuHit(cone, i);
       if (!gpuHit(plain, i) || !gpuHit(cone, i)) continue;
       ++both;
-      depthError += std::abs(cone.depth[i] - plain.depth[i]) / plain.depth[i];
+      depthError += std::abs(cone.aovs[aov::kDepth][i] - plain.aovs[aov::kDepth][i]) / plain.aovs[aov::kDepth][i];
     }
     const double pixels = double(plain.pixelCount());
     std::cout << "  from " << position.x << "," << position.y << "," << position.z << ": masks differ on "
@@ -255,11 +257,11 @@ TEST_F(GpuTest, BoundingSphereKeepsThePlainMarchWithFewerSteps) {
           fractal::march(de, basis.position, dir, {frame.march.maxSteps, frame.march.maxDistance, cone});
       maskDiffers += plain.hit != gpuHit(gpu, i);
       plainSteps += size_t(plain.steps);
-      gpuSteps += gpu.steps[i];
+      gpuSteps += gpu.aovs[aov::kSteps][i];
       const float b = glm::dot(basis.position, dir);
       if (b * b - glm::dot(basis.position, basis.position) + radius * radius < 0.0f) {
         ++outside;
-        EXPECT_EQ(gpu.steps[i], 0.0f) << "pixel " << i;
+        EXPECT_EQ(gpu.aovs[aov::kSteps][i], 0.0f) << "pixel " << i;
       }
     }
   std::cout << "  bounding radius " << radius << ", " << outside << " rays miss it; masks differ on " << maskDiffers
@@ -357,7 +359,8 @@ TEST_F(GpuTest, MarchingOnlyTheBlocksWithAStepGivesTheSameFrame) {
       size_t hits = 0, coneShares = 0;
       for (size_t i = 0; i < a.pixelCount(); ++i) {
         hits += a.rgba[4 * i + 3] > 0.0f ? 1u : 0u;
-        if (c.aovs) coneShares += a.steps[i] > 0.0f && a.steps[i] < 1.0f ? 1u : 0u;  // a miss with only its share
+        const float steps = c.aovs ? a.aovs[aov::kSteps][i] : 0.0f;
+        coneShares += steps > 0.0f && steps < 1.0f ? 1u : 0u;  // a miss with only its share
       }
       EXPECT_GT(hits, 50u) << which;
       if (c.cone && c.sphere && c.aovs && c.position.z == 3) {
@@ -376,7 +379,8 @@ TEST_F(GpuTest, MarchingOnlyTheBlocksWithAStepGivesTheSameFrame) {
     const FrameBuffers a = listed.render(inside), b = every.render(inside);
     EXPECT_TRUE(sameBuffers(a, b));
     size_t shares = 0;
-    for (size_t i = 0; i < a.pixelCount(); ++i) shares += a.steps[i] > 0.0f && a.rgba[4 * i + 3] == 0.0f ? 1u : 0u;
+    for (size_t i = 0; i < a.pixelCount(); ++i)
+      shares += a.aovs[aov::kSteps][i] > 0.0f && a.rgba[4 * i + 3] == 0.0f ? 1u : 0u;
     EXPECT_GT(shares, 1000u);  // of 6000: misses that took their share of the cone's steps, or steps of their own
     EXPECT_LT(listed.lastTimings().marchedBlocks, every.lastTimings().marchedBlocks);
   }
@@ -389,7 +393,7 @@ TEST_F(GpuTest, MarchingOnlyTheBlocksWithAStepGivesTheSameFrame) {
   EXPECT_EQ(away.lastTimings().marchedBlocks, 0);
   for (size_t i = 0; i < sky.pixelCount(); ++i) {
     ASSERT_EQ(sky.rgba[4 * i + 3], 0.0f) << "pixel " << i;
-    ASSERT_EQ(sky.steps[i], 0.0f) << "pixel " << i;
+    ASSERT_EQ(sky.aovs[aov::kSteps][i], 0.0f) << "pixel " << i;
   }
 }
 
@@ -570,9 +574,7 @@ TEST_F(GpuTest, SurfaceNormalsInFoursOrEightsGiveTheSameFrameAsInPairs) {
         EXPECT_TRUE(sameBuffers(pairs, more)) << chains << " chains";
         size_t unitNormals = 0;
         for (size_t i = 0; i < more.pixelCount(); ++i)
-          unitNormals +=
-              std::abs(glm::length(glm::vec3(more.normal[3 * i], more.normal[3 * i + 1], more.normal[3 * i + 2])) -
-                       1.0f) < 1e-3f;
+          unitNormals += std::abs(glm::length(gpuNormal(more, i)) - 1.0f) < 1e-3f;
         EXPECT_GT(unitNormals, 500u);
       }
     }
@@ -616,7 +618,8 @@ TEST_F(GpuTest, BandedReadBackGivesTheSameFrame) {
   EXPECT_GT(banded.lastTimings().gpu.copy, 0.0);
   EXPECT_TRUE(sameBuffers(whole, bands));
   EXPECT_EQ(bands.rgba.size(), 4u * 100u * 60u);
-  EXPECT_EQ(bands.trap.size(), 3u * 100u * 60u);
+  for (size_t row = 0; row < kAovs.size(); ++row)
+    EXPECT_EQ(bands.aovs[row].size(), size_t(kAovs[row].components()) * 100u * 60u) << kAovs[row].name;
 }
 
 TEST_F(GpuTest, WithoutAovsTheColourIsTheSameAndTheAovPlanesAreEmpty) {
@@ -639,11 +642,9 @@ TEST_F(GpuTest, WithoutAovsTheColourIsTheSameAndTheAovPlanesAreEmpty) {
     ASSERT_EQ(display.rgba.size(), all.rgba.size());
     EXPECT_EQ(std::memcmp(display.rgba.data(), all.rgba.data(), all.rgba.size() * sizeof(float)), 0);
     EXPECT_EQ(display.background, all.background);
-    for (const std::vector<float>* plane :
-         {&display.depth, &display.normal, &display.steps, &display.ao, &display.albedo, &display.trap})
-      EXPECT_TRUE(plane->empty());
+    for (size_t row = 0; row < kAovs.size(); ++row) EXPECT_TRUE(display.aovs[row].empty()) << kAovs[row].name;
   }
-  EXPECT_FALSE(all.trap.empty());
+  for (size_t row = 0; row < kAovs.size(); ++row) EXPECT_FALSE(all.aovs[row].empty()) << kAovs[row].name;
 }
 
 TEST_F(GpuTest, EarlierSamplesTexelsReadAsMissesAndTheStampsStartAgain) {

@@ -83,15 +83,15 @@ inline FrameBuffers renderOnce(const scene::FrameState& frame, render::RendererO
   return renderer.render(frame);
 }
 
-// Every plane bit for bit.
+// Every plane bit for bit: the colour, each AOV of core/aovs.h's table, the background.
 inline bool sameBuffers(const FrameBuffers& a, const FrameBuffers& b) {
   const auto same = [](const std::vector<float>& x, const std::vector<float>& y) {
     // An empty plane (no AOVs, a uniform background) has no data(): memcmp must not see it.
     return x.size() == y.size() && (x.empty() || std::memcmp(x.data(), y.data(), x.size() * sizeof(float)) == 0);
   };
-  return a.width == b.width && a.height == b.height && same(a.rgba, b.rgba) && same(a.depth, b.depth) &&
-         same(a.normal, b.normal) && same(a.steps, b.steps) && same(a.ao, b.ao) && same(a.albedo, b.albedo) &&
-         same(a.trap, b.trap) && same(a.background, b.background);
+  bool aovs = true;
+  for (size_t row = 0; row < kAovs.size(); ++row) aovs = aovs && same(a.aovs[row], b.aovs[row]);  // every row, P too
+  return a.width == b.width && a.height == b.height && same(a.rgba, b.rgba) && aovs && same(a.background, b.background);
 }
 
 }  // namespace fracaleido::testing

@@ -172,7 +172,8 @@ void showAov(FrameBuffers& frame, const std::string& aov) {
   if (aov != "ao" && aov != "albedo") usage("show= takes beauty, ao or albedo");
   for (size_t i = 0; i < frame.pixelCount(); ++i)
     for (size_t c = 0; c < 3; ++c)
-      frame.rgba[4 * i + c] = aov == "ao" ? frame.ao[i] * frame.rgba[4 * i + 3] : frame.albedo[3 * i + c];
+      frame.rgba[4 * i + c] =
+          aov == "ao" ? frame.aovs[aov::kAo][i] * frame.rgba[4 * i + 3] : frame.aovs[aov::kAlbedo][3 * i + c];
 }
 
 // Display pictures through the CLI's own colour setup, composited over the background as a
@@ -211,7 +212,7 @@ Agreement agreement(const FrameBuffers& hbao, const FrameBuffers& de) {
   size_t n = 0;
   for (size_t i = 0; i < hbao.pixelCount(); ++i) {
     if (hbao.rgba[4 * i + 3] != 1.0f || de.rgba[4 * i + 3] != 1.0f) continue;
-    const double x = hbao.ao[i], y = de.ao[i];
+    const double x = hbao.aovs[aov::kAo][i], y = de.aovs[aov::kAo][i];
     sx += x, sy += y, sxx += x * x, syy += y * y, sxy += x * y, sad += std::abs(x - y);
     ++n;
   }
@@ -309,7 +310,8 @@ FrameDifference difference(const FrameBuffers& frame, const FrameBuffers& refere
     }
     if (!hit || !referenceHit) continue;
     ++d.bothHit;
-    const double e = std::abs(frame.depth[i] - reference.depth[i]) / reference.depth[i];
+    const float depth = frame.aovs[aov::kDepth][i], referenceDepth = reference.aovs[aov::kDepth][i];
+    const double e = std::abs(depth - referenceDepth) / referenceDepth;
     d.depthMean += e;
     d.depthMax = std::max(d.depthMax, e);
   }
@@ -320,7 +322,7 @@ FrameDifference difference(const FrameBuffers& frame, const FrameBuffers& refere
 
 double meanSteps(const FrameBuffers& frame) {
   double sum = 0;
-  for (float s : frame.steps) sum += s;
+  for (float s : frame.aovs[aov::kSteps]) sum += s;
   return sum / static_cast<double>(frame.pixelCount());
 }
 

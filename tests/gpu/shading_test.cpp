@@ -41,7 +41,7 @@ glm::vec3 hitPoint(const scene::FrameState& frame, const FrameBuffers& f, size_t
   const scene::CameraBasis basis = scene::cameraBasis(frame.camera, frame.resolution);
   const auto x = float(i % size_t(f.width)), y = float(i / size_t(f.width));
   const glm::vec3 dir = scene::primaryRay(basis, frame.resolution, x + 0.5f, y + 0.5f);
-  return basis.position + dir * (f.depth[i] / glm::dot(dir, basis.forward));
+  return basis.position + dir * (f.aovs[aov::kDepth][i] / glm::dot(dir, basis.forward));
 }
 
 // Pearson correlation of two AO planes over the pixels both frames hit.
@@ -49,7 +49,7 @@ double aoCorrelation(const FrameBuffers& a, const FrameBuffers& b) {
   double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0, n = 0;
   for (size_t i = 0; i < a.pixelCount(); ++i) {
     if (!hit(a, i) || !hit(b, i)) continue;
-    const double x = a.ao[i], y = b.ao[i];
+    const double x = a.aovs[aov::kAo][i], y = b.aovs[aov::kAo][i];
     sx += x, sy += y, sxx += x * x, syy += y * y, sxy += x * y, n += 1;
   }
   const double cov = sxy / n - (sx / n) * (sy / n);
@@ -62,13 +62,13 @@ TEST_F(GpuTest, AoOffOrRadiusZeroLeavesNoOcclusion) {
   scene::FrameState frame = devilsHedronFrame({64, 36});
   frame.ao.enabled = false;
   const FrameBuffers off = renderOnce(frame);
-  for (float ao : off.ao) ASSERT_EQ(ao, 1.0f);
+  for (float ao : off.aovs[aov::kAo]) ASSERT_EQ(ao, 1.0f);
   frame.ao.enabled = true;
   frame.ao.radius = 0;
   for (scene::AoMode mode : {scene::AoMode::Hbao, scene::AoMode::De}) {
     frame.ao.mode = mode;
     const FrameBuffers zero = renderOnce(frame);
-    for (float ao : zero.ao) ASSERT_EQ(ao, 1.0f);
+    for (float ao : zero.aovs[aov::kAo]) ASSERT_EQ(ao, 1.0f);
     EXPECT_EQ(zero.rgba, off.rgba) << "ao = 1 shades exactly as no AO";
   }
 }
@@ -88,9 +88,9 @@ TEST_F(GpuTest, AoDarkensOnlyTheAmbientTerm) {
     size_t occluded = 0;
     for (size_t i = 0; i < on.pixelCount(); ++i) {
       if (!hit(on, i)) continue;
-      occluded += on.ao[i] < 0.9f;
+      occluded += on.aovs[aov::kAo][i] < 0.9f;
       for (size_t c = 0; c < 3; ++c) {
-        const float expected = on.albedo[3 * i + c] * 1.2f * 0.5f * (1.0f - on.ao[i]);
+        const float expected = on.aovs[aov::kAlbedo][3 * i + c] * 1.2f * 0.5f * (1.0f - on.aovs[aov::kAo][i]);
         ASSERT_NEAR(off.rgba[4 * i + c] - on.rgba[4 * i + c], expected, 1e-5f) << "pixel " << i;
       }
     }
@@ -112,20 +112,21 @@ TEST_F(GpuTest, AoDarkensConcavePixelsMoreThanConvexOnTheFractal) {
       for (int x = 1; x + 1 < f.width; ++x) {
         const size_t i = size_t(y) * size_t(f.width) + size_t(x);
         if (!hit(f, i)) continue;
-        const glm::vec3 p = hitPoint(frame, f, i), n = vec3At(f.normal, i);
+        const glm::vec3 p = hitPoint(frame, f, i), n = vec3At(f.aovs[aov::kNormal], i);
         double curvature = 0;
         int neighbours = 0;
         for (const size_t j : {i - 1, i + 1, i - size_t(f.width), i + size_t(f.width)}) {
           // Only neighbours on the same piece of surface (depth within 2 %).
-          if (!hit(f, j) || std::abs(f.depth[j] - f.depth[i]) > 0.02f * f.depth[i]) continue;
+          const std::vector<float>& depth = f.aovs[aov::kDepth];
+          if (!hit(f, j) || std::abs(depth[j] - depth[i]) > 0.02f * depth[i]) continue;
           const glm::vec3 dp = hitPoint(frame, f, j) - p;
-          curvature += glm::dot(vec3At(f.normal, j) - n, dp) / glm::dot(dp, dp);
+          curvature += glm::dot(vec3At(f.aovs[aov::kNormal], j) - n, dp) / glm::dot(dp, dp);
           ++neighbours;
         }
         if (neighbours < 3) continue;
         curvature /= neighbours;
-        if (curvature < -2) concave += f.ao[i], ++concaveCount;
-        if (curvature > 2) convex += f.ao[i], ++convexCount;
+        if (curvature < -2) concave += f.aovs[aov::kAo][i], ++concaveCount;
+        if (curvature > 2) convex += f.aovs[aov::kAo][i], ++convexCount;
       }
     ASSERT_GT(concaveCount, 50u);
     ASSERT_GT(convexCount, 50u);
@@ -166,7 +167,7 @@ TEST_F(GpuTest, TrapColoursEqualTheCpuReference) {
     for (size_t i = 0; i < f.pixelCount(); ++i) {
       if (!hit(f, i)) continue;
       ++hits;
-      const glm::vec3 trap = vec3At(f.trap, i), albedo = vec3At(f.albedo, i);
+      const glm::vec3 trap = vec3At(f.aovs[aov::kTrap], i), albedo = vec3At(f.aovs[aov::kAlbedo], i);
       // The GPU trap value against the CPU twin at the hit point (rebuilt from depth, so
       // rounded slightly differently: 1e-3).
       const glm::vec3 p = hitPoint(frame, f, i);
@@ -224,23 +225,23 @@ TEST_F(GpuTest, AovsWithSamplesFollowTheirConventions) {
   frame.march.samples = 4;
   frame.coloring.mode = scene::ColoringMode::OriginTrap;
   const FrameBuffers f = renderOnce(frame);
-  ASSERT_EQ(f.ao.size(), f.pixelCount());
-  ASSERT_EQ(f.albedo.size(), 3 * f.pixelCount());
-  ASSERT_EQ(f.trap.size(), 3 * f.pixelCount());
+  ASSERT_EQ(f.aovs[aov::kAo].size(), f.pixelCount());
+  ASSERT_EQ(f.aovs[aov::kAlbedo].size(), 3 * f.pixelCount());
+  ASSERT_EQ(f.aovs[aov::kTrap].size(), 3 * f.pixelCount());
   for (size_t i = 0; i < f.pixelCount(); ++i) {
     const float a = f.rgba[4 * i + 3];
-    ASSERT_GE(f.ao[i], 0.0f);
-    ASSERT_LE(f.ao[i], 1.0f);
-    ASSERT_GT(f.steps[i], 0.0f);  // a sky pixel may count only its share of its block's cone
+    ASSERT_GE(f.aovs[aov::kAo][i], 0.0f);
+    ASSERT_LE(f.aovs[aov::kAo][i], 1.0f);
+    ASSERT_GT(f.aovs[aov::kSteps][i], 0.0f);  // a sky pixel may count only its share of its block's cone
     if (a == 0.0f) {
-      ASSERT_TRUE(std::isinf(f.depth[i])) << "no sample hit: no depth";
-      ASSERT_EQ(f.ao[i], 1.0f);
-      ASSERT_EQ(vec3At(f.albedo, i), glm::vec3(0));
-      ASSERT_EQ(vec3At(f.normal, i), glm::vec3(0));
+      ASSERT_TRUE(std::isinf(f.aovs[aov::kDepth][i])) << "no sample hit: no depth";
+      ASSERT_EQ(f.aovs[aov::kAo][i], 1.0f);
+      ASSERT_EQ(vec3At(f.aovs[aov::kAlbedo], i), glm::vec3(0));
+      ASSERT_EQ(vec3At(f.aovs[aov::kNormal], i), glm::vec3(0));
     } else {
-      ASSERT_TRUE(std::isfinite(f.depth[i])) << "the front-most hit's depth, pixel " << i;
-      ASSERT_NEAR(glm::length(vec3At(f.normal, i)), 1.0f, 1e-4f) << "the front-most hit's normal, not an average";
-      ASSERT_GT(f.trap[3 * i], 0.0f);
+      ASSERT_TRUE(std::isfinite(f.aovs[aov::kDepth][i])) << "the front-most hit's depth, pixel " << i;
+      ASSERT_NEAR(glm::length(vec3At(f.aovs[aov::kNormal], i)), 1.0f, 1e-4f) << "the front-most hit's normal, not an average";
+      ASSERT_GT(f.aovs[aov::kTrap][3 * i], 0.0f);
     }
   }
 }
@@ -262,7 +263,7 @@ TEST_F(GpuTest, FogFadesColourAndCoverageAlike) {
     const float transmittance = std::exp(-(0.4f * t) * (0.4f * t));
     ASSERT_NEAR(foggy.rgba[4 * i + 3], transmittance, 1e-4f) << "pixel " << i;
     for (size_t c = 0; c < 3; ++c) ASSERT_NEAR(foggy.rgba[4 * i + c], clear.rgba[4 * i + c] * transmittance, 1e-5f);
-    ASSERT_EQ(foggy.ao[i], clear.ao[i]) << "AOVs are of the surface, without fog";
+    ASSERT_EQ(foggy.aovs[aov::kAo][i], clear.aovs[aov::kAo][i]) << "AOVs are of the surface, without fog";
   }
   EXPECT_GT(hits, 100u);
 }

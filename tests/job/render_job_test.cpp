@@ -120,7 +120,7 @@ TEST(RenderJob, APngStillIsTheSameWithoutAovs) {
   const render::RendererOptions everyPlane{.aovs = true};
   render::FrameRenderer renderer(context, compiler, timeline::operatorStack(timeline), state.resolution, everyPlane);
   FrameBuffers frame = renderer.render(state);
-  ASSERT_EQ(frame.trap.size(), 3 * frame.pixelCount());
+  ASSERT_EQ(frame.aovs[aov::kTrap].size(), 3 * frame.pixelCount());
   const ColorSetup colors({}, &timeline, OutputKind::Image);
   colors.toWorkingSpace(frame);
   const fs::path withAovs = scene.dir / "with_aovs.png";

@@ -7,11 +7,15 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <unistd.h>
 
 #include <glm/vec2.hpp>
 
+#include "core/aovs.h"
 #include "core/color_math.h"
 #include "core/errors.h"
 #include "scratch_dir.h"
@@ -46,12 +50,12 @@ FrameBuffers patternFrame() {
       const float r = static_cast<float>(x) / 4.0f, g = static_cast<float>(y) / 3.0f, b = 0.25f;
       frame.rgba.insert(frame.rgba.end(), {r * a, g * a, b * a, a});
       const bool miss = isMiss(x, y);
-      frame.depth.push_back(miss ? kInf : 1.0f + static_cast<float>(x) + 0.125f * static_cast<float>(y));
+      frame.aovs[aov::kDepth].push_back(miss ? kInf : 1.0f + static_cast<float>(x) + 0.125f * static_cast<float>(y));
       const float nx = static_cast<float>(x - 3), ny = static_cast<float>(y - 2), nz = 2.0f;
       const float len = std::sqrt(nx * nx + ny * ny + nz * nz);
-      if (miss) frame.normal.insert(frame.normal.end(), {0.0f, 0.0f, 0.0f});
-      else frame.normal.insert(frame.normal.end(), {nx / len, ny / len, nz / len});
-      frame.steps.push_back(static_cast<float>(miss ? 200 : 10 * x + y));
+      if (miss) frame.aovs[aov::kNormal].insert(frame.aovs[aov::kNormal].end(), {0.0f, 0.0f, 0.0f});
+      else frame.aovs[aov::kNormal].insert(frame.aovs[aov::kNormal].end(), {nx / len, ny / len, nz / len});
+      frame.aovs[aov::kSteps].push_back(static_cast<float>(miss ? 200 : 10 * x + y));
     }
   }
   return frame;
@@ -141,7 +145,7 @@ TEST(WriteImage, UnsupportedExtensionIsAUsageErrorAndWritesNothing) {
 TEST(WriteImage, MismatchedBuffersAreAnInternalError) {
   ScratchDir dir;
   FrameBuffers frame = patternFrame();
-  frame.depth.pop_back();
+  frame.aovs[aov::kDepth].pop_back();
   EXPECT_THROW(writeImage(dir / "f.exr", frame, testSettings()), InternalError);
   EXPECT_TRUE(dir.names().empty());
 }
@@ -202,10 +206,10 @@ TEST_F(ExrTest, ValuesRoundTripWithinHalfPrecision) {
       EXPECT_NEAR(at(i, c), v, halfTolerance(v)) << "pixel " << i << " channel " << c;
     }
     for (int c = 0; c < 3; ++c) {
-      const float v = frame_.normal[3 * i + size_t(c)];
+      const float v = frame_.aovs[aov::kNormal][3 * i + size_t(c)];
       EXPECT_NEAR(at(i, 6 + c), v, halfTolerance(v)) << "pixel " << i << " normal " << c;
     }
-    EXPECT_EQ(at(i, 5), frame_.steps[i]) << "steps are float: exact";
+    EXPECT_EQ(at(i, 5), frame_.aovs[aov::kSteps][i]) << "steps are float: exact";
   }
 }
 
@@ -216,10 +220,10 @@ TEST(WriteExr, ATallFrameIsWrittenInBandsWithEveryRowInPlace) {
   frame.height = 150;
   const size_t pixels = frame.pixelCount();
   frame.rgba.assign(4 * pixels, 0.5f);
-  frame.normal.assign(3 * pixels, 0.0f);
+  frame.aovs[aov::kNormal].assign(3 * pixels, 0.0f);
   for (size_t i = 0; i < pixels; ++i) {
-    frame.depth.push_back(static_cast<float>(i) + 0.25f);  // float channels: exact
-    frame.steps.push_back(static_cast<float>(pixels - i));
+    frame.aovs[aov::kDepth].push_back(static_cast<float>(i) + 0.25f);  // float channels: exact
+    frame.aovs[aov::kSteps].push_back(static_cast<float>(pixels - i));
   }
   ScratchDir dir;
   writeImage(dir / "tall.exr", frame, testSettings());
@@ -227,8 +231,8 @@ TEST(WriteExr, ATallFrameIsWrittenInBandsWithEveryRowInPlace) {
   ASSERT_EQ(image.spec.height, 150);
   ASSERT_EQ(image.spec.nchannels, 9);  // R G B A Z steps N.X N.Y N.Z
   for (size_t i = 0; i < pixels; ++i) {
-    ASSERT_EQ(image.pixels[9 * i + 4], frame.depth[i]) << "pixel " << i;
-    ASSERT_EQ(image.pixels[9 * i + 5], frame.steps[i]) << "pixel " << i;
+    ASSERT_EQ(image.pixels[9 * i + 4], frame.aovs[aov::kDepth][i]) << "pixel " << i;
+    ASSERT_EQ(image.pixels[9 * i + 5], frame.aovs[aov::kSteps][i]) << "pixel " << i;
   }
 }
 
@@ -241,7 +245,7 @@ TEST_F(ExrTest, DepthIsExactFloatAndInfiniteOnMisses) {
         EXPECT_EQ(at(i, 3), 0.0f) << "alpha 0 on a miss";
         EXPECT_EQ(at(i, 0), 0.0f) << "the background is not in the EXR";
       } else {
-        EXPECT_EQ(at(i, 4), frame_.depth[i]) << x << "," << y;
+        EXPECT_EQ(at(i, 4), frame_.aovs[aov::kDepth][i]) << x << "," << y;
       }
     }
   }
@@ -285,7 +289,7 @@ TEST_F(ExrTest, NoTemporaryFilesAreLeft) { EXPECT_EQ(dir_.names(), std::vector<s
 
 TEST_F(ExrTest, ReplacesAnExistingFile) {
   FrameBuffers other = patternFrame();
-  for (float& v : other.steps) v = 7.0f;
+  for (float& v : other.aovs[aov::kSteps]) v = 7.0f;
   writeImage(path_, other, testSettings());
   const ReadBack replaced = readImage(path_);
   ASSERT_EQ(replaced.pixels.size(), image_.pixels.size());
@@ -297,11 +301,14 @@ TEST_F(ExrTest, ReplacesAnExistingFile) {
 TEST(WriteExr, AovChannelsWhenTheFrameHasThem) {
   ScratchDir dir;
   FrameBuffers frame = patternFrame();
+  std::vector<float>& ao = frame.aovs[aov::kAo];
+  std::vector<float>& albedo = frame.aovs[aov::kAlbedo];
+  std::vector<float>& trap = frame.aovs[aov::kTrap];
   for (size_t i = 0; i < frame.pixelCount(); ++i) {
     const float v = static_cast<float>(i);
-    frame.ao.push_back(1.0f - v / 64.0f);
-    frame.albedo.insert(frame.albedo.end(), {v / 40.0f, 0.5f, 0.25f});
-    frame.trap.insert(frame.trap.end(), {1000.0f + v / 7.0f, 1e-4f * v, 0.0f});  // float: large and small exact
+    ao.push_back(1.0f - v / 64.0f);
+    albedo.insert(albedo.end(), {v / 40.0f, 0.5f, 0.25f});
+    trap.insert(trap.end(), {1000.0f + v / 7.0f, 1e-4f * v, 0.0f});  // float: large and small exact
   }
   writeImage(dir / "aov.exr", frame, testSettings());
   const ReadBack image = readImage(dir / "aov.exr");
@@ -309,27 +316,85 @@ TEST(WriteExr, AovChannelsWhenTheFrameHasThem) {
   ASSERT_EQ(names, (std::vector<std::string>{"R", "G", "B", "A", "Z", "AO", "steps", "N.X", "N.Y", "N.Z", "albedo.R",
                                              "albedo.G", "albedo.B", "trap.X", "trap.Y", "trap.Z"}));
   const TypeDesc h = TypeDesc::HALF, f = TypeDesc::FLOAT;
-  const TypeDesc formats[16] = {h, h, h, h, f, h, f, h, h, h, h, h, h, f, f, f};
-  for (int c = 0; c < 16; ++c) EXPECT_EQ(image.spec.channelformat(c), formats[c]) << names[size_t(c)];
+  constexpr int kChannels = 16;
+  const TypeDesc formats[kChannels] = {h, h, h, h, f, h, f, h, h, h, h, h, h, f, f, f};
+  for (int c = 0; c < kChannels; ++c) EXPECT_EQ(image.spec.channelformat(c), formats[c]) << names[size_t(c)];
   EXPECT_EQ(image.spec.alpha_channel, 3);
   EXPECT_EQ(image.spec.z_channel, 4);
   for (size_t i = 0; i < frame.pixelCount(); ++i) {
-    const float* px = &image.pixels[16 * i];
-    EXPECT_NEAR(px[5], frame.ao[i], 1e-3f) << "AO, pixel " << i;
-    EXPECT_EQ(px[6], frame.steps[i]);
+    const float* px = &image.pixels[kChannels * i];
+    EXPECT_NEAR(px[5], ao[i], 1e-3f) << "AO, pixel " << i;
+    EXPECT_EQ(px[6], frame.aovs[aov::kSteps][i]);
     for (size_t c = 0; c < 3; ++c) {
-      EXPECT_NEAR(px[10 + c], frame.albedo[3 * i + c], 1e-3f) << "albedo, pixel " << i;
-      EXPECT_EQ(px[13 + c], frame.trap[3 * i + c]) << "trap, pixel " << i;
+      EXPECT_NEAR(px[10 + c], albedo[3 * i + c], 1e-3f) << "albedo, pixel " << i;
+      EXPECT_EQ(px[13 + c], trap[3 * i + c]) << "trap, pixel " << i;
     }
   }
 }
 
-TEST(WriteExr, AovPlanesOfTheWrongSizeAreAnInternalError) {
+// Whatever the table holds: a frame with every AOV plane is written as R G B A and then the
+// table's channels, row by row, each of the row's type, holding its plane's values; no channel
+// comes from anywhere else, and no name twice. The channel count the writer names is the
+// table's.
+TEST(WriteExr, EveryChannelBeyondTheColourComesFromTheAovTable) {
   ScratchDir dir;
   FrameBuffers frame = patternFrame();
-  frame.albedo.assign(3 * frame.pixelCount() - 1, 0.0f);
+  for (size_t row = 0; row < kAovs.size(); ++row) {
+    const size_t n = size_t(kAovs[row].components());
+    frame.aovs[row].resize(n * frame.pixelCount());
+    for (size_t k = 0; k < frame.aovs[row].size(); ++k)  // distinct, and exact in half: k / 8 + row
+      frame.aovs[row][k] = static_cast<float>(k % 64) / 8.0f + static_cast<float>(row);
+  }
+  writeImage(dir / "table.exr", frame, testSettings());
+  const ReadBack image = readImage(dir / "table.exr");
+  std::vector<std::string> expected = {"R", "G", "B", "A"};
+  std::vector<std::pair<size_t, size_t>> source = {{0, 0}, {0, 1}, {0, 2}, {0, 3}};  // (row + 1, component); 0: rgba
+  for (size_t row = 0; row < kAovs.size(); ++row)
+    for (size_t c = 0; c < size_t(kAovs[row].components()); ++c) {
+      expected.emplace_back(kAovs[row].channels[c]);
+      source.emplace_back(row + 1, c);
+    }
+  const std::vector<std::string> names(image.spec.channelnames.begin(), image.spec.channelnames.end());
+  ASSERT_EQ(names, expected);
+  std::vector<std::string> sorted = names;
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end()) << "a channel name twice";
+  const auto channels = static_cast<size_t>(image.spec.nchannels);
+  for (size_t k = 4; k < channels; ++k) {
+    const Aov& row = kAovs[source[k].first - 1];
+    EXPECT_EQ(image.spec.channelformat(int(k)), row.precision == AovPrecision::Half ? TypeDesc::HALF : TypeDesc::FLOAT)
+        << names[k];
+    const std::vector<float>& plane = frame.aovs[source[k].first - 1];
+    const size_t n = size_t(row.components());
+    for (size_t i = 0; i < frame.pixelCount(); ++i)
+      ASSERT_EQ(image.pixels[channels * i + k], plane[n * i + source[k].second]) << names[k] << ", pixel " << i;
+  }
+}
+
+TEST(WriteExr, AovPlanesOfTheWrongSizeAreAnInternalError) {
+  for (const size_t row : {aov::kAlbedo, aov::kTrap, aov::kNormal}) {
+    ScratchDir dir;
+    FrameBuffers frame = patternFrame();
+    frame.aovs[row].assign(size_t(kAovs[row].components()) * frame.pixelCount() - 1, 0.0f);
+    EXPECT_THROW(writeImage(dir / "f.exr", frame, testSettings()), InternalError) << kAovs[row].name;
+    EXPECT_TRUE(dir.names().empty());
+  }
+}
+
+// Z is the EXR's z channel (ImageSpec::z_channel 4): a frame without depth is a caller's bug;
+// the other planes are optional.
+TEST(WriteExr, OnlyTheDepthPlaneIsRequired) {
+  ScratchDir dir;
+  FrameBuffers frame = patternFrame();
+  frame.aovs[aov::kDepth].clear();
   EXPECT_THROW(writeImage(dir / "f.exr", frame, testSettings()), InternalError);
-  EXPECT_TRUE(dir.names().empty());
+  FrameBuffers depthOnly = patternFrame();
+  for (size_t row = 0; row < kAovs.size(); ++row)
+    if (row != aov::kDepth) depthOnly.aovs[row].clear();
+  writeImage(dir / "z.exr", depthOnly, testSettings());
+  const ReadBack image = readImage(dir / "z.exr");
+  EXPECT_EQ(image.spec.channelnames, (std::vector<std::string>{"R", "G", "B", "A", "Z"}));
+  EXPECT_EQ(image.spec.z_channel, 4);
 }
 
 // ---- PNG / TIFF / JPEG -----------------------------------------------------------------------

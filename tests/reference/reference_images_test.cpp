@@ -10,7 +10,9 @@
 // fails both.
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -93,6 +95,13 @@ TEST_P(ReferenceImage, EveryChannelMatchesWithinItsTolerance) {
   const Image actual = readImage(dir / "frame.exr");
   ASSERT_EQ(actual.spec.width, expected.spec.width);
   ASSERT_EQ(actual.spec.height, expected.spec.height);
+
+  // Every channel the render has is compared: a new AOV comes with its tolerance here (and
+  // references regenerated with it).
+  for (const std::string& channel : actual.spec.channelnames)
+    EXPECT_TRUE(std::any_of(std::begin(kChannels), std::end(kChannels),
+                            [&](const ChannelRule& rule) { return channel == rule.name; }))
+        << "channel " << channel << " has no rule in kChannels";
 
   const size_t pixels = expected.spec.image_pixels();
   const int alphaA = actual.spec.channelindex("A"), alphaE = expected.spec.channelindex("A");

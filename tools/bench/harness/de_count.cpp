@@ -6,7 +6,7 @@ DeCount countDeEvaluations(const FrameBuffers& frame, const scene::FrameState& s
   const double samples = state.march.samples;
   double steps = 0, hits = 0;
   for (size_t i = 0; i < frame.pixelCount(); ++i) {
-    steps += frame.steps[i];
+    steps += frame.aovs[aov::kSteps][i];
     hits += frame.rgba[4 * i + 3];  // coverage: the share of the pixel's samples that hit
   }
   DeCount count;

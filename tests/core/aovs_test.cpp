@@ -1,0 +1,46 @@
+// The AOV table (core/aovs.h): its rows' channels, and docs/shading.md's table made from it.
+#include "core/aovs.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <iterator>
+#include <set>
+#include <string>
+
+namespace fracaleido {
+namespace {
+
+TEST(Aovs, ChannelNamesAreUniqueAndNoneIsTheColours) {
+  std::set<std::string_view> channels = {"R", "G", "B", "A"};
+  size_t count = channels.size();
+  for (const Aov& row : kAovs)
+    for (int c = 0; c < row.components(); ++c) {
+      channels.insert(row.channels[size_t(c)]);
+      EXPECT_EQ(channels.size(), ++count) << row.channels[size_t(c)] << " twice";
+    }
+}
+
+TEST(Aovs, NamedRowsAreFoundByName) {
+  EXPECT_EQ(kAovs[aov::kDepth].name, "Z");
+  EXPECT_EQ(kAovs[aov::kNormal].channels[2], "N.Z");
+  EXPECT_EQ(kAovs[aov::kTrap].precision, AovPrecision::Float);
+  EXPECT_EQ(kAovs[aov::kTrap].samples, AovSamples::FrontMost);
+  EXPECT_FALSE(kAovs[aov::kNormal].color);  // a direction: never converted to the working space
+  EXPECT_TRUE(kAovs[aov::kAlbedo].color);
+}
+
+// docs/shading.md's AOV table is the one the table makes: a new or changed AOV cannot leave
+// the documentation behind.
+TEST(Aovs, DocumentationTableIsTheAovTable) {
+  std::ifstream file(std::string(FRACALEIDO_SOURCE_DIR) + "/docs/shading.md");
+  ASSERT_TRUE(file) << "docs/shading.md";
+  const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  const std::string table = aovTableMarkdown();
+  EXPECT_NE(text.find("\n\n" + table + "\n"), std::string::npos)
+      << "docs/shading.md should hold this table (made by fracaleido::aovTableMarkdown()):\n"
+      << table;
+}
+
+}  // namespace
+}  // namespace fracaleido
