@@ -6,21 +6,22 @@
 // background (the EXR contract); alpha is coverage (times the fog's transmittance).
 //
 // With N samples, the last one (index N - 1) writes the averages. What each output holds:
-//   accColor:   rgb premultiplied colour, a coverage                            (average)
-//   accAlbedo:  rgb albedo (0 on a miss), w AO (1 on a miss)                    (average)
-//   accSurface: x depth of the front-most hit (+inf: none), y march steps (average), zw 0
-//   accNormal:  xyz normal of the front-most hit, w 0
-//   accTrap:    xyz trap values of the front-most hit, w 0
+//   accColor:    rgb premultiplied colour, a coverage                            (average)
+//   accAlbedo:   rgb albedo (0 on a miss), w AO (1 on a miss)                    (average)
+//   accSurface:  x depth of the front-most hit (+inf: none), y march steps (average), zw 0
+//   accNormal:   xyz normal of the front-most hit, w 0
+//   accTrap:     xyz trap values of the front-most hit, w 0
+//   accPosition: xyz world-space position of the front-most hit (0: none), w 0
 // Averages for what filters like colour; the front-most sample for what is data (depth,
-// normals, trap values), which an average across a silhouette would turn into nonsense.
-// The AOV outputs are the images of engine/core/aovs.h's table (each row says which image and
-// components hold it and how its samples combine), in its numbering: binding 7 + Aov::image.
-// They exist only where the renderer wants AOVs (an EXR); display outputs need accColor
-// alone, and without FRAC_AOV_OUTPUTS the images are neither bound nor written.
+// normals, trap values, positions), which an average across a silhouette would turn into
+// nonsense. The AOV outputs are the images of engine/core/aovs.h's table (each row says which
+// image and components hold it and how its samples combine), in its numbering: binding 7 +
+// Aov::image. They exist only where the renderer wants AOVs (an EXR); display outputs need
+// accColor alone, and without FRAC_AOV_OUTPUTS the images are neither bound nor written.
 //@inject AOV_OUTPUTS
 //@include "shared/frame_abi.h"
-#if FRAC_AOV_OUTPUTS && FRAC_AOV_IMAGES != 4
-#error "shade.comp declares 4 AOV output images; engine/core/aovs.h's table has FRAC_AOV_IMAGES"
+#if FRAC_AOV_OUTPUTS && FRAC_AOV_IMAGES != 5
+#error "shade.comp declares 5 AOV output images; engine/core/aovs.h's table has FRAC_AOV_IMAGES"
 #endif
 #define FRAC_HIT_LIST_BINDING (7 + FRAC_AOV_IMAGES)  // after the images (render::buildPipeline)
 layout(local_size_x = FRAC_WORKGROUP_SIZE, local_size_y = FRAC_WORKGROUP_SIZE) in;
@@ -36,6 +37,7 @@ layout(set = 0, binding = 7, rgba32f) uniform image2D accAlbedo;
 layout(set = 0, binding = 8, rgba32f) uniform image2D accSurface;
 layout(set = 0, binding = 9, rgba32f) uniform image2D accNormal;
 layout(set = 0, binding = 10, rgba32f) uniform image2D accTrap;
+layout(set = 0, binding = 11, rgba32f) uniform image2D accPosition;
 #endif
 layout(push_constant) uniform PassBlock { PassPush push; };
 
@@ -47,12 +49,12 @@ layout(push_constant) uniform PassBlock { PassPush push; };
 
 #if FRAC_AOV_OUTPUTS
 // This sample's AOVs into the AOV outputs: albedo and AO (w) and the steps summed (averaged
-// by the last sample), depth, normal and trap values from the front-most sample so far.
+// by the last sample), depth, normal, trap values and position from the front-most sample so far.
 // depthSteps: x depth (+inf on a miss), y march steps.
 void accumulateAovs(ivec2 pixel, bool first, bool average, float inverse, vec4 albedoAo, vec2 depthSteps, vec3 n,
-                    vec3 trap) {
+                    vec3 trap, vec3 position) {
   vec4 sumAlbedo = albedoAo, sumSurface = vec4(depthSteps, 0.0, 0.0);
-  vec4 closestNormal = vec4(n, 0.0), closestTrap = vec4(trap, 0.0);
+  vec4 closestNormal = vec4(n, 0.0), closestTrap = vec4(trap, 0.0), closestPosition = vec4(position, 0.0);
   if (!first) {
     sumAlbedo += imageLoad(accAlbedo, pixel);
     vec4 previous = imageLoad(accSurface, pixel);
@@ -61,6 +63,7 @@ void accumulateAovs(ivec2 pixel, bool first, bool average, float inverse, vec4 a
       sumSurface.x = previous.x;
       closestNormal = imageLoad(accNormal, pixel);
       closestTrap = imageLoad(accTrap, pixel);
+      closestPosition = imageLoad(accPosition, pixel);
     }
   }
   if (average) {
@@ -71,6 +74,7 @@ void accumulateAovs(ivec2 pixel, bool first, bool average, float inverse, vec4 a
   imageStore(accSurface, pixel, sumSurface);
   imageStore(accNormal, pixel, closestNormal);
   imageStore(accTrap, pixel, closestTrap);
+  imageStore(accPosition, pixel, closestPosition);
 }
 #endif
 
@@ -85,7 +89,7 @@ void main() {
   vec4 color = vec4(0.0);
   vec3 albedo = vec3(0.0);
   float ao = 1.0;  // 1 = unoccluded
-  vec3 n = vec3(0.0), trap = vec3(0.0);
+  vec3 n = vec3(0.0), trap = vec3(0.0), position = vec3(0.0);
   if (hit) {
     // Stored as half floats: lavapipe's conversion came back up to 6e-4 short of unit length.
     n = normalize(imageLoad(gNormal, pixel).xyz);
@@ -93,6 +97,7 @@ void main() {
     albedo = albedoFromTrap(trap);
     if (u.flags.z != FRAC_AO_OFF) ao = imageLoad(aoImage, pixel).x;
     vec3 rayDir = primaryRay(vec2(pixel) + push.jitter.xy);
+    position = perPixel.cameraPosition.xyz + surface.x * rayDir;  // as surface.comp's hitAt
     vec3 toLight = -perPixel.lightDirection.xyz;  // the light travels along lightDirection
     float diffuse = max(0.0, dot(n, toLight));
     float specular = pow(max(0.0, dot(reflect(rayDir, n), toLight)), perPixel.shading.w);
@@ -113,6 +118,6 @@ void main() {
   imageStore(accColor, pixel, sumColor);
 #if FRAC_AOV_OUTPUTS
   accumulateAovs(pixel, first, average, inverse, vec4(albedo, ao),
-                 vec2(hit ? surface.y : infinity(), surfaceSteps(surface, push.modes.w)), n, trap);
+                 vec2(hit ? surface.y : infinity(), surfaceSteps(surface, push.modes.w)), n, trap, position);
 #endif
 }

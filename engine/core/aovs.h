@@ -71,6 +71,9 @@ inline constexpr std::array kAovs = {
     Aov{.name = "N", .channels = {"N.X", "N.Y", "N.Z"}, .precision = AovPrecision::Half,
         .samples = AovSamples::FrontMost, .image = 2, .component = 0, .pass = "surface",
         .meaning = "world-space unit normal; 0 where nothing was hit"},
+    Aov{.name = "P", .channels = {"P.X", "P.Y", "P.Z"}, .precision = AovPrecision::Float,
+        .samples = AovSamples::FrontMost, .image = 4, .component = 0, .pass = "shade",
+        .meaning = "world-space position of the hit (camera position + t · ray direction); 0 where nothing was hit"},
     Aov{.name = "albedo", .channels = {"albedo.R", "albedo.G", "albedo.B"}, .precision = AovPrecision::Half,
         .samples = AovSamples::Average, .image = 0, .component = 0, .pass = "shade (from the trap values)",
         .meaning = "linear surface colour before lighting; 0 where nothing was hit", .color = true},
@@ -94,6 +97,7 @@ inline constexpr size_t kDepth = aovIndex("Z");
 inline constexpr size_t kAo = aovIndex("AO");
 inline constexpr size_t kSteps = aovIndex("steps");
 inline constexpr size_t kNormal = aovIndex("N");
+inline constexpr size_t kPosition = aovIndex("P");
 inline constexpr size_t kAlbedo = aovIndex("albedo");
 inline constexpr size_t kTrap = aovIndex("trap");
 }  // namespace aov

@@ -32,12 +32,12 @@ struct RendererOptions {
   int tileSize = 0;
   // Rows of the frame per read-back band. The output images reach host memory through one
   // staging buffer, a band of rows at a time, each band unpacked into FrameBuffers before the
-  // next is copied: a full-frame copy of every output would be 0.66 GB more at 4K. 0: as many
+  // next is copied: a full-frame copy of every output would be 0.80 GB more at 4K. 0: as many
   // rows as fit render/memory_budget.h's kStagingBudgetBytes (32 MiB). Tests force a few rows.
   int readbackRows = 0;
   // Whether render() fills the AOV planes of FrameBuffers (one per row of core/aovs.h's table)
   // besides rgba and background. Only EXR writes them; without them the shade pass has no AOV
-  // output images to allocate, write or copy back (kAovImages: 0.53 GB less on the device at
+  // output images to allocate, write or copy back (kAovImages: 0.66 GB less on the device at
   // 4K) and those planes stay empty. The colour is the same either way, bit for bit.
   bool aovs = true;
   // Whether each march tile starts with the cone pass (shaders/march_cone.comp): one cone per

@@ -15,8 +15,8 @@
 namespace fracaleido::render {
 
 // The most the read-back staging buffer holds: one band of rows of every output image. Small
-// next to the frame's images (1.06 GiB at 4K with AOVs), big enough that a 4K frame with AOVs
-// is 20 copies (each its own submission) rather than 2160.
+// next to the frame's images (1.18 GiB at 4K with AOVs), big enough that a 4K frame with AOVs
+// is 24 copies (each its own submission) rather than 2160.
 inline constexpr uint64_t kStagingBudgetBytes = uint64_t{32} << 20;
 
 struct FrameMemory {

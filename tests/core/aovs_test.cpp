@@ -28,6 +28,10 @@ TEST(Aovs, NamedRowsAreFoundByName) {
   EXPECT_EQ(kAovs[aov::kTrap].samples, AovSamples::FrontMost);
   EXPECT_FALSE(kAovs[aov::kNormal].color);  // a direction: never converted to the working space
   EXPECT_TRUE(kAovs[aov::kAlbedo].color);
+  EXPECT_EQ(kAovs[aov::kPosition].channels[2], "P.Z");
+  EXPECT_EQ(kAovs[aov::kPosition].precision, AovPrecision::Float);
+  EXPECT_EQ(kAovs[aov::kPosition].samples, AovSamples::FrontMost);
+  EXPECT_FALSE(kAovs[aov::kPosition].color);  // a position: never converted to the working space
 }
 
 // docs/shading.md's AOV table is the one the table makes: a new or changed AOV cannot leave

@@ -24,17 +24,17 @@ gpu::DeviceLimits lavapipeLike() {
 TEST(MemoryBudget, CountsEveryImageAndTheStagingBufferOfTheRenderer) {
   const FrameMemory m = frameMemory({1920, 1080}, kTiles512);
   EXPECT_EQ(m.planeBytes, 1920u * 1080u * 16u);  // rgba32f
-  EXPECT_EQ(m.images, 7);                        // surface, trap and the 5 outputs
+  EXPECT_EQ(m.images, 8);                        // surface, trap and the 6 outputs
   EXPECT_EQ(m.halfPlaneBytes, 1920u * 1080u * 8u);  // rgba16f
   EXPECT_EQ(m.halfImages, 3);                        // normal, AO and the blur's scratch
-  EXPECT_EQ(m.outputImages, 5);
+  EXPECT_EQ(m.outputImages, 6);
   EXPECT_EQ(m.coneBytes, 480u * 270u * 16u);  // a texel per 4x4 block
-  EXPECT_EQ(m.imageBytes(), 7u * 33177600u + 3u * 16588800u + m.coneBytes);
-  // A band of 218 rows of 5 outputs (153600 bytes a row) is the most that fits 32 MiB.
-  EXPECT_EQ(m.bandRows, 218);
-  EXPECT_EQ(m.stagingBytes, 218u * 153600u);
+  EXPECT_EQ(m.imageBytes(), 8u * 33177600u + 3u * 16588800u + m.coneBytes);
+  // A band of 182 rows of 6 outputs (184320 bytes a row) is the most that fits 32 MiB.
+  EXPECT_EQ(m.bandRows, 182);
+  EXPECT_EQ(m.stagingBytes, 182u * 184320u);
   EXPECT_LE(m.stagingBytes, kStagingBudgetBytes);
-  EXPECT_GT(m.stagingBytes + 153600u, kStagingBudgetBytes);
+  EXPECT_GT(m.stagingBytes + 184320u, kStagingBudgetBytes);
   // The hit list of the whole frame: its 8 header words and a word a pixel.
   EXPECT_EQ(m.hitListBytes, (8u + 1920u * 1080u) * 4u);
   // The block list of a 512-pixel tile: its header (4 words, then 4 for each rest part of the
@@ -53,7 +53,7 @@ TEST(MemoryBudget, CountsEveryImageAndTheStagingBufferOfTheRenderer) {
   // Tiles larger than FRAC_CONTINUATION_PITCH march in one part.
   EXPECT_EQ(frameMemory({1920, 1080}, {.tileSize = 2048, .marchRays = 8}).continuationBytes, 0u);
   EXPECT_GT(frameMemory({1920, 1080}, {.tileSize = 1024, .marchRays = 8}).continuationBytes, 0u);
-  EXPECT_EQ(m.totalBytes(), 7u * 33177600u + 3u * 16588800u + m.coneBytes + 218u * 153600u + m.hitListBytes +
+  EXPECT_EQ(m.totalBytes(), 8u * 33177600u + 3u * 16588800u + m.coneBytes + 182u * 184320u + m.hitListBytes +
                                 m.blockListBytes + m.fixedBytes);
   EXPECT_GT(m.fixedBytes, 0u);  // the uniform block
   // Beyond kHitListBudgetBytes or one storage buffer, one 512x512 (or smaller) tile's.
@@ -62,13 +62,13 @@ TEST(MemoryBudget, CountsEveryImageAndTheStagingBufferOfTheRenderer) {
   EXPECT_EQ(frameMemory({7680, 4320}, kTiles512).hitListBytes, (8u + 512u * 512u) * 4u);
   EXPECT_EQ(frameMemory({7680, 4320}, {.tileSize = 100}).hitListBytes, (8u + 100u * 100u) * 4u);
   EXPECT_EQ(frameMemory({5120, 2880}, kTiles512).hitListBytes, (8u + 5120u * 2880u) * 4u);
-  // 4K: each plane 126.6 MiB, 7 of them and 3 half planes 1.05 GiB; 8K four times the images, the same staging.
+  // 4K: each plane 126.6 MiB, 8 of them and 3 half planes 1.17 GiB; 8K four times the images, the same staging.
   const FrameMemory uhd = frameMemory({3840, 2160}, kTiles512);
   EXPECT_EQ(uhd.planeBytes, 132710400u);
-  EXPECT_EQ(uhd.bandRows, 109);
+  EXPECT_EQ(uhd.bandRows, 91);
   const FrameMemory eightK = frameMemory({7680, 4320}, kTiles512);
-  EXPECT_EQ(eightK.imageBytes(), uint64_t{7} * 530841600u + uint64_t{3} * 265420800u + 1920u * 1080u * 16u);
-  EXPECT_EQ(eightK.stagingBytes, uint64_t{54} * 7680u * 16u * 5u);
+  EXPECT_EQ(eightK.imageBytes(), uint64_t{8} * 530841600u + uint64_t{3} * 265420800u + 1920u * 1080u * 16u);
+  EXPECT_EQ(eightK.stagingBytes, uint64_t{45} * 7680u * 16u * 6u);
 }
 
 // The automatic tile size (0) is the device's to choose (render::resolvedOptions): counting
@@ -91,11 +91,11 @@ TEST(MemoryBudget, WithoutAovsOnlyTheColourOutputIsAllocatedAndCopied) {
 
 TEST(MemoryBudget, TheStagingBufferHoldsAtLeastOneRowAndAtMostTheFrame) {
   EXPECT_EQ(frameMemory({64, 36}, kTiles512).bandRows, 36);  // the whole frame in one band
-  EXPECT_EQ(frameMemory({64, 36}, kTiles512).stagingBytes, 64u * 36u * 16u * 5u);
-  EXPECT_EQ(frameMemory({500000, 4}, kTiles512).bandRows, 1);  // one row of 5 outputs is 40 MB: still one row
-  EXPECT_EQ(frameMemory({500000, 4}, kTiles512).stagingBytes, 500000u * 16u * 5u);
+  EXPECT_EQ(frameMemory({64, 36}, kTiles512).stagingBytes, 64u * 36u * 16u * 6u);
+  EXPECT_EQ(frameMemory({500000, 4}, kTiles512).bandRows, 1);  // one row of 6 outputs is 48 MB: still one row
+  EXPECT_EQ(frameMemory({500000, 4}, kTiles512).stagingBytes, 500000u * 16u * 6u);
   // A forced band size (as tests use) is what the staging buffer holds, up to the frame's height.
-  EXPECT_EQ(frameMemory({100, 60}, {.tileSize = 512, .readbackRows = 7}).stagingBytes, 7u * 100u * 16u * 5u);
+  EXPECT_EQ(frameMemory({100, 60}, {.tileSize = 512, .readbackRows = 7}).stagingBytes, 7u * 100u * 16u * 6u);
   EXPECT_EQ(frameMemory({100, 60}, {.tileSize = 512, .readbackRows = 7}).bandRows, 7);
   EXPECT_EQ(frameMemory({100, 60}, {.tileSize = 512, .readbackRows = 1000}).bandRows, 60);
 }
@@ -116,9 +116,9 @@ TEST(MemoryBudget, APlaneBeyondOneAllocationIsRefused) {
   // 16384x16384 rgba32f is 4 GiB per image; lavapipe allocates at most 2 GiB at once.
   EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 16384}, kTiles512), lavapipeLike(), "llvmpipe"),
             "16384x16384 needs 4 GiB per image, more than the 2 GiB llvmpipe allocates at once");
-  // 16384x8192 is exactly 2 GiB per image: allowed by that rule, but 17 GiB in all.
+  // 16384x8192 is exactly 2 GiB per image: allowed by that rule, but 19 GiB in all.
   EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 8192}, kTiles512), lavapipeLike(), "llvmpipe"),
-            "16384x8192 needs 17 GiB of device memory (7 images of 2 GiB, 3 of 1 GiB and a 31 MiB read-back buffer), "
+            "16384x8192 needs 19 GiB of device memory (8 images of 2 GiB, 3 of 1 GiB and a 32 MiB read-back buffer), "
             "llvmpipe "
             "has 16 GiB");
 }
@@ -128,16 +128,16 @@ TEST(MemoryBudget, SeparateHeapsAreCheckedEachForItsOwnAllocations) {
   limits.sharedHeap = false;
   limits.imageHeapBytes = 8 * kGiB;    // VRAM
   limits.bufferHeapBytes = 64 * kGiB;  // system memory
-  // 7680x4320: 7 images of 506 MiB and 3 of 253 MiB = 4.2 GiB of VRAM, fine; 16384x8192: 17 GiB, not.
+  // 7680x4320: 8 images of 506 MiB and 3 of 253 MiB = 4.7 GiB of VRAM, fine; 16384x8192: 19 GiB, not.
   EXPECT_EQ(whyFrameDoesNotFit(frameMemory({7680, 4320}, kTiles512), limits, "gpu0"), std::nullopt);
   EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 8192}, kTiles512), limits, "gpu0"),
-            "16384x8192 needs 17 GiB of device memory (7 images of 2 GiB, 3 of 1 GiB and a 31 MiB read-back buffer), "
+            "16384x8192 needs 19 GiB of device memory (8 images of 2 GiB, 3 of 1 GiB and a 32 MiB read-back buffer), "
             "gpu0 has "
             "8 GiB for images");
   limits.imageHeapBytes = 64 * kGiB;
   limits.bufferHeapBytes = 16 << 20;  // a 16 MiB window of host-visible memory: less than the staging buffer
   EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 8192}, kTiles512), limits, "gpu0"),
-            "16384x8192 needs 17 GiB of device memory (7 images of 2 GiB, 3 of 1 GiB and a 31 MiB read-back buffer), "
+            "16384x8192 needs 19 GiB of device memory (8 images of 2 GiB, 3 of 1 GiB and a 32 MiB read-back buffer), "
             "gpu0 has "
             "16 MiB for host-visible buffers");
   EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 8192}, {.tileSize = 512, .readbackRows = 8}), limits, "gpu0"), std::nullopt);
@@ -146,9 +146,9 @@ TEST(MemoryBudget, SeparateHeapsAreCheckedEachForItsOwnAllocations) {
 TEST(MemoryBudget, ASharedHeapHoldsImagesAndBuffersTogether) {
   gpu::DeviceLimits limits = lavapipeLike();
   limits.imageHeapBytes = limits.bufferHeapBytes = 2 * kGiB;  // the heap lavapipe reports, taken literally
-  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({3840, 2160}, kTiles512), limits, "llvmpipe"), std::nullopt);  // 1.09 GiB
+  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({3840, 2160}, kTiles512), limits, "llvmpipe"), std::nullopt);  // 1.24 GiB
   EXPECT_EQ(whyFrameDoesNotFit(frameMemory({5760, 3240}, kTiles512), limits, "llvmpipe"),
-            "5760x3240 needs 2.4 GiB of device memory (7 images of 285 MiB, 3 of 142 MiB and a 32 MiB read-back "
+            "5760x3240 needs 2.7 GiB of device memory (8 images of 285 MiB, 3 of 142 MiB and a 32 MiB read-back "
             "buffer), llvmpipe has 2 GiB");
 }
 

@@ -1,8 +1,10 @@
 // Whole frames with the shading of docs/shading.md: the AO modes against each other and against no
 // AO, trap colours against the CPU twins, anti-aliasing against a 16-sample reference, fog,
 // the background plane, the AOVs' conventions, GPU timestamps, and bit-identical reruns.
+#include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <string>
 
 #include <glm/geometric.hpp>
 
@@ -11,6 +13,7 @@
 #include "gpu_test_support.h"
 #include "render/background.h"
 #include "render/frame_renderer.h"
+#include "render/sample_pattern.h"
 #include "scene/camera.h"
 
 namespace fracaleido::render {
@@ -238,10 +241,65 @@ TEST_F(GpuTest, AovsWithSamplesFollowTheirConventions) {
       ASSERT_EQ(f.aovs[aov::kAo][i], 1.0f);
       ASSERT_EQ(vec3At(f.aovs[aov::kAlbedo], i), glm::vec3(0));
       ASSERT_EQ(vec3At(f.aovs[aov::kNormal], i), glm::vec3(0));
+      ASSERT_EQ(vec3At(f.aovs[aov::kPosition], i), glm::vec3(0));
     } else {
       ASSERT_TRUE(std::isfinite(f.aovs[aov::kDepth][i])) << "the front-most hit's depth, pixel " << i;
       ASSERT_NEAR(glm::length(vec3At(f.aovs[aov::kNormal], i)), 1.0f, 1e-4f) << "the front-most hit's normal, not an average";
       ASSERT_GT(f.aovs[aov::kTrap][3 * i], 0.0f);
+    }
+  }
+}
+
+// P (core/aovs.h): the world-space point of the front-most hit, as the march found it: on
+// every hit pixel the camera position + Z · the ray through the sample's position scaled to a
+// unit step along the view axis (shaders/camera.glsl viewRay; the CPU twin scene::primaryRay),
+// 0 on a miss. With 4 samples the point is one of the pixel's four sample rays at the
+// front-most depth: the samples' rays are a few hundredths apart at these depths, so a point
+// of another sample, of a sample behind, or an average of them, is far outside the tolerance.
+TEST_F(GpuTest, PositionIsTheFrontMostHitsWorldPoint) {
+  scene::FrameState frame = devilsHedronFrame({64, 36});
+  frame.coloring.mode = scene::ColoringMode::OriginTrap;
+  const scene::CameraBasis basis = scene::cameraBasis(frame.camera, frame.resolution);
+  // The point at depth z along the ray through image position (x, y).
+  const auto pointAt = [&](float x, float y, float z) {
+    const glm::vec3 dir = scene::primaryRay(basis, frame.resolution, x, y);
+    return basis.position + dir * (z / glm::dot(dir, basis.forward));
+  };
+  for (const int samples : {1, 4}) {
+    SCOPED_TRACE(std::to_string(samples) + " samples");
+    frame.march.samples = samples;
+    const FrameBuffers f = renderOnce(frame);
+    const std::vector<float>& position = f.aovs[aov::kPosition];
+    ASSERT_EQ(position.size(), 3 * f.pixelCount());
+    const std::vector<glm::vec2> jitter = samplePositions(samples);
+    size_t hits = 0, edges = 0, offCentre = 0;
+    double largest = 0;
+    for (size_t i = 0; i < f.pixelCount(); ++i) {
+      const glm::vec3 p = vec3At(position, i);
+      const float a = f.rgba[4 * i + 3], z = f.aovs[aov::kDepth][i];
+      if (a == 0.0f) {
+        ASSERT_EQ(p, glm::vec3(0)) << "nothing hit, pixel " << i;
+        continue;
+      }
+      ++hits;
+      edges += a < 1.0f;
+      const auto x = float(i % size_t(f.width)), y = float(i / size_t(f.width));
+      // The sample whose ray holds P, and how far P is from it (float rounding: the GPU marches
+      // t along its unit ray, the CPU rebuilds the point from the depth).
+      double nearest = INFINITY;
+      for (const glm::vec2 s : jitter)
+        nearest = std::min(nearest, double(glm::length(p - pointAt(x + s.x, y + s.y, z))));
+      const double tolerance = 1e-4 * std::max(1.0, double(z));
+      ASSERT_LE(nearest, tolerance) << "pixel " << i << " P " << p.x << "," << p.y << "," << p.z << " Z " << z;
+      largest = std::max(largest, nearest / tolerance);
+      offCentre += glm::length(p - pointAt(x + 0.5f, y + 0.5f, z)) > 10 * tolerance;
+    }
+    std::cout << "  " << samples << " samples: " << hits << " hits, " << edges << " partly covered, P within "
+              << largest << " of the tolerance; " << offCentre << " off the pixel centre's ray\n";
+    EXPECT_GT(hits, 500u);
+    if (samples > 1) {
+      EXPECT_GT(edges, 50u);  // silhouettes, where the samples hit at different depths or miss
+      EXPECT_GE(double(offCentre), 0.95 * double(hits));  // a sample's point (none is at the centre)
     }
   }
 }

@@ -297,27 +297,29 @@ TEST_F(ExrTest, ReplacesAnExistingFile) {
   EXPECT_EQ(dir_.names(), std::vector<std::string>{"f_0012.exr"});
 }
 
-// The AOVs of docs/shading.md: AO, albedo.R/G/B and trap.X/Y/Z, written when the frame has them.
+// The AOVs of docs/shading.md: AO, P.X/Y/Z, albedo.R/G/B and trap.X/Y/Z, written when the frame has them.
 TEST(WriteExr, AovChannelsWhenTheFrameHasThem) {
   ScratchDir dir;
   FrameBuffers frame = patternFrame();
   std::vector<float>& ao = frame.aovs[aov::kAo];
   std::vector<float>& albedo = frame.aovs[aov::kAlbedo];
   std::vector<float>& trap = frame.aovs[aov::kTrap];
+  std::vector<float>& position = frame.aovs[aov::kPosition];
   for (size_t i = 0; i < frame.pixelCount(); ++i) {
     const float v = static_cast<float>(i);
     ao.push_back(1.0f - v / 64.0f);
     albedo.insert(albedo.end(), {v / 40.0f, 0.5f, 0.25f});
     trap.insert(trap.end(), {1000.0f + v / 7.0f, 1e-4f * v, 0.0f});  // float: large and small exact
+    position.insert(position.end(), {-2.0f + v / 3.0f, 1234.5678f + v, -1e-5f * v});  // float too
   }
   writeImage(dir / "aov.exr", frame, testSettings());
   const ReadBack image = readImage(dir / "aov.exr");
   const std::vector<std::string> names(image.spec.channelnames.begin(), image.spec.channelnames.end());
-  ASSERT_EQ(names, (std::vector<std::string>{"R", "G", "B", "A", "Z", "AO", "steps", "N.X", "N.Y", "N.Z", "albedo.R",
-                                             "albedo.G", "albedo.B", "trap.X", "trap.Y", "trap.Z"}));
+  ASSERT_EQ(names, (std::vector<std::string>{"R", "G", "B", "A", "Z", "AO", "steps", "N.X", "N.Y", "N.Z", "P.X", "P.Y",
+                                             "P.Z", "albedo.R", "albedo.G", "albedo.B", "trap.X", "trap.Y", "trap.Z"}));
   const TypeDesc h = TypeDesc::HALF, f = TypeDesc::FLOAT;
-  constexpr int kChannels = 16;
-  const TypeDesc formats[kChannels] = {h, h, h, h, f, h, f, h, h, h, h, h, h, f, f, f};
+  constexpr int kChannels = 19;
+  const TypeDesc formats[kChannels] = {h, h, h, h, f, h, f, h, h, h, f, f, f, h, h, h, f, f, f};
   for (int c = 0; c < kChannels; ++c) EXPECT_EQ(image.spec.channelformat(c), formats[c]) << names[size_t(c)];
   EXPECT_EQ(image.spec.alpha_channel, 3);
   EXPECT_EQ(image.spec.z_channel, 4);
@@ -326,8 +328,9 @@ TEST(WriteExr, AovChannelsWhenTheFrameHasThem) {
     EXPECT_NEAR(px[5], ao[i], 1e-3f) << "AO, pixel " << i;
     EXPECT_EQ(px[6], frame.aovs[aov::kSteps][i]);
     for (size_t c = 0; c < 3; ++c) {
-      EXPECT_NEAR(px[10 + c], albedo[3 * i + c], 1e-3f) << "albedo, pixel " << i;
-      EXPECT_EQ(px[13 + c], trap[3 * i + c]) << "trap, pixel " << i;
+      EXPECT_EQ(px[10 + c], position[3 * i + c]) << "P, pixel " << i;
+      EXPECT_NEAR(px[13 + c], albedo[3 * i + c], 1e-3f) << "albedo, pixel " << i;
+      EXPECT_EQ(px[16 + c], trap[3 * i + c]) << "trap, pixel " << i;
     }
   }
 }
@@ -372,7 +375,7 @@ TEST(WriteExr, EveryChannelBeyondTheColourComesFromTheAovTable) {
 }
 
 TEST(WriteExr, AovPlanesOfTheWrongSizeAreAnInternalError) {
-  for (const size_t row : {aov::kAlbedo, aov::kTrap, aov::kNormal}) {
+  for (const size_t row : {aov::kAlbedo, aov::kPosition, aov::kNormal}) {
     ScratchDir dir;
     FrameBuffers frame = patternFrame();
     frame.aovs[row].assign(size_t(kAovs[row].components()) * frame.pixelCount() - 1, 0.0f);

@@ -56,6 +56,8 @@ constexpr ChannelRule kChannels[] = {
     {"AO", 0.02f, false},       {"albedo.R", 0.01f, false}, {"albedo.G", 0.01f, false},
     {"albedo.B", 0.01f, false}, {"trap.X", 0.01f, false},   {"trap.Y", 0.01f, false},
     {"trap.Z", 0.01f, false},   {"steps", 0.05f, true},
+    // World units: about the Z tolerance at these frames' depths (1 to 4).
+    {"P.X", 0.005f, false},     {"P.Y", 0.005f, false},     {"P.Z", 0.005f, false},
 };
 
 constexpr double kFlippedShare = 0.02;
