@@ -20,7 +20,7 @@ struct ImageFormatInfo {
   std::array<std::string_view, 2> extensions;  // lower case, with the dot; the first is the one
                                               // messages name, the second may be empty
   std::string_view oiioName;                  // OpenImageIO's name for its writer
-  // Scene-linear with the AOV planes (depth, normal, steps, ao, albedo, trap) in half and float
+  // Scene-linear with the AOV planes (FrameBuffers::aovs, core/aovs.h) in half and float
   // channels; otherwise display-referred RGB (composited, then the display transform).
   bool sceneLinear;
   std::array<int, 2> bits;  // display-referred: the bits per channel it holds, the first its own

@@ -1,8 +1,10 @@
 // Whole frames with the shading of docs/shading.md: the AO modes against each other and against no
 // AO, trap colours against the CPU twins, anti-aliasing against a 16-sample reference, fog,
 // the background plane, the AOVs' conventions, GPU timestamps, and bit-identical reruns.
+#include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <string>
 
 #include <glm/geometric.hpp>
 
@@ -11,6 +13,7 @@
 #include "gpu_test_support.h"
 #include "render/background.h"
 #include "render/frame_renderer.h"
+#include "render/sample_pattern.h"
 #include "scene/camera.h"
 
 namespace fracaleido::render {
@@ -41,7 +44,7 @@ glm::vec3 hitPoint(const scene::FrameState& frame, const FrameBuffers& f, size_t
   const scene::CameraBasis basis = scene::cameraBasis(frame.camera, frame.resolution);
   const auto x = float(i % size_t(f.width)), y = float(i / size_t(f.width));
   const glm::vec3 dir = scene::primaryRay(basis, frame.resolution, x + 0.5f, y + 0.5f);
-  return basis.position + dir * (f.depth[i] / glm::dot(dir, basis.forward));
+  return basis.position + dir * (f.aovs[aov::kDepth][i] / glm::dot(dir, basis.forward));
 }
 
 // Pearson correlation of two AO planes over the pixels both frames hit.
@@ -49,7 +52,7 @@ double aoCorrelation(const FrameBuffers& a, const FrameBuffers& b) {
   double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0, n = 0;
   for (size_t i = 0; i < a.pixelCount(); ++i) {
     if (!hit(a, i) || !hit(b, i)) continue;
-    const double x = a.ao[i], y = b.ao[i];
+    const double x = a.aovs[aov::kAo][i], y = b.aovs[aov::kAo][i];
     sx += x, sy += y, sxx += x * x, syy += y * y, sxy += x * y, n += 1;
   }
   const double cov = sxy / n - (sx / n) * (sy / n);
@@ -62,13 +65,13 @@ TEST_F(GpuTest, AoOffOrRadiusZeroLeavesNoOcclusion) {
   scene::FrameState frame = devilsHedronFrame({64, 36});
   frame.ao.enabled = false;
   const FrameBuffers off = renderOnce(frame);
-  for (float ao : off.ao) ASSERT_EQ(ao, 1.0f);
+  for (float ao : off.aovs[aov::kAo]) ASSERT_EQ(ao, 1.0f);
   frame.ao.enabled = true;
   frame.ao.radius = 0;
   for (scene::AoMode mode : {scene::AoMode::Hbao, scene::AoMode::De}) {
     frame.ao.mode = mode;
     const FrameBuffers zero = renderOnce(frame);
-    for (float ao : zero.ao) ASSERT_EQ(ao, 1.0f);
+    for (float ao : zero.aovs[aov::kAo]) ASSERT_EQ(ao, 1.0f);
     EXPECT_EQ(zero.rgba, off.rgba) << "ao = 1 shades exactly as no AO";
   }
 }
@@ -88,9 +91,9 @@ TEST_F(GpuTest, AoDarkensOnlyTheAmbientTerm) {
     size_t occluded = 0;
     for (size_t i = 0; i < on.pixelCount(); ++i) {
       if (!hit(on, i)) continue;
-      occluded += on.ao[i] < 0.9f;
+      occluded += on.aovs[aov::kAo][i] < 0.9f;
       for (size_t c = 0; c < 3; ++c) {
-        const float expected = on.albedo[3 * i + c] * 1.2f * 0.5f * (1.0f - on.ao[i]);
+        const float expected = on.aovs[aov::kAlbedo][3 * i + c] * 1.2f * 0.5f * (1.0f - on.aovs[aov::kAo][i]);
         ASSERT_NEAR(off.rgba[4 * i + c] - on.rgba[4 * i + c], expected, 1e-5f) << "pixel " << i;
       }
     }
@@ -112,20 +115,21 @@ TEST_F(GpuTest, AoDarkensConcavePixelsMoreThanConvexOnTheFractal) {
       for (int x = 1; x + 1 < f.width; ++x) {
         const size_t i = size_t(y) * size_t(f.width) + size_t(x);
         if (!hit(f, i)) continue;
-        const glm::vec3 p = hitPoint(frame, f, i), n = vec3At(f.normal, i);
+        const glm::vec3 p = hitPoint(frame, f, i), n = vec3At(f.aovs[aov::kNormal], i);
         double curvature = 0;
         int neighbours = 0;
         for (const size_t j : {i - 1, i + 1, i - size_t(f.width), i + size_t(f.width)}) {
           // Only neighbours on the same piece of surface (depth within 2 %).
-          if (!hit(f, j) || std::abs(f.depth[j] - f.depth[i]) > 0.02f * f.depth[i]) continue;
+          const std::vector<float>& depth = f.aovs[aov::kDepth];
+          if (!hit(f, j) || std::abs(depth[j] - depth[i]) > 0.02f * depth[i]) continue;
           const glm::vec3 dp = hitPoint(frame, f, j) - p;
-          curvature += glm::dot(vec3At(f.normal, j) - n, dp) / glm::dot(dp, dp);
+          curvature += glm::dot(vec3At(f.aovs[aov::kNormal], j) - n, dp) / glm::dot(dp, dp);
           ++neighbours;
         }
         if (neighbours < 3) continue;
         curvature /= neighbours;
-        if (curvature < -2) concave += f.ao[i], ++concaveCount;
-        if (curvature > 2) convex += f.ao[i], ++convexCount;
+        if (curvature < -2) concave += f.aovs[aov::kAo][i], ++concaveCount;
+        if (curvature > 2) convex += f.aovs[aov::kAo][i], ++convexCount;
       }
     ASSERT_GT(concaveCount, 50u);
     ASSERT_GT(convexCount, 50u);
@@ -166,7 +170,7 @@ TEST_F(GpuTest, TrapColoursEqualTheCpuReference) {
     for (size_t i = 0; i < f.pixelCount(); ++i) {
       if (!hit(f, i)) continue;
       ++hits;
-      const glm::vec3 trap = vec3At(f.trap, i), albedo = vec3At(f.albedo, i);
+      const glm::vec3 trap = vec3At(f.aovs[aov::kTrap], i), albedo = vec3At(f.aovs[aov::kAlbedo], i);
       // The GPU trap value against the CPU twin at the hit point (rebuilt from depth, so
       // rounded slightly differently: 1e-3).
       const glm::vec3 p = hitPoint(frame, f, i);
@@ -224,23 +228,78 @@ TEST_F(GpuTest, AovsWithSamplesFollowTheirConventions) {
   frame.march.samples = 4;
   frame.coloring.mode = scene::ColoringMode::OriginTrap;
   const FrameBuffers f = renderOnce(frame);
-  ASSERT_EQ(f.ao.size(), f.pixelCount());
-  ASSERT_EQ(f.albedo.size(), 3 * f.pixelCount());
-  ASSERT_EQ(f.trap.size(), 3 * f.pixelCount());
+  ASSERT_EQ(f.aovs[aov::kAo].size(), f.pixelCount());
+  ASSERT_EQ(f.aovs[aov::kAlbedo].size(), 3 * f.pixelCount());
+  ASSERT_EQ(f.aovs[aov::kTrap].size(), 3 * f.pixelCount());
   for (size_t i = 0; i < f.pixelCount(); ++i) {
     const float a = f.rgba[4 * i + 3];
-    ASSERT_GE(f.ao[i], 0.0f);
-    ASSERT_LE(f.ao[i], 1.0f);
-    ASSERT_GT(f.steps[i], 0.0f);  // a sky pixel may count only its share of its block's cone
+    ASSERT_GE(f.aovs[aov::kAo][i], 0.0f);
+    ASSERT_LE(f.aovs[aov::kAo][i], 1.0f);
+    ASSERT_GT(f.aovs[aov::kSteps][i], 0.0f);  // a sky pixel may count only its share of its block's cone
     if (a == 0.0f) {
-      ASSERT_TRUE(std::isinf(f.depth[i])) << "no sample hit: no depth";
-      ASSERT_EQ(f.ao[i], 1.0f);
-      ASSERT_EQ(vec3At(f.albedo, i), glm::vec3(0));
-      ASSERT_EQ(vec3At(f.normal, i), glm::vec3(0));
+      ASSERT_TRUE(std::isinf(f.aovs[aov::kDepth][i])) << "no sample hit: no depth";
+      ASSERT_EQ(f.aovs[aov::kAo][i], 1.0f);
+      ASSERT_EQ(vec3At(f.aovs[aov::kAlbedo], i), glm::vec3(0));
+      ASSERT_EQ(vec3At(f.aovs[aov::kNormal], i), glm::vec3(0));
+      ASSERT_EQ(vec3At(f.aovs[aov::kPosition], i), glm::vec3(0));
     } else {
-      ASSERT_TRUE(std::isfinite(f.depth[i])) << "the front-most hit's depth, pixel " << i;
-      ASSERT_NEAR(glm::length(vec3At(f.normal, i)), 1.0f, 1e-4f) << "the front-most hit's normal, not an average";
-      ASSERT_GT(f.trap[3 * i], 0.0f);
+      ASSERT_TRUE(std::isfinite(f.aovs[aov::kDepth][i])) << "the front-most hit's depth, pixel " << i;
+      ASSERT_NEAR(glm::length(vec3At(f.aovs[aov::kNormal], i)), 1.0f, 1e-4f) << "the front-most hit's normal, not an average";
+      ASSERT_GT(f.aovs[aov::kTrap][3 * i], 0.0f);
+    }
+  }
+}
+
+// P (core/aovs.h): the world-space point of the front-most hit, as the march found it: on
+// every hit pixel the camera position + Z · the ray through the sample's position scaled to a
+// unit step along the view axis (shaders/camera.glsl viewRay; the CPU twin scene::primaryRay),
+// 0 on a miss. With 4 samples the point is one of the pixel's four sample rays at the
+// front-most depth: the samples' rays are a few hundredths apart at these depths, so a point
+// of another sample, of a sample behind, or an average of them, is far outside the tolerance.
+TEST_F(GpuTest, PositionIsTheFrontMostHitsWorldPoint) {
+  scene::FrameState frame = devilsHedronFrame({64, 36});
+  frame.coloring.mode = scene::ColoringMode::OriginTrap;
+  const scene::CameraBasis basis = scene::cameraBasis(frame.camera, frame.resolution);
+  // The point at depth z along the ray through image position (x, y).
+  const auto pointAt = [&](float x, float y, float z) {
+    const glm::vec3 dir = scene::primaryRay(basis, frame.resolution, x, y);
+    return basis.position + dir * (z / glm::dot(dir, basis.forward));
+  };
+  for (const int samples : {1, 4}) {
+    SCOPED_TRACE(std::to_string(samples) + " samples");
+    frame.march.samples = samples;
+    const FrameBuffers f = renderOnce(frame);
+    const std::vector<float>& position = f.aovs[aov::kPosition];
+    ASSERT_EQ(position.size(), 3 * f.pixelCount());
+    const std::vector<glm::vec2> jitter = samplePositions(samples);
+    size_t hits = 0, edges = 0, offCentre = 0;
+    double largest = 0;
+    for (size_t i = 0; i < f.pixelCount(); ++i) {
+      const glm::vec3 p = vec3At(position, i);
+      const float a = f.rgba[4 * i + 3], z = f.aovs[aov::kDepth][i];
+      if (a == 0.0f) {
+        ASSERT_EQ(p, glm::vec3(0)) << "nothing hit, pixel " << i;
+        continue;
+      }
+      ++hits;
+      edges += a < 1.0f;
+      const auto x = float(i % size_t(f.width)), y = float(i / size_t(f.width));
+      // The sample whose ray holds P, and how far P is from it (float rounding: the GPU marches
+      // t along its unit ray, the CPU rebuilds the point from the depth).
+      double nearest = INFINITY;
+      for (const glm::vec2 s : jitter)
+        nearest = std::min(nearest, double(glm::length(p - pointAt(x + s.x, y + s.y, z))));
+      const double tolerance = 1e-4 * std::max(1.0, double(z));
+      ASSERT_LE(nearest, tolerance) << "pixel " << i << " P " << p.x << "," << p.y << "," << p.z << " Z " << z;
+      largest = std::max(largest, nearest / tolerance);
+      offCentre += glm::length(p - pointAt(x + 0.5f, y + 0.5f, z)) > 10 * tolerance;
+    }
+    std::cout << "  " << samples << " samples: " << hits << " hits, " << edges << " partly covered, P within "
+              << largest << " of the tolerance; " << offCentre << " off the pixel centre's ray\n";
+    EXPECT_GT(hits, 500u);
+    if (samples > 1) {
+      EXPECT_GT(edges, 50u);  // silhouettes, where the samples hit at different depths or miss
+      EXPECT_GE(double(offCentre), 0.95 * double(hits));  // a sample's point (none is at the centre)
     }
   }
 }
@@ -262,7 +321,7 @@ TEST_F(GpuTest, FogFadesColourAndCoverageAlike) {
     const float transmittance = std::exp(-(0.4f * t) * (0.4f * t));
     ASSERT_NEAR(foggy.rgba[4 * i + 3], transmittance, 1e-4f) << "pixel " << i;
     for (size_t c = 0; c < 3; ++c) ASSERT_NEAR(foggy.rgba[4 * i + c], clear.rgba[4 * i + c] * transmittance, 1e-5f);
-    ASSERT_EQ(foggy.ao[i], clear.ao[i]) << "AOVs are of the surface, without fog";
+    ASSERT_EQ(foggy.aovs[aov::kAo][i], clear.aovs[aov::kAo][i]) << "AOVs are of the surface, without fog";
   }
   EXPECT_GT(hits, 100u);
 }

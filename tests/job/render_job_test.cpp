@@ -120,7 +120,7 @@ TEST(RenderJob, APngStillIsTheSameWithoutAovs) {
   const render::RendererOptions everyPlane{.aovs = true};
   render::FrameRenderer renderer(context, compiler, timeline::operatorStack(timeline), state.resolution, everyPlane);
   FrameBuffers frame = renderer.render(state);
-  ASSERT_EQ(frame.trap.size(), 3 * frame.pixelCount());
+  ASSERT_EQ(frame.aovs[aov::kTrap].size(), 3 * frame.pixelCount());
   const ColorSetup colors({}, &timeline, OutputKind::Image);
   colors.toWorkingSpace(frame);
   const fs::path withAovs = scene.dir / "with_aovs.png";
@@ -136,8 +136,8 @@ TEST(RenderJob, AnExrStillHasEveryChannel) {
   auto input = OIIO::ImageInput::open(still.output.string());
   ASSERT_TRUE(input);
   EXPECT_EQ(input->spec().channelnames,
-            (std::vector<std::string>{"R", "G", "B", "A", "Z", "AO", "steps", "N.X", "N.Y", "N.Z", "albedo.R",
-                                      "albedo.G", "albedo.B", "trap.X", "trap.Y", "trap.Z"}));
+            (std::vector<std::string>{"R", "G", "B", "A", "Z", "AO", "steps", "N.X", "N.Y", "N.Z", "P.X", "P.Y", "P.Z",
+                                      "albedo.R", "albedo.G", "albedo.B", "trap.X", "trap.Y", "trap.Z"}));
 }
 
 TEST(RenderJob, FramesPicksSomeFrames) {
