@@ -63,9 +63,9 @@ int run(int argc, char** argv) {
   app.require_subcommand(1);
 
   // One file per command under app/commands/.
-  const std::vector<Command> commands = {addStillCommand(app),   addValidateCommand(app), addDevicesCommand(app),
-                                         addColorsCommand(app),  addEncodeCommand(app),   addRenderCommand(app),
-                                         addEvalCommand(app),    addSweepCommand(app)};
+  const std::vector<Command> commands = {addStillCommand(app),  addValidateCommand(app), addDevicesCommand(app),
+                                         addColorsCommand(app), addEncodeCommand(app),   addRenderCommand(app),
+                                         addEvalCommand(app),   addSweepCommand(app)};
 
   try {
     app.parse(argc, argv);

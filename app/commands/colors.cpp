@@ -26,8 +26,7 @@ int runColors(const ColorsOptions& options) {
 
 Command addColorsCommand(CLI::App& app) {
   auto options = std::make_shared<ColorsOptions>();
-  CLI::App* command =
-      app.add_subcommand("colors", "List the OCIO config's colour spaces, displays, views and looks");
+  CLI::App* command = app.add_subcommand("colors", "List the OCIO config's colour spaces, displays, views and looks");
   command->add_option("--ocio", options->color.ocio, "OCIO config file (or 'builtin'); default: $OCIO, else built-in");
   command->add_option("--write-config", options->writeConfig,
                       "Write the built-in OCIO config to FILE (for ocioconvert, or to start a studio config)");

@@ -14,7 +14,8 @@ void addDeviceOptions(CLI::App& command, DeviceOptions& options) {
 }
 
 void addColorOptions(CLI::App& command, job::ColorRequest& options) {
-  command.add_option("--ocio", options.ocio, "OCIO config file (or 'builtin'); beats color_management.config and $OCIO");
+  command.add_option("--ocio", options.ocio,
+                     "OCIO config file (or 'builtin'); beats color_management.config and $OCIO");
   command.add_option("--display", options.display, "OCIO display for display-referred output (see `colors`)");
   command.add_option("--view", options.view, "OCIO view of that display (see `colors`)");
   command.add_option("--look", options.look, "OCIO look applied before the view (see `colors`)");
@@ -74,7 +75,8 @@ glm::ivec2 parseResolution(const std::string& text) {
 }
 
 void dieAfterStopSignal(int signal, int written, const char* noun) {
-  std::fprintf(stderr, "fracaleido: stopped by signal %d after %d %s%s\n", signal, written, noun, written == 1 ? "" : "s");
+  std::fprintf(stderr, "fracaleido: stopped by signal %d after %d %s%s\n", signal, written, noun,
+               written == 1 ? "" : "s");
   std::fflush(stdout);
   job::dieBy(signal);
 }

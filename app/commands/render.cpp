@@ -82,10 +82,11 @@ bool environmentFlag(const char* name) {
 
 // FRACALEIDO_TIMINGS=1: one JSON line for benchmarks (tools/bench/overlap) after the summary.
 void printTimings(const job::RenderResult& result, bool writeInline) {
-  std::printf("timings {\"frames\": %d, \"render_s\": %.4f, \"write_s\": %.4f, \"output_cpu_s\": %.4f, "
-              "\"frames_s\": %.4f, \"stall_s\": %.4f, \"tail_s\": %.4f, \"total_s\": %.4f, \"write_inline\": %s}\n",
-              result.written, result.renderSeconds, result.writeSeconds, result.outputCpuSeconds, result.framesSeconds,
-              result.stallSeconds, result.tailSeconds, result.totalSeconds, writeInline ? "true" : "false");
+  std::printf(
+      "timings {\"frames\": %d, \"render_s\": %.4f, \"write_s\": %.4f, \"output_cpu_s\": %.4f, "
+      "\"frames_s\": %.4f, \"stall_s\": %.4f, \"tail_s\": %.4f, \"total_s\": %.4f, \"write_inline\": %s}\n",
+      result.written, result.renderSeconds, result.writeSeconds, result.outputCpuSeconds, result.framesSeconds,
+      result.stallSeconds, result.tailSeconds, result.totalSeconds, writeInline ? "true" : "false");
 }
 
 int runRender(RenderOptions& options) {
@@ -149,12 +150,14 @@ Command addRenderCommand(CLI::App& app) {
       ->required();
   options->framesOption = command->add_option("--frames", options->frames,
                                               "Frames to render: 12, 0-47, 0-239:10 or 1,5,10-20 (default all)");
-  options->chunkIndexOption = command->add_option(
-      "--chunk-index", options->chunkIndex, "With --chunk-size: render frames I*K .. I*K+K-1 (e.g. $SLURM_ARRAY_TASK_ID)");
+  options->chunkIndexOption =
+      command->add_option("--chunk-index", options->chunkIndex,
+                          "With --chunk-size: render frames I*K .. I*K+K-1 (e.g. $SLURM_ARRAY_TASK_ID)");
   options->chunkSizeOption = command->add_option("--chunk-size", options->chunkSize, "Frames per chunk (K)");
   options->startOption = command->add_option("--start", options->start, "First frame to render");
   options->endOption = command->add_option("--end", options->end, "Last frame to render (clamped to the timeline)");
-  options->codecOption = command->add_option("--codec", options->codec, "Video codec: h264, prores_hq, prores_4444, ffv1");
+  options->codecOption =
+      command->add_option("--codec", options->codec, "Video codec: h264, prores_hq, prores_4444, ffv1");
   options->crfOption = command->add_option("--crf", options->crf, "H.264 quality, 0 (lossless) .. 51 (default 18)");
   options->presetOption = command->add_option("--preset", options->preset, "H.264 preset, ultrafast .. placebo");
   addSetOption(*command, options->set);

@@ -52,9 +52,10 @@ Command addStillCommand(CLI::App& app) {
   command->add_option("timeline", options->timeline, "Timeline YAML file")->required();
   addTimeOrFrameOptions(*command, options->when, "Time to render");
   addSetOption(*command, options->set);
-  command->add_option("-o,--output", options->output,
-                      "Output image: " + output::supportedImageExtensions() +
-                          " (EXR scene-linear with AOVs, the others display-referred)")
+  command
+      ->add_option("-o,--output", options->output,
+                   "Output image: " + output::supportedImageExtensions() +
+                       " (EXR scene-linear with AOVs, the others display-referred)")
       ->required();
   command->add_option("--resolution", options->resolution, "Override the timeline's resolution, WIDTHxHEIGHT");
   addDeviceOptions(*command, options->device);

@@ -62,7 +62,8 @@ int runSweep(const SweepOptions& options) {
       std::printf("removed %d leftover temporary file%s\n", plan.removedTemporaries,
                   plan.removedTemporaries == 1 ? "" : "s");
     const std::string skipped = plan.skipped > 0 ? ", " + std::to_string(plan.skipped) + " already there" : "";
-    const std::string clips = plan.framesPerVariant > 1 ? ", clips of " + std::to_string(plan.framesPerVariant) + " frames" : "";
+    const std::string clips =
+        plan.framesPerVariant > 1 ? ", clips of " + std::to_string(plan.framesPerVariant) + " frames" : "";
     if (plan.toRender.empty())
       std::printf("nothing to render in %s%s\n", options.output.c_str(), skipped.c_str());
     else
@@ -98,8 +99,8 @@ Command addSweepCommand(CLI::App& app) {
   command->add_option("--shard", options->shard,
                       "I/N: render the variants whose index % N == I (0-based), e.g. $SLURM_ARRAY_TASK_ID/N");
   command->add_option("--resolution", options->resolution, "Override the resolution of every variant, WIDTHxHEIGHT");
-  options->fontOption = command->add_option("--font", options->font,
-                                            "TrueType font for the contact sheet's labels (default DejaVuSans)");
+  options->fontOption =
+      command->add_option("--font", options->font, "TrueType font for the contact sheet's labels (default DejaVuSans)");
   addSetOption(*command, options->set);
   addDeviceOptions(*command, options->device);
   addColorOptions(*command, options->color);

@@ -74,8 +74,8 @@ void DisplayProcessor::apply(std::span<float> rgb, float exposureStops) const {
   // (on one core OCIO was about 13 ms of a 1280x720 PNG still's 60 ms tail, from perf), and a
   // sequence's writer thread is done sooner too.
   constexpr size_t kMaxThreads = 8;
-  const size_t threads = std::min({static_cast<size_t>(std::max(1u, std::thread::hardware_concurrency())),
-                                   pieces, kMaxThreads});
+  const size_t threads =
+      std::min({static_cast<size_t>(std::max(1u, std::thread::hardware_concurrency())), pieces, kMaxThreads});
   std::atomic<size_t> next{0};
   std::mutex failureMutex;
   std::exception_ptr failure;

@@ -58,8 +58,7 @@ DisplayEncoding displayEncodingOf(const std::string& colorSpace) {
 DisplayView resolveDisplayView(const ColorConfig& config, const DisplayRequest& request, OutputKind kind) {
   DisplayView result;
   if (request.display) {
-    requireOneOf(*request.display, config.displays(), "unknown display",
-                 "the displays of " + config.name() + " are");
+    requireOneOf(*request.display, config.displays(), "unknown display", "the displays of " + config.name() + " are");
     result.display = request.display->value;
   } else {
     result.display = defaultDisplay(config, kind);

@@ -17,7 +17,7 @@ struct KnownSpace {
   const char* what;
   Chromaticities chromaticities;
   std::initializer_list<const char*> toAces2065;  // built-in transform styles, applied in order;
-                                                   // a leading '-' applies one inverted
+                                                  // a leading '-' applies one inverted
 };
 
 // Published chromaticities: IEC 61966-2-1 (Rec.709, D65), SMPTE ST 2065-1 (AP0) and
@@ -26,9 +26,7 @@ const KnownSpace kKnownSpaces[] = {
     {"linear Rec.709",
      {0.64f, 0.33f, 0.30f, 0.60f, 0.15f, 0.06f, 0.3127f, 0.3290f},
      {"-UTILITY - ACES-AP1_to_LINEAR-REC709_BFD", "ACEScg_to_ACES2065-1"}},
-    {"ACEScg",
-     {0.713f, 0.293f, 0.165f, 0.830f, 0.128f, 0.044f, 0.32168f, 0.33767f},
-     {"ACEScg_to_ACES2065-1"}},
+    {"ACEScg", {0.713f, 0.293f, 0.165f, 0.830f, 0.128f, 0.044f, 0.32168f, 0.33767f}, {"ACEScg_to_ACES2065-1"}},
     {"ACES2065-1", {0.7347f, 0.2653f, 0.0f, 1.0f, 0.0001f, -0.0770f, 0.32168f, 0.33767f}, {"IDENTITY"}},
 };
 

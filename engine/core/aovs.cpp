@@ -4,8 +4,10 @@ namespace fracaleido {
 
 std::string_view precisionName(AovPrecision precision) {
   switch (precision) {
-    case AovPrecision::Half: return "half";
-    case AovPrecision::Float: return "float";
+    case AovPrecision::Half:
+      return "half";
+    case AovPrecision::Float:
+      return "float";
   }
   return "";
 }

@@ -56,7 +56,7 @@ inline constexpr float kOverRelaxation = 1.2f;
 struct MarchSettings {
   int maxSteps = 200;
   float maxDistance = 29.0f;
-  float coneFactor = 0.001f;  // pixel_angle / detail: a hit is dist < t * coneFactor
+  float coneFactor = 0.001f;    // pixel_angle / detail: a hit is dist < t * coneFactor
   float overRelaxation = 1.0f;  // omega; 1 = the seed's plain steps
   float boundingRadius = 0.0f;  // boundingRadius(): rays march only inside it; 0 = no sphere
 };

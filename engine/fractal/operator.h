@@ -65,7 +65,7 @@ struct OperatorFlops {
 };
 
 struct OperatorDescriptor {
-  std::string_view name;     // timeline key, GLSL function and shaders/fractal/<name>.glsl
+  std::string_view name;  // timeline key, GLSL function and shaders/fractal/<name>.glsl
   std::span<const ParamSpec> params;
   // The parameters as the GLSL function reads them (its d0, d1, d2).
   PackedOperator (*pack)(const OperatorValues& values);
@@ -78,7 +78,7 @@ struct OperatorDescriptor {
 
 // Every operator, in a fixed order (the order generated shaders include their functions in).
 std::span<const OperatorDescriptor* const> operatorDescriptors();
-const OperatorDescriptor* findOperator(std::string_view name);  // nullptr if unknown
+const OperatorDescriptor* findOperator(std::string_view name);   // nullptr if unknown
 const OperatorDescriptor& operatorNamed(std::string_view name);  // InternalError if unknown
 std::vector<std::string_view> operatorNames();
 // The index of a parameter in the descriptor's list, -1 if it has none of that key.
@@ -91,7 +91,7 @@ using OperatorStackView = std::span<const OperatorDescriptor* const>;
 // A number or a vector, so that an operator's values can be listed as {normal} or {0.25f, 1.0f}.
 struct ParamValue {
   ParamValue(float number) : value(number, 0, 0) {}  // NOLINT(google-explicit-constructor)
-  ParamValue(glm::vec3 vector) : value(vector) {}     // NOLINT(google-explicit-constructor)
+  ParamValue(glm::vec3 vector) : value(vector) {}    // NOLINT(google-explicit-constructor)
   glm::vec3 value;
 };
 
@@ -101,9 +101,9 @@ struct Operator {
   OperatorValues values{};
 
   std::string_view name() const { return descriptor->name; }
-  float number(std::string_view key) const;       // InternalError for an unknown key
-  glm::vec3 vector(std::string_view key) const;   // InternalError for an unknown key
-  glm::vec3& at(std::string_view key);            // to change one value (tests)
+  float number(std::string_view key) const;      // InternalError for an unknown key
+  glm::vec3 vector(std::string_view key) const;  // InternalError for an unknown key
+  glm::vec3& at(std::string_view key);           // to change one value (tests)
 };
 
 // The operator with its parameters' values in ParamSpec order; the ones not given take their

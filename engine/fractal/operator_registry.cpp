@@ -21,8 +21,8 @@ extern const OperatorDescriptor kSphereFold;
 namespace {
 // A new operator is one line here. The order is the order generated shaders include their
 // functions in, so appending keeps every existing shader's text (and SPIR-V cache key) as it is.
-const OperatorDescriptor* const kDescriptors[] = {&operators::kPlaneFold, &operators::kRotation,
-                                                  &operators::kBoxFold, &operators::kSphereFold};
+const OperatorDescriptor* const kDescriptors[] = {&operators::kPlaneFold, &operators::kRotation, &operators::kBoxFold,
+                                                  &operators::kSphereFold};
 }  // namespace
 
 std::span<const OperatorDescriptor* const> operatorDescriptors() { return kDescriptors; }

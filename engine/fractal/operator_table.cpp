@@ -15,10 +15,14 @@ std::string number(float v) {
 
 std::string typeOf(const ParamSpec& p) {
   switch (p.kind) {
-    case ParamKind::Number: return "number";
-    case ParamKind::Angle: return "angle (degrees)";
-    case ParamKind::Vector: return "vector";
-    case ParamKind::Direction: return "direction";
+    case ParamKind::Number:
+      return "number";
+    case ParamKind::Angle:
+      return "angle (degrees)";
+    case ParamKind::Vector:
+      return "vector";
+    case ParamKind::Direction:
+      return "direction";
   }
   return "";
 }
@@ -34,15 +38,27 @@ std::string defaultOf(const ParamSpec& p) {
 std::string rangeOf(const OperatorDescriptor& op, const ParamSpec& p) {
   std::string range;
   switch (p.kind) {
-    case ParamKind::Direction: range = "non-zero"; break;
-    case ParamKind::Vector: range = "any"; break;
+    case ParamKind::Direction:
+      range = "non-zero";
+      break;
+    case ParamKind::Vector:
+      range = "any";
+      break;
     case ParamKind::Number:
     case ParamKind::Angle:
       switch (p.range.kind) {
-        case NumberRange::Kind::Any: range = "any"; break;
-        case NumberRange::Kind::Greater: range = "> " + number(p.range.low); break;
-        case NumberRange::Kind::AtLeast: range = "≥ " + number(p.range.low); break;
-        case NumberRange::Kind::Between: range = number(p.range.low) + " to " + number(p.range.high); break;
+        case NumberRange::Kind::Any:
+          range = "any";
+          break;
+        case NumberRange::Kind::Greater:
+          range = "> " + number(p.range.low);
+          break;
+        case NumberRange::Kind::AtLeast:
+          range = "≥ " + number(p.range.low);
+          break;
+        case NumberRange::Kind::Between:
+          range = number(p.range.low) + " to " + number(p.range.high);
+          break;
       }
   }
   if (!p.atMost.empty()) range += ", ≤ `" + std::string(p.atMost) + "`";

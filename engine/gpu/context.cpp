@@ -24,11 +24,16 @@ std::string versionString(uint32_t version) {
 
 std::string typeName(vk::PhysicalDeviceType type) {
   switch (type) {
-    case vk::PhysicalDeviceType::eDiscreteGpu: return "discrete";
-    case vk::PhysicalDeviceType::eIntegratedGpu: return "integrated";
-    case vk::PhysicalDeviceType::eVirtualGpu: return "virtual";
-    case vk::PhysicalDeviceType::eCpu: return "cpu";
-    default: return "other";
+    case vk::PhysicalDeviceType::eDiscreteGpu:
+      return "discrete";
+    case vk::PhysicalDeviceType::eIntegratedGpu:
+      return "integrated";
+    case vk::PhysicalDeviceType::eVirtualGpu:
+      return "virtual";
+    case vk::PhysicalDeviceType::eCpu:
+      return "cpu";
+    default:
+      return "other";
   }
 }
 
@@ -68,15 +73,17 @@ bool validationFromEnvironment() {
 
 bool layerInstalled(const vk::raii::Context& loader, std::string_view name) {
   const auto layers = loader.enumerateInstanceLayerProperties();
-  return std::any_of(layers.begin(), layers.end(),
-                     [&](const vk::LayerProperties& layer) { return std::string_view(layer.layerName.data()) == name; });
+  return std::any_of(layers.begin(), layers.end(), [&](const vk::LayerProperties& layer) {
+    return std::string_view(layer.layerName.data()) == name;
+  });
 }
 
 // The loader's note for each driver that gpu/driver_filter.h had it skip: what we asked for,
 // not a problem to report.
 bool isSkippedDriverNote(VkDebugUtilsMessageTypeFlagsEXT types, const VkDebugUtilsMessengerCallbackDataEXT* data) {
   return (types & VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT) != 0 && data != nullptr && data->pMessage != nullptr &&
-         std::string_view(data->pMessage).find("disabled by env var 'VK_LOADER_DRIVERS_DISABLE'") != std::string_view::npos;
+         std::string_view(data->pMessage).find("disabled by env var 'VK_LOADER_DRIVERS_DISABLE'") !=
+             std::string_view::npos;
 }
 
 // The debug messenger callback: print every warning and error, count them in the Impl.
@@ -140,9 +147,8 @@ DeviceLimits limitsOf(const vk::raii::PhysicalDevice& device) {
       memory.memoryTypes[findMemoryType(memory, ~0u, {}, vk::MemoryPropertyFlagBits::eDeviceLocal)].heapIndex;
   const uint32_t bufferHeap =
       memory
-          .memoryTypes[findMemoryType(memory, ~0u,
-                                      vk::MemoryPropertyFlagBits::eHostVisible | vk::MemoryPropertyFlagBits::eHostCoherent,
-                                      {})]
+          .memoryTypes[findMemoryType(
+              memory, ~0u, vk::MemoryPropertyFlagBits::eHostVisible | vk::MemoryPropertyFlagBits::eHostCoherent, {})]
           .heapIndex;
   const bool cpu = properties.deviceType == vk::PhysicalDeviceType::eCpu;
   const auto heapBytes = [&](uint32_t heap) {
@@ -284,8 +290,8 @@ Context::Context(const ContextOptions& options) : impl_(std::make_unique<Impl>()
     impl.queue = impl.device.getQueue(impl.queueFamily, 0);
     impl.commandPool = vk::raii::CommandPool(
         impl.device, vk::CommandPoolCreateInfo(vk::CommandPoolCreateFlagBits::eResetCommandBuffer, impl.queueFamily));
-    vk::raii::CommandBuffers buffers(impl.device,
-                                     vk::CommandBufferAllocateInfo(*impl.commandPool, vk::CommandBufferLevel::ePrimary, 1));
+    vk::raii::CommandBuffers buffers(
+        impl.device, vk::CommandBufferAllocateInfo(*impl.commandPool, vk::CommandBufferLevel::ePrimary, 1));
     impl.commandBuffer = std::move(buffers.front());
     impl.fence = vk::raii::Fence(impl.device, vk::FenceCreateInfo());
   });

@@ -67,9 +67,9 @@ struct ContextStats {
 };
 
 struct DeviceLimits {
-  uint32_t maxPushConstantBytes = 0;     // 128 on lavapipe
-  uint64_t maxStorageBufferBytes = 0;    // 128 MiB on lavapipe
-  uint32_t maxImageDimension2D = 0;      // 16384 on lavapipe
+  uint32_t maxPushConstantBytes = 0;   // 128 on lavapipe
+  uint64_t maxStorageBufferBytes = 0;  // 128 MiB on lavapipe
+  uint32_t maxImageDimension2D = 0;    // 16384 on lavapipe
   uint32_t maxWorkGroupCount[3] = {0, 0, 0};
   uint64_t maxMemoryAllocationBytes = 0;  // one allocation at most (Vulkan 1.1); 2 GiB on lavapipe
   // Sizes of the heap images are allocated from and of the one host-visible buffers are

@@ -11,32 +11,42 @@ namespace {
 
 vk::DescriptorType descriptorType(BindingKind kind) {
   switch (kind) {
-    case BindingKind::UniformBuffer: return vk::DescriptorType::eUniformBuffer;
-    case BindingKind::StorageBuffer: return vk::DescriptorType::eStorageBuffer;
-    case BindingKind::StorageImage: return vk::DescriptorType::eStorageImage;
+    case BindingKind::UniformBuffer:
+      return vk::DescriptorType::eUniformBuffer;
+    case BindingKind::StorageBuffer:
+      return vk::DescriptorType::eStorageBuffer;
+    case BindingKind::StorageImage:
+      return vk::DescriptorType::eStorageImage;
   }
   throw InternalError("unknown gpu::BindingKind");
 }
 
 const char* kindName(BindingKind kind) {
   switch (kind) {
-    case BindingKind::UniformBuffer: return "a uniform buffer";
-    case BindingKind::StorageBuffer: return "a storage buffer";
-    case BindingKind::StorageImage: return "a storage image";
+    case BindingKind::UniformBuffer:
+      return "a uniform buffer";
+    case BindingKind::StorageBuffer:
+      return "a storage buffer";
+    case BindingKind::StorageImage:
+      return "a storage image";
   }
   return "?";
 }
 
 vk::BufferUsageFlags usageFlags(BufferUsage usage) {
   switch (usage) {
-    case BufferUsage::Uniform: return vk::BufferUsageFlagBits::eUniformBuffer;
+    case BufferUsage::Uniform:
+      return vk::BufferUsageFlagBits::eUniformBuffer;
     case BufferUsage::UniformAndStorage:
       return vk::BufferUsageFlagBits::eUniformBuffer | vk::BufferUsageFlagBits::eStorageBuffer;
-    case BufferUsage::Storage: return vk::BufferUsageFlagBits::eStorageBuffer;
+    case BufferUsage::Storage:
+      return vk::BufferUsageFlagBits::eStorageBuffer;
     case BufferUsage::StorageAndIndirect:
       return vk::BufferUsageFlagBits::eStorageBuffer | vk::BufferUsageFlagBits::eIndirectBuffer;
-    case BufferUsage::Readback: return vk::BufferUsageFlagBits::eTransferDst;
-    case BufferUsage::Upload: return vk::BufferUsageFlagBits::eTransferSrc;
+    case BufferUsage::Readback:
+      return vk::BufferUsageFlagBits::eTransferDst;
+    case BufferUsage::Upload:
+      return vk::BufferUsageFlagBits::eTransferSrc;
   }
   throw InternalError("unknown gpu::BufferUsage");
 }
@@ -44,8 +54,8 @@ vk::BufferUsageFlags usageFlags(BufferUsage usage) {
 const vk::ImageSubresourceRange kColorRange(vk::ImageAspectFlagBits::eColor, 0, 1, 0, 1);
 
 // A layout change of a whole colour image, also ordering the given accesses.
-vk::ImageMemoryBarrier layoutBarrier(vk::Image image, vk::ImageLayout from, vk::ImageLayout to, vk::AccessFlags srcAccess,
-                                     vk::AccessFlags dstAccess) {
+vk::ImageMemoryBarrier layoutBarrier(vk::Image image, vk::ImageLayout from, vk::ImageLayout to,
+                                     vk::AccessFlags srcAccess, vk::AccessFlags dstAccess) {
   return vk::ImageMemoryBarrier(srcAccess, dstAccess, from, to, VK_QUEUE_FAMILY_IGNORED, VK_QUEUE_FAMILY_IGNORED, image,
                                 kColorRange);
 }
@@ -75,11 +85,11 @@ void prepareCpuDeviceMemory(Context::Impl& ctx, vk::raii::DeviceMemory& memory, 
 }  // namespace
 
 // --- the move-only PIMPL shells -----------------------------------------------------------
-#define FRACALEIDO_GPU_PIMPL(Type)                                   \
-  Type::Type() = default;                                            \
-  Type::~Type() = default;                                           \
-  Type::Type(Type&&) noexcept = default;                             \
-  Type& Type::operator=(Type&&) noexcept = default;                  \
+#define FRACALEIDO_GPU_PIMPL(Type)                  \
+  Type::Type() = default;                           \
+  Type::~Type() = default;                          \
+  Type::Type(Type&&) noexcept = default;            \
+  Type& Type::operator=(Type&&) noexcept = default; \
   Type::Type(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 FRACALEIDO_GPU_PIMPL(Buffer)
 FRACALEIDO_GPU_PIMPL(Image)
@@ -107,9 +117,9 @@ std::vector<double> TimestampPool::readNanoseconds(uint32_t first, uint32_t n) c
                         std::to_string(first + n - 1) + " of a pool of " + std::to_string(impl_->count));
   return guarded("reading timestamps", [&] {
     // WAIT: the submission has returned, so this never blocks for long; 64-bit ticks.
-    const auto [result, ticks] = impl_->pool.getResults<uint64_t>(
-        first, n, n * sizeof(uint64_t), sizeof(uint64_t),
-        vk::QueryResultFlagBits::e64 | vk::QueryResultFlagBits::eWait);
+    const auto [result, ticks] =
+        impl_->pool.getResults<uint64_t>(first, n, n * sizeof(uint64_t), sizeof(uint64_t),
+                                         vk::QueryResultFlagBits::e64 | vk::QueryResultFlagBits::eWait);
     if (result != vk::Result::eSuccess)
       throw Failure("Vulkan error while reading timestamps: vkGetQueryPoolResults returned " + resultName(result));
     std::vector<double> nanoseconds;
@@ -124,7 +134,8 @@ Buffer Context::createBuffer(size_t bytes, BufferUsage usage) {
   if (bytes == 0) throw InternalError("gpu::Context::createBuffer: a buffer needs at least one byte");
   return guarded("creating a " + std::to_string(bytes) + "-byte buffer", [&] {
     Impl& ctx = *impl_;
-    vk::raii::Buffer buffer(ctx.device, vk::BufferCreateInfo({}, bytes, usageFlags(usage), vk::SharingMode::eExclusive));
+    vk::raii::Buffer buffer(ctx.device,
+                            vk::BufferCreateInfo({}, bytes, usageFlags(usage), vk::SharingMode::eExclusive));
     const vk::MemoryRequirements needs = buffer.getMemoryRequirements();
     // Host-cached memory makes reading results back fast on GPUs whose host-visible memory is
     // otherwise write-combined; lavapipe has one type with every flag.
@@ -134,9 +145,9 @@ Buffer Context::createBuffer(size_t bytes, BufferUsage usage) {
         usage == BufferUsage::Readback             ? vk::MemoryPropertyFlags(vk::MemoryPropertyFlagBits::eHostCached)
         : usage == BufferUsage::StorageAndIndirect ? vk::MemoryPropertyFlags(vk::MemoryPropertyFlagBits::eDeviceLocal)
                                                    : vk::MemoryPropertyFlags{};
-    const uint32_t type = findMemoryType(
-        ctx.memory, needs.memoryTypeBits,
-        vk::MemoryPropertyFlagBits::eHostVisible | vk::MemoryPropertyFlagBits::eHostCoherent, preferred);
+    const uint32_t type =
+        findMemoryType(ctx.memory, needs.memoryTypeBits,
+                       vk::MemoryPropertyFlagBits::eHostVisible | vk::MemoryPropertyFlagBits::eHostCoherent, preferred);
     ctx.fireInjectedFault({Context::Fault::OutOfMemoryAtAllocation}, "vkAllocateMemory");
     vk::raii::DeviceMemory memory(ctx.device, vk::MemoryAllocateInfo(needs.size, type));
     // A hit list (StorageAndIndirect) is touched only as far as a frame has hits: not faulted in ahead.
@@ -144,7 +155,8 @@ Buffer Context::createBuffer(size_t bytes, BufferUsage usage) {
     buffer.bindMemory(*memory, 0);
     ctx.stats.bufferBytesCreated += bytes;
     auto* mapped = static_cast<std::byte*>(memory.mapMemory(0, VK_WHOLE_SIZE));
-    return Buffer(std::make_unique<Buffer::Impl>(Buffer::Impl{std::move(memory), std::move(buffer), mapped, bytes, usage}));
+    return Buffer(
+        std::make_unique<Buffer::Impl>(Buffer::Impl{std::move(memory), std::move(buffer), mapped, bytes, usage}));
   });
 }
 
@@ -155,13 +167,13 @@ Image Context::createImage(uint32_t width, uint32_t height, ImagePrecision preci
                   impl_->info.name + ": each side must be 1.." + std::to_string(impl_->limits.maxImageDimension2D));
   return guarded("creating a " + std::to_string(width) + "x" + std::to_string(height) + " image", [&] {
     Impl& ctx = *impl_;
-    const vk::Format format = precision == ImagePrecision::Float16 ? vk::Format::eR16G16B16A16Sfloat
-                                                                 : vk::Format::eR32G32B32A32Sfloat;
-    const vk::ImageCreateInfo info({}, vk::ImageType::e2D, format, vk::Extent3D(width, height, 1), 1, 1,
-                                   vk::SampleCountFlagBits::e1, vk::ImageTiling::eOptimal,
-                                   vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferSrc |
-                                       vk::ImageUsageFlagBits::eTransferDst,
-                                   vk::SharingMode::eExclusive, {}, vk::ImageLayout::eUndefined);
+    const vk::Format format =
+        precision == ImagePrecision::Float16 ? vk::Format::eR16G16B16A16Sfloat : vk::Format::eR32G32B32A32Sfloat;
+    const vk::ImageCreateInfo info(
+        {}, vk::ImageType::e2D, format, vk::Extent3D(width, height, 1), 1, 1, vk::SampleCountFlagBits::e1,
+        vk::ImageTiling::eOptimal,
+        vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferSrc | vk::ImageUsageFlagBits::eTransferDst,
+        vk::SharingMode::eExclusive, {}, vk::ImageLayout::eUndefined);
     vk::raii::Image image(ctx.device, info);
     const vk::MemoryRequirements needs = image.getMemoryRequirements();
     const uint32_t type =
@@ -204,14 +216,14 @@ Pipeline Context::createPipeline(const PipelineDesc& desc) {
     if (desc.pushConstantBytes > 0) layoutInfo.setPushConstantRanges(pushRange);
     vk::raii::PipelineLayout layout(ctx.device, layoutInfo);
 
-    const vk::raii::ShaderModule module(ctx.device, vk::ShaderModuleCreateInfo({}, desc.spirv.size_bytes(),
-                                                                                desc.spirv.data()));
+    const vk::raii::ShaderModule module(ctx.device,
+                                        vk::ShaderModuleCreateInfo({}, desc.spirv.size_bytes(), desc.spirv.data()));
     const vk::PipelineShaderStageCreateInfo stage({}, vk::ShaderStageFlagBits::eCompute, *module, "main");
     vk::raii::Pipeline pipeline(ctx.device, nullptr, vk::ComputePipelineCreateInfo({}, stage, *layout));
     ++ctx.stats.pipelinesCreated;
-    return Pipeline(std::make_unique<Pipeline::Impl>(Pipeline::Impl{desc.name, desc.bindings, desc.pushConstantBytes,
-                                                                    std::move(setLayout), std::move(layout),
-                                                                    std::move(pipeline)}));
+    return Pipeline(
+        std::make_unique<Pipeline::Impl>(Pipeline::Impl{desc.name, desc.bindings, desc.pushConstantBytes,
+                                                        std::move(setLayout), std::move(layout), std::move(pipeline)}));
   });
 }
 
@@ -223,8 +235,8 @@ TimestampPool Context::createTimestampPool(uint32_t count) {
     Impl& ctx = *impl_;
     vk::raii::QueryPool pool(ctx.device, vk::QueryPoolCreateInfo({}, vk::QueryType::eTimestamp, count));
     const uint64_t mask = ctx.timestampValidBits >= 64 ? ~uint64_t{0} : (uint64_t{1} << ctx.timestampValidBits) - 1;
-    return TimestampPool(std::make_unique<TimestampPool::Impl>(
-        TimestampPool::Impl{std::move(pool), count, ctx.timestampPeriod, mask}));
+    return TimestampPool(
+        std::make_unique<TimestampPool::Impl>(TimestampPool::Impl{std::move(pool), count, ctx.timestampPeriod, mask}));
   });
 }
 
@@ -236,8 +248,8 @@ BindGroup Context::createBindGroup(const Pipeline& pipeline, std::span<const Res
   for (size_t i = 0; i < resources.size(); ++i) {
     const bool isImage = std::holds_alternative<const Image*>(resources[i]);
     const bool wantsImage = p.bindings[i] == BindingKind::StorageImage;
-    const bool isNull = isImage ? std::get<const Image*>(resources[i]) == nullptr
-                                : std::get<const Buffer*>(resources[i]) == nullptr;
+    const bool isNull =
+        isImage ? std::get<const Image*>(resources[i]) == nullptr : std::get<const Buffer*>(resources[i]) == nullptr;
     if (isImage != wantsImage || isNull)
       throw InternalError("pipeline '" + p.name + "' binding " + std::to_string(i) + " needs " +
                           kindName(p.bindings[i]));
@@ -329,10 +341,9 @@ void Commands::computeBarrier() {
   const vk::MemoryBarrier barrier(vk::AccessFlagBits::eShaderWrite, vk::AccessFlagBits::eShaderRead |
                                                                         vk::AccessFlagBits::eShaderWrite |
                                                                         vk::AccessFlagBits::eIndirectCommandRead);
-  impl_->commandBuffer.pipelineBarrier(vk::PipelineStageFlagBits::eComputeShader,
-                                       vk::PipelineStageFlagBits::eComputeShader |
-                                           vk::PipelineStageFlagBits::eDrawIndirect,
-                                       {}, barrier, {}, {});
+  impl_->commandBuffer.pipelineBarrier(
+      vk::PipelineStageFlagBits::eComputeShader,
+      vk::PipelineStageFlagBits::eComputeShader | vk::PipelineStageFlagBits::eDrawIndirect, {}, barrier, {}, {});
 }
 
 void Commands::hostReadBarrier() {
@@ -366,10 +377,9 @@ void Commands::copyImageRowsToBuffer(const Image& image, uint32_t firstRow, uint
   cb.pipelineBarrier(Stage::eComputeShader, Stage::eTransfer, {}, {}, {},
                      layoutBarrier(*img.image, vk::ImageLayout::eGeneral, vk::ImageLayout::eTransferSrcOptimal,
                                    Access::eShaderWrite, Access::eTransferRead));
-  const vk::BufferImageCopy region(bufferOffset, 0, 0,
-                                   vk::ImageSubresourceLayers(vk::ImageAspectFlagBits::eColor, 0, 0, 1),
-                                   vk::Offset3D(0, static_cast<int32_t>(firstRow), 0),
-                                   vk::Extent3D(img.width, rowCount, 1));
+  const vk::BufferImageCopy region(
+      bufferOffset, 0, 0, vk::ImageSubresourceLayers(vk::ImageAspectFlagBits::eColor, 0, 0, 1),
+      vk::Offset3D(0, static_cast<int32_t>(firstRow), 0), vk::Extent3D(img.width, rowCount, 1));
   cb.copyImageToBuffer(*img.image, vk::ImageLayout::eTransferSrcOptimal, *buf.buffer, region);
   const vk::BufferMemoryBarrier toHost(Access::eTransferWrite, Access::eHostRead, VK_QUEUE_FAMILY_IGNORED,
                                        VK_QUEUE_FAMILY_IGNORED, *buf.buffer, bufferOffset, bytes);

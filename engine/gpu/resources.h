@@ -21,12 +21,12 @@ namespace fracaleido::gpu {
 // What a buffer is for; decides its Vulkan usage flags. All buffers are host-visible and
 // persistently mapped (lavapipe has one memory type anyway; a discrete GPU reads them over PCIe).
 enum class BufferUsage {
-  Uniform,   // a uniform block (std140)
-  UniformAndStorage,  // a uniform block that shaders also read as a storage buffer (shaders/frame_blocks.glsl)
-  Storage,   // a shader storage buffer (std430)
+  Uniform,             // a uniform block (std140)
+  UniformAndStorage,   // a uniform block that shaders also read as a storage buffer (shaders/frame_blocks.glsl)
+  Storage,             // a shader storage buffer (std430)
   StorageAndIndirect,  // a storage buffer that also holds the workgroup counts of Commands::dispatchIndirect
-  Readback,  // the destination of Commands::copyImageToBuffer
-  Upload,    // the source of Commands::copyBufferToImage
+  Readback,            // the destination of Commands::copyImageToBuffer
+  Upload,              // the source of Commands::copyBufferToImage
 };
 
 class Buffer {
@@ -155,7 +155,7 @@ class Commands {
   void dispatch(const Pipeline& pipeline, const BindGroup& group, WorkGroups groups,
                 std::span<const std::byte> push = {});
   template <class T>
-    requires std::is_trivially_copyable_v<T>
+  requires std::is_trivially_copyable_v<T>
   void dispatch(const Pipeline& pipeline, const BindGroup& group, WorkGroups groups, const T& push) {
     const std::span<const std::byte> bytes = std::as_bytes(std::span<const T, 1>(&push, 1));
     dispatch(pipeline, group, groups, bytes);
@@ -166,7 +166,7 @@ class Commands {
   void dispatchIndirect(const Pipeline& pipeline, const BindGroup& group, const Buffer& counts, size_t offset,
                         std::span<const std::byte> push = {});
   template <class T>
-    requires std::is_trivially_copyable_v<T>
+  requires std::is_trivially_copyable_v<T>
   void dispatchIndirect(const Pipeline& pipeline, const BindGroup& group, const Buffer& counts, size_t offset,
                         const T& push) {
     const std::span<const std::byte> bytes = std::as_bytes(std::span<const T, 1>(&push, 1));

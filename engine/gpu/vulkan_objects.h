@@ -82,7 +82,7 @@ struct BindGroup::Impl {
 struct TimestampPool::Impl {
   vk::raii::QueryPool pool;
   uint32_t count = 0;
-  double nanosecondsPerTick = 1;   // VkPhysicalDeviceLimits::timestampPeriod
+  double nanosecondsPerTick = 1;      // VkPhysicalDeviceLimits::timestampPeriod
   uint64_t validMask = ~uint64_t{0};  // timestampValidBits of the queue family
 };
 

@@ -41,7 +41,8 @@ color::ColorConfig loadConfig(const ColorRequest& request, const timeline::Timel
       fromKey(timeline, &timeline::ColorManagementSettings::config, "color_management.config");
   if (timelineConfig && timelineConfig->value != "builtin") {
     const fs::path written = timelineConfig->value;
-    if (written.is_relative()) timelineConfig->value = (fs::path(timeline->displayPath).parent_path() / written).string();
+    if (written.is_relative())
+      timelineConfig->value = (fs::path(timeline->displayPath).parent_path() / written).string();
   }
   return color::ColorConfig::load(
       color::chooseConfig(fromFlag(request.ocio, "--ocio"), timelineConfig, std::getenv("OCIO")));
@@ -60,9 +61,12 @@ color::DisplayView chooseDisplayView(const color::ColorConfig& config, const Col
 
 output::DisplayEncoding outputEncoding(color::DisplayEncoding encoding) {
   switch (encoding) {
-    case color::DisplayEncoding::Srgb: return output::DisplayEncoding::Srgb;
-    case color::DisplayEncoding::Bt1886: return output::DisplayEncoding::Bt1886;
-    case color::DisplayEncoding::Other: return output::DisplayEncoding::Other;
+    case color::DisplayEncoding::Srgb:
+      return output::DisplayEncoding::Srgb;
+    case color::DisplayEncoding::Bt1886:
+      return output::DisplayEncoding::Bt1886;
+    case color::DisplayEncoding::Other:
+      return output::DisplayEncoding::Other;
   }
   return output::DisplayEncoding::Other;
 }
@@ -158,7 +162,8 @@ std::vector<std::string> describeColors(const ColorRequest& request) {
     lines.push_back("  " + space + (description.empty() ? "" : ": " + description));
   }
   lines.push_back("displays and views (the first is the default):");
-  for (const std::string& display : config.displays()) lines.push_back("  " + display + ": " + joined(config.views(display)));
+  for (const std::string& display : config.displays())
+    lines.push_back("  " + display + ": " + joined(config.views(display)));
   const std::vector<std::string> looks = config.looks();
   lines.push_back("looks:" + std::string(looks.empty() ? " none" : ""));
   for (const std::string& look : looks) lines.push_back("  " + look);

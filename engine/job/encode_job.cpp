@@ -37,10 +37,11 @@ std::vector<int> sequenceFrames(const output::FramePattern& pattern) {
   if (frames.empty()) throw UsageError("encode", "no frames match '" + pattern.text() + "'");
   for (size_t i = 1; i < frames.size(); ++i)
     if (frames[i] != frames[i - 1] + 1)
-      throw UsageError("encode", "frame " + std::to_string(frames[i - 1] + 1) + " is missing: " +
-                                     pattern.pathFor(frames[i - 1] + 1).string() + " does not exist (the sequence has " +
-                                     std::to_string(frames.size()) + " frames from " + std::to_string(frames.front()) +
-                                     " to " + std::to_string(frames.back()) + ")");
+      throw UsageError("encode", "frame " + std::to_string(frames[i - 1] + 1) +
+                                     " is missing: " + pattern.pathFor(frames[i - 1] + 1).string() +
+                                     " does not exist (the sequence has " + std::to_string(frames.size()) +
+                                     " frames from " + std::to_string(frames.front()) + " to " +
+                                     std::to_string(frames.back()) + ")");
   return frames;
 }
 

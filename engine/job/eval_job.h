@@ -16,7 +16,7 @@ struct EvalRequest {
   std::filesystem::path timeline;
   std::optional<double> timeSeconds;  // exactly one of timeSeconds / frame / frames
   std::optional<int> frame;
-  std::optional<std::string> frames;  // a frame spec (job/frame_spec.h)
+  std::optional<std::string> frames;          // a frame spec (job/frame_spec.h)
   std::vector<timeline::Override> overrides;  // --set, in order
 };
 

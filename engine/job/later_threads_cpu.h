@@ -5,8 +5,8 @@
 // threads (the caller's and the Vulkan driver's, which on lavapipe are the "GPU") all exist
 // before the writer starts, so snapshot after the renderer is made and before the sink is.
 // Linux only (per-thread CPU clocks of other threads of this process).
-#include <map>
 #include <sys/types.h>
+#include <map>
 
 namespace fracaleido::job {
 

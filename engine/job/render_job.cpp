@@ -54,11 +54,11 @@ std::vector<int> askedFrames(const RenderRequest& request, int frameCount, const
     first = request.start.value_or(0);
     final = request.end.value_or(last);
     if (first < 0 || first > last)
-      throw UsageError("--start", "must be a frame of the timeline (0-" + std::to_string(last) + "), got " +
-                                      std::to_string(first));
+      throw UsageError(
+          "--start", "must be a frame of the timeline (0-" + std::to_string(last) + "), got " + std::to_string(first));
     if (final < first)
-      throw UsageError("--end", "must not be before --start (" + std::to_string(first) + "), got " +
-                                    std::to_string(final));
+      throw UsageError("--end",
+                       "must not be before --start (" + std::to_string(first) + "), got " + std::to_string(final));
     if (final > last) {
       // Farm managers' end tokens can overshoot the range (OpenCue #1129): clamp, and say so.
       if (callbacks.warning)
@@ -86,9 +86,10 @@ std::vector<int> framesToRender(const output::FramePattern& pattern, const std::
   const std::vector<int> there = pattern.existingFrames();
   if (there.empty() || existing == ExistingFrames::Overwrite) return asked;
   if (existing == ExistingFrames::Refuse)
-    refuseExisting(pattern.folder(),
-                   std::to_string(there.size()) + " frame" + (there.size() == 1 ? "" : "s") + " of '" + pattern.text() + "'",
-                   there, "frames");
+    refuseExisting(
+        pattern.folder(),
+        std::to_string(there.size()) + " frame" + (there.size() == 1 ? "" : "s") + " of '" + pattern.text() + "'",
+        there, "frames");
   return framesMissing(asked, there);
 }
 
@@ -102,8 +103,8 @@ output::VideoOptions videoOptions(const RenderRequest& request, const timeline::
   options.crf = request.video.crf;
   options.preset = request.video.preset;
   options.encoding = colors.displayTransform(0).encoding;
-  options.comment = std::string("Fracaleido ") + kVersion + "; " + timeline.displayPath + " (" +
-                    timeline.contentHash + ")";
+  options.comment =
+      std::string("Fracaleido ") + kVersion + "; " + timeline.displayPath + " (" + timeline.contentHash + ")";
   output::checkVideoOptions(request.output, options);
   return options;
 }
@@ -177,7 +178,8 @@ RenderResult renderSequence(const RenderRequest& request, const RenderCallbacks&
   std::unique_ptr<FrameSink> sink;
   if (pattern)
     sink = std::make_unique<ImageSequenceSink>(
-        *pattern, colors, ImageSequenceSink::Settings{request.displayBits, kVersion, timeline.contentHash, timeline.displayPath});
+        *pattern, colors,
+        ImageSequenceSink::Settings{request.displayBits, kVersion, timeline.contentHash, timeline.displayPath});
   else
     sink = std::make_unique<VideoSink>(request.output, *video, colors);
   // Progress is reported from the writer thread; `result` is read back only after finish().

@@ -17,9 +17,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double secondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 // Everything about `-o` that can be refused before any work: the format, its bit depth and the folder.
 void checkOutputPath(const std::filesystem::path& output, int displayBits) {
@@ -76,13 +74,15 @@ StillResult renderStill(const StillRequest& request) {
   return result;
 }
 
-ValidationSummary validateTimelineFile(const std::filesystem::path& path, std::span<const timeline::Override> overrides) {
+ValidationSummary validateTimelineFile(const std::filesystem::path& path,
+                                       std::span<const timeline::Override> overrides) {
   const timeline::Timeline timeline = timeline::loadTimelineFile(path, overrides);
   timeline::validateTimeline(timeline);
   // The colour keys name things in an OCIO config: check them against the one a render would use.
   const ColorSetup colors({}, &timeline, OutputKind::Image);
   ValidationSummary summary;
-  for (const timeline::Warning& warning : timeline::cameraPathWarnings(timeline)) summary.warnings.push_back(warning.text());
+  for (const timeline::Warning& warning : timeline::cameraPathWarnings(timeline))
+    summary.warnings.push_back(warning.text());
   summary.frames = timeline::frameCount(timeline);
   summary.operators = static_cast<int>(timeline.fractal.operators.size());
   summary.durationSeconds = summary.frames / timeline.output.fps.value;

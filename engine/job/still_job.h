@@ -23,7 +23,7 @@ struct DeviceChoice {
 struct StillRequest {
   std::filesystem::path timeline;
   std::vector<timeline::Override> overrides;  // --set, in order
-  std::optional<double> timeSeconds;  // exactly one of timeSeconds / frame
+  std::optional<double> timeSeconds;          // exactly one of timeSeconds / frame
   std::optional<int> frame;
   std::filesystem::path output;
   std::optional<glm::ivec2> resolution;  // --resolution overrides output.resolution

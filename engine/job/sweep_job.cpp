@@ -47,7 +47,8 @@ struct VariantFiles {
   bool clips = false;
 
   output::FramePattern stills() const {
-    return output::FramePattern::parse((folder / ("variant_" + std::string(static_cast<size_t>(indexDigits(variantCount)), '#') + ".png")).string());
+    return output::FramePattern::parse(
+        (folder / ("variant_" + std::string(static_cast<size_t>(indexDigits(variantCount)), '#') + ".png")).string());
   }
   output::FramePattern clip(int index) const {
     return output::FramePattern::parse((folder / variantName(index, variantCount) / "f_####.png").string());
@@ -84,8 +85,8 @@ std::string describeVariant(const SweepFile& sweep, const SweepVariant& v) {
       if (e.loc().flag != timeline::flagText(axisOverride)) continue;
       const std::string key = e.key() == axisOverride.path || e.key().empty() ? "" : e.key() + ": ";
       throw InputError(sweep.axes[a].loc, sweep.axes[a].key,
-                       "variant " + std::to_string(v.index) + " sets " + axisOverride.path + " = " + axisOverride.value +
-                           ": " + key + e.message());
+                       "variant " + std::to_string(v.index) + " sets " + axisOverride.path + " = " +
+                           axisOverride.value + ": " + key + e.message());
     }
     throw;  // a --set of the command line: reported at that flag, as by still and render
   }
@@ -112,8 +113,10 @@ timeline::Timeline loadVariant(const SweepFile& sweep, const SweepRequest& reque
     if (e.loc().file == sweep.displayPath) throw;
     failVariant(sweep, v, e);
   }
-  if (request.resolution) t.output.resolution.value = *request.resolution;
-  else if (sweep.resolution) t.output.resolution.value = *sweep.resolution;
+  if (request.resolution)
+    t.output.resolution.value = *request.resolution;
+  else if (sweep.resolution)
+    t.output.resolution.value = *sweep.resolution;
   if (sweep.samples) {
     t.render.samples.value = *sweep.samples;
     t.render.samples.track.reset();
@@ -219,8 +222,10 @@ std::vector<Work> plan(const SweepFile& sweep, const VariantFiles& files, const 
     if (!there.empty()) present.push_back(index);
     Work w{index, wanted};
     if (request.existing == ExistingFrames::Resume) w.frames = framesMissing(wanted, there);
-    if (w.frames.empty()) ++result.skipped;
-    else work.push_back(std::move(w));
+    if (w.frames.empty())
+      ++result.skipped;
+    else
+      work.push_back(std::move(w));
   }
   if (!present.empty() && request.existing == ExistingFrames::Refuse)
     refuseExisting(files.folder, std::to_string(present.size()) + " of this sweep's variants", present, "ones");
@@ -299,7 +304,8 @@ SweepResult runSweep(const SweepRequest& request, const SweepCallbacks& callback
   SweepResult result;
   result.plan.variants = count;
   result.plan.framesPerVariant = static_cast<int>(wantedFrames(sweep).size());
-  result.plan.resolution = timelines.empty() ? base.output.resolution.value : timelines.begin()->second.output.resolution.value;
+  result.plan.resolution =
+      timelines.empty() ? base.output.resolution.value : timelines.begin()->second.output.resolution.value;
   const std::vector<Work> work = plan(sweep, files, shardVariants, request, result.plan);
   for (const Work& w : work) result.plan.toRender.push_back(w.index);
 
@@ -343,9 +349,10 @@ SweepResult runSweep(const SweepRequest& request, const SweepCallbacks& callback
         const scene::FrameState state = timeline::evaluate(t, sweep.timeSeconds);
         FrameBuffers frame = renderer->render(state);
         colors.toWorkingSpace(frame);
-        output::writeImage(files.stills().pathFor(w.index), frame,
-                           imageWriteSettings(colors, state.background, state.exposure, 0,
-                                              {kVersion, t.contentHash, t.displayPath, state.frame, sweep.timeSeconds}));
+        output::writeImage(
+            files.stills().pathFor(w.index), frame,
+            imageWriteSettings(colors, state.background, state.exposure, 0,
+                               {kVersion, t.contentHash, t.displayPath, state.frame, sweep.timeSeconds}));
       }
       if (result.stoppedBySignal) break;
       ++result.written;
@@ -366,8 +373,11 @@ SweepResult runSweep(const SweepRequest& request, const SweepCallbacks& callback
       std::vector<output::ContactSheetEntry> entries;
       for (const SweepVariant& v : variants) entries.push_back({files.shown(v.index, firstFrame), labelOf(v, names)});
       const fs::path sheet = request.outputFolder / "contact_sheet.png";
-      output::writeContactSheet(sheet, entries,
-                                {font, colors.displayTransform(0), {kVersion, base.contentHash, sweep.displayPath, firstFrame, sweep.frames ? 0 : sweep.timeSeconds}});
+      output::writeContactSheet(
+          sheet, entries,
+          {font,
+           colors.displayTransform(0),
+           {kVersion, base.contentHash, sweep.displayPath, firstFrame, sweep.frames ? 0 : sweep.timeSeconds}});
       result.contactSheet = sheet;
     }
   }

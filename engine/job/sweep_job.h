@@ -35,7 +35,7 @@ SweepShard parseShard(const std::string& text);
 
 struct SweepRequest {
   std::filesystem::path sweepFile;
-  std::filesystem::path outputFolder;  // created when missing (its parent must exist)
+  std::filesystem::path outputFolder;         // created when missing (its parent must exist)
   std::vector<timeline::Override> overrides;  // --set: every variant, before the axes' values
   ExistingFrames existing = ExistingFrames::Refuse;
   std::optional<SweepShard> shard;
@@ -52,20 +52,20 @@ struct SweepRequest {
 std::string variantName(int index, int variantCount);
 
 struct SweepPlan {
-  int variants = 0;             // in the sweep (the manifest lists them all)
-  std::vector<int> toRender;    // this run's, in order
-  int skipped = 0;              // this shard's variants already complete (--resume)
+  int variants = 0;           // in the sweep (the manifest lists them all)
+  std::vector<int> toRender;  // this run's, in order
+  int skipped = 0;            // this shard's variants already complete (--resume)
   int removedTemporaries = 0;
   glm::ivec2 resolution{0, 0};
-  int framesPerVariant = 1;     // a clip's frame count; 1 for stills
+  int framesPerVariant = 1;  // a clip's frame count; 1 for stills
 };
 
 struct VariantProgress {
-  int index = 0;               // the variant just written
-  int done = 0;                // variants written so far, this one included
-  int total = 0;               // variants this run writes
-  double variantSeconds = 0;   // since the previous one was written
-  double elapsedSeconds = 0;   // since rendering began (device start and shader compile included)
+  int index = 0;              // the variant just written
+  int done = 0;               // variants written so far, this one included
+  int total = 0;              // variants this run writes
+  double variantSeconds = 0;  // since the previous one was written
+  double elapsedSeconds = 0;  // since rendering began (device start and shader compile included)
 };
 
 struct SweepCallbacks {

@@ -1,6 +1,5 @@
 #include "job/sweep_manifest.h"
 
-
 #include "core/json_text.h"
 #include "output/atomic_file.h"
 
@@ -14,7 +13,6 @@ std::string csvCell(const std::string& text) {
   for (const char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
   return out + "\"";
 }
-
 
 }  // namespace
 
@@ -32,9 +30,9 @@ std::string manifestCsv(const SweepManifest& manifest) {
 
 std::string manifestJson(const SweepManifest& manifest) {
   const timeline::SweepFile& sweep = *manifest.sweep;
-  std::string text = "{\n  \"sweep\": " + jsonString(sweep.displayPath) + ",\n  \"timeline\": " +
-                     jsonString(sweep.timeline.string()) + ",\n  \"mode\": " +
-                     jsonString(std::string(timeline::sweepModeName(sweep.mode))) + ",\n";
+  std::string text = "{\n  \"sweep\": " + jsonString(sweep.displayPath) +
+                     ",\n  \"timeline\": " + jsonString(sweep.timeline.string()) +
+                     ",\n  \"mode\": " + jsonString(std::string(timeline::sweepModeName(sweep.mode))) + ",\n";
   if (sweep.mode == timeline::SweepMode::Random)
     text += "  \"count\": " + std::to_string(sweep.count) + ",\n  \"seed\": " + std::to_string(sweep.seed) + ",\n";
   text += "  \"params\": [";
@@ -42,10 +40,11 @@ std::string manifestJson(const SweepManifest& manifest) {
   text += "],\n  \"variants\": [\n";
   const std::vector<timeline::SweepVariant>& variants = *manifest.variants;
   for (size_t v = 0; v < variants.size(); ++v) {
-    text += "    {\"index\": " + std::to_string(variants[v].index) + ", \"file\": " +
-            jsonString(manifest.files[static_cast<size_t>(variants[v].index)]) + ", \"values\": {";
+    text += "    {\"index\": " + std::to_string(variants[v].index) +
+            ", \"file\": " + jsonString(manifest.files[static_cast<size_t>(variants[v].index)]) + ", \"values\": {";
     for (size_t a = 0; a < sweep.axes.size(); ++a)
-      text += (a ? ", " : "") + jsonString(sweep.axes[a].param) + ": " + timeline::sweepValueJson(variants[v].values[a]);
+      text +=
+          (a ? ", " : "") + jsonString(sweep.axes[a].param) + ": " + timeline::sweepValueJson(variants[v].values[a]);
     text += std::string("}}") + (v + 1 < variants.size() ? "," : "") + "\n";
   }
   return text + "  ]\n}\n";

@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <string_view>
 #include <random>
+#include <string_view>
 #include <utility>
 
 #include "core/errors.h"
@@ -124,8 +124,7 @@ void AtomicFile::commit() {
   // new one, never a mixture.
   if (std::rename(tempPath_.c_str(), finalPath_.c_str()) != 0) {
     const int error = errno;  // before anything else can touch errno
-    throwSystemError("cannot write " + quoted(finalPath_) + ": cannot rename " + quoted(tempPath_) + " onto it",
-                     error);
+    throwSystemError("cannot write " + quoted(finalPath_) + ": cannot rename " + quoted(tempPath_) + " onto it", error);
   }
   tempPath_.clear();
 }

@@ -1,7 +1,7 @@
 #pragma once
-// Write-then-rename, so nothing half-written ever carries a final name (docs/output.md). The temporary file sits in the same folder as the final one (a rename across
-// file systems is not atomic) and keeps its extension, so a writer that picks the format by
-// extension still works and `--resume` can recognise leftovers:
+// Write-then-rename, so nothing half-written ever carries a final name (docs/output.md). The temporary file sits in the
+// same folder as the final one (a rename across file systems is not atomic) and keeps its extension, so a writer that
+// picks the format by extension still works and `--resume` can recognise leftovers:
 //   out/f_0012.exr  ->  out/f_0012.tmp-k3x9q2.exr
 #include <filesystem>
 #include <string>

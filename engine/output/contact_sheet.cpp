@@ -27,7 +27,8 @@ OIIO::ImageBuf thumbnailOf(const std::filesystem::path& path, const ContactSheet
   }
   const OIIO::ImageBuf source(OIIO::ImageSpec(image.width, image.height, 3, OIIO::TypeDesc::FLOAT), image.rgb.data());
   // resize picks a filter fit for the scale (blackman-harris, wider when shrinking a lot).
-  OIIO::ImageBuf thumb = OIIO::ImageBufAlgo::resize(source, "", 0, OIIO::ROI(0, layout.thumbWidth, 0, layout.thumbHeight));
+  OIIO::ImageBuf thumb =
+      OIIO::ImageBufAlgo::resize(source, "", 0, OIIO::ROI(0, layout.thumbWidth, 0, layout.thumbHeight));
   if (thumb.has_error()) throw Failure("contact sheet: cannot scale '" + path.string() + "': " + thumb.geterror());
   return thumb;
 }

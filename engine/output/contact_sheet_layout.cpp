@@ -24,9 +24,10 @@ ContactSheetLayout contactSheetLayout(int count, int imageWidth, int imageHeight
   layout.columns = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(count))));
   layout.rows = (count + layout.columns - 1) / layout.columns;
   layout.thumbWidth = std::clamp(imageWidth, kMinThumbWidth, kMaxThumbWidth);
-  layout.thumbHeight = std::max(1, static_cast<int>(std::lround(static_cast<double>(imageHeight) * layout.thumbWidth /
-                                                                imageWidth)));
-  layout.labelHeight = labelLines > 0 ? labelLines * ContactSheetLayout::kLineHeight + ContactSheetLayout::kLabelPadding : 0;
+  layout.thumbHeight =
+      std::max(1, static_cast<int>(std::lround(static_cast<double>(imageHeight) * layout.thumbWidth / imageWidth)));
+  layout.labelHeight =
+      labelLines > 0 ? labelLines * ContactSheetLayout::kLineHeight + ContactSheetLayout::kLabelPadding : 0;
   layout.gap = kGap;
   layout.width = layout.columns * (layout.thumbWidth + kGap) + kGap;
   layout.height = layout.rows * (layout.thumbHeight + layout.labelHeight + kGap) + kGap;

@@ -86,8 +86,10 @@ DisplayCodes quantiseDisplayFrame(const DisplayFrame& frame, int bits) {
                         std::to_string(frame.width) + "x" + std::to_string(frame.height) + " RGB");
   DisplayCodes codes{frame.width, frame.height, bits, {}, {}};
   const auto width = static_cast<size_t>(frame.width);
-  if (bits == 16) codes.words = quantise<uint16_t>(frame.rgb, width, false);
-  else codes.bytes = quantise<uint8_t>(frame.rgb, width, true);
+  if (bits == 16)
+    codes.words = quantise<uint16_t>(frame.rgb, width, false);
+  else
+    codes.bytes = quantise<uint8_t>(frame.rgb, width, true);
   return codes;
 }
 

@@ -16,10 +16,10 @@ enum class ImageFormat { Exr, Png, Tiff, Jpeg };
 
 struct ImageFormatInfo {
   ImageFormat format;
-  std::string_view name;                      // in messages: "EXR"
+  std::string_view name;                       // in messages: "EXR"
   std::array<std::string_view, 2> extensions;  // lower case, with the dot; the first is the one
-                                              // messages name, the second may be empty
-  std::string_view oiioName;                  // OpenImageIO's name for its writer
+                                               // messages name, the second may be empty
+  std::string_view oiioName;                   // OpenImageIO's name for its writer
   // Scene-linear with the AOV planes (FrameBuffers::aovs, core/aovs.h) in half and float
   // channels; otherwise display-referred RGB (composited, then the display transform).
   bool sceneLinear;

@@ -28,8 +28,9 @@ std::array<int, 4> colorChannels(const ImageSpec& spec) {
 
 std::unique_ptr<OIIO::ImageInput> openOrInputError(const fs::path& path) {
   if (!imageFormatForPath(path))
-    throw InputError(FileLoc{path.string()}, "", "cannot read image: unsupported extension '" +
-                                                     path.extension().string() + "' (expected " + supportedImageExtensions() + ")");
+    throw InputError(FileLoc{path.string()}, "",
+                     "cannot read image: unsupported extension '" + path.extension().string() + "' (expected " +
+                         supportedImageExtensions() + ")");
   auto in = OIIO::ImageInput::open(path.string());
   if (!in) throw InputError(FileLoc{path.string()}, "", "cannot read image: " + OIIO::geterror());
   return in;

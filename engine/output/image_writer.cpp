@@ -7,10 +7,10 @@
 
 #include <algorithm>
 #include <array>
-#include <charconv>
-#include <cmath>
 #include <cctype>
 #include <cerrno>
+#include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -44,8 +44,8 @@ void checkBufferSizes(const FrameBuffers& frame, ImageFormat format) {
       ok = ok && (frame.aovs[row].empty() || frame.aovs[row].size() == size_t(kAovs[row].components()) * pixels);
   }
   if (!ok)
-    throw InternalError("internal error: writeImage: buffer sizes do not match " + std::to_string(frame.width) +
-                        "x" + std::to_string(frame.height));
+    throw InternalError("internal error: writeImage: buffer sizes do not match " + std::to_string(frame.width) + "x" +
+                        std::to_string(frame.height));
 }
 
 // ---- Metadata --------------------------------------------------------------------------
@@ -131,20 +131,22 @@ struct ExrChannel {
 std::vector<ExrChannel> exrChannels(const FrameBuffers& frame) {
   static_assert(kAovs[0].name == "Z", "exrSpec's z_channel is the first after R G B A");
   const TypeDesc h = TypeDesc::HALF, f = TypeDesc::FLOAT;
-  std::vector<ExrChannel> channels = {{"R", h, &frame.rgba, 4, 0}, {"G", h, &frame.rgba, 4, 1},
-                                      {"B", h, &frame.rgba, 4, 2}, {"A", h, &frame.rgba, 4, 3}};
+  std::vector<ExrChannel> channels = {{"R", h, &frame.rgba, 4, 0},
+                                      {"G", h, &frame.rgba, 4, 1},
+                                      {"B", h, &frame.rgba, 4, 2},
+                                      {"A", h, &frame.rgba, 4, 3}};
   for (size_t row = 0; row < kAovs.size(); ++row) {
     if (frame.aovs[row].empty()) continue;
     const auto components = static_cast<size_t>(kAovs[row].components());
     for (size_t c = 0; c < components; ++c)
-      channels.push_back({kAovs[row].channels[c], kAovs[row].precision == AovPrecision::Half ? h : f,
-                          &frame.aovs[row], components, c});
+      channels.push_back({kAovs[row].channels[c], kAovs[row].precision == AovPrecision::Half ? h : f, &frame.aovs[row],
+                          components, c});
   }
   return channels;
 }
 
-ImageSpec exrSpec(const FrameBuffers& frame, const std::vector<ExrChannel>& channels,
-                  const SceneColorSpace& colorSpace, const ImageMetadata& metadata) {
+ImageSpec exrSpec(const FrameBuffers& frame, const std::vector<ExrChannel>& channels, const SceneColorSpace& colorSpace,
+                  const ImageMetadata& metadata) {
   ImageSpec spec(frame.width, frame.height, static_cast<int>(channels.size()), TypeDesc::HALF);
   spec.channelnames.clear();
   spec.channelformats.clear();
@@ -196,9 +198,12 @@ bool writeExrBands(OIIO::ImageOutput& out, const FrameBuffers& frame, const std:
 // OIIO's names for the display encodings; PNG turns them into sRGB/cHRM or gAMA chunks.
 const char* oiioColorSpace(DisplayEncoding encoding) {
   switch (encoding) {
-    case DisplayEncoding::Srgb: return "sRGB";
-    case DisplayEncoding::Bt1886: return "Gamma2.4";
-    case DisplayEncoding::Other: return "";
+    case DisplayEncoding::Srgb:
+      return "sRGB";
+    case DisplayEncoding::Bt1886:
+      return "Gamma2.4";
+    case DisplayEncoding::Other:
+      return "";
   }
   return "";
 }

@@ -42,9 +42,9 @@ struct SceneColorSpace {
 };
 
 struct ImageWriteSettings {
-  glm::vec3 backgroundLinear{0};  // scene-linear; composited under the fractal in PNG/TIFF/JPEG only
-  DisplayTransform display;       // PNG/TIFF/JPEG: required; InternalError when missing
-  int displayBits = 0;            // 0: the format's own (PNG 8, TIFF 16, JPEG 8); see checkDisplayBits
+  glm::vec3 backgroundLinear{0};    // scene-linear; composited under the fractal in PNG/TIFF/JPEG only
+  DisplayTransform display;         // PNG/TIFF/JPEG: required; InternalError when missing
+  int displayBits = 0;              // 0: the format's own (PNG 8, TIFF 16, JPEG 8); see checkDisplayBits
   SceneColorSpace sceneColorSpace;  // EXR only
   ImageMetadata metadata;
 };

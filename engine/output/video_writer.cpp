@@ -36,7 +36,7 @@ const Container kContainers[] = {
 };
 
 constexpr std::string_view kCodecNames[] = {"h264", "prores_hq", "prores_4444", "ffv1"};  // VideoCodec order
-constexpr std::string_view kX264Presets[] = {"ultrafast", "superfast", "veryfast", "faster", "fast",
+constexpr std::string_view kX264Presets[] = {"ultrafast", "superfast", "veryfast", "faster",   "fast",
                                              "medium",    "slow",      "slower",   "veryslow", "placebo"};
 
 std::string lowercase(std::string text) {
@@ -94,7 +94,8 @@ const char* videoCodecName(VideoCodec codec) { return kCodecNames[static_cast<si
 VideoCodec chosenVideoCodec(const fs::path& path, const VideoOptions& options) {
   const Container* container = containerFor(path);
   if (!container)
-    throw UsageError("-o", "unsupported video extension '" + path.extension().string() + "' (expected .mp4, .mov or .mkv)");
+    throw UsageError("-o",
+                     "unsupported video extension '" + path.extension().string() + "' (expected .mp4, .mov or .mkv)");
   return options.codec.value_or(container->defaultCodec);
 }
 
@@ -102,16 +103,19 @@ void checkVideoOptions(const fs::path& path, const VideoOptions& options) {
   const VideoCodec codec = chosenVideoCodec(path, options);
   const Container& container = *containerFor(path);
   if (std::find(container.accepts.begin(), container.accepts.end(), codec) == container.accepts.end())
-    throw UsageError("--codec", std::string(videoCodecName(codec)) + " does not go in " + std::string(container.extension) +
-                                    " (" + std::string(container.extension) + " takes " + acceptedNames(container) + ")");
+    throw UsageError("--codec", std::string(videoCodecName(codec)) + " does not go in " +
+                                    std::string(container.extension) + " (" + std::string(container.extension) +
+                                    " takes " + acceptedNames(container) + ")");
   const bool h264 = codec == VideoCodec::H264;
   if (options.crf && !h264) throw UsageError("--crf", std::string("is for H.264, not ") + videoCodecName(codec));
   if (options.crf && (*options.crf < 0 || *options.crf > 51))
     throw UsageError("--crf", "must be between 0 (lossless) and 51, got " + std::to_string(*options.crf));
   if (options.preset && !h264) throw UsageError("--preset", std::string("is for H.264, not ") + videoCodecName(codec));
-  if (options.preset && std::find(std::begin(kX264Presets), std::end(kX264Presets), *options.preset) == std::end(kX264Presets))
+  if (options.preset &&
+      std::find(std::begin(kX264Presets), std::end(kX264Presets), *options.preset) == std::end(kX264Presets))
     throw UsageError("--preset", "unknown x264 preset '" + *options.preset + "'" +
-                                     didYouMean(*options.preset, kX264Presets) + " (expected " + listed(kX264Presets) + ")");
+                                     didYouMean(*options.preset, kX264Presets) + " (expected " + listed(kX264Presets) +
+                                     ")");
   if (!(options.fps > 0 && options.fps <= 1000))
     throw UsageError("--fps", "must be above 0 and at most 1000, got " + shortText(options.fps));
   const std::string size = std::to_string(options.width) + "x" + std::to_string(options.height);
@@ -200,7 +204,7 @@ class VideoWriter::Impl {
 
   VideoOptions options_;
   VideoCodec codec_;
-  AtomicFile file_;       // the temporary file, renamed by finish()
+  AtomicFile file_;                        // the temporary file, renamed by finish()
   std::unique_ptr<VideoEncoder> encoder_;  // used by the encoder thread only, then by finish() once it has stopped
   std::thread thread_;
   std::mutex mutex_;

@@ -35,7 +35,7 @@ VideoCodec parseVideoCodec(const std::string& name);
 const char* videoCodecName(VideoCodec codec);
 
 struct VideoOptions {
-  int width = 0;   // pixels; frames pushed must have this size
+  int width = 0;  // pixels; frames pushed must have this size
   int height = 0;
   double fps = 30;                    // 0 < fps <= 1000; 23.976, 29.97 and 59.94 become n/1001 rates
   std::optional<VideoCodec> codec;    // nullopt: the container's default (see above)

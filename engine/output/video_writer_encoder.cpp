@@ -27,12 +27,16 @@ struct CodecSetup {
 
 CodecSetup setupOf(VideoCodec codec) {
   switch (codec) {
-    case VideoCodec::H264: return {"libx264", AV_PIX_FMT_YUV420P, false};
-    case VideoCodec::ProRes422Hq: return {"prores_ks", AV_PIX_FMT_YUV422P10LE, false};
-    case VideoCodec::ProRes4444: return {"prores_ks", AV_PIX_FMT_YUV444P10LE, false};
+    case VideoCodec::H264:
+      return {"libx264", AV_PIX_FMT_YUV420P, false};
+    case VideoCodec::ProRes422Hq:
+      return {"prores_ks", AV_PIX_FMT_YUV422P10LE, false};
+    case VideoCodec::ProRes4444:
+      return {"prores_ks", AV_PIX_FMT_YUV444P10LE, false};
     // FFmpeg 5.1's FFV1 rejects 8-bit gbrp; 16 bits keep everything the float frame holds
     // that a 16-bit TIFF would.
-    case VideoCodec::Ffv1: return {"ffv1", AV_PIX_FMT_GBRP16LE, true};
+    case VideoCodec::Ffv1:
+      return {"ffv1", AV_PIX_FMT_GBRP16LE, true};
   }
   return {"", AV_PIX_FMT_NONE, false};
 }
@@ -47,9 +51,12 @@ AVRational frameRate(double fps) {
 
 AVColorTransferCharacteristic transferOf(DisplayEncoding encoding) {
   switch (encoding) {
-    case DisplayEncoding::Srgb: return AVCOL_TRC_IEC61966_2_1;
-    case DisplayEncoding::Bt1886: return AVCOL_TRC_BT709;
-    case DisplayEncoding::Other: return AVCOL_TRC_UNSPECIFIED;
+    case DisplayEncoding::Srgb:
+      return AVCOL_TRC_IEC61966_2_1;
+    case DisplayEncoding::Bt1886:
+      return AVCOL_TRC_BT709;
+    case DisplayEncoding::Other:
+      return AVCOL_TRC_UNSPECIFIED;
   }
   return AVCOL_TRC_UNSPECIFIED;
 }
@@ -163,9 +170,9 @@ void LibavEncoder::State::openCodec(VideoCodec kind) {
       settings.set("vendor", "apl0");  // what Apple's own encoder writes; some players check it
       break;
     case VideoCodec::Ffv1:
-      settings.set("level", "3");     // slices and per-slice CRCs
+      settings.set("level", "3");  // slices and per-slice CRCs
       settings.set("slicecrc", "1");
-      codec->gop_size = 1;             // every frame a keyframe: cut anywhere
+      codec->gop_size = 1;  // every frame a keyframe: cut anywhere
       break;
   }
   check(avcodec_open2(codec.get(), encoder, &settings.dictionary), std::string("cannot open ") + setup.encoder);

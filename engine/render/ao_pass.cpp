@@ -9,8 +9,7 @@ AoPass::AoPass(gpu::Context& context, const shader::ShaderCompiler& compiler, co
                const gpu::Image& surface, const gpu::Image& normal, const gpu::Image& ao, const gpu::Image& scratch,
                const gpu::Buffer& hitList, uint32_t hitGroupsPerRow)
     : hbao_(buildPipeline(context, compiler, shader::expandTemplate("hbao.comp", {}), 3, sizeof(abi::PassPush), 1)),
-      blur_(buildPipeline(context, compiler, shader::expandTemplate("ao_blur.comp", {}), 2, sizeof(abi::BlurPush),
-                          1)),
+      blur_(buildPipeline(context, compiler, shader::expandTemplate("ao_blur.comp", {}), 2, sizeof(abi::BlurPush), 1)),
       hitGroupsPerRow_(hitGroupsPerRow) {
   hbaoBindings_ = context.createBindGroup(hbao_, passResources(uniforms, {&surface, &normal, &ao}, {&hitList}));
   blurAcross_ = context.createBindGroup(blur_, passResources(uniforms, {&ao, &scratch}, {&hitList}));

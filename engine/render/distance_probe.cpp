@@ -9,7 +9,7 @@
 
 namespace fracaleido::render {
 namespace {
-constexpr uint32_t kProbeWorkgroupSize = 64;  // distance_probe.comp's local_size_x
+constexpr uint32_t kProbeWorkgroupSize = 64;         // distance_probe.comp's local_size_x
 constexpr size_t kInputVec4s = 2, kResultVec4s = 3;  // per point (distance_probe.comp)
 }  // namespace
 
@@ -18,11 +18,13 @@ std::vector<ProbeResult> probeShading(gpu::Context& context, const shader::Shade
   if (inputs.empty()) return {};
   // The DE's loop runs at least once (shaders/distance.glsl), as the timeline asks.
   if (frame.fractal.iterations < 1)
-    throw InternalError("probeShading: " + std::to_string(frame.fractal.iterations) + " fractal iterations (at least 1)");
+    throw InternalError("probeShading: " + std::to_string(frame.fractal.iterations) +
+                        " fractal iterations (at least 1)");
   const shader::CompiledShader compiled =
       compiler.compile(shader::generateDistanceProbeShader(operatorStack(frame.fractal)));
   const gpu::Pipeline pipeline = context.createPipeline(
-      {"distance_probe.comp", compiled.spirv,
+      {"distance_probe.comp",
+       compiled.spirv,
        {gpu::BindingKind::UniformBuffer, gpu::BindingKind::StorageBuffer, gpu::BindingKind::StorageBuffer},
        sizeof(abi::TilePush)});
 
@@ -33,8 +35,9 @@ std::vector<ProbeResult> probeShading(gpu::Context& context, const shader::Shade
 
   // Chunks that respect the workgroup-count and storage-buffer limits (128 MiB on lavapipe).
   const gpu::DeviceLimits& limits = context.limits();
-  const size_t chunk = std::min({inputs.size(), size_t{limits.maxWorkGroupCount[0]} * kProbeWorkgroupSize,
-                                 static_cast<size_t>(limits.maxStorageBufferBytes / (kResultVec4s * sizeof(glm::vec4)))});
+  const size_t chunk =
+      std::min({inputs.size(), size_t{limits.maxWorkGroupCount[0]} * kProbeWorkgroupSize,
+                static_cast<size_t>(limits.maxStorageBufferBytes / (kResultVec4s * sizeof(glm::vec4)))});
   gpu::Buffer input = context.createBuffer(chunk * kInputVec4s * sizeof(glm::vec4), gpu::BufferUsage::Storage);
   gpu::Buffer output = context.createBuffer(chunk * kResultVec4s * sizeof(glm::vec4), gpu::BufferUsage::Storage);
   const gpu::Resource resources[] = {&uniforms, &input, &output};
@@ -60,7 +63,10 @@ std::vector<ProbeResult> probeShading(gpu::Context& context, const shader::Shade
     for (size_t i = 0; i < count; ++i) {
       const glm::vec4 distance = out[kResultVec4s * i], traps = out[kResultVec4s * i + 1],
                       palette = out[kResultVec4s * i + 2];
-      results.push_back({distance.x, {distance.y, distance.z, distance.w}, {traps.x, traps.y, traps.z}, traps.w,
+      results.push_back({distance.x,
+                         {distance.y, distance.z, distance.w},
+                         {traps.x, traps.y, traps.z},
+                         traps.w,
                          {palette.x, palette.y, palette.z}});
     }
   }

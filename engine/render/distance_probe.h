@@ -24,11 +24,11 @@ struct ProbeInput {
 };
 
 struct ProbeResult {
-  float distance = 0;                // fractal::DistanceEstimator
-  glm::vec3 orbitWeights{0};         // DistanceEstimator::orbitTrapWeights
-  fractal::TrapDistances traps;      // DistanceEstimator::trapDistances
-  float deAo = 1;                    // fractal::deAmbientOcclusion
-  glm::vec3 palette{0};              // fractal::paletteColor(frame.coloring.palette, paletteT)
+  float distance = 0;            // fractal::DistanceEstimator
+  glm::vec3 orbitWeights{0};     // DistanceEstimator::orbitTrapWeights
+  fractal::TrapDistances traps;  // DistanceEstimator::trapDistances
+  float deAo = 1;                // fractal::deAmbientOcclusion
+  glm::vec3 palette{0};          // fractal::paletteColor(frame.coloring.palette, paletteT)
 };
 
 // Uses frame.fractal, frame.coloring (trap shapes, palette) and frame.ao (radius, strength;

@@ -9,9 +9,9 @@ namespace fracaleido::render {
 
 InjectedFault parseInjectedFault(const std::string& text) {
   const auto fail = [&]() -> InjectedFault {
-    throw UsageError("FRACALEIDO_INJECT_FAULT",
-                     "expected device_lost@frame:N, out_of_memory@frame:N or out_of_memory@allocation, got '" + text +
-                         "'");
+    throw UsageError(
+        "FRACALEIDO_INJECT_FAULT",
+        "expected device_lost@frame:N, out_of_memory@frame:N or out_of_memory@allocation, got '" + text + "'");
   };
   const size_t at = text.find('@');
   if (at == std::string::npos) return fail();

@@ -34,7 +34,6 @@ std::string describeStack(const fractal::OperatorStack& stack) {
   return out + "]";
 }
 
-
 // The counts the shaders loop over; the timeline rejects values outside these ranges, so one
 // here is a caller's bug.
 void checkCounts(const scene::FrameState& frame) {
@@ -86,14 +85,15 @@ struct FrameRenderer::Impl {
   // `march` is the whole march, or its first part, and then `marchRest` the rest parts (march.comp).
   gpu::Pipeline cone, march, marchRest, surfacePass, shade;
   const shader::ShaderCompiler* surfaceCompiler = nullptr;  // the constructor's, for buildSurfacePass
-  int surfaceColoring = -1;  // what surfacePass was built for (-1: not yet)
+  int surfaceColoring = -1;                                 // what surfacePass was built for (-1: not yet)
   bool surfaceDeAo = false;
   gpu::Buffer uniforms;
   // The march's hits of the sample (or, where a frame's do not fit one buffer, of the tile)
   // for the surface pass, HBAO and its blur (shaders/hit_list.glsl).
   gpu::Buffer hitList;
   bool hitListCoversFrame = false;
-  uint32_t hitGroupsPerRow = options.hitGroupsPerRow > 0 ? options.hitGroupsPerRow : context.limits().maxWorkGroupCount[0];
+  uint32_t hitGroupsPerRow = options.hitGroupsPerRow > 0 ? options.hitGroupsPerRow
+                                                         : context.limits().maxWorkGroupCount[0];
   // The cone pass's blocks of a tile that the march marches (shaders/block_list.glsl).
   gpu::Buffer blockList;
   bool surfaceClearPending = false;  // startSample, recordSampleClears
@@ -140,7 +140,8 @@ struct FrameRenderer::Impl {
   // timeline they do not (neither is animatable); the constructor builds the defaults'.
   void buildSurfacePass(int coloring, bool deAo) {
     if (coloring == surfaceColoring && deAo == surfaceDeAo) return;
-    const int chains = options.surfaceChains > 0 ? options.surfaceChains : surfaceChainsFor(context.device(), marchRays);
+    const int chains =
+        options.surfaceChains > 0 ? options.surfaceChains : surfaceChainsFor(context.device(), marchRays);
     const shader::ShaderSource source = shader::generateSurfaceShader(stack, chains, coloring, deAo);
     gpu::Pipeline pipeline = buildPipeline(*surfaceCompiler, source, 4, sizeof(abi::PassPush), 1);
     gpu::BindGroup bindings =
@@ -291,7 +292,8 @@ struct FrameRenderer::Impl {
         commands.clearImage(outColor, glm::vec4(0.0f));
         abi::PassPush listed = push;
         listed.modes.y = 1;
-        if (*listedHits > 0) commands.dispatch(shade, shadeBindings, hitGroupsFor(*listedHits, hitGroupsPerRow), listed);
+        if (*listedHits > 0)
+          commands.dispatch(shade, shadeBindings, hitGroupsFor(*listedHits, hitGroupsPerRow), listed);
       } else {
         commands.dispatch(shade, shadeBindings, groups, push);
       }
@@ -398,8 +400,8 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   r.staging = context.createBuffer(memory.stagingBytes, gpu::BufferUsage::Readback);
 
   constexpr uint32_t passPush = sizeof(abi::PassPush);
-  r.cone = r.buildPipeline(compiler, shader::generateMarchConeShader(r.stack, options.aovs, r.coneChains), 2, passPush,
-                           1);
+  r.cone =
+      r.buildPipeline(compiler, shader::generateMarchConeShader(r.stack, options.aovs, r.coneChains), 2, passPush, 1);
   std::vector<const gpu::Image*> marchImages = {&r.surface, &r.coneStart};
   if (r.inParts) marchImages.push_back(&r.continuation);
   const int marchImageCount = static_cast<int>(marchImages.size());
@@ -419,11 +421,12 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
     r.marchRest = r.buildPipeline(compiler, shader::generateMarchShader(r.stack, rest), marchImageCount, passPush, 2);
   }
   r.surfaceCompiler = &compiler;
-  r.buildSurfacePass(FRAC_COLORING_ORBIT_TRAP, false);  // the defaults' (scene::FrameState)
+  r.buildSurfacePass(FRAC_COLORING_ORBIT_TRAP, false);             // the defaults' (scene::FrameState)
   const int shadeImages = 4 + static_cast<int>(r.outputs.size());  // G-buffer and AO, then the outputs
   r.shade = r.buildPipeline(compiler, shader::generateShadeShader(options.aovs), shadeImages, passPush, 1);
 
-  r.coneBindings = context.createBindGroup(r.cone, passResources(r.uniforms, {&r.coneStart, &r.surface}, {&r.blockList}));
+  r.coneBindings =
+      context.createBindGroup(r.cone, passResources(r.uniforms, {&r.coneStart, &r.surface}, {&r.blockList}));
   const std::vector<gpu::Resource> marchResources = passResources(r.uniforms, marchImages, {&r.hitList, &r.blockList});
   r.marchBindings = context.createBindGroup(r.march, marchResources);
   if (r.inParts) r.marchRestBindings = context.createBindGroup(r.marchRest, marchResources);
@@ -431,7 +434,7 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   shadeInputs.insert(shadeInputs.end(), r.outputs.begin(), r.outputs.end());
   r.shadeBindings = context.createBindGroup(r.shade, passResources(r.uniforms, shadeInputs, {&r.hitList}));
   r.aoPass = std::make_unique<AoPass>(context, compiler, r.uniforms, r.surface, r.normal, r.ao, r.aoBlurred, r.hitList,
-                                       r.hitGroupsPerRow);
+                                      r.hitGroupsPerRow);
   r.compiles += AoPass::kShaders;
 }
 

@@ -94,24 +94,24 @@ struct RendererOptions {
 // Device time of each pass of the last render() from GPU timestamps (lavapipe: 1 ns ticks),
 // summed over tiles and anti-aliasing samples. All 0 on a device without timestamps.
 struct GpuPassSeconds {
-  double cone = 0;   // the cone pass before each march tile (shaders/march_cone.comp)
-  double march = 0;  // the march tiles; a march in parts: its first part
+  double cone = 0;       // the cone pass before each march tile (shaders/march_cone.comp)
+  double march = 0;      // the march tiles; a march in parts: its first part
   double marchRest = 0;  // the parts after the first of a march in parts (render::marchesInParts)
-  double surface = 0;  // the surface pass after each tile's march: normals, trap values, DE-based AO at its hits
+  double surface = 0;    // the surface pass after each tile's march: normals, trap values, DE-based AO at its hits
   double hbao = 0;
-  double blur = 0;   // both axes
+  double blur = 0;  // both axes
   double shade = 0;
-  double copy = 0;   // the output images into the host-visible staging buffer, all bands
+  double copy = 0;  // the output images into the host-visible staging buffer, all bands
   double total() const { return cone + march + marchRest + surface + hbao + blur + shade + copy; }
 };
 
 // Seconds of the last render(), for progress output and benchmarks.
 struct RenderTimings {
-  double marchSeconds = 0;    // wall clock: all march tiles
-  double shadeSeconds = 0;    // wall clock: AO, blur and shade passes and the copies to host memory
-  double readbackSeconds = 0; // wall clock: the staging buffer -> FrameBuffers, all bands
-  GpuPassSeconds gpu;         // device time per pass
-  int tiles = 0;              // march submissions per sample
+  double marchSeconds = 0;     // wall clock: all march tiles
+  double shadeSeconds = 0;     // wall clock: AO, blur and shade passes and the copies to host memory
+  double readbackSeconds = 0;  // wall clock: the staging buffer -> FrameBuffers, all bands
+  GpuPassSeconds gpu;          // device time per pass
+  int tiles = 0;               // march submissions per sample
   int samples = 0;
   int64_t marchedBlocks = 0;  // cone blocks the march marched, all tiles and samples (block_list.glsl)
   int64_t continuedRays = 0;  // rays a march in parts marched on after its first, all tiles and samples

@@ -21,7 +21,9 @@ constexpr int kAovOutputs = static_cast<int>(kAovImages);
 constexpr uint64_t kBytesPerTexel = gpu::texelBytes(gpu::ImagePrecision::Float32);
 constexpr uint64_t kBytesPerHalfTexel = gpu::texelBytes(gpu::ImagePrecision::Float16);
 
-std::string sizeText(glm::ivec2 resolution) { return std::to_string(resolution.x) + "x" + std::to_string(resolution.y); }
+std::string sizeText(glm::ivec2 resolution) {
+  return std::to_string(resolution.x) + "x" + std::to_string(resolution.y);
+}
 
 }  // namespace
 

@@ -21,19 +21,19 @@ inline constexpr uint64_t kStagingBudgetBytes = uint64_t{32} << 20;
 
 struct FrameMemory {
   glm::ivec2 resolution{0, 0};
-  uint64_t planeBytes = 0;    // one rgba32f image of the frame: width * height * 16
-  int images = 0;             // rgba32f: the G-buffer (surface, normal, trap) and the shade pass's outputs
-  uint64_t halfPlaneBytes = 0;  // one rgba16f image of the frame: width * height * 8
-  int halfImages = 0;           // rgba16f: AO and the blur's scratch
-  int outputImages = 0;       // of those, the ones copied back: colour, and kAovImages more with AOVs
-  uint64_t coneBytes = 0;     // the cone pass's image: a texel per block of FRAC_CONE_BLOCK pixels a side
-  uint64_t continuationBytes = 0;  // the two-part march's rays going on (render::continuationSize), or 0
-  int bandRows = 0;           // rows of the frame per read-back band
-  uint64_t stagingBytes = 0;  // the host-visible staging buffer: bandRows rows of every output
-  uint64_t hitListBytes = 0;  // the march's hits of a sample, or of a tile (render::hitListPixels)
+  uint64_t planeBytes = 0;          // one rgba32f image of the frame: width * height * 16
+  int images = 0;                   // rgba32f: the G-buffer (surface, normal, trap) and the shade pass's outputs
+  uint64_t halfPlaneBytes = 0;      // one rgba16f image of the frame: width * height * 8
+  int halfImages = 0;               // rgba16f: AO and the blur's scratch
+  int outputImages = 0;             // of those, the ones copied back: colour, and kAovImages more with AOVs
+  uint64_t coneBytes = 0;           // the cone pass's image: a texel per block of FRAC_CONE_BLOCK pixels a side
+  uint64_t continuationBytes = 0;   // the two-part march's rays going on (render::continuationSize), or 0
+  int bandRows = 0;                 // rows of the frame per read-back band
+  uint64_t stagingBytes = 0;        // the host-visible staging buffer: bandRows rows of every output
+  uint64_t hitListBytes = 0;        // the march's hits of a sample, or of a tile (render::hitListPixels)
   bool hitListCoversFrame = false;  // a sample's hits (render::hitListCovers), not a tile's
-  uint64_t blockListBytes = 0;  // the cone pass's blocks of a tile for the march (render::blockListBytes)
-  uint64_t fixedBytes = 0;    // the uniform block
+  uint64_t blockListBytes = 0;      // the cone pass's blocks of a tile for the march (render::blockListBytes)
+  uint64_t fixedBytes = 0;          // the uniform block
   uint64_t imageBytes() const {
     return planeBytes * static_cast<uint64_t>(images) + halfPlaneBytes * static_cast<uint64_t>(halfImages) + coneBytes +
            continuationBytes;

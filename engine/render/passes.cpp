@@ -8,7 +8,9 @@
 namespace fracaleido::render {
 
 gpu::WorkGroups groupsFor(glm::ivec4 tile) {
-  const auto cover = [](int pixels) { return static_cast<uint32_t>((pixels + FRAC_WORKGROUP_SIZE - 1) / FRAC_WORKGROUP_SIZE); };
+  const auto cover = [](int pixels) {
+    return static_cast<uint32_t>((pixels + FRAC_WORKGROUP_SIZE - 1) / FRAC_WORKGROUP_SIZE);
+  };
   return {cover(tile.z), cover(tile.w), 1};
 }
 
@@ -30,7 +32,7 @@ gpu::WorkGroups coneGroupsFor(glm::ivec4 tile, int chains) {
   const int columns = blockOf(tile.x + tile.z - 1) - blockOf(tile.x) + 1;
   const int rows = blockOf(tile.y + tile.w - 1) - blockOf(tile.y) + 1;
   if (chains == 8) return groupsFor({0, 0, (columns + 1) / 2, (rows + 3) / 4});  // two columns of four blocks
-  return groupsFor({0, 0, columns, (rows + 1) / 2});                               // two blocks, one above the other
+  return groupsFor({0, 0, columns, (rows + 1) / 2});                             // two blocks, one above the other
 }
 
 bool marchesInParts(int marchRays, bool allowed, int tileSize) {
@@ -48,7 +50,8 @@ glm::ivec2 coneBlocks(glm::ivec2 resolution) { return (resolution + FRAC_CONE_BL
 
 uint64_t blockListBytes(glm::ivec2 resolution, int tileSize) {
   const glm::ivec2 blocks = glm::min(coneBlocks(resolution), glm::ivec2(std::max(1, tileSize) / FRAC_CONE_BLOCK + 2));
-  return (FRAC_BLOCK_LIST_HEADER + static_cast<uint64_t>(blocks.x) * static_cast<uint64_t>(blocks.y)) * sizeof(uint32_t);
+  return (FRAC_BLOCK_LIST_HEADER + static_cast<uint64_t>(blocks.x) * static_cast<uint64_t>(blocks.y)) *
+         sizeof(uint32_t);
 }
 
 gpu::Pipeline buildPipeline(gpu::Context& context, const shader::ShaderCompiler& compiler,
@@ -94,8 +97,8 @@ gpu::WorkGroups hitGroupsFor(uint32_t hits, uint32_t groupsPerRow) {
 uint64_t largestTileGroups(glm::ivec2 resolution, int tileSize) {
   const auto side = [&](int pixels) { return static_cast<uint64_t>(std::min(pixels, std::max(1, tileSize))); };
   const uint64_t tilePixels = side(resolution.x) * side(resolution.y);
-  const uint64_t surfaceGroups = (tilePixels + FRAC_SURFACE_WORKGROUP * FRAC_SURFACE_HITS - 1) /
-                                 (FRAC_SURFACE_WORKGROUP * FRAC_SURFACE_HITS);
+  const uint64_t surfaceGroups =
+      (tilePixels + FRAC_SURFACE_WORKGROUP * FRAC_SURFACE_HITS - 1) / (FRAC_SURFACE_WORKGROUP * FRAC_SURFACE_HITS);
   const uint64_t blocks = blockListBytes(resolution, tileSize) / sizeof(uint32_t) - FRAC_BLOCK_LIST_HEADER;
   const uint64_t marchGroups = (blocks + FRAC_MARCH_GROUP_BLOCKS - 1) / FRAC_MARCH_GROUP_BLOCKS;
   const uint64_t continuedGroups = (tilePixels + FRAC_MARCH_GROUP_RAYS - 1) / FRAC_MARCH_GROUP_RAYS;

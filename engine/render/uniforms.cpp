@@ -50,11 +50,16 @@ glm::vec4 vec4(glm::vec3 xyz, float w) { return {xyz, w}; }
 
 int coloringFlag(scene::ColoringMode mode) {
   switch (mode) {
-    case scene::ColoringMode::Solid: return FRAC_COLORING_SOLID;
-    case scene::ColoringMode::OrbitTrap: return FRAC_COLORING_ORBIT_TRAP;
-    case scene::ColoringMode::OriginTrap: return FRAC_COLORING_ORIGIN_TRAP;
-    case scene::ColoringMode::PlaneTrap: return FRAC_COLORING_PLANE_TRAP;
-    case scene::ColoringMode::PointTrap: return FRAC_COLORING_POINT_TRAP;
+    case scene::ColoringMode::Solid:
+      return FRAC_COLORING_SOLID;
+    case scene::ColoringMode::OrbitTrap:
+      return FRAC_COLORING_ORBIT_TRAP;
+    case scene::ColoringMode::OriginTrap:
+      return FRAC_COLORING_ORIGIN_TRAP;
+    case scene::ColoringMode::PlaneTrap:
+      return FRAC_COLORING_PLANE_TRAP;
+    case scene::ColoringMode::PointTrap:
+      return FRAC_COLORING_POINT_TRAP;
   }
   throw InternalError("unknown scene::ColoringMode");
 }
@@ -69,8 +74,9 @@ int aoFlag(const scene::AoState& ao) {
 abi::FrameUniforms packFrameUniforms(const scene::FrameState& frame) {
   const auto& operators = frame.fractal.operators;
   if (operators.size() > FRAC_MAX_OPERATORS)
-    throw InternalError("the operator stack has " + std::to_string(operators.size()) + " operators; the renderer holds " +
-                        std::to_string(FRAC_MAX_OPERATORS) + " (the timeline should have rejected this)");
+    throw InternalError("the operator stack has " + std::to_string(operators.size()) +
+                        " operators; the renderer holds " + std::to_string(FRAC_MAX_OPERATORS) +
+                        " (the timeline should have rejected this)");
 
   const scene::CameraBasis basis = scene::cameraBasis(frame.camera, frame.resolution);
   const float maxDistance =
@@ -83,8 +89,7 @@ abi::FrameUniforms packFrameUniforms(const scene::FrameState& frame) {
   u.cameraRight = vec4(basis.right, basis.aspect);
   u.cameraUp = vec4(basis.up, 0);
   const float focalPixels = 0.5f * static_cast<float>(frame.resolution.y) / basis.tanHalfFov;
-  u.march = {cone, maxDistance, focalPixels,
-            frame.march.overRelaxation};
+  u.march = {cone, maxDistance, focalPixels, frame.march.overRelaxation};
   u.sizes = {frame.resolution.x, frame.resolution.y, frame.march.maxSteps, frame.fractal.iterations};
   u.fractal = vec4(frame.fractal.offset, frame.fractal.scale);
   u.flags = {frame.fractal.offsetIsPosition ? 1 : 0, coloringFlag(frame.coloring.mode), aoFlag(frame.ao),

@@ -18,8 +18,8 @@ struct CameraState {
   glm::vec3 position{0, 0, 4};
   glm::vec3 lookAt{0, 0, 0};
   glm::vec3 up{0, 1, 0};
-  float fovDegrees = 60;   // vertical field of view, 0 < fov < 180
-  float rollDegrees = 0;   // about the view axis, counter-clockwise as seen by the camera
+  float fovDegrees = 60;  // vertical field of view, 0 < fov < 180
+  float rollDegrees = 0;  // about the view axis, counter-clockwise as seen by the camera
 };
 
 struct MarchState {
@@ -68,10 +68,10 @@ enum class AoMode { Hbao, De };
 // Defaults tuned against AoMode::De on the shipped presets (docs/shading.md, "How close HBAO gets").
 struct AoState {
   bool enabled = true;
-  float radius = 0.1f;      // world units, >= 0 (0: no occlusion)
-  int directions = 8;       // HBAO: screen-space directions, 1..32
-  int steps = 6;            // HBAO: samples per direction, 1..32
-  float strength = 1;       // occlusion multiplier, >= 0: ao = clamp(1 - strength * occlusion, 0, 1)
+  float radius = 0.1f;  // world units, >= 0 (0: no occlusion)
+  int directions = 8;   // HBAO: screen-space directions, 1..32
+  int steps = 6;        // HBAO: samples per direction, 1..32
+  float strength = 1;   // occlusion multiplier, >= 0: ao = clamp(1 - strength * occlusion, 0, 1)
   AoMode mode = AoMode::Hbao;
   float angleBiasDegrees = 10;  // HBAO: horizons below this elevation above the tangent plane do not occlude, 0..60
   int blurRadius = 4;           // HBAO: pixels each side of the separable cross-bilateral blur, 0..16 (0: off)
@@ -102,7 +102,7 @@ struct FrameState {
   // to this colour at the bottom row (in screen space, so it does not move with the camera).
   std::optional<glm::vec3> backgroundBottom;
   FogState fog;
-  float exposure = 0;             // stops
+  float exposure = 0;  // stops
 };
 
 }  // namespace fracaleido::scene

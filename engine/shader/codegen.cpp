@@ -124,7 +124,8 @@ std::string perChain(int chains, std::string_view pattern, std::string_view inde
   std::string code;
   for (int k = 0; k < chains; ++k) {
     std::string line(pattern);
-    for (size_t at = line.find('#'); at != std::string::npos; at = line.find('#', at)) line.replace(at, 1, chainName(k));
+    for (size_t at = line.find('#'); at != std::string::npos; at = line.find('#', at))
+      line.replace(at, 1, chainName(k));
     code += std::string(indent) + line + "\n";
   }
   return code;
@@ -239,8 +240,7 @@ ShaderSource generateDeThroughputShader(fractal::OperatorStackView stack, int ra
   return generateRaysShader("de_throughput.comp", stack, raysPerInvocation);
 }
 
-ShaderSource generateSurfaceShader(fractal::OperatorStackView stack, int chains, int coloringFlag,
-                                   bool deAo) {
+ShaderSource generateSurfaceShader(fractal::OperatorStackView stack, int chains, int coloringFlag, bool deAo) {
   if (chains != 2 && chains != 4 && chains != 8)
     throw InternalError("surface.comp: " + std::to_string(chains) + " DE chains for the normals (2, 4 or 8)");
   if (coloringFlag < FRAC_COLORING_SOLID || coloringFlag > FRAC_COLORING_POINT_TRAP)

@@ -52,8 +52,7 @@ ShaderSource generateSurfaceShader(fractal::OperatorStackView stack, int chains 
 // The cone pass before it: where each block of pixels may start marching (march_cone.comp);
 // with `stepsAov`, the pixels that it keeps off the march get their share of its steps. Each
 // invocation marches `chains` (2 or 8; render::coneChainsFor) cones as that many DE chains.
-ShaderSource generateMarchConeShader(fractal::OperatorStackView stack, bool stepsAov = true,
-                                     int chains = 2);
+ShaderSource generateMarchConeShader(fractal::OperatorStackView stack, bool stepsAov = true, int chains = 2);
 // The shade pass: Phong over the G-buffer, into the colour output (binding 6) and, with
 // `aovOutputs`, the kAovImages AOV outputs of core/aovs.h (bindings 7..), then the hit list.
 ShaderSource generateShadeShader(bool aovOutputs = true);

@@ -111,8 +111,10 @@ std::optional<std::pair<int, std::optional<std::string>>> parseLineDirective(std
   std::string hash, keyword;
   int number = 0;
   if (!(in >> hash)) return std::nullopt;
-  if (hash == "#") in >> keyword;
-  else if (hash.starts_with('#')) keyword = hash.substr(1);
+  if (hash == "#")
+    in >> keyword;
+  else if (hash.starts_with('#'))
+    keyword = hash.substr(1);
   if (keyword != "line" || !(in >> number)) return std::nullopt;
   std::string rest;
   std::getline(in, rest);

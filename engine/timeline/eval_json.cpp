@@ -98,21 +98,24 @@ std::string evaluatedJson(const Timeline& timeline, double t) {
                             {"palette_frequency", number(co.paletteFrequency.at(t))},
                             {"palette_offset", number(co.paletteOffset.at(t))}};
   const AoSettings& ao = timeline.ao;
-  const Entries aoEntries = {
-      {"enabled", boolean(ao.enabled.at(t))}, {"mode", string(detail::aoModeName(ao.mode.at(t)))},
-      {"radius", number(ao.radius.at(t))},    {"directions", number(ao.directions.at(t))},
-      {"steps", number(ao.steps.at(t))},      {"strength", number(ao.strength.at(t))},
-      {"angle_bias", number(ao.angleBiasDegrees.at(t))}, {"blur_radius", number(ao.blurRadius.at(t))},
-      {"blur_sharpness", number(ao.blurSharpness.at(t))}};
+  const Entries aoEntries = {{"enabled", boolean(ao.enabled.at(t))},
+                             {"mode", string(detail::aoModeName(ao.mode.at(t)))},
+                             {"radius", number(ao.radius.at(t))},
+                             {"directions", number(ao.directions.at(t))},
+                             {"steps", number(ao.steps.at(t))},
+                             {"strength", number(ao.strength.at(t))},
+                             {"angle_bias", number(ao.angleBiasDegrees.at(t))},
+                             {"blur_radius", number(ao.blurRadius.at(t))},
+                             {"blur_sharpness", number(ao.blurSharpness.at(t))}};
   const std::string background =
-      timeline.backgroundBottom ? object({{"top", vector(timeline.background.at(t))},
-                                          {"bottom", vector(timeline.backgroundBottom->at(t))}})
-                                : vector(timeline.background.at(t));
-  const Entries fog = {{"enabled", boolean(timeline.fog.enabled.at(t))}, {"density", number(timeline.fog.density.at(t))}};
+      timeline.backgroundBottom
+          ? object({{"top", vector(timeline.background.at(t))}, {"bottom", vector(timeline.backgroundBottom->at(t))}})
+          : vector(timeline.background.at(t));
+  const Entries fog = {{"enabled", boolean(timeline.fog.enabled.at(t))},
+                       {"density", number(timeline.fog.density.at(t))}};
   const ColorManagementSettings& cm = timeline.colorManagement;
-  Entries colorManagement = {{"config", string(cm.config.value)},
-                             {"display", string(cm.display.value)},
-                             {"view", string(cm.view.value)}};
+  Entries colorManagement = {
+      {"config", string(cm.config.value)}, {"display", string(cm.display.value)}, {"view", string(cm.view.value)}};
   if (!cm.look.defaulted) colorManagement.push_back({"look", string(cm.look.value)});  // only when written
   colorManagement.push_back({"exposure", number(cm.exposure.at(t))});
 

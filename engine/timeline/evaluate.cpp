@@ -42,7 +42,8 @@ static const Param<T>& operatorParam(const OperatorItem& item, std::string_view 
   const int index = fractal::paramIndex(*item.descriptor, key);
   const Param<T>* param = index < 0 ? nullptr : std::get_if<Param<T>>(&item.params[static_cast<size_t>(index)]);
   if (!param)
-    throw InternalError(std::string(item.descriptor->name) + " has no parameter '" + std::string(key) + "' of that type");
+    throw InternalError(std::string(item.descriptor->name) + " has no parameter '" + std::string(key) +
+                        "' of that type");
   return *param;
 }
 
@@ -69,8 +70,8 @@ static void checkAtMostAt(const OperatorItem& item, const fractal::Operator& op,
     if (spec.atMost.empty()) continue;
     const float low = op.number(spec.key), high = op.number(spec.atMost);
     if (low <= high) continue;
-    const std::string path =
-        "fractal.operators[" + std::to_string(index) + "]." + std::string(item.descriptor->name) + "." + std::string(spec.key);
+    const std::string path = "fractal.operators[" + std::to_string(index) + "]." + std::string(item.descriptor->name) +
+                             "." + std::string(spec.key);
     throw InputError(item.number(spec.key).loc, path,
                      "must be at most " + std::string(spec.atMost) + " (" + formatNumber(high) + "), got " +
                          formatNumber(low) + " at " + formatNumber(t) + " s");
@@ -140,8 +141,7 @@ scene::FrameState evaluate(const Timeline& timeline, double t) {
 
   const RenderSettings& r = timeline.render;
   s.march.maxSteps = r.maxSteps.at(t);
-  s.march.maxDistance =
-      r.maxDistance ? r.maxDistance->at(t) : glm::length(s.camera.position) + kAutoMaxDistanceMargin;
+  s.march.maxDistance = r.maxDistance ? r.maxDistance->at(t) : glm::length(s.camera.position) + kAutoMaxDistanceMargin;
   s.march.detail = r.detail.at(t);
   s.march.samples = r.samples.at(t);
   s.march.overRelaxation = r.overRelaxation.at(t);

@@ -50,7 +50,8 @@ std::optional<std::vector<PathStep>> parsePath(std::string_view path) {
 }
 
 const std::string kPathForm =
-    "names joined by '.', each followed by any [INDEX]es, as `eval` prints them (fractal.operators[3].sphere_fold.min_radius2)";
+    "names joined by '.', each followed by any [INDEX]es, as `eval` prints them "
+    "(fractal.operators[3].sphere_fold.min_radius2)";
 
 std::vector<PathStep> parsePathOrThrow(std::string_view path) {
   std::optional<std::vector<PathStep>> steps = parsePath(path);
@@ -130,20 +131,23 @@ YAML::Node setItem(const Setting& s, ReadContext& context, const YAML::Node& nod
   if (!present)
     failAt(s, path, "is not in the timeline, so it has no item " + item + " (set the whole value: " + path + "=...)");
   if (node.IsMap() && node["keys"])
-    failAt(s, path, "is a keyframe track, not a list: set the whole value (it replaces the track) or one key's, " +
-                        path + ".keys[0].value");
+    failAt(s, path,
+           "is a keyframe track, not a list: set the whole value (it replaces the track) or one key's, " + path +
+               ".keys[0].value");
   if (!node.IsSequence()) failAt(s, path, "expected a sequence to set item " + item + " of, got " + describe(node));
   if (index >= node.size())
-    failAt(s, path, "has no item " + item + " (" +
-                        (node.size() == 0 ? std::string("it is empty")
-                                          : "it has " + std::to_string(node.size()) + ": [0] to [" +
-                                                std::to_string(node.size() - 1) + "]") +
-                        ")");
+    failAt(s, path,
+           "has no item " + item + " (" +
+               (node.size() == 0
+                    ? std::string("it is empty")
+                    : "it has " + std::to_string(node.size()) + ": [0] to [" + std::to_string(node.size() - 1) + "]") +
+               ")");
   YAML::Node sequence(YAML::NodeType::Sequence);
   size_t i = 0;
   for (const YAML::Node& element : node) {
     if (i == index)
-      sequence.push_back(setAt(s, context, element, true, locate(element, loc, &context), step + 1, indexPath(path, i)));
+      sequence.push_back(
+          setAt(s, context, element, true, locate(element, loc, &context), step + 1, indexPath(path, i)));
     else
       sequence.push_back(element);
     ++i;

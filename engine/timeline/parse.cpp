@@ -3,9 +3,9 @@
 #include <cmath>
 #include <optional>
 
-#include <glm/geometric.hpp>
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
+#include <glm/geometric.hpp>
 
 #include "core/hash.h"
 #include "core/suggest.h"
@@ -27,7 +27,7 @@ constexpr int kMaxResolution = 16384;
 constexpr size_t kMaxOperators = FRAC_MAX_OPERATORS;
 
 // The keys each map may hold, in the order the documentation lists them.
-constexpr std::string_view kTopKeys[] = {"version", "output",   "render", "fractal",    "camera",          "light",
+constexpr std::string_view kTopKeys[] = {"version", "output",   "render", "fractal",    "camera",           "light",
                                          "shading", "coloring", "ao",     "background", "color_management", "fog"};
 constexpr std::string_view kOutputKeys[] = {"resolution", "fps", "duration", "frames"};
 constexpr std::string_view kRenderKeys[] = {"max_steps", "max_distance", "detail", "samples", "over_relaxation"};
@@ -35,12 +35,12 @@ constexpr std::string_view kFractalKeys[] = {"iterations", "scale", "offset", "o
 constexpr std::string_view kCameraKeys[] = {"position", "look_at", "up", "fov", "roll", "path"};
 constexpr std::string_view kLightKeys[] = {"direction", "color", "intensity"};
 constexpr std::string_view kShadingKeys[] = {"ambient", "diffuse", "specular", "shininess"};
-constexpr std::string_view kColoringKeys[] = {"mode",  "colors",  "color",             "point",
-                                              "plane", "palette", "palette_frequency", "palette_offset"};
+constexpr std::string_view kColoringKeys[] = {
+    "mode", "colors", "color", "point", "plane", "palette", "palette_frequency", "palette_offset"};
 constexpr std::string_view kTrapPlaneKeys[] = {"normal", "distance"};
 constexpr std::string_view kPaletteKeys[] = {"a", "b", "c", "d"};
-constexpr std::string_view kAoKeys[] = {"enabled",    "mode",       "radius",      "directions",    "steps",
-                                        "strength",   "angle_bias", "blur_radius", "blur_sharpness"};
+constexpr std::string_view kAoKeys[] = {"enabled",  "mode",       "radius",      "directions",    "steps",
+                                        "strength", "angle_bias", "blur_radius", "blur_sharpness"};
 constexpr std::string_view kFogKeys[] = {"enabled", "density"};
 constexpr std::string_view kGradientKeys[] = {"top", "bottom"};
 constexpr std::string_view kColorManagementKeys[] = {"config", "display", "view", "look", "exposure"};
@@ -125,12 +125,14 @@ YAML::Node detail::loadDocument(std::string_view text, const std::string& displa
     if (e.mark.line >= 0) loc = FileLoc{displayPath, e.mark.line + 1, e.mark.column + 1};
     // yaml-cpp 0.7 stops at 2000 nested sequences or maps with the message "bad file".
     if (const auto* deep = dynamic_cast<const YAML::DeepRecursion*>(&e))
-      throw InputError(loc, "", "sequences and maps nested more than " + std::to_string(deep->depth()) +
-                                    " levels deep (the YAML reader's limit)");
+      throw InputError(loc, "",
+                       "sequences and maps nested more than " + std::to_string(deep->depth()) +
+                           " levels deep (the YAML reader's limit)");
     throw InputError(loc, "", printable(e.msg) + (e.mark.line >= 0 ? tabHint(text, e.mark.line) : ""));
   }
   if (second) {
-    const FileLoc loc = second->line >= 0 ? FileLoc{displayPath, second->line + 1, second->column + 1} : FileLoc{displayPath};
+    const FileLoc loc =
+        second->line >= 0 ? FileLoc{displayPath, second->line + 1, second->column + 1} : FileLoc{displayPath};
     fail(loc, "", "expected one YAML document, found a second one (after '---')");
   }
   return document;
@@ -209,10 +211,14 @@ static RenderSettings readRender(const Field& map) {
 
 static ValueRule ruleOf(const fractal::NumberRange& range) {
   switch (range.kind) {
-    case fractal::NumberRange::Kind::Any: return ValueRule::any();
-    case fractal::NumberRange::Kind::Greater: return ValueRule::greater(range.low);
-    case fractal::NumberRange::Kind::AtLeast: return ValueRule::atLeast(range.low);
-    case fractal::NumberRange::Kind::Between: return ValueRule::between(range.low, range.high);
+    case fractal::NumberRange::Kind::Any:
+      return ValueRule::any();
+    case fractal::NumberRange::Kind::Greater:
+      return ValueRule::greater(range.low);
+    case fractal::NumberRange::Kind::AtLeast:
+      return ValueRule::atLeast(range.low);
+    case fractal::NumberRange::Kind::Between:
+      return ValueRule::between(range.low, range.high);
   }
   return ValueRule::any();
 }
@@ -220,9 +226,12 @@ static ValueRule ruleOf(const fractal::NumberRange& range) {
 static OperatorParam readOperatorParam(const fractal::ParamSpec& spec, const Field& value) {
   switch (spec.kind) {
     case fractal::ParamKind::Number:
-    case fractal::ParamKind::Angle: return readNumberParam(value, ruleOf(spec.range));
-    case fractal::ParamKind::Vector: return readVectorParam(value);
-    case fractal::ParamKind::Direction: return readDirectionParam(value);
+    case fractal::ParamKind::Angle:
+      return readNumberParam(value, ruleOf(spec.range));
+    case fractal::ParamKind::Vector:
+      return readVectorParam(value);
+    case fractal::ParamKind::Direction:
+      return readDirectionParam(value);
   }
   throw InternalError("unknown parameter kind");
 }
@@ -465,8 +474,10 @@ static ColoringSettings readColoring(const Field& map) {
       coloring.point = readVectorParam(value);
     } else if (key == "plane") {
       forEachEntry(value, kTrapPlaneKeys, [&](std::string_view planeKey, const Field& part) {
-        if (planeKey == "normal") coloring.planeNormal = readDirectionParam(part);
-        else coloring.planeDistance = readNumberParam(part, ValueRule::any());
+        if (planeKey == "normal")
+          coloring.planeNormal = readDirectionParam(part);
+        else
+          coloring.planeDistance = readNumberParam(part, ValueRule::any());
       });
     } else if (key == "palette") {
       forEachEntry(value, kPaletteKeys, [&](std::string_view coefficient, const Field& part) {
@@ -517,8 +528,10 @@ static FogSettings readFog(const Field& map) {
   FogSettings fog;
   locateDefaults(map.loc, fog.enabled, fog.density);
   forEachEntry(map, kFogKeys, [&](std::string_view key, const Field& value) {
-    if (key == "enabled") fog.enabled = given(readBool(value), value);
-    else fog.density = readNumberParam(value, ValueRule::atLeast(0));
+    if (key == "enabled")
+      fog.enabled = given(readBool(value), value);
+    else
+      fog.density = readNumberParam(value, ValueRule::atLeast(0));
   });
   return fog;
 }
@@ -580,8 +593,7 @@ static std::optional<int> readVersionFirst(const Field& top) {
 }
 
 static void readTimeline(const Field& top, Timeline& timeline) {
-  if (top.node.IsNull())
-    fail(top, "expected a timeline (a map that starts with 'version: 1'), got an empty document");
+  if (top.node.IsNull()) fail(top, "expected a timeline (a map that starts with 'version: 1'), got an empty document");
   if (!top.node.IsMap())
     fail(top, "expected a timeline (a map that starts with 'version: 1'), got " + describe(top.node));
   const std::optional<int> version = readVersionFirst(top);
@@ -590,17 +602,28 @@ static void readTimeline(const Field& top, Timeline& timeline) {
   // (all defaults, located at the root map). `version` is already read; `section` skips it.
   bool seen[std::size(kTopKeys)] = {};
   const auto section = [&](std::string_view key, const Field& value) {
-    if (key == "output") timeline.output = readOutput(value);
-    else if (key == "render") timeline.render = readRender(value);
-    else if (key == "fractal") timeline.fractal = readFractal(value);
-    else if (key == "camera") timeline.camera = readCamera(value);
-    else if (key == "light") timeline.light = readLight(value);
-    else if (key == "shading") timeline.shading = readShading(value);
-    else if (key == "coloring") timeline.coloring = readColoring(value);
-    else if (key == "ao") timeline.ao = readAo(value);
-    else if (key == "color_management") timeline.colorManagement = readColorManagement(value);
-    else if (key == "background") readBackground(value, timeline);
-    else if (key == "fog") timeline.fog = readFog(value);
+    if (key == "output")
+      timeline.output = readOutput(value);
+    else if (key == "render")
+      timeline.render = readRender(value);
+    else if (key == "fractal")
+      timeline.fractal = readFractal(value);
+    else if (key == "camera")
+      timeline.camera = readCamera(value);
+    else if (key == "light")
+      timeline.light = readLight(value);
+    else if (key == "shading")
+      timeline.shading = readShading(value);
+    else if (key == "coloring")
+      timeline.coloring = readColoring(value);
+    else if (key == "ao")
+      timeline.ao = readAo(value);
+    else if (key == "color_management")
+      timeline.colorManagement = readColorManagement(value);
+    else if (key == "background")
+      readBackground(value, timeline);
+    else if (key == "fog")
+      timeline.fog = readFog(value);
   };
   forEachEntry(top, kTopKeys, [&](std::string_view key, const Field& value) {
     for (size_t i = 0; i < std::size(kTopKeys); ++i)
@@ -615,8 +638,10 @@ static void readTimeline(const Field& top, Timeline& timeline) {
   timeline.version = *version;
   for (size_t i = 0; i < std::size(kTopKeys); ++i) {
     if (seen[i]) continue;
-    if (kTopKeys[i] == "background") locateDefaults(top.loc, timeline.background);
-    else section(kTopKeys[i], Field{YAML::Node(), std::string(kTopKeys[i]), top.loc, top.context});
+    if (kTopKeys[i] == "background")
+      locateDefaults(top.loc, timeline.background);
+    else
+      section(kTopKeys[i], Field{YAML::Node(), std::string(kTopKeys[i]), top.loc, top.context});
   }
 }
 

@@ -12,8 +12,8 @@ using namespace detail;
 
 namespace {
 
-constexpr std::string_view kSweepKeys[] = {"timeline", "time", "frame_range", "mode", "count",
-                                           "seed",     "axes", "output"};
+constexpr std::string_view kSweepKeys[] = {"timeline", "time", "frame_range", "mode",
+                                           "count",    "seed", "axes",        "output"};
 constexpr std::string_view kAxisKeys[] = {"param", "values", "range"};
 constexpr std::string_view kRangeKeys[] = {"from", "to", "steps", "log"};
 constexpr std::string_view kSweepOutputKeys[] = {"resolution", "samples"};
@@ -95,8 +95,8 @@ SweepAxis readAxis(const Field& item, AxisFields& fields) {
   axis.loc = item.loc;
   axis.key = item.path;
   if (!item.node.IsMap())
-    fail(item, "expected an axis {param: PATH, values: [...]} or {param: PATH, range: {...}}, got " +
-                   describe(item.node));
+    fail(item,
+         "expected an axis {param: PATH, values: [...]} or {param: PATH, range: {...}}, got " + describe(item.node));
   bool hasParam = false;
   std::optional<FileLoc> valuesLoc, rangeLoc;
   forEachEntry(item, kAxisKeys, [&](std::string_view key, const Field& value) {
@@ -104,7 +104,8 @@ SweepAxis readAxis(const Field& item, AxisFields& fields) {
       axis.param = readString(value);
       hasParam = true;
     } else if (key == "values") {
-      if (rangeLoc) fail(value, "give values or range, not both (range is set at line " + std::to_string(rangeLoc->line) + ")");
+      if (rangeLoc)
+        fail(value, "give values or range, not both (range is set at line " + std::to_string(rangeLoc->line) + ")");
       valuesLoc = value.loc;
       if (!value.node.IsSequence() || value.node.size() == 0)
         fail(value, "expected a non-empty sequence of values, got " + describe(value.node));
@@ -114,7 +115,8 @@ SweepAxis readAxis(const Field& item, AxisFields& fields) {
         requireShape(entry, axis.values.back(), axis.values.front(), value.path + "[0]");
       }
     } else if (key == "range") {
-      if (valuesLoc) fail(value, "give values or range, not both (values is set at line " + std::to_string(valuesLoc->line) + ")");
+      if (valuesLoc)
+        fail(value, "give values or range, not both (values is set at line " + std::to_string(valuesLoc->line) + ")");
       rangeLoc = value.loc;
       axis.range = readRange(value, fields.range);
     }
@@ -154,8 +156,10 @@ SweepFrameRange readFrameRange(const Field& field) {
 
 void readOutputOverrides(const Field& map, SweepFile& sweep) {
   forEachEntry(map, kSweepOutputKeys, [&](std::string_view key, const Field& value) {
-    if (key == "resolution") sweep.resolution = readResolution(value, kMaxResolution);
-    else if (key == "samples") sweep.samples = readInteger(value, 1, kMaxSamples);
+    if (key == "resolution")
+      sweep.resolution = readResolution(value, kMaxResolution);
+    else if (key == "samples")
+      sweep.samples = readInteger(value, 1, kMaxSamples);
   });
 }
 
@@ -168,7 +172,8 @@ void checkModeRules(const SweepFile& sweep, const Field& root, const std::vector
     return;
   }
   const std::string modeName(sweepModeName(sweep.mode));
-  if (countField) fail(*countField, "count is for mode: random; mode " + modeName + " makes its variants from the axes");
+  if (countField)
+    fail(*countField, "count is for mode: random; mode " + modeName + " makes its variants from the axes");
   if (seedField) fail(*seedField, "seed is for mode: random; mode " + modeName + " draws nothing");
   for (size_t i = 0; i < sweep.axes.size(); ++i)
     if (sweep.axes[i].range && sweep.axes[i].range->steps == 0)
@@ -187,8 +192,9 @@ void checkModeRules(const SweepFile& sweep, const Field& root, const std::vector
   double variants = 1;
   for (const SweepAxis& axis : sweep.axes) variants *= static_cast<double>(axis.valueCount());
   if (variants > kMaxSweepVariants)
-    fail(axesField, "the product of the axes gives " + (variants < 1e18 ? std::to_string(static_cast<long long>(variants)) : formatNumber(variants)) + " variants (at most " +
-                        std::to_string(kMaxSweepVariants) + ")");
+    fail(axesField, "the product of the axes gives " +
+                        (variants < 1e18 ? std::to_string(static_cast<long long>(variants)) : formatNumber(variants)) +
+                        " variants (at most " + std::to_string(kMaxSweepVariants) + ")");
 }
 
 void readSweep(const Field& root, SweepFile& sweep, const std::filesystem::path& folder) {
@@ -205,7 +211,8 @@ void readSweep(const Field& root, SweepFile& sweep, const std::filesystem::path&
       if (framesField)
         fail(value, "give either time or frame_range, not both (frame_range is set at line " +
                         std::to_string(framesField->loc.line) + ")");
-      const std::optional<double> seconds = value.node.IsScalar() ? parseTimeSeconds(value.node.Scalar()) : std::nullopt;
+      const std::optional<double> seconds =
+          value.node.IsScalar() ? parseTimeSeconds(value.node.Scalar()) : std::nullopt;
       if (!seconds) fail(value, "expected seconds such as 2.5s or 2.5 (not negative), got " + describe(value.node));
       sweep.timeSeconds = *seconds;
       timeField = value;
@@ -236,7 +243,8 @@ void readSweep(const Field& root, SweepFile& sweep, const std::filesystem::path&
         sweep.axes.push_back(readAxis(fields.item, fields));
         for (size_t j = 0; j < i; ++j)
           if (sweep.axes[j].param == sweep.axes[i].param)
-            fail(fields.item, "param '" + sweep.axes[i].param + "' is already swept by axes[" + std::to_string(j) + "]");
+            fail(fields.item,
+                 "param '" + sweep.axes[i].param + "' is already swept by axes[" + std::to_string(j) + "]");
         axisFields.push_back(std::move(fields));
       }
     } else if (key == "output") {
@@ -252,7 +260,8 @@ void readSweep(const Field& root, SweepFile& sweep, const std::filesystem::path&
 
 std::string_view sweepModeName(SweepMode mode) { return kModeNames[static_cast<size_t>(mode)]; }
 
-SweepFile parseSweepFile(std::string_view yamlText, const std::string& displayPath, const std::filesystem::path& folder) {
+SweepFile parseSweepFile(std::string_view yamlText, const std::string& displayPath,
+                         const std::filesystem::path& folder) {
   SweepFile sweep;
   sweep.displayPath = displayPath;
   const YAML::Node root = loadDocument(yamlText, displayPath);

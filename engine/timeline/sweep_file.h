@@ -36,9 +36,9 @@ struct SweepRange {
 };
 
 struct SweepAxis {
-  std::string param;  // "fractal.operators[3].sphere_fold.min_radius2"
-  FileLoc loc;        // the axis (its item in `axes`)
-  std::string key;    // "axes[1]", for messages
+  std::string param;                // "fractal.operators[3].sphere_fold.min_radius2"
+  FileLoc loc;                      // the axis (its item in `axes`)
+  std::string key;                  // "axes[1]", for messages
   std::vector<SweepValue> values;   // `values:`, in order; empty for a range
   std::optional<SweepRange> range;  // exactly one of values / range
 
@@ -57,14 +57,14 @@ struct SweepFrameRange {
 inline constexpr int kMaxSweepVariants = 100'000;
 
 struct SweepFile {
-  std::string displayPath;          // as given; starts every message
-  std::filesystem::path timeline;   // resolved against the sweep file's folder
+  std::string displayPath;         // as given; starts every message
+  std::filesystem::path timeline;  // resolved against the sweep file's folder
   FileLoc timelineLoc;
   double timeSeconds = 0;                 // a still per variant (default 0s) ...
   std::optional<SweepFrameRange> frames;  // ... or a clip per variant
   SweepMode mode = SweepMode::Product;
-  int count = 0;            // random: how many variants
-  std::uint64_t seed = 0;   // random: std::mt19937_64's seed
+  int count = 0;           // random: how many variants
+  std::uint64_t seed = 0;  // random: std::mt19937_64's seed
   std::vector<SweepAxis> axes;
   std::optional<glm::ivec2> resolution;  // output.resolution: replaces the timeline's
   std::optional<int> samples;            // output.samples: replaces render.samples
@@ -72,7 +72,8 @@ struct SweepFile {
 
 // Parses and checks a sweep file; `folder` is what a relative `timeline:` is relative to.
 // The first problem in document order is thrown as an InputError.
-SweepFile parseSweepFile(std::string_view yamlText, const std::string& displayPath, const std::filesystem::path& folder);
+SweepFile parseSweepFile(std::string_view yamlText, const std::string& displayPath,
+                         const std::filesystem::path& folder);
 
 // Reads the file and parses it (relative timeline paths are relative to its folder). A file
 // that cannot be read throws InputError(FileLoc{path}, "", "cannot read file: <reason>").

@@ -33,7 +33,8 @@ double unitInterval(std::mt19937_64& engine) { return static_cast<double>(engine
 
 std::string joined(const SweepValue& value, const std::string& separator) {
   std::string text;
-  for (size_t c = 0; c < value.size(); ++c) text += (c ? separator : "") + detail::formatNumber(static_cast<float>(value[c]));
+  for (size_t c = 0; c < value.size(); ++c)
+    text += (c ? separator : "") + detail::formatNumber(static_cast<float>(value[c]));
   return text;
 }
 
@@ -48,9 +49,12 @@ std::vector<SweepValue> axisValues(const SweepAxis& axis) {
   const SweepRange& range = *axis.range;
   for (int i = 0; i < range.steps; ++i) {
     // The ends exactly as written, whatever the log/exp round trip does to them.
-    if (i == 0) values.push_back(stored(range.from));
-    else if (i == range.steps - 1) values.push_back(stored(range.to));
-    else values.push_back(alongRange(range, static_cast<double>(i) / (range.steps - 1)));
+    if (i == 0)
+      values.push_back(stored(range.from));
+    else if (i == range.steps - 1)
+      values.push_back(stored(range.to));
+    else
+      values.push_back(alongRange(range, static_cast<double>(i) / (range.steps - 1)));
   }
   return values;
 }
@@ -67,7 +71,8 @@ std::vector<SweepVariant> sweepVariants(const SweepFile& sweep) {
           variant.values.push_back(alongRange(*axis.range, u));
         } else {
           const size_t n = axis.values.size();
-          variant.values.push_back(stored(axis.values[std::min(n - 1, static_cast<size_t>(u * static_cast<double>(n)))]));
+          variant.values.push_back(
+              stored(axis.values[std::min(n - 1, static_cast<size_t>(u * static_cast<double>(n)))]));
         }
       }
       variants.push_back(std::move(variant));

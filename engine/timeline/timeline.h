@@ -69,9 +69,9 @@ inline constexpr int kMaxFrames = 1'000'000;
 
 struct OutputSettings {
   Param<glm::ivec2> resolution{{1280, 720}};  // pixels, each 1..16384; --resolution replaces it
-  Param<double> fps{30};                       // 0 < fps <= 1000
-  Param<double> durationSeconds{8};            // > 0; not used when `frames` is given
-  std::optional<Param<int>> frames;            // >= 1; given instead of duration, never with it
+  Param<double> fps{30};                      // 0 < fps <= 1000
+  Param<double> durationSeconds{8};           // > 0; not used when `frames` is given
+  std::optional<Param<int>> frames;           // >= 1; given instead of duration, never with it
 };
 
 struct RenderSettings {
@@ -110,23 +110,23 @@ struct FractalSettings {
 };
 
 struct CameraSettings {
-  Param<glm::vec3> position;        // required
+  Param<glm::vec3> position;  // required
   Param<glm::vec3> lookAt{{0, 0, 0}};
-  Param<glm::vec3> up{{0, 1, 0}};   // non-zero, not parallel to the view direction (checked per time)
-  Param<float> fovDegrees{60.0f};   // vertical, 0 < fov < 180
-  Param<float> rollDegrees{0.0f};   // about the view axis, counter-clockwise as seen by the camera
+  Param<glm::vec3> up{{0, 1, 0}};  // non-zero, not parallel to the view direction (checked per time)
+  Param<float> fovDegrees{60.0f};  // vertical, 0 < fov < 180
+  Param<float> rollDegrees{0.0f};  // about the view axis, counter-clockwise as seen by the camera
 };
 
 struct LightSettings {
   Param<glm::vec3> direction{{-0.57735027f, -0.57735027f, -0.57735027f}};  // unit; the way light travels
-  Param<glm::vec3> color{{1, 1, 1}};  // sRGB-encoded 0..1, as authored
-  Param<float> intensity{1.0f};       // >= 0
+  Param<glm::vec3> color{{1, 1, 1}};                                       // sRGB-encoded 0..1, as authored
+  Param<float> intensity{1.0f};                                            // >= 0
 };
 
 struct ShadingSettings {
-  Param<float> ambient{0.2f};   // >= 0
-  Param<float> diffuse{0.8f};   // >= 0
-  Param<float> specular{0.0f};  // >= 0
+  Param<float> ambient{0.2f};    // >= 0
+  Param<float> diffuse{0.8f};    // >= 0
+  Param<float> specular{0.0f};   // >= 0
   Param<float> shininess{4.0f};  // > 0 (Phong exponent)
 };
 
@@ -137,9 +137,9 @@ struct ColoringSettings {
                                          Param<glm::vec3>{{0.1f, 0.3f, 1}}};
   Param<glm::vec3> color{{0.8f, 0.8f, 0.8f}};  // sRGB: the solid colour (`mode: solid`)
   // The classic traps (origin_trap, plane_trap, point_trap) and their palette (docs/shading.md).
-  Param<glm::vec3> point{{1, 1, 1}};          // point_trap's point
-  Param<glm::vec3> planeNormal{{0, 0, 1}};    // plane_trap's plane: unit normal (normalised on load) ...
-  Param<float> planeDistance{0.0f};           // ... and signed distance from the origin
+  Param<glm::vec3> point{{1, 1, 1}};        // point_trap's point
+  Param<glm::vec3> planeNormal{{0, 0, 1}};  // plane_trap's plane: unit normal (normalised on load) ...
+  Param<float> planeDistance{0.0f};         // ... and signed distance from the origin
   // Cosine palette colour(t) = a + b cos(2 pi (c t + d)); coefficients in sRGB-encoded space.
   Param<glm::vec3> paletteA{{0.55f, 0.5f, 0.45f}};
   Param<glm::vec3> paletteB{{0.4f, 0.35f, 0.3f}};
@@ -155,10 +155,10 @@ enum class AoMode { Hbao, De };
 struct AoSettings {
   Param<bool> enabled{true};
   Param<AoMode> mode{AoMode::Hbao};
-  Param<float> radius{0.1f};   // > 0, world units
-  Param<int> directions{8};    // 1..32
-  Param<int> steps{6};         // 1..32
-  Param<float> strength{1.0f};  // >= 0
+  Param<float> radius{0.1f};             // > 0, world units
+  Param<int> directions{8};              // 1..32
+  Param<int> steps{6};                   // 1..32
+  Param<float> strength{1.0f};           // >= 0
   Param<float> angleBiasDegrees{10.0f};  // HBAO: 0..60
   Param<int> blurRadius{4};              // HBAO: pixels each side, 0..16 (0: no blur)
   Param<float> blurSharpness{25.0f};     // HBAO: >= 0
@@ -193,7 +193,7 @@ struct Timeline {
   ShadingSettings shading;
   ColoringSettings coloring;
   AoSettings ao;
-  Param<glm::vec3> background{{0, 0, 0}};  // sRGB-encoded 0..1, as authored; the top colour of a gradient
+  Param<glm::vec3> background{{0, 0, 0}};            // sRGB-encoded 0..1, as authored; the top colour of a gradient
   std::optional<Param<glm::vec3>> backgroundBottom;  // `background: {top, bottom}`: a vertical gradient
   FogSettings fog;
   ColorManagementSettings colorManagement;

@@ -25,7 +25,8 @@ std::string readTextFile(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     const int error = errno;
-    throw InputError(FileLoc{display}, "", "cannot read file: " + std::string(error ? std::strerror(error) : "open failed"));
+    throw InputError(FileLoc{display}, "",
+                     "cannot read file: " + std::string(error ? std::strerror(error) : "open failed"));
   }
   std::ostringstream text;
   text << in.rdbuf();
@@ -120,9 +121,7 @@ std::string childPath(const std::string& parent, std::string_view key) {
   return parent.empty() ? std::string(key) : parent + "." + std::string(key);
 }
 
-std::string indexPath(const std::string& parent, size_t index) {
-  return parent + "[" + std::to_string(index) + "]";
-}
+std::string indexPath(const std::string& parent, size_t index) { return parent + "[" + std::to_string(index) + "]"; }
 
 void forEachEntry(const Field& map, std::span<const std::string_view> validKeys, const EntryVisitor& visit) {
   if (map.node.IsNull()) return;
@@ -135,8 +134,7 @@ void forEachEntry(const Field& map, std::span<const std::string_view> validKeys,
     const std::string path = childPath(map.path, key);
     const auto first = std::find_if(seen.begin(), seen.end(), [&](const auto& s) { return s.first == key; });
     if (first != seen.end())
-      fail(keyLoc, path,
-           "duplicate key '" + key + "' (first defined " + whereWritten(first->second) + ")");
+      fail(keyLoc, path, "duplicate key '" + key + "' (first defined " + whereWritten(first->second) + ")");
     if (std::find(validKeys.begin(), validKeys.end(), key) == validKeys.end()) {
       std::string hint = didYouMean(key, validKeys);
       if (key == "<<") hint = " (YAML merge keys are not supported)";
@@ -154,7 +152,8 @@ void failMissingKey(const Field& map, std::string_view key) {
 
 // The number a field holds; `expected` names the kind wanted ("a number", "an integer").
 static double readNumberAs(const Field& field, const std::string& expected) {
-  if (!field.node.IsScalar() || isQuoted(field.node)) fail(field, "expected " + expected + ", got " + describe(field.node));
+  if (!field.node.IsScalar() || isQuoted(field.node))
+    fail(field, "expected " + expected + ", got " + describe(field.node));
   const std::string& text = field.node.Scalar();
   switch (classifyNumber(text)) {
     case NumberText::Finite: {
@@ -172,9 +171,7 @@ static double readNumberAs(const Field& field, const std::string& expected) {
   fail(field, "expected " + expected + ", got " + describe(field.node));
 }
 
-bool isWord(const Field& field, std::string_view word) {
-  return field.node.IsScalar() && field.node.Scalar() == word;
-}
+bool isWord(const Field& field, std::string_view word) { return field.node.IsScalar() && field.node.Scalar() == word; }
 
 bool isNumberScalar(const Field& field) {
   return field.node.IsScalar() && !isQuoted(field.node) &&
@@ -198,8 +195,8 @@ double readIntegral(const Field& field) {
 int readInteger(const Field& field, int min, int max) {
   const double value = readIntegral(field);
   if (value < min || value > max)
-    fail(field, "must be between " + std::to_string(min) + " and " + std::to_string(max) + ", got " +
-                    field.node.Scalar());
+    fail(field,
+         "must be between " + std::to_string(min) + " and " + std::to_string(max) + ", got " + field.node.Scalar());
   return static_cast<int>(value);
 }
 
@@ -260,8 +257,7 @@ Field element(const Field& sequence, size_t index) {
 
 void requireSequence(const Field& field, size_t count, const std::string& form) {
   if (field.node.IsSequence()) {
-    if (field.node.size() != count)
-      fail(field, "expected " + form + ", got " + std::to_string(field.node.size()));
+    if (field.node.size() != count) fail(field, "expected " + form + ", got " + std::to_string(field.node.size()));
     return;
   }
   // "got 5" would read as a count here, so a lone number is named as such.

@@ -10,9 +10,9 @@
 #include <string_view>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
-#include <yaml-cpp/yaml.h>
 
 #include "core/errors.h"
 
@@ -109,8 +109,8 @@ size_t readChoice(const Field& field, std::span<const std::string_view> names);
 double readDurationSeconds(const Field& field);
 
 // Range checks on a number already read from field; messages echo the number as written.
-void checkGreater(const Field& field, double value, double bound);            // value > bound
-void checkAtLeast(const Field& field, double value, double bound);            // value >= bound
+void checkGreater(const Field& field, double value, double bound);  // value > bound
+void checkAtLeast(const Field& field, double value, double bound);  // value >= bound
 void checkBetweenExclusive(const Field& field, double value, double lo, double hi);
 void checkNonZero(const Field& field, double value);
 

@@ -87,7 +87,8 @@ TEST(BenchDeCount, NormalTapsAreTheDistanceCallsOfSurfaceGradient) {
   const std::string text = shader::generateSurfaceShader(stack).text;
   EXPECT_EQ(callsIn(text, "vec4 surfaceGradient(", "distanceEstimate("), kNormalTaps);
   EXPECT_EQ(callsIn(text, "void surfaceGradientPair(", "distanceEstimatePair("), kNormalTaps);
-  EXPECT_NE(text.find("surfaceGradientPair(a.position"), std::string::npos) << "surface.comp takes its normals in pairs";
+  EXPECT_NE(text.find("surfaceGradientPair(a.position"), std::string::npos)
+      << "surface.comp takes its normals in pairs";
   // Two hits' 2 x 6 taps in fours: three calls of four points.
   EXPECT_EQ(4 * callsIn(text, "void surfaceGradientPairInFours(", "distanceEstimateQuad("), 2 * kNormalTaps);
   EXPECT_NE(shader::generateSurfaceShader(stack, 4).text.find("#define FRAC_SURFACE_CHAINS 4"), std::string::npos);

@@ -56,7 +56,8 @@ TEST(Cli, BadFlagValuesNameTheFlag) {
       {"--frame 48", "fracaleido: error: --frame: frame 48 is past the last frame of the timeline (47)\n"},
       {"--time 0 --resolution 64by36",
        "fracaleido: error: --resolution: expected WIDTHxHEIGHT, e.g. 1280x720, got '64by36'\n"},
-      {"--time 0 --resolution 0x36", "fracaleido: error: --resolution: each side must be between 1 and 16384, got '0x36'\n"},
+      {"--time 0 --resolution 0x36",
+       "fracaleido: error: --resolution: each side must be between 1 and 16384, got '0x36'\n"},
       {"--time 0 --device nosuchgpu", ""},  // message names the available devices; checked below
   };
   for (const Case& c : cases) {
@@ -68,7 +69,8 @@ TEST(Cli, BadFlagValuesNameTheFlag) {
     EXPECT_EQ(fileCount(dir.path()), 0u) << c.arguments;
   }
   const CommandResult device = runFracaleido("still " + kTiny + " --time 0 --device nosuchgpu" + out);
-  EXPECT_TRUE(device.err.starts_with("fracaleido: error: --device: no Vulkan device matches 'nosuchgpu'")) << device.err;
+  EXPECT_TRUE(device.err.starts_with("fracaleido: error: --device: no Vulkan device matches 'nosuchgpu'"))
+      << device.err;
 }
 
 TEST(Cli, BadOutputPathsAreRefusedBeforeRendering) {

@@ -52,12 +52,12 @@ float largestDifference(const std::vector<float>& a, const std::vector<float>& b
 
 // What ocioconvert makes of our EXR for a display/view (its R G B A, copied out by oiiotool).
 std::vector<float> ocioconvertView(const TempDir& dir, const std::string& config, const std::string& exr,
-                                   const std::string& inputSpace, const std::string& display,
-                                   const std::string& view) {
-  EXPECT_EQ(runTool("oiiotool " + shellQuoted(dir / exr) + " --ch R,G,B,A -o " + shellQuoted(dir / "rgba.exr")).exitCode, 0);
-  const CommandResult convert = runTool("OCIO=" + shellQuoted(config) + " ocioconvert --view " + shellQuoted(dir / "rgba.exr") +
-                                        " '" + inputSpace + "' " + shellQuoted(dir / "ocio.exr") + " '" + display + "' '" +
-                                        view + "'");
+                                   const std::string& inputSpace, const std::string& display, const std::string& view) {
+  EXPECT_EQ(
+      runTool("oiiotool " + shellQuoted(dir / exr) + " --ch R,G,B,A -o " + shellQuoted(dir / "rgba.exr")).exitCode, 0);
+  const CommandResult convert =
+      runTool("OCIO=" + shellQuoted(config) + " ocioconvert --view " + shellQuoted(dir / "rgba.exr") + " '" +
+              inputSpace + "' " + shellQuoted(dir / "ocio.exr") + " '" + display + "' '" + view + "'");
   EXPECT_EQ(convert.exitCode, 0) << convert.out;
   return readRgb(dir / "ocio.exr");
 }
@@ -83,17 +83,18 @@ TEST(ColorsCommand, ListsTheBuiltinConfig) {
   EXPECT_EQ(result.exitCode, 0) << result.err;
   EXPECT_TRUE(result.out.starts_with("config: built-in\nworking space (scene_linear): lin_rec709\ncolour spaces:\n"))
       << result.out;
-  for (const char* line : {"\n  ACEScg: ACEScg (AP1 primaries, ACES white), the ACES working space\n",
-                           "\n  sRGB: Standard, ACES 1.0 - SDR Video, Raw\n",
-                           "\n  Rec.1886: Standard, ACES 1.0 - SDR Video, Raw\n",
-                           "\nlooks:\n  ACES 1.3 Reference Gamut Compression\n"})
+  for (const char* line :
+       {"\n  ACEScg: ACEScg (AP1 primaries, ACES white), the ACES working space\n",
+        "\n  sRGB: Standard, ACES 1.0 - SDR Video, Raw\n", "\n  Rec.1886: Standard, ACES 1.0 - SDR Video, Raw\n",
+        "\nlooks:\n  ACES 1.3 Reference Gamut Compression\n"})
     EXPECT_NE(result.out.find(line), std::string::npos) << line;
 }
 
 TEST(ColorsCommand, TakesOcioFromTheEnvironmentAndTheFlagBeatsIt) {
   const CommandResult fromEnvironment = runFracaleido("colors", "OCIO=" + shellQuoted(kStudio));
   EXPECT_EQ(fromEnvironment.exitCode, 0) << fromEnvironment.err;
-  EXPECT_TRUE(fromEnvironment.out.starts_with("config: " + kStudio + " (from $OCIO)\nworking space (scene_linear): ACEScg\n"))
+  EXPECT_TRUE(
+      fromEnvironment.out.starts_with("config: " + kStudio + " (from $OCIO)\nworking space (scene_linear): ACEScg\n"))
       << fromEnvironment.out;
   EXPECT_NE(fromEnvironment.out.find("\n  sRGB - Display: ACES 1.0 - SDR Video, Un-tone-mapped\n"), std::string::npos);
   EXPECT_NE(fromEnvironment.out.find("\nlooks: none\n"), std::string::npos);
@@ -113,7 +114,8 @@ TEST(ColorsCommand, WritesTheBuiltinConfigForOcioTools) {
   EXPECT_NE(check.out.find("passed"), std::string::npos) << check.out;
   const CommandResult missing = runFracaleido("colors --write-config " + shellQuoted(dir / "no" / "x.ocio"));
   EXPECT_EQ(missing.exitCode, 2);
-  EXPECT_EQ(missing.err, "fracaleido: error: --write-config: the folder '" + (dir / "no").string() + "' does not exist\n");
+  EXPECT_EQ(missing.err,
+            "fracaleido: error: --write-config: the folder '" + (dir / "no").string() + "' does not exist\n");
 }
 
 // ---- Bad colour input: exit 2, before rendering, nothing written ------------------------------
@@ -153,8 +155,8 @@ TEST(ColorFlags, BadNamesAndConfigsExitTwoAndWriteNothing) {
 TEST(ColorFlags, ATimelineKeyErrorNamesItsPlace) {
   TempDir dir;
   writeText(dir / "shot.yaml", readWholeFile(kTiny) + "color_management: {display: sRGB, view: Standart}\n");
-  const CommandResult result = runFracaleido(
-      "still " + shellQuoted(dir / "shot.yaml") + " --time 0 -o " + shellQuoted(dir / "a.png"), kNoOcio);
+  const CommandResult result =
+      runFracaleido("still " + shellQuoted(dir / "shot.yaml") + " --time 0 -o " + shellQuoted(dir / "a.png"), kNoOcio);
   EXPECT_EQ(result.exitCode, 2);
   EXPECT_EQ(result.err, (dir / "shot.yaml").string() +
                             ":14:41: error: color_management.view: display 'sRGB' has no view 'Standart' (did you "
@@ -205,7 +207,8 @@ TEST(ColorOutput, AStudioConfigWithOcioDecidesWorkingSpaceDisplayAndView) {
             std::string::npos)
       << info.out;
   // The PNG went through the studio config's default display and view, from ACEScg.
-  const std::vector<float> reference = ocioconvertView(dir, kStudio, "a.exr", "ACEScg", "sRGB - Display", "ACES 1.0 - SDR Video");
+  const std::vector<float> reference =
+      ocioconvertView(dir, kStudio, "a.exr", "ACEScg", "sRGB - Display", "ACES 1.0 - SDR Video");
   EXPECT_LE(largestDifference(readRgb(dir / "a.png"), reference), 1.0f / 255.0f);
 
   // The same frame in the built-in config's ACES view: the same picture (the renderer shades in
@@ -234,8 +237,9 @@ TEST(ColorOutput, OcioEnvironmentAppliesUnlessTheTimelineChoosesAConfig) {
   std::filesystem::create_directories(dir / "shots");
   std::filesystem::copy_file(kStudio, dir / "shots" / "studio.ocio");
   writeText(dir / "shots" / "shot.yaml", readWholeFile(kTiny) + "color_management: {config: studio.ocio}\n");
-  ASSERT_TRUE(renders("still " + shellQuoted(dir / "shots" / "shot.yaml") + " --time 0 -o " + shellQuoted(dir / "rel.exr"),
-                      "cd / && " + kNoOcio));
+  ASSERT_TRUE(
+      renders("still " + shellQuoted(dir / "shots" / "shot.yaml") + " --time 0 -o " + shellQuoted(dir / "rel.exr"),
+              "cd / && " + kNoOcio));
   EXPECT_EQ(workingSpaceOf("rel.exr"), "ACEScg");
 }
 

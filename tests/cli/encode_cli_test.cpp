@@ -28,9 +28,11 @@ void writeExr(const std::filesystem::path& path, float linear, float alpha = 1.0
   spec.alpha_channel = 3;
   if (!colorSpace.empty()) spec.attribute("fracaleido:colorSpace", colorSpace);
   std::vector<float> rgba;
-  for (size_t i = 0; i < spec.image_pixels(); ++i) rgba.insert(rgba.end(), {linear * alpha, linear * alpha, linear * alpha, alpha});
+  for (size_t i = 0; i < spec.image_pixels(); ++i)
+    rgba.insert(rgba.end(), {linear * alpha, linear * alpha, linear * alpha, alpha});
   auto out = OIIO::ImageOutput::create(path.string());
-  ASSERT_TRUE(out && out->open(path.string(), spec) && out->write_image(OIIO::TypeDesc::FLOAT, rgba.data()) && out->close());
+  ASSERT_TRUE(out && out->open(path.string(), spec) && out->write_image(OIIO::TypeDesc::FLOAT, rgba.data()) &&
+              out->close());
 }
 
 // A flat display-referred 8-bit PNG, tagged as our PNGs are.
@@ -39,7 +41,8 @@ void writePng(const std::filesystem::path& path, uint8_t code) {
   spec.attribute("fracaleido:colorSpace", "sRGB - Display");
   const std::vector<uint8_t> pixels(spec.image_pixels() * 3, code);
   auto out = OIIO::ImageOutput::create(path.string());
-  ASSERT_TRUE(out && out->open(path.string(), spec) && out->write_image(OIIO::TypeDesc::UINT8, pixels.data()) && out->close());
+  ASSERT_TRUE(out && out->open(path.string(), spec) && out->write_image(OIIO::TypeDesc::UINT8, pixels.data()) &&
+              out->close());
 }
 
 // Frame i of `frames` as a 16-bit code, from FFV1's planar G B R (lossless: exactly what was encoded).
@@ -54,11 +57,13 @@ std::vector<int> greenCodes(const std::filesystem::path& video) {
 
 TEST(Encode, ExrSequenceToH264ThroughTheRec1886Display) {
   TempDir dir;
-  for (int i = 0; i < 8; ++i) writeExr(dir / ("f_" + std::string(i < 10 ? "000" : "00") + std::to_string(i) + ".exr"), 0.18f);
-  const CommandResult result =
-      runFracaleido("encode " + shellQuoted(dir / "f_####.exr") + " -o " + shellQuoted(dir / "film.mp4") + " --fps 24", kNoOcio);
+  for (int i = 0; i < 8; ++i)
+    writeExr(dir / ("f_" + std::string(i < 10 ? "000" : "00") + std::to_string(i) + ".exr"), 0.18f);
+  const CommandResult result = runFracaleido(
+      "encode " + shellQuoted(dir / "f_####.exr") + " -o " + shellQuoted(dir / "film.mp4") + " --fps 24", kNoOcio);
   ASSERT_EQ(result.exitCode, 0) << result.err;
-  EXPECT_TRUE(result.out.starts_with("wrote " + (dir / "film.mp4").string() + " (8 frames 0-7, 64x36, h264, 24 fps) in "))
+  EXPECT_TRUE(
+      result.out.starts_with("wrote " + (dir / "film.mp4").string() + " (8 frames 0-7, 64x36, h264, 24 fps) in "))
       << result.out;
   std::map<std::string, std::string> seen = output::testing::probe(dir / "film.mp4");
   EXPECT_EQ(seen["codec_name"], "h264");
@@ -74,15 +79,17 @@ TEST(Encode, ExrFramesGoThroughTheDisplayTransformOnce) {
   TempDir dir;
   writeExr(dir / "f_0000.exr", 0.18f);
   writeExr(dir / "f_0001.exr", 0.5f, 0.5f);  // half coverage over black: 0.25 of light
-  ASSERT_EQ(runFracaleido("encode " + shellQuoted(dir / "f_%04d.exr") + " -o " + shellQuoted(dir / "a.mkv"), kNoOcio).exitCode, 0);
+  ASSERT_EQ(runFracaleido("encode " + shellQuoted(dir / "f_%04d.exr") + " -o " + shellQuoted(dir / "a.mkv"), kNoOcio)
+                .exitCode,
+            0);
   const std::vector<int> rec1886 = greenCodes(dir / "a.mkv");
   ASSERT_EQ(rec1886.size(), 2u);
   // Rec.1886 / Standard is the inverse of gamma 2.4; the EXR's half precision costs a few codes.
   EXPECT_NEAR(rec1886[0], std::pow(0.18f, 1 / 2.4f) * 65535, 40);
   EXPECT_NEAR(rec1886[1], std::pow(0.25f, 1 / 2.4f) * 65535, 40);
 
-  const CommandResult srgb =
-      runFracaleido("encode " + shellQuoted(dir / "f_%04d.exr") + " -o " + shellQuoted(dir / "b.mkv") + " --display sRGB", kNoOcio);
+  const CommandResult srgb = runFracaleido(
+      "encode " + shellQuoted(dir / "f_%04d.exr") + " -o " + shellQuoted(dir / "b.mkv") + " --display sRGB", kNoOcio);
   ASSERT_EQ(srgb.exitCode, 0) << srgb.err;
   EXPECT_NEAR(greenCodes(dir / "b.mkv")[0], 0.461356 * 65535, 40);
   EXPECT_EQ(output::testing::probe(dir / "b.mkv")["color_transfer"], "iec61966-2-1");
@@ -91,22 +98,28 @@ TEST(Encode, ExrFramesGoThroughTheDisplayTransformOnce) {
 TEST(Encode, PngFramesAreTakenAsTheyAre) {
   TempDir dir;
   for (int i = 0; i < 3; ++i) writePng(dir / ("p_00" + std::to_string(i) + ".png"), static_cast<uint8_t>(100 + i));
-  ASSERT_EQ(runFracaleido("encode " + shellQuoted(dir / "p_###.png") + " -o " + shellQuoted(dir / "p.mkv"), kNoOcio).exitCode, 0);
+  ASSERT_EQ(
+      runFracaleido("encode " + shellQuoted(dir / "p_###.png") + " -o " + shellQuoted(dir / "p.mkv"), kNoOcio).exitCode,
+      0);
   EXPECT_EQ(greenCodes(dir / "p.mkv"), (std::vector<int>{100 * 257, 101 * 257, 102 * 257}));  // v/255 as 16 bits
-  EXPECT_EQ(output::testing::probe(dir / "p.mkv")["color_transfer"], "iec61966-2-1");  // they say sRGB - Display
+  EXPECT_EQ(output::testing::probe(dir / "p.mkv")["color_transfer"], "iec61966-2-1");         // they say sRGB - Display
 
   const CommandResult display = runFracaleido(
-      "encode " + shellQuoted(dir / "p_###.png") + " -o " + shellQuoted(dir / "q.mp4") + " --display Rec.1886", kNoOcio);
+      "encode " + shellQuoted(dir / "p_###.png") + " -o " + shellQuoted(dir / "q.mp4") + " --display Rec.1886",
+      kNoOcio);
   EXPECT_EQ(display.exitCode, 2);
-  EXPECT_EQ(display.err, "fracaleido: error: --display: is for EXR frames; PNG, TIFF and JPEG frames are already display-referred\n");
+  EXPECT_EQ(
+      display.err,
+      "fracaleido: error: --display: is for EXR frames; PNG, TIFF and JPEG frames are already display-referred\n");
 }
 
 TEST(Encode, AStudioConfigReadsFramesInTheirOwnWorkingSpace) {
   TempDir dir;
   writeExr(dir / "f_0000.exr", 0.18f, 1.0f, "ACEScg");
   writeExr(dir / "f_0001.exr", 0.18f, 1.0f, "ACEScg");
-  const CommandResult studio = runFracaleido(
-      "encode " + shellQuoted(dir / "f_####.exr") + " -o " + shellQuoted(dir / "a.mov") + " --ocio " + shellQuoted(kStudio), kNoOcio);
+  const CommandResult studio = runFracaleido("encode " + shellQuoted(dir / "f_####.exr") + " -o " +
+                                                 shellQuoted(dir / "a.mov") + " --ocio " + shellQuoted(kStudio),
+                                             kNoOcio);
   ASSERT_EQ(studio.exitCode, 0) << studio.err;
   EXPECT_EQ(output::testing::probe(dir / "a.mov")["codec_name"], "prores");
 
@@ -140,7 +153,7 @@ TEST(Encode, BadSequencesExitTwoAndWriteNothing) {
        "fracaleido: error: encode: no frames match '" + (dir / "none_####.exr").string() + "'\n"},
       {shellQuoted(dir / "s_####.exr") + " -o " + shellQuoted(dir / "film.gif"),
        "fracaleido: error: -o: unsupported video extension '.gif' (expected .mp4, .mov or .mkv)\n"},
-      {shellQuoted(dir / "s_0000.exr") + out, ""},  // no frame field: FramePattern's message
+      {shellQuoted(dir / "s_0000.exr") + out, ""},                      // no frame field: FramePattern's message
       {shellQuoted(dir / "f_000#.exr") + out + " --codec prores", ""},  // did you mean: checked below
   };
   for (const Case& c : cases) {
@@ -152,7 +165,8 @@ TEST(Encode, BadSequencesExitTwoAndWriteNothing) {
     EXPECT_FALSE(std::filesystem::exists(dir / "film.mp4"));
   }
   EXPECT_EQ(fileCount(dir.path()), 5u);
-  const CommandResult codec = runFracaleido("encode " + shellQuoted(dir / "f_000#.exr") + out + " --codec prores", kNoOcio);
+  const CommandResult codec =
+      runFracaleido("encode " + shellQuoted(dir / "f_000#.exr") + out + " --codec prores", kNoOcio);
   EXPECT_EQ(codec.err,
             "fracaleido: error: --codec: unknown codec 'prores' (did you mean 'prores_hq' or 'prores_4444'?) "
             "(expected h264, prores_hq, prores_4444, ffv1)\n");

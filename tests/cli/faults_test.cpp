@@ -2,8 +2,8 @@
 // injected with the FRACALEIDO_INJECT_FAULT test hook (engine/render/fault_injection.h), which
 // makes the driver's call fail through the same error path as a real VK_ERROR_DEVICE_LOST or
 // VK_ERROR_OUT_OF_DEVICE_MEMORY.
-#include <gtest/gtest.h>
 #include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
 
 #include <fstream>
 #include <set>
@@ -128,7 +128,8 @@ TEST(Limits, AFrameBeyondTheDevicesLimitsIsRefusedBeforeAllocating) {
   const CommandResult flag =
       runFracaleido("still " + kTiny + " --time 0 --resolution 16384x16384 -o " + quoted(dir / "a.png"));
   EXPECT_EQ(flag.exitCode, 2);
-  EXPECT_TRUE(flag.err.starts_with("fracaleido: error: --resolution: 16384x16384 needs 4 GiB per image, more than the "))
+  EXPECT_TRUE(
+      flag.err.starts_with("fracaleido: error: --resolution: 16384x16384 needs 4 GiB per image, more than the "))
       << flag.err;
   EXPECT_TRUE(flag.err.ends_with(" allocates at once: lower the resolution\n")) << flag.err;
 
@@ -139,9 +140,11 @@ TEST(Limits, AFrameBeyondTheDevicesLimitsIsRefusedBeforeAllocating) {
     text.replace(text.find(from), from.size(), "resolution: [16384, 16384]");
     std::ofstream(timeline) << text;
   }
-  const CommandResult key = runFracaleido("render " + quoted(timeline) + " --frames 0 -o " + quoted(dir / "f_####.exr"));
+  const CommandResult key =
+      runFracaleido("render " + quoted(timeline) + " --frames 0 -o " + quoted(dir / "f_####.exr"));
   EXPECT_EQ(key.exitCode, 2);
-  EXPECT_TRUE(key.err.starts_with(timeline.string() + ":3:22: error: output.resolution: 16384x16384 needs 4 GiB per image"))
+  EXPECT_TRUE(
+      key.err.starts_with(timeline.string() + ":3:22: error: output.resolution: 16384x16384 needs 4 GiB per image"))
       << key.err;
   EXPECT_EQ(fileNames(dir.path()), (std::set<std::string>{"huge.yaml"}));
 }

@@ -1,7 +1,7 @@
 // Inputs the fuzzer once found (tests/fuzz/regressions): each must now end, quickly, in a
 // clear bad-input error. Run here too so the regular suite guards them without a fuzz build.
-#include <chrono>
 #include <gtest/gtest.h>
+#include <chrono>
 
 #include "run_command.h"
 

@@ -130,9 +130,9 @@ TEST(RenderCli, BadFlagsExitTwoAndWriteNothing) {
 TEST(RenderCli, TimingsLineForBenchmarks) {
   for (const std::string inlineFlag : {"0", "1"}) {
     TempDir dir;
-    const CommandResult result = runFracaleido("render " + kAnimated + " -o '" + (dir / "f_####.exr").string() +
-                                                   "' --frames 0-2",
-                                               "FRACALEIDO_TIMINGS=1 FRACALEIDO_WRITE_INLINE=" + inlineFlag);
+    const CommandResult result =
+        runFracaleido("render " + kAnimated + " -o '" + (dir / "f_####.exr").string() + "' --frames 0-2",
+                      "FRACALEIDO_TIMINGS=1 FRACALEIDO_WRITE_INLINE=" + inlineFlag);
     ASSERT_EQ(result.exitCode, 0) << result.err;
     const size_t at = result.out.find("timings {\"frames\": 3, \"render_s\": ");
     ASSERT_NE(at, std::string::npos) << result.out;
@@ -224,8 +224,8 @@ size_t filesUnder(const std::filesystem::path& folder) {
 TEST(RenderCli, ACameraMoveCompilesNoShaderAfterTheFirstFrame) {
   TempDir dir;
   const std::string timeline = std::string(FRACALEIDO_SOURCE_DIR) + "/timelines/devils-hedron-flythrough.yaml";
-  const std::string environment = "MESA_SHADER_CACHE_DIR=" + (dir / "mesa").string() +
-                                  " FRACALEIDO_CACHE_DIR=" + (dir / "spirv").string();
+  const std::string environment =
+      "MESA_SHADER_CACHE_DIR=" + (dir / "mesa").string() + " FRACALEIDO_CACHE_DIR=" + (dir / "spirv").string();
   const std::string output = " -o " + (dir / "f_####.png").string() + " --resolution 48x27 --overwrite";
   const CommandResult first = runFracaleido("render " + timeline + output + " --frames 0", environment);
   ASSERT_EQ(first.exitCode, 0) << first.err;

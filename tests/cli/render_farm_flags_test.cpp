@@ -27,9 +27,10 @@ TEST(RenderFarmFlags, ChunkIndexAndSizeRenderThatChunkOnly) {
                                                              "f_0010.png", "f_0011.png"}));
   // The last chunk is clamped to the timeline: 24 frames in chunks of 10 -> 20..23.
   TempDir last;
-  ASSERT_EQ(runFracaleido("render " + kShot + " -o '" + (last / "f_####.png").string() + "' --chunk-index 2 --chunk-size 10")
-                .exitCode,
-            0);
+  ASSERT_EQ(
+      runFracaleido("render " + kShot + " -o '" + (last / "f_####.png").string() + "' --chunk-index 2 --chunk-size 10")
+          .exitCode,
+      0);
   EXPECT_EQ(fileNames(last.path()).size(), 4u);
 }
 
@@ -63,8 +64,7 @@ TEST(RenderFarmFlags, EndPastTheTimelineIsClampedWithANote) {
       runFracaleido("render " + kShot + " -o '" + (dir / "f_####.png").string() + "' --start 20 --end 80");
   ASSERT_EQ(result.exitCode, 0) << result.err;
   EXPECT_EQ(result.err, "--end 80 is past the last frame; rendering to frame 23\n");
-  EXPECT_EQ(fileNames(dir.path()),
-            (std::vector<std::string>{"f_0020.png", "f_0021.png", "f_0022.png", "f_0023.png"}));
+  EXPECT_EQ(fileNames(dir.path()), (std::vector<std::string>{"f_0020.png", "f_0021.png", "f_0022.png", "f_0023.png"}));
 }
 
 TEST(RenderFarmFlags, SigtermStopsAfterTheFrameInFlightAndDiesByTheSignal) {
@@ -73,7 +73,9 @@ TEST(RenderFarmFlags, SigtermStopsAfterTheFrameInFlightAndDiesByTheSignal) {
   // Start a long render, wait for its first frame, then SIGTERM it; report its exit status.
   const std::string script = "sh -c '" + std::string(FRACALEIDO_BINARY) + " render " + kLongShot + " -o \"" + pattern +
                              "\" --resolution 64x36 > /dev/null 2>&1 & pid=$!; "
-                             "while [ ! -e " + (dir / "f_0000.png").string() + " ]; do sleep 0.01; done; "
+                             "while [ ! -e " +
+                             (dir / "f_0000.png").string() +
+                             " ]; do sleep 0.01; done; "
                              "kill -TERM $pid; wait $pid; echo $?'";
   FILE* pipe = ::popen(script.c_str(), "r");
   ASSERT_NE(pipe, nullptr);
@@ -104,7 +106,8 @@ TEST(RenderFarmFlags, RenderStraightToVideo) {
   ASSERT_EQ(result.exitCode, 0) << result.err;
   EXPECT_EQ(fileNames(dir.path()), std::vector<std::string>{"shot.mp4"});
   FILE* probe = ::popen(("ffprobe -v error -select_streams v:0 -show_entries stream=codec_name,width,height,nb_frames,"
-                         "r_frame_rate,color_transfer -of csv=p=0 " + video)
+                         "r_frame_rate,color_transfer -of csv=p=0 " +
+                         video)
                             .c_str(),
                         "r");
   ASSERT_NE(probe, nullptr);

@@ -72,9 +72,8 @@ void expectOnlyCompleteFrames(const fs::path& dir, const FolderContents& referen
 
 // `fracaleido ARGS...` as a child process with its output discarded; returns its pid.
 pid_t spawnRender(const std::string& pattern) {
-  const std::vector<std::string> args = {FRACALEIDO_BINARY, "render",   kShot,     "-o",
-                                         pattern,           "--frames", "0-" + std::to_string(kFrames - 1),
-                                         "--resume"};
+  const std::vector<std::string> args = {
+      FRACALEIDO_BINARY, "render", kShot, "-o", pattern, "--frames", "0-" + std::to_string(kFrames - 1), "--resume"};
   const pid_t pid = ::fork();
   if (pid == 0) {
     const int null = ::open("/dev/null", O_RDWR);
@@ -184,9 +183,8 @@ TEST(RenderDeterminism, DateTimeOnlyFromSourceDateEpoch) {
     EXPECT_EQ(dateTimeOf(dated / ("f_0002." + extension)), "2001:09:09 01:46:40") << extension;
   }
   TempDir dir;
-  const CommandResult bad =
-      runFracaleido("render " + kShot + " -o '" + (dir / "f_####.exr").string() + "' --frames 2",
-                    "SOURCE_DATE_EPOCH=soon");
+  const CommandResult bad = runFracaleido("render " + kShot + " -o '" + (dir / "f_####.exr").string() + "' --frames 2",
+                                          "SOURCE_DATE_EPOCH=soon");
   EXPECT_EQ(bad.exitCode, 2);
   EXPECT_EQ(bad.err, "fracaleido: error: SOURCE_DATE_EPOCH: expected whole seconds since 1970-01-01 UTC, got 'soon'\n");
   EXPECT_EQ(fileCount(dir.path()), 0u);

@@ -1,7 +1,7 @@
 // Every timeline in timelines/ renders (at low resolution), as EXR with its channels and as PNG.
 #include <OpenImageIO/imageio.h>
-#include <cmath>
 #include <gtest/gtest.h>
+#include <cmath>
 #include <vector>
 
 #include "run_command.h"
@@ -11,7 +11,8 @@ namespace {
 
 std::vector<std::filesystem::path> shippedTimelines() {
   std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(std::string(FRACALEIDO_SOURCE_DIR) + "/timelines"))
+  for (const auto& entry :
+       std::filesystem::recursive_directory_iterator(std::string(FRACALEIDO_SOURCE_DIR) + "/timelines"))
     if (entry.path().extension() == ".yaml" && entry.path().parent_path().filename() != "sweeps")
       files.push_back(entry.path());
   std::sort(files.begin(), files.end());

@@ -1,12 +1,12 @@
 #pragma once
 // Runs the fracaleido executable as a user would and captures what it says.
+#include <sys/wait.h>
+#include <unistd.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace fracaleido::testing {
 

@@ -105,8 +105,9 @@ TEST(SetFlag, ValidateChecksEveryFrameOfTheOverriddenTimeline) {
   EXPECT_EQ(ok.exitCode, 0) << ok.err;
   EXPECT_EQ(ok.out, kTiny + ": ok (20 frames, 2 s, 4 operators)\n");
   // A key only at 1 s puts the camera on its target there.
-  const CommandResult at = runFracaleido(
-      "validate " + kTiny + " --set 'camera.position={keys: [{time: 0s, value: [0, 0, 3]}, {time: 1s, value: [0, 0, 0]}]}'");
+  const CommandResult at =
+      runFracaleido("validate " + kTiny +
+                    " --set 'camera.position={keys: [{time: 0s, value: [0, 0, 3]}, {time: 1s, value: [0, 0, 0]}]}'");
   EXPECT_EQ(at.exitCode, 2);
   EXPECT_EQ(at.err.rfind("fracaleido: error: --set camera.position={keys: ", 0), 0u) << at.err;
 }

@@ -23,7 +23,8 @@ void writeFile(const fs::path& path, const std::string& text) { std::ofstream(pa
 
 // 2 x 2 stills of Devils Hedron at 32x18: a number and a vector axis.
 std::string hedronSweep() {
-  return "timeline: " + kTimelines + "devils-hedron.yaml\n"
+  return "timeline: " + kTimelines +
+         "devils-hedron.yaml\n"
          "axes:\n"
          "  - {param: fractal.scale, values: [1.8, 2.2]}\n"
          "  - {param: camera.position, values: [[-1.32, -2.15, 1.15], [-1.5, -2, 1.3]]}\n"
@@ -68,12 +69,13 @@ TEST(SweepCli, ProductStillsManifestAndContactSheet) {
     EXPECT_NE(result.out.find("variant " + std::to_string(i) + " done (" + std::to_string(i + 1) + "/4)"),
               std::string::npos)
         << result.out;
-  EXPECT_EQ(namesIn(out), (std::vector<std::string>{"contact_sheet.png", "manifest.csv", "manifest.json",
-                                                    "variant_0000.png", "variant_0001.png", "variant_0002.png",
-                                                    "variant_0003.png"}));
+  EXPECT_EQ(namesIn(out),
+            (std::vector<std::string>{"contact_sheet.png", "manifest.csv", "manifest.json", "variant_0000.png",
+                                      "variant_0001.png", "variant_0002.png", "variant_0003.png"}));
   EXPECT_EQ(readWholeFile(out / "manifest.csv"),
             "index,file,fractal.scale,camera.position\n0,variant_0000.png,1.8,-1.32 -2.15 1.15\n"
-            "1,variant_0001.png,1.8,-1.5 -2 1.3\n2,variant_0002.png,2.2,-1.32 -2.15 1.15\n3,variant_0003.png,2.2,-1.5 -2 1.3\n");
+            "1,variant_0001.png,1.8,-1.5 -2 1.3\n2,variant_0002.png,2.2,-1.32 -2.15 1.15\n3,variant_0003.png,2.2,-1.5 "
+            "-2 1.3\n");
   EXPECT_NE(readWholeFile(out / "manifest.json")
                 .find("{\"index\": 3, \"file\": \"variant_0003.png\", \"values\": {\"fractal.scale\": 2.2, "
                       "\"camera.position\": [-1.5, -2, 1.3]}}"),
@@ -133,7 +135,8 @@ TEST(SweepCli, ExistingVariantsResumeAndOverwrite) {
 
   const CommandResult nothing = runFracaleido(sweep + " --resume");
   ASSERT_EQ(nothing.exitCode, 0);
-  EXPECT_NE(nothing.out.find("nothing to render in " + (dir / "out").string() + ", 4 already there\n"), std::string::npos)
+  EXPECT_NE(nothing.out.find("nothing to render in " + (dir / "out").string() + ", 4 already there\n"),
+            std::string::npos)
       << nothing.out;
   const CommandResult overwritten = runFracaleido(sweep + " --overwrite");
   ASSERT_EQ(overwritten.exitCode, 0);
@@ -162,12 +165,16 @@ TEST(SweepCli, ShardsSplitTheVariantsAndTheLastWritesTheSheet) {
 
 TEST(SweepCli, ClipsAreFoldersOfFrames) {
   TempDir dir;
-  writeFile(dir / "s.yaml", "timeline: " + kTimelines + "sphere-fold-morph.yaml\nframe_range: 10-11\nmode: zip\n"
-                            "axes:\n  - {param: fractal.scale, values: [1.9, 2.1]}\n"
-                            "output: {resolution: [32, 18]}\n");
+  writeFile(dir / "s.yaml", "timeline: " + kTimelines +
+                                "sphere-fold-morph.yaml\nframe_range: 10-11\nmode: zip\n"
+                                "axes:\n  - {param: fractal.scale, values: [1.9, 2.1]}\n"
+                                "output: {resolution: [32, 18]}\n");
   const CommandResult result = runFracaleido("sweep " + (dir / "s.yaml").string() + " -o " + (dir / "out").string());
   ASSERT_EQ(result.exitCode, 0) << result.err;
-  EXPECT_NE(result.out.find("rendering 2 of 2 variants (0,1) into " + (dir / "out").string() + " at 32x18, clips of 2 frames\n"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("rendering 2 of 2 variants (0,1) into " + (dir / "out").string() +
+                            " at 32x18, clips of 2 frames\n"),
+            std::string::npos)
+      << result.out;
   for (const char* variant : {"variant_0000", "variant_0001"})
     EXPECT_EQ(namesIn(dir / "out" / variant), (std::vector<std::string>{"f_0010.png", "f_0011.png"}));
   EXPECT_EQ(readWholeFile(dir / "out" / "manifest.csv"),
@@ -180,7 +187,8 @@ TEST(SweepCli, BadSweepFilesExitTwoAndWriteNothing) {
   const std::string hedron = "timeline: " + kTimelines + "devils-hedron.yaml\n";
   const auto refused = [&](const std::string& text, const std::string& flags = "") {
     writeFile(dir / "s.yaml", text);
-    const CommandResult r = runFracaleido("sweep " + (dir / "s.yaml").string() + " -o " + (dir / "out").string() + flags);
+    const CommandResult r =
+        runFracaleido("sweep " + (dir / "s.yaml").string() + " -o " + (dir / "out").string() + flags);
     EXPECT_EQ(r.exitCode, 2) << r.err;
     EXPECT_FALSE(fs::exists(dir / "out")) << "nothing may be written";
     return r.err;
@@ -213,7 +221,8 @@ TEST(SweepCli, ShippedSweepsRender) {
   for (const auto& entry : fs::directory_iterator(kTimelines + "sweeps")) {
     if (entry.path().extension() != ".yaml") continue;
     TempDir dir;
-    const CommandResult r = runFracaleido("sweep " + entry.path().string() + " --resolution 32x18 -o " + (dir / "out").string());
+    const CommandResult r =
+        runFracaleido("sweep " + entry.path().string() + " --resolution 32x18 -o " + (dir / "out").string());
     ASSERT_EQ(r.exitCode, 0) << entry.path() << ": " << r.err;
     const std::string csv = readWholeFile(dir / "out" / "manifest.csv");
     const auto rows = static_cast<size_t>(std::count(csv.begin(), csv.end(), '\n')) - 1;

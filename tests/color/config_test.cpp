@@ -31,7 +31,8 @@ void writeText(const std::filesystem::path& path, const std::string& text) { std
 // ---- The built-in config ------------------------------------------------------------------
 
 TEST(BuiltinConfig, EmbedsTheShippedFileVerbatim) {
-  EXPECT_EQ(builtinConfigText(), readText(std::filesystem::path(FRACALEIDO_SOURCE_DIR) / "engine/color/fracaleido.ocio"));
+  EXPECT_EQ(builtinConfigText(),
+            readText(std::filesystem::path(FRACALEIDO_SOURCE_DIR) / "engine/color/fracaleido.ocio"));
 }
 
 TEST(BuiltinConfig, WorkingSpaceIsLinearRec709) {
@@ -56,7 +57,7 @@ TEST(BuiltinConfig, HasTheSpacesDisplaysViewsAndLooksOfTheDocs) {
   EXPECT_EQ(config.colorSpaces(),
             (std::vector<std::string>{"CIE-XYZ-D65", "sRGB - Display", "Rec.1886 Rec.709 - Display", "lin_rec709",
                                       "ACEScg", "ACES2065-1", "sRGB - Texture", "raw"}));
-  EXPECT_TRUE(config.hasColorSpace("lin_ap1"));  // an alias
+  EXPECT_TRUE(config.hasColorSpace("lin_ap1"));       // an alias
   EXPECT_TRUE(config.hasColorSpace("scene_linear"));  // a role
   EXPECT_FALSE(config.hasColorSpace("ACEScct"));
   EXPECT_EQ(config.displayColorSpace("Rec.1886", "ACES 1.0 - SDR Video"), "Rec.1886 Rec.709 - Display");
@@ -66,7 +67,8 @@ TEST(BuiltinConfig, HasTheSpacesDisplaysViewsAndLooksOfTheDocs) {
 // ---- Precedence: --ocio, then color_management.config, then $OCIO, then built-in --------------
 
 TEST(ChooseConfig, FlagBeatsTimelineKeyAndEnvironment) {
-  const ConfigSource source = chooseConfig(flag("a.ocio", "--ocio"), key("b.ocio", "color_management.config"), "c.ocio");
+  const ConfigSource source =
+      chooseConfig(flag("a.ocio", "--ocio"), key("b.ocio", "color_management.config"), "c.ocio");
   EXPECT_EQ(source.file, std::filesystem::path("a.ocio"));
   EXPECT_EQ(source.describe(), "a.ocio (from --ocio)");
 }
@@ -103,9 +105,8 @@ TEST(StudioConfig, WorkingSpaceIsItsSceneLinearRoleRecognisedAsAcescg) {
   ASSERT_TRUE(working.chromaticities);
   EXPECT_EQ(*working.chromaticities, kAp1);
   // Rec.709 -> AP1 with the Bradford adaptation D65 -> ACES white (the ACES project's matrix).
-  const float expected[3][3] = {{0.6130974f, 0.3395231f, 0.0473795f},
-                                {0.0701937f, 0.9163539f, 0.0134524f},
-                                {0.0206156f, 0.1095698f, 0.8698151f}};
+  const float expected[3][3] = {
+      {0.6130974f, 0.3395231f, 0.0473795f}, {0.0701937f, 0.9163539f, 0.0134524f}, {0.0206156f, 0.1095698f, 0.8698151f}};
   for (int row = 0; row < 3; ++row)
     for (int column = 0; column < 3; ++column)
       EXPECT_NEAR(working.fromLinearRec709[column][row], expected[row][column], 2e-4) << row << "," << column;
@@ -122,7 +123,8 @@ TEST(StudioConfig, DisplaysAndViewsAreItsOwn) {
 TEST(StudioConfig, WithoutAnAcesInterchangeRoleThePrimariesAreUnknown) {
   ScratchDir dir;
   std::string text = readText(fixture("studio_acescg.ocio"));
-  text.replace(text.find("  aces_interchange: ACES2065-1\n"), std::string("  aces_interchange: ACES2065-1\n").size(), "");
+  text.replace(text.find("  aces_interchange: ACES2065-1\n"), std::string("  aces_interchange: ACES2065-1\n").size(),
+               "");
   writeText(dir / "no_interchange.ocio", text);
   const WorkingSpace working =
       ColorConfig::load({dir / "no_interchange.ocio", SettingOrigin::fromFlag("--ocio")}).workingSpace();
@@ -144,11 +146,13 @@ TEST(LoadConfig, MissingFileFromAFlagIsAUsageError) {
 
 TEST(LoadConfig, MissingFileFromTheTimelineIsAnInputErrorAtTheKey) {
   try {
-    ColorConfig::load({"nowhere.ocio", SettingOrigin::fromKey(FileLoc{"shot.yaml", 14, 11}, "color_management.config")});
+    ColorConfig::load(
+        {"nowhere.ocio", SettingOrigin::fromKey(FileLoc{"shot.yaml", 14, 11}, "color_management.config")});
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(),
-                 "shot.yaml:14:11: error: color_management.config: cannot read OCIO config 'nowhere.ocio': no such file");
+    EXPECT_STREQ(
+        e.what(),
+        "shot.yaml:14:11: error: color_management.config: cannot read OCIO config 'nowhere.ocio': no such file");
   }
 }
 
@@ -157,7 +161,8 @@ TEST(LoadConfig, MissingFileFromTheEnvironmentNamesOcio) {
     ColorConfig::load(chooseConfig(std::nullopt, std::nullopt, "/nonexistent/config.ocio"));
     FAIL() << "expected UsageError";
   } catch (const UsageError& e) {
-    EXPECT_STREQ(e.what(), "fracaleido: error: $OCIO: cannot read OCIO config '/nonexistent/config.ocio': no such file");
+    EXPECT_STREQ(e.what(),
+                 "fracaleido: error: $OCIO: cannot read OCIO config '/nonexistent/config.ocio': no such file");
   }
 }
 
@@ -168,7 +173,8 @@ TEST(LoadConfig, NotAConfigIsAUsageErrorWithOciosReason) {
     ColorConfig::load({dir / "broken.ocio", SettingOrigin::fromFlag("--ocio")});
     FAIL() << "expected UsageError";
   } catch (const UsageError& e) {
-    const std::string prefix = "fracaleido: error: --ocio: cannot load OCIO config '" + (dir / "broken.ocio").string() + "': ";
+    const std::string prefix =
+        "fracaleido: error: --ocio: cannot load OCIO config '" + (dir / "broken.ocio").string() + "': ";
     EXPECT_EQ(std::string(e.what()).substr(0, prefix.size()), prefix) << e.what();
     EXPECT_GT(std::string(e.what()).size(), prefix.size());  // OCIO's own reason follows
   }

@@ -133,7 +133,8 @@ TEST(DisplayProcessor, InputSpaceIsConvertedFirst) {
 
 TEST(DisplayProcessor, GamutCompressionLookPullsInOutOfGamutColoursOnly) {
   const DisplayProcessor plain = builtinProcessor("sRGB", "Standard", "", "ACEScg");
-  const DisplayProcessor compressed = builtinProcessor("sRGB", "Standard", "ACES 1.3 Reference Gamut Compression", "ACEScg");
+  const DisplayProcessor compressed =
+      builtinProcessor("sRGB", "Standard", "ACES 1.3 Reference Gamut Compression", "ACEScg");
   std::vector<float> grey = {0.18f, 0.18f, 0.18f}, greyCompressed = grey;
   plain.apply(grey, 0.0f);
   compressed.apply(greyCompressed, 0.0f);

@@ -103,10 +103,11 @@ TEST(ResolveDisplayView, UnknownLookSuggestsTheNearest) {
     resolveDisplayView(ColorConfig::builtin(), request, OutputKind::Image);
     FAIL() << "expected UsageError";
   } catch (const UsageError& e) {
-    EXPECT_STREQ(e.what(),
-                 "fracaleido: error: --look: unknown look 'ACES 1.3 Reference Gamut Compresion' (did you mean 'ACES 1.3 "
-                 "Reference Gamut Compression'?); the looks of the built-in config are ACES 1.3 Reference Gamut "
-                 "Compression");
+    EXPECT_STREQ(
+        e.what(),
+        "fracaleido: error: --look: unknown look 'ACES 1.3 Reference Gamut Compresion' (did you mean 'ACES 1.3 "
+        "Reference Gamut Compression'?); the looks of the built-in config are ACES 1.3 Reference Gamut "
+        "Compression");
   }
   request.look = flag("warm", "--look");
   EXPECT_THROW(resolveDisplayView(studioConfig(), request, OutputKind::Image), UsageError);  // a config with no looks

@@ -64,8 +64,8 @@ int main(int argc, char** argv) {
   std::printf("frame %dx%d (%s)\n", frame.width, frame.height, argv[1]);
 
   std::printf("colour transform (composite + OCIO), median of 7:\n");
-  for (const auto& [display, view] : {std::pair{"sRGB", "Standard"}, std::pair{"Rec.1886", "Standard"},
-                                      std::pair{"sRGB", "ACES 1.0 - SDR Video"}}) {
+  for (const auto& [display, view] :
+       {std::pair{"sRGB", "Standard"}, std::pair{"Rec.1886", "Standard"}, std::pair{"sRGB", "ACES 1.0 - SDR Video"}}) {
     const output::DisplayTransform transform = transformFor(display, view);
     std::printf("  %-9s %-22s %7.1f ms\n", display, view,
                 median(7, [&] { output::toDisplayFrame(frame, glm::vec3(0.02f), transform); }));
@@ -84,15 +84,17 @@ int main(int argc, char** argv) {
   }
 
   // The same frame panning 6 px per frame, so that inter-frame codecs have motion to code.
-  const output::DisplayFrame still = output::toDisplayFrame(frame, glm::vec3(0.02f), transformFor("Rec.1886", "Standard"));
+  const output::DisplayFrame still =
+      output::toDisplayFrame(frame, glm::vec3(0.02f), transformFor("Rec.1886", "Standard"));
   constexpr int kFrames = 48;
   std::printf("video, %d frames (pushFrame + finish, the encoder thread overlapping the caller):\n", kFrames);
   struct Codec {
     const char* file;
     output::VideoCodec codec;
   };
-  for (const Codec& c : {Codec{"f.mp4", output::VideoCodec::H264}, Codec{"f.mov", output::VideoCodec::ProRes422Hq},
-                         Codec{"f4444.mov", output::VideoCodec::ProRes4444}, Codec{"f.mkv", output::VideoCodec::Ffv1}}) {
+  for (const Codec& c :
+       {Codec{"f.mp4", output::VideoCodec::H264}, Codec{"f.mov", output::VideoCodec::ProRes422Hq},
+        Codec{"f4444.mov", output::VideoCodec::ProRes4444}, Codec{"f.mkv", output::VideoCodec::Ffv1}}) {
     output::VideoOptions options;
     options.width = frame.width;
     options.height = frame.height;
@@ -102,7 +104,8 @@ int main(int argc, char** argv) {
       output::VideoWriter writer(dir / c.file, options);
       for (int i = 0; i < kFrames; ++i) {
         output::DisplayFrame moved = still;
-        std::rotate(moved.rgb.begin(), moved.rgb.begin() + 3 * 6 * i % static_cast<long>(moved.rgb.size()), moved.rgb.end());
+        std::rotate(moved.rgb.begin(), moved.rgb.begin() + 3 * 6 * i % static_cast<long>(moved.rgb.size()),
+                    moved.rgb.end());
         writer.pushFrame(std::move(moved));
       }
       writer.finish();

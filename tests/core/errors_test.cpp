@@ -5,7 +5,8 @@
 namespace fracaleido {
 
 TEST(Errors, InputErrorNamesFileLineColumnAndKey) {
-  const InputError error(FileLoc{"shots/a.yaml", 12, 7}, "camera.fov", "must be between 0 and 180 (exclusive), got 190");
+  const InputError error(FileLoc{"shots/a.yaml", 12, 7}, "camera.fov",
+                         "must be between 0 and 180 (exclusive), got 190");
   EXPECT_STREQ(error.what(), "shots/a.yaml:12:7: error: camera.fov: must be between 0 and 180 (exclusive), got 190");
   EXPECT_EQ(error.loc().line, 12);
   EXPECT_EQ(error.key(), "camera.fov");

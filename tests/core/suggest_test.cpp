@@ -1,7 +1,7 @@
 #include "core/suggest.h"
 
-#include <array>
 #include <gtest/gtest.h>
+#include <array>
 
 namespace fracaleido {
 

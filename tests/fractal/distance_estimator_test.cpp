@@ -3,8 +3,8 @@
 #include <cmath>
 #include <optional>
 
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
 namespace fracaleido::fractal {
 namespace {
@@ -145,9 +145,9 @@ TEST(BoundingRadius, NothingOutsideItIsAHit) {
   // Points on spheres from the radius out to 4x it, for stacks with every operator kind:
   // the DE never falls below the largest hit threshold it was computed for.
   FractalParams boxed = devilsHedron();
-  boxed.operators.insert(boxed.operators.begin() + 3,
-                         {makeOperator("rotation", {glm::normalize(glm::vec3(1, 1, 0)), 30.0f}),
-                          makeOperator("box_fold", {0.5f})});
+  boxed.operators.insert(
+      boxed.operators.begin() + 3,
+      {makeOperator("rotation", {glm::normalize(glm::vec3(1, 1, 0)), 30.0f}), makeOperator("box_fold", {0.5f})});
   FractalParams negative = devilsHedron(8);
   negative.scale = -2.5f;
   negative.offset = {0.5f, -2, 1};
@@ -219,15 +219,22 @@ namespace {
 
 // Operators the registry does not have, as a new one would be written: one that moves p
 // (its NormBound says by how much), and one that promises nothing.
-constexpr ParamSpec kShiftParams[] = {
-    {.key = "offset", .kind = ParamKind::Vector, .required = true, .defaultValue = {0, 0, 0}, .meaning = "p += offset"}};
-const OperatorDescriptor kShift{
-    .name = "test_shift",
-    .params = kShiftParams,
-    .pack = [](const OperatorValues& v) { return PackedOperator{glm::vec4(v[0], 0), glm::vec4(0), glm::vec4(0)}; },
-    .apply = [](const PackedOperator& d, glm::vec3& p, float&) { p += glm::vec3(d[0]); },
-    .bound = [](const OperatorValues& v) -> std::optional<NormBound> { return NormBound{glm::length(v[0]), 0}; },
-    .flops = {3, 3}};
+constexpr ParamSpec kShiftParams[] = {{.key = "offset",
+                                       .kind = ParamKind::Vector,
+                                       .required = true,
+                                       .defaultValue = {0, 0, 0},
+                                       .meaning = "p += offset"}};
+const OperatorDescriptor kShift{.name = "test_shift",
+                                .params = kShiftParams,
+                                .pack =
+                                    [](const OperatorValues& v) {
+                                      return PackedOperator{glm::vec4(v[0], 0), glm::vec4(0), glm::vec4(0)};
+                                    },
+                                .apply = [](const PackedOperator& d, glm::vec3& p, float&) { p += glm::vec3(d[0]); },
+                                .bound = [](const OperatorValues& v) -> std::optional<NormBound> {
+                                  return NormBound{glm::length(v[0]), 0};
+                                },
+                                .flops = {3, 3}};
 const OperatorDescriptor kUnbounded{
     .name = "test_unbounded",
     .params = kShiftParams,

@@ -4,8 +4,8 @@
 #include <iterator>
 #include <string>
 
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
 #include "core/errors.h"
 #include "fractal/operator_table.h"

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <limits>
 
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
 #include "core/color_math.h"
 #include "fractal/ambient_occlusion.h"
@@ -58,7 +58,7 @@ TEST(OrbitTraps, ZeroIterationsTrapNothing) {
 TEST(OrbitTraps, FollowTheOperatorsAndOffsetPosition) {
   FractalParams params = doubling(1);
   params.operators = {makeOperator("plane_fold", {glm::vec3(0, 1, 0)})};  // y -> |y|
-  params.offsetIsPosition = true;             // z_1 = 2 fold(p) + p
+  params.offsetIsPosition = true;                                         // z_1 = 2 fold(p) + p
   TrapShapes shapes;
   shapes.point = {0, 1, 0};
   const TrapDistances t = DistanceEstimator(params).trapDistances({0, -1, 0}, shapes);

@@ -14,8 +14,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const fracaleido::timeline::Timeline timeline = fracaleido::timeline::parseTimeline(text, "fuzz.yaml");
     // Evaluating every frame of a 1,000,000-frame timeline is legal but slow; the fuzzer
     // looks for crashes, so a few frames are enough.
-    if (fracaleido::timeline::frameCount(timeline) <= 64) fracaleido::timeline::validateTimeline(timeline);
-    else (void)fracaleido::timeline::evaluate(timeline, 0.0);
+    if (fracaleido::timeline::frameCount(timeline) <= 64)
+      fracaleido::timeline::validateTimeline(timeline);
+    else
+      (void)fracaleido::timeline::evaluate(timeline, 0.0);
   } catch (const fracaleido::InputError&) {
     // The expected outcome for bad input.
   }

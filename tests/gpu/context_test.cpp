@@ -10,10 +10,10 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-#include <string>
 #include <iostream>
 #include <optional>
+#include <sstream>
+#include <string>
 
 #include "core/errors.h"
 #include "gpu/device_selection.h"
@@ -200,7 +200,8 @@ TEST_F(GpuTest, ACpuDevicesMemoryIsFaultedInAheadWithItsContentsKept) {
   Buffer written = context().createBuffer(kBytes, BufferUsage::Storage);
   std::memset(written.bytes().data(), 0x5a, kBytes);
   context().finishPrefaulting();
-  EXPECT_TRUE(std::all_of(written.bytes().begin(), written.bytes().end(), [](std::byte b) { return b == std::byte{0x5a}; }));
+  EXPECT_TRUE(
+      std::all_of(written.bytes().begin(), written.bytes().end(), [](std::byte b) { return b == std::byte{0x5a}; }));
 }
 
 TEST_F(GpuTest, DispatchWritesImageAndBufferAndCopiesBack) {
@@ -330,7 +331,10 @@ TEST_F(GpuTest, MisuseIsAnInternalError) {
   const Resource resources[] = {&params, &image, &values};
   const BindGroup group = context().createBindGroup(pipeline, resources);
   const int wrongPush = 0;  // 4 bytes where the pipeline takes 16
-  EXPECT_THROW(context().submit("bad push", [&](Commands& c) { c.dispatch(pipeline, group, {1, 1, 1}, wrongPush); }),
+  EXPECT_THROW(context().submit("bad push",
+                                [&](Commands& c) {
+                                  c.dispatch(pipeline, group, {1, 1, 1}, wrongPush);
+                                }),
                InternalError);
   // A small storage buffer is not a readback target.
   EXPECT_THROW(context().submit("bad copy", [&](Commands& c) { c.copyImageToBuffer(image, values); }), InternalError);

@@ -56,10 +56,18 @@ fractal::Operator randomOperator(Op kind, std::mt19937& rng) {
   for (size_t i = 0; i < kind->params.size(); ++i) {
     const fractal::ParamSpec& spec = kind->params[i];
     switch (spec.kind) {
-      case fractal::ParamKind::Direction: op.values[i] = randomUnit(rng); break;
-      case fractal::ParamKind::Vector: op.values[i] = {uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1)}; break;
-      case fractal::ParamKind::Angle: op.values[i].x = uniform(rng, -180, 180); break;
-      case fractal::ParamKind::Number: op.values[i].x = spec.defaultValue.x * uniform(rng, 0.5f, 1.5f); break;
+      case fractal::ParamKind::Direction:
+        op.values[i] = randomUnit(rng);
+        break;
+      case fractal::ParamKind::Vector:
+        op.values[i] = {uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1)};
+        break;
+      case fractal::ParamKind::Angle:
+        op.values[i].x = uniform(rng, -180, 180);
+        break;
+      case fractal::ParamKind::Number:
+        op.values[i].x = spec.defaultValue.x * uniform(rng, 0.5f, 1.5f);
+        break;
     }
   }
   return op;
@@ -79,7 +87,8 @@ FractalParams randomParams(const std::vector<Op>& stack, std::mt19937& rng) {
 // Uniform points in [-extent, extent]^3.
 std::vector<glm::vec3> randomPoints(std::mt19937& rng, int count, float extent = 2) {
   std::vector<glm::vec3> points(static_cast<size_t>(count));
-  for (glm::vec3& p : points) p = {uniform(rng, -extent, extent), uniform(rng, -extent, extent), uniform(rng, -extent, extent)};
+  for (glm::vec3& p : points)
+    p = {uniform(rng, -extent, extent), uniform(rng, -extent, extent), uniform(rng, -extent, extent)};
   return points;
 }
 
@@ -128,7 +137,9 @@ fractal::TrapShapes randomTrapShapes(std::mt19937& rng) {
 }
 
 // |gpu - cpu| within relative `tolerance` (absolute below 1).
-bool close(float gpu, float cpu, float tolerance) { return std::abs(gpu - cpu) <= tolerance * std::max(1.0f, std::abs(cpu)); }
+bool close(float gpu, float cpu, float tolerance) {
+  return std::abs(gpu - cpu) <= tolerance * std::max(1.0f, std::abs(cpu));
+}
 
 // Hit points of a CPU march of the frame's rays, with the CPU normal and DE slope there: where
 // the renderer evaluates DE-based AO.
@@ -257,7 +268,8 @@ TEST_F(DistanceProbe, ClassicTrapsMatchTheCpuReference) {
   std::vector<FractalParams> cases = {testing::devilsHedronParams()};
   for (int i = 0; i < 4; ++i)
     cases.push_back(randomParams({&fractal::operatorNamed("plane_fold"), &fractal::operatorNamed("rotation"),
-                                  &fractal::operatorNamed("sphere_fold")}, rng));
+                                  &fractal::operatorNamed("sphere_fold")},
+                                 rng));
   for (const FractalParams& params : cases) {
     scene::FrameState frame;
     frame.fractal = params;
@@ -323,8 +335,8 @@ TEST_F(DistanceProbe, PaletteMatchesTheCpuReference) {
     const std::vector<ProbeResult> gpu = probeShading(context(), compiler(), frame, inputs);
     for (size_t i = 0; i < inputs.size(); ++i) {
       const glm::vec3 cpu = fractal::paletteColor(palette, inputs[i].paletteT);
-      ASSERT_LE(glm::length(gpu[i].palette - cpu), 3e-4f) << "t " << inputs[i].paletteT << ": cpu " << at(cpu)
-                                                           << ", gpu " << at(gpu[i].palette);
+      ASSERT_LE(glm::length(gpu[i].palette - cpu), 3e-4f)
+          << "t " << inputs[i].paletteT << ": cpu " << at(cpu) << ", gpu " << at(gpu[i].palette);
     }
   }
 }

@@ -27,9 +27,7 @@ TEST(DriverFilter, WithoutARenderNodeTheDrmDriversAreSkippedAndLavapipeAndNvidia
   EXPECT_EQ(skip->find(' '), std::string::npos) << "the loader splits on commas only";
 }
 
-TEST(DriverFilter, ARenderNodeKeepsEveryDriver) {
-  EXPECT_EQ(driversToSkip(environment({}), true), std::nullopt);
-}
+TEST(DriverFilter, ARenderNodeKeepsEveryDriver) { EXPECT_EQ(driversToSkip(environment({}), true), std::nullopt); }
 
 TEST(DriverFilter, TheUsersOwnChoiceOfDriversIsLeftAlone) {
   for (const char* name : {"VK_ICD_FILENAMES", "VK_DRIVER_FILES", "VK_ADD_DRIVER_FILES", "VK_LOADER_DRIVERS_SELECT",

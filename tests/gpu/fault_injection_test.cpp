@@ -22,8 +22,9 @@ TEST(FaultInjection, ParsesEachKind) {
 }
 
 TEST(FaultInjection, RefusesAnythingElseNamingTheVariable) {
-  for (const char* bad : {"", "device_lost", "device_lost@3", "device_lost@frame:", "device_lost@frame:-1",
-                          "device_lost@frame:3x", "device_lost@allocation", "lost@frame:3", "out_of_memory@frame:1.5"}) {
+  for (const char* bad :
+       {"", "device_lost", "device_lost@3", "device_lost@frame:", "device_lost@frame:-1", "device_lost@frame:3x",
+        "device_lost@allocation", "lost@frame:3", "out_of_memory@frame:1.5"}) {
     try {
       parseInjectedFault(bad);
       ADD_FAILURE() << "accepted '" << bad << "'";

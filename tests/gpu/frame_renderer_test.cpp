@@ -63,7 +63,7 @@ glm::vec3 gpuNormal(const FrameBuffers& f, size_t i) {
 // Steps: 1..max_steps for a hit, 0..max_steps for a miss (0: outside the bounding sphere).
 void expectOutputContract(const FrameBuffers& f, int maxSteps) {
   ASSERT_EQ(f.rgba.size(), 4 * f.pixelCount());
-  const std::vector<float> &depth = f.aovs[aov::kDepth], &steps = f.aovs[aov::kSteps];
+  const std::vector<float>&depth = f.aovs[aov::kDepth], &steps = f.aovs[aov::kSteps];
   ASSERT_EQ(depth.size(), f.pixelCount());
   ASSERT_EQ(f.aovs[aov::kNormal].size(), 3 * f.pixelCount());
   ASSERT_EQ(steps.size(), f.pixelCount());
@@ -206,8 +206,8 @@ TEST_F(GpuTest, ConePassKeepsTheImageWithFewerSteps) {
     scene::FrameState frame = frameOf(testing::devilsHedronParams(), {320, 180});
     frame.camera.position = position;
     const FrameBuffers plain = renderOnce(frame, kNoCone), cone = renderOnce(frame);
-    const float pixelCone = scene::coneFactor(scene::cameraBasis(frame.camera, frame.resolution), frame.resolution.y,
-                                              frame.march.detail);
+    const float pixelCone =
+        scene::coneFactor(scene::cameraBasis(frame.camera, frame.resolution), frame.resolution.y, frame.march.detail);
     size_t maskDiffers = 0, both = 0;
     double depthError = 0, rgbError = 0, plainSteps = 0, coneSteps = 0;
     for (size_t i = 0; i < plain.pixelCount(); ++i) {
@@ -265,8 +265,8 @@ TEST_F(GpuTest, BoundingSphereKeepsThePlainMarchWithFewerSteps) {
       }
     }
   std::cout << "  bounding radius " << radius << ", " << outside << " rays miss it; masks differ on " << maskDiffers
-            << "; steps " << double(plainSteps) / double(gpu.pixelCount()) << " -> " << gpuSteps / double(gpu.pixelCount())
-            << "\n";
+            << "; steps " << double(plainSteps) / double(gpu.pixelCount()) << " -> "
+            << gpuSteps / double(gpu.pixelCount()) << "\n";
   EXPECT_GT(outside, gpu.pixelCount() / 10);
   EXPECT_LE(double(maskDiffers), 0.003 * double(gpu.pixelCount()));
   EXPECT_LT(gpuSteps, 0.75 * double(plainSteps));
@@ -547,8 +547,8 @@ TEST_F(GpuTest, ConesInEightsGiveTheSameFrameAsInPairs) {
       FrameRenderer eights(context(), compiler(), stackOf(frame.fractal), frame.resolution,
                            {.tileSize = 22, .coneChains = 8});
       const FrameBuffers a = pairs.render(frame), b = eights.render(frame);
-      const std::string which = std::to_string(size.x) + "x" + std::to_string(size.y) + " from y " +
-                                std::to_string(position.y);
+      const std::string which =
+          std::to_string(size.x) + "x" + std::to_string(size.y) + " from y " + std::to_string(position.y);
       EXPECT_TRUE(sameBuffers(a, b)) << which;
       EXPECT_EQ(pairs.lastTimings().marchedBlocks, eights.lastTimings().marchedBlocks) << which;
       EXPECT_GT(eights.lastTimings().marchedBlocks, 0) << which;
@@ -780,8 +780,7 @@ TEST_F(GpuTest, WarmUpThenRender) {
   const FrameBuffers first = renderer.render(frame);
   const RenderTimings t = renderer.lastTimings();
   std::cout << "  320x180 Devils Hedron after warm-up: march " << t.marchSeconds * 1e3 << " ms (" << t.tiles
-            << " tiles), shade+copy " << t.shadeSeconds * 1e3 << " ms, readback " << t.readbackSeconds * 1e3
-            << " ms\n";
+            << " tiles), shade+copy " << t.shadeSeconds * 1e3 << " ms, readback " << t.readbackSeconds * 1e3 << " ms\n";
   EXPECT_TRUE(sameBuffers(first, renderer.render(frame)));  // deterministic
 }
 

@@ -5,8 +5,8 @@
 #include <cstring>
 #include <vector>
 
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
 #include "core/frame_buffers.h"
 #include "fractal/distance_estimator.h"
@@ -68,7 +68,9 @@ inline scene::FrameState frameOf(fractal::FractalParams params, glm::ivec2 resol
   return frame;
 }
 
-inline fractal::OperatorStack stackOf(const fractal::FractalParams& params) { return fractal::stackOf(params.operators); }
+inline fractal::OperatorStack stackOf(const fractal::FractalParams& params) {
+  return fractal::stackOf(params.operators);
+}
 
 // One frame from a fresh renderer.
 // The CPU reference march's settings for `frame` as the GPU marches it: the same step limit,

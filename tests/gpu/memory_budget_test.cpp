@@ -23,10 +23,10 @@ gpu::DeviceLimits lavapipeLike() {
 
 TEST(MemoryBudget, CountsEveryImageAndTheStagingBufferOfTheRenderer) {
   const FrameMemory m = frameMemory({1920, 1080}, kTiles512);
-  EXPECT_EQ(m.planeBytes, 1920u * 1080u * 16u);  // rgba32f
-  EXPECT_EQ(m.images, 8);                        // surface, trap and the 6 outputs
+  EXPECT_EQ(m.planeBytes, 1920u * 1080u * 16u);     // rgba32f
+  EXPECT_EQ(m.images, 8);                           // surface, trap and the 6 outputs
   EXPECT_EQ(m.halfPlaneBytes, 1920u * 1080u * 8u);  // rgba16f
-  EXPECT_EQ(m.halfImages, 3);                        // normal, AO and the blur's scratch
+  EXPECT_EQ(m.halfImages, 3);                       // normal, AO and the blur's scratch
   EXPECT_EQ(m.outputImages, 6);
   EXPECT_EQ(m.coneBytes, 480u * 270u * 16u);  // a texel per 4x4 block
   EXPECT_EQ(m.imageBytes(), 8u * 33177600u + 3u * 16588800u + m.coneBytes);
@@ -44,7 +44,8 @@ TEST(MemoryBudget, CountsEveryImageAndTheStagingBufferOfTheRenderer) {
   // two halves, each a texel a pixel of a tile.
   EXPECT_EQ(m.continuationBytes, 0u);
   EXPECT_EQ(frameMemory({1920, 1080}, {.tileSize = 512, .marchRays = 8}).continuationBytes, 2u * 512u * 512u * 16u);
-  EXPECT_EQ(frameMemory({1920, 1080}, {.tileSize = 512, .marchRays = 8}).imageBytes(), m.imageBytes() + 2u * 512u * 512u * 16u);
+  EXPECT_EQ(frameMemory({1920, 1080}, {.tileSize = 512, .marchRays = 8}).imageBytes(),
+            m.imageBytes() + 2u * 512u * 512u * 16u);
   // No more than the frame's pixels, in rows of 1024 texels: 60000 in 59 rows.
   EXPECT_EQ(frameMemory({300, 200}, {.tileSize = 512, .marchRays = 8}).continuationBytes, 1024u * 2u * 59u * 16u);
   EXPECT_EQ(frameMemory({1920, 1080}, {.tileSize = 512, .marchRays = 8, .marchInParts = false}).continuationBytes, 0u);
@@ -84,7 +85,7 @@ TEST(MemoryBudget, WithoutAovsOnlyTheColourOutputIsAllocatedAndCopied) {
   EXPECT_EQ(m.images, 3);  // surface, trap and the colour; normal, AO and the blur's scratch are half floats
   EXPECT_EQ(m.outputImages, 1);
   EXPECT_EQ(m.imageBytes(), 3u * 132710400u + 3u * 66355200u + 960u * 540u * 16u);  // and the cone pass's image
-  EXPECT_EQ(m.bandRows, 546);  // 61440 bytes a row
+  EXPECT_EQ(m.bandRows, 546);                                                       // 61440 bytes a row
   EXPECT_EQ(m.stagingBytes, 546u * 61440u);
   EXPECT_EQ(frameMemory({1280, 720}, {.tileSize = 512, .aovs = false}).bandRows, 720);  // all of it in 14 MiB
 }
@@ -140,7 +141,8 @@ TEST(MemoryBudget, SeparateHeapsAreCheckedEachForItsOwnAllocations) {
             "16384x8192 needs 19 GiB of device memory (8 images of 2 GiB, 3 of 1 GiB and a 32 MiB read-back buffer), "
             "gpu0 has "
             "16 MiB for host-visible buffers");
-  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 8192}, {.tileSize = 512, .readbackRows = 8}), limits, "gpu0"), std::nullopt);
+  EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 8192}, {.tileSize = 512, .readbackRows = 8}), limits, "gpu0"),
+            std::nullopt);
 }
 
 TEST(MemoryBudget, ASharedHeapHoldsImagesAndBuffersTogether) {

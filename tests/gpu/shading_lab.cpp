@@ -77,7 +77,8 @@ void applyOverride(scene::FrameState& s, const std::string& key, const std::stri
       {"ao.mode",
        [](auto& f, const auto& v) {
          f.ao.enabled = v != "off";
-         if (v != "off") f.ao.mode = choice<scene::AoMode>(v, {{"hbao", scene::AoMode::Hbao}, {"de", scene::AoMode::De}});
+         if (v != "off")
+           f.ao.mode = choice<scene::AoMode>(v, {{"hbao", scene::AoMode::Hbao}, {"de", scene::AoMode::De}});
        }},
       {"ao.radius", [](auto& f, const auto& v) { f.ao.radius = number(v); }},
       {"ao.directions", [](auto& f, const auto& v) { f.ao.directions = static_cast<int>(number(v)); }},
@@ -158,7 +159,8 @@ struct Lab {
   shader::ShaderCompiler compiler;
 
   FrameBuffers render(const Preset& preset, render::RenderTimings* timings = nullptr) {
-    render::FrameRenderer renderer(context, compiler, timeline::operatorStack(preset.timeline), preset.frame.resolution);
+    render::FrameRenderer renderer(context, compiler, timeline::operatorStack(preset.timeline),
+                                   preset.frame.resolution);
     renderer.warmUp();
     FrameBuffers frame = renderer.render(preset.frame);
     if (timings) *timings = renderer.lastTimings();
@@ -282,12 +284,13 @@ int bench(const std::vector<std::string>& args) {
       }
   std::printf("%s, %dx%d; milliseconds of device time per pass (GPU timestamps), fastest of %d rounds\n",
               lab.context.device().name.c_str(), options.resolution.x, options.resolution.y, kRounds);
-  std::printf("| preset | ao | cone | march | hbao | blur | shade | copy | total |\n|---|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| preset | ao | cone | march | hbao | blur | shade | copy | total |\n|---|---|---|---|---|---|---|---|---|\n");
   for (const char* name : kPresets)
     for (const char* mode : modes) {
       const render::GpuPassSeconds& g = best[{name, mode}];
-      std::printf("| %s | %s | %.1f | %.0f | %.1f | %.1f | %.1f | %.1f | %.0f |\n", name, mode, g.cone * 1e3, g.march * 1e3, g.hbao * 1e3,
-                  g.blur * 1e3, g.shade * 1e3, g.copy * 1e3, g.total() * 1e3);
+      std::printf("| %s | %s | %.1f | %.0f | %.1f | %.1f | %.1f | %.1f | %.0f |\n", name, mode, g.cone * 1e3,
+                  g.march * 1e3, g.hbao * 1e3, g.blur * 1e3, g.shade * 1e3, g.copy * 1e3, g.total() * 1e3);
     }
   return 0;
 }
@@ -350,11 +353,12 @@ int marchTimes(const std::vector<std::string>& args) {
     plain.frame.march.overRelaxation = 1.0f;
     const FrameBuffers reference = lab.render(plain);
     const FrameDifference d = difference(frames[i], reference);
-    std::printf("%-20s %dx%d march %7.1f ms total %7.1f ms | steps %.2f (plain %.2f) | vs plain: masks differ %zu px,"
-                " depth rel mean %.1e max %.1e, RGB mean %.1e max %.3f\n",
-                fs::path(timelines[i]).stem().c_str(), options.resolution.x, options.resolution.y, best[i].march * 1e3,
-                best[i].total() * 1e3, meanSteps(frames[i]), meanSteps(reference), d.maskDiffers, d.depthMean,
-                d.depthMax, d.rgbMean, d.rgbMax);
+    std::printf(
+        "%-20s %dx%d march %7.1f ms total %7.1f ms | steps %.2f (plain %.2f) | vs plain: masks differ %zu px,"
+        " depth rel mean %.1e max %.1e, RGB mean %.1e max %.3f\n",
+        fs::path(timelines[i]).stem().c_str(), options.resolution.x, options.resolution.y, best[i].march * 1e3,
+        best[i].total() * 1e3, meanSteps(frames[i]), meanSteps(reference), d.maskDiffers, d.depthMean, d.depthMax,
+        d.rgbMean, d.rgbMax);
   }
   return 0;
 }

@@ -25,7 +25,9 @@ using testing::renderOnce;
 using testing::sameBuffers;
 
 bool hit(const FrameBuffers& f, size_t i) { return f.rgba[4 * i + 3] == 1.0f; }
-glm::vec3 vec3At(const std::vector<float>& plane, size_t i) { return {plane[3 * i], plane[3 * i + 1], plane[3 * i + 2]}; }
+glm::vec3 vec3At(const std::vector<float>& plane, size_t i) {
+  return {plane[3 * i], plane[3 * i + 1], plane[3 * i + 2]};
+}
 
 // The Devils Hedron as timelines/devils-hedron.yaml frames it (12 iterations, for speed).
 scene::FrameState devilsHedronFrame(glm::ivec2 resolution) {
@@ -178,8 +180,8 @@ TEST_F(GpuTest, TrapColoursEqualTheCpuReference) {
       glm::vec3 expectedTrap(0), expectedAlbedo = frame.coloring.solid;
       if (mode == Mode::OrbitTrap) {
         expectedTrap = de.orbitTrapWeights(p);
-        expectedAlbedo = trap.x * frame.coloring.colors[0] + trap.y * frame.coloring.colors[1] +
-                         trap.z * frame.coloring.colors[2];
+        expectedAlbedo =
+            trap.x * frame.coloring.colors[0] + trap.y * frame.coloring.colors[1] + trap.z * frame.coloring.colors[2];
       } else if (mode != Mode::Solid) {
         expectedTrap.x = mode == Mode::OriginTrap ? cpu.origin : mode == Mode::PlaneTrap ? cpu.plane : cpu.point;
         expectedAlbedo = fractal::paletteColor(frame.coloring.palette, trap.x * 1.7f + 0.25f);
@@ -244,7 +246,8 @@ TEST_F(GpuTest, AovsWithSamplesFollowTheirConventions) {
       ASSERT_EQ(vec3At(f.aovs[aov::kPosition], i), glm::vec3(0));
     } else {
       ASSERT_TRUE(std::isfinite(f.aovs[aov::kDepth][i])) << "the front-most hit's depth, pixel " << i;
-      ASSERT_NEAR(glm::length(vec3At(f.aovs[aov::kNormal], i)), 1.0f, 1e-4f) << "the front-most hit's normal, not an average";
+      ASSERT_NEAR(glm::length(vec3At(f.aovs[aov::kNormal], i)), 1.0f, 1e-4f)
+          << "the front-most hit's normal, not an average";
       ASSERT_GT(f.aovs[aov::kTrap][3 * i], 0.0f);
     }
   }
@@ -340,7 +343,8 @@ TEST_F(GpuTest, BackgroundIsAPlaneOfItsOwnNotInTheColour) {
   // Row centres: y + 0.5 of 18 rows.
   const glm::vec3 top = vec3At(f.background, 0), bottom = vec3At(f.background, f.pixelCount() - 1);
   for (int c = 0; c < 3; ++c) {
-    EXPECT_NEAR(top[c], frame.background[c] + (0.5f / 18) * ((*frame.backgroundBottom)[c] - frame.background[c]), 1e-6f);
+    EXPECT_NEAR(top[c], frame.background[c] + (0.5f / 18) * ((*frame.backgroundBottom)[c] - frame.background[c]),
+                1e-6f);
     EXPECT_NEAR(bottom[c], frame.background[c] + (17.5f / 18) * ((*frame.backgroundBottom)[c] - frame.background[c]),
                 1e-6f);
   }
@@ -376,7 +380,8 @@ TEST_F(GpuTest, GpuTimestampsTimeEachPass) {
     EXPECT_LT(seconds, 10.0);
   }
   EXPECT_NEAR(hbao.total(),
-              hbao.cone + hbao.march + hbao.marchRest + hbao.surface + hbao.hbao + hbao.blur + hbao.shade + hbao.copy, 1e-12);
+              hbao.cone + hbao.march + hbao.marchRest + hbao.surface + hbao.hbao + hbao.blur + hbao.shade + hbao.copy,
+              1e-12);
   frame.ao.mode = scene::AoMode::De;
   renderer.render(frame);
   EXPECT_EQ(renderer.lastTimings().gpu.hbao, 0.0) << "DE-based AO runs inside the surface pass";

@@ -10,7 +10,8 @@
 namespace fracaleido::render {
 
 TEST(Tiles, CoverTheImageExactlyOnce) {
-  for (const glm::ivec2 resolution : {glm::ivec2(100, 60), glm::ivec2(256, 256), glm::ivec2(1, 1), glm::ivec2(513, 7)}) {
+  for (const glm::ivec2 resolution :
+       {glm::ivec2(100, 60), glm::ivec2(256, 256), glm::ivec2(1, 1), glm::ivec2(513, 7)}) {
     for (const int tileSize : {1, 7, 24, 256}) {
       std::vector<int> covered(static_cast<size_t>(resolution.x * resolution.y), 0);
       for (const glm::ivec4& t : splitIntoTiles(resolution, tileSize)) {
@@ -43,10 +44,10 @@ TEST(Tiles, EdgeTilesAreSmaller) {
 // march to repay the larger shaders' compilation, else 2, and always 2 on a GPU.
 TEST(MarchDispatch, RaysPerInvocationFollowTheDeviceAndTheWork) {
   const gpu::DeviceInfo cpu{0, "llvmpipe (LLVM 15.0.6, 256 bits)", "cpu", "1.3.230", "llvmpipe"};
-  EXPECT_EQ(marchRaysFor(cpu, 1280u * 720u), 2);        // a 1280x720 still
-  EXPECT_EQ(marchRaysFor(cpu, 1920u * 1080u), 2);       // just under 2 Mi pixels
+  EXPECT_EQ(marchRaysFor(cpu, 1280u * 720u), 2);   // a 1280x720 still
+  EXPECT_EQ(marchRaysFor(cpu, 1920u * 1080u), 2);  // just under 2 Mi pixels
   EXPECT_EQ(marchRaysFor(cpu, kEightRayPixels), 8);
-  EXPECT_EQ(marchRaysFor(cpu, 3u * 1280u * 720u), 8);   // three frames of it
+  EXPECT_EQ(marchRaysFor(cpu, 3u * 1280u * 720u), 8);  // three frames of it
   EXPECT_EQ(marchRaysFor(cpu, 3840u * 2160u), 8);
   for (const char* type : {"discrete", "integrated", "virtual", "other"})
     EXPECT_EQ(marchRaysFor({0, "gpu", type, "1.3.0", "driver"}, 3840u * 2160u * 100u), 2) << type;
@@ -55,7 +56,8 @@ TEST(MarchDispatch, RaysPerInvocationFollowTheDeviceAndTheWork) {
 // The march's tiles: 1024 pixels a side on a CPU device (the most a march in parts takes), 512 on a GPU.
 TEST(MarchDispatch, TileSizeFollowsTheDevice) {
   EXPECT_EQ(tileSizeFor({0, "llvmpipe (LLVM 15.0.6, 256 bits)", "cpu", "1.3.230", "llvmpipe"}), 1024);
-  EXPECT_EQ(tileSizeFor({0, "llvmpipe (LLVM 15.0.6, 256 bits)", "cpu", "1.3.230", "llvmpipe"}), FRAC_CONTINUATION_PITCH);
+  EXPECT_EQ(tileSizeFor({0, "llvmpipe (LLVM 15.0.6, 256 bits)", "cpu", "1.3.230", "llvmpipe"}),
+            FRAC_CONTINUATION_PITCH);
   for (const char* type : {"discrete", "integrated", "virtual", "other"})
     EXPECT_EQ(tileSizeFor({0, "gpu", type, "1.3.0", "driver"}), 512) << type;
 }
@@ -117,7 +119,7 @@ TEST(MarchDispatch, PassesOverTheHitListTakeRowsOfWorkgroups) {
 // grows in x alone; the renderer refuses tiles that could pass Vulkan's least limit.
 TEST(MarchDispatch, TheLargestTileStaysWithinOneRowOfWorkgroups) {
   EXPECT_EQ(largestTileGroups({1280, 720}, 512), 2113u);  // 130 x 130 blocks, 8 a workgroup
-  EXPECT_EQ(largestTileGroups({100, 60}, 24), 8u);         // 8 x 8 blocks (24 x 24 hits: 5 workgroups)
+  EXPECT_EQ(largestTileGroups({100, 60}, 24), 8u);        // 8 x 8 blocks (24 x 24 hits: 5 workgroups)
   EXPECT_LE(largestTileGroups({8192, 8192}, 2888), kLeastMaxWorkGroups);
   EXPECT_GT(largestTileGroups({8192, 8192}, 2900), kLeastMaxWorkGroups);
 }

@@ -25,8 +25,8 @@ TEST(RenderSession, KeepsItsRendererWhileTheStackAndResolutionStay) {
   render::FrameRenderer* first = &session.rendererFor(a, false, timeline::evaluate(a, 0));
   EXPECT_EQ(&session.rendererFor(a, false, timeline::evaluate(a, 0)), first);
   // Other values of the same stack: the same renderer.
-  const timeline::Timeline b = timelineOf("    - plane_fold: {normal: [0, 1, 1]}\n    - sphere_fold: {min_radius2: 0.3}\n",
-                                          "[32, 18]");
+  const timeline::Timeline b =
+      timelineOf("    - plane_fold: {normal: [0, 1, 1]}\n    - sphere_fold: {min_radius2: 0.3}\n", "[32, 18]");
   EXPECT_EQ(&session.rendererFor(b, false, timeline::evaluate(b, 0)), first);
   EXPECT_EQ(session.renderersMade(), 1);
   const timeline::Timeline wider = timelineOf(kFolds, "[40, 18]");

@@ -29,8 +29,10 @@ TEST(SweepManifest, CsvAndJson) {
             "  \"mode\": \"zip\",\n"
             "  \"params\": [\"fractal.scale\", \"light.direction\"],\n"
             "  \"variants\": [\n"
-            "    {\"index\": 0, \"file\": \"variant_0000.png\", \"values\": {\"fractal.scale\": 1.8, \"light.direction\": [1, 0, 0]}},\n"
-            "    {\"index\": 1, \"file\": \"variant_0001.png\", \"values\": {\"fractal.scale\": 2.25, \"light.direction\": [0, -0.5, 1e-05]}}\n"
+            "    {\"index\": 0, \"file\": \"variant_0000.png\", \"values\": {\"fractal.scale\": 1.8, "
+            "\"light.direction\": [1, 0, 0]}},\n"
+            "    {\"index\": 1, \"file\": \"variant_0001.png\", \"values\": {\"fractal.scale\": 2.25, "
+            "\"light.direction\": [0, -0.5, 1e-05]}}\n"
             "  ]\n"
             "}\n");
 }

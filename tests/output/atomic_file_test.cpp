@@ -176,7 +176,8 @@ TEST(CheckOutputFolder, AWritableFolderPassesAndTheProbeIsGone) {
 TEST(CheckOutputFolder, MissingNotAFolderAndUnwritableAreUsageErrors) {
   ScratchDir dir;
   writeText(dir / "plain", "x");
-  EXPECT_EQ(usageErrorOf(dir / "no"), "fracaleido: error: -o: the folder '" + (dir / "no").string() + "' does not exist");
+  EXPECT_EQ(usageErrorOf(dir / "no"),
+            "fracaleido: error: -o: the folder '" + (dir / "no").string() + "' does not exist");
   EXPECT_EQ(usageErrorOf(dir / "plain"), "fracaleido: error: -o: '" + (dir / "plain").string() + "' is not a folder");
   // /proc refuses new files even for root, whom permission bits do not stop.
   EXPECT_EQ(usageErrorOf("/proc"),

@@ -14,7 +14,8 @@ using testing::ScratchDir;
 DisplayTransform srgbTags() { return {nullptr, "sRGB - Display", DisplayEncoding::Srgb}; }
 
 // A flat image of one colour.
-std::filesystem::path writeFlat(const ScratchDir& dir, const std::string& name, int w, int h, float r, float g, float b) {
+std::filesystem::path writeFlat(const ScratchDir& dir, const std::string& name, int w, int h, float r, float g,
+                                float b) {
   DisplayFrame frame{w, h, {}};
   for (size_t i = 0; i < frame.pixelCount(); ++i) frame.rgb.insert(frame.rgb.end(), {r, g, b});
   const std::filesystem::path path = dir / name;
@@ -55,8 +56,9 @@ TEST(ContactSheet, ThumbnailsInOrderWithLabels) {
   const float colours[5][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 0}, {0, 1, 1}};
   std::vector<ContactSheetEntry> entries;
   for (int i = 0; i < 5; ++i)
-    entries.push_back({writeFlat(dir, "v" + std::to_string(i) + ".png", 32, 18, colours[i][0], colours[i][1], colours[i][2]),
-                       {"#" + std::to_string(i) + " scale = 1.8", "min_radius2 = 0.1"}});
+    entries.push_back(
+        {writeFlat(dir, "v" + std::to_string(i) + ".png", 32, 18, colours[i][0], colours[i][1], colours[i][2]),
+         {"#" + std::to_string(i) + " scale = 1.8", "min_radius2 = 0.1"}});
   ContactSheetSettings settings{std::filesystem::path(kDefaultContactSheetFont), srgbTags(), {}};
   const std::filesystem::path out = dir / "sheet.png";
   const ContactSheetLayout layout = writeContactSheet(out, entries, settings);
@@ -81,7 +83,8 @@ TEST(ContactSheet, ThumbnailsInOrderWithLabels) {
 TEST(ContactSheet, WithoutAFontNoLabelBand) {
   const ScratchDir dir;
   std::vector<ContactSheetEntry> entries;
-  for (int i = 0; i < 2; ++i) entries.push_back({writeFlat(dir, "v" + std::to_string(i) + ".png", 400, 200, 1, 1, 1), {"x"}});
+  for (int i = 0; i < 2; ++i)
+    entries.push_back({writeFlat(dir, "v" + std::to_string(i) + ".png", 400, 200, 1, 1, 1), {"x"}});
   const std::filesystem::path out = dir / "sheet.png";
   writeContactSheet(out, entries, {std::nullopt, srgbTags(), {}});
   const ImageInfo info = readImageInfo(out);

@@ -55,8 +55,10 @@ FrameBuffers patternFrame() {
       frame.aovs[aov::kDepth].push_back(miss ? kInf : 1.0f + static_cast<float>(x) + 0.125f * static_cast<float>(y));
       const float nx = static_cast<float>(x - 3), ny = static_cast<float>(y - 2), nz = 2.0f;
       const float len = std::sqrt(nx * nx + ny * ny + nz * nz);
-      if (miss) frame.aovs[aov::kNormal].insert(frame.aovs[aov::kNormal].end(), {0.0f, 0.0f, 0.0f});
-      else frame.aovs[aov::kNormal].insert(frame.aovs[aov::kNormal].end(), {nx / len, ny / len, nz / len});
+      if (miss)
+        frame.aovs[aov::kNormal].insert(frame.aovs[aov::kNormal].end(), {0.0f, 0.0f, 0.0f});
+      else
+        frame.aovs[aov::kNormal].insert(frame.aovs[aov::kNormal].end(), {nx / len, ny / len, nz / len});
       frame.aovs[aov::kSteps].push_back(static_cast<float>(miss ? 200 : 10 * x + y));
     }
   }
@@ -105,8 +107,7 @@ ReadBack readImage(const fs::path& path) {
   if (!in) return {};
   ReadBack result{in->spec(), {}};
   result.pixels.resize(result.spec.image_pixels() * size_t(result.spec.nchannels));
-  EXPECT_TRUE(in->read_image(0, 0, 0, result.spec.nchannels, TypeDesc::FLOAT, result.pixels.data()))
-      << in->geterror();
+  EXPECT_TRUE(in->read_image(0, 0, 0, result.spec.nchannels, TypeDesc::FLOAT, result.pixels.data())) << in->geterror();
   return result;
 }
 
@@ -146,7 +147,8 @@ TEST(ImageFormatTable, EveryFormatHasARowAndTheMessageListsTheirExtensions) {
     EXPECT_EQ(writesAovs(info.format), info.sceneLinear);
     EXPECT_EQ(displayBitsOf(info.format, 0), info.bits[0]) << info.name;
   }
-  EXPECT_EQ(formats, (std::vector<ImageFormat>{ImageFormat::Exr, ImageFormat::Png, ImageFormat::Tiff, ImageFormat::Jpeg}));
+  EXPECT_EQ(formats,
+            (std::vector<ImageFormat>{ImageFormat::Exr, ImageFormat::Png, ImageFormat::Tiff, ImageFormat::Jpeg}));
   EXPECT_EQ(supportedImageExtensions(), ".exr, .png, .tif or .jpg");
   EXPECT_EQ(displayBitsOf(ImageFormat::Png, 16), 16);
 }
@@ -187,7 +189,8 @@ TEST(WriteImage, UnsupportedExtensionIsAUsageErrorAndWritesNothing) {
     FAIL() << "expected UsageError";
   } catch (const UsageError& error) {
     EXPECT_EQ(error.flag(), "-o");
-    EXPECT_STREQ(error.what(), "fracaleido: error: -o: unsupported output extension '.bmp' (expected .exr, .png, .tif or .jpg)");
+    EXPECT_STREQ(error.what(),
+                 "fracaleido: error: -o: unsupported output extension '.bmp' (expected .exr, .png, .tif or .jpg)");
   }
   EXPECT_TRUE(dir.names().empty());
   try {
@@ -330,7 +333,8 @@ TEST_F(ExrTest, Metadata) {
 TEST(WriteExr, NamesAStudioWorkingSpaceAndLeavesOutUnknownChromaticities) {
   ScratchDir dir;
   ImageWriteSettings settings = testSettings();
-  settings.sceneColorSpace = {"ACEScg", std::array<float, 8>{0.713f, 0.293f, 0.165f, 0.830f, 0.128f, 0.044f, 0.32168f, 0.33767f}};
+  settings.sceneColorSpace = {"ACEScg",
+                              std::array<float, 8>{0.713f, 0.293f, 0.165f, 0.830f, 0.128f, 0.044f, 0.32168f, 0.33767f}};
   writeImage(dir / "acescg.exr", patternFrame(), settings);
   const ReadBack acescg = readImage(dir / "acescg.exr");
   EXPECT_EQ(acescg.spec.get_string_attribute("fracaleido:colorSpace"), "ACEScg");
@@ -367,7 +371,7 @@ TEST(WriteExr, AovChannelsWhenTheFrameHasThem) {
     const float v = static_cast<float>(i);
     ao.push_back(1.0f - v / 64.0f);
     albedo.insert(albedo.end(), {v / 40.0f, 0.5f, 0.25f});
-    trap.insert(trap.end(), {1000.0f + v / 7.0f, 1e-4f * v, 0.0f});  // float: large and small exact
+    trap.insert(trap.end(), {1000.0f + v / 7.0f, 1e-4f * v, 0.0f});                   // float: large and small exact
     position.insert(position.end(), {-2.0f + v / 3.0f, 1234.5678f + v, -1e-5f * v});  // float too
   }
   writeImage(dir / "aov.exr", frame, testSettings());
@@ -619,7 +623,8 @@ TEST(WriteImage, BitDepthsTheFormatCannotHoldAreUsageErrors) {
     return std::string("no error");
   };
   EXPECT_EQ(message("f.jpg", 16), "fracaleido: error: --bit-depth: JPEG holds 8 bits only");
-  EXPECT_EQ(message("f.exr", 16), "fracaleido: error: --bit-depth: is for PNG and TIFF; EXR keeps half and float channels");
+  EXPECT_EQ(message("f.exr", 16),
+            "fracaleido: error: --bit-depth: is for PNG and TIFF; EXR keeps half and float channels");
   EXPECT_EQ(message("f.png", 12), "fracaleido: error: --bit-depth: expected 8 or 16, got 12");
   EXPECT_TRUE(dir.names().empty());
   EXPECT_EQ(message("f.tif", 8), "no error");

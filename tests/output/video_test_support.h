@@ -24,7 +24,8 @@ inline std::map<std::string, std::string> probe(const std::filesystem::path& fil
       "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
       "stream=codec_name,codec_tag_string,profile,width,height,pix_fmt,r_frame_rate,nb_read_frames,color_range,"
       "color_space,color_transfer,color_primaries:format=format_name:format_tags=comment "
-      "-of default=noprint_wrappers=1 '" + file.string() + "' 2>&1";
+      "-of default=noprint_wrappers=1 '" +
+      file.string() + "' 2>&1";
   std::map<std::string, std::string> entries;
   FILE* pipe = ::popen(command.c_str(), "r");
   if (!pipe) return entries;
@@ -33,8 +34,10 @@ inline std::map<std::string, std::string> probe(const std::filesystem::path& fil
     std::string text(line);
     if (!text.empty() && text.back() == '\n') text.pop_back();
     const size_t equals = text.find('=');
-    if (equals != std::string::npos) entries[text.substr(0, equals)] = text.substr(equals + 1);
-    else entries["error"] += text;
+    if (equals != std::string::npos)
+      entries[text.substr(0, equals)] = text.substr(equals + 1);
+    else
+      entries["error"] += text;
   }
   ::pclose(pipe);
   return entries;
@@ -45,9 +48,8 @@ inline std::map<std::string, std::string> probe(const std::filesystem::path& fil
 inline int decodeFrames(const std::filesystem::path& file, const std::function<void(const AVFrame&)>& visit) {
   AVFormatContext* format = nullptr;
   if (avformat_open_input(&format, file.c_str(), nullptr, nullptr) < 0) return -1;
-  std::unique_ptr<AVFormatContext, void (*)(AVFormatContext*)> formatOwner(format, [](AVFormatContext* f) {
-    avformat_close_input(&f);
-  });
+  std::unique_ptr<AVFormatContext, void (*)(AVFormatContext*)> formatOwner(
+      format, [](AVFormatContext* f) { avformat_close_input(&f); });
   avformat_find_stream_info(format, nullptr);
   const AVCodec* decoder = nullptr;
   const int stream = av_find_best_stream(format, AVMEDIA_TYPE_VIDEO, -1, -1, &decoder, 0);

@@ -50,9 +50,12 @@ TEST_P(VideoProbeTest, FfprobeSeesTheRightStream) {
 
   std::map<std::string, std::string> seen = testing::probe(dir / GetParam().file);
   EXPECT_EQ(seen.count("error"), 0u) << seen.at("error");
-  std::map<std::string, std::string> expected = {
-      {"width", "64"},          {"height", "36"},       {"r_frame_rate", "24/1"},
-      {"nb_read_frames", "12"}, {"color_primaries", "bt709"}, {"color_transfer", "bt709"}};
+  std::map<std::string, std::string> expected = {{"width", "64"},
+                                                 {"height", "36"},
+                                                 {"r_frame_rate", "24/1"},
+                                                 {"nb_read_frames", "12"},
+                                                 {"color_primaries", "bt709"},
+                                                 {"color_transfer", "bt709"}};
   for (const auto& [key, value] : GetParam().expected) expected[key] = value;
   for (const auto& [key, value] : expected) {
     ASSERT_TRUE(seen.count(key)) << key << " missing from ffprobe's output";
@@ -62,27 +65,43 @@ TEST_P(VideoProbeTest, FfprobeSeesTheRightStream) {
   EXPECT_EQ(comment, "Fracaleido test; timeline 0123456789abcdef");
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Containers, VideoProbeTest,
-    ::testing::Values(
-        ContainerCase{"film.mp4", std::nullopt,
-                      {{"codec_name", "h264"}, {"profile", "High"}, {"pix_fmt", "yuv420p"}, {"color_range", "tv"},
-                       {"color_space", "bt709"}, {"format_name", "mov,mp4,m4a,3gp,3g2,mj2"}}},
-        ContainerCase{"master.mov", std::nullopt,
-                      {{"codec_name", "prores"}, {"codec_tag_string", "apch"}, {"profile", "HQ"},
-                       {"pix_fmt", "yuv422p10le"}, {"color_range", "tv"}, {"color_space", "bt709"}}},
-        ContainerCase{"master4444.mov", VideoCodec::ProRes4444,
-                      {{"codec_name", "prores"}, {"codec_tag_string", "ap4h"}, {"profile", "4444"},
-                       {"color_range", "tv"}, {"color_space", "bt709"}}},
-        ContainerCase{"archive.mkv", std::nullopt,
-                      {{"codec_name", "ffv1"}, {"pix_fmt", "gbrp16le"}, {"color_range", "pc"}, {"color_space", "gbr"},
-                       {"format_name", "matroska,webm"}}}),
-    [](const ::testing::TestParamInfo<ContainerCase>& param) {
-      std::string name = param.param.file;
-      for (char& c : name)
-        if (c == '.') c = '_';
-      return name;
-    });
+INSTANTIATE_TEST_SUITE_P(Containers, VideoProbeTest,
+                         ::testing::Values(ContainerCase{"film.mp4",
+                                                         std::nullopt,
+                                                         {{"codec_name", "h264"},
+                                                          {"profile", "High"},
+                                                          {"pix_fmt", "yuv420p"},
+                                                          {"color_range", "tv"},
+                                                          {"color_space", "bt709"},
+                                                          {"format_name", "mov,mp4,m4a,3gp,3g2,mj2"}}},
+                                           ContainerCase{"master.mov",
+                                                         std::nullopt,
+                                                         {{"codec_name", "prores"},
+                                                          {"codec_tag_string", "apch"},
+                                                          {"profile", "HQ"},
+                                                          {"pix_fmt", "yuv422p10le"},
+                                                          {"color_range", "tv"},
+                                                          {"color_space", "bt709"}}},
+                                           ContainerCase{"master4444.mov",
+                                                         VideoCodec::ProRes4444,
+                                                         {{"codec_name", "prores"},
+                                                          {"codec_tag_string", "ap4h"},
+                                                          {"profile", "4444"},
+                                                          {"color_range", "tv"},
+                                                          {"color_space", "bt709"}}},
+                                           ContainerCase{"archive.mkv",
+                                                         std::nullopt,
+                                                         {{"codec_name", "ffv1"},
+                                                          {"pix_fmt", "gbrp16le"},
+                                                          {"color_range", "pc"},
+                                                          {"color_space", "gbr"},
+                                                          {"format_name", "matroska,webm"}}}),
+                         [](const ::testing::TestParamInfo<ContainerCase>& param) {
+                           std::string name = param.param.file;
+                           for (char& c : name)
+                             if (c == '.') c = '_';
+                           return name;
+                         });
 
 TEST(VideoWriter, SrgbFramesAreTaggedWithTheSrgbTransfer) {
   ScratchDir dir;
@@ -158,7 +177,8 @@ TEST(CheckVideoOptions, NamesTheFlagAndWhatWouldWork) {
             "ultrafast, superfast, veryfast, faster, fast, medium, slow, slower, veryslow, placebo)");
   options.preset = std::nullopt;
   options.width = 65;
-  EXPECT_EQ(refusal("film.mp4", options), "fracaleido: error: -o: H.264 (4:2:0) needs an even width and height, got 65x36");
+  EXPECT_EQ(refusal("film.mp4", options),
+            "fracaleido: error: -o: H.264 (4:2:0) needs an even width and height, got 65x36");
   EXPECT_EQ(refusal("film.mov", options), "fracaleido: error: -o: ProRes 422 needs an even width, got 65x36");
   options.codec = VideoCodec::ProRes4444;
   EXPECT_EQ(refusal("film.mov", options), "accepted");

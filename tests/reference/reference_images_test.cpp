@@ -12,8 +12,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iterator>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -51,13 +51,26 @@ struct ChannelRule {
 };
 
 constexpr ChannelRule kChannels[] = {
-    {"R", 0.01f, false},        {"G", 0.01f, false},        {"B", 0.01f, false},   {"A", 0.01f, false},
-    {"Z", 0.002f, true},        {"N.X", 0.02f, false},      {"N.Y", 0.02f, false}, {"N.Z", 0.02f, false},
-    {"AO", 0.02f, false},       {"albedo.R", 0.01f, false}, {"albedo.G", 0.01f, false},
-    {"albedo.B", 0.01f, false}, {"trap.X", 0.01f, false},   {"trap.Y", 0.01f, false},
-    {"trap.Z", 0.01f, false},   {"steps", 0.05f, true},
+    {"R", 0.01f, false},
+    {"G", 0.01f, false},
+    {"B", 0.01f, false},
+    {"A", 0.01f, false},
+    {"Z", 0.002f, true},
+    {"N.X", 0.02f, false},
+    {"N.Y", 0.02f, false},
+    {"N.Z", 0.02f, false},
+    {"AO", 0.02f, false},
+    {"albedo.R", 0.01f, false},
+    {"albedo.G", 0.01f, false},
+    {"albedo.B", 0.01f, false},
+    {"trap.X", 0.01f, false},
+    {"trap.Y", 0.01f, false},
+    {"trap.Z", 0.01f, false},
+    {"steps", 0.05f, true},
     // World units: about the Z tolerance at these frames' depths (1 to 4).
-    {"P.X", 0.005f, false},     {"P.Y", 0.005f, false},     {"P.Z", 0.005f, false},
+    {"P.X", 0.005f, false},
+    {"P.Y", 0.005f, false},
+    {"P.Z", 0.005f, false},
 };
 
 constexpr double kFlippedShare = 0.02;

@@ -1,8 +1,8 @@
 #include "scene/camera.h"
 
+#include <gtest/gtest.h>
 #include <cmath>
 #include <glm/geometric.hpp>
-#include <gtest/gtest.h>
 
 namespace fracaleido::scene {
 namespace {

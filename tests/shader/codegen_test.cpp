@@ -119,8 +119,7 @@ TEST(Codegen, EveryOperatorAndTemplateCompilesToSpirv) {
   EXPECT_EQ(compiler.compile(generateShadeShader()).spirv.at(0), 0x07230203u);
   EXPECT_EQ(compiler.compile(generateShadeShader(false)).spirv.at(0), 0x07230203u);
   EXPECT_NE(generateShadeShader(true).text, generateShadeShader(false).text);  // two SPIR-V cache entries
-  const Op mixed[] = {kBoxFold, kSphereFold, kRotation,
-                                kPlaneFold, kBoxFold};
+  const Op mixed[] = {kBoxFold, kSphereFold, kRotation, kPlaneFold, kBoxFold};
   EXPECT_FALSE(compiler.compile(generateMarchShader(mixed)).spirv.empty());
   EXPECT_FALSE(compiler.compile(generateMarchShader(mixed, {.raysPerInvocation = 4})).spirv.empty());
 }
@@ -140,7 +139,8 @@ TEST(Codegen, SurfaceShaderPerColouringAndAo) {
       }
   EXPECT_EQ(texts.size(), 20u);
   EXPECT_THROW(generateSurfaceShader(kDevilsHedron, 6), InternalError);
-  EXPECT_EQ(generateSurfaceShader(kDevilsHedron, 4).text, generateSurfaceShader(kDevilsHedron, 4, FRAC_COLORING_ORBIT_TRAP, false).text);
+  EXPECT_EQ(generateSurfaceShader(kDevilsHedron, 4).text,
+            generateSurfaceShader(kDevilsHedron, 4, FRAC_COLORING_ORBIT_TRAP, false).text);
   EXPECT_THROW(generateSurfaceShader(kDevilsHedron, 4, FRAC_COLORING_POINT_TRAP + 1, false), InternalError);
   EXPECT_THROW(generateSurfaceShader(kDevilsHedron, 4, -1, false), InternalError);
 }
@@ -193,7 +193,8 @@ TEST(Codegen, MarchShaderComesInPartsWithEightRays) {
   EXPECT_NE(whole.find("#define FRAC_MARCH_RAYS 8"), std::string::npos);
   for (int rays : {2, 4})
     for (const MarchPart part : {MarchPart::First, MarchPart::Rest})
-      EXPECT_THROW(generateMarchShader(kDevilsHedron, {.raysPerInvocation = rays, .part = part}), InternalError) << rays;
+      EXPECT_THROW(generateMarchShader(kDevilsHedron, {.raysPerInvocation = rays, .part = part}), InternalError)
+          << rays;
 }
 
 // Without the steps AOV the march's misses write no texel (march.comp writeSurface): a text of

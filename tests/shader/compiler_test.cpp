@@ -19,12 +19,13 @@ namespace fs = std::filesystem;
 constexpr uint32_t kSpirvMagic = 0x07230203;
 
 ShaderSource validShader(float value = 1.0f) {
-  return {"probe.comp", "#version 450\n"
-                        "#extension GL_GOOGLE_cpp_style_line_directive : require\n"
-                        "layout(local_size_x = 8, local_size_y = 8) in;\n"
-                        "layout(std430, binding = 0) buffer Out { float values[]; };\n"
-                        "void main() { values[gl_GlobalInvocationID.x] = " +
-                            std::to_string(value) + "; }\n"};
+  return {"probe.comp",
+          "#version 450\n"
+          "#extension GL_GOOGLE_cpp_style_line_directive : require\n"
+          "layout(local_size_x = 8, local_size_y = 8) in;\n"
+          "layout(std430, binding = 0) buffer Out { float values[]; };\n"
+          "void main() { values[gl_GlobalInvocationID.x] = " +
+              std::to_string(value) + "; }\n"};
 }
 
 // The error sits in an "included" file whose lines are numbered by a #line directive.
@@ -147,7 +148,8 @@ TEST_F(CompilerTest, ErrorInAGeneratedShaderNamesTheIncludedTemplate) {
     FAIL() << "expected InternalError";
   } catch (const InternalError& error) {
     const std::string what = error.what();
-    EXPECT_NE(what.find("\nfractal/plane_fold.glsl:" + lineNumber + ": 'undefinedThing' : undeclared identifier\n"
+    EXPECT_NE(what.find("\nfractal/plane_fold.glsl:" + lineNumber +
+                        ": 'undefinedThing' : undeclared identifier\n"
                         "    int broken = undefinedThing;"),
               std::string::npos)
         << what;
@@ -197,8 +199,8 @@ TEST_F(CompilerTest, CorruptCacheFilesAreRecompiledAndOverwritten) {
   const fs::path file = cacheDir() / (original.cacheKey + ".spv");
 
   const std::string corruptions[] = {
-      std::string(),                     // empty
-      std::string("abc"),                // not a multiple of 4 bytes
+      std::string(),                       // empty
+      std::string("abc"),                  // not a multiple of 4 bytes
       std::string("\0\0\0\0\1\2\3\4", 8),  // wrong magic
   };
   for (const std::string& corrupt : corruptions) {
@@ -216,7 +218,8 @@ TEST_F(CompilerTest, ConcurrentCompilesAgreeWithSerialOnes) {
   constexpr int kThreads = 4;
   const ShaderCompiler compiler(cacheDir());
   std::vector<std::vector<uint32_t>> expected;
-  for (int i = 0; i < kThreads; ++i) expected.push_back(ShaderCompiler(std::nullopt).compile(validShader(float(i))).spirv);
+  for (int i = 0; i < kThreads; ++i)
+    expected.push_back(ShaderCompiler(std::nullopt).compile(validShader(float(i))).spirv);
 
   std::vector<std::vector<uint32_t>> results(kThreads * 2);
   std::vector<std::thread> threads;
@@ -238,12 +241,16 @@ class ScopedEnv {
  public:
   ScopedEnv(const char* name, const char* value) : name_(name) {
     if (const char* old = std::getenv(name)) old_ = old;
-    if (value) setenv(name, value, 1);
-    else unsetenv(name);
+    if (value)
+      setenv(name, value, 1);
+    else
+      unsetenv(name);
   }
   ~ScopedEnv() {
-    if (old_) setenv(name_, old_->c_str(), 1);
-    else unsetenv(name_);
+    if (old_)
+      setenv(name_, old_->c_str(), 1);
+    else
+      unsetenv(name_);
   }
 
  private:

@@ -57,7 +57,8 @@ TEST_P(TimelineErrors, ReportExactMessage) {
 
 const BadInput kBadInputs[] = {
     // Typos get the nearest valid name; unknown names without one list the valid keys.
-    {"TopLevelTypo", kBase + "lihgt: {intensity: 2}\n", "t.yaml:7:1: error: lihgt: unknown key (did you mean 'light'?)"},
+    {"TopLevelTypo", kBase + "lihgt: {intensity: 2}\n",
+     "t.yaml:7:1: error: lihgt: unknown key (did you mean 'light'?)"},
     {"CameraTypo", kHead + kOperator + "camera:\n  positon: [0, 0, 4]\n",
      "t.yaml:6:3: error: camera.positon: unknown key (did you mean 'position'?)"},
     {"UnknownKeyListsValidKeys", withCamera("  zoom: 2"),
@@ -80,7 +81,8 @@ const BadInput kBadInputs[] = {
      "'position'?)"},
 
     // Wrong types.
-    {"NumberGotSequence", withCamera("  fov: [60]"), "t.yaml:7:8: error: camera.fov: expected a number, got a sequence"},
+    {"NumberGotSequence", withCamera("  fov: [60]"),
+     "t.yaml:7:8: error: camera.fov: expected a number, got a sequence"},
     {"NumberGotWord", withCamera("  fov: wide"), "t.yaml:7:8: error: camera.fov: expected a number, got 'wide'"},
     {"NumberGotQuotedString", withCamera("  fov: \"60\""),
      "t.yaml:7:8: error: camera.fov: expected a number, got the string \"60\""},
@@ -171,8 +173,9 @@ const BadInput kBadInputs[] = {
      "t.yaml:8:1: error: expected one YAML document, found a second one (after '---')"},
     {"TrailingDocumentSeparator", kBase + "---\n",
      "t.yaml:8:1: error: expected one YAML document, found a second one (after '---')"},
-    {"EmptyDocument", "", "t.yaml:1:1: error: expected a timeline (a map that starts with 'version: 1'), got an empty "
-                          "document"},
+    {"EmptyDocument", "",
+     "t.yaml:1:1: error: expected a timeline (a map that starts with 'version: 1'), got an empty "
+     "document"},
     {"TopLevelSequence", "- 1\n",
      "t.yaml:1:1: error: expected a timeline (a map that starts with 'version: 1'), got a sequence"},
 

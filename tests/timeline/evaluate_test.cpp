@@ -13,9 +13,9 @@ namespace fracaleido::timeline {
 namespace {
 
 Timeline withOutput(const std::string& output) {
-  return parseTimeline("version: 1\noutput: " + output +
-                           "\nfractal: {operators: [box_fold: {}]}\ncamera: {position: [0, 0, 4]}\n",
-                       "t.yaml");
+  return parseTimeline(
+      "version: 1\noutput: " + output + "\nfractal: {operators: [box_fold: {}]}\ncamera: {position: [0, 0, 4]}\n",
+      "t.yaml");
 }
 
 using testing::errorOf;
@@ -66,16 +66,17 @@ TEST(TimelineEvaluate, OperatorsComeOutInOrderWithUnitDirections) {
   EXPECT_EQ(s.fractal.operators[2].number("limit"), 2.0f);
   EXPECT_EQ(s.camera.up, glm::vec3(0, 1, 0));
   EXPECT_EQ(s.light.direction, glm::vec3(0, 0, -1));
-  EXPECT_EQ(operatorStack(t), (fractal::OperatorStack{&fractal::operatorNamed("rotation"),
-                                                     &fractal::operatorNamed("plane_fold"),
-                                                     &fractal::operatorNamed("box_fold")}));
+  EXPECT_EQ(operatorStack(t),
+            (fractal::OperatorStack{&fractal::operatorNamed("rotation"), &fractal::operatorNamed("plane_fold"),
+                                    &fractal::operatorNamed("box_fold")}));
 }
 
 TEST(TimelineEvaluate, CameraAtLookAtNamesCameraPosition) {
   const Timeline t = parseTimeline(
       "version: 1\nfractal: {operators: [box_fold: {}]}\ncamera:\n  position: [1, 2, 3]\n  look_at: [1, 2, 3]\n",
       "t.yaml");
-  const std::string expected = "t.yaml:4:13: error: camera.position: must differ from camera.look_at, both are [1, 2, 3]";
+  const std::string expected =
+      "t.yaml:4:13: error: camera.position: must differ from camera.look_at, both are [1, 2, 3]";
   EXPECT_EQ(errorOf([&] { evaluate(t, 0); }), expected);
   EXPECT_EQ(errorOf([&] { validateTimeline(t); }), expected);
 }

@@ -190,69 +190,97 @@ TEST_P(OverrideErrors, ReportTheFlagAndTheKey) {
 }
 
 const BadSet kBadSets[] = {
-    {"NotANumber", {"fractal.scale=abc"},
+    {"NotANumber",
+     {"fractal.scale=abc"},
      "fracaleido: error: --set fractal.scale=abc: fractal.scale: expected a number, got 'abc'"},
-    {"QuotedNumber", {"fractal.scale='2'"},
+    {"QuotedNumber",
+     {"fractal.scale='2'"},
      "fracaleido: error: --set fractal.scale='2': fractal.scale: expected a number, got the string \"2\""},
-    {"EmptyValue", {"fractal.scale="}, "fracaleido: error: --set fractal.scale=: fractal.scale: expected a number, got an empty value"},
-    {"RuleOfTheKey", {"fractal.scale=0"}, "fracaleido: error: --set fractal.scale=0: fractal.scale: must not be zero, got 0"},
-    {"VectorTooShort", {"camera.position=[1, 2]"},
+    {"EmptyValue",
+     {"fractal.scale="},
+     "fracaleido: error: --set fractal.scale=: fractal.scale: expected a number, got an empty value"},
+    {"RuleOfTheKey",
+     {"fractal.scale=0"},
+     "fracaleido: error: --set fractal.scale=0: fractal.scale: must not be zero, got 0"},
+    {"VectorTooShort",
+     {"camera.position=[1, 2]"},
      "fracaleido: error: --set camera.position=[1, 2]: camera.position: expected 3 numbers [x, y, z], got 2"},
-    {"VectorComponent", {"camera.position=[1, x, 3]"},
+    {"VectorComponent",
+     {"camera.position=[1, x, 3]"},
      "fracaleido: error: --set camera.position=[1, x, 3]: camera.position[1]: expected a number, got 'x'"},
-    {"EnumTypo", {"coloring.mode=sold"},
+    {"EnumTypo",
+     {"coloring.mode=sold"},
      "fracaleido: error: --set coloring.mode=sold: coloring.mode: expected 'orbit_trap', 'solid', 'origin_trap', "
      "'plane_trap' or 'point_trap', got 'sold' (did you mean 'solid'?)"},
-    {"UnknownKey", {"shading.ambinet=0.3"},
+    {"UnknownKey",
+     {"shading.ambinet=0.3"},
      "fracaleido: error: --set shading.ambinet=0.3: shading.ambinet: unknown key (did you mean 'ambient'?)"},
-    {"UnknownSection", {"shadnig.ambient=0.3"},
+    {"UnknownSection",
+     {"shadnig.ambient=0.3"},
      "fracaleido: error: --set shadnig.ambient=0.3: shadnig: unknown key (did you mean 'shading'?)"},
-    {"OperatorOutOfRange", {"fractal.operators[5].box_fold.limit=2"},
+    {"OperatorOutOfRange",
+     {"fractal.operators[5].box_fold.limit=2"},
      "fracaleido: error: --set fractal.operators[5].box_fold.limit=2: fractal.operators: has no item [5] (it has 2: "
      "[0] to [1])"},
-    {"OtherOperator", {"fractal.operators[1].box_fold.limit=2"},
+    {"OtherOperator",
+     {"fractal.operators[1].box_fold.limit=2"},
      "fracaleido: error: --set fractal.operators[1].box_fold.limit=2: fractal.operators[1].box_fold: not in this "
      "operator: fractal.operators[1] is sphere_fold (set fractal.operators[1].sphere_fold.min_radius2 or "
      "fixed_radius2)"},
-    {"OperatorNameLeftOut", {"fractal.operators[0].normal=[0, 1, 0]"},
+    {"OperatorNameLeftOut",
+     {"fractal.operators[0].normal=[0, 1, 0]"},
      "fracaleido: error: --set fractal.operators[0].normal=[0, 1, 0]: fractal.operators[0].normal: not in this "
      "operator: fractal.operators[0] is plane_fold (set fractal.operators[0].plane_fold.normal)"},
-    {"OperatorWrittenWholeByAFlag", {"fractal.operators=[{box_fold: {}, limit: 2}]"},
+    {"OperatorWrittenWholeByAFlag",
+     {"fractal.operators=[{box_fold: {}, limit: 2}]"},
      "fracaleido: error: --set fractal.operators=[{box_fold: {}, limit: 2}]: fractal.operators[0].limit: 'limit' is "
      "a parameter of box_fold: indent it under 'box_fold'"},
-    {"OperatorParameterTypo", {"fractal.operators[1].sphere_fold.min_radius=0.3"},
+    {"OperatorParameterTypo",
+     {"fractal.operators[1].sphere_fold.min_radius=0.3"},
      "fracaleido: error: --set fractal.operators[1].sphere_fold.min_radius=0.3: "
      "fractal.operators[1].sphere_fold.min_radius: unknown key (did you mean 'min_radius2'?)"},
-    {"RadiiCrossed", {"fractal.operators[1].sphere_fold.min_radius2=2"},
+    {"RadiiCrossed",
+     {"fractal.operators[1].sphere_fold.min_radius2=2"},
      "fracaleido: error: --set fractal.operators[1].sphere_fold.min_radius2=2: fractal.operators[1].sphere_fold."
      "min_radius2: must be at most fixed_radius2 (1), got 2"},
-    {"KeyInAScalar", {"fractal.scale.x=1"},
+    {"KeyInAScalar",
+     {"fractal.scale.x=1"},
      "fracaleido: error: --set fractal.scale.x=1: fractal.scale: expected a map to set 'x' in, got 2"},
-    {"IndexIntoAScalar", {"fractal.scale[0]=1"},
+    {"IndexIntoAScalar",
+     {"fractal.scale[0]=1"},
      "fracaleido: error: --set fractal.scale[0]=1: fractal.scale: expected a sequence to set item [0] of, got 2"},
-    {"IndexPastAVector", {"camera.position[3]=1"},
+    {"IndexPastAVector",
+     {"camera.position[3]=1"},
      "fracaleido: error: --set camera.position[3]=1: camera.position: has no item [3] (it has 3: [0] to [2])"},
-    {"IndexIntoATrack", {"camera.fov[0]=1"},
+    {"IndexIntoATrack",
+     {"camera.fov[0]=1"},
      "fracaleido: error: --set camera.fov[0]=1: camera.fov: is a keyframe track, not a list: set the whole value (it "
      "replaces the track) or one key's, camera.fov.keys[0].value"},
-    {"IndexIntoAMissingValue", {"coloring.colors[1]=[1, 0, 0]"},
+    {"IndexIntoAMissingValue",
+     {"coloring.colors[1]=[1, 0, 0]"},
      "fracaleido: error: --set coloring.colors[1]=[1, 0, 0]: coloring.colors: is not in the timeline, so it has no "
      "item [1] (set the whole value: coloring.colors=...)"},
-    {"BadYaml", {"camera.position=[1, 2"},
+    {"BadYaml",
+     {"camera.position=[1, 2"},
      "fracaleido: error: --set camera.position=[1, 2: camera.position: the value is not valid YAML: end of sequence "
      "flow not found"},
-    {"SecondDocument", {"fractal.scale=1\n---\n2"},
+    {"SecondDocument",
+     {"fractal.scale=1\n---\n2"},
      "fracaleido: error: --set fractal.scale=1\n---\n2: fractal.scale: expected one value, found a second YAML "
      "document (after '---')"},
-    {"FramesBesideDuration", {"output.frames=10"},
+    {"FramesBesideDuration",
+     {"output.frames=10"},
      "fracaleido: error: --set output.frames=10: output.frames: give either duration or frames, not both (duration "
      "is set at line 4)"},
-    {"UnsupportedVersion", {"version=2"},
+    {"UnsupportedVersion",
+     {"version=2"},
      "fracaleido: error: --set version=2: version: unsupported version 2 (this Fracaleido reads version 1)"},
-    {"CameraAtItsTarget", {"camera.position=[0, 0, 0]"},
+    {"CameraAtItsTarget",
+     {"camera.position=[0, 0, 0]"},
      "fracaleido: error: --set camera.position=[0, 0, 0]: camera.position: must differ from camera.look_at, both "
      "are [0, 0, 0]"},
-    {"OutOfRange", {"fractal.iterations=2000"},
+    {"OutOfRange",
+     {"fractal.iterations=2000"},
      "fracaleido: error: --set fractal.iterations=2000: fractal.iterations: must be between 1 and 1000, got 2000"},
 };
 
@@ -268,7 +296,8 @@ TEST(Overrides, ErrorsOfTheFileKeepTheirPlaceInMapsAnOverrideRebuilt) {
             "t.yaml:15:1: error: lihgt: unknown key (did you mean 'light'?)");
   // A section rebuilt around the override still names its own missing key at its place.
   EXPECT_EQ(errorOf([&] {
-              withSets({"camera.fov=30"}, "version: 1\nfractal:\n  operators:\n    - box_fold: {}\ncamera:\n  up: [0, 1, 0]\n");
+              withSets({"camera.fov=30"},
+                       "version: 1\nfractal:\n  operators:\n    - box_fold: {}\ncamera:\n  up: [0, 1, 0]\n");
             }),
             "t.yaml:6:3: error: camera: missing required key 'position'");
 }

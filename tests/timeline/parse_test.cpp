@@ -97,8 +97,8 @@ TEST(TimelineParse, MinimalTimelineResolvesEveryFrameStateField) {
 }
 
 TEST(TimelineParse, DefaultsAreLocatedAtTheMapTheyWouldBeWrittenIn) {
-  const Timeline t = parseTimeline("version: 1\nfractal:\n  operators: [box_fold: {}]\ncamera:\n  position: [0, 0, 4]\n",
-                                   "t.yaml");
+  const Timeline t =
+      parseTimeline("version: 1\nfractal:\n  operators: [box_fold: {}]\ncamera:\n  position: [0, 0, 4]\n", "t.yaml");
   EXPECT_TRUE(t.camera.up.defaulted);
   EXPECT_EQ(t.camera.up.loc.toString(), "t.yaml:5:3");  // the camera map
   EXPECT_FALSE(t.camera.position.defaulted);
@@ -239,13 +239,13 @@ TEST(TimelineParse, MaxDistanceAutoIsCameraDistancePlus25) {
   EXPECT_FLOAT_EQ(evaluate(parseTimeline(base, "t.yaml"), 0).march.maxDistance, 32.0f);  // |(2,3,6)| = 7
   EXPECT_FLOAT_EQ(evaluate(parseTimeline(base + "render: {max_distance: auto}\n", "t.yaml"), 0).march.maxDistance,
                   32.0f);
-  EXPECT_FLOAT_EQ(evaluate(parseTimeline(base + "render: {max_distance: 7.5}\n", "t.yaml"), 0).march.maxDistance,
-                  7.5f);
+  EXPECT_FLOAT_EQ(evaluate(parseTimeline(base + "render: {max_distance: 7.5}\n", "t.yaml"), 0).march.maxDistance, 7.5f);
 }
 
 TEST(TimelineParse, AnEmptySectionTakesEveryDefault) {
   const Timeline t = parseTimeline(
-      "version: 1\nfractal:\n  operators:\n    - sphere_fold:\ncamera:\n  position: [0, 0, 4]\nlight:\nao:\n", "t.yaml");
+      "version: 1\nfractal:\n  operators:\n    - sphere_fold:\ncamera:\n  position: [0, 0, 4]\nlight:\nao:\n",
+      "t.yaml");
   const scene::FrameState s = evaluate(t, 0);
   expectVec3(s.light.direction, {-0.577350269f, -0.577350269f, -0.577350269f});
   EXPECT_EQ(s.ao.directions, 8);

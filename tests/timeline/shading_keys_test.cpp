@@ -87,8 +87,7 @@ TEST(ShadingKeys, BackgroundGradientAndFog) {
 
 TEST(ShadingKeys, BadValuesNameTheirKey) {
   EXPECT_EQ(errorOf("ao: {angle_bias: 75}\n"), "t.yaml:6:18: error: ao.angle_bias: must be between 0 and 60, got 75");
-  EXPECT_EQ(errorOf("ao: {blur_radius: 17}\n"),
-            "t.yaml:6:19: error: ao.blur_radius: must be between 0 and 16, got 17");
+  EXPECT_EQ(errorOf("ao: {blur_radius: 17}\n"), "t.yaml:6:19: error: ao.blur_radius: must be between 0 and 16, got 17");
   EXPECT_EQ(errorOf("fog: {density: -1}\n"), "t.yaml:6:16: error: fog.density: must be at least 0, got -1");
   EXPECT_EQ(errorOf("fog: {enable: true}\n"), "t.yaml:6:7: error: fog.enable: unknown key (did you mean 'enabled'?)");
   EXPECT_EQ(errorOf("background: {top: [0, 0, 0]}\n"), "t.yaml:6:13: error: background: missing required key 'bottom'");

@@ -78,7 +78,8 @@ TEST(SweepFile, LocatedErrors) {
   EXPECT_EQ(errorIn(t + "axis: []\n"), "S.yaml:2:1: error: axis: unknown key (did you mean 'axes'?)");
   EXPECT_EQ(errorIn(t + "mode: prodcut\n" + kAxes),
             "S.yaml:2:7: error: mode: expected 'product', 'zip' or 'random', got 'prodcut' (did you mean 'product'?)");
-  EXPECT_EQ(errorIn(t + "axes: []\n"), "S.yaml:2:7: error: axes: expected a non-empty sequence of axes, got a sequence");
+  EXPECT_EQ(errorIn(t + "axes: []\n"),
+            "S.yaml:2:7: error: axes: expected a non-empty sequence of axes, got a sequence");
   EXPECT_EQ(errorIn(t + "axes:\n  - {param: fractal.scale}\n"),
             "S.yaml:3:5: error: axes[0]: missing required key 'values' (or 'range')");
   EXPECT_EQ(errorIn(t + "axes:\n  - {values: [1]}\n"), "S.yaml:3:5: error: axes[0]: missing required key 'param'");
@@ -95,7 +96,8 @@ TEST(SweepFile, LocatedErrors) {
   EXPECT_EQ(errorIn(t + "axes:\n  - {param: a, range: {from: 1, to: 2, steps: 0}}\n"),
             "S.yaml:3:47: error: axes[0].range.steps: must be between 1 and 100000, got 0");
   EXPECT_EQ(errorIn(t + "axes:\n  - {param: a, range: {from: 1, to: 2}}\n"),
-            "S.yaml:3:5: error: axes[0].range: missing required key 'steps' (mode product takes steps values from the range)");
+            "S.yaml:3:5: error: axes[0].range: missing required key 'steps' (mode product takes steps values from the "
+            "range)");
   EXPECT_EQ(errorIn(t + "axes:\n  - {param: a, range: {to: 2, steps: 2}}\n"),
             "S.yaml:3:23: error: axes[0].range: missing required key 'from'");
   EXPECT_EQ(errorIn(t + "axes:\n  - {param: a, range: {from: [1, 2, 3], to: 2, steps: 2}}\n"),
@@ -104,14 +106,18 @@ TEST(SweepFile, LocatedErrors) {
             "S.yaml:3:30: error: axes[0].range.from: log: true needs values greater than 0, got 0");
   EXPECT_EQ(errorIn(t + "axes:\n  - {param: a, values: [1]}\n  - {param: a, values: [2]}\n"),
             "S.yaml:4:5: error: axes[1]: param 'a' is already swept by axes[0]");
-  EXPECT_EQ(errorIn(t + "mode: zip\naxes:\n  - {param: a, values: [1, 2, 3]}\n  - {param: b, range: {from: 0, to: 1, steps: 2}}\n"),
-            "S.yaml:5:5: error: axes[1]: mode zip pairs the axes' values, so every axis needs as many as axes[0] (3); this "
-            "one has 2");
+  EXPECT_EQ(
+      errorIn(
+          t +
+          "mode: zip\naxes:\n  - {param: a, values: [1, 2, 3]}\n  - {param: b, range: {from: 0, to: 1, steps: 2}}\n"),
+      "S.yaml:5:5: error: axes[1]: mode zip pairs the axes' values, so every axis needs as many as axes[0] (3); this "
+      "one has 2");
   EXPECT_EQ(errorIn(t + "mode: random\n" + kAxes),
             "S.yaml:1:1: error: missing required key 'count' (mode: random draws count variants)");
   EXPECT_EQ(errorIn(t + "count: 3\n" + kAxes),
             "S.yaml:2:8: error: count: count is for mode: random; mode product makes its variants from the axes");
-  EXPECT_EQ(errorIn(t + "mode: random\ncount: 3\nseed: -1\n" + kAxes), "S.yaml:4:7: error: seed: must be between 0 and 2^53, got -1");
+  EXPECT_EQ(errorIn(t + "mode: random\ncount: 3\nseed: -1\n" + kAxes),
+            "S.yaml:4:7: error: seed: must be between 0 and 2^53, got -1");
   EXPECT_EQ(errorIn(t + "time: 1s\nframe_range: 0-4\n" + kAxes),
             "S.yaml:3:14: error: frame_range: give either time or frame_range, not both (time is set at line 2)");
   EXPECT_EQ(errorIn(t + "time: -1s\n" + kAxes),
@@ -120,10 +126,12 @@ TEST(SweepFile, LocatedErrors) {
             "S.yaml:2:14: error: frame_range: the last frame (2) is before the first (5)");
   EXPECT_EQ(errorIn(t + "frame_range: 0..4\n" + kAxes),
             "S.yaml:2:14: error: frame_range: expected FIRST-LAST frames such as 0-47, got '0..4'");
-  EXPECT_EQ(errorIn(t + "output: {resolution: [0, 10]}\n" + kAxes).substr(0, 44), "S.yaml:2:23: error: output.resolution[0]: mu");
-  EXPECT_EQ(errorIn(t + "axes:\n  - {param: a, range: {from: 1, to: 2, steps: 1000}}\n  - {param: b, range: {from: 1, to: "
-                        "2, steps: 1000}}\n"),
-            "S.yaml:3:3: error: axes: the product of the axes gives 1000000 variants (at most 100000)");
+  EXPECT_EQ(errorIn(t + "output: {resolution: [0, 10]}\n" + kAxes).substr(0, 44),
+            "S.yaml:2:23: error: output.resolution[0]: mu");
+  EXPECT_EQ(
+      errorIn(t + "axes:\n  - {param: a, range: {from: 1, to: 2, steps: 1000}}\n  - {param: b, range: {from: 1, to: "
+                  "2, steps: 1000}}\n"),
+      "S.yaml:3:3: error: axes: the product of the axes gives 1000000 variants (at most 100000)");
   EXPECT_EQ(errorIn(""), "S.yaml:1:1: error: expected a sweep (a map with timeline and axes), got an empty document");
   EXPECT_EQ(errorIn("axes: [\n"), errorIn("axes: [\n"));  // a YAML syntax error is located too
   EXPECT_EQ(errorIn("axes: [\n").substr(0, 9), "S.yaml:2:");

@@ -22,9 +22,9 @@ std::vector<std::string> rows(const std::vector<SweepVariant>& variants) {
 }
 
 TEST(SweepVariants, ProductVariesTheLastAxisFastest) {
-  const std::vector<SweepVariant> variants = sweepVariants(
-      parse("axes:\n  - {param: fractal.scale, values: [1.8, 2.0, 2.2]}\n"
-            "  - {param: r, range: {from: 0.1, to: 0.4, steps: 2}}\n"));
+  const std::vector<SweepVariant> variants =
+      sweepVariants(parse("axes:\n  - {param: fractal.scale, values: [1.8, 2.0, 2.2]}\n"
+                          "  - {param: r, range: {from: 0.1, to: 0.4, steps: 2}}\n"));
   ASSERT_EQ(variants.size(), 6u);
   EXPECT_EQ(rows(variants), (std::vector<std::string>{"1.8|0.1", "1.8|0.4", "2|0.1", "2|0.4", "2.2|0.1", "2.2|0.4"}));
   for (int i = 0; i < 6; ++i) EXPECT_EQ(variants[static_cast<size_t>(i)].index, i);
@@ -36,8 +36,7 @@ TEST(SweepVariants, ThreeAxesNestInTheOrderListed) {
   const std::vector<SweepVariant> variants =
       sweepVariants(parse("axes:\n  - {param: a, values: [1, 2]}\n  - {param: b, values: [3]}\n"
                           "  - {param: c, values: [5, 6, 7]}\n"));
-  EXPECT_EQ(rows(variants),
-            (std::vector<std::string>{"1|3|5", "1|3|6", "1|3|7", "2|3|5", "2|3|6", "2|3|7"}));
+  EXPECT_EQ(rows(variants), (std::vector<std::string>{"1|3|5", "1|3|6", "1|3|7", "2|3|5", "2|3|6", "2|3|7"}));
 }
 
 TEST(SweepVariants, RangesLinearLogAndVector) {
@@ -61,10 +60,10 @@ TEST(SweepVariants, RangesLinearLogAndVector) {
 }
 
 TEST(SweepVariants, ZipPairsTheIthValues) {
-  const std::vector<SweepVariant> variants = sweepVariants(
-      parse("mode: zip\naxes:\n  - {param: a, values: [1, 2, 3]}\n"
-            "  - {param: n, values: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}\n"
-            "  - {param: c, range: {from: 0, to: 1, steps: 3}}\n"));
+  const std::vector<SweepVariant> variants =
+      sweepVariants(parse("mode: zip\naxes:\n  - {param: a, values: [1, 2, 3]}\n"
+                          "  - {param: n, values: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}\n"
+                          "  - {param: c, range: {from: 0, to: 1, steps: 3}}\n"));
   EXPECT_EQ(rows(variants), (std::vector<std::string>{"1|1 0 0|0", "2|0 1 0|0.5", "3|0 0 1|1"}));
 }
 
@@ -100,13 +99,14 @@ TEST(SweepVariants, RandomIsSeededAndStaysInRange) {
 // Pinned: mt19937_64 is specified exactly by the standard and u is our own mapping of its
 // output, so these are the numbers on every platform (a change here changes users' sweeps).
 TEST(SweepVariants, RandomValuesArePinned) {
-  const std::vector<SweepVariant> variants = sweepVariants(
-      parse("mode: random\ncount: 3\nseed: 42\naxes:\n  - {param: a, range: {from: 0, to: 1}}\n"
-            "  - {param: c, values: [10, 20, 30]}\n"));
+  const std::vector<SweepVariant> variants =
+      sweepVariants(parse("mode: random\ncount: 3\nseed: 42\naxes:\n  - {param: a, range: {from: 0, to: 1}}\n"
+                          "  - {param: c, values: [10, 20, 30]}\n"));
   EXPECT_EQ(rows(variants), (std::vector<std::string>{"0.7551555|20", "0.7521452|10", "0.903269|10"}));
   // u is the top 53 bits of the generator's output: the first with seed 42, by hand.
   std::mt19937_64 engine(42);
-  EXPECT_EQ(variants[0].values[0][0], static_cast<double>(static_cast<float>(static_cast<double>(engine() >> 11) * 0x1p-53)));
+  EXPECT_EQ(variants[0].values[0][0],
+            static_cast<double>(static_cast<float>(static_cast<double>(engine() >> 11) * 0x1p-53)));
 }
 
 TEST(SweepVariants, TheStandardGenerator) {

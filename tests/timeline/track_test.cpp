@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "error_capture.h"
 #include <glm/geometric.hpp>
+#include "error_capture.h"
 
 #include "timeline/timeline.h"
 
@@ -199,8 +199,7 @@ TEST(Tracks, CameraAtLookAtAtOneTimeSaysWhen) {
 // read outside the key list (found by the fuzzer under UBSan).
 TEST(Track, SingleKeyCameraPathHoldsItsKey) {
   for (const char* path : {"", "  path: {speed: keys}\n"}) {
-    const Timeline t = parse(kFractal + "camera:\n" + path +
-                             "  position: {keys: [{time: 1s, value: [0, 1, 4]}]}\n");
+    const Timeline t = parse(kFractal + "camera:\n" + path + "  position: {keys: [{time: 1s, value: [0, 1, 4]}]}\n");
     EXPECT_EQ(evaluate(t, 0).camera.position, glm::vec3(0, 1, 4));
     EXPECT_EQ(evaluate(t, 5).camera.position, glm::vec3(0, 1, 4));
   }

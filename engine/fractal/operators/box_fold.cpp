@@ -32,11 +32,7 @@ std::optional<NormBound> bound(const OperatorValues& v) {
 }  // namespace
 
 // clamp (0); * 2 (3); - p (3).
-extern const OperatorDescriptor kBoxFold{.name = "box_fold",
-                                         .params = kParams,
-                                         .pack = pack,
-                                         .apply = apply,
-                                         .bound = bound,
-                                         .flops = {6, 6}};
+extern const OperatorDescriptor kBoxFold{
+    .name = "box_fold", .params = kParams, .pack = pack, .apply = apply, .bound = bound, .flops = {6, 6}};
 
 }  // namespace fracaleido::fractal::operators

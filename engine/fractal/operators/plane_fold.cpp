@@ -32,11 +32,7 @@ std::optional<NormBound> bound(const OperatorValues&) { return NormBound{}; }
 }  // namespace
 
 // t = dot(p, n) (5); p -= 2*min(t, 0)*n (1 + 3 + 3).
-extern const OperatorDescriptor kPlaneFold{.name = "plane_fold",
-                                           .params = kParams,
-                                           .pack = pack,
-                                           .apply = apply,
-                                           .bound = bound,
-                                           .flops = {12, 12}};
+extern const OperatorDescriptor kPlaneFold{
+    .name = "plane_fold", .params = kParams, .pack = pack, .apply = apply, .bound = bound, .flops = {12, 12}};
 
 }  // namespace fracaleido::fractal::operators

@@ -35,11 +35,7 @@ std::optional<NormBound> bound(const OperatorValues&) { return NormBound{}; }
 }  // namespace
 
 // d0*p.x + d1*p.y + d2*p.z: 3 vector-by-scalar products (9), 2 vector sums (6).
-extern const OperatorDescriptor kRotation{.name = "rotation",
-                                          .params = kParams,
-                                          .pack = pack,
-                                          .apply = apply,
-                                          .bound = bound,
-                                          .flops = {15, 15}};
+extern const OperatorDescriptor kRotation{
+    .name = "rotation", .params = kParams, .pack = pack, .apply = apply, .bound = bound, .flops = {15, 15}};
 
 }  // namespace fracaleido::fractal::operators

@@ -42,18 +42,12 @@ void apply(const PackedOperator& d, glm::vec3& p, float& dr) {
 }
 
 // The identity (k = 1) outside sqrt(fixed_radius2).
-std::optional<NormBound> bound(const OperatorValues& v) {
-  return NormBound{.shrink = 0, .radius = std::sqrt(v[1].x)};
-}
+std::optional<NormBound> bound(const OperatorValues& v) { return NormBound{.shrink = 0, .radius = std::sqrt(v[1].x)}; }
 
 }  // namespace
 
 // r2 = dot(p, p) (5); k = clamp(fixed / r2, ...) (1); p *= k (3); dr *= k (1).
-extern const OperatorDescriptor kSphereFold{.name = "sphere_fold",
-                                            .params = kParams,
-                                            .pack = pack,
-                                            .apply = apply,
-                                            .bound = bound,
-                                            .flops = {10, 10}};
+extern const OperatorDescriptor kSphereFold{
+    .name = "sphere_fold", .params = kParams, .pack = pack, .apply = apply, .bound = bound, .flops = {10, 10}};
 
 }  // namespace fracaleido::fractal::operators

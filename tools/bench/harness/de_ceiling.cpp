@@ -35,15 +35,16 @@ size_t sinkVectors(int rays) { return rays > 4 ? 2 : 1; }
 
 // The kernel for `params` with its uniforms and sink, ready to dispatch.
 struct DeThroughputKernel {
-  DeThroughputKernel(gpu::Context& context, const shader::ShaderCompiler& compiler, const fractal::FractalParams& params,
-                     int rays, uint32_t invocations)
+  DeThroughputKernel(gpu::Context& context, const shader::ShaderCompiler& compiler,
+                     const fractal::FractalParams& params, int rays, uint32_t invocations)
       : pipeline(context.createPipeline(
             {"de_throughput.comp",
              compiler.compile(shader::generateDeThroughputShader(render::operatorStack(params), rays)).spirv,
              {gpu::BindingKind::UniformBuffer, gpu::BindingKind::StorageBuffer},
              static_cast<uint32_t>(sizeof(abi::TilePush))})),
         uniforms(context.createBuffer(sizeof(abi::FrameUniforms), gpu::BufferUsage::Uniform)),
-        sink(context.createBuffer(size_t{invocations} * sinkVectors(rays) * sizeof(glm::vec4), gpu::BufferUsage::Storage)),
+        sink(context.createBuffer(size_t{invocations} * sinkVectors(rays) * sizeof(glm::vec4),
+                                  gpu::BufferUsage::Storage)),
         bindings(makeBindings(context)),
         radius(deThroughputStartRadius(params)) {
     scene::FrameState frame;  // the same packing as a frame's

@@ -38,8 +38,25 @@ enum Glsl : uint32_t { kSqrt = 31, kInverseSqrt = 32, kFma = 50, kLength = 66, k
 // type of every value an arithmetic instruction reads.
 bool hasResultType(uint32_t op) {
   switch (op) {
-    case 43: case 44: case 55: case 57: case 59: case 61: case 65: case 79: case 80: case 81: case 127: case 169:
-    case 245: case kOpExtInst: case kOpFAdd: case kOpFSub: case kOpFMul: case kOpFDiv: case kOpVectorTimesScalar:
+    case 43:
+    case 44:
+    case 55:
+    case 57:
+    case 59:
+    case 61:
+    case 65:
+    case 79:
+    case 80:
+    case 81:
+    case 127:
+    case 169:
+    case 245:
+    case kOpExtInst:
+    case kOpFAdd:
+    case kOpFSub:
+    case kOpFMul:
+    case kOpFDiv:
+    case kOpVectorTimesScalar:
     case kOpDot:
       return true;
     default:
@@ -107,20 +124,41 @@ int spirvFunctionFlops(std::span<const uint32_t> spirv, std::string_view name) {
     }
     if (!inside) continue;
     switch (in.op) {
-      case kOpFAdd: case kOpFSub: case kOpFMul: case kOpFDiv: case kOpVectorTimesScalar: flops += width(w[1]); break;
-      case kOpDot: flops += 2 * widthOfValue(w[3]) - 1; break;
+      case kOpFAdd:
+      case kOpFSub:
+      case kOpFMul:
+      case kOpFDiv:
+      case kOpVectorTimesScalar:
+        flops += width(w[1]);
+        break;
+      case kOpDot:
+        flops += 2 * widthOfValue(w[3]) - 1;
+        break;
       case kOpExtInst:
         if (w[3] != glslSet) break;
         switch (w[4]) {
-          case kSqrt: case kInverseSqrt: flops += width(w[1]); break;
-          case kFma: flops += 2 * width(w[1]); break;
-          case kLength: flops += 2 * widthOfValue(w[5]); break;
-          case kDistance: flops += 3 * widthOfValue(w[5]); break;
-          case kNormalize: flops += 3 * widthOfValue(w[5]); break;
-          default: break;
+          case kSqrt:
+          case kInverseSqrt:
+            flops += width(w[1]);
+            break;
+          case kFma:
+            flops += 2 * width(w[1]);
+            break;
+          case kLength:
+            flops += 2 * widthOfValue(w[5]);
+            break;
+          case kDistance:
+            flops += 3 * widthOfValue(w[5]);
+            break;
+          case kNormalize:
+            flops += 3 * widthOfValue(w[5]);
+            break;
+          default:
+            break;
         }
         break;
-      default: break;
+      default:
+        break;
     }
   }
   return flops;

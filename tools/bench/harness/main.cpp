@@ -63,16 +63,17 @@ std::string sceneJson(const SceneBench& r, double peak) {
   const double ms = 1e3;
   std::ostringstream s;
   s << "{\"scene\": " << jsonString(r.scene) << ", \"width\": " << r.resolution.x << ", \"height\": " << r.resolution.y
-    << ", \"frames\": " << r.frames << ", \"wall_ms\": " << num(r.wallSeconds * ms) << ", \"wall_sum_ms\": " << num(r.wallSumSeconds * ms)
-    << ", \"gpu_ms\": {\"cone\": " << num(r.gpu.cone * ms) << ", \"march\": " << num((r.gpu.march + r.gpu.marchRest) * ms)
-    << ", \"march_rest\": " << num(r.gpu.marchRest * ms)
+    << ", \"frames\": " << r.frames << ", \"wall_ms\": " << num(r.wallSeconds * ms)
+    << ", \"wall_sum_ms\": " << num(r.wallSumSeconds * ms) << ", \"gpu_ms\": {\"cone\": " << num(r.gpu.cone * ms)
+    << ", \"march\": " << num((r.gpu.march + r.gpu.marchRest) * ms) << ", \"march_rest\": " << num(r.gpu.marchRest * ms)
     << ", \"surface\": " << num(r.gpu.surface * ms) << ", \"hbao\": " << num(r.gpu.hbao * ms)
     << ", \"blur\": " << num(r.gpu.blur * ms) << ", \"shade\": " << num(r.gpu.shade * ms)
     << ", \"copy\": " << num(r.gpu.copy * ms) << ", \"total\": " << num(r.gpuTotalSeconds * ms) << "}"
     << ", \"gpu_frames_per_second\": " << num(r.gpuTotalSeconds > 0 ? 1 / r.gpuTotalSeconds : 0)
-    << ", \"de_per_frame\": {\"march\": " << num(r.de.march / r.frames) << ", \"normal\": " << num(r.de.normal / r.frames)
-    << ", \"trap\": " << num(r.de.trap / r.frames) << ", \"de_ao\": " << num(r.de.deAo / r.frames)
-    << ", \"total\": " << num(r.de.total() / r.frames) << ", \"hit_samples\": " << num(r.de.hitSamples / r.frames) << "}"
+    << ", \"de_per_frame\": {\"march\": " << num(r.de.march / r.frames)
+    << ", \"normal\": " << num(r.de.normal / r.frames) << ", \"trap\": " << num(r.de.trap / r.frames)
+    << ", \"de_ao\": " << num(r.de.deAo / r.frames) << ", \"total\": " << num(r.de.total() / r.frames)
+    << ", \"hit_samples\": " << num(r.de.hitSamples / r.frames) << "}"
     << ", \"de_per_second\": " << num(r.deRate()) << ", \"flops_per_de\": " << num(r.flopsPerDe)
     << ", \"marched_block_share\": " << num(r.frameBlocks > 0 ? r.marchedBlocks / r.frameBlocks : 0)
     << ", \"continued_ray_share\": " << num(r.framePixels > 0 ? r.continuedRays / r.framePixels : 0)
@@ -99,13 +100,15 @@ std::string ceilingJson(const SceneCeiling& c, double peak) {
 std::vector<SceneCeiling> measureCeilings(gpu::Context& context, const shader::ShaderCompiler& compiler,
                                           const std::vector<std::string>& timelines, double peak) {
   std::vector<SceneCeiling> ceilings;
-  std::printf("\nThe DE alone, every lane busy (the ceiling of the march's rate):\n"
-              "| scene | chains | DE/s | GFLOP/s | of peak |\n|---|---|---|---|---|\n");
+  std::printf(
+      "\nThe DE alone, every lane busy (the ceiling of the march's rate):\n"
+      "| scene | chains | DE/s | GFLOP/s | of peak |\n|---|---|---|---|---|\n");
   for (const std::string& t : timelines) {
     const timeline::Timeline timeline = timeline::loadTimelineFile(t);
     const fractal::FractalParams params = timeline::evaluate(timeline, 0.0).fractal;
     for (int rays : {2, 4, 8}) {
-      const SceneCeiling c{std::filesystem::path(t).filename().string(), measureDeCeiling(context, compiler, params, rays)};
+      const SceneCeiling c{std::filesystem::path(t).filename().string(),
+                           measureDeCeiling(context, compiler, params, rays)};
       std::printf("| %s | %d | %.3g | %.2f | %.1f %% |\n", c.scene.c_str(), rays, c.ceiling.deRate(),
                   c.ceiling.flopRate() * 1e-9, peak > 0 ? 100 * c.ceiling.flopRate() / peak : 0);
       std::fflush(stdout);
@@ -127,7 +130,8 @@ int run(int argc, char** argv) {
   app.add_option("--frames", options.frames, "timed frames per scene and resolution (median reported)")
       ->check(CLI::Range(1, 100000));
   app.add_option("--warm-up", options.warmUp, "untimed frames first")->check(CLI::Range(0, 1000));
-  app.add_option("--march-rays", options.marchRays, "pixels per march invocation, 2, 4 or 8 (default: the renderer's choice)")
+  app.add_option("--march-rays", options.marchRays,
+                 "pixels per march invocation, 2, 4 or 8 (default: the renderer's choice)")
       ->check(CLI::IsMember({2, 4, 8}));
   app.add_option("--device", device, "Vulkan device: index or part of its name");
   app.add_flag("--no-peak", noPeak, "skip the FMA peak measurement");
@@ -151,18 +155,23 @@ int run(int argc, char** argv) {
     std::printf("%s; %d timed frames after %d warm-up; device milliseconds per frame (GPU timestamps), medians\n",
                 context.device().name.c_str(), options.frames, options.warmUp);
     if (!noPeak) std::printf("FMA peak: %.1f GFLOP/s\n", peak.flopsPerSecond * 1e-9);
-    std::printf("| scene | resolution | cone | march | rest | surface | hbao | blur | shade | copy | total | frames/s | wall ms | DE/s | "
-                "march GFLOP/s | of peak |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    std::printf(
+        "| scene | resolution | cone | march | rest | surface | hbao | blur | shade | copy | total | frames/s | wall "
+        "ms | DE/s | "
+        "march GFLOP/s | of peak |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const std::string& t : timelines)
       for (const glm::ivec2 size : sizes) {
         options.resolution = size;
         const SceneBench r = benchScene(context, compiler, t, options);
         results.push_back(r);
-        std::printf("| %s | %dx%d | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.1f | %.1f | %.3g | %.2f | %.1f %% |\n",
-                    r.scene.c_str(), size.x, size.y, r.gpu.cone * 1e3, (r.gpu.march + r.gpu.marchRest) * 1e3, r.gpu.marchRest * 1e3, r.gpu.surface * 1e3, r.gpu.hbao * 1e3, r.gpu.blur * 1e3,
-                    r.gpu.shade * 1e3, r.gpu.copy * 1e3, r.gpuTotalSeconds * 1e3,
-                    r.gpuTotalSeconds > 0 ? 1 / r.gpuTotalSeconds : 0, r.wallSeconds * 1e3, r.deRate(),
-                    r.marchFlopRate() * 1e-9, peak.flopsPerSecond > 0 ? 100 * r.marchFlopRate() / peak.flopsPerSecond : 0);
+        std::printf(
+            "| %s | %dx%d | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.1f | %.1f | %.3g | %.2f | "
+            "%.1f %% |\n",
+            r.scene.c_str(), size.x, size.y, r.gpu.cone * 1e3, (r.gpu.march + r.gpu.marchRest) * 1e3,
+            r.gpu.marchRest * 1e3, r.gpu.surface * 1e3, r.gpu.hbao * 1e3, r.gpu.blur * 1e3, r.gpu.shade * 1e3,
+            r.gpu.copy * 1e3, r.gpuTotalSeconds * 1e3, r.gpuTotalSeconds > 0 ? 1 / r.gpuTotalSeconds : 0,
+            r.wallSeconds * 1e3, r.deRate(), r.marchFlopRate() * 1e-9,
+            peak.flopsPerSecond > 0 ? 100 * r.marchFlopRate() / peak.flopsPerSecond : 0);
         std::fflush(stdout);
       }
     const std::vector<SceneCeiling> ceilings =
@@ -171,11 +180,13 @@ int run(int argc, char** argv) {
       // Under a temporary name, then renamed: a reader never sees half a file.
       const std::string partial = jsonPath + ".partial";
       std::ofstream out(partial);
-      out << "{\"device\": " << jsonString(context.device().name) << ", \"driver\": " << jsonString(context.device().driver)
+      out << "{\"device\": " << jsonString(context.device().name)
+          << ", \"driver\": " << jsonString(context.device().driver)
           << ", \"peak_flops_per_second\": " << num(peak.flopsPerSecond) << ", \"scenes\": [";
       for (size_t i = 0; i < results.size(); ++i) out << (i ? ", " : "") << sceneJson(results[i], peak.flopsPerSecond);
       out << "], \"de_ceilings\": [";
-      for (size_t i = 0; i < ceilings.size(); ++i) out << (i ? ", " : "") << ceilingJson(ceilings[i], peak.flopsPerSecond);
+      for (size_t i = 0; i < ceilings.size(); ++i)
+        out << (i ? ", " : "") << ceilingJson(ceilings[i], peak.flopsPerSecond);
       out << "]}\n";
       out.close();
       if (!out) throw Failure("writing " + partial + " failed");

@@ -66,7 +66,8 @@ SceneBench benchScene(gpu::Context& context, const shader::ShaderCompiler& compi
     wall.push_back(seconds);
     result.wallSumSeconds += seconds;
     total.push_back(g.total());
-    cone.push_back(g.cone), march.push_back(g.march), marchRest.push_back(g.marchRest), surface.push_back(g.surface), hbao.push_back(g.hbao), blur.push_back(g.blur), shade.push_back(g.shade);
+    cone.push_back(g.cone), march.push_back(g.march), marchRest.push_back(g.marchRest), surface.push_back(g.surface),
+        hbao.push_back(g.hbao), blur.push_back(g.blur), shade.push_back(g.shade);
     copy.push_back(g.copy);
     const DeCount& count = counts[frame];
     result.de.march += count.march, result.de.normal += count.normal, result.de.trap += count.trap;
@@ -82,8 +83,14 @@ SceneBench benchScene(gpu::Context& context, const shader::ShaderCompiler& compi
   }
   result.wallSeconds = median(wall);
   result.gpuTotalSeconds = median(total);
-  result.gpu = {.cone = median(cone), .march = median(march), .marchRest = median(marchRest), .surface = median(surface),
-                .hbao = median(hbao), .blur = median(blur), .shade = median(shade), .copy = median(copy)};
+  result.gpu = {.cone = median(cone),
+                .march = median(march),
+                .marchRest = median(marchRest),
+                .surface = median(surface),
+                .hbao = median(hbao),
+                .blur = median(blur),
+                .shade = median(shade),
+                .copy = median(copy)};
   return result;
 }
 
