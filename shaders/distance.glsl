@@ -6,9 +6,8 @@
 // checkCounts): lavapipe's compiler (gallivm) leaves a loop only at the end of a turn, once no
 // lane is left, so a loop that tests at the top runs its body once more, every lane masked
 // off, after the last lane has left: an iteration of the operator stack more per evaluation.
-// Devils-axis, the DE alone in fours (fracaleido-bench's ceiling): 52 -> 61 % of the FMA
-// peak; its march 71 -> 63 ms at 1280x720, the pixels the same. (The march's and the cone's
-// step loops keep their test on top: tested at the bottom the march took 72 ms, not 63.)
+// (The march's and the cone's step loops keep their test on top: tested at the bottom the
+// march was slower; docs/shading.md has the figures.)
 
 //@inject OPERATOR_FUNCTIONS
 
@@ -83,10 +82,9 @@ vec3 orbitTrapWeights(vec3 hit) {
 
 // The estimator and the orbit trap in 2, 4 and 8 independent dependency chains, generated
 // (shader::distanceChains): distanceEstimatePair / Quad / Oct and orbitTrapWeightsPair / Quad,
-// each point computed exactly as the one-chain function computes it, in one loop. On this CPU
-// device four chains still left the core waiting on results (fracaleido-bench, the DE alone on
-// devils-axis: 65 % of the FMA peak in fours, 79 % in eights); points in an array, looped
-// over, were kept in memory by lavapipe, hence a chain written out per point.
+// each point computed exactly as the one-chain function computes it, in one loop. On a CPU
+// device fewer chains leave the core waiting on results (docs/shading.md); points in an
+// array, looped over, were kept in memory by lavapipe, hence a chain written out per point.
 //@inject DISTANCE_CHAINS
 
 // The gradient of central differences g with step h: xyz the unit normal, as the CPU

@@ -48,9 +48,9 @@ class DistanceEstimator {
   std::vector<PackedOperator> packed_;  // one per operator: what its GLSL twin reads, packed once
 };
 
-// The recommended `render.over_relaxation` omega (docs/shading.md, Performance). Of 1.2, 1.4 and 1.6
-// on the shipped timelines, 1.2 saves the most DE evaluations (12-14 %) with the image kept;
-// larger omegas fail the overlap test early and march plainly from there on.
+// The recommended `render.over_relaxation` omega: of 1.2, 1.4 and 1.6 on the shipped timelines,
+// 1.2 saves the most DE evaluations with the image kept (docs/shading.md, Performance); larger
+// omegas fail the overlap test early and march plainly from there on.
 inline constexpr float kOverRelaxation = 1.2f;
 
 struct MarchSettings {

@@ -4,8 +4,8 @@
 // Mesa's hardware drivers (and AMD's AMDVLK) find their GPUs through DRM render nodes,
 // /dev/dri/renderD*. On a machine without any (a CPU-only server, a container without
 // /dev/dri) they cannot offer a device, yet the loader still maps and relocates each of them
-// (10 MB libraries and their own dependencies) for every command that asks for devices: 12 of
-// the 90 ms of `fracaleido devices` on the development machine. The Vulkan loader (1.3.234
+// (10 MB libraries and their own dependencies) for every command that asks for devices. The
+// Vulkan loader (1.3.234
 // and later) takes a list of drivers to skip in VK_LOADER_DRIVERS_DISABLE, globs matched
 // against the drivers' manifest file names.
 #include <functional>

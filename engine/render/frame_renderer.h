@@ -24,11 +24,9 @@ struct RendererOptions {
   // Edge of the march pass's square tiles, in pixels; 0 chooses by device
   // (render::tileSizeFor: 1024 on a CPU device, 512 on a GPU). Each tile is its own submission,
   // so a huge frame is many bounded pieces of work and never one dispatch that holds the queue
-  // for minutes: a 512x512 Devils Hedron tile is ~0.25 s on lavapipe, a tile of surface at 200
-  // steps ~1.5 s. Smaller tiles cost more: each tile's eight or more dispatches (cone, march and
-  // its parts, surface) pay lavapipe's start and end of a dispatch (devils-axis 1280x720: cone +
-  // march + surface 56.4 -> 52.7 ms with 1024 against 512; long ago 1.15 s with 256-pixel tiles,
-  // ~1.0 s with 512).
+  // for minutes. Smaller tiles cost more on a CPU device: each tile's eight or more dispatches
+  // (cone, march and its parts, surface) pay lavapipe's start and end of a dispatch
+  // (docs/performance.md, "Device choices").
   int tileSize = 0;
   // Rows of the frame per read-back band. The output images reach host memory through one
   // staging buffer, a band of rows at a time, each band unpacked into FrameBuffers before the

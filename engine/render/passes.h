@@ -20,27 +20,25 @@ gpu::WorkGroups groupsFor(glm::ivec4 tile);
 // How many pixels each march.comp invocation marches, their DEs in one loop as independent
 // chains (shaders/distance.glsl). On a CPU device 8, in parts (marchesInParts), where the
 // renderer has at least kEightRayPixels pixels to march: a core fills the waits of one chain
-// with the others' work (lavapipe, 1280x720: four rays 11 % faster than two, eight in parts
-// faster again; the pixels unchanged), but LLVM compiles the larger shaders anew in every
-// process (30-55 ms more with Mesa's cache warm: lavapipe caches NIR), which a 1280x720 still
-// does not win back. 2 otherwise, and always on a GPU, which hides latency with other warps,
-// where each chain costs registers. (4, one march, is there for tests and benchmarks.)
-// `plannedPixels`: the frame's pixels times the frames this renderer is to render.
-inline constexpr uint64_t kEightRayPixels = uint64_t{2} << 20;  // ~25 ns saved a pixel against ~45 ms
+// with the others' work, but LLVM compiles the larger shaders anew in every process (lavapipe
+// caches NIR only), which a single 1280x720 still does not win back. 2 otherwise, and always on
+// a GPU, which hides latency with other warps, where each chain costs registers. (4, one march,
+// is there for tests and benchmarks.) The figures behind the choice: docs/performance.md,
+// "Device choices". `plannedPixels`: the frame's pixels times the frames this renderer is to
+// render.
+inline constexpr uint64_t kEightRayPixels = uint64_t{2} << 20;  // where the saving repays the compile
 int marchRaysFor(const gpu::DeviceInfo& device, uint64_t plannedPixels);
 // The DE chains of the surface pass's normals (surface.comp) on a CPU device, whose cores wait
 // on each result of a chain: 8 (four hits an invocation, their 24 taps in eights) where the
 // march takes eight rays (`marchRays`, marchRaysFor: enough work planned to repay compiling the
-// larger shaders), else 4 (two hits' twelve taps in fours; moonflake 1280x720: surface pass
-// 66 -> 54.5 ms against 2); 2 on a GPU, which hides that latency with other warps and pays for
-// each chain in registers.
+// larger shaders), else 4 (two hits' twelve taps in fours); 2 on a GPU, which hides that
+// latency with other warps and pays for each chain in registers.
 int surfaceChainsFor(const gpu::DeviceInfo& device, int marchRays);
 // The cones each march_cone.comp invocation marches, as that many DE chains: 8 (two columns of
-// four blocks) where the march takes eight rays (a CPU device with enough work planned;
-// devils-axis 1280x720: the pass 16.7 -> 14.3 ms against 2), else 2 (one above the other): on a
-// GPU each chain costs registers and a frame's blocks are few threads already, and a CPU
-// device's single 1280x720 still does not win back compiling the larger shader (the whole
-// `still` 0.352 -> 0.367 s with eight cones and four hits a surface invocation, 8 rounds).
+// four blocks) where the march takes eight rays (a CPU device with enough work planned), else 2
+// (one above the other): on a GPU each chain costs registers and a frame's blocks are few
+// threads already, and a CPU device's single 1280x720 still does not win back compiling the
+// larger shader.
 int coneChainsFor(int marchRays);
 // The workgroups of march_cone.comp for a tile: one invocation per `chains` blocks of
 // FRAC_CONE_BLOCK pixels a side that the tile touches (blocks are the frame's, so a tile edge

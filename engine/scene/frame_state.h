@@ -29,7 +29,7 @@ struct MarchState {
   int samples = 1;        // anti-aliasing: 1..64 stratified sub-pixel samples per pixel
   // render.over_relaxation: the step multiplier of over-relaxed sphere tracing (fractal::march).
   // 1 = the seed's plain steps (the march of docs/shading.md, the default); fractal::kOverRelaxation is
-  // the measured best: the same image within a pixel cone, 12-14 % fewer DE evaluations.
+  // the measured best: the same image within a pixel cone, fewer DE evaluations (docs/shading.md).
   float overRelaxation = 1.0f;
 };
 

@@ -46,7 +46,7 @@ ShaderSource generateMarchShader(fractal::OperatorStackView stack, const MarchSh
 // normals' DE taps in `chains` (2, 4 or 8; render::surfaceChainsFor) dependency chains.
 // `coloringFlag` (FRAC_COLORING_*) and `deAo` (ao.mode de, enabled) are compiled in: neither
 // is animatable, and lavapipe ran the other colourings' and the DE AO's arms under a zero mask
-// in every SIMD row (15 % of devils-axis's surface pass).
+// in every SIMD row.
 ShaderSource generateSurfaceShader(fractal::OperatorStackView stack, int chains = 2,
                                    int coloringFlag = FRAC_COLORING_ORBIT_TRAP, bool deAo = false);
 // The cone pass before it: where each block of pixels may start marching (march_cone.comp);
