@@ -10,7 +10,7 @@
 // with eight, sink[2i] the first four's and sink[2i + 1] the last four's.
 //@include "shared/frame_abi.h"
 //@inject MARCH_RAYS
-layout(local_size_x = 64) in;
+layout(local_size_x = FRAC_LIST_WORKGROUP) in;
 
 layout(std140, set = 0, binding = 0) uniform FrameBlock { FrameUniforms u; };
 layout(std430, set = 0, binding = 1) writeonly buffer Sink { vec4 sink[]; };

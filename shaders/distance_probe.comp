@@ -7,7 +7,7 @@
 //   [0] x DE, yzw orbit-trap weights;  [1] x/y/z origin/plane/point trap, w DE-based AO;
 //   [2] rgb paletteColor(t), w 0.
 //@include "shared/frame_abi.h"
-layout(local_size_x = 64) in;
+layout(local_size_x = FRAC_LIST_WORKGROUP) in;
 
 layout(std140, set = 0, binding = 0) uniform FrameBlock { FrameUniforms u; };
 layout(std430, set = 0, binding = 1) readonly buffer Inputs { vec4 inputs[]; };

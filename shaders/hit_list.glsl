@@ -24,7 +24,8 @@ layout(std430, set = 0, binding = FRAC_HIT_LIST_BINDING) restrict buffer HitList
 // The pixel of a pass dispatched over the whole list (workgroups of 64 in rows of workgroups;
 // see render::hitGroupsFor): false past its end.
 bool listedHit(out ivec2 pixel) {
-  uint index = (gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x) * 64u + gl_LocalInvocationIndex;
+  uint index = (gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x) * uint(FRAC_LIST_WORKGROUP) +
+               gl_LocalInvocationIndex;
   uint count = hitList.header[FRAC_HIT_LIST_COUNT];
   pixel = unpackPixel(hitList.pixels[min(index, max(count, 1u) - 1u)]);
   return index < count;

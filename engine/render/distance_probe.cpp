@@ -9,7 +9,7 @@
 
 namespace fracaleido::render {
 namespace {
-constexpr uint32_t kProbeWorkgroupSize = 64;         // distance_probe.comp's local_size_x
+constexpr uint32_t kProbeWorkgroupSize = FRAC_LIST_WORKGROUP;  // distance_probe.comp's local_size_x
 constexpr size_t kInputVec4s = 2, kResultVec4s = 3;  // per point (distance_probe.comp)
 }  // namespace
 

@@ -89,7 +89,8 @@ uint64_t hitListPixels(glm::ivec2 resolution, int tileSize, uint64_t limitBytes)
 }
 
 gpu::WorkGroups hitGroupsFor(uint32_t hits, uint32_t groupsPerRow) {
-  const uint32_t groups = (hits + 63u) / 64u, row = std::max(1u, groupsPerRow);
+  constexpr uint32_t kGroup = FRAC_LIST_WORKGROUP;
+  const uint32_t groups = (hits + kGroup - 1) / kGroup, row = std::max(1u, groupsPerRow);
   if (groups <= row) return {groups, 1, 1};
   return {row, (groups + row - 1) / row, 1};
 }

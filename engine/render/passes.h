@@ -85,7 +85,7 @@ uint64_t hitListLimitBytes(uint64_t maxStorageBufferBytes, uint64_t budgetBytes 
 bool hitListCovers(glm::ivec2 resolution, uint64_t limitBytes);
 uint64_t hitListPixels(glm::ivec2 resolution, int tileSize, uint64_t limitBytes);
 uint64_t hitListBytes(uint64_t pixels);
-// The workgroups of a pass over `hits` listed hits (HBAO, the blur, shade; 64 a workgroup,
+// The workgroups of a pass over `hits` listed hits (HBAO, the blur, shade; FRAC_LIST_WORKGROUP a workgroup,
 // hit_list.glsl): a row of at most `groupsPerRow` (the device's limit of workgroups in x, 65535
 // on lavapipe, which 4.2 M hits would pass), then as many rows as it takes.
 gpu::WorkGroups hitGroupsFor(uint32_t hits, uint32_t groupsPerRow);

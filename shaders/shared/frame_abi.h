@@ -9,6 +9,9 @@
 #define FRAC_OPERATOR_SLOTS 3  // vec4s per operator; must equal fractal::kOperatorSlots
 #define FRAC_EXTENSION_SLOTS 16  // vec4s reserved for new frame fields (FrameUniforms::extension)
 #define FRAC_WORKGROUP_SIZE 8  // 8x8 workgroups measured best on lavapipe (docs/performance.md)
+// Invocations of a workgroup over a list (the hit list's passes, the probe, the bench kernel):
+// as many as an 8x8 one, so the image passes that also run over the hit list keep their size.
+#define FRAC_LIST_WORKGROUP (FRAC_WORKGROUP_SIZE * FRAC_WORKGROUP_SIZE)
 #define FRAC_MAX_SAMPLES 64    // anti-aliasing samples per pixel
 #define FRAC_MAX_BLUR_RADIUS 16
 #define FRAC_CONE_BLOCK 4  // pixels a side of the blocks march_cone.comp marches one cone for

@@ -17,7 +17,7 @@
 namespace fracaleido::bench {
 namespace {
 
-constexpr uint32_t kLocalSize = 64;     // de_throughput.comp's local_size_x
+constexpr uint32_t kLocalSize = FRAC_LIST_WORKGROUP;  // de_throughput.comp's local_size_x
 constexpr uint32_t kWorkGroups = 1024;  // 65536 invocations, as the FMA peak's
 
 // de_throughput.comp's startDirection, in the same float operations.
