@@ -26,6 +26,7 @@ struct Ease {
 // Indexed by EaseCurve (None is "none").
 inline constexpr std::array<std::string_view, 11> kEaseCurveNames = {
     "none", "sine", "quad", "cubic", "quart", "quint", "expo", "circ", "back", "bounce", "elastic"};
+static_assert(kEaseCurveNames.size() == static_cast<size_t>(EaseCurve::Elastic) + 1, "a name for every EaseCurve");
 
 // The warped u. u outside [0, 1] is clamped.
 double applyEase(Ease ease, double u);

@@ -52,6 +52,8 @@ constexpr scene::ColoringMode kColoringModeValues[] = {scene::ColoringMode::Orbi
                                                        scene::ColoringMode::PointTrap};
 constexpr std::string_view kAoModes[] = {"hbao", "de"};
 constexpr AoMode kAoModeValues[] = {AoMode::Hbao, AoMode::De};
+static_assert(std::size(kColoringModes) == std::size(kColoringModeValues), "a word for every colouring mode");
+static_assert(std::size(kAoModes) == std::size(kAoModeValues), "a word for every AO mode");
 
 }  // namespace
 
