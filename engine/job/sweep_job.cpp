@@ -331,8 +331,10 @@ SweepResult runSweep(const SweepRequest& request, const SweepCallbacks& callback
     Clock::time_point previous = renderingBegan;
     for (const Work& w : work) {
       const timeline::Timeline& t = timelines.at(w.index);
-      render::FrameRenderer* renderer =
-          &session.rendererFor(t, request.resolution.has_value(), timeline::evaluate(t, sweep.timeSeconds));
+      // The still's frame, and what a new renderer warms up for (a clip's colouring and AO
+      // mode are the same at every time).
+      const scene::FrameState still = timeline::evaluate(t, sweep.timeSeconds);
+      render::FrameRenderer* renderer = &session.rendererFor(t, request.resolution.has_value(), still);
       result.renderers = session.renderersMade();
       if (files.clips) {
         const output::FramePattern pattern = files.clip(w.index);
@@ -346,13 +348,12 @@ SweepResult runSweep(const SweepRequest& request, const SweepCallbacks& callback
           sink.consume({f, seconds, state.background, state.exposure}, renderer->render(state));
         }
       } else if ((result.stoppedBySignal = StopSignals::received()) == 0) {
-        const scene::FrameState state = timeline::evaluate(t, sweep.timeSeconds);
-        FrameBuffers frame = renderer->render(state);
+        FrameBuffers frame = renderer->render(still);
         colors.toWorkingSpace(frame);
         output::writeImage(
             files.stills().pathFor(w.index), frame,
-            imageWriteSettings(colors, state.background, state.exposure, 0,
-                               {kVersion, t.contentHash, t.displayPath, state.frame, sweep.timeSeconds}));
+            imageWriteSettings(colors, still.background, still.exposure, 0,
+                               {kVersion, t.contentHash, t.displayPath, still.frame, sweep.timeSeconds}));
       }
       if (result.stoppedBySignal) break;
       ++result.written;

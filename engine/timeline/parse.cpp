@@ -274,16 +274,18 @@ static bool isDefaulted(const OperatorParam& param) {
   return std::visit([](const auto& p) { return p.defaulted; }, param);
 }
 
+static std::vector<std::string_view> paramKeys(const fractal::OperatorDescriptor& descriptor) {
+  std::vector<std::string_view> keys;
+  for (const fractal::ParamSpec& spec : descriptor.params) keys.push_back(spec.key);
+  return keys;
+}
+
 // An operator's parameters, in document order; the ones not written take the descriptor's
 // defaults (located at the map), the required ones missing are an error.
 static OperatorItem readOperatorBody(const fractal::OperatorDescriptor& descriptor, const Field& map,
                                      const FileLoc& itemLoc) {
   OperatorItem op{&descriptor, {}, itemLoc};
-  std::vector<std::string_view> keys;
-  for (const fractal::ParamSpec& spec : descriptor.params) {
-    keys.push_back(spec.key);
-    op.params.push_back(defaultOperatorParam(spec, map.loc));
-  }
+  for (const fractal::ParamSpec& spec : descriptor.params) op.params.push_back(defaultOperatorParam(spec, map.loc));
   const auto checkPairs = [&](std::string_view justRead, bool afterAll) {
     for (const fractal::ParamSpec& spec : descriptor.params) {
       if (spec.atMost.empty()) continue;
@@ -296,7 +298,7 @@ static OperatorItem readOperatorBody(const fractal::OperatorDescriptor& descript
       if (afterAll && lowWritten != highWritten) checkAtMost(op, spec, map.path, lowWritten);
     }
   };
-  forEachEntry(map, keys, [&](std::string_view key, const Field& value) {
+  forEachEntry(map, paramKeys(descriptor), [&](std::string_view key, const Field& value) {
     const size_t index = static_cast<size_t>(fractal::paramIndex(descriptor, key));
     op.params[index] = readOperatorParam(descriptor.params[index], value);
     checkPairs(key, false);
@@ -305,12 +307,6 @@ static OperatorItem readOperatorBody(const fractal::OperatorDescriptor& descript
     if (descriptor.params[i].required && isDefaulted(op.params[i])) failMissingKey(map, descriptor.params[i].key);
   checkPairs("", true);
   return op;
-}
-
-static std::vector<std::string_view> paramKeys(const fractal::OperatorDescriptor& descriptor) {
-  std::vector<std::string_view> keys;
-  for (const fractal::ParamSpec& spec : descriptor.params) keys.push_back(spec.key);
-  return keys;
 }
 
 static const std::string kOperatorForm = "a map with one operator name as its key (plane_fold: {...})";

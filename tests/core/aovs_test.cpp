@@ -1,10 +1,10 @@
 // The AOV table (core/aovs.h): its rows' channels, and docs/shading.md's table made from it.
 #include "core/aovs.h"
 
+#include "../doc_table.h"
+
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <iterator>
 #include <set>
 #include <string>
 
@@ -37,13 +37,7 @@ TEST(Aovs, NamedRowsAreFoundByName) {
 // docs/shading.md's AOV table is the one the table makes: a new or changed AOV cannot leave
 // the documentation behind.
 TEST(Aovs, DocumentationTableIsTheAovTable) {
-  std::ifstream file(std::string(FRACALEIDO_SOURCE_DIR) + "/docs/shading.md");
-  ASSERT_TRUE(file) << "docs/shading.md";
-  const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-  const std::string table = aovTableMarkdown();
-  EXPECT_NE(text.find("\n\n" + table + "\n"), std::string::npos)
-      << "docs/shading.md should hold this table (made by fracaleido::aovTableMarkdown()):\n"
-      << table;
+  EXPECT_TRUE(testing::docsHoldTable("shading.md", aovTableMarkdown(), "fracaleido::aovTableMarkdown()"));
 }
 
 }  // namespace

@@ -1,12 +1,11 @@
 #include "fractal/operator.h"
 
-#include <fstream>
-#include <iterator>
 #include <string>
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
+#include "../doc_table.h"
 #include "core/errors.h"
 #include "fractal/operator_table.h"
 
@@ -146,20 +145,11 @@ TEST(Operators, PackedParametersFollowTheGlslLayout) {
   EXPECT_EQ(pack(makeOperator("sphere_fold", {0.25f, 1.0f}))[0], glm::vec4(0.25f, 1.0f, 4.0f, 0));
 }
 
-}  // namespace fracaleido::fractal
-
-namespace fracaleido::fractal {
-
 // docs/timeline-format.md's operator table is the one the descriptors make: a new or changed
 // operator cannot leave the documentation behind.
 TEST(Operators, DocumentationTableIsTheDescriptors) {
-  std::ifstream file(std::string(FRACALEIDO_SOURCE_DIR) + "/docs/timeline-format.md");
-  ASSERT_TRUE(file) << "docs/timeline-format.md";
-  const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-  const std::string table = operatorTableMarkdown();
-  EXPECT_NE(text.find("\n\n" + table + "\n"), std::string::npos)
-      << "docs/timeline-format.md should hold this table (made by fractal::operatorTableMarkdown()):\n"
-      << table;
+  EXPECT_TRUE(
+      testing::docsHoldTable("timeline-format.md", operatorTableMarkdown(), "fractal::operatorTableMarkdown()"));
 }
 
 }  // namespace fracaleido::fractal
