@@ -10,12 +10,10 @@
 // DE-based reference than no blur at all: correlation 0.56 against 0.67 unblurred and 0.73
 // with normals, Devils Hedron at 640x360). Background taps are skipped.
 //@include "shared/frame_abi.h"
-#define FRAC_HIT_LIST_BINDING 4
 layout(local_size_x = FRAC_WORKGROUP_SIZE, local_size_y = FRAC_WORKGROUP_SIZE) in;
 
 //@include "frame_blocks.glsl"
-layout(set = 0, binding = 2, rgba16f) uniform readonly image2D aoIn;
-layout(set = 0, binding = 3, rgba16f) uniform writeonly image2D aoOut;
+//@inject BINDINGS
 layout(push_constant) uniform BlurBlock { BlurPush push; };
 
 //@include "gbuffer.glsl"

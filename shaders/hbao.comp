@@ -14,13 +14,10 @@
 // counts 1), and ao = clamp(1 - strength * occlusion, 0, 1). Defaults tuned against the
 // DE-based AO: docs/shading.md, "How close HBAO gets".
 //@include "shared/frame_abi.h"
-#define FRAC_HIT_LIST_BINDING 5
 layout(local_size_x = FRAC_WORKGROUP_SIZE, local_size_y = FRAC_WORKGROUP_SIZE) in;
 
 //@include "frame_blocks.glsl"
-layout(set = 0, binding = 2, rgba32f) uniform readonly image2D gSurface;
-layout(set = 0, binding = 3, rgba16f) uniform readonly image2D gNormal;
-layout(set = 0, binding = 4, rgba16f) uniform writeonly image2D aoImage;
+//@inject BINDINGS
 layout(push_constant) uniform PassBlock { PassPush push; };
 
 //@include "gbuffer.glsl"
@@ -36,7 +33,7 @@ float interleavedGradientNoise(vec2 pixel) {
 
 // World position of the G-buffer sample at `pixel` (depth along the view axis).
 vec3 worldPosition(ivec2 pixel, float depth) {
-  return perPixel.cameraPosition.xyz + depth * viewRay(vec2(pixel) + push.jitter.xy);
+  return pointAtDepth(cameraRay(pixel, push.jitter), depth);
 }
 
 void main() {

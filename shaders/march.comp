@@ -44,26 +44,12 @@
 #if FRAC_MARCH_PHASE != 0 && FRAC_MARCH_RAYS != 8
 #error "the march comes in parts only with eight rays an invocation"
 #endif
-#if FRAC_MARCH_PHASE == 0
-#define FRAC_HIT_LIST_BINDING 4
-#define FRAC_BLOCK_LIST_BINDING 5
-#else
-#define FRAC_CONTINUATION_BINDING 4
-#define FRAC_HIT_LIST_BINDING 5
-#define FRAC_BLOCK_LIST_BINDING 6
-#endif
 // A block's 16 pixels take 16 / FRAC_MARCH_RAYS invocations.
 #define FRAC_BLOCK_INVOCATIONS (FRAC_CONE_BLOCK * FRAC_CONE_BLOCK / FRAC_MARCH_RAYS)
 layout(local_size_x = FRAC_MARCH_GROUP_BLOCKS * FRAC_BLOCK_INVOCATIONS) in;
 
 //@include "frame_blocks.glsl"
-layout(set = 0, binding = 2, rgba32f) uniform writeonly image2D gSurface;
-layout(set = 0, binding = 3, rgba32f) uniform readonly image2D coneImage;  // march_cone.comp
-#if FRAC_MARCH_PHASE != 0
-// The lists of the rays a part left going, one texel each (saveRay), in the order they came:
-// list k in the half k % 2 of the image (a list is read while the next is written).
-layout(set = 0, binding = FRAC_CONTINUATION_BINDING, rgba32f) uniform image2D continuation;
-#endif
+//@inject BINDINGS
 layout(push_constant) uniform PassBlock { PassPush push; };
 
 //@include "gbuffer.glsl"
@@ -80,7 +66,7 @@ layout(push_constant) uniform PassBlock { PassPush push; };
 // at least the hit threshold, so that a relaxed step never jumps the shell the seed's march
 // would stop in), go back to the plain step from the previous sample and march plainly from
 // there on. CPU twin: fractal::march.
-struct Ray {
+struct MarchedRay {
   vec3 dir;
   float t;
   float end;         // where the march gives up: max_distance, or where it leaves the bounding sphere
@@ -96,10 +82,10 @@ struct Ray {
 };
 
 // `cone`, `blockPixels`: the ray's block's cone texel and pixel count, as rayStart takes them.
-Ray startRay(vec3 origin, vec3 dir, float maxDistance, vec2 cone, int blockPixels) {
-  RayStart start = rayStart(origin, dir, maxDistance, cone, blockPixels);
-  Ray r;
-  r.dir = dir;
+MarchedRay startRay(CameraRay ray, float maxDistance, vec2 cone, int blockPixels) {
+  RayStart start = rayStart(ray.origin, ray.dir, maxDistance, cone, blockPixels);
+  MarchedRay r;
+  r.dir = ray.dir;
   r.t = start.t;
   r.end = start.end;
   r.previous = 0.0;
@@ -115,7 +101,7 @@ Ray startRay(vec3 origin, vec3 dir, float maxDistance, vec2 cone, int blockPixel
 }
 
 // One step of a ray that is not done, with the DE `dist` at its current t.
-void advance(inout Ray r, float dist, float coneFactor) {
+void advance(inout MarchedRay r, float dist, float coneFactor) {
   r.steps += 1;
   if (r.omega > 1.0 && dist + r.previous < r.stepLength + r.t * coneFactor) {
     r.t += r.previous - r.stepLength;
@@ -196,7 +182,7 @@ uint reserveRays(int list, uint count) {
 // (an earlier sample's, or the renderer's clear) reads as a miss all the same (gbuffer.glsl), and
 // the stores of two thirds of the marched rays are saved (lavapipe stores a texel one lane at a
 // time: devils-axis 1280x720 without AOVs, the march 36.0 -> 33.7 ms).
-void writeSurface(Ray r, ivec2 pixel, inout uint hitSlot) {
+void writeSurface(MarchedRay r, ivec2 pixel, inout uint hitSlot) {
   if (!r.hit) {  // no gNormal, gTrap: read only where gSurface says hit (gbuffer.glsl)
     if (FRAC_STEPS_AOV == 0) return;
     imageStore(gSurface, pixel, vec4(r.t, infinity(), float(r.steps) + r.coneShare, -float(push.modes.w)));
@@ -229,7 +215,7 @@ int restartSteps(int list, int firstRounds) {
 }
 
 // In slot `slot` of list `list`, the next of the invocation's (reserveRays).
-void saveRay(Ray r, ivec2 pixel, int list, inout uint slot) {
+void saveRay(MarchedRay r, ivec2 pixel, int list, inout uint slot) {
   ivec2 local = pixel - push.tile.xy;
   float step = r.omega == 1.0 ? -r.stepLength : r.stepLength;
   imageStore(continuation, continuationTexel(list, slot++),
@@ -237,13 +223,13 @@ void saveRay(Ray r, ivec2 pixel, int list, inout uint slot) {
 }
 
 // Continued ray `slot` of list `list`, or a ray that is done with no pixel past the list's end.
-Ray resumeRay(int list, uint slot, vec3 origin, float maxDistance, out ivec2 pixel, out bool has) {
+MarchedRay resumeRay(int list, uint slot, float maxDistance, out ivec2 pixel, out bool has) {
   has = slot < blockList.header[FRAC_RAY_LIST_COUNT(list)];
   vec4 saved = imageLoad(continuation, continuationTexel(list, has ? slot : 0u));
   int code = int(saved.x), local = code >> 3;
   pixel = push.tile.xy + ivec2(local & (FRAC_CONTINUATION_PITCH - 1), local / FRAC_CONTINUATION_PITCH);
   ivec2 block = pixel / FRAC_CONE_BLOCK;
-  Ray r = startRay(origin, primaryRay(vec2(pixel) + push.jitter.xy), maxDistance, imageLoad(coneImage, block).xy,
+  MarchedRay r = startRay(cameraRay(pixel, push.jitter), maxDistance, imageLoad(coneImage, block).xy,
                    framePixelsOfBlock(block));
   r.t = saved.y;
   r.previous = saved.z;
@@ -270,7 +256,7 @@ int nextList() {
 
 #if FRAC_MARCH_RAYS == 2
 // Up to `turns` turns of two rays, the DE of both points at once (distanceEstimatePair).
-void marchPair(inout Ray a, inout Ray b, vec3 origin, float coneFactor, int turns) {
+void marchPair(inout MarchedRay a, inout MarchedRay b, vec3 origin, float coneFactor, int turns) {
   for (int step = 0; step < turns; ++step) {
     if (a.done && b.done) break;
     vec2 dist = distanceEstimatePair(origin + a.t * a.dir, origin + b.t * b.dir);
@@ -282,7 +268,7 @@ void marchPair(inout Ray a, inout Ray b, vec3 origin, float coneFactor, int turn
 // Up to `turns` turns of four rays, the DE of all four points at once (distanceEstimateQuad).
 // While one ray goes on, the others' chains evaluate points nobody reads. (The step count
 // alone ends each loop, so lavapipe can specialise it on it.)
-void marchQuad(inout Ray a, inout Ray b, inout Ray c, inout Ray d, vec3 origin, float coneFactor, int turns) {
+void marchQuad(inout MarchedRay a, inout MarchedRay b, inout MarchedRay c, inout MarchedRay d, vec3 origin, float coneFactor, int turns) {
   for (int step = 0; step < turns; ++step) {
     if (a.done && b.done && c.done && d.done) break;
     vec4 dist = distanceEstimateQuad(origin + a.t * a.dir, origin + b.t * b.dir, origin + c.t * c.dir,
@@ -295,7 +281,7 @@ void marchQuad(inout Ray a, inout Ray b, inout Ray c, inout Ray d, vec3 origin, 
 }
 #elif FRAC_MARCH_RAYS == 8
 // marchQuad for eight rays, through distanceEstimateOct.
-void marchOct(inout Ray a, inout Ray b, inout Ray c, inout Ray d, inout Ray e, inout Ray f, inout Ray g, inout Ray h,
+void marchOct(inout MarchedRay a, inout MarchedRay b, inout MarchedRay c, inout MarchedRay d, inout MarchedRay e, inout MarchedRay f, inout MarchedRay g, inout MarchedRay h,
               vec3 origin, float coneFactor, int turns) {
   for (int step = 0; step < turns; ++step) {
     if (a.done && b.done && c.done && d.done && e.done && f.done && g.done && h.done) break;
@@ -317,10 +303,10 @@ void marchOct(inout Ray a, inout Ray b, inout Ray c, inout Ray d, inout Ray e, i
 
 // After the loop: whether a ray of the tile moves on to the next part (still going, and there
 // is one), else it writes its texel (finish).
-bool goesOn(Ray r, bool has, int next) { return has && !r.done && next >= 0; }
+bool goesOn(MarchedRay r, bool has, int next) { return has && !r.done && next >= 0; }
 
 // The slots a ray asks for (reserveRays, reserveHits): one on the next list, or one on the hit list.
-void countSlots(Ray r, bool has, int next, inout uint saves, inout uint hits) {
+void countSlots(MarchedRay r, bool has, int next, inout uint saves, inout uint hits) {
   if (goesOn(r, has, next)) {
     ++saves;
   } else if (has && r.hit) {
@@ -329,7 +315,7 @@ void countSlots(Ray r, bool has, int next, inout uint saves, inout uint hits) {
 }
 
 // The ray's end of this dispatch, in the next of the invocation's slots.
-void finish(Ray r, ivec2 pixel, bool has, int next, inout uint saveSlot, inout uint hitSlot) {
+void finish(MarchedRay r, ivec2 pixel, bool has, int next, inout uint saveSlot, inout uint hitSlot) {
 #if FRAC_MARCH_PHASE != 0
   if (goesOn(r, has, next)) {
     saveRay(r, pixel, next, saveSlot);
@@ -349,7 +335,7 @@ int firstRounds() { return FRAC_MARCH_EARLY != 0 ? FRAC_MARCH_FIRST_ROUNDS_EARLY
 // ray; the first part's fixed turns (FRAC_MARCH_FIRST_ROUNDS rounds) were too many for rows
 // whose rays end early and too few for those whose rays go on together (docs/shading.md,
 // step 19). The sum is uniform over the subgroup, so the row leaves the loop as one.
-bool fewStillGo(Ray a, Ray b, Ray c, Ray d, Ray e, Ray f, Ray g, Ray h) {
+bool fewStillGo(MarchedRay a, MarchedRay b, MarchedRay c, MarchedRay d, MarchedRay e, MarchedRay f, MarchedRay g, MarchedRay h) {
 #if FRAC_MARCH_EARLY
   int going = int(!a.done) + int(!b.done) + int(!c.done) + int(!d.done) + int(!e.done) + int(!f.done) +
               int(!g.done) + int(!h.done);
@@ -369,6 +355,8 @@ void main() {
   // where their cone handed over, alike (step 9 of docs/shading.md, with two rays: the march
   // 126 -> 119 ms against a row of 8 columns by 2 rows, devils-axis 1280x720). Pixels outside
   // the tile are not marched (a block that a tile edge cuts is listed by both tiles).
+  // One origin for the invocation's rays, the pinhole's (camera.glsl cameraRay): the march
+  // loops keep each ray's direction and t only.
   vec3 origin = perPixel.cameraPosition.xyz;
   float coneFactor = perPixel.march.x;
   float maxDistance = perPixel.march.y;
@@ -379,14 +367,14 @@ void main() {
   if (first >= blockList.header[FRAC_RAY_LIST_COUNT(list)]) return;
   ivec2 pixel, pixelB, pixelC, pixelD, pixelE, pixelF, pixelG, pixelH;
   bool hasA, hasB, hasC, hasD, hasE, hasF, hasG, hasH;
-  Ray a = resumeRay(list, first, origin, maxDistance, pixel, hasA);
-  Ray b = resumeRay(list, first + 1u, origin, maxDistance, pixelB, hasB);
-  Ray c = resumeRay(list, first + 2u, origin, maxDistance, pixelC, hasC);
-  Ray d = resumeRay(list, first + 3u, origin, maxDistance, pixelD, hasD);
-  Ray e = resumeRay(list, first + 4u, origin, maxDistance, pixelE, hasE);
-  Ray f = resumeRay(list, first + 5u, origin, maxDistance, pixelF, hasF);
-  Ray g = resumeRay(list, first + 6u, origin, maxDistance, pixelG, hasG);
-  Ray h = resumeRay(list, first + 7u, origin, maxDistance, pixelH, hasH);
+  MarchedRay a = resumeRay(list, first, maxDistance, pixel, hasA);
+  MarchedRay b = resumeRay(list, first + 1u, maxDistance, pixelB, hasB);
+  MarchedRay c = resumeRay(list, first + 2u, maxDistance, pixelC, hasC);
+  MarchedRay d = resumeRay(list, first + 3u, maxDistance, pixelD, hasD);
+  MarchedRay e = resumeRay(list, first + 4u, maxDistance, pixelE, hasE);
+  MarchedRay f = resumeRay(list, first + 5u, maxDistance, pixelF, hasF);
+  MarchedRay g = resumeRay(list, first + 6u, maxDistance, pixelG, hasG);
+  MarchedRay h = resumeRay(list, first + 7u, maxDistance, pixelH, hasH);
 #else
   uint slot = gl_WorkGroupID.x * FRAC_MARCH_GROUP_BLOCKS + gl_LocalInvocationIndex / FRAC_BLOCK_INVOCATIONS;
   if (slot >= blockList.header[FRAC_BLOCK_LIST_COUNT]) return;
@@ -401,15 +389,15 @@ void main() {
   bool hasA = inTile(pixel, push.tile), hasB = inTile(pixelB, push.tile);
   vec2 cone = imageLoad(coneImage, block).xy;
   int blockPixels = framePixelsOfBlock(block);
-  Ray a = startRay(origin, primaryRay(vec2(pixel) + push.jitter.xy), maxDistance, cone, blockPixels);
-  Ray b = startRay(origin, primaryRay(vec2(pixelB) + push.jitter.xy), maxDistance, cone, blockPixels);
+  MarchedRay a = startRay(cameraRay(pixel, push.jitter), maxDistance, cone, blockPixels);
+  MarchedRay b = startRay(cameraRay(pixelB, push.jitter), maxDistance, cone, blockPixels);
   a.done = a.done || !hasA;
   b.done = b.done || !hasB;
 #if FRAC_MARCH_RAYS >= 4
   ivec2 pixelC = pixel + ivec2(0, 2), pixelD = pixel + ivec2(0, 3);
   bool hasC = inTile(pixelC, push.tile), hasD = inTile(pixelD, push.tile);
-  Ray c = startRay(origin, primaryRay(vec2(pixelC) + push.jitter.xy), maxDistance, cone, blockPixels);
-  Ray d = startRay(origin, primaryRay(vec2(pixelD) + push.jitter.xy), maxDistance, cone, blockPixels);
+  MarchedRay c = startRay(cameraRay(pixelC, push.jitter), maxDistance, cone, blockPixels);
+  MarchedRay d = startRay(cameraRay(pixelD, push.jitter), maxDistance, cone, blockPixels);
   c.done = c.done || !hasC;
   d.done = d.done || !hasD;
 #endif
@@ -418,10 +406,10 @@ void main() {
   ivec2 pixelG = pixel + ivec2(1, 2), pixelH = pixel + ivec2(1, 3);
   bool hasE = inTile(pixelE, push.tile), hasF = inTile(pixelF, push.tile);
   bool hasG = inTile(pixelG, push.tile), hasH = inTile(pixelH, push.tile);
-  Ray e = startRay(origin, primaryRay(vec2(pixelE) + push.jitter.xy), maxDistance, cone, blockPixels);
-  Ray f = startRay(origin, primaryRay(vec2(pixelF) + push.jitter.xy), maxDistance, cone, blockPixels);
-  Ray g = startRay(origin, primaryRay(vec2(pixelG) + push.jitter.xy), maxDistance, cone, blockPixels);
-  Ray h = startRay(origin, primaryRay(vec2(pixelH) + push.jitter.xy), maxDistance, cone, blockPixels);
+  MarchedRay e = startRay(cameraRay(pixelE, push.jitter), maxDistance, cone, blockPixels);
+  MarchedRay f = startRay(cameraRay(pixelF, push.jitter), maxDistance, cone, blockPixels);
+  MarchedRay g = startRay(cameraRay(pixelG, push.jitter), maxDistance, cone, blockPixels);
+  MarchedRay h = startRay(cameraRay(pixelH, push.jitter), maxDistance, cone, blockPixels);
   e.done = e.done || !hasE;
   f.done = f.done || !hasF;
   g.done = g.done || !hasG;

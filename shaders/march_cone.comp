@@ -23,12 +23,10 @@
 //@include "shared/frame_abi.h"
 //@inject STEPS_AOV
 //@inject CONE_CHAINS
-#define FRAC_BLOCK_LIST_BINDING 4
 layout(local_size_x = FRAC_WORKGROUP_SIZE, local_size_y = FRAC_WORKGROUP_SIZE) in;
 
 //@include "frame_blocks.glsl"
-layout(set = 0, binding = 2, rgba32f) uniform writeonly image2D coneImage;
-layout(set = 0, binding = 3, rgba32f) uniform writeonly image2D gSurface;
+//@inject BINDINGS
 layout(push_constant) uniform PassBlock { PassPush push; };
 
 //@include "gbuffer.glsl"
@@ -61,12 +59,12 @@ Cone startCone(ivec2 block, bool coneOn) {
   vec2 first = vec2(block * FRAC_CONE_BLOCK) + push.jitter.xy;
   vec2 last = first + vec2(FRAC_CONE_BLOCK - 1);
   Cone c;
-  c.axis = primaryRay(0.5 * (first + last));
+  c.axis = pinholeDirection(0.5 * (first + last));
   float k = 0.0;  // the widest chord: the largest angle to a point of a convex region is at a corner
-  k = max(k, distance(c.axis, primaryRay(first)));
-  k = max(k, distance(c.axis, primaryRay(last)));
-  k = max(k, distance(c.axis, primaryRay(vec2(first.x, last.y))));
-  k = max(k, distance(c.axis, primaryRay(vec2(last.x, first.y))));
+  k = max(k, distance(c.axis, pinholeDirection(first)));
+  k = max(k, distance(c.axis, pinholeDirection(last)));
+  k = max(k, distance(c.axis, pinholeDirection(vec2(first.x, last.y))));
+  k = max(k, distance(c.axis, pinholeDirection(vec2(last.x, first.y))));
   k *= 1.001;  // rounding of the directions
   c.chord = k;
   c.spread = k + perPixel.march.x;
@@ -167,8 +165,8 @@ void listOrShare(ivec2 block, Cone c, inout uint slot) {
   }
   for (int i = 0; i < FRAC_CONE_BLOCK * FRAC_CONE_BLOCK && c.steps > 0 && !entering; ++i) {
     ivec2 pixel = block * FRAC_CONE_BLOCK + ivec2(i % FRAC_CONE_BLOCK, i / FRAC_CONE_BLOCK);
-    RayStart start = rayStart(perPixel.cameraPosition.xyz, primaryRay(vec2(pixel) + push.jitter.xy), perPixel.march.y,
-                              cone, blockPixels);
+    CameraRay ray = cameraRay(pixel, push.jitter);
+    RayStart start = rayStart(ray.origin, ray.dir, perPixel.march.y, cone, blockPixels);
     if (start.coneShare > 0.0 && inTile(pixel, push.tile))
       imageStore(gSurface, pixel, vec4(start.t, infinity(), start.coneShare, -float(push.modes.w)));
   }

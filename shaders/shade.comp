@@ -15,34 +15,21 @@
 // Averages for what filters like colour; the front-most sample for what is data (depth,
 // normals, trap values, positions), which an average across a silhouette would turn into
 // nonsense. The AOV outputs are the images of engine/core/aovs.h's table (each row says which
-// image and components hold it and how its samples combine), in its numbering: binding 7 +
-// Aov::image. They exist only where the renderer wants AOVs (an EXR); display outputs need
-// accColor alone, and without FRAC_AOV_OUTPUTS the images are neither bound nor written.
+// image and components hold it and how its samples combine), by its names (kAovImageNames).
+// They exist only where the renderer wants AOVs (an EXR); display outputs need accColor
+// alone, and without FRAC_AOV_OUTPUTS the images are neither bound nor written. The
+// declarations are generated (shader::shadeBindings).
 //@inject AOV_OUTPUTS
 //@include "shared/frame_abi.h"
-#if FRAC_AOV_OUTPUTS && FRAC_AOV_IMAGES != 5
-#error "shade.comp declares 5 AOV output images; engine/core/aovs.h's table has FRAC_AOV_IMAGES"
-#endif
-#define FRAC_HIT_LIST_BINDING (7 + FRAC_AOV_IMAGES)  // after the images (render::buildPipeline)
 layout(local_size_x = FRAC_WORKGROUP_SIZE, local_size_y = FRAC_WORKGROUP_SIZE) in;
 
 //@include "frame_blocks.glsl"
-layout(set = 0, binding = 2, rgba32f) uniform readonly image2D gSurface;
-layout(set = 0, binding = 3, rgba16f) uniform readonly image2D gNormal;
-layout(set = 0, binding = 4, rgba32f) uniform readonly image2D gTrap;
-layout(set = 0, binding = 5, rgba16f) uniform readonly image2D aoImage;
-layout(set = 0, binding = 6, rgba32f) uniform image2D accColor;
-#if FRAC_AOV_OUTPUTS
-layout(set = 0, binding = 7, rgba32f) uniform image2D accAlbedo;
-layout(set = 0, binding = 8, rgba32f) uniform image2D accSurface;
-layout(set = 0, binding = 9, rgba32f) uniform image2D accNormal;
-layout(set = 0, binding = 10, rgba32f) uniform image2D accTrap;
-layout(set = 0, binding = 11, rgba32f) uniform image2D accPosition;
-#endif
+//@inject BINDINGS
 layout(push_constant) uniform PassBlock { PassPush push; };
 
 //@include "gbuffer.glsl"
 //@include "camera.glsl"
+//@include "hit.glsl"
 //@include "palette.glsl"
 //@include "coloring.glsl"
 //@include "hit_list.glsl"
@@ -96,11 +83,11 @@ void main() {
     trap = imageLoad(gTrap, pixel).xyz;
     albedo = albedoFromTrap(trap);
     if (u.flags.z != FRAC_AO_OFF) ao = imageLoad(aoImage, pixel).x;
-    vec3 rayDir = primaryRay(vec2(pixel) + push.jitter.xy);
-    position = perPixel.cameraPosition.xyz + surface.x * rayDir;  // as surface.comp's hitAt
+    Hit h = hitAt(pixel, surface);
+    position = h.position;
     vec3 toLight = -perPixel.lightDirection.xyz;  // the light travels along lightDirection
     float diffuse = max(0.0, dot(n, toLight));
-    float specular = pow(max(0.0, dot(reflect(rayDir, n), toLight)), perPixel.shading.w);
+    float specular = pow(max(0.0, dot(reflect(h.ray.dir, n), toLight)), perPixel.shading.w);
     vec3 light = perPixel.lightColor.rgb * perPixel.lightDirection.w;
     vec3 rgb = albedo * light * (ao * perPixel.shading.x + perPixel.shading.y * diffuse + perPixel.shading.z * specular);
     // Fog fades the fractal into whatever lies behind it: colour and coverage alike.

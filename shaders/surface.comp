@@ -13,11 +13,10 @@
 // (FRAC_SURFACE_DE_AO) are compiled in, not read from the frame block: lavapipe runs both
 // sides of every `if`, uniform ones too, and the arms a frame does not take cost 15 % of the
 // pass (shader::generateSurfaceShader).
-// The hit point is origin + t * dir with gSurface's t and the ray the march took.
+// The hit point is the march's (hit.glsl).
 //@include "shared/frame_abi.h"
 //@inject SURFACE_CHAINS
 //@inject SURFACE_MODES
-#define FRAC_HIT_LIST_BINDING 6
 #if FRAC_SURFACE_CHAINS == 8
 #define FRAC_SURFACE_LANE_HITS 4
 #else
@@ -26,17 +25,15 @@
 layout(local_size_x = FRAC_SURFACE_WORKGROUP * FRAC_SURFACE_HITS / FRAC_SURFACE_LANE_HITS) in;
 
 //@include "frame_blocks.glsl"
-layout(set = 0, binding = 2, rgba32f) uniform readonly image2D gSurface;
-layout(set = 0, binding = 3, rgba16f) uniform writeonly image2D gNormal;
-layout(set = 0, binding = 4, rgba32f) uniform writeonly image2D gTrap;
-layout(set = 0, binding = 5, rgba16f) uniform writeonly image2D aoImage;
+//@inject BINDINGS
 layout(push_constant) uniform PassBlock { PassPush push; };
 
 //@include "gbuffer.glsl"
+//@include "camera.glsl"
+//@include "hit.glsl"
 //@include "hit_list.glsl"
 //@include "distance.glsl"
 //@include "ambient_occlusion_de.glsl"
-//@include "camera.glsl"
 
 // What a classic trap's colouring needs from the hit point (gbuffer.glsl, gTrap).
 vec3 classicTrapValue(vec3 position) {
@@ -75,23 +72,14 @@ void trapValuesQuad(vec3 positionA, vec3 positionB, vec3 positionC, vec3 positio
 #endif
 }
 
-// A hit's point and its central differences' step (fractal::normalStep), from gSurface's t.
-struct Hit {
-  ivec2 pixel;
-  vec4 surface;  // gSurface
-  vec3 position;
-  float step;
-};
-
-Hit hitAt(uint index) {
-  Hit h;
-  h.pixel = unpackPixel(hitList.pixels[index]);
-  h.surface = imageLoad(gSurface, h.pixel);
-  vec3 dir = primaryRay(vec2(h.pixel) + push.jitter.xy);
-  h.position = perPixel.cameraPosition.xyz + h.surface.x * dir;
-  h.step = max(0.5 * h.surface.x * perPixel.march.x, 1e-6);
-  return h;
+// Listed hit `index` of the sample.
+Hit listedHit(uint index) {
+  ivec2 pixel = unpackPixel(hitList.pixels[index]);
+  return hitAt(pixel, imageLoad(gSurface, pixel));
 }
+
+// The step of a hit's central differences (fractal::normalStep).
+float normalStep(Hit h) { return max(0.5 * h.surface.x * perPixel.march.x, 1e-6); }
 
 void writeHit(Hit h, vec4 gradient, vec3 trap) {
   vec3 n = gradient.xyz;
@@ -109,15 +97,15 @@ void main() {
   if (first >= count) return;
   // The last hits of the list: their own twins (the last hit again), not written twice.
   bool hasB = first + 1u < count;
-  Hit a = hitAt(first);
-  Hit b = hitAt(min(first + 1u, count - 1u));
+  Hit a = listedHit(first);
+  Hit b = listedHit(min(first + 1u, count - 1u));
 #if FRAC_SURFACE_LANE_HITS == 4
   bool hasC = first + 2u < count, hasD = first + 3u < count;
-  Hit c = hitAt(min(first + 2u, count - 1u));
-  Hit d = hitAt(min(first + 3u, count - 1u));
+  Hit c = listedHit(min(first + 2u, count - 1u));
+  Hit d = listedHit(min(first + 3u, count - 1u));
   vec4 gradientA, gradientB, gradientC, gradientD;
-  surfaceGradientQuadInEights(a.position, a.step, b.position, b.step, c.position, c.step, d.position, d.step,
-                              gradientA, gradientB, gradientC, gradientD);
+  surfaceGradientQuadInEights(a.position, normalStep(a), b.position, normalStep(b), c.position, normalStep(c),
+                              d.position, normalStep(d), gradientA, gradientB, gradientC, gradientD);
   vec3 trapA, trapB, trapC, trapD;
   trapValuesQuad(a.position, b.position, c.position, d.position, trapA, trapB, trapC, trapD);
   writeHit(a, gradientA, trapA);
@@ -127,9 +115,9 @@ void main() {
 #else
   vec4 gradientA, gradientB;
 #if FRAC_SURFACE_CHAINS == 4
-  surfaceGradientPairInFours(a.position, a.step, b.position, b.step, gradientA, gradientB);
+  surfaceGradientPairInFours(a.position, normalStep(a), b.position, normalStep(b), gradientA, gradientB);
 #else
-  surfaceGradientPair(a.position, a.step, b.position, b.step, gradientA, gradientB);
+  surfaceGradientPair(a.position, normalStep(a), b.position, normalStep(b), gradientA, gradientB);
 #endif
   vec3 trapA, trapB;
   trapValuesPair(a.position, b.position, trapA, trapB);

@@ -5,13 +5,13 @@
 //  - engine/render/readback.cpp unpacks each row from the shade pass's output image `image`,
 //    components `component`.. (rgba32f texels), and render/memory_budget.cpp counts those
 //    images (kAovImages) as FrameRenderer allocates them;
-//  - shader::generateShadeShader tells shaders/shade.comp how many there are (FRAC_AOV_IMAGES),
-//    which declares, fills and accumulates them by the row's rule (`samples`);
+//  - shader::shadeBindings declares shaders/shade.comp's AOV images (kAovImageNames), which
+//    it fills and accumulates by the row's rule (`samples`);
 //  - the EXR writer (engine/output/image_writer.cpp) writes each row's channels, in the
 //    table's order;
 //  - docs/shading.md's AOV table is aovTableMarkdown() (tests/core/aovs_test.cpp holds it to it).
 // A new AOV is the shade pass's code that produces it and one row here; a new output image
-// also takes its binding in shade.comp (whose #error names the count it expects).
+// also takes its name in kAovImageNames.
 #include <algorithm>
 #include <array>
 #include <cstddef>
@@ -35,9 +35,9 @@ struct Aov {
   std::array<std::string_view, 4> channels;
   AovPrecision precision;
   AovSamples samples;
-  // Where the shade pass leaves it: output image `image` of the AOV images (0 is the first
-  // after the colour: shade.comp binding 7 + image), components component..component +
-  // components() - 1 of its rgba32f texel.
+  // Where the shade pass leaves it: output image `image` of the AOV images (kAovImageNames;
+  // 0 is the first after the colour), components component..component + components() - 1 of
+  // its rgba32f texel.
   int image;
   int component;
   std::string_view pass;     // the pass that computes the values (docs/architecture.md, "Passes")
@@ -144,6 +144,14 @@ inline constexpr size_t kAovImages = [] {
   for (const Aov& row : kAovs) images = std::max(images, static_cast<size_t>(row.image) + 1);
   return images;
 }();
+
+// The shade pass's names of those images, in `image` order (shaders/shade.comp uses them; the
+// generated declarations come from here: shader::shadeBindings). A row with a new image adds
+// its name here.
+inline constexpr std::array<std::string_view, kAovImages> kAovImageNames = {"accAlbedo", "accSurface", "accNormal",
+                                                                           "accTrap", "accPosition"};
+static_assert(std::ranges::none_of(kAovImageNames, [](std::string_view name) { return name.empty(); }),
+              "kAovImageNames: every AOV image needs its name");
 
 namespace aov_detail {
 

@@ -51,11 +51,6 @@ struct ValidationCounts {
 
 // Counters of work done through this context: timing-free evidence for tests (for example
 // that a second frame created no pipelines) and for diagnostics.
-// The channels of an image: four 32-bit floats, or four half floats (the AO images, whose
-// values need no more: docs/shading.md, "AO").
-enum class ImagePrecision { Float32, Float16 };
-inline constexpr size_t texelBytes(ImagePrecision precision) { return precision == ImagePrecision::Float16 ? 8 : 16; }
-
 struct ContextStats {
   uint64_t pipelinesCreated = 0;
   uint64_t submissions = 0;

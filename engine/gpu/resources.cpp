@@ -104,6 +104,7 @@ std::span<const std::byte> Buffer::bytes() const { return {impl_->mapped, impl_-
 
 uint32_t Image::width() const { return impl_->width; }
 uint32_t Image::height() const { return impl_->height; }
+ImagePrecision Image::precision() const { return impl_->precision; }
 size_t Image::byteSize() const { return size_t{impl_->width} * impl_->height * texelBytes(impl_->precision); }
 
 const std::string& Pipeline::name() const { return impl_->name; }

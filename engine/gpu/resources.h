@@ -51,7 +51,12 @@ class Buffer {
   std::unique_ptr<Impl> impl_;
 };
 
-// A 2D RGBA32F storage image, device-local where the device has such memory. It stays in the
+// The channels of an image: four 32-bit floats, or four half floats (the AO images, whose
+// values need no more: docs/shading.md, "AO").
+enum class ImagePrecision { Float32, Float16 };
+inline constexpr size_t texelBytes(ImagePrecision precision) { return precision == ImagePrecision::Float16 ? 8 : 16; }
+
+// A 2D storage image of ImagePrecision texels, device-local where the device has such memory. It stays in the
 // GENERAL layout between commands (the copies transition around themselves).
 class Image {
  public:
@@ -62,6 +67,7 @@ class Image {
 
   uint32_t width() const;
   uint32_t height() const;
+  ImagePrecision precision() const;
   // Bytes of the tightly packed copy (width * height * 16): the size its readback buffer needs.
   size_t byteSize() const;
 

@@ -8,12 +8,13 @@ namespace fracaleido::render {
 AoPass::AoPass(gpu::Context& context, const shader::ShaderCompiler& compiler, const gpu::Buffer& uniforms,
                const gpu::Image& surface, const gpu::Image& normal, const gpu::Image& ao, const gpu::Image& scratch,
                const gpu::Buffer& hitList, uint32_t hitGroupsPerRow)
-    : hbao_(buildPipeline(context, compiler, shader::expandTemplate("hbao.comp", {}), 3, sizeof(abi::PassPush), 1)),
-      blur_(buildPipeline(context, compiler, shader::expandTemplate("ao_blur.comp", {}), 2, sizeof(abi::BlurPush), 1)),
+    : hbao_(buildPass(context, compiler, shader::generateHbaoShader(), sizeof(abi::PassPush))),
+      blur_(buildPass(context, compiler, shader::generateAoBlurShader(), sizeof(abi::BlurPush))),
       hitGroupsPerRow_(hitGroupsPerRow) {
-  hbaoBindings_ = context.createBindGroup(hbao_, passResources(uniforms, {&surface, &normal, &ao}, {&hitList}));
-  blurAcross_ = context.createBindGroup(blur_, passResources(uniforms, {&ao, &scratch}, {&hitList}));
-  blurDown_ = context.createBindGroup(blur_, passResources(uniforms, {&scratch, &ao}, {&hitList}));
+  hbaoBindings_ = bindPass(context, hbao_, uniforms,
+                           {{"gSurface", &surface}, {"gNormal", &normal}, {"aoImage", &ao}, {"HIT_LIST", &hitList}});
+  blurAcross_ = bindPass(context, blur_, uniforms, {{"aoIn", &ao}, {"aoOut", &scratch}, {"HIT_LIST", &hitList}});
+  blurDown_ = bindPass(context, blur_, uniforms, {{"aoIn", &scratch}, {"aoOut", &ao}, {"HIT_LIST", &hitList}});
 }
 
 void AoPass::record(gpu::Commands& commands, const abi::PassPush& push, bool blur, PassClock& clock,
@@ -28,13 +29,13 @@ void AoPass::record(gpu::Commands& commands, const abi::PassPush& push, bool blu
   const int overList = listedHits ? 1 : 0;
   abi::PassPush hbaoPush = push;
   hbaoPush.modes.y = overList;
-  commands.dispatch(hbao_, hbaoBindings_, groups, hbaoPush);
+  commands.dispatch(hbao_.pipeline, hbaoBindings_, groups, hbaoPush);
   clock.lap(commands, &GpuPassSeconds::hbao);
   if (!blur) return;
   commands.computeBarrier();
-  commands.dispatch(blur_, blurAcross_, groups, abi::BlurPush{push.tile, {1, 0, overList, 0}});
+  commands.dispatch(blur_.pipeline, blurAcross_, groups, abi::BlurPush{push.tile, {1, 0, overList, 0}});
   commands.computeBarrier();
-  commands.dispatch(blur_, blurDown_, groups, abi::BlurPush{push.tile, {0, 1, overList, 0}});
+  commands.dispatch(blur_.pipeline, blurDown_, groups, abi::BlurPush{push.tile, {0, 1, overList, 0}});
   clock.lap(commands, &GpuPassSeconds::blur);
 }
 

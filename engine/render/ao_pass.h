@@ -7,6 +7,7 @@
 
 #include "gpu/context.h"
 #include "render/pass_clock.h"
+#include "render/passes.h"
 #include "shader/compiler.h"
 #include "shaders/shared/frame_abi.h"
 
@@ -32,7 +33,7 @@ class AoPass {
   static constexpr int kShaders = 2;
 
  private:
-  gpu::Pipeline hbao_, blur_;
+  Pass hbao_, blur_;
   gpu::BindGroup hbaoBindings_, blurAcross_, blurDown_;
   uint32_t hitGroupsPerRow_;
 };

@@ -83,7 +83,7 @@ struct FrameRenderer::Impl {
   bool inParts = marchesInParts(marchRays, options.marchInParts, options.tileSize);
   int coneChains = options.coneChains > 0 ? options.coneChains : coneChainsFor(marchRays);
   // `march` is the whole march, or its first part, and then `marchRest` the rest parts (march.comp).
-  gpu::Pipeline cone, march, marchRest, surfacePass, shade;
+  Pass cone, march, marchRest, surfacePass, shade;
   const shader::ShaderCompiler* surfaceCompiler = nullptr;  // the constructor's, for buildSurfacePass
   int surfaceColoring = -1;                                 // what surfacePass was built for (-1: not yet)
   bool surfaceDeAo = false;
@@ -121,10 +121,18 @@ struct FrameRenderer::Impl {
   gpu::BindGroup coneBindings, marchBindings, marchRestBindings, surfaceBindings, shadeBindings;
   std::unique_ptr<AoPass> aoPass;
 
-  gpu::Pipeline buildPipeline(const shader::ShaderCompiler& compiler, const shader::ShaderSource& source, int images,
-                              uint32_t pushBytes, int buffers = 0) {
+  Pass buildPass(const shader::ShaderCompiler& compiler, const shader::ShaderSource& source) {
     ++compiles;
-    return render::buildPipeline(context, compiler, source, images, pushBytes, buffers);
+    return render::buildPass(context, compiler, source, sizeof(abi::PassPush));
+  }
+
+  // The shade pass's group: the G-buffer, AO and outputs (the AOV images by kAovImageNames).
+  gpu::BindGroup bindShade() {
+    std::vector<NamedResource> resources = {{"gSurface", &surface}, {"gNormal", &normal},   {"gTrap", &trap},
+                                            {"aoImage", &ao},       {"accColor", &outColor}, {"HIT_LIST", &hitList}};
+    if (options.aovs)
+      for (size_t i = 0; i < kAovImages; ++i) resources.push_back({kAovImageNames[i], &outAovs[i]});
+    return bindPass(context, shade, uniforms, resources);
   }
 
   // The frame block, and the surface pass for the frame's colouring and AO if it has others.
@@ -143,11 +151,12 @@ struct FrameRenderer::Impl {
     const int chains =
         options.surfaceChains > 0 ? options.surfaceChains : surfaceChainsFor(context.device(), marchRays);
     const shader::ShaderSource source = shader::generateSurfaceShader(stack, chains, coloring, deAo);
-    gpu::Pipeline pipeline = buildPipeline(*surfaceCompiler, source, 4, sizeof(abi::PassPush), 1);
+    Pass pass = buildPass(*surfaceCompiler, source);
     gpu::BindGroup bindings =
-        context.createBindGroup(pipeline, passResources(uniforms, {&surface, &normal, &trap, &ao}, {&hitList}));
+        bindPass(context, pass, uniforms,
+                 {{"gSurface", &surface}, {"gNormal", &normal}, {"gTrap", &trap}, {"aoImage", &ao}, {"HIT_LIST", &hitList}});
     surfaceBindings = std::move(bindings);  // the old group before the old pipeline it was made for
-    surfacePass = std::move(pipeline);
+    surfacePass = std::move(pass);
     surfaceColoring = coloring, surfaceDeAo = deAo;
   }
 
@@ -248,10 +257,10 @@ struct FrameRenderer::Impl {
     recordSampleClears(commands, timer);
     abi::PassPush conePush = push;
     conePush.modes.x = listEveryBlock ? 1 : 0;
-    commands.dispatch(cone, coneBindings, coneGroupsFor(push.tile, coneChains), conePush);
+    commands.dispatch(cone.pipeline, coneBindings, coneGroupsFor(push.tile, coneChains), conePush);
     if (timer) timer->lap(commands, &GpuPassSeconds::cone);
     commands.computeBarrier();
-    commands.dispatchIndirect(march, marchBindings, blockList, FRAC_BLOCK_LIST_GROUPS * sizeof(uint32_t), push);
+    commands.dispatchIndirect(march.pipeline, marchBindings, blockList, FRAC_BLOCK_LIST_GROUPS * sizeof(uint32_t), push);
     if (timer) timer->lap(commands, &GpuPassSeconds::march);
     if (inParts) {
       // Each rest part over the list the part before it filled (push.modes.z: which).
@@ -260,12 +269,12 @@ struct FrameRenderer::Impl {
         restPush.modes.z = k;
         const auto groupsOffset = static_cast<uint64_t>(FRAC_RAY_LIST_GROUPS(k)) * sizeof(uint32_t);
         commands.computeBarrier();
-        commands.dispatchIndirect(marchRest, marchRestBindings, blockList, groupsOffset, restPush);
+        commands.dispatchIndirect(marchRest.pipeline, marchRestBindings, blockList, groupsOffset, restPush);
       }
       if (timer) timer->lap(commands, &GpuPassSeconds::marchRest);
     }
     commands.computeBarrier();
-    commands.dispatchIndirect(surfacePass, surfaceBindings, hitList, FRAC_HIT_LIST_GROUPS * sizeof(uint32_t), push);
+    commands.dispatchIndirect(surfacePass.pipeline, surfaceBindings, hitList, FRAC_HIT_LIST_GROUPS * sizeof(uint32_t), push);
     if (timer) timer->lap(commands, &GpuPassSeconds::surface);
   }
 
@@ -293,9 +302,9 @@ struct FrameRenderer::Impl {
         abi::PassPush listed = push;
         listed.modes.y = 1;
         if (*listedHits > 0)
-          commands.dispatch(shade, shadeBindings, hitGroupsFor(*listedHits, hitGroupsPerRow), listed);
+          commands.dispatch(shade.pipeline, shadeBindings, hitGroupsFor(*listedHits, hitGroupsPerRow), listed);
       } else {
-        commands.dispatch(shade, shadeBindings, groups, push);
+        commands.dispatch(shade.pipeline, shadeBindings, groups, push);
       }
       clock.lap(commands, &GpuPassSeconds::shade);
     });
@@ -399,12 +408,7 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   r.bandRows = memory.bandRows;
   r.staging = context.createBuffer(memory.stagingBytes, gpu::BufferUsage::Readback);
 
-  constexpr uint32_t passPush = sizeof(abi::PassPush);
-  r.cone =
-      r.buildPipeline(compiler, shader::generateMarchConeShader(r.stack, options.aovs, r.coneChains), 2, passPush, 1);
-  std::vector<const gpu::Image*> marchImages = {&r.surface, &r.coneStart};
-  if (r.inParts) marchImages.push_back(&r.continuation);
-  const int marchImageCount = static_cast<int>(marchImages.size());
+  r.cone = r.buildPass(compiler, shader::generateMarchConeShader(r.stack, options.aovs, r.coneChains));
   const gpu::DeviceLimits& limits = context.limits();
   const bool endRowsEarly = options.endRowsEarly && limits.subgroupArithmetic;
   const bool subgroupAppends = options.subgroupAppends && limits.subgroupArithmetic && limits.subgroupBallot;
@@ -413,26 +417,31 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
                                                 .endRowsEarly = endRowsEarly,
                                                 .subgroupAppends = subgroupAppends,
                                                 .stepsAov = options.aovs};
-  r.march = r.buildPipeline(compiler, shader::generateMarchShader(r.stack, marchChoices), marchImageCount, passPush, 2);
+  r.march = r.buildPass(compiler, shader::generateMarchShader(r.stack, marchChoices));
   if (r.inParts) {
     shader::MarchShaderChoices rest = marchChoices;
     rest.part = shader::MarchPart::Rest;
     rest.endRowsEarly = false;
-    r.marchRest = r.buildPipeline(compiler, shader::generateMarchShader(r.stack, rest), marchImageCount, passPush, 2);
+    r.marchRest = r.buildPass(compiler, shader::generateMarchShader(r.stack, rest));
   }
   r.surfaceCompiler = &compiler;
-  r.buildSurfacePass(FRAC_COLORING_ORBIT_TRAP, false);             // the defaults' (scene::FrameState)
-  const int shadeImages = 4 + static_cast<int>(r.outputs.size());  // G-buffer and AO, then the outputs
-  r.shade = r.buildPipeline(compiler, shader::generateShadeShader(options.aovs), shadeImages, passPush, 1);
+  r.buildSurfacePass(FRAC_COLORING_ORBIT_TRAP, false);  // the defaults' (scene::FrameState)
+  r.shade = r.buildPass(compiler, shader::generateShadeShader(options.aovs));
 
-  r.coneBindings =
-      context.createBindGroup(r.cone, passResources(r.uniforms, {&r.coneStart, &r.surface}, {&r.blockList}));
-  const std::vector<gpu::Resource> marchResources = passResources(r.uniforms, marchImages, {&r.hitList, &r.blockList});
-  r.marchBindings = context.createBindGroup(r.march, marchResources);
-  if (r.inParts) r.marchRestBindings = context.createBindGroup(r.marchRest, marchResources);
-  std::vector<const gpu::Image*> shadeInputs = {&r.surface, &r.normal, &r.trap, &r.ao};
-  shadeInputs.insert(shadeInputs.end(), r.outputs.begin(), r.outputs.end());
-  r.shadeBindings = context.createBindGroup(r.shade, passResources(r.uniforms, shadeInputs, {&r.hitList}));
+  r.coneBindings = bindPass(context, r.cone, r.uniforms,
+                            {{"coneImage", &r.coneStart}, {"gSurface", &r.surface}, {"BLOCK_LIST", &r.blockList}});
+  const auto bindMarch = [&](const Pass& pass) {
+    if (!r.inParts)
+      return bindPass(context, pass, r.uniforms,
+                      {{"gSurface", &r.surface}, {"coneImage", &r.coneStart}, {"HIT_LIST", &r.hitList},
+                       {"BLOCK_LIST", &r.blockList}});
+    return bindPass(context, pass, r.uniforms,
+                    {{"gSurface", &r.surface}, {"coneImage", &r.coneStart}, {"continuation", &r.continuation},
+                     {"HIT_LIST", &r.hitList}, {"BLOCK_LIST", &r.blockList}});
+  };
+  r.marchBindings = bindMarch(r.march);
+  if (r.inParts) r.marchRestBindings = bindMarch(r.marchRest);
+  r.shadeBindings = r.bindShade();
   r.aoPass = std::make_unique<AoPass>(context, compiler, r.uniforms, r.surface, r.normal, r.ao, r.aoBlurred, r.hitList,
                                       r.hitGroupsPerRow);
   r.compiles += AoPass::kShaders;
@@ -502,7 +511,7 @@ void FrameRenderer::warmUp(const scene::FrameState& like) {
     commands.computeBarrier();
     r.aoPass->record(commands, pixel, true, r.clock, std::nullopt);  // the same machine code either way
     commands.computeBarrier();
-    commands.dispatch(r.shade, r.shadeBindings, groupsFor(pixel.tile), pixel);
+    commands.dispatch(r.shade.pipeline, r.shadeBindings, groupsFor(pixel.tile), pixel);
   });
   GpuPassSeconds ignored;
   r.clock.collect(ignored);

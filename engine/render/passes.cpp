@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
+#include "core/errors.h"
 #include "shaders/shared/frame_abi.h"
 
 namespace fracaleido::render {
@@ -54,21 +55,45 @@ uint64_t blockListBytes(glm::ivec2 resolution, int tileSize) {
          sizeof(uint32_t);
 }
 
-gpu::Pipeline buildPipeline(gpu::Context& context, const shader::ShaderCompiler& compiler,
-                            const shader::ShaderSource& source, int images, uint32_t pushBytes, int buffers) {
-  std::vector<gpu::BindingKind> bindings{gpu::BindingKind::UniformBuffer, gpu::BindingKind::StorageBuffer};
-  bindings.insert(bindings.end(), static_cast<size_t>(images), gpu::BindingKind::StorageImage);
-  bindings.insert(bindings.end(), static_cast<size_t>(buffers), gpu::BindingKind::StorageBuffer);
+Pass buildPass(gpu::Context& context, const shader::ShaderCompiler& compiler, const shader::ShaderSource& source,
+               uint32_t pushBytes) {
+  std::vector<gpu::BindingKind> kinds{gpu::BindingKind::UniformBuffer, gpu::BindingKind::StorageBuffer};
+  for (const shader::PassBinding& binding : source.bindings)
+    kinds.push_back(binding.kind == shader::PassBinding::Kind::Image ? gpu::BindingKind::StorageImage
+                                                                     : gpu::BindingKind::StorageBuffer);
   const shader::CompiledShader compiled = compiler.compile(source);
-  return context.createPipeline({source.name, compiled.spirv, std::move(bindings), pushBytes});
+  return {context.createPipeline({source.name, compiled.spirv, std::move(kinds), pushBytes}), source.bindings};
 }
 
-std::vector<gpu::Resource> passResources(const gpu::Buffer& frame, const std::vector<const gpu::Image*>& images,
-                                         const std::vector<const gpu::Buffer*>& buffers) {
-  std::vector<gpu::Resource> resources{&frame, &frame};
-  resources.insert(resources.end(), images.begin(), images.end());
-  resources.insert(resources.end(), buffers.begin(), buffers.end());
-  return resources;
+namespace {
+// Whether `resource` fits `binding`: a buffer for a buffer, an image of its texel format for an image.
+bool fits(const shader::PassBinding& binding, const gpu::Resource& resource) {
+  if (binding.kind == shader::PassBinding::Kind::Buffer) return std::holds_alternative<const gpu::Buffer*>(resource);
+  const auto* const* image = std::get_if<const gpu::Image*>(&resource);
+  if (!image) return false;
+  const gpu::ImagePrecision precision =
+      binding.format == shader::TexelFormat::Rgba16f ? gpu::ImagePrecision::Float16 : gpu::ImagePrecision::Float32;
+  return (*image)->precision() == precision;
+}
+}  // namespace
+
+gpu::BindGroup bindPass(gpu::Context& context, const Pass& pass, const gpu::Buffer& frame,
+                        const std::vector<NamedResource>& resources) {
+  const std::string& name = pass.pipeline.name();
+  std::vector<gpu::Resource> bound{&frame, &frame};
+  for (const shader::PassBinding& binding : pass.bindings) {
+    const auto named = [&](const NamedResource& r) { return r.name == binding.name; };
+    if (std::count_if(resources.begin(), resources.end(), named) != 1)
+      throw InternalError(name + ": binding '" + binding.name + "' needs exactly one resource of that name");
+    const NamedResource& resource = *std::find_if(resources.begin(), resources.end(), named);
+    if (!fits(binding, resource.resource))
+      throw InternalError(name + ": the resource for '" + binding.name + "' is not of its kind or texel format");
+    bound.push_back(resource.resource);
+  }
+  if (resources.size() != pass.bindings.size())
+    throw InternalError(name + ": " + std::to_string(resources.size()) + " resources for its " +
+                        std::to_string(pass.bindings.size()) + " bindings (one it does not have?)");
+  return context.createBindGroup(pass.pipeline, bound);
 }
 
 uint64_t hitListBytes(uint64_t pixels) { return (FRAC_HIT_LIST_HEADER + pixels) * sizeof(uint32_t); }

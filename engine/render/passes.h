@@ -1,5 +1,6 @@
 #pragma once
 // What every pass of engine/render builds its pipeline and dispatches with (internal).
+#include <string_view>
 #include <vector>
 
 #include <glm/vec4.hpp>
@@ -62,17 +63,26 @@ bool marchesInParts(int marchRays, bool allowed, int tileSize);
 // texels.
 glm::ivec2 continuationSize(glm::ivec2 resolution, int tileSize);
 
-// A compute pipeline for `source`: bindings 0 and 1 the frame's numbers, as a uniform block
-// and as a storage buffer (shaders/frame_blocks.glsl says why), then `images` storage images,
-// then `buffers` storage buffers (the hit list, shaders/hit_list.glsl; the block list,
-// shaders/block_list.glsl), and `pushBytes` of push constants.
-gpu::Pipeline buildPipeline(gpu::Context& context, const shader::ShaderCompiler& compiler,
-                            const shader::ShaderSource& source, int images, uint32_t pushBytes, int buffers = 0);
+// A frame pass's pipeline and what it binds (its source's bindings, shader/pass_bindings.h):
+// bindings 0 and 1 the frame's numbers, as a uniform block and as a storage buffer
+// (shaders/frame_blocks.glsl says why), then the pass's own, and `pushBytes` of push constants.
+struct Pass {
+  gpu::Pipeline pipeline;
+  shader::PassBindings bindings;
+};
+Pass buildPass(gpu::Context& context, const shader::ShaderCompiler& compiler, const shader::ShaderSource& source,
+               uint32_t pushBytes);
 
-// The resources of such a pipeline: `frame` (gpu::BufferUsage::UniformAndStorage) for both
-// of its views, then the images and the buffers in binding order.
-std::vector<gpu::Resource> passResources(const gpu::Buffer& frame, const std::vector<const gpu::Image*>& images,
-                                         const std::vector<const gpu::Buffer*>& buffers = {});
+// The resource for a pass's binding of that name.
+struct NamedResource {
+  std::string_view name;
+  gpu::Resource resource;
+};
+// A bind group of `pass`: `frame` (gpu::BufferUsage::UniformAndStorage) for both of its views,
+// then each binding's resource by name. Each binding must be named exactly once, by a resource
+// of its kind (an image of its texel format); anything else is an InternalError.
+gpu::BindGroup bindPass(gpu::Context& context, const Pass& pass, const gpu::Buffer& frame,
+                        const std::vector<NamedResource>& resources);
 
 // The hit list (shaders/hit_list.glsl): whether it holds every pixel of the frame within
 // kHitListBudgetBytes and one storage buffer of `maxStorageBufferBytes` (then HBAO and its blur

@@ -4,7 +4,6 @@
 #include <set>
 #include <sstream>
 
-#include "core/aovs.h"
 #include "core/errors.h"
 #include "embedded_shaders.h"
 
@@ -202,22 +201,30 @@ ShaderSource expandTemplate(const std::string& templateName, std::span<const Inj
   const auto text = embedded::shaderFile(templateName);
   if (!text) throw InternalError("unknown shader template '" + templateName + "'");
   Expander expander(templateName, injections);
-  ShaderSource source{templateName, {}};
+  ShaderSource source{templateName, {}, {}};
   expander.expand(*text, templateName, 0, source.text);
   expander.checkAllInjectionsUsed();
   return source;
 }
 
 namespace {
-// A template that marches FRAC_MARCH_RAYS rays per invocation, for the stack.
-ShaderSource generateRaysShader(const std::string& templateName, fractal::OperatorStackView stack,
-                                int raysPerInvocation, std::vector<Injection> more = {}) {
+// A frame pass's template: its bindings injected (BINDINGS) and carried.
+ShaderSource expandPass(const std::string& templateName, std::vector<Injection> injections, PassBindings bindings) {
+  injections.push_back({"BINDINGS", bindingDeclarations(bindings)});
+  ShaderSource source = expandTemplate(templateName, injections);
+  source.bindings = std::move(bindings);
+  return source;
+}
+
+// The injections of a template that marches FRAC_MARCH_RAYS rays per invocation, for the stack.
+std::vector<Injection> raysInjections(const std::string& templateName, fractal::OperatorStackView stack,
+                                      int raysPerInvocation, std::vector<Injection> more = {}) {
   if (raysPerInvocation != 2 && raysPerInvocation != 4 && raysPerInvocation != 8)
     throw InternalError(templateName + ": " + std::to_string(raysPerInvocation) + " rays per invocation (2, 4 or 8)");
   std::vector<Injection> injections = operatorInjections(stack);
   injections.push_back({"MARCH_RAYS", "#define FRAC_MARCH_RAYS " + std::to_string(raysPerInvocation) + "\n"});
   injections.insert(injections.end(), more.begin(), more.end());
-  return expandTemplate(templateName, injections);
+  return injections;
 }
 }  // namespace
 
@@ -229,15 +236,17 @@ ShaderSource generateMarchShader(fractal::OperatorStackView stack, const MarchSh
   const int phase = part == MarchPart::Whole ? 0 : part == MarchPart::First ? 1 : 2;
   const bool early = choices.endRowsEarly && part == MarchPart::First;
   const auto flag = [](const char* name, bool on) { return std::string("#define ") + name + (on ? " 1\n" : " 0\n"); };
-  return generateRaysShader("march.comp", stack, choices.raysPerInvocation,
-                            {{"MARCH_PHASE", "#define FRAC_MARCH_PHASE " + std::to_string(phase) + "\n"},
-                             {"MARCH_EARLY", flag("FRAC_MARCH_EARLY", early)},
-                             {"SUBGROUP_APPEND", flag("FRAC_SUBGROUP_APPEND", choices.subgroupAppends)},
-                             {"STEPS_AOV", flag("FRAC_STEPS_AOV", choices.stepsAov)}});
+  return expandPass("march.comp",
+                    raysInjections("march.comp", stack, choices.raysPerInvocation,
+                                   {{"MARCH_PHASE", "#define FRAC_MARCH_PHASE " + std::to_string(phase) + "\n"},
+                                    {"MARCH_EARLY", flag("FRAC_MARCH_EARLY", early)},
+                                    {"SUBGROUP_APPEND", flag("FRAC_SUBGROUP_APPEND", choices.subgroupAppends)},
+                                    {"STEPS_AOV", flag("FRAC_STEPS_AOV", choices.stepsAov)}}),
+                    marchBindings(part != MarchPart::Whole));
 }
 
 ShaderSource generateDeThroughputShader(fractal::OperatorStackView stack, int raysPerInvocation) {
-  return generateRaysShader("de_throughput.comp", stack, raysPerInvocation);
+  return expandTemplate("de_throughput.comp", raysInjections("de_throughput.comp", stack, raysPerInvocation));
 }
 
 ShaderSource generateSurfaceShader(fractal::OperatorStackView stack, int chains, int coloringFlag, bool deAo) {
@@ -249,7 +258,7 @@ ShaderSource generateSurfaceShader(fractal::OperatorStackView stack, int chains,
   injections.push_back({"SURFACE_CHAINS", "#define FRAC_SURFACE_CHAINS " + std::to_string(chains) + "\n"});
   injections.push_back({"SURFACE_MODES", "#define FRAC_SURFACE_COLORING " + std::to_string(coloringFlag) +
                                              "\n#define FRAC_SURFACE_DE_AO " + (deAo ? "1" : "0") + "\n"});
-  return expandTemplate("surface.comp", injections);
+  return expandPass("surface.comp", std::move(injections), surfaceBindings());
 }
 
 ShaderSource generateMarchConeShader(fractal::OperatorStackView stack, bool stepsAov, int chains) {
@@ -258,15 +267,18 @@ ShaderSource generateMarchConeShader(fractal::OperatorStackView stack, bool step
   std::vector<Injection> injections = operatorInjections(stack);
   injections.push_back({"CONE_CHAINS", "#define FRAC_CONE_CHAINS " + std::to_string(chains) + "\n"});
   injections.push_back({"STEPS_AOV", std::string("#define FRAC_STEPS_AOV ") + (stepsAov ? "1" : "0") + "\n"});
-  return expandTemplate("march_cone.comp", injections);
+  return expandPass("march_cone.comp", std::move(injections), coneBindings());
 }
 
 ShaderSource generateShadeShader(bool aovOutputs) {
-  const Injection aovs{"AOV_OUTPUTS", std::string("#define FRAC_AOV_OUTPUTS ") + (aovOutputs ? "1" : "0") +
-                                          "\n#define FRAC_AOV_IMAGES " + std::to_string(aovOutputs ? kAovImages : 0) +
-                                          "\n"};
-  return expandTemplate("shade.comp", {&aovs, 1});
+  return expandPass("shade.comp",
+                    {{"AOV_OUTPUTS", std::string("#define FRAC_AOV_OUTPUTS ") + (aovOutputs ? "1" : "0") + "\n"}},
+                    shadeBindings(aovOutputs));
 }
+
+ShaderSource generateHbaoShader() { return expandPass("hbao.comp", {}, hbaoBindings()); }
+
+ShaderSource generateAoBlurShader() { return expandPass("ao_blur.comp", {}, aoBlurBindings()); }
 
 ShaderSource generateDistanceProbeShader(fractal::OperatorStackView stack) {
   return expandTemplate("distance_probe.comp", operatorInjections(stack));

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "fractal/operator.h"
+#include "shader/pass_bindings.h"
 #include "shaders/shared/frame_abi.h"
 
 namespace fracaleido::shader {
@@ -17,6 +18,9 @@ namespace fracaleido::shader {
 struct ShaderSource {
   std::string name;  // the template's file name, e.g. "march.comp"
   std::string text;  // complete GLSL, ready for the compiler
+  // What a frame pass's shader binds after the frame block (declared in `text`); empty for
+  // the kernels that declare their own buffers (the probe, the benchmark's).
+  PassBindings bindings;
 };
 
 // Which part of the march a march.comp pipeline makes: the whole march, or (eight rays per
@@ -53,9 +57,12 @@ ShaderSource generateSurfaceShader(fractal::OperatorStackView stack, int chains 
 // with `stepsAov`, the pixels that it keeps off the march get their share of its steps. Each
 // invocation marches `chains` (2 or 8; render::coneChainsFor) cones as that many DE chains.
 ShaderSource generateMarchConeShader(fractal::OperatorStackView stack, bool stepsAov = true, int chains = 2);
-// The shade pass: Phong over the G-buffer, into the colour output (binding 6) and, with
-// `aovOutputs`, the kAovImages AOV outputs of core/aovs.h (bindings 7..), then the hit list.
+// The shade pass: Phong over the G-buffer, into the colour output and, with `aovOutputs`, the
+// AOV images of core/aovs.h (shadeBindings).
 ShaderSource generateShadeShader(bool aovOutputs = true);
+// HBAO over the G-buffer, and one axis of its blur.
+ShaderSource generateHbaoShader();
+ShaderSource generateAoBlurShader();
 // A test/diagnostic kernel: the distance estimator and orbit-trap weights at given points.
 ShaderSource generateDistanceProbeShader(fractal::OperatorStackView stack);
 

@@ -25,7 +25,7 @@ namespace {
 using testing::GpuTest;
 
 std::vector<uint32_t> compileGlsl(const std::string& name, const std::string& text) {
-  return testing::sharedCompiler().compile({name, text}).spirv;
+  return testing::sharedCompiler().compile({name, text, {}}).spirv;
 }
 
 // Writes (x, y, 0, 1) * scale to an image and x + y to a buffer, for a size.xy region.

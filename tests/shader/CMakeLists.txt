@@ -1,1 +1,1 @@
-fracaleido_test(shader_tests SOURCES codegen_test.cpp compiler_test.cpp LIBS fracaleido_shader)
+fracaleido_test(shader_tests SOURCES codegen_test.cpp compiler_test.cpp pass_bindings_test.cpp LIBS fracaleido_shader)

@@ -25,7 +25,8 @@ ShaderSource validShader(float value = 1.0f) {
           "layout(local_size_x = 8, local_size_y = 8) in;\n"
           "layout(std430, binding = 0) buffer Out { float values[]; };\n"
           "void main() { values[gl_GlobalInvocationID.x] = " +
-              std::to_string(value) + "; }\n"};
+              std::to_string(value) + "; }\n",
+          {}};
 }
 
 // The error sits in an "included" file whose lines are numbered by a #line directive.
@@ -39,7 +40,8 @@ ShaderSource brokenShader() {
           "  return x * undefinedThing;\n"
           "}\n"
           "#line 20 \"broken.comp\"\n"
-          "void main() { helper(1.0); }\n"};
+          "void main() { helper(1.0); }\n",
+          {}};
 }
 
 std::vector<char> readBytes(const fs::path& file) {
@@ -160,7 +162,8 @@ TEST_F(CompilerTest, ErrorBeforeAnyLineDirectiveNamesTheSource) {
   const ShaderSource source{"plain.comp",
                             "#version 450\n"
                             "layout(local_size_x = 1) in;\n"
-                            "void main() { int x = 1.5; }\n"};
+                            "void main() { int x = 1.5; }\n",
+                            {}};
   try {
     ShaderCompiler(std::nullopt).compile(source);
     FAIL() << "expected InternalError";
@@ -172,7 +175,7 @@ TEST_F(CompilerTest, ErrorBeforeAnyLineDirectiveNamesTheSource) {
 }
 
 TEST_F(CompilerTest, LinkErrorIsAnInternalError) {
-  const ShaderSource source{"nomain.comp", "#version 450\nlayout(local_size_x = 1) in;\nvoid helper() {}\n"};
+  const ShaderSource source{"nomain.comp", "#version 450\nlayout(local_size_x = 1) in;\nvoid helper() {}\n", {}};
   try {
     ShaderCompiler(std::nullopt).compile(source);
     FAIL() << "expected InternalError";

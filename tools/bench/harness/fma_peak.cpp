@@ -46,7 +46,7 @@ struct Push {
 PeakResult measureFmaPeak(gpu::Context& context, const shader::ShaderCompiler& compiler, double minSeconds,
                           int rounds) {
   if (!context.supportsTimestamps()) throw Failure("measuring the FMA peak: the device has no GPU timestamps");
-  const shader::CompiledShader shader = compiler.compile({"fma_peak.comp", kSource});
+  const shader::CompiledShader shader = compiler.compile({"fma_peak.comp", kSource, {}});
   gpu::Pipeline pipeline = context.createPipeline(
       {"fma_peak.comp", shader.spirv, {gpu::BindingKind::StorageBuffer}, static_cast<uint32_t>(sizeof(Push))});
   const uint32_t invocations = kLocalSize * kWorkGroups;
