@@ -9,8 +9,8 @@ namespace {
 
 // Everything is written and closed by now (files are committed before their jobs return), so
 // the exit skips the teardown: the destructors of some 270 shared libraries and OpenImageIO's
-// thread pools took 20-25 ms of a 0.7 s `still` (docs/performance.md). Sanitizer builds exit normally,
-// as LeakSanitizer checks at exit.
+// thread pools took a noticeable share of a `still` (docs/performance.md). Sanitizer builds
+// exit normally, as LeakSanitizer checks at exit.
 int leave(int code) {
 #if defined(__SANITIZE_ADDRESS__)
   return code;

@@ -1,14 +1,13 @@
 #version 450
 #extension GL_GOOGLE_cpp_style_line_directive : require
 // AO blur pass: one axis of a separable cross-bilateral filter over the HBAO image
-// (techniques.md 3.4, after HBAO+'s CrossBilateralWeight). Each tap r pixels away weighs
+// (after HBAO+'s CrossBilateralWeight). Each tap r pixels away weighs
 //   w = exp2(-r^2 falloff - (sharpness * dz)^2 - (sharpness * dn)^2),  falloff = 1 / (2 sigma^2), sigma = (R + 1) / 2
 // with dz the depth difference relative to the centre's depth (scale-free: fractal scenes
 // come at every scale) and dn = (1 - dot(n, n_tap)) / 2 the normal difference: a fractal
 // surface is discontinuous almost everywhere, and depth alone lets AO bleed across creases
 // whose two sides meet at the same depth (depth alone made the blurred AO agree less with the
-// DE-based reference than no blur at all: correlation 0.56 against 0.67 unblurred and 0.73
-// with normals, Devils Hedron at 640x360). Background taps are skipped.
+// DE-based reference than no blur at all: docs/performance.md, "Figures behind the code"). Background taps are skipped.
 //@include "shared/frame_abi.h"
 layout(local_size_x = FRAC_WORKGROUP_SIZE, local_size_y = FRAC_WORKGROUP_SIZE) in;
 

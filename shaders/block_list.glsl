@@ -5,8 +5,7 @@
 // gSurface texels lack the sample's stamp: gbuffer.glsl), and with AOVs the cone pass writes
 // the steps share of those whose ray entered the sphere. Why a list: lavapipe's compiler (gallivm) runs every SIMD row of the march
 // through the whole loop body at least once, the DE included, even when all its lanes are done
-// at the start (hit_list.glsl says more), so a frame of sky still cost ~18 ms of march at
-// 1280x720. Over the list, a row is all sky only where its block's rays all end at once.
+// at the start (hit_list.glsl says more), so a frame of sky still cost a march. Over the list, a row is all sky only where its block's rays all end at once.
 //
 // header[FRAC_BLOCK_LIST_GROUPS + 0..2]: the march's workgroup counts (vkCmdDispatchIndirect):
 //               x grows by one for every FRAC_MARCH_GROUP_BLOCKS blocks, y and z stay 1;

@@ -5,10 +5,10 @@
 // for the values of the uniform-block words that decide its branches and loop exits or that
 // it reuses often, and compiles again whenever one of them changes. On values that stay put
 // for a whole render that is a large gain: with the DE loop's counts, flags and fractal
-// numbers in the uniform view the march is 1.7x faster than with all of them in a storage
-// buffer (the specialised variant and lavapipe's cheaper uniform loads together). On the camera it
-// was a compile at every frame of a camera move (0.37 s per frame of the 320x180 fly-through
-// with a cold Mesa cache, 545 -> 172 ms). Storage buffers are never specialised on, so:
+// numbers in the uniform view the march is much faster than with all of them in a storage
+// buffer (the specialised variant and lavapipe's cheaper uniform loads together). On the
+// camera it was a compile at every frame of a camera move (both measured: docs/performance.md,
+// "Figures behind the code"). Storage buffers are never specialised on, so:
 //   `u`        the DE loop's and the march loop's numbers: counts (sizes, aoCounts), flags,
 //              fractal, operatorData, trapPoint, trapPlane, and march.w (over-relaxation);
 //   `perPixel` everything read once per pixel or sample, the camera, the march's cone and

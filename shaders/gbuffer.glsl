@@ -3,8 +3,8 @@
 //             sample's stamp (PassPush.modes.w) for a hit of this sample, minus the stamp for a
 //             miss this sample wrote (the march's misses, the cone pass's steps shares); any
 //             other w is an earlier sample's texel, which this one reads as a miss with no steps.
-//             So no clear of gSurface at the start of a sample (2.2 ms of a 1280x720 frame on
-//             lavapipe, one thread filling 14.7 MB): the renderer clears it once, then at each
+//             So no clear of gSurface at the start of a sample (on lavapipe one thread fills
+//             the whole image): the renderer clears it once, then at each
 //             sample's new stamp every texel of the sample before reads as not written.
 //   gNormal:  xyz world-space unit normal
 //   gTrap:    xyz orbit-trap weights (orbit_trap), or x the trap distance (classic traps)

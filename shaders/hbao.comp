@@ -1,8 +1,7 @@
 #version 450
 #extension GL_GOOGLE_cpp_style_line_directive : require
 // HBAO pass: horizon-based ambient occlusion over the G-buffer, after Bavoil, Sainz &
-// Dimitrov, "Image-Space Horizon-Based Ambient Occlusion" (SIGGRAPH 2008); formulas in
-// ../shared/notes/techniques.md section 3.1.
+// Dimitrov, "Image-Space Horizon-Based Ambient Occlusion" (SIGGRAPH 2008).
 //
 // Per pixel: `directions` screen-space directions, rotated by a fixed per-pixel pattern;
 // along each, `steps` samples out to the world-space radius projected to pixels. Elevations

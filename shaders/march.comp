@@ -12,8 +12,7 @@
 // evaluates all the points at once (distanceEstimatePair, distanceEstimateQuad,
 // distanceEstimateOct): the DE is one long chain of dependent operations, and a CPU core
 // (lavapipe runs 8 invocations per SIMD register) running one chain waits on each result;
-// independent chains fill those waits (devils-axis 1280x720: two rays 1.37x faster than one,
-// four 1.12x faster than two, the pixels unchanged). Dispatched indirectly over the block list
+// independent chains fill those waits (the pixels unchanged). Dispatched indirectly over the block list
 // (block_list.glsl) of the cone pass (march_cone.comp), whose image says where each 4x4
 // block's rays start.
 //
@@ -128,8 +127,7 @@ void advance(inout MarchedRay r, float dist, float coneFactor) {
 // (render: the device has subgroup arithmetic and ballots) one atomic a SIMD row takes the
 // row's, and the lanes share them out in lane order; else one a lane. lavapipe runs an atomic
 // one lane at a time, and the two threads' atomics on one counter pass its cache line between
-// the cores: one a ray cost 17 ns of the march's time (devils-axis 1280x720: ~2 ms for its
-// hits and saved rays). The lists' order is no one's concern: each hit, each saved ray, is
+// the cores. The lists' order is no one's concern: each hit, each saved ray, is
 // taken on by itself. Called by every invocation still running (uniform control flow).
 uint reserveHits(uint count) {
   const uint perGroup = uint(FRAC_SURFACE_WORKGROUP * FRAC_SURFACE_HITS);
@@ -181,7 +179,7 @@ uint reserveRays(int list, uint count) {
 // the steps AOV (FRAC_STEPS_AOV), the one reader of a miss's steps: without, the texel it leaves
 // (an earlier sample's, or the renderer's clear) reads as a miss all the same (gbuffer.glsl), and
 // the stores of two thirds of the marched rays are saved (lavapipe stores a texel one lane at a
-// time: devils-axis 1280x720 without AOVs, the march 36.0 -> 33.7 ms).
+// time).
 void writeSurface(MarchedRay r, ivec2 pixel, inout uint hitSlot) {
   if (!r.hit) {  // no gNormal, gTrap: read only where gSurface says hit (gbuffer.glsl)
     if (FRAC_STEPS_AOV == 0) return;
@@ -352,8 +350,7 @@ void main() {
   // FRAC_MARCH_RAYS * (lane / 4); with eight, the four rows of two columns. lavapipe runs 8
   // consecutive invocations as the lanes of one SIMD row, and a row runs as long as its slowest
   // lane: so a row is one block (two rays), two (four) or four (eight), rays that all start
-  // where their cone handed over, alike (step 9 of docs/shading.md, with two rays: the march
-  // 126 -> 119 ms against a row of 8 columns by 2 rows, devils-axis 1280x720). Pixels outside
+  // where their cone handed over, alike (step 9 of docs/shading.md). Pixels outside
   // the tile are not marched (a block that a tile edge cuts is listed by both tiles).
   // One origin for the invocation's rays, the pinhole's (camera.glsl cameraRay): the march
   // loops keep each ray's direction and t only.

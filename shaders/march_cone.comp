@@ -5,8 +5,8 @@
 // stretch of ray that the block's pixels share, and writes where they may start (coneImage,
 // the listed blocks' texels: x the distance t, y the cone's DE evaluations). Most pixels of a
 // KIFS frame pass close to a thin fractal and miss it; without this pass each of them took the
-// same long steps through empty space as its 15 neighbours (devils-axis 1280x720: DE
-// evaluations 7.2 M -> 2.6 M).
+// same long steps through empty space as its 15 neighbours (what it saves: docs/shading.md,
+// "Performance of the march").
 //
 // Why no pixel would have stopped before the hand-over: a pixel's ray at distance t lies
 // within t * k of the cone's axis at the same t (k: the largest chord between the axis and the
@@ -38,8 +38,7 @@ layout(push_constant) uniform PassBlock { PassPush push; };
 
 // The hand-over: when the cone's next step would be less than this share of its DE. Near a
 // surface the cone's steps shrink towards nothing while each pixel's own step stays its whole
-// DE. Measured on devils-axis and moonflake at 1280x720: 0.3, 0.5 and 0.65 within 5 % of each
-// other, 0.5 the fastest; 4x4 blocks as fast as 8x8 and faster than 2x2.
+// DE. 0.5 and 4x4 blocks measured fastest (docs/performance.md, "Figures behind the code").
 const float kHandOver = 0.5;
 
 // One block's cone: its axis, its spread (the widest chord to the block's rays plus the pixel
@@ -127,8 +126,7 @@ bool everyRayEnters(Cone c) {
 // renderer's clear: a miss, no steps; gbuffer.glsl; its t is read nowhere) is what the march
 // would have written, except where a pixel's ray enters the sphere and takes
 // its share of the cone's steps (the steps AOV): those texels are written here, when the frame
-// has AOVs (FRAC_STEPS_AOV; without, nothing reads a miss's steps: 2.5 ms of a 1280x720
-// devils-axis; everyRayEnters says when they need no ray each). Loops, not `if`s, keep the
+// has AOVs (FRAC_STEPS_AOV; without, nothing reads a miss's steps; everyRayEnters says when they need no ray each). Loops, not `if`s, keep the
 // rows with nothing to write from paying for it: only a loop ends early for a SIMD row
 // (block_list.glsl).
 bool listed(Cone c) { return push.modes.x != 0 || (c.steps < u.sizes.z && c.t < c.end); }
@@ -195,8 +193,7 @@ void main() {
   // cuts is marched by both tiles, alike). Each invocation marches FRAC_CONE_CHAINS of them
   // (render::coneChainsFor): where the march takes eight rays (a CPU device with enough work
   // planned) eight, two columns of four, with distanceEstimateOct, as march.comp marches eight
-  // pixels (eight dependency chains; devils-axis 1280x720: the pass 16.7 -> 14.3 ms against two
-  // blocks an invocation), their order a-h 2x2 squares, the top one first, the order they take
+  // pixels (eight dependency chains), their order a-h 2x2 squares, the top one first, the order they take
   // on the list; else two, one above the other, with distanceEstimatePair.
   ivec2 firstBlock = push.tile.xy / FRAC_CONE_BLOCK;
   ivec2 lastBlock = (push.tile.xy + push.tile.zw - 1) / FRAC_CONE_BLOCK;

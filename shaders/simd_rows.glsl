@@ -6,8 +6,7 @@
 // instead, with two cones an invocation a square of 4x4 blocks, with eight (two columns of four)
 // one of 8x8: neighbours whose cones are alike. (The march took its rows
 // the same way, one 4x4 block each, until it ran over the cone's list of blocks, which gives it
-// a block a row directly: devils-axis 1280x720, two rays an invocation, march 126 -> 119 ms,
-// pixels the same.) A GPU's warp of 32 still covers 8 columns of 4 rows, as with the identity.
+// a block a row directly: step 9 of docs/shading.md.) A GPU's warp of 32 still covers 8 columns of 4 rows, as with the identity.
 uvec2 invocationInGroup() {
 #if FRAC_WORKGROUP_SIZE == 8
   uint index = gl_LocalInvocationIndex;

@@ -11,8 +11,8 @@
 // chains (the hit list's workgroup count: hit_list.glsl). The colouring
 // (FRAC_SURFACE_COLORING, a FRAC_COLORING_*) and whether the AO is the DE's
 // (FRAC_SURFACE_DE_AO) are compiled in, not read from the frame block: lavapipe runs both
-// sides of every `if`, uniform ones too, and the arms a frame does not take cost 15 % of the
-// pass (shader::generateSurfaceShader).
+// sides of every `if`, uniform ones too, and the arms a frame does not take cost a share of
+// the pass (shader::generateSurfaceShader).
 // The hit point is the march's (hit.glsl).
 //@include "shared/frame_abi.h"
 //@inject SURFACE_CHAINS

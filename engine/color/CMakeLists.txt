@@ -2,7 +2,7 @@
 # headers speak core types and strings.
 #
 # The shipped config (fracaleido.ocio) is compiled into the binary as a string, so the one
-# executable colour-manages anywhere (design.md). Editing the .ocio file re-runs CMake.
+# executable colour-manages anywhere (docs/color.md). Editing the .ocio file re-runs CMake.
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fracaleido.ocio)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/fracaleido.ocio FRACALEIDO_OCIO_TEXT)
 configure_file(builtin_config.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_config.cpp @ONLY)

@@ -71,8 +71,8 @@ void DisplayProcessor::apply(std::span<float> rgb, float exposureStops) const {
     for (float& value : piece) value = value > 0.0f ? std::min(value, 1.0f) : 0.0f;  // also NaN -> 0
   };
   // The pieces on every core: a still's colour pass is in the serial tail after its render
-  // (on one core OCIO was about 13 ms of a 1280x720 PNG still's 60 ms tail, from perf), and a
-  // sequence's writer thread is done sooner too.
+  // (on one core OCIO was a fifth of a PNG still's tail), and a sequence's writer thread is
+  // done sooner too.
   constexpr size_t kMaxThreads = 8;
   const size_t threads =
       std::min({static_cast<size_t>(std::max(1u, std::thread::hardware_concurrency())), pieces, kMaxThreads});

@@ -149,7 +149,7 @@ inline constexpr size_t kAovImages = [] {
 // generated declarations come from here: shader::shadeBindings). A row with a new image adds
 // its name here.
 inline constexpr std::array<std::string_view, kAovImages> kAovImageNames = {"accAlbedo", "accSurface", "accNormal",
-                                                                           "accTrap", "accPosition"};
+                                                                            "accTrap", "accPosition"};
 static_assert(std::ranges::none_of(kAovImageNames, [](std::string_view name) { return name.empty(); }),
               "kAovImageNames: every AOV image needs its name");
 

@@ -1,9 +1,9 @@
 #pragma once
-// Ambient occlusion from the distance estimator (techniques.md 3.5, after Evans 2006 and
-// Quilez): sample the DE at points along the surface normal and count how much closer the
-// surface is there than in free space. It only depends on the point, not on the view or the
-// resolution, which makes it the reference HBAO is tuned against. GPU twin:
-// shaders/ambient_occlusion_de.glsl.
+// Ambient occlusion from the distance estimator (after Evans 2006, "Fast Approximations for
+// Global Illumination on Dynamic Scenes", and Quilez): sample the DE at points along the
+// surface normal and count how much closer the surface is there than in free space. It only
+// depends on the point, not on the view or the resolution, which makes it the reference HBAO
+// is tuned against. GPU twin: shaders/ambient_occlusion_de.glsl.
 #include <glm/vec3.hpp>
 
 #include "fractal/distance_estimator.h"

@@ -1,6 +1,6 @@
 #pragma once
-// The classic orbit traps (techniques.md section 4): the smallest distance, over the orbit of
-// the distance estimator's iteration, from the orbit to a shape. Points whose orbits pass
+// The classic orbit traps (as Fragmentarium and Mandelbulber2 colour by them): the smallest
+// distance, over the orbit of the distance estimator's iteration, from the orbit to a shape. Points whose orbits pass
 // close to the shape get small values; a palette turns the value into a colour. The orbit
 // is the point after each whole iteration (operators, then p*scale + offset), iterations
 // 1..n, not the starting point itself. GPU twin: distanceEstimateTrapped in shaders/distance.glsl.

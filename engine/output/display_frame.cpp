@@ -24,8 +24,7 @@ float bayerThreshold(size_t x, size_t y) {
 
 // Rows [firstRow, endRow) of `values` into `out`. Row by row, so that no value costs a
 // division, and clamped before it is truncated: within 0..max truncating is floor, which is a
-// libm call per value without SSE4.1. The same codes in two thirds of the time (1280x720:
-// 13 -> 8.5 ms, each measured alone).
+// libm call per value without SSE4.1. The same codes in two thirds of the time.
 template <typename Int>
 void quantiseRows(const std::vector<float>& values, size_t width, bool dither, size_t firstRow, size_t endRow,
                   std::vector<Int>& out) {
@@ -44,7 +43,7 @@ void quantiseRows(const std::vector<float>& values, size_t width, bool dither, s
 }
 
 // The top half on a second thread for frames large enough to repay starting one (a still's
-// tail waits for this: 1280x720 8.5 -> ~4.5 ms on two cores).
+// tail waits for this).
 template <typename Int>
 std::vector<Int> quantise(const std::vector<float>& values, size_t width, bool dither) {
   std::vector<Int> out(values.size());

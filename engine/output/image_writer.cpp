@@ -214,9 +214,8 @@ ImageSpec displaySpec(const DisplayCodes& codes, ImageFormat format, const Displ
                       const ImageMetadata& metadata) {
   ImageSpec spec(codes.width, codes.height, 3, codes.bits == 16 ? TypeDesc::UINT16 : TypeDesc::UINT8);
   if (*oiioColorSpace(display.encoding) != '\0') spec.attribute("oiio:ColorSpace", oiioColorSpace(display.encoding));
-  // PNG rows through the Sub filter alone, not libpng's per-row choice among all five: measured
-  // on 1280x720 renders at zlib level 6 (docs/performance.md), 28 -> 16 ms and 58 -> 42 ms a
-  // frame for files 2 % larger and 4 % smaller. 0x10 is libpng's PNG_FILTER_SUB.
+  // PNG rows through the Sub filter alone, not libpng's per-row choice among all five: much
+  // faster for files about as large (docs/performance.md). 0x10 is libpng's PNG_FILTER_SUB.
   if (format == ImageFormat::Png) spec.attribute("png:filter", 0x10);
   if (format == ImageFormat::Jpeg) spec.attribute("compression", "jpeg:95");
   if (format == ImageFormat::Tiff) spec.attribute("compression", "zip");

@@ -128,7 +128,7 @@ struct FrameRenderer::Impl {
 
   // The shade pass's group: the G-buffer, AO and outputs (the AOV images by kAovImageNames).
   gpu::BindGroup bindShade() {
-    std::vector<NamedResource> resources = {{"gSurface", &surface}, {"gNormal", &normal},   {"gTrap", &trap},
+    std::vector<NamedResource> resources = {{"gSurface", &surface}, {"gNormal", &normal},    {"gTrap", &trap},
                                             {"aoImage", &ao},       {"accColor", &outColor}, {"HIT_LIST", &hitList}};
     if (options.aovs)
       for (size_t i = 0; i < kAovImages; ++i) resources.push_back({kAovImageNames[i], &outAovs[i]});
@@ -152,9 +152,9 @@ struct FrameRenderer::Impl {
         options.surfaceChains > 0 ? options.surfaceChains : surfaceChainsFor(context.device(), marchRays);
     const shader::ShaderSource source = shader::generateSurfaceShader(stack, chains, coloring, deAo);
     Pass pass = buildPass(*surfaceCompiler, source);
-    gpu::BindGroup bindings =
-        bindPass(context, pass, uniforms,
-                 {{"gSurface", &surface}, {"gNormal", &normal}, {"gTrap", &trap}, {"aoImage", &ao}, {"HIT_LIST", &hitList}});
+    gpu::BindGroup bindings = bindPass(
+        context, pass, uniforms,
+        {{"gSurface", &surface}, {"gNormal", &normal}, {"gTrap", &trap}, {"aoImage", &ao}, {"HIT_LIST", &hitList}});
     surfaceBindings = std::move(bindings);  // the old group before the old pipeline it was made for
     surfacePass = std::move(pass);
     surfaceColoring = coloring, surfaceDeAo = deAo;
@@ -199,11 +199,11 @@ struct FrameRenderer::Impl {
   // Every gSurface texel a miss with no steps, no stamp: at the first sample and when the stamps
   // start again (nextSurfaceStamp). Before the stamps (step 26 of docs/shading.md) this clear
   // came before every sample: the pixels of the blocks that the cone pass leaves off the
-  // march's list keep it (shaders/march_cone.comp listOrShare; writing them there cost 5-8 ms
-  // at 1280x720, this clear 2.2).
+  // march's list keep it (shaders/march_cone.comp listOrShare; writing them there cost more
+  // than this clear).
   // Every AO texel a miss's (unoccluded, at the background's depth): HBAO and its blur over
   // the hit list read the misses as neighbours but write only at hits (gbuffer.glsl), and the
-  // clear costs less than the march's stores in every SIMD row did (devils-axis 1280x720: 7 ms).
+  // clear costs less than the march's stores in every SIMD row did.
   void recordSampleClears(gpu::Commands& commands, PassClock* timer) {
     if (surfaceClearPending) {
       surfaceClearPending = false;
@@ -260,7 +260,8 @@ struct FrameRenderer::Impl {
     commands.dispatch(cone.pipeline, coneBindings, coneGroupsFor(push.tile, coneChains), conePush);
     if (timer) timer->lap(commands, &GpuPassSeconds::cone);
     commands.computeBarrier();
-    commands.dispatchIndirect(march.pipeline, marchBindings, blockList, FRAC_BLOCK_LIST_GROUPS * sizeof(uint32_t), push);
+    commands.dispatchIndirect(march.pipeline, marchBindings, blockList, FRAC_BLOCK_LIST_GROUPS * sizeof(uint32_t),
+                              push);
     if (timer) timer->lap(commands, &GpuPassSeconds::march);
     if (inParts) {
       // Each rest part over the list the part before it filled (push.modes.z: which).
@@ -274,7 +275,8 @@ struct FrameRenderer::Impl {
       if (timer) timer->lap(commands, &GpuPassSeconds::marchRest);
     }
     commands.computeBarrier();
-    commands.dispatchIndirect(surfacePass.pipeline, surfaceBindings, hitList, FRAC_HIT_LIST_GROUPS * sizeof(uint32_t), push);
+    commands.dispatchIndirect(surfacePass.pipeline, surfaceBindings, hitList, FRAC_HIT_LIST_GROUPS * sizeof(uint32_t),
+                              push);
     if (timer) timer->lap(commands, &GpuPassSeconds::surface);
   }
 
@@ -433,11 +435,16 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   const auto bindMarch = [&](const Pass& pass) {
     if (!r.inParts)
       return bindPass(context, pass, r.uniforms,
-                      {{"gSurface", &r.surface}, {"coneImage", &r.coneStart}, {"HIT_LIST", &r.hitList},
+                      {{"gSurface", &r.surface},
+                       {"coneImage", &r.coneStart},
+                       {"HIT_LIST", &r.hitList},
                        {"BLOCK_LIST", &r.blockList}});
     return bindPass(context, pass, r.uniforms,
-                    {{"gSurface", &r.surface}, {"coneImage", &r.coneStart}, {"continuation", &r.continuation},
-                     {"HIT_LIST", &r.hitList}, {"BLOCK_LIST", &r.blockList}});
+                    {{"gSurface", &r.surface},
+                     {"coneImage", &r.coneStart},
+                     {"continuation", &r.continuation},
+                     {"HIT_LIST", &r.hitList},
+                     {"BLOCK_LIST", &r.blockList}});
   };
   r.marchBindings = bindMarch(r.march);
   if (r.inParts) r.marchRestBindings = bindMarch(r.marchRest);

@@ -35,7 +35,7 @@ constexpr EShLanguage kStage = EShLangCompute;
 constexpr const char* kTargetEnv = "vulkan1.2/spv1.5";
 
 // glslang's process-wide tables (built-in symbols, pool index) must be set up exactly once
-// before any TShader exists; the first call also costs ~95 ms (docs/performance.md).
+// before any TShader exists; the first call is slow (docs/performance.md).
 void initializeGlslangOnce() {
   static std::once_flag once;
   std::call_once(once, [] { glslang::InitializeProcess(); });

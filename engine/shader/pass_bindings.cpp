@@ -12,9 +12,12 @@ std::string formatName(TexelFormat format) { return format == TexelFormat::Rgba1
 
 std::string accessQualifier(ImageAccess access) {
   switch (access) {
-    case ImageAccess::Read: return "readonly ";
-    case ImageAccess::Write: return "writeonly ";
-    case ImageAccess::ReadWrite: return "";
+    case ImageAccess::Read:
+      return "readonly ";
+    case ImageAccess::Write:
+      return "writeonly ";
+    case ImageAccess::ReadWrite:
+      return "";
   }
   return "";
 }

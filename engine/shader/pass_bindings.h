@@ -16,10 +16,10 @@ enum class ImageAccess { Read, Write, ReadWrite };
 struct PassBinding {
   enum class Kind { Image, Buffer };
   Kind kind;
-  std::string name;                               // an image's GLSL name; a buffer's NAME in FRAC_NAME_BINDING
-  TexelFormat format = TexelFormat::Rgba32f;      // images only
-  ImageAccess access = ImageAccess::ReadWrite;    // images only
-  std::string comment;                            // images: what it holds, for the generated declaration
+  std::string name;                             // an image's GLSL name; a buffer's NAME in FRAC_NAME_BINDING
+  TexelFormat format = TexelFormat::Rgba32f;    // images only
+  ImageAccess access = ImageAccess::ReadWrite;  // images only
+  std::string comment;                          // images: what it holds, for the generated declaration
 };
 using PassBindings = std::vector<PassBinding>;
 

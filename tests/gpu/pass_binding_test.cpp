@@ -27,7 +27,8 @@ std::string bindError(const std::function<void()>& bind) {
 
 TEST_F(GpuTest, BindPassTakesResourcesByNameAndRefusesEveryMismatch) {
   gpu::Context& context = testing::sharedContext();
-  const Pass blur = buildPass(context, testing::sharedCompiler(), shader::generateAoBlurShader(), sizeof(abi::BlurPush));
+  const Pass blur =
+      buildPass(context, testing::sharedCompiler(), shader::generateAoBlurShader(), sizeof(abi::BlurPush));
   gpu::Buffer frame = context.createBuffer(sizeof(abi::FrameUniforms), gpu::BufferUsage::UniformAndStorage);
   gpu::Buffer hits = context.createBuffer(64, gpu::BufferUsage::StorageAndIndirect);
   gpu::Image in = context.createImage(4, 4, gpu::ImagePrecision::Float16);
@@ -36,7 +37,9 @@ TEST_F(GpuTest, BindPassTakesResourcesByNameAndRefusesEveryMismatch) {
 
   // In any order of the names.
   EXPECT_NO_THROW(bindPass(context, blur, frame, {{"HIT_LIST", &hits}, {"aoOut", &out}, {"aoIn", &in}}));
-  EXPECT_EQ(bindError([&] { bindPass(context, blur, frame, {{"aoIn", &in}, {"HIT_LIST", &hits}}); }),
+  EXPECT_EQ(bindError([&] {
+              bindPass(context, blur, frame, {{"aoIn", &in}, {"HIT_LIST", &hits}});
+            }),
             "ao_blur.comp: binding 'aoOut' needs exactly one resource of that name");
   EXPECT_EQ(bindError([&] {
               bindPass(context, blur, frame, {{"aoIn", &in}, {"aoOut", &out}, {"aoOut", &in}, {"HIT_LIST", &hits}});
@@ -46,9 +49,13 @@ TEST_F(GpuTest, BindPassTakesResourcesByNameAndRefusesEveryMismatch) {
               bindPass(context, blur, frame, {{"aoIn", &in}, {"aoOut", &out}, {"HIT_LIST", &hits}, {"gTrap", &wide}});
             }),
             "ao_blur.comp: 4 resources for its 3 bindings (one it does not have?)");
-  EXPECT_EQ(bindError([&] { bindPass(context, blur, frame, {{"aoIn", &wide}, {"aoOut", &out}, {"HIT_LIST", &hits}}); }),
+  EXPECT_EQ(bindError([&] {
+              bindPass(context, blur, frame, {{"aoIn", &wide}, {"aoOut", &out}, {"HIT_LIST", &hits}});
+            }),
             "ao_blur.comp: the resource for 'aoIn' is not of its kind or texel format");
-  EXPECT_EQ(bindError([&] { bindPass(context, blur, frame, {{"aoIn", &in}, {"aoOut", &out}, {"HIT_LIST", &in}}); }),
+  EXPECT_EQ(bindError([&] {
+              bindPass(context, blur, frame, {{"aoIn", &in}, {"aoOut", &out}, {"HIT_LIST", &in}});
+            }),
             "ao_blur.comp: the resource for 'HIT_LIST' is not of its kind or texel format");
 }
 

@@ -1,4 +1,4 @@
-# Every third-party package, found once, with the workarounds ../shared/notes/stack.md measured.
+# Every third-party package, found once, with the workarounds this stack needs (docs/architecture.md).
 find_package(Threads REQUIRED)
 find_package(glm CONFIG REQUIRED)
 find_package(Vulkan REQUIRED)

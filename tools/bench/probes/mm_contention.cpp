@@ -1,7 +1,7 @@
 // fracaleido-mm-probe: what address-space work costs when other threads of the same process
 // run beside it, against the same work in another process. Prints one line per case.
 //
-// Why it exists (issue 8, docs/performance.md "Where a still's CPU goes"): on the VMs this
+// Why it exists (docs/performance.md "Where a still's CPU goes"): on the VMs this
 // project is measured on, every mmap, first touch, mprotect and munmap of a process with a
 // second running thread pays for TLB shootdowns between its CPUs, which the hypervisor makes
 // dear. Loading OpenImageIO's ~260 libraries is that kind of work, and so is the driver's
