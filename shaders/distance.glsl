@@ -11,10 +11,11 @@
 
 //@inject OPERATOR_FUNCTIONS
 
-// One iteration of the distance estimator: the operators in order, then p = p*scale + offset
-// and dr = dr*|scale| + 1. The only place the operator stack is applied in the estimator: every
-// DE below, in one chain or in several, is a loop of this step (the driver inlines it).
-void distanceEstimateStep(inout vec3 p, inout float dr, vec3 offset, float scale, float absScale) {
+// Iteration i of the distance estimator: the operators in order (those with an iteration range
+// only in its iterations), then p = p*scale + offset and dr = dr*|scale| + 1. The only place
+// the operator stack is applied in the estimator: every DE below, in one chain or in several,
+// is a loop of this step (the driver inlines it).
+void distanceEstimateStep(inout vec3 p, inout float dr, vec3 offset, float scale, float absScale, int i) {
   //@inject OPERATOR_CALLS
   p = p * scale + offset;
   dr = dr * absScale + 1.0;
@@ -33,15 +34,15 @@ float distanceEstimateTrapped(vec3 p, out vec3 trap) {
   trap = vec3(uintBitsToFloat(0x7f800000u));
   int i = 0;
   do {
-    distanceEstimateStep(p, dr, offset, scale, absScale);
+    distanceEstimateStep(p, dr, offset, scale, absScale, i);
     trap = min(trap, vec3(length(p), abs(dot(p, u.trapPlane.xyz) - u.trapPlane.w), length(p - u.trapPoint.xyz)));
   } while (++i < u.sizes.w);
   return length(p) / abs(dr);
 }
 
-// One pass of the original shader's orbit trap: the operator stack without the scale/offset
-// step (dr unused).
-void orbitTrapStep(inout vec3 p, inout float dr) {
+// Pass i of the original shader's orbit trap: the operator stack without the scale/offset
+// step (dr unused); an operator with an iteration range in the passes of its range.
+void orbitTrapStep(inout vec3 p, inout float dr, int i) {
   //@inject OPERATOR_CALLS
 }
 
@@ -75,7 +76,7 @@ vec3 orbitTrapWeights(vec3 hit) {
   float dr = 1.0;
   int i = 0;
   do {
-    orbitTrapStep(p, dr);
+    orbitTrapStep(p, dr, i);
   } while (++i < 8);
   return orbitTrapWeightsOf(hit, p);
 }

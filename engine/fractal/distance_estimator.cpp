@@ -14,8 +14,11 @@ DistanceEstimator::DistanceEstimator(FractalParams params) : params_(std::move(p
   for (const Operator& op : params_.operators) packed_.push_back(pack(op));
 }
 
-void DistanceEstimator::applyOperators(glm::vec3& p, float& dr) const {
-  for (size_t k = 0; k < params_.operators.size(); ++k) params_.operators[k].descriptor->apply(packed_[k], p, dr);
+void DistanceEstimator::applyOperators(glm::vec3& p, float& dr, int iteration) const {
+  for (size_t k = 0; k < params_.operators.size(); ++k) {
+    const Operator& op = params_.operators[k];
+    if (op.iterations.contains(iteration)) op.descriptor->apply(packed_[k], p, dr);
+  }
 }
 
 float DistanceEstimator::operator()(glm::vec3 p) const {
@@ -24,7 +27,7 @@ float DistanceEstimator::operator()(glm::vec3 p) const {
   const float absScale = std::abs(params_.scale);
   float dr = 1.0f;
   for (int i = 0; i < params_.iterations; ++i) {
-    applyOperators(p, dr);
+    applyOperators(p, dr, i);
     p = p * params_.scale + offset;
     dr = dr * absScale + 1.0f;
   }
@@ -38,7 +41,7 @@ TrapDistances DistanceEstimator::trapDistances(glm::vec3 p, const TrapShapes& sh
   TrapDistances trap{inf, inf, inf};
   float dr = 1.0f;
   for (int i = 0; i < params_.iterations; ++i) {
-    applyOperators(p, dr);
+    applyOperators(p, dr, i);
     p = p * params_.scale + offset;
     dr = dr * absScale + 1.0f;
     trap.origin = std::min(trap.origin, glm::length(p));
@@ -69,7 +72,7 @@ glm::vec3 DistanceEstimator::orbitTrapWeights(glm::vec3 hit) const {
   if (phi < 0.0f) phi += 6.28318530718f;
   glm::vec3 p(phi, theta, r);
   float dr = 1.0f;
-  for (int i = 0; i < 8; ++i) applyOperators(p, dr);
+  for (int i = 0; i < 8; ++i) applyOperators(p, dr, i);
   const glm::vec3 w = glm::abs(p);
   const float len = glm::length(w);
   return len > 0.0f ? w / len : equal;
@@ -78,6 +81,8 @@ glm::vec3 DistanceEstimator::orbitTrapWeights(glm::vec3 hit) const {
 float boundingRadius(const FractalParams& params, float maxThreshold) {
   const float s = std::abs(params.scale);
   if (!(s > 1.0f) || params.offsetIsPosition) return 0.0f;
+  // Every operator's shrink, as if each applied in every iteration: an operator that skips an
+  // iteration (its `iterations` range) keeps |p| there, which shrinks it less.
   float shrink = 0.0f, foldRadius = 0.0f;
   for (const Operator& op : params.operators) {
     const std::optional<NormBound> bound = op.descriptor->bound(op.values);

@@ -42,7 +42,7 @@ class DistanceEstimator {
   const FractalParams& params() const { return params_; }
 
  private:
-  void applyOperators(glm::vec3& p, float& dr) const;
+  void applyOperators(glm::vec3& p, float& dr, int iteration) const;  // those whose range holds `iteration`
 
   FractalParams params_;
   std::vector<PackedOperator> packed_;  // one per operator: what its GLSL twin reads, packed once

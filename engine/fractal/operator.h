@@ -6,7 +6,9 @@
 // documentation's operator table all read the descriptors; none of them names an operator.
 // Adding an operator: docs/extending.md.
 #include <array>
+#include <cstdint>
 #include <initializer_list>
+#include <limits>
 #include <optional>
 #include <span>
 #include <string_view>
@@ -40,6 +42,13 @@ struct ParamSpec {
   // load for constant values and at every evaluated time for tracks.
   std::string_view atMost = {};
   std::string_view meaning = {};  // one sentence for docs/timeline-format.md
+  // For a parameter that most timelines leave at its default and that costs the shader time
+  // to read: the packed component that holds it (slot * 4 + component; -1: none). Where the
+  // timeline leaves it unwritten (and so unanimated), the generated call passes its default
+  // there as a literal, which the compiler folds away (a read of the uniform block kept a
+  // register busy all through the DE loop).
+  int packedAt = -1;
+  int foldedFlops = 0;  // with packedAt: the FLOPs of OperatorFlops that fold away with the literal
 };
 
 // The most parameters one operator has, and each operator's share of the uniform block: the
@@ -84,9 +93,39 @@ std::vector<std::string_view> operatorNames();
 // The index of a parameter in the descriptor's list, -1 if it has none of that key.
 int paramIndex(const OperatorDescriptor& op, std::string_view key);
 
+// The iterations of the estimator an operator applies in, 0-based and inclusive (the rest of
+// the iteration, scale, offset and dr, runs in every one): all of them unless the timeline
+// says `iterations: [first, last]`, as Mandelbulber2's hybrid slots start and stop.
+inline constexpr int kLastIteration = std::numeric_limits<int>::max();
+struct IterationRange {
+  int first = 0;
+  int last = kLastIteration;
+
+  bool all() const { return first == 0 && last == kLastIteration; }
+  bool contains(int iteration) const { return iteration >= first && iteration <= last; }
+  bool operator==(const IterationRange&) const = default;
+};
+
+// One operator of a stack as a shader is generated for it: which one, and whether it applies
+// in some iterations only (the shader then tests each iteration against its range, which the
+// uniform block holds: a new range needs no new shader, a range where there was none does).
+struct StackEntry {
+  StackEntry(const OperatorDescriptor* op, bool inSomeIterations = false,  // NOLINT(google-explicit-constructor)
+             uint32_t literals = 0)
+      : descriptor(op), ranged(inSomeIterations), literalParams(literals) {}
+
+  const OperatorDescriptor* descriptor = nullptr;
+  bool ranged = false;
+  uint32_t literalParams = 0;  // bit i: parameter i (one with a packedAt) is passed as its default, a literal
+
+  const OperatorDescriptor* operator->() const { return descriptor; }
+  operator const OperatorDescriptor*() const { return descriptor; }  // NOLINT(google-explicit-constructor)
+  bool operator==(const StackEntry&) const = default;
+};
+
 // Which operators, in order: what a shader is generated for.
-using OperatorStack = std::vector<const OperatorDescriptor*>;
-using OperatorStackView = std::span<const OperatorDescriptor* const>;
+using OperatorStack = std::vector<StackEntry>;
+using OperatorStackView = std::span<const StackEntry>;
 
 // A number or a vector, so that an operator's values can be listed as {normal} or {0.25f, 1.0f}.
 struct ParamValue {
@@ -99,6 +138,8 @@ struct ParamValue {
 struct Operator {
   const OperatorDescriptor* descriptor = nullptr;
   OperatorValues values{};
+  IterationRange iterations{};
+  uint32_t literalParams = 0;  // as StackEntry's: which parameters the timeline left at their defaults
 
   std::string_view name() const { return descriptor->name; }
   float number(std::string_view key) const;      // InternalError for an unknown key

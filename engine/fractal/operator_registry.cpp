@@ -16,13 +16,14 @@ extern const OperatorDescriptor kPlaneFold;
 extern const OperatorDescriptor kRotation;
 extern const OperatorDescriptor kBoxFold;
 extern const OperatorDescriptor kSphereFold;
+extern const OperatorDescriptor kTranslate;
 }  // namespace operators
 
 namespace {
 // A new operator is one line here. The order is the order generated shaders include their
 // functions in, so appending keeps every existing shader's text (and SPIR-V cache key) as it is.
 const OperatorDescriptor* const kDescriptors[] = {&operators::kPlaneFold, &operators::kRotation, &operators::kBoxFold,
-                                                  &operators::kSphereFold};
+                                                  &operators::kSphereFold, &operators::kTranslate};
 }  // namespace
 
 std::span<const OperatorDescriptor* const> operatorDescriptors() { return kDescriptors; }
@@ -65,7 +66,7 @@ Operator makeOperator(const OperatorDescriptor& descriptor, std::initializer_lis
   if (values.size() > descriptor.params.size())
     throw InternalError(std::string(descriptor.name) + " has " + std::to_string(descriptor.params.size()) +
                         " parameters, not " + std::to_string(values.size()));
-  Operator op{&descriptor, {}};
+  Operator op{&descriptor, {}, {}, 0};
   for (size_t i = 0; i < descriptor.params.size(); ++i) op.values[i] = descriptor.params[i].defaultValue;
   size_t i = 0;
   for (const ParamValue& value : values) op.values[i++] = value.value;
@@ -82,7 +83,7 @@ void apply(const Operator& op, glm::vec3& p, float& dr) { op.descriptor->apply(p
 
 OperatorStack stackOf(std::span<const Operator> operators) {
   OperatorStack stack;
-  for (const Operator& op : operators) stack.push_back(op.descriptor);
+  for (const Operator& op : operators) stack.push_back({op.descriptor, !op.iterations.all(), op.literalParams});
   return stack;
 }
 

@@ -41,6 +41,8 @@ static_assert(offsetof(FrameUniforms, fog) == slot(23));
 static_assert(offsetof(FrameUniforms, extension) == slot(24));
 static_assert(offsetof(FrameUniforms, operatorData) == slot(24 + FRAC_EXTENSION_SLOTS));
 static_assert(sizeof(FrameUniforms::operatorData) == slot(FRAC_MAX_OPERATORS * FRAC_OPERATOR_SLOTS));
+static_assert(offsetof(FrameUniforms, operatorIterations) ==
+              slot(24 + FRAC_EXTENSION_SLOTS + FRAC_MAX_OPERATORS * FRAC_OPERATOR_SLOTS));
 static_assert(sizeof(glm::vec4) == 16 && sizeof(glm::ivec4) == 16);
 static_assert(FRAC_OPERATOR_SLOTS == fractal::kOperatorSlots, "fractal::pack and the shader ABI disagree");
 // Vulkan guarantees 16 KiB of uniform block (maxUniformBufferRange); stay within it.
@@ -113,6 +115,7 @@ abi::FrameUniforms packFrameUniforms(const scene::FrameState& frame) {
   for (size_t k = 0; k < operators.size(); ++k) {
     const fractal::PackedOperator packed = fractal::pack(operators[k]);
     for (size_t s = 0; s < packed.size(); ++s) u.operatorData[k * FRAC_OPERATOR_SLOTS + s] = packed[s];
+    u.operatorIterations[k] = {operators[k].iterations.first, operators[k].iterations.last, 0, 0};
   }
   return u;
 }

@@ -1,6 +1,7 @@
 #include "shader/codegen.h"
 
 #include <algorithm>
+#include <array>
 #include <set>
 #include <sstream>
 
@@ -104,7 +105,7 @@ class Expander {
 std::string operatorFunctions(fractal::OperatorStackView stack) {
   std::string code;
   for (const fractal::OperatorDescriptor* op : fractal::operatorDescriptors())
-    if (std::find(stack.begin(), stack.end(), op) != stack.end())
+    if (std::ranges::any_of(stack, [&](const fractal::StackEntry& entry) { return entry.descriptor == op; }))
       code += "//@include \"fractal/" + std::string(op->name) + ".glsl\"\n";
   return code;
 }
@@ -157,7 +158,7 @@ std::string distanceEstimateChains(int chains, std::string_view name) {
   code += "  float scale = u.fractal.w;\n  float absScale = abs(scale);\n";
   code += perChain(chains, "float dr# = 1.0;");
   code += "  int i = 0;\n  do {\n";
-  code += perChain(chains, "distanceEstimateStep(p#, dr#, offset#, scale, absScale);", "    ");
+  code += perChain(chains, "distanceEstimateStep(p#, dr#, offset#, scale, absScale, i);", "    ");
   code += "  } while (++i < u.sizes.w);\n";
   if (eight) code += "  second = " + chainDistances(4, 4) + ";\n";
   code += "  return " + chainDistances(0, eight ? 4 : chains) + ";\n}\n\n";
@@ -171,7 +172,7 @@ std::string orbitTrapChains(int chains, std::string_view name) {
   code += perChain(chains, "vec3 p# = orbitTrapStart(hit#);");
   code += perChain(chains, "float dr# = 1.0;");
   code += "  int i = 0;\n  do {\n";
-  code += perChain(chains, "orbitTrapStep(p#, dr#);", "    ");
+  code += perChain(chains, "orbitTrapStep(p#, dr#, i);", "    ");
   code += "  } while (++i < 8);\n";
   code += perChain(chains, "weights# = orbitTrapWeightsOf(hit#, p#);");
   return code + "}\n\n";
@@ -185,13 +186,41 @@ std::string distanceChains() {
          orbitTrapChains(4, "orbitTrapWeightsQuad");
 }
 
+namespace {
+// Operator `index`'s packed slot `slot` as the generated call passes it: the uniform block's
+// vec4, or with the components of the entry's literal parameters written as their defaults.
+std::string slotArgument(const fractal::StackEntry& entry, size_t index, size_t slot) {
+  const std::string data = "u.operatorData[" + std::to_string(index * fractal::kOperatorSlots + slot) + "]";
+  std::array<bool, 4> literal{};
+  const fractal::OperatorDescriptor& op = *entry.descriptor;
+  for (size_t i = 0; i < op.params.size(); ++i) {
+    const int at = op.params[i].packedAt;
+    if ((entry.literalParams >> i & 1u) && at >= 0 && static_cast<size_t>(at) / 4 == slot)
+      literal[static_cast<size_t>(at) % 4] = true;
+  }
+  if (std::ranges::none_of(literal, [](bool b) { return b; })) return data;
+  fractal::OperatorValues defaults{};
+  for (size_t i = 0; i < op.params.size(); ++i) defaults[i] = op.params[i].defaultValue;
+  const glm::vec4 packed = op.pack(defaults)[slot];
+  std::string code = "vec4(";
+  for (size_t c = 0; c < 4; ++c) {
+    std::ostringstream value;
+    value.precision(9);
+    value << std::showpoint << packed[static_cast<glm::length_t>(c)];
+    code += (c ? ", " : "") + (literal[c] ? value.str() : data + "." + "xyzw"[c]);
+  }
+  return code + ")";
+}
+}  // namespace
+
 std::string operatorCalls(fractal::OperatorStackView stack) {
   if (stack.empty()) return "// (no operators)\n";
   std::string code;
   for (size_t i = 0; i < stack.size(); ++i) {
-    const size_t slot = i * fractal::kOperatorSlots;
+    const std::string range = "u.operatorIterations[" + std::to_string(i) + "]";
+    if (stack[i].ranged) code += "if (i >= " + range + ".x && i <= " + range + ".y) ";
     code += std::string(stack[i]->name) + "(p, dr";
-    for (size_t k = 0; k < fractal::kOperatorSlots; ++k) code += ", u.operatorData[" + std::to_string(slot + k) + "]";
+    for (size_t k = 0; k < fractal::kOperatorSlots; ++k) code += ", " + slotArgument(stack[i], i, k);
     code += ");\n";
   }
   return code;

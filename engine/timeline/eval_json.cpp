@@ -33,7 +33,7 @@ std::string object(const Entries& entries) {
 }
 
 // {"sphere_fold": {"min_radius2": 0.25, "fixed_radius2": 1}}: the parameters in the
-// descriptor's order.
+// descriptor's order, then the iteration range where the operator has one.
 std::string operatorJson(const fractal::Operator& op) {
   Entries params;
   for (size_t i = 0; i < op.descriptor->params.size(); ++i) {
@@ -41,6 +41,9 @@ std::string operatorJson(const fractal::Operator& op) {
     const bool isNumber = spec.kind == fractal::ParamKind::Number || spec.kind == fractal::ParamKind::Angle;
     params.emplace_back(std::string(spec.key), isNumber ? number(op.values[i].x) : vector(op.values[i]));
   }
+  if (!op.iterations.all())
+    params.emplace_back("iterations",
+                        "[" + std::to_string(op.iterations.first) + ", " + std::to_string(op.iterations.last) + "]");
   return object({{std::string(op.name()), object(params)}});
 }
 

@@ -31,9 +31,21 @@ int frameCount(const Timeline& timeline) {
 
 double frameTime(const Timeline& timeline, int frame) { return frame / timeline.output.fps.value; }
 
+// The parameters the shader may take as literals (fractal::ParamSpec::packedAt): those the
+// timeline leaves at their defaults, which are then constant.
+static uint32_t literalParams(const OperatorItem& item) {
+  uint32_t bits = 0;
+  for (size_t i = 0; i < item.params.size(); ++i) {
+    const bool defaulted = std::visit([](const auto& p) { return p.defaulted; }, item.params[i]);
+    if (item.descriptor->params[i].packedAt >= 0 && defaulted) bits |= 1u << i;
+  }
+  return bits;
+}
+
 fractal::OperatorStack operatorStack(const Timeline& timeline) {
   fractal::OperatorStack stack;
-  for (const OperatorItem& item : timeline.fractal.operators) stack.push_back(item.descriptor);
+  for (const OperatorItem& item : timeline.fractal.operators)
+    stack.push_back({item.descriptor, !item.iterations.all(), literalParams(item)});
   return stack;
 }
 
@@ -79,7 +91,7 @@ static void checkAtMostAt(const OperatorItem& item, const fractal::Operator& op,
 }
 
 static fractal::Operator evaluateOperator(const OperatorItem& item, size_t index, double t) {
-  fractal::Operator op{item.descriptor, {}};
+  fractal::Operator op{item.descriptor, {}, item.iterations, literalParams(item)};
   for (size_t i = 0; i < item.params.size(); ++i) {
     const fractal::ParamKind kind = item.descriptor->params[i].kind;
     op.values[i] = std::visit(

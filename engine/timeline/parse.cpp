@@ -280,11 +280,26 @@ static std::vector<std::string_view> paramKeys(const fractal::OperatorDescriptor
   return keys;
 }
 
+// Beside an operator's parameters: the iterations it applies in.
+constexpr std::string_view kIterationsKey = "iterations";
+constexpr int kMaxIterations = 1000;  // fractal.iterations
+
+// `iterations: [first, last]`, 0-based and inclusive.
+static fractal::IterationRange readIterationRange(const Field& field) {
+  requireSequence(field, 2, "2 whole numbers [first, last]");
+  const int first = readInteger(element(field, 0), 0, kMaxIterations - 1);
+  const int last = readInteger(element(field, 1), 0, kMaxIterations - 1);
+  if (first > last)
+    fail(field, "the first iteration (" + std::to_string(first) + ") comes after the last (" + std::to_string(last) +
+                    "): expected [first, last] with first <= last");
+  return {first, last};
+}
+
 // An operator's parameters, in document order; the ones not written take the descriptor's
 // defaults (located at the map), the required ones missing are an error.
 static OperatorItem readOperatorBody(const fractal::OperatorDescriptor& descriptor, const Field& map,
                                      const FileLoc& itemLoc) {
-  OperatorItem op{&descriptor, {}, itemLoc};
+  OperatorItem op{&descriptor, {}, itemLoc, {}, map.loc};
   for (const fractal::ParamSpec& spec : descriptor.params) op.params.push_back(defaultOperatorParam(spec, map.loc));
   const auto checkPairs = [&](std::string_view justRead, bool afterAll) {
     for (const fractal::ParamSpec& spec : descriptor.params) {
@@ -298,7 +313,14 @@ static OperatorItem readOperatorBody(const fractal::OperatorDescriptor& descript
       if (afterAll && lowWritten != highWritten) checkAtMost(op, spec, map.path, lowWritten);
     }
   };
-  forEachEntry(map, paramKeys(descriptor), [&](std::string_view key, const Field& value) {
+  std::vector<std::string_view> keys = paramKeys(descriptor);
+  keys.push_back(kIterationsKey);
+  forEachEntry(map, keys, [&](std::string_view key, const Field& value) {
+    if (key == kIterationsKey) {
+      op.iterations = readIterationRange(value);
+      op.iterationsLoc = value.loc;
+      return;
+    }
     const size_t index = static_cast<size_t>(fractal::paramIndex(descriptor, key));
     op.params[index] = readOperatorParam(descriptor.params[index], value);
     checkPairs(key, false);
@@ -368,6 +390,22 @@ static std::vector<OperatorItem> readOperators(const Field& field) {
   return operators;
 }
 
+// A range that starts past the last iteration would never apply. With fractal.iterations
+// animated, a range past the count at some times applies at the others: no error.
+static void checkIterationRanges(const FractalSettings& fractal, const std::string& path) {
+  if (fractal.iterations.animated()) return;
+  const int count = fractal.iterations.value;
+  for (size_t i = 0; i < fractal.operators.size(); ++i) {
+    const OperatorItem& op = fractal.operators[i];
+    if (op.iterations.all() || op.iterations.first < count) continue;
+    fail(op.iterationsLoc,
+         childPath(childPath(indexPath(childPath(path, "operators"), i), op.descriptor->name), kIterationsKey),
+         "the range [" + std::to_string(op.iterations.first) + ", " + std::to_string(op.iterations.last) +
+             "] starts past the last iteration (" + std::to_string(count - 1) + ": fractal.iterations is " +
+             std::to_string(count) + "), so the operator would never apply");
+  }
+}
+
 static FractalSettings readFractal(const Field& map) {
   FractalSettings fractal;
   locateDefaults(map.loc, fractal.iterations, fractal.scale, fractal.offset);
@@ -394,6 +432,7 @@ static FractalSettings readFractal(const Field& map) {
     }
   });
   if (!hasOperators) failMissingKey(map, "operators");
+  checkIterationRanges(fractal, map.path);
   return fractal;
 }
 

@@ -95,6 +95,10 @@ struct OperatorItem {
   const fractal::OperatorDescriptor* descriptor = nullptr;
   std::vector<OperatorParam> params;
   FileLoc loc;  // the item in fractal.operators
+  // `iterations: [first, last]`: the estimator's iterations it applies in (not animatable: a
+  // range where there was none is another shader); all by default.
+  fractal::IterationRange iterations;
+  FileLoc iterationsLoc;  // where it is written (the item's map when it is not)
 
   // The parameter of that key (InternalError if the operator has none, or it is the other type).
   const Param<float>& number(std::string_view key) const;

@@ -85,6 +85,9 @@ struct FrameUniforms {
   // renames it), so adding one never moves the operator data or any field before it.
   vec4 extension[FRAC_EXTENSION_SLOTS];
   vec4 operatorData[FRAC_MAX_OPERATORS * FRAC_OPERATOR_SLOTS];
+  // x, y: the first and last iteration operator k applies in (fractal::IterationRange; read only
+  // for the operators with a range, shader::operatorCalls); zw unused.
+  ivec4 operatorIterations[FRAC_MAX_OPERATORS];
 };
 
 // Push constants of the distance probe: tile.x is the number of points.
@@ -110,7 +113,8 @@ struct BlurPush {
 };
 
 #ifdef __cplusplus
-static_assert(sizeof(FrameUniforms) == 16 * (24 + FRAC_EXTENSION_SLOTS + FRAC_MAX_OPERATORS * FRAC_OPERATOR_SLOTS));
+static_assert(sizeof(FrameUniforms) ==
+              16 * (24 + FRAC_EXTENSION_SLOTS + FRAC_MAX_OPERATORS * FRAC_OPERATOR_SLOTS + FRAC_MAX_OPERATORS));
 static_assert(sizeof(TilePush) == 16 && sizeof(PassPush) == 48 && sizeof(BlurPush) == 32);
 }  // namespace fracaleido::abi
 #endif

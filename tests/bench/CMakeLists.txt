@@ -13,3 +13,8 @@ add_test(NAME bench.QuickRunJson
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke_test.py ${PROJECT_SOURCE_DIR}
                  $<TARGET_FILE:fracaleido> $<TARGET_FILE:fracaleido-bench>)
 set_tests_properties(bench.QuickRunJson PROPERTIES LABELS bench RUN_SERIAL TRUE TIMEOUT 300)
+# The classic fractals against Mandelbulber2's own formulas (label mandelbulber2: it runs it).
+add_test(NAME mandelbulber2.ClassicShapes
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/mandelbulber_shapes_test.py ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE:fracaleido>)
+set_tests_properties(mandelbulber2.ClassicShapes PROPERTIES LABELS mandelbulber2 TIMEOUT 600)

@@ -31,8 +31,14 @@ TEST(BenchFlops, DevilsHedronDistanceEstimate) {
   params.iterations = 12;
   const fractal::Operator fold = fractal::makeOperator("plane_fold");
   params.operators = {fold, fold, fold, fractal::makeOperator("sphere_fold")};
-  // 12 x (3 x 12 + 10 + 8) + 7
+  // 12 x (3 x 13 + 10 + 8) + 7: the folds read their distance
+  EXPECT_DOUBLE_EQ(flopsPerDistanceEstimate(params), 691.0);
+  // 12 x (3 x 12 + 10 + 8) + 7: a timeline that leaves the distance at 0 (a literal, folded away)
+  for (int k = 0; k < 3; ++k) params.operators[static_cast<size_t>(k)].literalParams = 1u << 1;
   EXPECT_DOUBLE_EQ(flopsPerDistanceEstimate(params), 655.0);
+  // The sphere fold in iterations 2..5 only: 8 of the 12 iterations lose its 10.
+  params.operators[3].iterations = {2, 5};
+  EXPECT_DOUBLE_EQ(flopsPerDistanceEstimate(params), 655.0 - 8 * 10);
 }
 
 TEST(BenchFlops, RejectsWhatIsNotSpirv) {

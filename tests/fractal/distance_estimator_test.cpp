@@ -36,6 +36,26 @@ TEST(DistanceEstimator, FollowsTheSeedLoopByHand) {
   EXPECT_FLOAT_EQ(DistanceEstimator(params)({1, 2, 2}), glm::length(glm::vec3(-2, -6, -6)) / 4.0f);
 }
 
+TEST(DistanceEstimator, AnOperatorWithARangeAppliesInItsIterationsOnly) {
+  // translate by (1, 0, 0) in iteration 1 only, scale 2, no offset, three iterations:
+  // p -> 2p -> 2(2p + t) -> 2(2(2p + t)) = 8p + 4t; dr = ((1*2+1)*2+1)*2+1 = 15 either way.
+  FractalParams params;
+  params.iterations = 3;
+  params.scale = 2;
+  params.offset = {0, 0, 0};
+  Operator move = makeOperator("translate", {glm::vec3(1, 0, 0)});
+  move.iterations = {1, 1};
+  params.operators = {move};
+  const glm::vec3 p(0.25f, 0.5f, -0.5f);
+  EXPECT_FLOAT_EQ(DistanceEstimator(params)(p), glm::length(8.0f * p + glm::vec3(4, 0, 0)) / 15.0f);
+  // In every iteration: p -> 2(p + t) thrice = 8p + (8 + 4 + 2) t.
+  params.operators[0].iterations = {};
+  EXPECT_FLOAT_EQ(DistanceEstimator(params)(p), glm::length(8.0f * p + glm::vec3(14, 0, 0)) / 15.0f);
+  // A range past the last iteration: never applied, the loop alone.
+  params.operators[0].iterations = {3, 7};
+  EXPECT_FLOAT_EQ(DistanceEstimator(params)(p), glm::length(8.0f * p) / 15.0f);
+}
+
 TEST(DistanceEstimator, OffsetPositionUsesTheEstimatedPoint) {
   FractalParams params;
   params.iterations = 2;
@@ -151,8 +171,23 @@ TEST(BoundingRadius, NothingOutsideItIsAHit) {
   FractalParams negative = devilsHedron(8);
   negative.scale = -2.5f;
   negative.offset = {0.5f, -2, 1};
+  // The Menger sponge's list (its translations and an offset plane), and a translation in some
+  // iterations only.
+  FractalParams menger;
+  menger.iterations = 8;
+  menger.scale = 3;
+  menger.offset = {-2, -2, -2};
+  for (const glm::vec3 n : {glm::vec3(1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(0, 0, 1)})
+    menger.operators.push_back(makeOperator("plane_fold", {n}));
+  for (const glm::vec3 n : {glm::vec3(1, -1, 0), glm::vec3(1, 0, -1), glm::vec3(0, 1, -1)})
+    menger.operators.push_back(makeOperator("plane_fold", {glm::normalize(n)}));
+  menger.operators.push_back(makeOperator("plane_fold", {glm::vec3(0, 0, 1), 1.0f / 3.0f}));
+  FractalParams shifted = devilsHedron(10);
+  shifted.operators.push_back(makeOperator("translate", {glm::vec3(0.8f, -0.3f, 0.5f)}));
+  shifted.operators.back().iterations = {0, 2};
+  shifted.operators.push_back(makeOperator("plane_fold", {glm::normalize(glm::vec3(1, 1, 1)), -0.4f}));
   const float threshold = 0.2f;
-  for (const FractalParams& params : {devilsHedron(), devilsHedron(25), boxed, negative}) {
+  for (const FractalParams& params : {devilsHedron(), devilsHedron(25), boxed, negative, menger, shifted}) {
     const DistanceEstimator de(params);
     const float radius = boundingRadius(params, threshold);
     ASSERT_GT(radius, 0.0f);

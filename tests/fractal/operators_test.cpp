@@ -89,6 +89,59 @@ TEST(Operators, PlaneFoldReflectsOnlyTheNegativeSide) {
   expectNear(q, {2, -1, 0});
 }
 
+TEST(Operators, PlaneFoldWithADistanceReflectsThroughTheOffsetPlane) {
+  // The plane z = 1/3 (the Menger sponge's): z -> 2/3 - z below it, unchanged above.
+  const Operator fold = makeOperator("plane_fold", {glm::vec3(0, 0, 1), 1.0f / 3.0f});
+  glm::vec3 p(0.5f, -2, 0);
+  float dr = 2;
+  apply(fold, p, dr);
+  expectNear(p, {0.5f, -2, 2.0f / 3.0f});
+  EXPECT_EQ(dr, 2);
+  glm::vec3 q(1, 1, 0.5f);
+  apply(fold, q, dr);
+  expectNear(q, {1, 1, 0.5f});
+  // A negative distance: the plane z = -1, so z = -3 -> 1.
+  glm::vec3 r(0, 0, -3);
+  apply(makeOperator("plane_fold", {glm::vec3(0, 0, 1), -1.0f}), r, dr);
+  expectNear(r, {0, 0, 1});
+}
+
+TEST(Operators, TranslateAddsTheOffsetAndKeepsTheDerivative) {
+  const Operator move = makeOperator("translate", {glm::vec3(2, -1, 0.5f)});
+  glm::vec3 p(1, 1, 1);
+  float dr = 5;
+  apply(move, p, dr);
+  EXPECT_EQ(p, glm::vec3(3, 0, 1.5f));
+  EXPECT_EQ(dr, 5);
+}
+
+TEST(Operators, NormBoundsOfTheNewOperatorsHoldAtRandomPoints) {
+  // |op(p)| >= |p| - shrink wherever |p| >= radius, dr unchanged: the bounding sphere's premise.
+  const Operator ops[] = {makeOperator("translate", {glm::vec3(0.7f, -0.2f, 1.1f)}),
+                          makeOperator("plane_fold", {glm::normalize(glm::vec3(1, 2, -1)), -0.6f}),
+                          makeOperator("plane_fold", {glm::normalize(glm::vec3(1, 2, -1)), 0.6f})};
+  EXPECT_FLOAT_EQ(ops[0].descriptor->bound(ops[0].values)->shrink, glm::length(glm::vec3(0.7f, -0.2f, 1.1f)));
+  EXPECT_FLOAT_EQ(ops[1].descriptor->bound(ops[1].values)->shrink, 1.2f);
+  EXPECT_FLOAT_EQ(ops[2].descriptor->bound(ops[2].values)->shrink, 0.0f);  // a positive distance never shrinks |p|
+  for (const Operator& op : ops) {
+    const NormBound bound = *op.descriptor->bound(op.values);
+    float tightest = 1e30f;
+    for (int i = 0; i < 20000; ++i) {
+      const float a = float(i) * 0.618034f, b = float(i % 101) / 101.0f * 2 - 1, r = 0.01f + float(i % 13) * 0.4f;
+      const glm::vec3 p = r * glm::vec3(std::cos(6.2831853f * a) * std::sqrt(1 - b * b),
+                                        std::sin(6.2831853f * a) * std::sqrt(1 - b * b), b);
+      if (glm::length(p) < bound.radius) continue;
+      glm::vec3 q = p;
+      float dr = 1;
+      apply(op, q, dr);
+      EXPECT_EQ(dr, 1);
+      tightest = std::min(tightest, glm::length(q) - (glm::length(p) - bound.shrink));
+    }
+    EXPECT_GE(tightest, -1e-5f) << op.name();
+    EXPECT_LT(tightest, 0.05f) << op.name() << ": the bound is far from tight";
+  }
+}
+
 TEST(Operators, RotationIsCounterClockwiseAboutTheAxis) {
   glm::vec3 p(1, 0, 0);
   float dr = 1;

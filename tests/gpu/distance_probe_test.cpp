@@ -45,7 +45,7 @@ float uniform(std::mt19937& rng, float lo, float hi) { return std::uniform_real_
 // gets values drawn from its parameters' kinds.
 fractal::Operator randomOperator(Op kind, std::mt19937& rng) {
   const std::string_view name = kind->name;
-  if (name == "plane_fold") return fractal::makeOperator(*kind, {randomUnit(rng)});
+  if (name == "plane_fold") return fractal::makeOperator(*kind, {randomUnit(rng), uniform(rng, -0.5f, 0.5f)});
   if (name == "rotation") return fractal::makeOperator(*kind, {randomUnit(rng), uniform(rng, -180, 180)});
   if (name == "box_fold") return fractal::makeOperator(*kind, {uniform(rng, 0.5f, 2.0f)});
   if (name == "sphere_fold") {
@@ -123,7 +123,11 @@ std::vector<glm::vec3> pointsWithStableTrap(const fractal::DistanceEstimator& de
 
 std::string describe(const FractalParams& params) {
   std::string out;
-  for (const auto& op : params.operators) out += std::string(op.name()) + " ";
+  for (const auto& op : params.operators) {
+    out += std::string(op.name()) + " ";
+    if (!op.iterations.all())
+      out += "[" + std::to_string(op.iterations.first) + ", " + std::to_string(op.iterations.last) + "] ";
+  }
   return out + "scale " + std::to_string(params.scale) + ", " + std::to_string(params.iterations) + " iterations" +
          (params.offsetIsPosition ? ", offset position" : "");
 }
@@ -242,6 +246,41 @@ TEST_F(DistanceProbe, RandomStacksMatchTheCpuReference) {
   }
   EXPECT_EQ(distanceChecked, 10);
   EXPECT_EQ(trapChecked, 10);
+}
+
+// Operators in some iterations only (the generated range tests, fractal::IterationRange) and
+// plane folds whose distance the timeline left at 0 (passed as a literal, ParamSpec packedAt),
+// in random stacks: the GPU applies each where the CPU does.
+TEST_F(DistanceProbe, RangedOperatorsAndLiteralParametersMatchTheCpuReference) {
+  std::mt19937 rng(2026);
+  std::uniform_int_distribution<int> length(2, 6), kind(0, static_cast<int>(fractal::operatorDescriptors().size()) - 1);
+  int checked = 0, ranged = 0, literal = 0;
+  for (int draw = 0; draw < 40 && checked < 10; ++draw) {
+    std::vector<Op> stack(static_cast<size_t>(length(rng)));
+    for (Op& k : stack) k = fractal::operatorDescriptors()[static_cast<size_t>(kind(rng))];
+    FractalParams params = randomParams(stack, rng);
+    for (fractal::Operator& op : params.operators) {
+      if (uniform(rng, 0, 1) < 0.5f) {
+        const int first = std::uniform_int_distribution<int>(0, params.iterations - 1)(rng);
+        op.iterations = {first, std::uniform_int_distribution<int>(first, params.iterations + 2)(rng)};
+        ++ranged;
+      }
+      if (op.name() == "plane_fold" && uniform(rng, 0, 1) < 0.5f) {
+        op.at("distance").x = 0;
+        op.literalParams = 1u << fractal::paramIndex(*op.descriptor, "distance");
+        ++literal;
+      }
+    }
+    const fractal::DistanceEstimator de(params);
+    if (const auto outside = pointsOutsideTheSet(de, rng); outside.size() >= 1024) {
+      expectDistanceAgrees(params, outside);
+      expectDistanceAgrees(params, randomPoints(rng, kPoints));
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 10);
+  EXPECT_GT(ranged, 5);
+  EXPECT_GT(literal, 2);
 }
 
 TEST_F(DistanceProbe, EmptyStackAndNoPoints) {

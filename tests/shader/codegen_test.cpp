@@ -10,7 +10,7 @@
 namespace fracaleido::shader {
 namespace {
 
-using Op = const fractal::OperatorDescriptor*;
+using Op = fractal::StackEntry;
 
 const fractal::OperatorDescriptor* const kPlaneFold = &fractal::operatorNamed("plane_fold");
 const fractal::OperatorDescriptor* const kRotation = &fractal::operatorNamed("rotation");
@@ -32,6 +32,19 @@ TEST(Codegen, OperatorCallsNameEachOperatorsUniformSlots) {
             "plane_fold(p, dr, u.operatorData[0], u.operatorData[1], u.operatorData[2]);\n"
             "rotation(p, dr, u.operatorData[3], u.operatorData[4], u.operatorData[5]);\n");
   EXPECT_EQ(operatorCalls({}), "// (no operators)\n");
+}
+
+TEST(Codegen, RangedOperatorsTestTheIterationAndLiteralParametersAreWrittenIn) {
+  // The rotation in some iterations only; the fold's distance (parameter 1, d0.w) a literal 0.
+  const Op stack[] = {{kPlaneFold, false, 1u << 1}, {kRotation, true}};
+  EXPECT_EQ(operatorCalls(stack),
+            "plane_fold(p, dr, vec4(u.operatorData[0].x, u.operatorData[0].y, u.operatorData[0].z, 0.00000000), "
+            "u.operatorData[1], u.operatorData[2]);\n"
+            "if (i >= u.operatorIterations[1].x && i <= u.operatorIterations[1].y) "
+            "rotation(p, dr, u.operatorData[3], u.operatorData[4], u.operatorData[5]);\n");
+  // A literal bit on a parameter without packedAt changes nothing.
+  const Op rotation[] = {{kRotation, false, 1u}};
+  EXPECT_EQ(operatorCalls(rotation), "rotation(p, dr, u.operatorData[0], u.operatorData[1], u.operatorData[2]);\n");
 }
 
 TEST(Codegen, MarchShaderHoldsEachUsedOperatorOnceAndCallsTheStackInOrder) {
@@ -63,7 +76,7 @@ TEST(Codegen, DistanceChainsStepEachPointOnceATurn) {
   };
   const std::string pair = body("vec2 distanceEstimatePair(vec3 pA, vec3 pB) {");
   EXPECT_EQ(countOf(pair, "distanceEstimateStep("), 2u);
-  EXPECT_NE(pair.find("distanceEstimateStep(pB, drB, offsetB, scale, absScale);"), std::string::npos);
+  EXPECT_NE(pair.find("distanceEstimateStep(pB, drB, offsetB, scale, absScale, i);"), std::string::npos);
   EXPECT_NE(pair.find("return vec2(length(pA) / abs(drA), length(pB) / abs(drB));"), std::string::npos);
   EXPECT_EQ(countOf(body("vec4 distanceEstimateQuad(vec3 pA, vec3 pB, vec3 pC, vec3 pD) {"), "distanceEstimateStep("),
             4u);

@@ -135,7 +135,7 @@ TEST_F(CompilerTest, BrokenShaderNamesTemplateLineAndQuotesIt) {
 // The generator's real output: a line broken inside an included template is reported in that
 // template's own numbering (codegen.h promises #line directives for every include).
 TEST_F(CompilerTest, ErrorInAGeneratedShaderNamesTheIncludedTemplate) {
-  const fractal::OperatorDescriptor* const stack[] = {&fractal::operatorNamed("plane_fold")};
+  const fractal::StackEntry stack[] = {&fractal::operatorNamed("plane_fold")};
   ShaderSource source = generateMarchShader(stack);
   // Find `#line N "fractal/plane_fold.glsl"` and break the line that follows it (line N).
   const std::string tail = " \"fractal/plane_fold.glsl\"\n";

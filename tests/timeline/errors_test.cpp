@@ -69,7 +69,7 @@ const BadInput kBadInputs[] = {
      "t.yaml:4:7: error: fractal.operators[0]: unknown operator 'plane_fol' (did you mean 'plane_fold'?)"},
     {"UnknownOperatorListsOperators", withOperator("    - mirror: {}"),
      "t.yaml:4:7: error: fractal.operators[0]: unknown operator 'mirror' (expected 'plane_fold', 'rotation', "
-     "'box_fold' or 'sphere_fold')"},
+     "'box_fold', 'sphere_fold' or 'translate')"},
     {"EnumTypo", kBase + "coloring: {mode: orbit-trap}\n",
      "t.yaml:7:18: error: coloring.mode: expected 'orbit_trap', 'solid', 'origin_trap', 'plane_trap' or "
      "'point_trap', got 'orbit-trap' (did you mean "

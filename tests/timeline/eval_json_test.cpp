@@ -47,7 +47,7 @@ TEST(EvalJson, MirrorsTheTimelineWithEveryDefaultResolved) {
       "    \"scale\": 2,\n"
       "    \"offset\": [-1, -1, -1],\n"
       "    \"operators\": [\n"
-      "      {\"plane_fold\": {\"normal\": [0.70710677, 0.70710677, 0]}},\n"
+      "      {\"plane_fold\": {\"normal\": [0.70710677, 0.70710677, 0], \"distance\": 0}},\n"
       "      {\"rotation\": {\"axis\": [0, 0, 1], \"angle\": 15}},\n"
       "      {\"box_fold\": {\"limit\": 1}},\n"
       "      {\"sphere_fold\": {\"min_radius2\": 0.25, \"fixed_radius2\": 1}}\n"
@@ -67,6 +67,20 @@ TEST(EvalJson, MirrorsTheTimelineWithEveryDefaultResolved) {
       "  \"color_management\": {\"config\": \"builtin\", \"display\": \"sRGB\", \"view\": \"Standard\", \"exposure\": "
       "0}\n"
       "}\n");
+}
+
+TEST(EvalJson, AnOperatorsIterationRangeAndTheTranslate) {
+  const Timeline t = parseTimeline(
+      "version: 1\nfractal:\n  iterations: 6\n  operators:\n"
+      "    - translate: {offset: [0, 0, -1], iterations: [2, 4]}\n"
+      "    - plane_fold: {normal: [0, 0, 2], distance: 0.5}\n"
+      "camera:\n  position: [0, 0, 4]\n",
+      "t.yaml");
+  const std::string json = evaluatedJson(t, 0);
+  EXPECT_NE(json.find("{\"translate\": {\"offset\": [0, 0, -1], \"iterations\": [2, 4]}},\n"
+                      "      {\"plane_fold\": {\"normal\": [0, 0, 1], \"distance\": 0.5}}\n"),
+            std::string::npos)
+      << json;
 }
 
 TEST(EvalJson, EveryInterpolationAtATimeByHand) {

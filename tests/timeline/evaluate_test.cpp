@@ -66,9 +66,13 @@ TEST(TimelineEvaluate, OperatorsComeOutInOrderWithUnitDirections) {
   EXPECT_EQ(s.fractal.operators[2].number("limit"), 2.0f);
   EXPECT_EQ(s.camera.up, glm::vec3(0, 1, 0));
   EXPECT_EQ(s.light.direction, glm::vec3(0, 0, -1));
-  EXPECT_EQ(operatorStack(t),
-            (fractal::OperatorStack{&fractal::operatorNamed("rotation"), &fractal::operatorNamed("plane_fold"),
-                                    &fractal::operatorNamed("box_fold")}));
+  // The fold's distance (its parameter 1) is not written: the shader takes it as a literal, and
+  // the frame's operator says so too.
+  const fractal::OperatorStack expected{&fractal::operatorNamed("rotation"),
+                                        {&fractal::operatorNamed("plane_fold"), false, 1u << 1},
+                                        &fractal::operatorNamed("box_fold")};
+  EXPECT_EQ(operatorStack(t), expected);
+  EXPECT_EQ(fractal::stackOf(s.fractal.operators), expected);
 }
 
 TEST(TimelineEvaluate, CameraAtLookAtNamesCameraPosition) {

@@ -93,6 +93,20 @@ TEST(Overrides, ReplaceScalarsVectorsEnumsAndOperatorParameters) {
   EXPECT_TRUE(t.camera.fovDegrees.animated());
 }
 
+TEST(Overrides, SetAnOperatorsIterationsAndTheFoldsDistance) {
+  const Timeline t =
+      withSets({"fractal.operators[0].plane_fold.iterations=[1, 4]", "fractal.operators[0].plane_fold.distance=0.25"});
+  const OperatorItem& fold = t.fractal.operators[0];
+  EXPECT_EQ(fold.iterations, (fractal::IterationRange{1, 4}));
+  EXPECT_FLOAT_EQ(fold.number("distance").value, 0.25f);
+  // Written now, so the shader reads it (no literal), and the range is compiled in.
+  EXPECT_EQ(operatorStack(t)[0], (fractal::StackEntry{fold.descriptor, true, 0}));
+  EXPECT_EQ(errorOf([&] { withSets({"fractal.operators[1].sphere_fold.iterations=[3, 1]"}); }),
+            "fracaleido: error: --set fractal.operators[1].sphere_fold.iterations=[3, 1]: "
+            "fractal.operators[1].sphere_fold.iterations: the first iteration (3) comes after the last (1): expected "
+            "[first, last] with first <= last");
+}
+
 TEST(Overrides, SetOneComponentOfAVector) {
   const Timeline t = withSets({"camera.position[1]=7"});
   EXPECT_EQ(t.camera.position.value, glm::vec3(0, 7, 4));
@@ -230,7 +244,7 @@ const BadSet kBadSets[] = {
     {"OperatorNameLeftOut",
      {"fractal.operators[0].normal=[0, 1, 0]"},
      "fracaleido: error: --set fractal.operators[0].normal=[0, 1, 0]: fractal.operators[0].normal: not in this "
-     "operator: fractal.operators[0] is plane_fold (set fractal.operators[0].plane_fold.normal)"},
+     "operator: fractal.operators[0] is plane_fold (set fractal.operators[0].plane_fold.normal or distance)"},
     {"OperatorWrittenWholeByAFlag",
      {"fractal.operators=[{box_fold: {}, limit: 2}]"},
      "fracaleido: error: --set fractal.operators=[{box_fold: {}, limit: 2}]: fractal.operators[0].limit: 'limit' is "

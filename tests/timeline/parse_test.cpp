@@ -137,7 +137,10 @@ TEST(TimelineParse, DevilsHedronPresetParsesToTheSeedNumbers) {
   EXPECT_FLOAT_EQ(sphere.number("min_radius2"), 0.25f);
   EXPECT_FLOAT_EQ(sphere.number("fixed_radius2"), 1.0f);
   const fractal::OperatorDescriptor* fold = &fractal::operatorNamed("plane_fold");
-  EXPECT_EQ(operatorStack(t), (fractal::OperatorStack{fold, fold, fold, &fractal::operatorNamed("sphere_fold")}));
+  // The folds' distance (parameter 1) left at 0: the shader takes it as a literal.
+  const fractal::StackEntry defaultedFold{fold, false, 1u << 1};
+  EXPECT_EQ(operatorStack(t), (fractal::OperatorStack{defaultedFold, defaultedFold, defaultedFold,
+                                                      &fractal::operatorNamed("sphere_fold")}));
   EXPECT_EQ(s.resolution, glm::ivec2(640, 360));
   EXPECT_EQ(frameCount(t), 48);
 }

@@ -7,10 +7,24 @@
 
 namespace fracaleido::bench {
 
+namespace {
+// An application's FLOPs as the generated call runs it: less what its literal parameters fold away.
+int executedFlops(const fractal::Operator& op) {
+  int flops = op.descriptor->flops.executed;
+  for (size_t i = 0; i < op.descriptor->params.size(); ++i)
+    if (op.literalParams >> i & 1u) flops -= op.descriptor->params[i].foldedFlops;
+  return flops;
+}
+}  // namespace
+
 double flopsPerDistanceEstimate(const fractal::FractalParams& params) {
-  int perIteration = kFlopsPerIterationStep;
-  for (const fractal::Operator& op : params.operators) perIteration += op.descriptor->flops.executed;
-  return static_cast<double>(params.iterations) * perIteration + kFlopsPerEvaluationTail;
+  double flops = kFlopsPerEvaluationTail;
+  for (int i = 0; i < params.iterations; ++i) {
+    flops += kFlopsPerIterationStep;
+    for (const fractal::Operator& op : params.operators)
+      if (op.iterations.contains(i)) flops += executedFlops(op);
+  }
+  return flops;
 }
 
 namespace {

@@ -19,8 +19,10 @@ constexpr int kFlopsPerIterationStep = 8;
 // Per evaluation after the loop: length(p) (3 mul, 2 add, 1 sqrt) / |dr| (1 div).
 constexpr int kFlopsPerEvaluationTail = 7;
 
-// FLOPs of one distance estimate on the longest path: iterations x (operators + step) + tail.
-// The classic traps of distanceEstimateTrapped are not counted: distanceEstimate() drops them.
+// FLOPs of one distance estimate on the longest path: per iteration, the operators that apply
+// in it (their `iterations` ranges), less what their literal parameters fold away
+// (fractal::ParamSpec::foldedFlops), plus the step; then the tail. The classic traps of
+// distanceEstimateTrapped are not counted: distanceEstimate() drops them.
 double flopsPerDistanceEstimate(const fractal::FractalParams& params);
 
 // Float arithmetic of each function of a SPIR-V module whose debug name starts with `name`

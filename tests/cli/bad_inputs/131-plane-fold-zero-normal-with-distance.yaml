@@ -1,0 +1,7 @@
+version: 1
+output: {resolution: [64, 36], fps: 24, duration: 1s}
+fractal:
+  iterations: 8
+  operators:
+    - plane_fold: {normal: [0, 0, 0], distance: 0.5}
+camera: {position: [0, 0, 3.2], fov: 60}
