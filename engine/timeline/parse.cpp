@@ -286,6 +286,10 @@ constexpr int kMaxIterations = 1000;  // fractal.iterations
 
 // `iterations: [first, last]`, 0-based and inclusive.
 static fractal::IterationRange readIterationRange(const Field& field) {
+  if (field.node.IsMap())
+    fail(field,
+         "is not animatable (a range where there was none is another shader): expected 2 whole numbers "
+         "[first, last], got a map");
   requireSequence(field, 2, "2 whole numbers [first, last]");
   const int first = readInteger(element(field, 0), 0, kMaxIterations - 1);
   const int last = readInteger(element(field, 1), 0, kMaxIterations - 1);

@@ -111,6 +111,30 @@ TEST(SweepCli, ProductStillsManifestAndContactSheet) {
   EXPECT_EQ(sheet.height, 2 * (90 + 36) + 3 * 6);
 }
 
+TEST(SweepCli, APlaneFoldsDistanceSweepsLikeAnyNumber) {
+  // The Menger sponge's slab fold moved off 1/3: each variant is `still --set` of its value.
+  TempDir dir;
+  writeFile(dir / "s.yaml", "timeline: " + kTimelines +
+                                "menger-sponge.yaml\n"
+                                "axes:\n"
+                                "  - {param: \"fractal.operators[6].plane_fold.distance\", values: [0.2, 0.45]}\n"
+                                "output: {resolution: [48, 27]}\n");
+  const fs::path out = dir / "out";
+  const CommandResult result = runFracaleido("sweep " + (dir / "s.yaml").string() + " -o " + out.string());
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  const Pixels first = readPixels(out / "variant_0000.png"), second = readPixels(out / "variant_0001.png");
+  EXPECT_GT(meanDifference(first, second), 0.005);
+  const fs::path still = dir / "still.png";
+  ASSERT_EQ(runFracaleido(
+                "still " + kTimelines +
+                "menger-sponge.yaml --time 0 --resolution 48x27 --set fractal.operators[6].plane_fold.distance=0.45 "
+                "-o " +
+                still.string())
+                .exitCode,
+            0);
+  EXPECT_EQ(meanDifference(readPixels(still), second), 0.0);
+}
+
 TEST(SweepCli, ExistingVariantsResumeAndOverwrite) {
   TempDir dir;
   writeFile(dir / "s.yaml", hedronSweep());

@@ -75,6 +75,22 @@ TEST(TimelineEvaluate, OperatorsComeOutInOrderWithUnitDirections) {
   EXPECT_EQ(fractal::stackOf(s.fractal.operators), expected);
 }
 
+TEST(TimelineEvaluate, APlaneFoldsDistanceIsATrackAndTheRangeComesThrough) {
+  const Timeline t = parseTimeline(
+      "version: 1\noutput: {fps: 10, duration: 1s}\nfractal:\n  iterations: 6\n  operators:\n"
+      "    - plane_fold: {normal: [0, 0, 1], distance: {keys: [{time: 0s, value: 0}, {time: 1s, value: 0.5}]}}\n"
+      "    - rotation: {axis: [0, 1, 0], angle: 10, iterations: [1, 3]}\n"
+      "camera:\n  position: [0, 0, 4]\n",
+      "t.yaml");
+  const scene::FrameState s = evaluate(t, 0.5);
+  EXPECT_FLOAT_EQ(s.fractal.operators[0].number("distance"), 0.25f);
+  EXPECT_EQ(s.fractal.operators[0].literalParams, 0u);  // a track: the shader reads it, even where it is 0
+  EXPECT_FLOAT_EQ(evaluate(t, 0.0).fractal.operators[0].number("distance"), 0.0f);
+  EXPECT_EQ(s.fractal.operators[1].iterations, (fractal::IterationRange{1, 3}));
+  EXPECT_EQ(operatorStack(t), (fractal::OperatorStack{&fractal::operatorNamed("plane_fold"),
+                                                      {&fractal::operatorNamed("rotation"), true}}));
+}
+
 TEST(TimelineEvaluate, CameraAtLookAtNamesCameraPosition) {
   const Timeline t = parseTimeline(
       "version: 1\nfractal: {operators: [box_fold: {}]}\ncamera:\n  position: [1, 2, 3]\n  look_at: [1, 2, 3]\n",
