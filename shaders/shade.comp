@@ -1,6 +1,7 @@
 #version 450
 #extension GL_GOOGLE_cpp_style_line_directive : require
-// Shade pass: the seed's Phong (not Blinn-Phong) with one directional light and no shadows,
+// Shade pass: the seed's Phong (not Blinn-Phong) with one directional light and no shadows, its
+// ambient term coloured by the sky light where the frame has one,
 // over the G-buffer and the AO image, for one anti-aliasing sample, accumulated into the
 // frame's output images. Output colour is premultiplied scene-linear RGBA without the
 // background (the EXR contract); alpha is coverage (times the fog's transmittance).
@@ -89,7 +90,15 @@ void main() {
     float diffuse = max(0.0, dot(n, toLight));
     float specular = pow(max(0.0, dot(reflect(h.ray.dir, n), toLight)), perPixel.shading.w);
     vec3 light = perPixel.lightColor.rgb * perPixel.lightDirection.w;
-    vec3 rgb = albedo * light * (ao * perPixel.shading.x + perPixel.shading.y * diffuse + perPixel.shading.z * specular);
+    vec3 rgb;
+    if (perPixel.skyTop.w != 0.0) {
+      // The sky light: the ambient term's colour from the hemisphere gradient along the normal.
+      vec3 sky = mix(perPixel.skyBottom.rgb, perPixel.skyTop.rgb, 0.5 + 0.5 * dot(n, perPixel.skyUp.xyz));
+      rgb = albedo * (ao * perPixel.shading.x * sky + light * (perPixel.shading.y * diffuse + perPixel.shading.z * specular));
+    } else {
+      // The seed's: the light's colour for the ambient term too.
+      rgb = albedo * light * (ao * perPixel.shading.x + perPixel.shading.y * diffuse + perPixel.shading.z * specular);
+    }
     // Fog fades the fractal into whatever lies behind it: colour and coverage alike.
     float density = perPixel.fog.x * surface.x;
     float transmittance = u.flags.w != 0 ? exp(-density * density) : 1.0;

@@ -38,7 +38,8 @@ static_assert(offsetof(FrameUniforms, paletteD) == slot(20));
 static_assert(offsetof(FrameUniforms, ao) == slot(21));
 static_assert(offsetof(FrameUniforms, aoCounts) == slot(22));
 static_assert(offsetof(FrameUniforms, fog) == slot(23));
-static_assert(offsetof(FrameUniforms, extension) == slot(24));
+static_assert(offsetof(FrameUniforms, skyTop) == slot(24));
+static_assert(offsetof(FrameUniforms, extension) == slot(27));
 static_assert(offsetof(FrameUniforms, operatorData) == slot(24 + FRAC_EXTENSION_SLOTS));
 static_assert(sizeof(FrameUniforms::operatorData) == slot(FRAC_MAX_OPERATORS * FRAC_OPERATOR_SLOTS));
 static_assert(offsetof(FrameUniforms, operatorIterations) ==
@@ -112,6 +113,9 @@ abi::FrameUniforms packFrameUniforms(const scene::FrameState& frame) {
   u.ao = {ao.radius, ao.strength, std::sin(glm::radians(ao.angleBiasDegrees)), ao.blurSharpness};
   u.aoCounts = {ao.directions, ao.steps, ao.blurRadius, 0};
   u.fog = {frame.fog.density, 0, 0, 0};
+  u.skyTop = vec4(frame.sky.top * frame.sky.intensity, frame.sky.enabled ? 1.0f : 0.0f);
+  u.skyBottom = vec4(frame.sky.bottom * frame.sky.intensity, 0);
+  u.skyUp = vec4(glm::normalize(frame.camera.up), 0);
   for (size_t k = 0; k < operators.size(); ++k) {
     const fractal::PackedOperator packed = fractal::pack(operators[k]);
     for (size_t s = 0; s < packed.size(); ++s) u.operatorData[k * FRAC_OPERATOR_SLOTS + s] = packed[s];

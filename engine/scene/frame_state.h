@@ -86,6 +86,15 @@ struct FogState {
   float density = 0.1f;  // per world unit along the ray, >= 0
 };
 
+// The sky light (SkySettings): the ambient term's colour for a normal n is
+// mix(bottom, top, 0.5 + 0.5 dot(n, up)) * intensity; without it, the light's colour.
+struct SkyState {
+  bool enabled = false;
+  glm::vec3 top{0.65f, 0.7f, 0.8f};      // linear
+  glm::vec3 bottom{0.2f, 0.18f, 0.16f};  // linear
+  float intensity = 1;
+};
+
 struct FrameState {
   double timeSeconds = 0;
   int frame = 0;
@@ -102,6 +111,7 @@ struct FrameState {
   // to this colour at the bottom row (in screen space, so it does not move with the camera).
   std::optional<glm::vec3> backgroundBottom;
   FogState fog;
+  SkyState sky;
   float exposure = 0;  // stops
 };
 

@@ -116,6 +116,10 @@ std::string evaluatedJson(const Timeline& timeline, double t) {
           : vector(timeline.background.at(t));
   const Entries fog = {{"enabled", boolean(timeline.fog.enabled.at(t))},
                        {"density", number(timeline.fog.density.at(t))}};
+  const Entries sky = {{"enabled", boolean(timeline.sky.enabled.at(t))},
+                       {"top", vector(timeline.sky.top.at(t))},
+                       {"bottom", vector(timeline.sky.bottom.at(t))},
+                       {"intensity", number(timeline.sky.intensity.at(t))}};
   const ColorManagementSettings& cm = timeline.colorManagement;
   Entries colorManagement = {
       {"config", string(cm.config.value)}, {"display", string(cm.display.value)}, {"view", string(cm.view.value)}};
@@ -135,7 +139,8 @@ std::string evaluatedJson(const Timeline& timeline, double t) {
   out += "  \"ao\": " + object(aoEntries) + ",\n";
   out += "  \"background\": " + background + ",\n";
   out += "  \"fog\": " + object(fog) + ",\n";
-  out += "  \"color_management\": " + object(colorManagement) + "\n";
+  out += "  \"color_management\": " + object(colorManagement) + ",\n";
+  out += "  \"sky\": " + object(sky) + "\n";
   return out + "}\n";
 }
 

@@ -189,6 +189,8 @@ scene::FrameState evaluate(const Timeline& timeline, double t) {
   s.background = srgbToLinear(timeline.background.at(t));
   if (timeline.backgroundBottom) s.backgroundBottom = srgbToLinear(timeline.backgroundBottom->at(t));
   s.fog = {timeline.fog.enabled.at(t), timeline.fog.density.at(t)};
+  s.sky = {timeline.sky.enabled.at(t), srgbToLinear(timeline.sky.top.at(t)), srgbToLinear(timeline.sky.bottom.at(t)),
+           timeline.sky.intensity.at(t)};
   s.exposure = timeline.colorManagement.exposure.at(t);
   return s;
 }

@@ -27,8 +27,9 @@ constexpr int kMaxResolution = 16384;
 constexpr size_t kMaxOperators = FRAC_MAX_OPERATORS;
 
 // The keys each map may hold, in the order the documentation lists them.
-constexpr std::string_view kTopKeys[] = {"version", "output",   "render", "fractal",    "camera",           "light",
-                                         "shading", "coloring", "ao",     "background", "color_management", "fog"};
+constexpr std::string_view kTopKeys[] = {"version",  "output", "render",     "fractal",          "camera", "light",
+                                         "shading",  "coloring", "ao",     "background", "color_management", "fog",
+                                         "sky"};
 constexpr std::string_view kOutputKeys[] = {"resolution", "fps", "duration", "frames"};
 constexpr std::string_view kRenderKeys[] = {"max_steps", "max_distance", "detail", "samples", "over_relaxation"};
 constexpr std::string_view kFractalKeys[] = {"iterations", "scale", "offset", "operators"};
@@ -42,6 +43,7 @@ constexpr std::string_view kPaletteKeys[] = {"a", "b", "c", "d"};
 constexpr std::string_view kAoKeys[] = {"enabled",  "mode",       "radius",      "directions",    "steps",
                                         "strength", "angle_bias", "blur_radius", "blur_sharpness"};
 constexpr std::string_view kFogKeys[] = {"enabled", "density"};
+constexpr std::string_view kSkyKeys[] = {"enabled", "top", "bottom", "intensity"};
 constexpr std::string_view kGradientKeys[] = {"top", "bottom"};
 constexpr std::string_view kColorManagementKeys[] = {"config", "display", "view", "look", "exposure"};
 
@@ -565,6 +567,22 @@ static AoSettings readAo(const Field& map) {
   return ao;
 }
 
+static SkySettings readSky(const Field& map) {
+  SkySettings sky;
+  locateDefaults(map.loc, sky.enabled, sky.top, sky.bottom, sky.intensity);
+  forEachEntry(map, kSkyKeys, [&](std::string_view key, const Field& value) {
+    if (key == "enabled")
+      sky.enabled = given(readBool(value), value);
+    else if (key == "top")
+      sky.top = readColorParam(value);
+    else if (key == "bottom")
+      sky.bottom = readColorParam(value);
+    else if (key == "intensity")
+      sky.intensity = readNumberParam(value, ValueRule::atLeast(0));
+  });
+  return sky;
+}
+
 static FogSettings readFog(const Field& map) {
   FogSettings fog;
   locateDefaults(map.loc, fog.enabled, fog.density);
@@ -665,6 +683,8 @@ static void readTimeline(const Field& top, Timeline& timeline) {
       readBackground(value, timeline);
     else if (key == "fog")
       timeline.fog = readFog(value);
+    else if (key == "sky")
+      timeline.sky = readSky(value);
   };
   forEachEntry(top, kTopKeys, [&](std::string_view key, const Field& value) {
     for (size_t i = 0; i < std::size(kTopKeys); ++i)

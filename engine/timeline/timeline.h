@@ -174,6 +174,15 @@ struct FogSettings {
   Param<float> density{0.1f};  // per world unit, >= 0
 };
 
+// Sky light: the ambient term coloured by a hemisphere gradient along the normal, from
+// `bottom` (facing down) to `top` (facing the camera's up), times intensity (docs/shading.md).
+struct SkySettings {
+  Param<bool> enabled{false};
+  Param<glm::vec3> top{{0.65f, 0.7f, 0.8f}};      // sRGB-encoded 0..1, as authored
+  Param<glm::vec3> bottom{{0.2f, 0.18f, 0.16f}};  // sRGB-encoded 0..1, as authored
+  Param<float> intensity{1.0f};                   // >= 0
+};
+
 // Names for the color module (engine/color decides what they mean; nothing is checked here
 // beyond "a non-empty string").
 struct ColorManagementSettings {
@@ -201,6 +210,7 @@ struct Timeline {
   std::optional<Param<glm::vec3>> backgroundBottom;  // `background: {top, bottom}`: a vertical gradient
   FogSettings fog;
   ColorManagementSettings colorManagement;
+  SkySettings sky;
 };
 
 // Parses and checks everything that does not depend on time; the first problem in document

@@ -81,9 +81,13 @@ struct FrameUniforms {
   ivec4 aoCounts;       // x: HBAO directions; y: steps (HBAO: per direction; DE: along the normal);
                         // z: blur radius; w: unused
   vec4 fog;             // x: density per world unit; yzw: unused
-  // Room to grow: a new camera, light or shading field takes the next of these slots (and
-  // renames it), so adding one never moves the operator data or any field before it.
-  vec4 extension[FRAC_EXTENSION_SLOTS];
+  // Room to grow: a new camera, light or shading field takes the next of the extension slots
+  // (and renames it, as the sky's three did), so adding one never moves the operator data or
+  // any field before it.
+  vec4 skyTop;     // rgb: linear top colour times intensity; w: 1 with the sky light, 0 without
+  vec4 skyBottom;  // rgb: linear bottom colour times intensity; w: unused
+  vec4 skyUp;      // xyz: the camera's unit up (the gradient's axis); w: unused
+  vec4 extension[FRAC_EXTENSION_SLOTS - 3];
   vec4 operatorData[FRAC_MAX_OPERATORS * FRAC_OPERATOR_SLOTS];
   // x, y: the first and last iteration operator k applies in (fractal::IterationRange; read only
   // for the operators with a range, shader::operatorCalls); zw unused.

@@ -294,6 +294,42 @@ TEST_F(GpuTest, SolidColourIsThePhongOfTheSeed) {
   EXPECT_GT(hits, 100u);
 }
 
+TEST_F(GpuTest, TheSkyLightColoursTheAmbientTermByTheNormal) {
+  // Solid colour, no AO: ambient * mix(bottom, top, 0.5 + 0.5 n.up) * intensity, then Phong's
+  // diffuse term in the light's colour as before.
+  scene::FrameState frame = frameOf(testing::devilsHedronParams(), {64, 36});
+  frame.coloring.mode = scene::ColoringMode::Solid;
+  frame.coloring.solid = {0.8f, 0.5f, 0.25f};
+  frame.ao.enabled = false;
+  frame.light.direction = glm::normalize(glm::vec3(-1, -1, -1));
+  frame.light.color = {1.0f, 0.9f, 0.8f};
+  frame.light.intensity = 1.5f;
+  frame.shading = {0.4f, 0.6f, 0.0f, 4.0f};
+  frame.camera.up = {0, 2, 0};  // the gradient's axis, normalised
+  frame.sky = {true, {0.1f, 0.4f, 0.9f}, {0.6f, 0.2f, 0.05f}, 1.25f};
+  const FrameBuffers gpu = renderOnce(frame);
+  size_t hits = 0, upward = 0, downward = 0;
+  for (size_t i = 0; i < gpu.pixelCount(); ++i) {
+    if (!gpuHit(gpu, i)) continue;
+    ++hits;
+    const glm::vec3 n = gpuNormal(gpu, i);
+    const float lambert = std::max(0.0f, glm::dot(n, -frame.light.direction));
+    const glm::vec3 sky = glm::mix(frame.sky.bottom, frame.sky.top, 0.5f + 0.5f * n.y) * frame.sky.intensity;
+    const glm::vec3 light = frame.light.color * frame.light.intensity;
+    const glm::vec3 expected = frame.coloring.solid * (0.4f * sky + light * (0.6f * lambert));
+    // The EXR's N is half floats: the normal is good to ~1e-3, the colour as much.
+    for (int c = 0; c < 3; ++c) ASSERT_NEAR(gpu.rgba[4 * i + size_t(c)], expected[c], 2e-3f) << "pixel " << i;
+    upward += n.y > 0.5f, downward += n.y < -0.5f;
+  }
+  EXPECT_GT(hits, 100u);
+  EXPECT_GT(upward + downward, 20u);  // both ends of the gradient were tested
+  // Without it, the seed's picture, bit for bit.
+  frame.sky.enabled = false;
+  const FrameBuffers seed = renderOnce(frame);
+  frame.sky = {};
+  EXPECT_EQ(renderOnce(frame).rgba, seed.rgba);
+}
+
 TEST_F(GpuTest, TileSplitGivesTheSameImage) {
   // 100x60 in 24-pixel tiles: 5 x 3 tiles, the right and bottom ones partial (4 and 12 pixels).
   const scene::FrameState frame = frameOf(testing::devilsHedronParams(), {100, 60});

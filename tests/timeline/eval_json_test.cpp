@@ -65,8 +65,26 @@ TEST(EvalJson, MirrorsTheTimelineWithEveryDefaultResolved) {
       "  \"background\": [0, 0, 0],\n"
       "  \"fog\": {\"enabled\": false, \"density\": 0.1},\n"
       "  \"color_management\": {\"config\": \"builtin\", \"display\": \"sRGB\", \"view\": \"Standard\", \"exposure\": "
-      "0}\n"
+      "0},\n"
+      "  \"sky\": {\"enabled\": false, \"top\": [0.65, 0.7, 0.8], \"bottom\": [0.2, 0.18, 0.16], \"intensity\": 1}\n"
       "}\n");
+}
+
+TEST(EvalJson, TheSkyAsWrittenAndAnimated) {
+  const Timeline t = parseTimeline(
+      "version: 1\noutput: {fps: 10, duration: 1s}\nfractal:\n  operators: [box_fold: {}]\n"
+      "camera:\n  position: [0, 0, 4]\n"
+      "sky: {enabled: true, top: [1, 0.5, 0], intensity: {keys: [{time: 0s, value: 0}, {time: 1s, value: 2}]}}\n",
+      "t.yaml");
+  EXPECT_NE(evaluatedJson(t, 0.5).find("  \"sky\": {\"enabled\": true, \"top\": [1, 0.5, 0], \"bottom\": [0.2, 0.18, "
+                                       "0.16], \"intensity\": 1}\n"),
+            std::string::npos)
+      << evaluatedJson(t, 0.5);
+  // The frame's colours are linear: sRGB 0.5 is 0.214.
+  const scene::FrameState s = evaluate(t, 1.0);
+  EXPECT_TRUE(s.sky.enabled);
+  EXPECT_NEAR(s.sky.top.y, 0.21404f, 1e-4f);
+  EXPECT_FLOAT_EQ(s.sky.intensity, 2.0f);
 }
 
 TEST(EvalJson, AnOperatorsIterationRangeAndTheTranslate) {

@@ -119,6 +119,9 @@ TEST(TimelineParse, WrittenValuesKeepTheirLineAndColumn) {
   EXPECT_EQ(t.fractal.operators[1].number("angle").loc.toString(), file + ":19:42");
   EXPECT_EQ(t.colorManagement.exposure.loc.toString(), file + ":53:13");
   EXPECT_EQ(t.render.overRelaxation.loc.toString(), file + ":12:20");
+  EXPECT_EQ(t.sky.intensity.loc.toString(), file + ":58:14");
+  EXPECT_TRUE(t.sky.enabled.value);
+  EXPECT_EQ(t.sky.top.value, glm::vec3(0.9f, 0.9f, 1));
 }
 
 TEST(TimelineParse, DevilsHedronPresetParsesToTheSeedNumbers) {

@@ -93,6 +93,19 @@ TEST(ShadingKeys, BadValuesNameTheirKey) {
   EXPECT_EQ(errorOf("background: {top: [0, 0, 0]}\n"), "t.yaml:6:13: error: background: missing required key 'bottom'");
   EXPECT_EQ(errorOf("coloring: {plane: {normal: [0, 0, 0]}}\n"),
             "t.yaml:6:28: error: coloring.plane.normal: must be a non-zero vector, got [0, 0, 0]");
+  EXPECT_EQ(errorOf("sky: {intensity: -0.5}\n"), "t.yaml:6:18: error: sky.intensity: must be at least 0, got -0.5");
+  EXPECT_EQ(errorOf("sky: {top: [1.5, 0, 0]}\n"), "t.yaml:6:13: error: sky.top[0]: must be between 0 and 1, got 1.5");
+  EXPECT_EQ(errorOf("sky: {bottm: [0, 0, 0]}\n"), "t.yaml:6:7: error: sky.bottm: unknown key (did you mean 'bottom'?)");
+}
+
+TEST(ShadingKeys, SkyDefaultsAndWrittenValues) {
+  const scene::FrameState off = evaluateText("");
+  EXPECT_FALSE(off.sky.enabled);
+  const scene::FrameState s = evaluateText("sky: {enabled: true, bottom: [1, 1, 1], intensity: 0.5}\n");
+  EXPECT_TRUE(s.sky.enabled);
+  EXPECT_EQ(s.sky.bottom, glm::vec3(1));
+  EXPECT_NEAR(s.sky.top.b, 0.60383f, 1e-4f) << "the default top, decoded from sRGB 0.8";
+  EXPECT_FLOAT_EQ(s.sky.intensity, 0.5f);
 }
 
 }  // namespace fracaleido::timeline
