@@ -2,11 +2,18 @@
 // a solid colour, or a classic trap's distance through the cosine palette.
 // Needs the uniform block `u` and palette.glsl.
 
+// With a gradient (`coloring.gradient`, perPixel.paletteC.w stops), the orbit trap's dominant
+// weight (fractal::orbitTrapGradientPosition) or a classic trap's palette argument, repeating
+// every unit, goes through it instead of the colours or the cosine palette.
 vec3 albedoFromTrap(vec3 trap) {
   int mode = u.flags.y;
+  bool gradient = perPixel.paletteC.w > 0.0;
   if (mode == FRAC_COLORING_SOLID) return perPixel.albedo.rgb;
-  if (mode == FRAC_COLORING_ORBIT_TRAP)
+  if (mode == FRAC_COLORING_ORBIT_TRAP) {
+    if (gradient) return gradientColor(clamp((max(trap.x, max(trap.y, trap.z)) - 0.57735027) / (1.0 - 0.57735027), 0.0, 1.0));
     return trap.x * perPixel.trapColors[0].rgb + trap.y * perPixel.trapColors[1].rgb + trap.z * perPixel.trapColors[2].rgb;
+  }
   float t = trap.x * perPixel.paletteA.w + perPixel.paletteB.w;
+  if (gradient) return gradientColor(t - floor(t));
   return paletteColor(perPixel.paletteA.xyz, perPixel.paletteB.xyz, perPixel.paletteC.xyz, perPixel.paletteD.xyz, t);
 }

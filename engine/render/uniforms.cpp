@@ -46,6 +46,8 @@ static_assert(offsetof(FrameUniforms, operatorIterations) ==
               slot(24 + FRAC_EXTENSION_SLOTS + FRAC_MAX_OPERATORS * FRAC_OPERATOR_SLOTS));
 static_assert(sizeof(glm::vec4) == 16 && sizeof(glm::ivec4) == 16);
 static_assert(FRAC_OPERATOR_SLOTS == fractal::kOperatorSlots, "fractal::pack and the shader ABI disagree");
+static_assert(FRAC_MAX_GRADIENT_STOPS == fractal::kMaxGradientStops,
+              "the gradient's stops and the shader ABI disagree");
 // Vulkan guarantees 16 KiB of uniform block (maxUniformBufferRange); stay within it.
 static_assert(sizeof(FrameUniforms) <= 16384);
 
@@ -107,7 +109,9 @@ abi::FrameUniforms packFrameUniforms(const scene::FrameState& frame) {
   u.trapPlane = vec4(coloring.traps.planeNormal, coloring.traps.planeDistance);
   u.paletteA = vec4(coloring.palette.a, coloring.paletteFrequency);
   u.paletteB = vec4(coloring.palette.b, coloring.paletteOffset);
-  u.paletteC = vec4(coloring.palette.c, 0);
+  u.paletteC = vec4(coloring.palette.c, static_cast<float>(coloring.gradient.size()));
+  for (size_t k = 0; k < coloring.gradient.size(); ++k)
+    u.gradientStops[k] = vec4(coloring.gradient[k].color, coloring.gradient[k].at);
   u.paletteD = vec4(coloring.palette.d, 0);
   const scene::AoState& ao = frame.ao;
   u.ao = {ao.radius, ao.strength, std::sin(glm::radians(ao.angleBiasDegrees)), ao.blurSharpness};

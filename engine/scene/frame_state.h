@@ -4,6 +4,7 @@
 // Colours here are scene-linear (decoded from the timeline's sRGB on load); angles in degrees.
 // What each field does to the picture: docs/shading.md.
 #include <optional>
+#include <vector>
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -59,6 +60,8 @@ struct ColoringState {
   fractal::CosinePalette palette;  // trap distance -> colour; its coefficients are sRGB-encoded
   float paletteFrequency = 1.0f;   // palette cycles per unit of trap distance
   float paletteOffset = 0.0f;      // shifts the palette along the trap distance (animatable cycling)
+  // coloring.gradient (none: empty): replaces the orbit trap's colours and the cosine palette.
+  std::vector<fractal::GradientStop> gradient;
 };
 
 // Horizon-based AO over the G-buffer (Bavoil, Sainz & Dimitrov 2008) or the distance

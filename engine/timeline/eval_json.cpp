@@ -87,19 +87,25 @@ std::string evaluatedJson(const Timeline& timeline, double t) {
                            {"specular", number(s.shading.specular)},
                            {"shininess", number(s.shading.shininess)}};
   const ColoringSettings& co = timeline.coloring;
-  const Entries coloring = {{"mode", string(detail::coloringModeName(s.coloring.mode))},
-                            {"colors", "[" + vector(co.colors[0].at(t)) + ", " + vector(co.colors[1].at(t)) + ", " +
-                                           vector(co.colors[2].at(t)) + "]"},
-                            {"color", vector(co.color.at(t))},
-                            {"point", vector(co.point.at(t))},
-                            {"plane", object({{"normal", vector(s.coloring.traps.planeNormal)},
-                                              {"distance", number(co.planeDistance.at(t))}})},
-                            {"palette", object({{"a", vector(co.paletteA.at(t))},
-                                                {"b", vector(co.paletteB.at(t))},
-                                                {"c", vector(co.paletteC.at(t))},
-                                                {"d", vector(co.paletteD.at(t))}})},
-                            {"palette_frequency", number(co.paletteFrequency.at(t))},
-                            {"palette_offset", number(co.paletteOffset.at(t))}};
+  Entries coloring = {{"mode", string(detail::coloringModeName(s.coloring.mode))},
+                      {"colors", "[" + vector(co.colors[0].at(t)) + ", " + vector(co.colors[1].at(t)) + ", " +
+                                     vector(co.colors[2].at(t)) + "]"},
+                      {"color", vector(co.color.at(t))},
+                      {"point", vector(co.point.at(t))},
+                      {"plane", object({{"normal", vector(s.coloring.traps.planeNormal)},
+                                        {"distance", number(co.planeDistance.at(t))}})},
+                      {"palette", object({{"a", vector(co.paletteA.at(t))},
+                                          {"b", vector(co.paletteB.at(t))},
+                                          {"c", vector(co.paletteC.at(t))},
+                                          {"d", vector(co.paletteD.at(t))}})},
+                      {"palette_frequency", number(co.paletteFrequency.at(t))},
+                      {"palette_offset", number(co.paletteOffset.at(t))}};
+  if (!co.gradient.empty()) {  // only when written, so that files without one print as before
+    std::string stops = "[";
+    for (size_t i = 0; i < co.gradient.size(); ++i)
+      stops += (i ? ", " : "") + object({{"at", number(co.gradient[i].at)}, {"color", vector(co.gradient[i].color)}});
+    coloring.push_back({"gradient", stops + "]"});
+  }
   const AoSettings& ao = timeline.ao;
   const Entries aoEntries = {{"enabled", boolean(ao.enabled.at(t))},
                              {"mode", string(detail::aoModeName(ao.mode.at(t)))},

@@ -172,6 +172,8 @@ scene::FrameState evaluate(const Timeline& timeline, double t) {
   s.coloring.solid = srgbToLinear(c.color.at(t));
   s.coloring.traps = {c.point.at(t), unit(c.planeNormal.at(t)), c.planeDistance.at(t)};
   s.coloring.palette = {c.paletteA.at(t), c.paletteB.at(t), c.paletteC.at(t), c.paletteD.at(t)};
+  for (const ColoringSettings::GradientStop& stop : c.gradient)
+    s.coloring.gradient.push_back({stop.at, srgbToLinear(stop.color)});
   s.coloring.paletteFrequency = c.paletteFrequency.at(t);
   s.coloring.paletteOffset = c.paletteOffset.at(t);
 

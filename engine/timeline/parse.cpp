@@ -27,8 +27,8 @@ constexpr int kMaxResolution = 16384;
 constexpr size_t kMaxOperators = FRAC_MAX_OPERATORS;
 
 // The keys each map may hold, in the order the documentation lists them.
-constexpr std::string_view kTopKeys[] = {"version",  "output", "render",     "fractal",          "camera", "light",
-                                         "shading",  "coloring", "ao",     "background", "color_management", "fog",
+constexpr std::string_view kTopKeys[] = {"version", "output",   "render", "fractal",    "camera",           "light",
+                                         "shading", "coloring", "ao",     "background", "color_management", "fog",
                                          "sky"};
 constexpr std::string_view kOutputKeys[] = {"resolution", "fps", "duration", "frames"};
 constexpr std::string_view kRenderKeys[] = {"max_steps", "max_distance", "detail", "samples", "over_relaxation"};
@@ -37,7 +37,8 @@ constexpr std::string_view kCameraKeys[] = {"position", "look_at", "up", "fov", 
 constexpr std::string_view kLightKeys[] = {"direction", "color", "intensity"};
 constexpr std::string_view kShadingKeys[] = {"ambient", "diffuse", "specular", "shininess"};
 constexpr std::string_view kColoringKeys[] = {
-    "mode", "colors", "color", "point", "plane", "palette", "palette_frequency", "palette_offset"};
+    "mode", "colors", "color", "point", "plane", "palette", "palette_frequency", "palette_offset", "gradient"};
+constexpr std::string_view kGradientStopKeys[] = {"at", "color"};
 constexpr std::string_view kTrapPlaneKeys[] = {"normal", "distance"};
 constexpr std::string_view kPaletteKeys[] = {"a", "b", "c", "d"};
 constexpr std::string_view kAoKeys[] = {"enabled",  "mode",       "radius",      "directions",    "steps",
@@ -498,6 +499,39 @@ static ShadingSettings readShading(const Field& map) {
   return shading;
 }
 
+// coloring.gradient: 2..kMaxGradientStops stops {at, color}, both required, `at` in 0..1 and
+// increasing from stop to stop.
+static std::vector<ColoringSettings::GradientStop> readGradient(const Field& field) {
+  if (!field.node.IsSequence())
+    fail(field, "expected a sequence of stops [{at: 0, color: [r, g, b]}, ...], got " + describe(field.node));
+  const size_t count = field.node.size();
+  if (count < 2 || count > static_cast<size_t>(fractal::kMaxGradientStops))
+    fail(field, "expected 2 to " + std::to_string(fractal::kMaxGradientStops) + " stops, got " + std::to_string(count));
+  std::vector<ColoringSettings::GradientStop> stops;
+  for (size_t i = 0; i < count; ++i) {
+    const Field stop = element(field, i);
+    if (!stop.node.IsMap()) fail(stop, "expected a stop {at: 0.5, color: [r, g, b]}, got " + describe(stop.node));
+    std::optional<float> at;
+    std::optional<glm::vec3> color;
+    forEachEntry(stop, kGradientStopKeys, [&](std::string_view key, const Field& value) {
+      if (key == "at") {
+        const double position = readNumber(value);
+        if (!(position >= 0 && position <= 1)) fail(value, "must be between 0 and 1, got " + formatNumber(position));
+        if (!stops.empty() && !(position > stops.back().at))
+          fail(value, "stops must come in increasing order: " + formatNumber(position) + " after " +
+                          formatNumber(stops.back().at));
+        at = static_cast<float>(position);
+      } else {
+        color = readColor(value);
+      }
+    });
+    if (!at) failMissingKey(stop, "at");
+    if (!color) failMissingKey(stop, "color");
+    stops.push_back({*at, *color});
+  }
+  return stops;
+}
+
 static ColoringSettings readColoring(const Field& map) {
   ColoringSettings coloring;
   locateDefaults(map.loc, coloring.mode, coloring.colors[0], coloring.colors[1], coloring.colors[2], coloring.color,
@@ -534,6 +568,8 @@ static ColoringSettings readColoring(const Field& map) {
       coloring.paletteFrequency = readNumberParam(value, ValueRule::any());
     } else if (key == "palette_offset") {
       coloring.paletteOffset = readNumberParam(value, ValueRule::any());
+    } else if (key == "gradient") {
+      coloring.gradient = readGradient(value);
     }
   });
   return coloring;

@@ -151,6 +151,13 @@ struct ColoringSettings {
   Param<glm::vec3> paletteD{{0, 0.15f, 0.3f}};
   Param<float> paletteFrequency{1.0f};  // palette cycles per unit of trap distance
   Param<float> paletteOffset{0.0f};     // shifts the palette along the trap distance
+  // `gradient: [{at, color}, ...]`: 2..8 stops, `at` increasing in 0..1, colours sRGB as
+  // authored; not animatable. Empty: none (the colours and the cosine palette as before).
+  struct GradientStop {
+    float at;
+    glm::vec3 color;
+  };
+  std::vector<GradientStop> gradient;
 };
 
 // scene::AoState has no mode yet: the render module reads it from here.

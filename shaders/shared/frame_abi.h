@@ -13,6 +13,7 @@
 // as many as an 8x8 one, so the image passes that also run over the hit list keep their size.
 #define FRAC_LIST_WORKGROUP (FRAC_WORKGROUP_SIZE * FRAC_WORKGROUP_SIZE)
 #define FRAC_MAX_SAMPLES 64    // anti-aliasing samples per pixel
+#define FRAC_MAX_GRADIENT_STOPS 8  // must equal fractal::kMaxGradientStops
 #define FRAC_MAX_BLUR_RADIUS 16
 #define FRAC_CONE_BLOCK 4  // pixels a side of the blocks march_cone.comp marches one cone for
 #define FRAC_SURFACE_WORKGROUP 64  // surface.comp's invocations per workgroup
@@ -75,7 +76,7 @@ struct FrameUniforms {
   vec4 trapPlane;       // xyz: the plane trap's unit normal; w: its distance from the origin
   vec4 paletteA;        // xyz: cosine palette a (sRGB-encoded); w: trap distance -> palette t: frequency
   vec4 paletteB;        // xyz: cosine palette b; w: palette t offset
-  vec4 paletteC;        // xyz: cosine palette c; w: unused
+  vec4 paletteC;        // xyz: cosine palette c; w: the gradient's stop count (0: no gradient)
   vec4 paletteD;        // xyz: cosine palette d; w: unused
   vec4 ao;              // x: radius (world); y: strength; z: sin(angle bias); w: blur sharpness
   ivec4 aoCounts;       // x: HBAO directions; y: steps (HBAO: per direction; DE: along the normal);
@@ -92,6 +93,9 @@ struct FrameUniforms {
   // x, y: the first and last iteration operator k applies in (fractal::IterationRange; read only
   // for the operators with a range, shader::operatorCalls); zw unused.
   ivec4 operatorIterations[FRAC_MAX_OPERATORS];
+  // The colour gradient's stops (coloring.gradient; paletteC.w of them, 0 for none): rgb
+  // linear colour, w its position in 0..1, in increasing order.
+  vec4 gradientStops[FRAC_MAX_GRADIENT_STOPS];
 };
 
 // Push constants of the distance probe: tile.x is the number of points.
@@ -118,7 +122,8 @@ struct BlurPush {
 
 #ifdef __cplusplus
 static_assert(sizeof(FrameUniforms) ==
-              16 * (24 + FRAC_EXTENSION_SLOTS + FRAC_MAX_OPERATORS * FRAC_OPERATOR_SLOTS + FRAC_MAX_OPERATORS));
+              16 * (24 + FRAC_EXTENSION_SLOTS + FRAC_MAX_OPERATORS * FRAC_OPERATOR_SLOTS + FRAC_MAX_OPERATORS +
+                    FRAC_MAX_GRADIENT_STOPS));
 static_assert(sizeof(TilePush) == 16 && sizeof(PassPush) == 48 && sizeof(BlurPush) == 32);
 }  // namespace fracaleido::abi
 #endif

@@ -77,6 +77,24 @@ TEST(CosinePalette, IsTheFormulaDecodedFromSrgb) {
   EXPECT_NEAR(c.b, srgbToLinear(0.2f), 1e-6f);
 }
 
+TEST(Gradient, StopsAreHitExactlyAndInterpolatedLinearlyBetween) {
+  const GradientStop stops[] = {{0.2f, {0.1f, 0.2f, 0.3f}}, {0.5f, {1.0f, 0.0f, 0.5f}}, {1.0f, {0.0f, 1.0f, 0.0f}}};
+  for (const GradientStop& stop : stops) EXPECT_EQ(gradientColor(stops, stop.at), stop.color);
+  const glm::vec3 halfway = gradientColor(stops, 0.35f);  // halfway from the first to the second
+  EXPECT_NEAR(halfway.r, 0.55f, 1e-6f);
+  EXPECT_NEAR(halfway.g, 0.1f, 1e-6f);
+  EXPECT_NEAR(halfway.b, 0.4f, 1e-6f);
+  EXPECT_EQ(gradientColor(stops, 0.0f), stops[0].color);  // before the first: its colour
+  EXPECT_EQ(gradientColor(stops, 1.5f), stops[2].color);  // after the last: its colour
+}
+
+TEST(Gradient, TheOrbitTrapsDominantWeightSpansZeroToOne) {
+  EXPECT_NEAR(orbitTrapGradientPosition(glm::vec3(0.57735027f)), 0.0f, 1e-6f);  // all equal
+  EXPECT_EQ(orbitTrapGradientPosition({0, 1, 0}), 1.0f);                        // one alone
+  const float t = orbitTrapGradientPosition(glm::normalize(glm::vec3(1, 1, 0)));
+  EXPECT_NEAR(t, (0.70710678f - 0.57735027f) / (1 - 0.57735027f), 1e-6f);
+}
+
 TEST(CosinePalette, RepeatsWithPeriodOneOverCAndClamps) {
   const CosinePalette palette;  // c = 1: period 1
   for (float t : {0.1f, 0.37f, 0.8f})

@@ -195,6 +195,41 @@ TEST_F(GpuTest, TrapColoursEqualTheCpuReference) {
   }
 }
 
+TEST_F(GpuTest, AGradientColoursEveryTrapModeAsTheCpuTwin) {
+  // The albedo AOV of each hit against fractal::gradientColor at the GPU's own trap value: the
+  // orbit trap's dominant weight, a classic trap's palette argument repeating every unit.
+  scene::FrameState frame = devilsHedronFrame({64, 36});
+  frame.ao.enabled = false;
+  frame.coloring.paletteFrequency = 1.7f;
+  frame.coloring.paletteOffset = 0.25f;
+  frame.coloring.gradient = {{0.0f, {0.01f, 0.0f, 0.1f}}, {0.4f, {0.9f, 0.1f, 0.0f}}, {1.0f, {1.0f, 0.9f, 0.6f}}};
+  using Mode = scene::ColoringMode;
+  for (Mode mode : {Mode::OrbitTrap, Mode::OriginTrap, Mode::PointTrap}) {
+    frame.coloring.mode = mode;
+    const FrameBuffers f = renderOnce(frame);
+    size_t hits = 0;
+    float lowest = 1, highest = 0;
+    for (size_t i = 0; i < f.pixelCount(); ++i) {
+      if (!hit(f, i)) continue;
+      ++hits;
+      const glm::vec3 trap = vec3At(f.aovs[aov::kTrap], i), albedo = vec3At(f.aovs[aov::kAlbedo], i);
+      float t = 0;
+      if (mode == Mode::OrbitTrap) {
+        t = fractal::orbitTrapGradientPosition(trap);
+      } else {
+        const float x = trap.x * 1.7f + 0.25f;
+        t = x - std::floor(x);
+      }
+      lowest = std::min(lowest, t), highest = std::max(highest, t);
+      const glm::vec3 expected = fractal::gradientColor(frame.coloring.gradient, t);
+      // The albedo AOV is half floats.
+      ASSERT_LE(glm::length(albedo - expected), 2e-3f) << "pixel " << i << " mode " << int(mode) << " t " << t;
+    }
+    EXPECT_GT(hits, 100u);
+    EXPECT_GT(highest - lowest, 0.3f) << "mode " << int(mode) << ": the gradient was barely used";
+  }
+}
+
 TEST_F(GpuTest, FourSamplesGiveCoverageAlphaAndSmallerEdgeError) {
   scene::FrameState frame = devilsHedronFrame({96, 54});
   frame.march.samples = 16;

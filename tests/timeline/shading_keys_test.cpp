@@ -98,6 +98,27 @@ TEST(ShadingKeys, BadValuesNameTheirKey) {
   EXPECT_EQ(errorOf("sky: {bottm: [0, 0, 0]}\n"), "t.yaml:6:7: error: sky.bottm: unknown key (did you mean 'bottom'?)");
 }
 
+TEST(ShadingKeys, AGradientsStopsAndItsMistakes) {
+  const scene::FrameState s = evaluateText(
+      "coloring: {gradient: [{at: 0, color: [0, 0, 0]}, {at: 0.25, color: [0.5, 1, 0]}, "
+      "{at: 1, color: [1, 1, 1]}]}\n");
+  ASSERT_EQ(s.coloring.gradient.size(), 3u);
+  EXPECT_FLOAT_EQ(s.coloring.gradient[1].at, 0.25f);
+  EXPECT_NEAR(s.coloring.gradient[1].color.r, 0.21404f, 1e-5f) << "decoded from sRGB";
+  EXPECT_TRUE(evaluateText("").coloring.gradient.empty());
+  EXPECT_EQ(errorOf("coloring: {gradient: [{at: 0, color: [0, 0, 0]}]}\n"),
+            "t.yaml:6:22: error: coloring.gradient: expected 2 to 8 stops, got 1");
+  EXPECT_EQ(errorOf("coloring: {gradient: [{at: 0.5, color: [0, 0, 0]}, {at: 0.5, color: [1, 1, 1]}]}\n"),
+            "t.yaml:6:57: error: coloring.gradient[1].at: stops must come in increasing order: 0.5 after 0.5");
+  EXPECT_EQ(errorOf("coloring: {gradient: [{at: 0, color: [0, 0, 0]}, {at: 1.2, color: [1, 1, 1]}]}\n"),
+            "t.yaml:6:55: error: coloring.gradient[1].at: must be between 0 and 1, got 1.2");
+  EXPECT_EQ(errorOf("coloring: {gradient: [{at: 0, color: [0, 0, 0]}, {at: 1}]}\n"),
+            "t.yaml:6:50: error: coloring.gradient[1]: missing required key 'color'");
+  EXPECT_EQ(errorOf("coloring: {gradient: fire}\n"),
+            "t.yaml:6:22: error: coloring.gradient: expected a sequence of stops [{at: 0, color: [r, g, b]}, ...], "
+            "got 'fire'");
+}
+
 TEST(ShadingKeys, SkyDefaultsAndWrittenValues) {
   const scene::FrameState off = evaluateText("");
   EXPECT_FALSE(off.sky.enabled);
