@@ -1,6 +1,20 @@
 // Surface colour from the trap values the march stored (gTrap): the seed's orbit-trap blend,
 // a solid colour, or a classic trap's distance through the cosine palette.
-// Needs the uniform block `u` and palette.glsl.
+// Needs the uniform block `u`, the storage view `perPixel` and palette.glsl.
+
+// The gradient's colour at t (`coloring.gradient`; perPixel.paletteC.w stops in gradientStops,
+// rgb linear, w the position). CPU twin: engine/fractal/palette.cpp gradientColor().
+vec3 gradientColor(float t) {
+  int count = int(perPixel.paletteC.w);
+  vec4 previous = perPixel.gradientStops[0];
+  if (t <= previous.w) return previous.rgb;
+  for (int k = 1; k < count; ++k) {
+    vec4 next = perPixel.gradientStops[k];
+    if (t <= next.w) return mix(previous.rgb, next.rgb, (t - previous.w) / (next.w - previous.w));
+    previous = next;
+  }
+  return previous.rgb;
+}
 
 // With a gradient (`coloring.gradient`, perPixel.paletteC.w stops), the orbit trap's dominant
 // weight (fractal::orbitTrapGradientPosition) or a classic trap's palette argument, repeating

@@ -5,20 +5,6 @@ float srgbToLinear(float encoded) {
   return encoded <= 0.04045 ? encoded / 12.92 : pow((encoded + 0.055) / 1.055, 2.4);
 }
 
-// The gradient's colour at t (`coloring.gradient`; perPixel.paletteC.w stops in gradientStops,
-// rgb linear, w the position). CPU twin: engine/fractal/palette.cpp gradientColor().
-vec3 gradientColor(float t) {
-  int count = int(perPixel.paletteC.w);
-  vec4 previous = perPixel.gradientStops[0];
-  if (t <= previous.w) return previous.rgb;
-  for (int k = 1; k < count; ++k) {
-    vec4 next = perPixel.gradientStops[k];
-    if (t <= next.w) return mix(previous.rgb, next.rgb, (t - previous.w) / (next.w - previous.w));
-    previous = next;
-  }
-  return previous.rgb;
-}
-
 // a + b cos(2 pi (c t + d)) per channel, the argument reduced to [-pi, pi) where GPUs'
 // cos is accurate; clamped to 0..1, then decoded.
 vec3 paletteColor(vec3 a, vec3 b, vec3 c, vec3 d, float t) {

@@ -1,7 +1,8 @@
 #version 450
 #extension GL_GOOGLE_cpp_style_line_directive : require
-// Shade pass: the seed's Phong (not Blinn-Phong) with one directional light and no shadows, its
-// ambient term coloured by the sky light where the frame has one,
+// Shade pass: Phong (not Blinn-Phong) for up to FRAC_MAX_LIGHTS directional or point lights, no
+// shadows, the ambient term coloured by the sky light where the frame has one (the seed's
+// formula exactly for one directional light without the sky),
 // over the G-buffer and the AO image, for one anti-aliasing sample, accumulated into the
 // frame's output images. Output colour is premultiplied scene-linear RGBA without the
 // background (the EXR contract); alpha is coverage (times the fog's transmittance).
@@ -86,18 +87,38 @@ void main() {
     if (u.flags.z != FRAC_AO_OFF) ao = imageLoad(aoImage, pixel).x;
     Hit h = hitAt(pixel, surface);
     position = h.position;
-    vec3 toLight = -perPixel.lightDirection.xyz;  // the light travels along lightDirection
-    float diffuse = max(0.0, dot(n, toLight));
-    float specular = pow(max(0.0, dot(reflect(h.ray.dir, n), toLight)), perPixel.shading.w);
     vec3 light = perPixel.lightColor.rgb * perPixel.lightDirection.w;
+    bool sky = perPixel.skyTop.w != 0.0;
+    int lights = int(perPixel.lightColor.w);
     vec3 rgb;
-    if (perPixel.skyTop.w != 0.0) {
-      // The sky light: the ambient term's colour from the hemisphere gradient along the normal.
-      vec3 sky = mix(perPixel.skyBottom.rgb, perPixel.skyTop.rgb, 0.5 + 0.5 * dot(n, perPixel.skyUp.xyz));
-      rgb = albedo * (ao * perPixel.shading.x * sky + light * (perPixel.shading.y * diffuse + perPixel.shading.z * specular));
-    } else {
-      // The seed's: the light's colour for the ambient term too.
+    if (!sky && lights == 1 && perPixel.lights[0].w == 0.0) {
+      // The seed's: one directional light, whose colour the ambient term takes too.
+      vec3 toLight = -perPixel.lightDirection.xyz;  // the light travels along lightDirection
+      float diffuse = max(0.0, dot(n, toLight));
+      float specular = pow(max(0.0, dot(reflect(h.ray.dir, n), toLight)), perPixel.shading.w);
       rgb = albedo * light * (ao * perPixel.shading.x + perPixel.shading.y * diffuse + perPixel.shading.z * specular);
+    } else {
+      // The ambient term in the sky's colour along the normal (else light 0's), then each
+      // light's Phong: a point light's direction from the hit and its 1/d^2 falloff.
+      vec3 ambientLight = sky ? mix(perPixel.skyBottom.rgb, perPixel.skyTop.rgb, 0.5 + 0.5 * dot(n, perPixel.skyUp.xyz))
+                              : light;
+      vec3 direct = vec3(0.0);
+      vec3 reflected = reflect(h.ray.dir, n);
+      for (int k = 0; k < lights; ++k) {
+        vec4 where = perPixel.lights[2 * k];
+        vec3 radiance = perPixel.lights[2 * k + 1].rgb;
+        vec3 toLight = -where.xyz;
+        if (where.w != 0.0) {
+          vec3 d = where.xyz - h.position;
+          float d2 = max(dot(d, d), 1e-12);
+          toLight = d * inversesqrt(d2);
+          radiance /= d2;
+        }
+        float diffuse = max(0.0, dot(n, toLight));
+        float specular = pow(max(0.0, dot(reflected, toLight)), perPixel.shading.w);
+        direct += radiance * (perPixel.shading.y * diffuse + perPixel.shading.z * specular);
+      }
+      rgb = albedo * (ao * perPixel.shading.x * ambientLight + direct);
     }
     // Fog fades the fractal into whatever lies behind it: colour and coverage alike.
     float density = perPixel.fog.x * surface.x;

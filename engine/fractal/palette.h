@@ -24,7 +24,7 @@ glm::vec3 paletteColor(const CosinePalette& palette, float t);
 
 // A colour gradient (`coloring.gradient`): stops at increasing positions in 0..1, interpolated
 // linearly in linear light; before the first stop its colour, after the last the last's. At a
-// stop's position its colour exactly. GPU twin: shaders/palette.glsl gradientColor().
+// stop's position its colour exactly. GPU twin: shaders/coloring.glsl gradientColor().
 struct GradientStop {
   float at;
   glm::vec3 color;  // linear

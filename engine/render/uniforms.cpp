@@ -46,6 +46,7 @@ static_assert(offsetof(FrameUniforms, operatorIterations) ==
               slot(24 + FRAC_EXTENSION_SLOTS + FRAC_MAX_OPERATORS * FRAC_OPERATOR_SLOTS));
 static_assert(sizeof(glm::vec4) == 16 && sizeof(glm::ivec4) == 16);
 static_assert(FRAC_OPERATOR_SLOTS == fractal::kOperatorSlots, "fractal::pack and the shader ABI disagree");
+static_assert(FRAC_MAX_LIGHTS == scene::kMaxLights, "the lights and the shader ABI disagree");
 static_assert(FRAC_MAX_GRADIENT_STOPS == fractal::kMaxGradientStops,
               "the gradient's stops and the shader ABI disagree");
 // Vulkan guarantees 16 KiB of uniform block (maxUniformBufferRange); stay within it.
@@ -99,8 +100,15 @@ abi::FrameUniforms packFrameUniforms(const scene::FrameState& frame) {
   u.fractal = vec4(frame.fractal.offset, frame.fractal.scale);
   u.flags = {frame.fractal.offsetIsPosition ? 1 : 0, coloringFlag(frame.coloring.mode), aoFlag(frame.ao),
              frame.fog.enabled ? 1 : 0};
-  u.lightDirection = vec4(frame.light.direction, frame.light.intensity);
-  u.lightColor = vec4(frame.light.color, 0);
+  // Light 0 where the seed's shading reads it; every light, with the count, in `lights`.
+  const scene::LightState& first = frame.lights.at(0);
+  u.lightDirection = vec4(first.direction, first.intensity);
+  u.lightColor = vec4(first.color, static_cast<float>(frame.lights.size()));
+  for (size_t k = 0; k < frame.lights.size() && k < size_t{scene::kMaxLights}; ++k) {
+    const scene::LightState& light = frame.lights[k];
+    u.lights[2 * k] = light.point ? vec4(light.position, 1) : vec4(light.direction, 0);
+    u.lights[2 * k + 1] = vec4(light.color * light.intensity, 0);
+  }
   u.shading = {frame.shading.ambient, frame.shading.diffuse, frame.shading.specular, frame.shading.shininess};
   u.albedo = vec4(frame.coloring.solid, 0);
   for (size_t i = 0; i < 3; ++i) u.trapColors[i] = vec4(frame.coloring.colors[i], 0);

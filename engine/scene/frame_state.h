@@ -34,11 +34,16 @@ struct MarchState {
   float overRelaxation = 1.0f;
 };
 
+// A directional light (travelling along `direction`) or, with `point`, a point light at
+// `position` whose intensity falls off as 1/d^2.
 struct LightState {
   glm::vec3 direction{-0.57735f, -0.57735f, -0.57735f};  // unit; the direction light travels
-  glm::vec3 color{1, 1, 1};
+  glm::vec3 color{1, 1, 1};                              // linear
   float intensity = 1;
+  bool point = false;
+  glm::vec3 position{0, 0, 0};
 };
+inline constexpr int kMaxLights = 8;  // FRAC_MAX_LIGHTS
 
 struct ShadingState {
   float ambient = 0.2f;
@@ -105,7 +110,7 @@ struct FrameState {
   fractal::FractalParams fractal;
   CameraState camera;
   MarchState march;
-  LightState light;
+  std::vector<LightState> lights{LightState{}};  // 1..kMaxLights
   ShadingState shading;
   ColoringState coloring;
   AoState ao;

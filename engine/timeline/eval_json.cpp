@@ -78,10 +78,16 @@ std::string evaluatedJson(const Timeline& timeline, double t) {
                           {"up", vector(c.up.at(t))},
                           {"fov", number(s.camera.fovDegrees)},
                           {"roll", number(s.camera.rollDegrees)}};
-  const LightSettings& l = timeline.light;
-  const Entries light = {{"direction", vector(s.light.direction)},
-                         {"color", vector(l.color.at(t))},
-                         {"intensity", number(s.light.intensity)}};
+  // `light` for a file that writes one (or none), `lights` for a file that writes the list.
+  const auto lightJson = [&](size_t i) {
+    const LightSettings& l = timeline.lights[i];
+    const scene::LightState& state = s.lights[i];
+    return object({{l.position ? "position" : "direction", vector(l.position ? state.position : state.direction)},
+                   {"color", vector(l.color.at(t))},
+                   {"intensity", number(state.intensity)}});
+  };
+  std::string lights;
+  for (size_t i = 0; i < timeline.lights.size(); ++i) lights += (i ? ", " : "") + lightJson(i);
   const Entries shading = {{"ambient", number(s.shading.ambient)},
                            {"diffuse", number(s.shading.diffuse)},
                            {"specular", number(s.shading.specular)},
@@ -139,7 +145,7 @@ std::string evaluatedJson(const Timeline& timeline, double t) {
   out += "  \"render\": " + object(render) + ",\n";
   out += "  \"fractal\": " + fractal + ",\n";
   out += "  \"camera\": " + object(camera) + ",\n";
-  out += "  \"light\": " + object(light) + ",\n";
+  out += timeline.lightsWritten ? "  \"lights\": [" + lights + "],\n" : "  \"light\": " + lightJson(0) + ",\n";
   out += "  \"shading\": " + object(shading) + ",\n";
   out += "  \"coloring\": " + object(coloring) + ",\n";
   out += "  \"ao\": " + object(aoEntries) + ",\n";

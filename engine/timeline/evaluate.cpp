@@ -158,10 +158,15 @@ scene::FrameState evaluate(const Timeline& timeline, double t) {
   s.march.samples = r.samples.at(t);
   s.march.overRelaxation = r.overRelaxation.at(t);
 
-  const LightSettings& l = timeline.light;
-  s.light.direction = unit(l.direction.at(t));
-  s.light.color = srgbToLinear(l.color.at(t));
-  s.light.intensity = l.intensity.at(t);
+  s.lights.clear();
+  for (const LightSettings& l : timeline.lights) {
+    scene::LightState& light = s.lights.emplace_back();
+    light.direction = unit(l.direction.at(t));
+    light.color = srgbToLinear(l.color.at(t));
+    light.intensity = l.intensity.at(t);
+    light.point = l.position.has_value();
+    if (l.position) light.position = l.position->at(t);
+  }
 
   const ShadingSettings& sh = timeline.shading;
   s.shading = {sh.ambient.at(t), sh.diffuse.at(t), sh.specular.at(t), sh.shininess.at(t)};

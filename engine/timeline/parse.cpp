@@ -29,12 +29,13 @@ constexpr size_t kMaxOperators = FRAC_MAX_OPERATORS;
 // The keys each map may hold, in the order the documentation lists them.
 constexpr std::string_view kTopKeys[] = {"version", "output",   "render", "fractal",    "camera",           "light",
                                          "shading", "coloring", "ao",     "background", "color_management", "fog",
-                                         "sky"};
+                                         "sky",     "lights"};
 constexpr std::string_view kOutputKeys[] = {"resolution", "fps", "duration", "frames"};
 constexpr std::string_view kRenderKeys[] = {"max_steps", "max_distance", "detail", "samples", "over_relaxation"};
 constexpr std::string_view kFractalKeys[] = {"iterations", "scale", "offset", "operators"};
 constexpr std::string_view kCameraKeys[] = {"position", "look_at", "up", "fov", "roll", "path"};
 constexpr std::string_view kLightKeys[] = {"direction", "color", "intensity"};
+constexpr std::string_view kListedLightKeys[] = {"direction", "position", "color", "intensity"};
 constexpr std::string_view kShadingKeys[] = {"ambient", "diffuse", "specular", "shininess"};
 constexpr std::string_view kColoringKeys[] = {
     "mode", "colors", "color", "point", "plane", "palette", "palette_frequency", "palette_offset", "gradient"};
@@ -470,12 +471,19 @@ static CameraSettings readCamera(const Field& map) {
   return camera;
 }
 
-static LightSettings readLight(const Field& map) {
+// `light:` (directional, kLightKeys) or an item of `lights:` (kListedLightKeys: also `position`,
+// a point light, instead of `direction`).
+static LightSettings readLight(const Field& map, std::span<const std::string_view> keys = kLightKeys) {
   LightSettings light;
   locateDefaults(map.loc, light.direction, light.color, light.intensity);
-  forEachEntry(map, kLightKeys, [&](std::string_view key, const Field& value) {
+  forEachEntry(map, keys, [&](std::string_view key, const Field& value) {
     if (key == "direction") {
+      if (light.position) fail(value, "a light has a direction (directional) or a position (a point light), not both");
       light.direction = readDirectionParam(value);
+    } else if (key == "position") {
+      if (!light.direction.defaulted)
+        fail(value, "a light has a direction (directional) or a position (a point light), not both");
+      light.position = readVectorParam(value, /*point=*/true);
     } else if (key == "color") {
       light.color = readColorParam(value);
     } else if (key == "intensity") {
@@ -483,6 +491,20 @@ static LightSettings readLight(const Field& map) {
     }
   });
   return light;
+}
+
+static std::vector<LightSettings> readLights(const Field& field) {
+  if (!field.node.IsSequence()) fail(field, "expected a sequence of lights, got " + describe(field.node));
+  const size_t count = field.node.size();
+  if (count < 1 || count > static_cast<size_t>(scene::kMaxLights))
+    fail(field, "expected 1 to " + std::to_string(scene::kMaxLights) + " lights, got " + std::to_string(count));
+  std::vector<LightSettings> lights;
+  for (size_t i = 0; i < count; ++i) {
+    const Field item = element(field, i);
+    if (!item.node.IsMap()) fail(item, "expected a light {direction: [x, y, z], ...}, got " + describe(item.node));
+    lights.push_back(readLight(item, kListedLightKeys));
+  }
+  return lights;
 }
 
 static ShadingSettings readShading(const Field& map) {
@@ -696,6 +718,8 @@ static void readTimeline(const Field& top, Timeline& timeline) {
   // Every section is read exactly once: from its value if written, else from an empty node
   // (all defaults, located at the root map). `version` is already read; `section` skips it.
   bool seen[std::size(kTopKeys)] = {};
+  constexpr size_t lightIndex = 5;
+  static_assert(kTopKeys[lightIndex] == "light");
   const auto section = [&](std::string_view key, const Field& value) {
     if (key == "output")
       timeline.output = readOutput(value);
@@ -705,9 +729,18 @@ static void readTimeline(const Field& top, Timeline& timeline) {
       timeline.fractal = readFractal(value);
     else if (key == "camera")
       timeline.camera = readCamera(value);
-    else if (key == "light")
-      timeline.light = readLight(value);
-    else if (key == "shading")
+    else if (key == "light") {
+      // One of the two in a file; a --set of either replaces the file's (flags come last).
+      if (timeline.lightsWritten && !value.loc.fromFlag())
+        fail(value, "write one light (light) or a list of them (lights), not both");
+      timeline.lights = {readLight(value)};
+      timeline.lightsWritten = false;
+    } else if (key == "lights") {
+      if (seen[lightIndex] && !value.loc.fromFlag())
+        fail(value, "write one light (light) or a list of them (lights), not both");
+      timeline.lights = readLights(value);
+      timeline.lightsWritten = true;
+    } else if (key == "shading")
       timeline.shading = readShading(value);
     else if (key == "coloring")
       timeline.coloring = readColoring(value);
@@ -737,6 +770,10 @@ static void readTimeline(const Field& top, Timeline& timeline) {
     if (seen[i]) continue;
     if (kTopKeys[i] == "background")
       locateDefaults(top.loc, timeline.background);
+    else if (kTopKeys[i] == "lights")
+      continue;  // the default light is `light`'s
+    else if (kTopKeys[i] == "light" && timeline.lightsWritten)
+      continue;
     else
       section(kTopKeys[i], Field{YAML::Node(), std::string(kTopKeys[i]), top.loc, top.context});
   }

@@ -125,6 +125,7 @@ struct LightSettings {
   Param<glm::vec3> direction{{-0.57735027f, -0.57735027f, -0.57735027f}};  // unit; the way light travels
   Param<glm::vec3> color{{1, 1, 1}};                                       // sRGB-encoded 0..1, as authored
   Param<float> intensity{1.0f};                                            // >= 0
+  std::optional<Param<glm::vec3>> position;  // a point light there (then `direction` is unused)
 };
 
 struct ShadingSettings {
@@ -209,7 +210,9 @@ struct Timeline {
   RenderSettings render;
   FractalSettings fractal;
   CameraSettings camera;
-  LightSettings light;
+  // `light:` is `lights: [it]`; without either, one default light. 1..8 lights.
+  std::vector<LightSettings> lights{LightSettings{}};
+  bool lightsWritten = false;  // the file says `lights:` (eval prints the list then, else `light`)
   ShadingSettings shading;
   ColoringSettings coloring;
   AoSettings ao;

@@ -14,6 +14,7 @@
 #define FRAC_LIST_WORKGROUP (FRAC_WORKGROUP_SIZE * FRAC_WORKGROUP_SIZE)
 #define FRAC_MAX_SAMPLES 64    // anti-aliasing samples per pixel
 #define FRAC_MAX_GRADIENT_STOPS 8  // must equal fractal::kMaxGradientStops
+#define FRAC_MAX_LIGHTS 8          // must equal scene::kMaxLights
 #define FRAC_MAX_BLUR_RADIUS 16
 #define FRAC_CONE_BLOCK 4  // pixels a side of the blocks march_cone.comp marches one cone for
 #define FRAC_SURFACE_WORKGROUP 64  // surface.comp's invocations per workgroup
@@ -68,7 +69,7 @@ struct FrameUniforms {
   vec4 fractal;         // xyz: offset; w: scale
   ivec4 flags;          // x: 1 if offset is the position; y: FRAC_COLORING_*; z: FRAC_AO_*; w: 1 with fog
   vec4 lightDirection;  // xyz: unit direction the light travels; w: intensity
-  vec4 lightColor;      // rgb: linear colour; w: unused
+  vec4 lightColor;      // rgb: linear colour (light 0, as lightDirection); w: the number of lights
   vec4 shading;         // x: ambient; y: diffuse; z: specular; w: shininess
   vec4 albedo;          // rgb: linear solid colour; w: unused
   vec4 trapColors[3];   // rgb: linear orbit-trap colours c1, c2, c3
@@ -96,6 +97,9 @@ struct FrameUniforms {
   // The colour gradient's stops (coloring.gradient; paletteC.w of them, 0 for none): rgb
   // linear colour, w its position in 0..1, in increasing order.
   vec4 gradientStops[FRAC_MAX_GRADIENT_STOPS];
+  // Every light (lightColor.w of them): [2k] xyz the direction it travels (w 0) or a point
+  // light's position (w 1); [2k + 1] rgb linear colour times intensity, w unused.
+  vec4 lights[2 * FRAC_MAX_LIGHTS];
 };
 
 // Push constants of the distance probe: tile.x is the number of points.
@@ -123,7 +127,7 @@ struct BlurPush {
 #ifdef __cplusplus
 static_assert(sizeof(FrameUniforms) ==
               16 * (24 + FRAC_EXTENSION_SLOTS + FRAC_MAX_OPERATORS * FRAC_OPERATOR_SLOTS + FRAC_MAX_OPERATORS +
-                    FRAC_MAX_GRADIENT_STOPS));
+                    FRAC_MAX_GRADIENT_STOPS + 2 * FRAC_MAX_LIGHTS));
 static_assert(sizeof(TilePush) == 16 && sizeof(PassPush) == 48 && sizeof(BlurPush) == 32);
 }  // namespace fracaleido::abi
 #endif

@@ -57,6 +57,10 @@ glm::vec3 gpuNormal(const FrameBuffers& f, size_t i) {
   const std::vector<float>& normal = f.aovs[aov::kNormal];
   return {normal[3 * i], normal[3 * i + 1], normal[3 * i + 2]};
 }
+glm::vec3 gpuPosition(const FrameBuffers& f, size_t i) {
+  const std::vector<float>& position = f.aovs[aov::kPosition];
+  return {position[3 * i], position[3 * i + 1], position[3 * i + 2]};
+}
 
 // The output contract (docs/output.md) for every pixel: A exactly 1 or 0; a miss has
 // RGB 0, normal 0 and depth +inf; a hit a unit normal and a finite positive depth.
@@ -277,18 +281,18 @@ TEST_F(GpuTest, SolidColourIsThePhongOfTheSeed) {
   frame.coloring.mode = scene::ColoringMode::Solid;
   frame.coloring.solid = {0.8f, 0.5f, 0.25f};
   frame.ao.enabled = false;  // ao = 1: the ambient term is the seed's ambient alone
-  frame.light.direction = glm::normalize(glm::vec3(-1, -1, -1));
-  frame.light.color = {1.0f, 0.9f, 0.8f};
-  frame.light.intensity = 1.5f;
+  frame.lights[0].direction = glm::normalize(glm::vec3(-1, -1, -1));
+  frame.lights[0].color = {1.0f, 0.9f, 0.8f};
+  frame.lights[0].intensity = 1.5f;
   frame.shading = {0.2f, 0.8f, 0.0f, 4.0f};
   const FrameBuffers gpu = renderOnce(frame);
   size_t hits = 0;
   for (size_t i = 0; i < gpu.pixelCount(); ++i) {
     if (!gpuHit(gpu, i)) continue;
     ++hits;
-    const float lambert = std::max(0.0f, glm::dot(gpuNormal(gpu, i), -frame.light.direction));
+    const float lambert = std::max(0.0f, glm::dot(gpuNormal(gpu, i), -frame.lights[0].direction));
     const glm::vec3 expected =
-        frame.coloring.solid * frame.light.color * frame.light.intensity * (0.2f + 0.8f * lambert);
+        frame.coloring.solid * frame.lights[0].color * frame.lights[0].intensity * (0.2f + 0.8f * lambert);
     for (int c = 0; c < 3; ++c) ASSERT_NEAR(gpu.rgba[4 * i + size_t(c)], expected[c], 1e-5f) << "pixel " << i;
   }
   EXPECT_GT(hits, 100u);
@@ -301,9 +305,9 @@ TEST_F(GpuTest, TheSkyLightColoursTheAmbientTermByTheNormal) {
   frame.coloring.mode = scene::ColoringMode::Solid;
   frame.coloring.solid = {0.8f, 0.5f, 0.25f};
   frame.ao.enabled = false;
-  frame.light.direction = glm::normalize(glm::vec3(-1, -1, -1));
-  frame.light.color = {1.0f, 0.9f, 0.8f};
-  frame.light.intensity = 1.5f;
+  frame.lights[0].direction = glm::normalize(glm::vec3(-1, -1, -1));
+  frame.lights[0].color = {1.0f, 0.9f, 0.8f};
+  frame.lights[0].intensity = 1.5f;
   frame.shading = {0.4f, 0.6f, 0.0f, 4.0f};
   frame.camera.up = {0, 2, 0};  // the gradient's axis, normalised
   frame.sky = {true, {0.1f, 0.4f, 0.9f}, {0.6f, 0.2f, 0.05f}, 1.25f};
@@ -313,9 +317,9 @@ TEST_F(GpuTest, TheSkyLightColoursTheAmbientTermByTheNormal) {
     if (!gpuHit(gpu, i)) continue;
     ++hits;
     const glm::vec3 n = gpuNormal(gpu, i);
-    const float lambert = std::max(0.0f, glm::dot(n, -frame.light.direction));
+    const float lambert = std::max(0.0f, glm::dot(n, -frame.lights[0].direction));
     const glm::vec3 sky = glm::mix(frame.sky.bottom, frame.sky.top, 0.5f + 0.5f * n.y) * frame.sky.intensity;
-    const glm::vec3 light = frame.light.color * frame.light.intensity;
+    const glm::vec3 light = frame.lights[0].color * frame.lights[0].intensity;
     const glm::vec3 expected = frame.coloring.solid * (0.4f * sky + light * (0.6f * lambert));
     // The EXR's N is half floats: the normal is good to ~1e-3, the colour as much.
     for (int c = 0; c < 3; ++c) ASSERT_NEAR(gpu.rgba[4 * i + size_t(c)], expected[c], 2e-3f) << "pixel " << i;
@@ -328,6 +332,53 @@ TEST_F(GpuTest, TheSkyLightColoursTheAmbientTermByTheNormal) {
   const FrameBuffers seed = renderOnce(frame);
   frame.sky = {};
   EXPECT_EQ(renderOnce(frame).rgba, seed.rgba);
+}
+
+TEST_F(GpuTest, TwoLightsAddAndAPointLightFallsOffWithTheSquaredDistance) {
+  // No ambient term: the picture is each light's Phong alone, so two lights are the sum of each.
+  scene::FrameState frame = frameOf(testing::devilsHedronParams(), {64, 36});
+  frame.coloring.mode = scene::ColoringMode::Solid;
+  frame.coloring.solid = {0.8f, 0.5f, 0.25f};
+  frame.ao.enabled = false;
+  frame.shading = {0.0f, 0.7f, 0.3f, 16.0f};
+  scene::LightState directional;
+  directional.direction = glm::normalize(glm::vec3(-1, -1, -1));
+  directional.color = {1.0f, 0.9f, 0.8f};
+  directional.intensity = 1.5f;
+  scene::LightState point;
+  point.point = true;
+  point.position = {0.6f, 1.4f, 1.8f};
+  point.color = {0.4f, 0.6f, 1.0f};
+  point.intensity = 3.0f;
+  frame.lights = {directional};
+  const FrameBuffers first = renderOnce(frame);
+  frame.lights = {point};
+  const FrameBuffers second = renderOnce(frame);
+  frame.lights = {directional, point};
+  const FrameBuffers both = renderOnce(frame);
+  size_t hits = 0, lit = 0;
+  for (size_t i = 0; i < both.pixelCount(); ++i) {
+    if (!gpuHit(both, i)) continue;
+    ++hits;
+    for (int c = 0; c < 3; ++c) {
+      const size_t k = 4 * i + size_t(c);
+      ASSERT_NEAR(both.rgba[k], first.rgba[k] + second.rgba[k], 1e-5f + 1e-5f * both.rgba[k]) << "pixel " << i;
+    }
+    // The point light alone against its formula at the hit (P, N from the EXR: N is half floats).
+    const glm::vec3 n = gpuNormal(second, i), p = gpuPosition(second, i);
+    const glm::vec3 d = point.position - p;
+    const float lambert = std::max(0.0f, glm::dot(n, glm::normalize(d)));
+    const glm::vec3 toEye = glm::normalize(frame.camera.position - p);
+    const glm::vec3 reflected = glm::reflect(-toEye, n);
+    const float specular = std::pow(std::max(0.0f, glm::dot(reflected, glm::normalize(d))), 16.0f);
+    const glm::vec3 expected =
+        frame.coloring.solid * point.color * point.intensity / glm::dot(d, d) * (0.7f * lambert + 0.3f * specular);
+    for (int c = 0; c < 3; ++c)
+      ASSERT_NEAR(second.rgba[4 * i + size_t(c)], expected[c], 3e-3f + 3e-3f * expected[c]) << "pixel " << i;
+    lit += expected.g > 0.05f;
+  }
+  EXPECT_GT(hits, 100u);
+  EXPECT_GT(lit, 50u);
 }
 
 TEST_F(GpuTest, TileSplitGivesTheSameImage) {

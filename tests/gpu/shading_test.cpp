@@ -36,7 +36,7 @@ scene::FrameState devilsHedronFrame(glm::ivec2 resolution) {
   frame.camera.up = {0, 0, 1};
   frame.camera.fovDegrees = 56;
   frame.march.maxDistance = glm::length(frame.camera.position) + 25.0f;
-  frame.light.direction = glm::normalize(glm::vec3(-1, 1, -1));
+  frame.lights[0].direction = glm::normalize(glm::vec3(-1, 1, -1));
   return frame;
 }
 
@@ -83,7 +83,7 @@ TEST_F(GpuTest, AoDarkensOnlyTheAmbientTerm) {
   scene::FrameState frame = devilsHedronFrame({96, 54});
   frame.ao.radius = 0.3f;
   frame.shading.ambient = 0.5f;
-  frame.light.intensity = 1.2f;
+  frame.lights[0].intensity = 1.2f;
   for (scene::AoMode mode : {scene::AoMode::Hbao, scene::AoMode::De}) {
     frame.ao.mode = mode;
     frame.ao.enabled = true;

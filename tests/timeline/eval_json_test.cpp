@@ -70,6 +70,19 @@ TEST(EvalJson, MirrorsTheTimelineWithEveryDefaultResolved) {
       "}\n");
 }
 
+TEST(EvalJson, ALightListPrintsAsAList) {
+  const Timeline t = parseTimeline(
+      "version: 1\nfractal:\n  operators: [box_fold: {}]\ncamera:\n  position: [0, 0, 4]\n"
+      "lights: [{direction: [0, 0, -1]}, {position: [1, 2, 3], color: [1, 0.5, 0], intensity: 3}]\n",
+      "t.yaml");
+  const std::string json = evaluatedJson(t, 0);
+  EXPECT_NE(json.find("  \"lights\": [{\"direction\": [0, 0, -1], \"color\": [1, 1, 1], \"intensity\": 1}, "
+                      "{\"position\": [1, 2, 3], \"color\": [1, 0.5, 0], \"intensity\": 3}],\n"),
+            std::string::npos)
+      << json;
+  EXPECT_EQ(json.find("\"light\":"), std::string::npos);
+}
+
 TEST(EvalJson, TheSkyAsWrittenAndAnimated) {
   const Timeline t = parseTimeline(
       "version: 1\noutput: {fps: 10, duration: 1s}\nfractal:\n  operators: [box_fold: {}]\n"

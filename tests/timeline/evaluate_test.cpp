@@ -65,7 +65,7 @@ TEST(TimelineEvaluate, OperatorsComeOutInOrderWithUnitDirections) {
   EXPECT_EQ(s.fractal.operators[1].vector("normal"), glm::vec3(1, 0, 0));
   EXPECT_EQ(s.fractal.operators[2].number("limit"), 2.0f);
   EXPECT_EQ(s.camera.up, glm::vec3(0, 1, 0));
-  EXPECT_EQ(s.light.direction, glm::vec3(0, 0, -1));
+  EXPECT_EQ(s.lights[0].direction, glm::vec3(0, 0, -1));
   // The fold's distance (its parameter 1) is not written: the shader takes it as a literal, and
   // the frame's operator says so too.
   const fractal::OperatorStack expected{&fractal::operatorNamed("rotation"),

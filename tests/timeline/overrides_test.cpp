@@ -184,7 +184,7 @@ TEST(Overrides, AValueSharedThroughAnAliasChangesOnlyWhereThePathNamesIt) {
   const std::string yaml = kBase + "  point: &p [0.5, 0.5, 0.5]\nlight:\n  color: *p\n";
   const Timeline t = withSets({"coloring.point=[1, 1, 1]"}, yaml);
   EXPECT_EQ(t.coloring.point.value, glm::vec3(1));
-  EXPECT_EQ(t.light.color.value, glm::vec3(0.5f));
+  EXPECT_EQ(t.lights[0].color.value, glm::vec3(0.5f));
 }
 
 // Each case: the --set arguments, and the whole message of the error they lead to.

@@ -61,9 +61,9 @@ TEST(TimelineParse, MinimalTimelineResolvesEveryFrameStateField) {
   EXPECT_EQ(s.march.samples, 1);
   EXPECT_EQ(s.march.overRelaxation, 1.0f);  // the seed's plain march unless asked
 
-  expectVec3(s.light.direction, {-0.577350269f, -0.577350269f, -0.577350269f});
-  expectVec3(s.light.color, {1, 1, 1});
-  EXPECT_EQ(s.light.intensity, 1.0f);
+  expectVec3(s.lights[0].direction, {-0.577350269f, -0.577350269f, -0.577350269f});
+  expectVec3(s.lights[0].color, {1, 1, 1});
+  EXPECT_EQ(s.lights[0].intensity, 1.0f);
 
   EXPECT_FLOAT_EQ(s.shading.ambient, 0.2f);
   EXPECT_FLOAT_EQ(s.shading.diffuse, 0.8f);
@@ -103,8 +103,8 @@ TEST(TimelineParse, DefaultsAreLocatedAtTheMapTheyWouldBeWrittenIn) {
   EXPECT_EQ(t.camera.up.loc.toString(), "t.yaml:5:3");  // the camera map
   EXPECT_FALSE(t.camera.position.defaulted);
   EXPECT_EQ(t.camera.position.loc.toString(), "t.yaml:5:13");
-  EXPECT_TRUE(t.light.direction.defaulted);
-  EXPECT_EQ(t.light.direction.loc.toString(), "t.yaml:1:1");  // no light section: the root map
+  EXPECT_TRUE(t.lights[0].direction.defaulted);
+  EXPECT_EQ(t.lights[0].direction.loc.toString(), "t.yaml:1:1");  // no light section: the root map
   EXPECT_EQ(t.background.loc.toString(), "t.yaml:1:1");
 }
 
@@ -197,10 +197,10 @@ TEST(TimelineParse, EveryKeyIsRead) {
   EXPECT_FLOAT_EQ(s.camera.rollDegrees, 10.0f);
   expectVec3(t.camera.up.value, {0, 0, 5});  // the Timeline keeps it as written
 
-  expectVec3(s.light.direction, {0, 0, -1});
-  expectVec3(s.light.color, {kLinear05, kLinear05, kLinear05});
-  expectVec3(t.light.color.value, {0.5f, 0.5f, 0.5f});  // sRGB as authored
-  EXPECT_FLOAT_EQ(s.light.intensity, 2.0f);
+  expectVec3(s.lights[0].direction, {0, 0, -1});
+  expectVec3(s.lights[0].color, {kLinear05, kLinear05, kLinear05});
+  expectVec3(t.lights[0].color.value, {0.5f, 0.5f, 0.5f});  // sRGB as authored
+  EXPECT_FLOAT_EQ(s.lights[0].intensity, 2.0f);
 
   EXPECT_FLOAT_EQ(s.shading.ambient, 0.1f);
   EXPECT_FLOAT_EQ(s.shading.diffuse, 0.7f);
@@ -234,7 +234,7 @@ TEST(TimelineParse, SrgbColoursAreDecodedToLinear) {
       "light: {color: [0.5, 0.5, 0.5]}\nbackground: [0.5, 0.02, 1]\n",
       "t.yaml");
   const scene::FrameState s = evaluate(t, 0.0);
-  EXPECT_NEAR(s.light.color.r, 0.21404f, 1e-5f);
+  EXPECT_NEAR(s.lights[0].color.r, 0.21404f, 1e-5f);
   EXPECT_NEAR(s.background.r, 0.21404f, 1e-5f);
   EXPECT_NEAR(s.background.g, 0.02f / 12.92f, 1e-7f);  // the linear segment
   EXPECT_EQ(s.background.b, 1.0f);
@@ -253,7 +253,7 @@ TEST(TimelineParse, AnEmptySectionTakesEveryDefault) {
       "version: 1\nfractal:\n  operators:\n    - sphere_fold:\ncamera:\n  position: [0, 0, 4]\nlight:\nao:\n",
       "t.yaml");
   const scene::FrameState s = evaluate(t, 0);
-  expectVec3(s.light.direction, {-0.577350269f, -0.577350269f, -0.577350269f});
+  expectVec3(s.lights[0].direction, {-0.577350269f, -0.577350269f, -0.577350269f});
   EXPECT_EQ(s.ao.directions, 8);
   const fractal::Operator& sphere = s.fractal.operators.at(0);
   EXPECT_EQ(sphere.number("min_radius2"), 0.25f);

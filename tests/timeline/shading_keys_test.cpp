@@ -2,6 +2,8 @@
 // gradient, fog): parsed, located, checked and evaluated into FrameState.
 #include <gtest/gtest.h>
 
+#include "timeline/overrides.h"
+
 #include "core/errors.h"
 #include "timeline/timeline.h"
 
@@ -117,6 +119,34 @@ TEST(ShadingKeys, AGradientsStopsAndItsMistakes) {
   EXPECT_EQ(errorOf("coloring: {gradient: fire}\n"),
             "t.yaml:6:22: error: coloring.gradient: expected a sequence of stops [{at: 0, color: [r, g, b]}, ...], "
             "got 'fire'");
+}
+
+TEST(ShadingKeys, ALightListWithAPointLight) {
+  const scene::FrameState s = evaluateText(
+      "lights:\n"
+      "  - {direction: [0, 0, -2], color: [1, 1, 1], intensity: 0.5}\n"
+      "  - {position: [1, 2, 3], color: [0.5, 0.5, 0.5], intensity: 4}\n");
+  ASSERT_EQ(s.lights.size(), 2u);
+  EXPECT_FALSE(s.lights[0].point);
+  EXPECT_EQ(s.lights[0].direction, glm::vec3(0, 0, -1));
+  EXPECT_FLOAT_EQ(s.lights[0].intensity, 0.5f);
+  EXPECT_TRUE(s.lights[1].point);
+  EXPECT_EQ(s.lights[1].position, glm::vec3(1, 2, 3));
+  EXPECT_NEAR(s.lights[1].color.r, 0.21404f, 1e-5f);
+  // `light:` is a list of one; no light at all, the default one.
+  EXPECT_EQ(evaluateText("light: {intensity: 2}\n").lights.size(), 1u);
+  EXPECT_EQ(evaluateText("").lights.size(), 1u);
+  // A --set of `lights` replaces a file's `light` (and the other way round).
+  const std::vector<Override> sets = {parseOverride("lights=[{intensity: 1}, {position: [0, 0, 1]}]")};
+  EXPECT_EQ(evaluate(parseTimeline(kBase + "light: {intensity: 2}\n", "t.yaml", sets), 0).lights.size(), 2u);
+  EXPECT_EQ(errorOf("lights: [{direction: [0, 0, 1], position: [1, 1, 1]}]\n"),
+            "t.yaml:6:43: error: lights[0].position: a light has a direction (directional) or a position (a point "
+            "light), not both");
+  EXPECT_EQ(errorOf("light: {intensity: 2}\nlights: [{intensity: 1}]\n"),
+            "t.yaml:7:9: error: lights: write one light (light) or a list of them (lights), not both");
+  EXPECT_EQ(errorOf("lights: []\n"), "t.yaml:6:9: error: lights: expected 1 to 8 lights, got 0");
+  EXPECT_EQ(errorOf("light: {position: [1, 1, 1]}\n"),
+            "t.yaml:6:9: error: light.position: unknown key (valid keys: direction, color, intensity)");
 }
 
 TEST(ShadingKeys, SkyDefaultsAndWrittenValues) {

@@ -31,22 +31,22 @@ TEST(Tracks, NumberTrackDefaultsToLinearAndHoldsOutsideItsKeys) {
   const Timeline t = parse(kFractal + kCamera +
                            "light:\n  intensity:\n    keys:\n      - {time: 1s, value: 2}\n"
                            "      - {time: 3, value: 4}\n");
-  const Param<float>& p = t.light.intensity;
+  const Param<float>& p = t.lights[0].intensity;
   ASSERT_TRUE(p.animated());
   EXPECT_EQ(p.value, 2.0f) << "value holds the first key";
   EXPECT_EQ(p.loc.line, 8) << "where the track's map starts";
   EXPECT_EQ(p.at(0), 2.0f);
   EXPECT_EQ(p.at(2), 3.0f);
   EXPECT_EQ(p.at(10), 4.0f);
-  EXPECT_EQ(evaluate(t, 2.5).light.intensity, 3.5f);
+  EXPECT_EQ(evaluate(t, 2.5).lights[0].intensity, 3.5f);
 }
 
 TEST(Tracks, FrameKeysUseTheFrameRateEvenWhenOutputComesLater) {
   const Timeline t = parse(kFractal + kCamera +
                            "light:\n  intensity: {keys: [{frame: 0, value: 0}, {frame: 48, value: 1}]}\n"
                            "output: {fps: 24, frames: 49}\n");
-  EXPECT_EQ(t.light.intensity.track->keys()[1].timeSeconds, 2.0);
-  EXPECT_EQ(t.light.intensity.at(1.0), 0.5f);
+  EXPECT_EQ(t.lights[0].intensity.track->keys()[1].timeSeconds, 2.0);
+  EXPECT_EQ(t.lights[0].intensity.at(1.0), 0.5f);
 }
 
 TEST(Tracks, FovIsInterpolatedInLogTanHalfAngle) {
@@ -82,10 +82,10 @@ TEST(Tracks, DirectionsTurnOnTheSphere) {
   const Timeline t = parse(kFractal + kCamera +
                            "light:\n  direction:\n    keys:\n      - {time: 0, value: [2, 0, 0]}\n"
                            "      - {time: 1, value: [0, 0.5, 0]}\n");
-  const glm::vec3 mid = evaluate(t, 0.5).light.direction;
+  const glm::vec3 mid = evaluate(t, 0.5).lights[0].direction;
   EXPECT_NEAR(mid.x, std::sqrt(0.5f), 1e-6);
   EXPECT_NEAR(mid.y, std::sqrt(0.5f), 1e-6);
-  EXPECT_EQ(t.light.direction.track->keys()[0].value, glm::dvec3(1, 0, 0)) << "keys are normalised on load";
+  EXPECT_EQ(t.lights[0].direction.track->keys()[0].value, glm::dvec3(1, 0, 0)) << "keys are normalised on load";
 }
 
 TEST(Tracks, OperatorParametersAreTracksToo) {
