@@ -521,11 +521,39 @@ static ShadingSettings readShading(const Field& map) {
   return shading;
 }
 
-// coloring.gradient: 2..kMaxGradientStops stops {at, color}, both required, `at` in 0..1 and
-// increasing from stop to stop.
+// The named gradients (`gradient: fire`), sRGB stops; docs/shading.md shows each.
+struct NamedGradient {
+  std::string_view name;
+  std::vector<ColoringSettings::GradientStop> stops;
+};
+static const std::vector<NamedGradient>& namedGradients() {
+  static const std::vector<NamedGradient> gradients = {
+      {"fire", {{0, {0.05f, 0, 0}}, {0.35f, {0.7f, 0.08f, 0}}, {0.65f, {1, 0.55f, 0.05f}}, {1, {1, 0.95f, 0.7f}}}},
+      {"ice", {{0, {0.02f, 0.05f, 0.2f}}, {0.5f, {0.2f, 0.55f, 0.75f}}, {1, {0.9f, 0.97f, 1}}}},
+      {"sunset",
+       {{0, {0.2f, 0.05f, 0.35f}}, {0.4f, {0.8f, 0.2f, 0.45f}}, {0.7f, {1, 0.55f, 0.25f}}, {1, {1, 0.85f, 0.4f}}}},
+      {"forest", {{0, {0.05f, 0.15f, 0.05f}}, {0.5f, {0.35f, 0.5f, 0.15f}}, {1, {0.85f, 0.8f, 0.55f}}}},
+      {"metal", {{0, {0.1f, 0.11f, 0.13f}}, {0.6f, {0.55f, 0.57f, 0.6f}}, {1, {0.97f, 0.97f, 1}}}},
+  };
+  return gradients;
+}
+
+// coloring.gradient: a named gradient, or 2..kMaxGradientStops stops {at, color}, both required,
+// `at` in 0..1 and increasing from stop to stop.
 static std::vector<ColoringSettings::GradientStop> readGradient(const Field& field) {
+  if (field.node.IsScalar()) {
+    std::vector<std::string_view> names;
+    for (const NamedGradient& gradient : namedGradients()) {
+      if (gradient.name == field.node.Scalar()) return gradient.stops;
+      names.push_back(gradient.name);
+    }
+    std::string hint = didYouMean(field.node.Scalar(), names);
+    if (hint.empty()) hint = " (the named ones: " + quotedAlternatives(names) + ")";
+    fail(field, "unknown gradient '" + field.node.Scalar() + "'" + hint);
+  }
   if (!field.node.IsSequence())
-    fail(field, "expected a sequence of stops [{at: 0, color: [r, g, b]}, ...], got " + describe(field.node));
+    fail(field, "expected a gradient's name or a sequence of stops [{at: 0, color: [r, g, b]}, ...], got " +
+                    describe(field.node));
   const size_t count = field.node.size();
   if (count < 2 || count > static_cast<size_t>(fractal::kMaxGradientStops))
     fail(field, "expected 2 to " + std::to_string(fractal::kMaxGradientStops) + " stops, got " + std::to_string(count));

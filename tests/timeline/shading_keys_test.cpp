@@ -116,9 +116,23 @@ TEST(ShadingKeys, AGradientsStopsAndItsMistakes) {
             "t.yaml:6:55: error: coloring.gradient[1].at: must be between 0 and 1, got 1.2");
   EXPECT_EQ(errorOf("coloring: {gradient: [{at: 0, color: [0, 0, 0]}, {at: 1}]}\n"),
             "t.yaml:6:50: error: coloring.gradient[1]: missing required key 'color'");
-  EXPECT_EQ(errorOf("coloring: {gradient: fire}\n"),
-            "t.yaml:6:22: error: coloring.gradient: expected a sequence of stops [{at: 0, color: [r, g, b]}, ...], "
-            "got 'fire'");
+  EXPECT_EQ(errorOf("coloring: {gradient: fir}\n"),
+            "t.yaml:6:22: error: coloring.gradient: unknown gradient 'fir' (did you mean 'fire'?)");
+  EXPECT_EQ(errorOf("coloring: {gradient: lava}\n"),
+            "t.yaml:6:22: error: coloring.gradient: unknown gradient 'lava' (the named ones: 'fire', 'ice', 'sunset', "
+            "'forest' or 'metal')");
+  EXPECT_EQ(errorOf("coloring: {gradient: {at: 0}}\n"),
+            "t.yaml:6:22: error: coloring.gradient: expected a gradient's name or a sequence of stops [{at: 0, color: "
+            "[r, g, b]}, ...], got a map");
+  // A named one is its stops: in order, from 0 to 1.
+  for (const char* name : {"fire", "ice", "sunset", "forest", "metal"}) {
+    const scene::FrameState named = evaluateText(std::string("coloring: {gradient: ") + name + "}\n");
+    ASSERT_GE(named.coloring.gradient.size(), 2u) << name;
+    EXPECT_EQ(named.coloring.gradient.front().at, 0.0f) << name;
+    EXPECT_EQ(named.coloring.gradient.back().at, 1.0f) << name;
+    for (size_t k = 1; k < named.coloring.gradient.size(); ++k)
+      EXPECT_GT(named.coloring.gradient[k].at, named.coloring.gradient[k - 1].at) << name;
+  }
 }
 
 TEST(ShadingKeys, ALightListWithAPointLight) {
