@@ -100,11 +100,18 @@ abi::FrameUniforms packFrameUniforms(const scene::FrameState& frame) {
   u.fractal = vec4(frame.fractal.offset, frame.fractal.scale);
   u.flags = {frame.fractal.offsetIsPosition ? 1 : 0, coloringFlag(frame.coloring.mode), aoFlag(frame.ao),
              frame.fog.enabled ? 1 : 0};
+  // The block's arrays hold so many and no more; the timeline never makes more (a caller's bug).
+  if (frame.lights.empty() || frame.lights.size() > size_t{scene::kMaxLights})
+    throw InternalError("packFrameUniforms: " + std::to_string(frame.lights.size()) + " lights (1.." +
+                        std::to_string(scene::kMaxLights) + ")");
+  if (frame.coloring.gradient.size() > size_t{fractal::kMaxGradientStops})
+    throw InternalError("packFrameUniforms: " + std::to_string(frame.coloring.gradient.size()) +
+                        " gradient stops (at most " + std::to_string(fractal::kMaxGradientStops) + ")");
   // Light 0 where the seed's shading reads it; every light, with the count, in `lights`.
-  const scene::LightState& first = frame.lights.at(0);
+  const scene::LightState& first = frame.lights[0];
   u.lightDirection = vec4(first.direction, first.intensity);
   u.lightColor = vec4(first.color, static_cast<float>(frame.lights.size()));
-  for (size_t k = 0; k < frame.lights.size() && k < size_t{scene::kMaxLights}; ++k) {
+  for (size_t k = 0; k < frame.lights.size(); ++k) {
     const scene::LightState& light = frame.lights[k];
     u.lights[2 * k] = light.point ? vec4(light.position, 1) : vec4(light.direction, 0);
     u.lights[2 * k + 1] = vec4(light.color * light.intensity, 0);

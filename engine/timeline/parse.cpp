@@ -747,6 +747,7 @@ static void readTimeline(const Field& top, Timeline& timeline) {
   // (all defaults, located at the root map). `version` is already read; `section` skips it.
   bool seen[std::size(kTopKeys)] = {};
   constexpr size_t lightIndex = 5;
+  static const std::string kOneLightOrList = "write one light (light) or a list of them (lights), not both";
   static_assert(kTopKeys[lightIndex] == "light");
   const auto section = [&](std::string_view key, const Field& value) {
     if (key == "output")
@@ -759,13 +760,11 @@ static void readTimeline(const Field& top, Timeline& timeline) {
       timeline.camera = readCamera(value);
     else if (key == "light") {
       // One of the two in a file; a --set of either replaces the file's (flags come last).
-      if (timeline.lightsWritten && !value.loc.fromFlag())
-        fail(value, "write one light (light) or a list of them (lights), not both");
+      if (timeline.lightsWritten && !value.loc.fromFlag()) fail(value, kOneLightOrList);
       timeline.lights = {readLight(value)};
       timeline.lightsWritten = false;
     } else if (key == "lights") {
-      if (seen[lightIndex] && !value.loc.fromFlag())
-        fail(value, "write one light (light) or a list of them (lights), not both");
+      if (seen[lightIndex] && !value.loc.fromFlag()) fail(value, kOneLightOrList);
       timeline.lights = readLights(value);
       timeline.lightsWritten = true;
     } else if (key == "shading")

@@ -6,7 +6,7 @@ fracaleido_test(gpu_tests
   LIBS fracaleido_render
   LABEL gpu)
 # The frame's memory budget against made-up device limits, and the fault hook's values: no device needed.
-fracaleido_test(render_unit_tests SOURCES memory_budget_test.cpp fault_injection_test.cpp LIBS fracaleido_render)
+fracaleido_test(render_unit_tests SOURCES memory_budget_test.cpp fault_injection_test.cpp uniforms_test.cpp LIBS fracaleido_render)
 
 # Not a test: the developer's tool behind tools/docs-images (shading gallery) and
 # tools/bench-passes (GPU time per pass). See the comment at the top of shading_lab.cpp.

@@ -1,0 +1,38 @@
+// packFrameUniforms: the frame block's fixed arrays refuse what they cannot hold (a caller's
+// bug: the timeline never makes more), and the lights and gradient stops land in their slots.
+#include "render/uniforms.h"
+
+#include <gtest/gtest.h>
+
+#include "core/errors.h"
+
+namespace fracaleido::render {
+namespace {
+
+TEST(PackFrameUniforms, LightsAndGradientStopsInTheirSlotsAndNoMoreThanTheyHold) {
+  scene::FrameState frame;
+  scene::LightState point;
+  point.point = true;
+  point.position = {1, 2, 3};
+  point.color = {0.5f, 1, 0.25f};
+  point.intensity = 2;
+  frame.lights = {scene::LightState{}, point};
+  frame.coloring.gradient = {{0, {0, 0, 0}}, {1, {1, 0.5f, 0}}};
+  const abi::FrameUniforms u = packFrameUniforms(frame);
+  EXPECT_EQ(u.lightColor.w, 2.0f);
+  EXPECT_EQ(u.lights[2], glm::vec4(1, 2, 3, 1));
+  EXPECT_EQ(u.lights[3], glm::vec4(1, 2, 0.5f, 0));
+  EXPECT_EQ(u.paletteC.w, 2.0f);
+  EXPECT_EQ(u.gradientStops[1], glm::vec4(1, 0.5f, 0, 1));
+
+  frame.lights.assign(scene::kMaxLights + 1, scene::LightState{});
+  EXPECT_THROW(packFrameUniforms(frame), InternalError);
+  frame.lights.clear();
+  EXPECT_THROW(packFrameUniforms(frame), InternalError);
+  frame.lights = {scene::LightState{}};
+  frame.coloring.gradient.assign(fractal::kMaxGradientStops + 1, {0.5f, {1, 1, 1}});
+  EXPECT_THROW(packFrameUniforms(frame), InternalError);
+}
+
+}  // namespace
+}  // namespace fracaleido::render
