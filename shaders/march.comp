@@ -34,6 +34,7 @@
 //@inject MARCH_EARLY
 //@inject SUBGROUP_APPEND
 //@inject STEPS_AOV
+//@inject GLOW
 #if FRAC_MARCH_EARLY || FRAC_SUBGROUP_APPEND
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #endif
@@ -76,6 +77,7 @@ struct MarchedRay {
   int budget;        // as RayStart's (ray_start.glsl)
   int firstRounds;   // a ray that went on after the first part: that part's rounds (restartSteps)
   float coneShare;   // as RayStart's
+  float closest;     // the smallest DE it has seen (FRAC_GLOW: gGlow)
   bool hit;
   bool done;
 };
@@ -94,6 +96,7 @@ MarchedRay startRay(CameraRay ray, float maxDistance, vec2 cone, int blockPixels
   r.firstRounds = 0;
   r.budget = start.budget;
   r.coneShare = start.coneShare;
+  r.closest = infinity();
   r.hit = false;
   r.done = start.done;
   return r;
@@ -102,6 +105,9 @@ MarchedRay startRay(CameraRay ray, float maxDistance, vec2 cone, int blockPixels
 // One step of a ray that is not done, with the DE `dist` at its current t.
 void advance(inout MarchedRay r, float dist, float coneFactor) {
   r.steps += 1;
+#if FRAC_GLOW
+  r.closest = min(r.closest, dist);
+#endif
   if (r.omega > 1.0 && dist + r.previous < r.stepLength + r.t * coneFactor) {
     r.t += r.previous - r.stepLength;
     r.stepLength = r.previous;
@@ -181,6 +187,9 @@ uint reserveRays(int list, uint count) {
 // the stores of two thirds of the marched rays are saved (lavapipe stores a texel one lane at a
 // time).
 void writeSurface(MarchedRay r, ivec2 pixel, inout uint hitSlot) {
+#if FRAC_GLOW
+  imageStore(gGlow, pixel, vec4(r.closest, 0.0, 0.0, 0.0));  // hit or miss, every marched ray glows
+#endif
   if (!r.hit) {  // no gNormal, gTrap: read only where gSurface says hit (gbuffer.glsl)
     if (FRAC_STEPS_AOV == 0) return;
     imageStore(gSurface, pixel, vec4(r.t, infinity(), float(r.steps) + r.coneShare, -float(push.modes.w)));
@@ -218,6 +227,9 @@ void saveRay(MarchedRay r, ivec2 pixel, int list, inout uint slot) {
   float step = r.omega == 1.0 ? -r.stepLength : r.stepLength;
   imageStore(continuation, continuationTexel(list, slot++),
              vec4(float((local.x + local.y * FRAC_CONTINUATION_PITCH) * 8 + r.firstRounds - 1), r.t, r.previous, step));
+#if FRAC_GLOW
+  imageStore(gGlow, pixel, vec4(r.closest, 0.0, 0.0, 0.0));  // the next part goes on from it (resumeRay)
+#endif
 }
 
 // Continued ray `slot` of list `list`, or a ray that is done with no pixel past the list's end.
@@ -235,6 +247,9 @@ MarchedRay resumeRay(int list, uint slot, float maxDistance, out ivec2 pixel, ou
   r.omega = floatBitsToUint(saved.w) >= 0x80000000u ? 1.0 : u.march.w;
   r.firstRounds = (code & 7) + 1;
   r.steps = restartSteps(list, r.firstRounds);
+#if FRAC_GLOW
+  r.closest = imageLoad(gGlow, pixel).x;  // what the parts before saw (saveRay)
+#endif
   r.done = !has;
   return r;
 }

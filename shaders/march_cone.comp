@@ -23,6 +23,7 @@
 //@include "shared/frame_abi.h"
 //@inject STEPS_AOV
 //@inject CONE_CHAINS
+//@inject GLOW
 layout(local_size_x = FRAC_WORKGROUP_SIZE, local_size_y = FRAC_WORKGROUP_SIZE) in;
 
 //@include "frame_blocks.glsl"
@@ -88,11 +89,13 @@ Cone startCone(ivec2 block, bool coneOn) {
   return c;
 }
 
-// One step of a cone that is not done, with the DE `d` at its axis point.
+// One step of a cone that is not done, with the DE `d` at its axis point. With glow
+// (FRAC_GLOW), it hands over too where the DE falls within the glow's reach, so that each
+// pixel's own steps find how close its ray passes (march.comp, gGlow).
 void advanceCone(inout Cone c, float d) {
   ++c.steps;
   float next = (d + c.t) / (1.0 + c.spread);
-  if (next - c.t < kHandOver * d) {
+  if (next - c.t < kHandOver * d || (FRAC_GLOW != 0 && d < u.glowReach.x)) {
     c.done = true;
     return;
   }

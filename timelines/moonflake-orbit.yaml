@@ -31,16 +31,19 @@ camera:
   look_at: [0.72, 0.64, 0.56]
   up: [0, 0, 1]
   fov: 46
-light:
-  # Directions turn on the sphere (catmull_rom: a smooth spherical spline), a quarter turn
-  # every 1.5 s, 40 degrees below the horizon.
-  direction:
-    interpolation: catmull_rom
-    extrapolate: loop
-    keys:
-      - {time: 0s, value: [-0.542, -0.542, -0.643]}
-      - {time: 1.5s, value: [-0.542, 0.542, -0.643]}
-      - {time: 3s, value: [0.542, 0.542, -0.643]}
-      - {time: 4.5s, value: [0.542, -0.542, -0.643]}
-      - {time: 6s, value: [-0.542, -0.542, -0.643]}
+lights:
+  # The key light's direction turns on the sphere (catmull_rom: a smooth spherical spline), a
+  # quarter turn every 1.5 s, 40 degrees below the horizon; its shadows sweep round the relief.
+  - direction:
+      interpolation: catmull_rom
+      extrapolate: loop
+      keys:
+        - {time: 0s, value: [-0.542, -0.542, -0.643]}
+        - {time: 1.5s, value: [-0.542, 0.542, -0.643]}
+        - {time: 3s, value: [0.542, 0.542, -0.643]}
+        - {time: 4.5s, value: [0.542, -0.542, -0.643]}
+        - {time: 6s, value: [-0.542, -0.542, -0.643]}
+  # A dim, cool fill light straight down the flake's axis, without shadows, so the side
+  # turned away from the key light keeps its relief.
+  - {direction: [0, 0, -1], color: [0.8, 0.85, 1], intensity: 0.4, shadows: false}
 coloring: {mode: orbit_trap}

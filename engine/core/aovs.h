@@ -75,6 +75,15 @@ inline constexpr std::array kAovs = {
         .component = 3,
         .pass = "surface (`ao.mode: de`) or HBAO and its blur",
         .meaning = "ambient occlusion, 1 = unoccluded (also where nothing was hit)"},
+    Aov{.name = "shadow",
+        .channels = {"shadow"},
+        .precision = AovPrecision::Half,
+        .samples = AovSamples::Average,
+        .image = 1,
+        .component = 2,
+        .pass = "shadow",
+        .meaning = "how much of light 0 reaches the hit (1 lit, 0 in its shadow; 1 where nothing was hit or the light "
+                   "has no shadows)"},
     Aov{.name = "steps",
         .channels = {"steps"},
         .precision = AovPrecision::Float,
@@ -131,6 +140,7 @@ consteval size_t aovIndex(std::string_view name) {
 namespace aov {
 inline constexpr size_t kDepth = aovIndex("Z");
 inline constexpr size_t kAo = aovIndex("AO");
+inline constexpr size_t kShadow = aovIndex("shadow");
 inline constexpr size_t kSteps = aovIndex("steps");
 inline constexpr size_t kNormal = aovIndex("N");
 inline constexpr size_t kPosition = aovIndex("P");

@@ -118,6 +118,7 @@ MarchResult march(const DistanceEstimator& de, glm::vec3 origin, glm::vec3 direc
   for (int step = 0; step < s.maxSteps; ++step) {
     const float dist = de(origin + t * direction);
     result.steps = step + 1;
+    result.closest = std::min(result.closest, dist);
     if (omega > 1.0f && dist + previous < stepLength + t * s.coneFactor) {  // a gap: step back
       t += previous - stepLength;
       stepLength = previous;

@@ -1,6 +1,7 @@
 #pragma once
 // The seed's distance estimator and ray march on the CPU: the oracle the GPU is tested
 // against, and the tool `validate` uses to look along camera paths.
+#include <limits>
 #include <vector>
 
 #include <glm/mat3x3.hpp>
@@ -63,8 +64,9 @@ struct MarchSettings {
 
 struct MarchResult {
   bool hit = false;
-  float t = 0;    // ray parameter at the hit (or where the march stopped)
-  int steps = 0;  // DE evaluations taken by the march
+  float t = 0;                                             // ray parameter at the hit (or where the march stopped)
+  int steps = 0;                                           // DE evaluations taken by the march
+  float closest = std::numeric_limits<float>::infinity();  // the smallest DE evaluated (glow)
 };
 
 // The radius of a sphere about the origin outside which no point is a hit: DE(p) >= threshold

@@ -13,13 +13,18 @@
 
 namespace fracaleido::job {
 
+// `options` with the images that `timeline`'s frames need and no others
+// (render::RendererOptions::shadows, shadowsBeyondFourLights, glow: none of them animatable).
+render::RendererOptions imageNeeds(const timeline::Timeline& timeline, render::RendererOptions options);
+
 class RenderSession {
  public:
   // `options` are the same for every renderer of the session (AOVs or not, frames planned).
   RenderSession(const DeviceChoice& device, const render::RendererOptions& options);
 
   // A renderer for `timeline`'s operator stack and output resolution: the session's current
-  // one when both match (shaders compile per stack, images are sized per resolution), else a
+  // one when both match (shaders compile per stack, images are sized per resolution) and it
+  // has the images the timeline's shadows and glow need (imageNeeds), else a
   // new one, warmed up for `like` (its colouring and AO mode), whose images replace the old
   // one's (released first). `resolutionFromFlag`: a frame too large for the device is then
   // --resolution's fault, else the timeline's.
@@ -34,6 +39,7 @@ class RenderSession {
   gpu::Context context_;
   shader::ShaderCompiler compiler_;
   render::RendererOptions options_;
+  render::RendererOptions rendererOptions_;  // renderer_'s
   std::optional<render::FrameRenderer> renderer_;
   int made_ = 0;
 };

@@ -83,10 +83,15 @@ struct FrameRenderer::Impl {
   bool inParts = marchesInParts(marchRays, options.marchInParts, options.tileSize);
   int coneChains = options.coneChains > 0 ? options.coneChains : coneChainsFor(marchRays);
   // `march` is the whole march, or its first part, and then `marchRest` the rest parts (march.comp).
-  Pass cone, march, marchRest, surfacePass, shade;
+  Pass cone, march, marchRest, surfacePass, shadowPass, shade;
   const shader::ShaderCompiler* surfaceCompiler = nullptr;  // the constructor's, for buildSurfacePass
   int surfaceColoring = -1;                                 // what surfacePass was built for (-1: not yet)
   bool surfaceDeAo = false;
+  bool frameShadows = false;  // whether the frame being rendered has a light with shadows (upload)
+  bool shadowPassBuilt = false;
+  bool frameGlow = false;  // whether it has glow (upload); the march passes were built for `marchGlow`
+  bool marchGlow = false;
+  const shader::ShaderCompiler* marchCompiler = nullptr;  // the constructor's, for buildMarchPasses
   gpu::Buffer uniforms;
   // The march's hits of the sample (or, where a frame's do not fit one buffer, of the tile)
   // for the surface pass, HBAO and its blur (shaders/hit_list.glsl).
@@ -104,6 +109,11 @@ struct FrameRenderer::Impl {
   bool aoClearPending = false;
   // One sample's G-buffer (shaders/gbuffer.glsl) and AO (aoBlurred is the blur's halfway image).
   gpu::Image surface, normal, trap, ao, aoBlurred;
+  // Each hit's shadows of lights 0-3 and 4-7, a component each (shaders/shadow.comp).
+  gpu::Image shadow, shadowMore;
+  // With glow: x the smallest DE each ray of the sample saw (march.comp), +inf where none marched.
+  gpu::Image glow;
+  bool glowClearPending = false;
   // Where each block's pixels start marching (shaders/march_cone.comp), a texel per block.
   gpu::Image coneStart;
   // The rays the first part of a march in two parts leaves going (march.comp saveRay).
@@ -118,7 +128,7 @@ struct FrameRenderer::Impl {
   std::vector<gpu::Image*> outputs;
   int bandRows = 0;
   // Last: they refer to the pipelines and resources above.
-  gpu::BindGroup coneBindings, marchBindings, marchRestBindings, surfaceBindings, shadeBindings;
+  gpu::BindGroup coneBindings, marchBindings, marchRestBindings, surfaceBindings, shadowBindings, shadeBindings;
   std::unique_ptr<AoPass> aoPass;
 
   Pass buildPass(const shader::ShaderCompiler& compiler, const shader::ShaderSource& source) {
@@ -128,8 +138,10 @@ struct FrameRenderer::Impl {
 
   // The shade pass's group: the G-buffer, AO and outputs (the AOV images by kAovImageNames).
   gpu::BindGroup bindShade() {
-    std::vector<NamedResource> resources = {{"gSurface", &surface}, {"gNormal", &normal},    {"gTrap", &trap},
-                                            {"aoImage", &ao},       {"accColor", &outColor}, {"HIT_LIST", &hitList}};
+    std::vector<NamedResource> resources = {
+        {"gSurface", &surface}, {"gNormal", &normal},    {"gTrap", &trap},
+        {"aoImage", &ao},       {"gShadow", &shadow},    {"gShadowMore", &shadowMore},
+        {"gGlow", &glow},       {"accColor", &outColor}, {"HIT_LIST", &hitList}};
     if (options.aovs)
       for (size_t i = 0; i < kAovImages; ++i) resources.push_back({kAovImageNames[i], &outAovs[i]});
     return bindPass(context, shade, uniforms, resources);
@@ -141,6 +153,71 @@ struct FrameRenderer::Impl {
     u.cameraUp.w = options.coneMarch ? 1.0f : 0.0f;
     std::memcpy(uniforms.bytes().data(), &u, sizeof u);
     buildSurfacePass(u.flags.y, u.flags.z == FRAC_AO_DE);
+    frameShadows = std::ranges::any_of(frame.lights, [](const scene::LightState& light) { return light.shadows; });
+    const bool beyondFour = frame.lights.size() > 4 && std::any_of(frame.lights.begin() + 4, frame.lights.end(),
+                                                                   [](const auto& light) { return light.shadows; });
+    if ((frameShadows && !options.shadows) || (beyondFour && !options.shadowsBeyondFourLights) ||
+        (frame.glow.enabled && !options.glow))
+      throw InternalError(
+          "FrameRenderer: a frame with shadows or glow for a renderer made without their images "
+          "(RendererOptions::shadows, shadowsBeyondFourLights, glow)");
+    if (frameShadows) buildShadowPass();
+    frameGlow = frame.glow.enabled;
+    if (frameGlow != marchGlow) buildMarchPasses(frameGlow);
+  }
+
+  // The cone pass and the march (its parts too) for frames with or without glow, which their
+  // shaders compile in (glow.enabled is not animatable): built again only when it changes.
+  void buildMarchPasses(bool withGlow) {
+    const shader::ShaderCompiler& compiler = *marchCompiler;
+    Pass newCone = buildPass(compiler, shader::generateMarchConeShader(stack, options.aovs, coneChains, withGlow));
+    const gpu::DeviceLimits& limits = context.limits();
+    const shader::MarchShaderChoices choices{
+        .raysPerInvocation = marchRays,
+        .part = inParts ? shader::MarchPart::First : shader::MarchPart::Whole,
+        .endRowsEarly = options.endRowsEarly && limits.subgroupArithmetic,
+        .subgroupAppends = options.subgroupAppends && limits.subgroupArithmetic && limits.subgroupBallot,
+        .stepsAov = options.aovs,
+        .glow = withGlow};
+    Pass newMarch = buildPass(compiler, shader::generateMarchShader(stack, choices));
+    Pass newRest;
+    if (inParts) {
+      shader::MarchShaderChoices rest = choices;
+      rest.part = shader::MarchPart::Rest;
+      rest.endRowsEarly = false;
+      newRest = buildPass(compiler, shader::generateMarchShader(stack, rest));
+    }
+    const auto bindMarch = [&](const Pass& pass) {
+      std::vector<NamedResource> resources = {
+          {"gSurface", &surface}, {"coneImage", &coneStart}, {"HIT_LIST", &hitList}, {"BLOCK_LIST", &blockList}};
+      if (inParts) resources.push_back({"continuation", &continuation});
+      if (withGlow) resources.push_back({"gGlow", &glow});
+      return bindPass(context, pass, uniforms, resources);
+    };
+    // The old groups before the old pipelines they were made for.
+    coneBindings = bindPass(context, newCone, uniforms,
+                            {{"coneImage", &coneStart}, {"gSurface", &surface}, {"BLOCK_LIST", &blockList}});
+    marchBindings = bindMarch(newMarch);
+    if (inParts) marchRestBindings = bindMarch(newRest);
+    cone = std::move(newCone);
+    march = std::move(newMarch);
+    marchRest = std::move(newRest);
+    marchGlow = withGlow;
+  }
+
+  // The shadow pass, built at the first frame with a shadowed light (a timeline without
+  // shadows never compiles it).
+  void buildShadowPass() {
+    if (shadowPassBuilt) return;
+    const int rays = options.shadowRays > 0 ? options.shadowRays : shadowRaysFor(context.device());
+    shadowPass = buildPass(*surfaceCompiler, shader::generateShadowShader(stack, rays));
+    shadowBindings = bindPass(context, shadowPass, uniforms,
+                              {{"gSurface", &surface},
+                               {"gNormal", &normal},
+                               {"gShadow", &shadow},
+                               {"gShadowMore", &shadowMore},
+                               {"HIT_LIST", &hitList}});
+    shadowPassBuilt = true;
   }
 
   // The surface pass for the frame's colouring (FRAC_COLORING_*) and AO, which its shader
@@ -179,6 +256,7 @@ struct FrameRenderer::Impl {
     setHitListHeader(header);
     nextSurfaceStamp();
     aoClearPending = hbaoOn && hitListCoversFrame;
+    glowClearPending = frameGlow;
   }
 
   // A stamp no texel of gSurface holds: one more than the last sample's, or, at the first
@@ -209,6 +287,11 @@ struct FrameRenderer::Impl {
       surfaceClearPending = false;
       commands.clearImage(surface, glm::vec4(0.0f, std::numeric_limits<float>::infinity(), 0.0f, 0.0f));
       if (timer) timer->lap(commands, &GpuPassSeconds::cone);  // the cone's, which relies on it
+    }
+    if (glowClearPending) {  // the rays the march does not march (the cone pass keeps them off) see no DE
+      glowClearPending = false;
+      commands.clearImage(glow, glm::vec4(std::numeric_limits<float>::infinity()));
+      if (timer) timer->lap(commands, &GpuPassSeconds::cone);
     }
     if (aoClearPending) {
       aoClearPending = false;
@@ -278,6 +361,12 @@ struct FrameRenderer::Impl {
     commands.dispatchIndirect(surfacePass.pipeline, surfaceBindings, hitList, FRAC_HIT_LIST_GROUPS * sizeof(uint32_t),
                               push);
     if (timer) timer->lap(commands, &GpuPassSeconds::surface);
+    if (frameShadows) {
+      commands.computeBarrier();  // the surface pass's normals
+      commands.dispatchIndirect(shadowPass.pipeline, shadowBindings, hitList, FRAC_HIT_LIST_GROUPS * sizeof(uint32_t),
+                                push);
+      if (timer) timer->lap(commands, &GpuPassSeconds::shadow);
+    }
   }
 
   // HBAO and its blur (when the frame asks for them; over the sample's hits where the list
@@ -289,7 +378,8 @@ struct FrameRenderer::Impl {
     const gpu::WorkGroups groups = groupsFor(push.tile);
     const std::optional<uint32_t> listedHits =
         hitListCoversFrame ? std::optional<uint32_t>(hitListHeader()[FRAC_HIT_LIST_COUNT]) : std::nullopt;
-    const bool shadeOverHits = listedHits && !options.aovs && frame.march.samples == 1;
+    // (Glow lights misses too.)
+    const bool shadeOverHits = listedHits && !options.aovs && frame.march.samples == 1 && !frame.glow.enabled;
     context.submit("shading sample " + std::to_string(static_cast<int>(push.jitter.z)), [&](gpu::Commands& commands) {
       clock.start(commands);
       commands.computeBarrier();  // the march tiles' G-buffer writes -> the reads below
@@ -368,6 +458,8 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   if (options.surfaceChains != 0 && options.surfaceChains != 2 && options.surfaceChains != 4 &&
       options.surfaceChains != 8)
     throw InternalError("FrameRenderer: surface chains must be 0 (automatic), 2, 4 or 8");
+  if (options.shadowRays != 0 && options.shadowRays != 2 && options.shadowRays != 4)
+    throw InternalError("FrameRenderer: shadow rays must be 0 (automatic), 2 or 4");
   if (stack.size() > FRAC_MAX_OPERATORS)
     throw InternalError("FrameRenderer: " + std::to_string(stack.size()) + " operators, at most " +
                         std::to_string(FRAC_MAX_OPERATORS));
@@ -395,11 +487,18 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   r.hitList = context.createBuffer(memory.hitListBytes, gpu::BufferUsage::StorageAndIndirect);
   r.blockList = context.createBuffer(memory.blockListBytes, gpu::BufferUsage::StorageAndIndirect);
   for (gpu::Image* image : {&r.surface, &r.trap}) *image = context.createImage(width, height);
+  // What only some frames need, or a texel to bind in its place (RendererOptions::shadows, glow).
+  const auto sized = [&](bool needed) { return needed ? std::pair(width, height) : std::pair(1u, 1u); };
+  r.glow = context.createImage(sized(options.glow).first, sized(options.glow).second);
   // Half floats where they are plenty: the unit normal (within 2.5e-4 a component, and EXR
   // keeps normals as half anyway); AO, depth and an octahedral normal for the blur and shade.
   // Each plane fewer is fresh memory a CPU device need not fault in (docs/performance.md).
   for (gpu::Image* image : {&r.normal, &r.ao, &r.aoBlurred})
     *image = context.createImage(width, height, gpu::ImagePrecision::Float16);
+  r.shadow =
+      context.createImage(sized(options.shadows).first, sized(options.shadows).second, gpu::ImagePrecision::Float16);
+  r.shadowMore = context.createImage(sized(options.shadowsBeyondFourLights).first,
+                                     sized(options.shadowsBeyondFourLights).second, gpu::ImagePrecision::Float16);
   for (gpu::Image* output : r.outputs) *output = context.createImage(width, height);
   const glm::ivec2 blocks = coneBlocks(resolution);
   r.coneStart = context.createImage(static_cast<uint32_t>(blocks.x), static_cast<uint32_t>(blocks.y));
@@ -410,44 +509,12 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   r.bandRows = memory.bandRows;
   r.staging = context.createBuffer(memory.stagingBytes, gpu::BufferUsage::Readback);
 
-  r.cone = r.buildPass(compiler, shader::generateMarchConeShader(r.stack, options.aovs, r.coneChains));
-  const gpu::DeviceLimits& limits = context.limits();
-  const bool endRowsEarly = options.endRowsEarly && limits.subgroupArithmetic;
-  const bool subgroupAppends = options.subgroupAppends && limits.subgroupArithmetic && limits.subgroupBallot;
-  const shader::MarchShaderChoices marchChoices{.raysPerInvocation = r.marchRays,
-                                                .part = r.inParts ? shader::MarchPart::First : shader::MarchPart::Whole,
-                                                .endRowsEarly = endRowsEarly,
-                                                .subgroupAppends = subgroupAppends,
-                                                .stepsAov = options.aovs};
-  r.march = r.buildPass(compiler, shader::generateMarchShader(r.stack, marchChoices));
-  if (r.inParts) {
-    shader::MarchShaderChoices rest = marchChoices;
-    rest.part = shader::MarchPart::Rest;
-    rest.endRowsEarly = false;
-    r.marchRest = r.buildPass(compiler, shader::generateMarchShader(r.stack, rest));
-  }
+  r.marchCompiler = &compiler;
+  r.buildMarchPasses(false);  // the defaults' (scene::FrameState: no glow)
   r.surfaceCompiler = &compiler;
   r.buildSurfacePass(FRAC_COLORING_ORBIT_TRAP, false);  // the defaults' (scene::FrameState)
   r.shade = r.buildPass(compiler, shader::generateShadeShader(options.aovs));
 
-  r.coneBindings = bindPass(context, r.cone, r.uniforms,
-                            {{"coneImage", &r.coneStart}, {"gSurface", &r.surface}, {"BLOCK_LIST", &r.blockList}});
-  const auto bindMarch = [&](const Pass& pass) {
-    if (!r.inParts)
-      return bindPass(context, pass, r.uniforms,
-                      {{"gSurface", &r.surface},
-                       {"coneImage", &r.coneStart},
-                       {"HIT_LIST", &r.hitList},
-                       {"BLOCK_LIST", &r.blockList}});
-    return bindPass(context, pass, r.uniforms,
-                    {{"gSurface", &r.surface},
-                     {"coneImage", &r.coneStart},
-                     {"continuation", &r.continuation},
-                     {"HIT_LIST", &r.hitList},
-                     {"BLOCK_LIST", &r.blockList}});
-  };
-  r.marchBindings = bindMarch(r.march);
-  if (r.inParts) r.marchRestBindings = bindMarch(r.marchRest);
   r.shadeBindings = r.bindShade();
   r.aoPass = std::make_unique<AoPass>(context, compiler, r.uniforms, r.surface, r.normal, r.ao, r.aoBlurred, r.hitList,
                                       r.hitGroupsPerRow);
@@ -507,6 +574,8 @@ void FrameRenderer::warmUp(const scene::FrameState& like) {
   frame.resolution = r.resolution;
   frame.coloring.mode = like.coloring.mode;
   frame.ao = like.ao;
+  frame.lights = like.lights;
+  frame.glow.enabled = like.glow.enabled;
   for (const fractal::OperatorDescriptor* op : r.stack) frame.fractal.operators.push_back(fractal::makeOperator(*op));
   r.upload(frame);
   r.startSample(true);

@@ -1,7 +1,8 @@
 #pragma once
-// One frame on the GPU. For each anti-aliasing sample: cone -> march (G-buffer; DE-based AO) ->
-// HBAO -> cross-bilateral blur, horizontal then vertical -> shade (Phong, accumulated over the
-// samples); then the read-back into FrameBuffers, a band of rows at a time. Each pass is its
+// One frame on the GPU. For each anti-aliasing sample: cone -> march (G-buffer) -> surface
+// (normals, trap values, DE-based AO) -> shadows (for frames with a shadowed light), tile by
+// tile; then HBAO -> cross-bilateral blur, horizontal then vertical -> shade (Phong,
+// accumulated over the samples); then the read-back into FrameBuffers, a band of rows at a time. Each pass is its
 // own compute pipeline and nothing returns to the host between passes. The operator stack and the resolution are
 // fixed per renderer: the shaders are compiled and the images allocated once, in the
 // constructor; every number of a FrameState (operator parameters, AO mode, sample count
@@ -57,6 +58,19 @@ struct RendererOptions {
   // DE chains of the surface pass's normals, 2, 4 or 8; 0 chooses by device
   // (render::surfaceChainsFor). The pixels are the same either way; tests render both.
   int surfaceChains = 0;
+  // Hits per invocation of the shadow pass, whose rays towards a light march together as that
+  // many DE chains, 2 or 4; 0 chooses by device (render::shadowRaysFor). The pixels are the
+  // same either way; tests render both.
+  int shadowRays = 0;
+  // The images only some frames need, allocated (and counted by render::frameMemory) only where
+  // the frames to be rendered use them: each hit's shadows (`shadows`: a light with shadows;
+  // `shadowsBeyondFourLights`: one of lights 4-7 with shadows) and each ray's closest approach
+  // (`glow`). Without, a 1x1 image stands in (bound, never read), and a frame that needs one
+  // is an InternalError. All on by default: a renderer that renders any frame. The sessions set
+  // them from the timeline (neither flag is animatable): job::imageNeeds.
+  bool shadows = true;
+  bool shadowsBeyondFourLights = true;
+  bool glow = true;
   // Bytes the hit list may take to hold a whole sample's hits (shaders/hit_list.glsl); 0:
   // render::kHitListBudgetBytes. Beyond, it holds a tile's at a time and HBAO and its blur run
   // over every pixel: the same image. Tests force that with a small budget.
@@ -96,11 +110,12 @@ struct GpuPassSeconds {
   double march = 0;      // the march tiles; a march in parts: its first part
   double marchRest = 0;  // the parts after the first of a march in parts (render::marchesInParts)
   double surface = 0;    // the surface pass after each tile's march: normals, trap values, DE-based AO at its hits
+  double shadow = 0;     // the shadow pass after it, for frames with a shadowed light (shaders/shadow.comp)
   double hbao = 0;
   double blur = 0;  // both axes
   double shade = 0;
   double copy = 0;  // the output images into the host-visible staging buffer, all bands
-  double total() const { return cone + march + marchRest + surface + hbao + blur + shade + copy; }
+  double total() const { return cone + march + marchRest + surface + shadow + hbao + blur + shade + copy; }
 };
 
 // Seconds of the last render(), for progress output and benchmarks.

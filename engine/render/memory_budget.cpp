@@ -13,8 +13,9 @@ namespace fracaleido::render {
 namespace {
 
 // Keep in step with FrameRenderer::Impl: surface and trap (rgba32f), normal, ao and aoBlurred
-// (rgba16f), then the shade pass's outputs (rgba32f): colour, and with AOVs the AOV images of
-// core/aovs.h's table.
+// (rgba16f), glow (rgba32f) and shadow and shadowMore (rgba16f) where the options want them
+// (a 1x1 image each where not: not counted), then the shade pass's outputs (rgba32f): colour, and with AOVs the AOV
+// images of core/aovs.h's table.
 constexpr int kWorkImages = 2;
 constexpr int kHalfImages = 3;
 constexpr int kAovOutputs = static_cast<int>(kAovImages);
@@ -36,9 +37,11 @@ FrameMemory frameMemory(glm::ivec2 resolution, const RendererOptions& options, u
   const auto width = static_cast<uint64_t>(resolution.x), height = static_cast<uint64_t>(resolution.y);
   memory.planeBytes = width * height * kBytesPerTexel;
   memory.outputImages = 1 + (options.aovs ? kAovOutputs : 0);
-  memory.images = kWorkImages + memory.outputImages;
+  memory.images = kWorkImages + (options.glow ? 1 : 0) + memory.outputImages;
   memory.halfPlaneBytes = width * height * kBytesPerHalfTexel;
-  memory.halfImages = kHalfImages;
+  memory.halfImages = kHalfImages + (options.shadows ? 1 : 0) + (options.shadowsBeyondFourLights ? 1 : 0);
+  memory.standInBytes = (options.glow ? 0 : kBytesPerTexel) + (options.shadows ? 0 : kBytesPerHalfTexel) +
+                        (options.shadowsBeyondFourLights ? 0 : kBytesPerHalfTexel);
   const glm::ivec2 blocks = coneBlocks(resolution);
   memory.coneBytes = static_cast<uint64_t>(blocks.x) * static_cast<uint64_t>(blocks.y) * kBytesPerTexel;
   if (marchesInParts(options.marchRays, options.marchInParts, options.tileSize)) {

@@ -22,9 +22,10 @@ inline constexpr uint64_t kStagingBudgetBytes = uint64_t{32} << 20;
 struct FrameMemory {
   glm::ivec2 resolution{0, 0};
   uint64_t planeBytes = 0;          // one rgba32f image of the frame: width * height * 16
-  int images = 0;                   // rgba32f: the G-buffer (surface, normal, trap) and the shade pass's outputs
+  int images = 0;                   // rgba32f: the G-buffer (surface, trap; glow) and the shade pass's outputs
   uint64_t halfPlaneBytes = 0;      // one rgba16f image of the frame: width * height * 8
-  int halfImages = 0;               // rgba16f: AO and the blur's scratch
+  int halfImages = 0;               // rgba16f: normal, AO and the blur's scratch; the shadows
+  uint64_t standInBytes = 0;        // the 1x1 images bound for those the options leave out
   int outputImages = 0;             // of those, the ones copied back: colour, and kAovImages more with AOVs
   uint64_t coneBytes = 0;           // the cone pass's image: a texel per block of FRAC_CONE_BLOCK pixels a side
   uint64_t continuationBytes = 0;   // the two-part march's rays going on (render::continuationSize), or 0
@@ -36,7 +37,7 @@ struct FrameMemory {
   uint64_t fixedBytes = 0;          // the uniform block
   uint64_t imageBytes() const {
     return planeBytes * static_cast<uint64_t>(images) + halfPlaneBytes * static_cast<uint64_t>(halfImages) + coneBytes +
-           continuationBytes;
+           continuationBytes + standInBytes;
   }
   uint64_t bufferBytes() const { return stagingBytes + hitListBytes + blockListBytes + fixedBytes; }
   uint64_t totalBytes() const { return imageBytes() + bufferBytes(); }

@@ -26,6 +26,8 @@ int surfaceChainsFor(const gpu::DeviceInfo& device, int marchRays) {
   return marchRays == 8 ? 8 : 4;
 }
 
+int shadowRaysFor(const gpu::DeviceInfo& device) { return device.type == "cpu" ? 4 : 2; }
+
 int coneChainsFor(int marchRays) { return marchRays == 8 ? 8 : 2; }
 
 gpu::WorkGroups coneGroupsFor(glm::ivec4 tile, int chains) {

@@ -35,6 +35,9 @@ int marchRaysFor(const gpu::DeviceInfo& device, uint64_t plannedPixels);
 // larger shaders), else 4 (two hits' twelve taps in fours); 2 on a GPU, which hides that
 // latency with other warps and pays for each chain in registers.
 int surfaceChainsFor(const gpu::DeviceInfo& device, int marchRays);
+// The hits whose shadow rays each shadow.comp invocation marches together: 4 on a CPU device
+// (four DE chains), 2 on a GPU (two, as the march's rays).
+int shadowRaysFor(const gpu::DeviceInfo& device);
 // The cones each march_cone.comp invocation marches, as that many DE chains: 8 (two columns of
 // four blocks) where the march takes eight rays (a CPU device with enough work planned), else 2
 // (one above the other): on a GPU each chain costs registers and a frame's blocks are few

@@ -39,7 +39,8 @@ static_assert(offsetof(FrameUniforms, ao) == slot(21));
 static_assert(offsetof(FrameUniforms, aoCounts) == slot(22));
 static_assert(offsetof(FrameUniforms, fog) == slot(23));
 static_assert(offsetof(FrameUniforms, skyTop) == slot(24));
-static_assert(offsetof(FrameUniforms, extension) == slot(27));
+static_assert(offsetof(FrameUniforms, glow) == slot(27));
+static_assert(offsetof(FrameUniforms, extension) == slot(29));
 static_assert(offsetof(FrameUniforms, operatorData) == slot(24 + FRAC_EXTENSION_SLOTS));
 static_assert(sizeof(FrameUniforms::operatorData) == slot(FRAC_MAX_OPERATORS * FRAC_OPERATOR_SLOTS));
 static_assert(offsetof(FrameUniforms, operatorIterations) ==
@@ -47,12 +48,24 @@ static_assert(offsetof(FrameUniforms, operatorIterations) ==
 static_assert(sizeof(glm::vec4) == 16 && sizeof(glm::ivec4) == 16);
 static_assert(FRAC_OPERATOR_SLOTS == fractal::kOperatorSlots, "fractal::pack and the shader ABI disagree");
 static_assert(FRAC_MAX_LIGHTS == scene::kMaxLights, "the lights and the shader ABI disagree");
+static_assert(FRAC_GLOW_REACH == scene::kGlowReach, "the glow's reach and the shader ABI disagree");
 static_assert(FRAC_MAX_GRADIENT_STOPS == fractal::kMaxGradientStops,
               "the gradient's stops and the shader ABI disagree");
 // Vulkan guarantees 16 KiB of uniform block (maxUniformBufferRange); stay within it.
 static_assert(sizeof(FrameUniforms) <= 16384);
 
 glm::vec4 vec4(glm::vec3 xyz, float w) { return {xyz, w}; }
+
+// The DE the bounding sphere must keep outside it: the march's largest hit threshold, or, with
+// glow, where the glow ends, so that no ray outside the sphere would have glowed.
+float boundingThreshold(const scene::FrameState& frame, float maxHitThreshold) {
+  return frame.glow.enabled ? std::max(maxHitThreshold, scene::glowReach(frame.glow)) : maxHitThreshold;
+}
+
+// What the shadow pass takes for a light's softness (its angular diameter): tan(softness / 2).
+float shadowTanHalf(const scene::LightState& light) {
+  return static_cast<float>(std::tan(glm::radians(static_cast<double>(light.shadowSoftnessDegrees)) / 2.0));
+}
 
 int coloringFlag(scene::ColoringMode mode) {
   switch (mode) {
@@ -90,7 +103,8 @@ abi::FrameUniforms packFrameUniforms(const scene::FrameState& frame) {
 
   FrameUniforms u{};
   const float cone = scene::coneFactor(basis, frame.resolution.y, frame.march.detail);
-  u.cameraPosition = vec4(basis.position, fractal::boundingRadius(frame.fractal, maxDistance * cone));
+  u.cameraPosition =
+      vec4(basis.position, fractal::boundingRadius(frame.fractal, boundingThreshold(frame, maxDistance * cone)));
   u.cameraForward = vec4(basis.forward, basis.tanHalfFov);
   u.cameraRight = vec4(basis.right, basis.aspect);
   u.cameraUp = vec4(basis.up, 0);
@@ -114,7 +128,7 @@ abi::FrameUniforms packFrameUniforms(const scene::FrameState& frame) {
   for (size_t k = 0; k < frame.lights.size(); ++k) {
     const scene::LightState& light = frame.lights[k];
     u.lights[2 * k] = light.point ? vec4(light.position, 1) : vec4(light.direction, 0);
-    u.lights[2 * k + 1] = vec4(light.color * light.intensity, 0);
+    u.lights[2 * k + 1] = vec4(light.color * light.intensity, light.shadows ? shadowTanHalf(light) : -1.0f);
   }
   u.shading = {frame.shading.ambient, frame.shading.diffuse, frame.shading.specular, frame.shading.shininess};
   u.albedo = vec4(frame.coloring.solid, 0);
@@ -135,6 +149,10 @@ abi::FrameUniforms packFrameUniforms(const scene::FrameState& frame) {
   u.skyTop = vec4(frame.sky.top * frame.sky.intensity, frame.sky.enabled ? 1.0f : 0.0f);
   u.skyBottom = vec4(frame.sky.bottom * frame.sky.intensity, 0);
   u.skyUp = vec4(glm::normalize(frame.camera.up), 0);
+  if (frame.glow.enabled) {
+    u.glow = vec4(frame.glow.color * frame.glow.strength, frame.glow.falloff);
+    u.glowReach = glm::vec4(scene::glowReach(frame.glow), 0, 0, 0);
+  }
   for (size_t k = 0; k < operators.size(); ++k) {
     const fractal::PackedOperator packed = fractal::pack(operators[k]);
     for (size_t s = 0; s < packed.size(); ++s) u.operatorData[k * FRAC_OPERATOR_SLOTS + s] = packed[s];

@@ -2,7 +2,9 @@
 // FrameState: the plain numbers one frame needs. It is the only thing that crosses from
 // animation (engine/timeline) into rendering (engine/render): no YAML, no tracks, no locations.
 // Colours here are scene-linear (decoded from the timeline's sRGB on load); angles in degrees.
-// What each field does to the picture: docs/shading.md.
+// What each field does to the picture: docs/shading.md. The defaults here are the seed's bare
+// look (one light without shadows, no sky, no specular, one sample), which tests build frames
+// from; a timeline's defaults are richer (timeline/timeline.h).
 #include <optional>
 #include <vector>
 
@@ -42,6 +44,9 @@ struct LightState {
   float intensity = 1;
   bool point = false;
   glm::vec3 position{0, 0, 0};
+  // Soft shadows towards it (fractal::softShadow); softness is the light's angular diameter.
+  bool shadows = false;
+  float shadowSoftnessDegrees = 2;  // 0 = hard, < 180
 };
 inline constexpr int kMaxLights = 8;  // FRAC_MAX_LIGHTS
 
@@ -103,6 +108,18 @@ struct SkyState {
   float intensity = 1;
 };
 
+// Glow along each primary ray from the smallest DE d it sees: emission colour * strength *
+// (exp(-falloff d) - exp(-5)) / (1 - exp(-5)) where falloff d < 5, misses included.
+struct GlowState {
+  bool enabled = false;
+  glm::vec3 color{0.133f, 0.319f, 1.0f};  // linear (sRGB [0.4, 0.6, 1])
+  float strength = 0.5f;                  // >= 0
+  float falloff = 20;                     // per world unit, > 0
+};
+inline constexpr float kGlowReach = 5.0f;  // FRAC_GLOW_REACH: no glow where falloff * d >= this
+// The DE beyond which a ray does not glow.
+inline float glowReach(const GlowState& glow) { return kGlowReach / glow.falloff; }
+
 struct FrameState {
   double timeSeconds = 0;
   int frame = 0;
@@ -120,6 +137,7 @@ struct FrameState {
   std::optional<glm::vec3> backgroundBottom;
   FogState fog;
   SkyState sky;
+  GlowState glow;
   float exposure = 0;  // stops
 };
 

@@ -270,8 +270,9 @@ ShaderSource generateMarchShader(fractal::OperatorStackView stack, const MarchSh
                                    {{"MARCH_PHASE", "#define FRAC_MARCH_PHASE " + std::to_string(phase) + "\n"},
                                     {"MARCH_EARLY", flag("FRAC_MARCH_EARLY", early)},
                                     {"SUBGROUP_APPEND", flag("FRAC_SUBGROUP_APPEND", choices.subgroupAppends)},
-                                    {"STEPS_AOV", flag("FRAC_STEPS_AOV", choices.stepsAov)}}),
-                    marchBindings(part != MarchPart::Whole));
+                                    {"STEPS_AOV", flag("FRAC_STEPS_AOV", choices.stepsAov)},
+                                    {"GLOW", flag("FRAC_GLOW", choices.glow)}}),
+                    marchBindings(part != MarchPart::Whole, choices.glow));
 }
 
 ShaderSource generateDeThroughputShader(fractal::OperatorStackView stack, int raysPerInvocation) {
@@ -290,12 +291,21 @@ ShaderSource generateSurfaceShader(fractal::OperatorStackView stack, int chains,
   return expandPass("surface.comp", std::move(injections), surfaceBindings());
 }
 
-ShaderSource generateMarchConeShader(fractal::OperatorStackView stack, bool stepsAov, int chains) {
+ShaderSource generateShadowShader(fractal::OperatorStackView stack, int raysPerInvocation) {
+  if (raysPerInvocation != 2 && raysPerInvocation != 4)
+    throw InternalError("shadow.comp: " + std::to_string(raysPerInvocation) + " rays an invocation (2 or 4)");
+  std::vector<Injection> injections = operatorInjections(stack);
+  injections.push_back({"SHADOW_RAYS", "#define FRAC_SHADOW_RAYS " + std::to_string(raysPerInvocation) + "\n"});
+  return expandPass("shadow.comp", std::move(injections), shadowBindings());
+}
+
+ShaderSource generateMarchConeShader(fractal::OperatorStackView stack, bool stepsAov, int chains, bool glow) {
   if (chains != 2 && chains != 8)
     throw InternalError("march_cone.comp: " + std::to_string(chains) + " cones per invocation (2 or 8)");
   std::vector<Injection> injections = operatorInjections(stack);
   injections.push_back({"CONE_CHAINS", "#define FRAC_CONE_CHAINS " + std::to_string(chains) + "\n"});
   injections.push_back({"STEPS_AOV", std::string("#define FRAC_STEPS_AOV ") + (stepsAov ? "1" : "0") + "\n"});
+  injections.push_back({"GLOW", std::string("#define FRAC_GLOW ") + (glow ? "1" : "0") + "\n"});
   return expandPass("march_cone.comp", std::move(injections), coneBindings());
 }
 

@@ -42,6 +42,8 @@ struct MarchShaderChoices {
   // Whether the misses write their gSurface texels: only the steps AOV reads a miss's (its
   // steps); without, an unwritten texel reads as a miss all the same (gbuffer.glsl).
   bool stepsAov = true;
+  // Whether each ray keeps the smallest DE it sees in gGlow (the frame has glow).
+  bool glow = false;
 };
 
 // The march pass: G-buffer (hit distance, depth, steps) and the hit list for one tile.
@@ -53,10 +55,15 @@ ShaderSource generateMarchShader(fractal::OperatorStackView stack, const MarchSh
 // in every SIMD row.
 ShaderSource generateSurfaceShader(fractal::OperatorStackView stack, int chains = 2,
                                    int coloringFlag = FRAC_COLORING_ORBIT_TRAP, bool deAo = false);
+// The shadow pass after that: each hit's shadows towards the lights with shadows, the rays of
+// `raysPerInvocation` (2 or 4; render::shadowRaysFor) hits an invocation marched together.
+ShaderSource generateShadowShader(fractal::OperatorStackView stack, int raysPerInvocation = 2);
 // The cone pass before it: where each block of pixels may start marching (march_cone.comp);
 // with `stepsAov`, the pixels that it keeps off the march get their share of its steps. Each
 // invocation marches `chains` (2 or 8; render::coneChainsFor) cones as that many DE chains.
-ShaderSource generateMarchConeShader(fractal::OperatorStackView stack, bool stepsAov = true, int chains = 2);
+// With `glow`, a cone hands over where the DE falls within the glow's reach.
+ShaderSource generateMarchConeShader(fractal::OperatorStackView stack, bool stepsAov = true, int chains = 2,
+                                     bool glow = false);
 // The shade pass: Phong over the G-buffer, into the colour output and, with `aovOutputs`, the
 // AOV images of core/aovs.h (shadeBindings).
 ShaderSource generateShadeShader(bool aovOutputs = true);

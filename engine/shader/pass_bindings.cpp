@@ -53,13 +53,14 @@ PassBindings coneBindings() {
           imageBinding("gSurface", k32, kWrite), bufferBinding("BLOCK_LIST")};
 }
 
-PassBindings marchBindings(bool inParts) {
+PassBindings marchBindings(bool inParts, bool glow) {
   PassBindings bindings{imageBinding("gSurface", k32, kWrite),
                         imageBinding("coneImage", k32, kRead, "where each block's rays start (march_cone.comp)")};
   if (inParts)
     bindings.push_back(imageBinding("continuation", k32, kReadWrite,
                                     "the lists of the rays a part left going, one texel each (saveRay), in the order "
                                     "they came: list k in the half k % 2 (one is read while the next is written)"));
+  if (glow) bindings.push_back(imageBinding("gGlow", k32, kReadWrite, "x: the smallest DE of each marched ray (glow)"));
   bindings.push_back(bufferBinding("HIT_LIST"));
   bindings.push_back(bufferBinding("BLOCK_LIST"));
   return bindings;
@@ -68,6 +69,12 @@ PassBindings marchBindings(bool inParts) {
 PassBindings surfaceBindings() {
   return {imageBinding("gSurface", k32, kRead), imageBinding("gNormal", k16, kWrite),
           imageBinding("gTrap", k32, kWrite), imageBinding("aoImage", k16, kWrite), bufferBinding("HIT_LIST")};
+}
+
+PassBindings shadowBindings() {
+  return {imageBinding("gSurface", k32, kRead), imageBinding("gNormal", k16, kRead),
+          imageBinding("gShadow", k16, kWrite, "each hit's shadows: lights 0-3, a component each (shadow.comp)"),
+          imageBinding("gShadowMore", k16, kWrite, "lights 4-7"), bufferBinding("HIT_LIST")};
 }
 
 PassBindings hbaoBindings() {
@@ -81,8 +88,9 @@ PassBindings aoBlurBindings() {
 
 PassBindings shadeBindings(bool aovOutputs) {
   PassBindings bindings{imageBinding("gSurface", k32, kRead), imageBinding("gNormal", k16, kRead),
-                        imageBinding("gTrap", k32, kRead), imageBinding("aoImage", k16, kRead),
-                        imageBinding("accColor", k32, kReadWrite)};
+                        imageBinding("gTrap", k32, kRead),    imageBinding("aoImage", k16, kRead),
+                        imageBinding("gShadow", k16, kRead),  imageBinding("gShadowMore", k16, kRead),
+                        imageBinding("gGlow", k32, kRead),    imageBinding("accColor", k32, kReadWrite)};
   if (aovOutputs)
     for (std::string_view name : kAovImageNames)
       bindings.push_back(imageBinding(std::string(name), k32, kReadWrite, "AOV image (core/aovs.h)"));

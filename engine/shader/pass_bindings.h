@@ -34,9 +34,10 @@ std::string bindingDeclarations(const PassBindings& bindings);
 // Each frame pass's list (the generators inject it; its ShaderSource carries it).
 PassBindings coneBindings();
 // `inParts`: a first or rest part of a march in parts (MarchPart), which keeps its rays going in
-// the continuation image.
-PassBindings marchBindings(bool inParts);
+// the continuation image; `glow`: each ray's smallest DE into gGlow.
+PassBindings marchBindings(bool inParts, bool glow = false);
 PassBindings surfaceBindings();
+PassBindings shadowBindings();
 PassBindings hbaoBindings();
 PassBindings aoBlurBindings();
 PassBindings shadeBindings(bool aovOutputs);

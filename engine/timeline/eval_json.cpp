@@ -84,7 +84,9 @@ std::string evaluatedJson(const Timeline& timeline, double t) {
     const scene::LightState& state = s.lights[i];
     return object({{l.position ? "position" : "direction", vector(l.position ? state.position : state.direction)},
                    {"color", vector(l.color.at(t))},
-                   {"intensity", number(state.intensity)}});
+                   {"intensity", number(state.intensity)},
+                   {"shadows",
+                    object({{"enabled", boolean(state.shadows)}, {"softness", number(state.shadowSoftnessDegrees)}})}});
   };
   std::string lights;
   for (size_t i = 0; i < timeline.lights.size(); ++i) lights += (i ? ", " : "") + lightJson(i);
@@ -132,6 +134,10 @@ std::string evaluatedJson(const Timeline& timeline, double t) {
                        {"top", vector(timeline.sky.top.at(t))},
                        {"bottom", vector(timeline.sky.bottom.at(t))},
                        {"intensity", number(timeline.sky.intensity.at(t))}};
+  const Entries glow = {{"enabled", boolean(timeline.glow.enabled.at(t))},
+                        {"color", vector(timeline.glow.color.at(t))},
+                        {"strength", number(timeline.glow.strength.at(t))},
+                        {"falloff", number(timeline.glow.falloff.at(t))}};
   const ColorManagementSettings& cm = timeline.colorManagement;
   Entries colorManagement = {
       {"config", string(cm.config.value)}, {"display", string(cm.display.value)}, {"view", string(cm.view.value)}};
@@ -152,7 +158,8 @@ std::string evaluatedJson(const Timeline& timeline, double t) {
   out += "  \"background\": " + background + ",\n";
   out += "  \"fog\": " + object(fog) + ",\n";
   out += "  \"color_management\": " + object(colorManagement) + ",\n";
-  out += "  \"sky\": " + object(sky) + "\n";
+  out += "  \"sky\": " + object(sky) + ",\n";
+  out += "  \"glow\": " + object(glow) + "\n";
   return out + "}\n";
 }
 

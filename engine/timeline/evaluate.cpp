@@ -166,6 +166,8 @@ scene::FrameState evaluate(const Timeline& timeline, double t) {
     light.intensity = l.intensity.at(t);
     light.point = l.position.has_value();
     if (l.position) light.position = l.position->at(t);
+    light.shadows = l.shadows.at(t);
+    light.shadowSoftnessDegrees = l.shadowSoftness.at(t);
   }
 
   const ShadingSettings& sh = timeline.shading;
@@ -198,6 +200,8 @@ scene::FrameState evaluate(const Timeline& timeline, double t) {
   s.fog = {timeline.fog.enabled.at(t), timeline.fog.density.at(t)};
   s.sky = {timeline.sky.enabled.at(t), srgbToLinear(timeline.sky.top.at(t)), srgbToLinear(timeline.sky.bottom.at(t)),
            timeline.sky.intensity.at(t)};
+  s.glow = {timeline.glow.enabled.at(t), srgbToLinear(timeline.glow.color.at(t)), timeline.glow.strength.at(t),
+            timeline.glow.falloff.at(t)};
   s.exposure = timeline.colorManagement.exposure.at(t);
   return s;
 }

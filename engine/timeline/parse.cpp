@@ -29,13 +29,14 @@ constexpr size_t kMaxOperators = FRAC_MAX_OPERATORS;
 // The keys each map may hold, in the order the documentation lists them.
 constexpr std::string_view kTopKeys[] = {"version", "output",   "render", "fractal",    "camera",           "light",
                                          "shading", "coloring", "ao",     "background", "color_management", "fog",
-                                         "sky",     "lights"};
+                                         "sky",     "lights",   "glow"};
 constexpr std::string_view kOutputKeys[] = {"resolution", "fps", "duration", "frames"};
 constexpr std::string_view kRenderKeys[] = {"max_steps", "max_distance", "detail", "samples", "over_relaxation"};
 constexpr std::string_view kFractalKeys[] = {"iterations", "scale", "offset", "operators"};
 constexpr std::string_view kCameraKeys[] = {"position", "look_at", "up", "fov", "roll", "path"};
-constexpr std::string_view kLightKeys[] = {"direction", "color", "intensity"};
-constexpr std::string_view kListedLightKeys[] = {"direction", "position", "color", "intensity"};
+constexpr std::string_view kLightKeys[] = {"direction", "color", "intensity", "shadows"};
+constexpr std::string_view kListedLightKeys[] = {"direction", "position", "color", "intensity", "shadows"};
+constexpr std::string_view kShadowKeys[] = {"enabled", "softness"};
 constexpr std::string_view kShadingKeys[] = {"ambient", "diffuse", "specular", "shininess"};
 constexpr std::string_view kColoringKeys[] = {
     "mode", "colors", "color", "point", "plane", "palette", "palette_frequency", "palette_offset", "gradient"};
@@ -46,6 +47,7 @@ constexpr std::string_view kAoKeys[] = {"enabled",  "mode",       "radius",     
                                         "strength", "angle_bias", "blur_radius", "blur_sharpness"};
 constexpr std::string_view kFogKeys[] = {"enabled", "density"};
 constexpr std::string_view kSkyKeys[] = {"enabled", "top", "bottom", "intensity"};
+constexpr std::string_view kGlowKeys[] = {"enabled", "color", "strength", "falloff"};
 constexpr std::string_view kGradientKeys[] = {"top", "bottom"};
 constexpr std::string_view kColorManagementKeys[] = {"config", "display", "view", "look", "exposure"};
 
@@ -473,9 +475,24 @@ static CameraSettings readCamera(const Field& map) {
 
 // `light:` (directional, kLightKeys) or an item of `lights:` (kListedLightKeys: also `position`,
 // a point light, instead of `direction`).
+// A light's `shadows: {enabled, softness}`, or `shadows: true | false` for `{enabled: ...}`.
+static void readShadows(const Field& field, LightSettings& light) {
+  locateDefaults(field.loc, light.shadows, light.shadowSoftness);
+  if (field.node.IsScalar()) {
+    light.shadows = given(readBool(field), field);
+    return;
+  }
+  forEachEntry(field, kShadowKeys, [&](std::string_view key, const Field& value) {
+    if (key == "enabled")
+      light.shadows = given(readBool(value), value);
+    else
+      light.shadowSoftness = readNumberParam(value, ValueRule::between(0, 90));
+  });
+}
+
 static LightSettings readLight(const Field& map, std::span<const std::string_view> keys = kLightKeys) {
   LightSettings light;
-  locateDefaults(map.loc, light.direction, light.color, light.intensity);
+  locateDefaults(map.loc, light.direction, light.color, light.intensity, light.shadows, light.shadowSoftness);
   forEachEntry(map, keys, [&](std::string_view key, const Field& value) {
     if (key == "direction") {
       if (light.position) fail(value, "a light has a direction (directional) or a position (a point light), not both");
@@ -488,6 +505,8 @@ static LightSettings readLight(const Field& map, std::span<const std::string_vie
       light.color = readColorParam(value);
     } else if (key == "intensity") {
       light.intensity = readNumberParam(value, ValueRule::atLeast(0));
+    } else if (key == "shadows") {
+      readShadows(value, light);
     }
   });
   return light;
@@ -669,6 +688,22 @@ static SkySettings readSky(const Field& map) {
   return sky;
 }
 
+static GlowSettings readGlow(const Field& map) {
+  GlowSettings glow;
+  locateDefaults(map.loc, glow.enabled, glow.color, glow.strength, glow.falloff);
+  forEachEntry(map, kGlowKeys, [&](std::string_view key, const Field& value) {
+    if (key == "enabled")
+      glow.enabled = given(readBool(value), value);
+    else if (key == "color")
+      glow.color = readColorParam(value);
+    else if (key == "strength")
+      glow.strength = readNumberParam(value, ValueRule::atLeast(0));
+    else
+      glow.falloff = readNumberParam(value, ValueRule::greater(0));
+  });
+  return glow;
+}
+
 static FogSettings readFog(const Field& map) {
   FogSettings fog;
   locateDefaults(map.loc, fog.enabled, fog.density);
@@ -781,6 +816,8 @@ static void readTimeline(const Field& top, Timeline& timeline) {
       timeline.fog = readFog(value);
     else if (key == "sky")
       timeline.sky = readSky(value);
+    else if (key == "glow")
+      timeline.glow = readGlow(value);
   };
   forEachEntry(top, kTopKeys, [&](std::string_view key, const Field& value) {
     for (size_t i = 0; i < std::size(kTopKeys); ++i)

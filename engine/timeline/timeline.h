@@ -5,6 +5,11 @@
 //
 // Every user error is a core InputError whose what() reads "PATH:LINE:COL: error: KEY: message"
 // (1-based; KEY is the dotted path such as "fractal.operators[2].plane_fold.normal").
+//
+// The defaults of the settings below are the look a timeline gets without saying otherwise:
+// soft shadows, the sky light, specular highlights, AO that reads and 4 samples
+// (docs/shading.md, "Defaults"); the seed's bare look is a snippet there. scene::FrameState's
+// own defaults stay the seed's.
 #include <array>
 #include <filesystem>
 #include <memory>
@@ -79,7 +84,7 @@ struct RenderSettings {
   // nullopt is `auto`: |camera position| + 25, resolved at each time (the original's rule).
   std::optional<Param<float>> maxDistance;
   Param<float> detail{1.0f};  // > 0; higher = finer (the hit threshold is pixel_angle / detail)
-  Param<int> samples{1};      // 1..64 per pixel
+  Param<int> samples{4};      // 1..64 per pixel
   // Over-relaxed sphere tracing's omega, 1..2. 1 is the seed's march (`t += dist`); above 1
   // the march steps omega*dist with Keinert et al.'s fallback: fewer steps, nearly the same
   // image (docs/shading.md, Performance).
@@ -126,13 +131,15 @@ struct LightSettings {
   Param<glm::vec3> color{{1, 1, 1}};                                       // sRGB-encoded 0..1, as authored
   Param<float> intensity{1.0f};                                            // >= 0
   std::optional<Param<glm::vec3>> position;  // a point light there (then `direction` is unused)
+  Param<bool> shadows{true};                 // shadows: {enabled}
+  Param<float> shadowSoftness{2.0f};         // shadows: {softness}: the light's angular diameter, degrees, 0..90
 };
 
 struct ShadingSettings {
-  Param<float> ambient{0.2f};    // >= 0
-  Param<float> diffuse{0.8f};    // >= 0
-  Param<float> specular{0.0f};   // >= 0
-  Param<float> shininess{4.0f};  // > 0 (Phong exponent)
+  Param<float> ambient{0.4f};     // >= 0
+  Param<float> diffuse{0.8f};     // >= 0
+  Param<float> specular{0.3f};    // >= 0
+  Param<float> shininess{32.0f};  // > 0 (Phong exponent)
 };
 
 struct ColoringSettings {
@@ -167,10 +174,10 @@ enum class AoMode { Hbao, De };
 struct AoSettings {
   Param<bool> enabled{true};
   Param<AoMode> mode{AoMode::Hbao};
-  Param<float> radius{0.1f};             // > 0, world units
+  Param<float> radius{0.2f};             // > 0, world units
   Param<int> directions{8};              // 1..32
   Param<int> steps{6};                   // 1..32
-  Param<float> strength{1.0f};           // >= 0
+  Param<float> strength{2.0f};           // >= 0
   Param<float> angleBiasDegrees{10.0f};  // HBAO: 0..60
   Param<int> blurRadius{4};              // HBAO: pixels each side, 0..16 (0: no blur)
   Param<float> blurSharpness{25.0f};     // HBAO: >= 0
@@ -185,10 +192,18 @@ struct FogSettings {
 // Sky light: the ambient term coloured by a hemisphere gradient along the normal, from
 // `bottom` (facing down) to `top` (facing the camera's up), times intensity (docs/shading.md).
 struct SkySettings {
-  Param<bool> enabled{false};
+  Param<bool> enabled{true};
   Param<glm::vec3> top{{0.65f, 0.7f, 0.8f}};      // sRGB-encoded 0..1, as authored
   Param<glm::vec3> bottom{{0.2f, 0.18f, 0.16f}};  // sRGB-encoded 0..1, as authored
   Param<float> intensity{1.0f};                   // >= 0
+};
+
+// Glow along each primary ray from the smallest DE it passes (docs/shading.md, "Glow").
+struct GlowSettings {
+  Param<bool> enabled{false};
+  Param<glm::vec3> color{{0.4f, 0.6f, 1.0f}};  // sRGB-encoded 0..1, as authored
+  Param<float> strength{0.5f};                 // >= 0
+  Param<float> falloff{20.0f};                 // > 0, per world unit
 };
 
 // Names for the color module (engine/color decides what they mean; nothing is checked here
@@ -221,6 +236,7 @@ struct Timeline {
   FogSettings fog;
   ColorManagementSettings colorManagement;
   SkySettings sky;
+  GlowSettings glow;
 };
 
 // Parses and checks everything that does not depend on time; the first problem in document

@@ -6,37 +6,41 @@
 #define FRACALEIDO_FRAME_ABI_H
 
 #define FRAC_MAX_OPERATORS 32
-#define FRAC_OPERATOR_SLOTS 3  // vec4s per operator; must equal fractal::kOperatorSlots
+#define FRAC_OPERATOR_SLOTS 3    // vec4s per operator; must equal fractal::kOperatorSlots
 #define FRAC_EXTENSION_SLOTS 16  // vec4s reserved for new frame fields (FrameUniforms::extension)
-#define FRAC_WORKGROUP_SIZE 8  // 8x8 workgroups measured best on lavapipe (docs/performance.md)
+#define FRAC_WORKGROUP_SIZE 8    // 8x8 workgroups measured best on lavapipe (docs/performance.md)
 // Invocations of a workgroup over a list (the hit list's passes, the probe, the bench kernel):
 // as many as an 8x8 one, so the image passes that also run over the hit list keep their size.
 #define FRAC_LIST_WORKGROUP (FRAC_WORKGROUP_SIZE * FRAC_WORKGROUP_SIZE)
-#define FRAC_MAX_SAMPLES 64    // anti-aliasing samples per pixel
+#define FRAC_MAX_SAMPLES 64        // anti-aliasing samples per pixel
 #define FRAC_MAX_GRADIENT_STOPS 8  // must equal fractal::kMaxGradientStops
 #define FRAC_MAX_LIGHTS 8          // must equal scene::kMaxLights
 #define FRAC_MAX_BLUR_RADIUS 16
-#define FRAC_CONE_BLOCK 4  // pixels a side of the blocks march_cone.comp marches one cone for
-#define FRAC_SURFACE_WORKGROUP 64  // surface.comp's invocations per workgroup
-#define FRAC_SURFACE_HITS 2        // hits per surface.comp invocation (two DE chains, as the march's)
-#define FRAC_HIT_LIST_HEADER 8     // uints before the hit list's pixels (shaders/hit_list.glsl):
-#define FRAC_HIT_LIST_GROUPS 0     //   [0..2] the surface pass's indirect workgroup counts
-#define FRAC_HIT_LIST_COUNT 3      //   [3] the hits so far
-#define FRAC_HIT_LIST_TILE_START 4 //   [4] the first hit of the tile being marched
-#define FRAC_MARCH_REST_PARTS 5    // parts of a march in parts after the first (march.comp)
-#define FRAC_BLOCK_LIST_HEADER (4 + 4 * FRAC_MARCH_REST_PARTS)  // uints before the block list's blocks (shaders/block_list.glsl):
-#define FRAC_BLOCK_LIST_GROUPS 0   //   [0..2] the march's indirect workgroup counts
-#define FRAC_BLOCK_LIST_COUNT 3    //   [3] the blocks so far
+// Glow ends where falloff * DE reaches this: exp(-5) is 0.7 % (shade.comp glowAt).
+#define FRAC_GLOW_REACH 5.0
+#define FRAC_CONE_BLOCK 4           // pixels a side of the blocks march_cone.comp marches one cone for
+#define FRAC_SURFACE_WORKGROUP 64   // surface.comp's invocations per workgroup
+#define FRAC_SURFACE_HITS 2         // hits per surface.comp invocation (two DE chains, as the march's)
+#define FRAC_HIT_LIST_HEADER 8      // uints before the hit list's pixels (shaders/hit_list.glsl):
+#define FRAC_HIT_LIST_GROUPS 0      //   [0..2] the surface pass's indirect workgroup counts
+#define FRAC_HIT_LIST_COUNT 3       //   [3] the hits so far
+#define FRAC_HIT_LIST_TILE_START 4  //   [4] the first hit of the tile being marched
+#define FRAC_MARCH_REST_PARTS 5     // parts of a march in parts after the first (march.comp)
+#define FRAC_BLOCK_LIST_HEADER \
+  (4 + 4 * FRAC_MARCH_REST_PARTS)              // uints before the block list's blocks (shaders/block_list.glsl):
+#define FRAC_BLOCK_LIST_GROUPS 0               //   [0..2] the march's indirect workgroup counts
+#define FRAC_BLOCK_LIST_COUNT 3                //   [3] the blocks so far
 #define FRAC_RAY_LIST_GROUPS(k) (4 + 4 * (k))  // [4 + 4k + 0..2] rest part k's indirect workgroup counts
 #define FRAC_RAY_LIST_COUNT(k) (7 + 4 * (k))   // [7 + 4k] the rays the part before it left going
-#define FRAC_MARCH_GROUP_BLOCKS 8  // blocks per march.comp workgroup
-#define FRAC_MARCH_GROUP_RAYS (FRAC_MARCH_GROUP_BLOCKS * FRAC_CONE_BLOCK * FRAC_CONE_BLOCK)  // rays per workgroup of a rest part
-#define FRAC_MARCH_ROUND_TURNS 4   // the first part's turns come in rounds of this many (march.comp)
-#define FRAC_MARCH_FIRST_ROUNDS 4  // its rounds before the rays still going move on (16 turns) ...
+#define FRAC_MARCH_GROUP_BLOCKS 8              // blocks per march.comp workgroup
+#define FRAC_MARCH_GROUP_RAYS \
+  (FRAC_MARCH_GROUP_BLOCKS * FRAC_CONE_BLOCK * FRAC_CONE_BLOCK)  // rays per workgroup of a rest part
+#define FRAC_MARCH_ROUND_TURNS 4         // the first part's turns come in rounds of this many (march.comp)
+#define FRAC_MARCH_FIRST_ROUNDS 4        // its rounds before the rays still going move on (16 turns) ...
 #define FRAC_MARCH_FIRST_ROUNDS_EARLY 8  // ... or at most, where a SIMD row may end them early
-#define FRAC_MARCH_REST_TURNS 8    // turns of each rest part but the last, which goes on to the end
-#define FRAC_CONTINUATION_PITCH 1024  // a continued ray's pixel in its tile: x + y * this (tiles no larger)
-#define FRAC_CONTINUATION_WIDTH 1024  // texels a row of the continuation image (a power of two)
+#define FRAC_MARCH_REST_TURNS 8          // turns of each rest part but the last, which goes on to the end
+#define FRAC_CONTINUATION_PITCH 1024     // a continued ray's pixel in its tile: x + y * this (tiles no larger)
+#define FRAC_CONTINUATION_WIDTH 1024     // texels a row of the continuation image (a power of two)
 
 // flags.y: how the march colours a hit (scene::ColoringMode).
 #define FRAC_COLORING_SOLID 0
@@ -89,7 +93,9 @@ struct FrameUniforms {
   vec4 skyTop;     // rgb: linear top colour times intensity; w: 1 with the sky light, 0 without
   vec4 skyBottom;  // rgb: linear bottom colour times intensity; w: unused
   vec4 skyUp;      // xyz: the camera's unit up (the gradient's axis); w: unused
-  vec4 extension[FRAC_EXTENSION_SLOTS - 3];
+  vec4 glow;       // rgb: linear glow colour times strength; w: falloff (0: no glow)
+  vec4 glowReach;  // x: the DE beyond which there is no glow (FRAC_GLOW_REACH / falloff); yzw: unused
+  vec4 extension[FRAC_EXTENSION_SLOTS - 5];
   vec4 operatorData[FRAC_MAX_OPERATORS * FRAC_OPERATOR_SLOTS];
   // x, y: the first and last iteration operator k applies in (fractal::IterationRange; read only
   // for the operators with a range, shader::operatorCalls); zw unused.
@@ -98,7 +104,8 @@ struct FrameUniforms {
   // linear colour, w its position in 0..1, in increasing order.
   vec4 gradientStops[FRAC_MAX_GRADIENT_STOPS];
   // Every light (lightColor.w of them): [2k] xyz the direction it travels (w 0) or a point
-  // light's position (w 1); [2k + 1] rgb linear colour times intensity, w unused.
+  // light's position (w 1); [2k + 1] rgb linear colour times intensity, w tan(softness / 2)
+  // with shadows (0: hard), -1 without (shadow.comp).
   vec4 lights[2 * FRAC_MAX_LIGHTS];
 };
 
@@ -125,9 +132,8 @@ struct BlurPush {
 };
 
 #ifdef __cplusplus
-static_assert(sizeof(FrameUniforms) ==
-              16 * (24 + FRAC_EXTENSION_SLOTS + FRAC_MAX_OPERATORS * FRAC_OPERATOR_SLOTS + FRAC_MAX_OPERATORS +
-                    FRAC_MAX_GRADIENT_STOPS + 2 * FRAC_MAX_LIGHTS));
+static_assert(sizeof(FrameUniforms) == 16 * (24 + FRAC_EXTENSION_SLOTS + FRAC_MAX_OPERATORS * FRAC_OPERATOR_SLOTS +
+                                             FRAC_MAX_OPERATORS + FRAC_MAX_GRADIENT_STOPS + 2 * FRAC_MAX_LIGHTS));
 static_assert(sizeof(TilePush) == 16 && sizeof(PassPush) == 48 && sizeof(BlurPush) == 32);
 }  // namespace fracaleido::abi
 #endif

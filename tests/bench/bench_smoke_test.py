@@ -49,6 +49,7 @@ class QuickRun(unittest.TestCase):
             passes = ("cone", "march", "surface", "hbao", "blur", "shade", "copy")
             for key in passes:
                 self.assertTrue(positive(g[key]), (s["scene"], key))
+            self.assertEqual(g["shadow"], 0, s["scene"])  # no shadows in these scenes
             self.assertAlmostEqual(g["total"], sum(g[k] for k in passes),
                                    delta=0.5 * g["total"])  # a median of sums vs a sum of medians
             self.assertGreaterEqual(s["wall_ms"], 0.5 * g["total"])

@@ -1,9 +1,12 @@
 #!/usr/bin/env python3
 """tools/bench/fract-from-timeline against the matched pair (fixtures/devils-axis.mandelbulber.fract,
-a copy of ../shared/bench/devils-axis.fract, whose shape was checked against ours by eye) and its refusals.
+a copy of ../shared/bench/devils-axis.fract, whose shape was checked against ours by eye), its lights
+and shadows (the scenes devils-axis-shadows and -shadows-2, whose renders were checked against
+Mandelbulber2's by eye) and its refusals.
 
     fract_from_timeline_test.py SOURCE_DIR FRACALEIDO_BINARY
 """
+import json
 import os
 import subprocess
 import sys
@@ -14,11 +17,14 @@ import unittest
 SOURCE, FRACALEIDO = sys.argv[1], sys.argv[2]
 TOOL = os.path.join(SOURCE, "tools", "bench", "fract-from-timeline")
 SCENE = os.path.join(SOURCE, "tools", "bench", "scenes", "devils-axis.yaml")
+SHADOWS = os.path.join(SOURCE, "tools", "bench", "scenes", "devils-axis-shadows.yaml")
+SHADOWS_2 = os.path.join(SOURCE, "tools", "bench", "scenes", "devils-axis-shadows-2.yaml")
+LIGHT = "light: {direction: [-1, -1, -1], shadows: {enabled: false}}\n"  # devils-axis.yaml's
 REFERENCE = os.path.join(SOURCE, "tests", "bench", "fixtures", "devils-axis.mandelbulber.fract")
 
 
 def parse_fract(path):
-    """{(section, key): [values]} with numbers as floats."""
+    """{(section, key): [values]} with numbers as floats, but colours' hex words as they are."""
     entries, section = {}, None
     with open(path) as f:
         for line in f:
@@ -31,12 +37,21 @@ def parse_fract(path):
             key, _, value = line.rstrip(";").partition(" ")
             parsed = []
             for word in value.split():
+                if "colour" in key:
+                    parsed.append(word)
+                    continue
                 try:
                     parsed.append(float(word))
                 except ValueError:
                     parsed.append(word)
             entries[(section, key)] = parsed
     return entries
+
+
+def evaluated(timeline):
+    """`fracaleido eval`'s state of a timeline at time 0."""
+    done = subprocess.run([FRACALEIDO, "eval", timeline, "--time", "0"], capture_output=True, text=True, check=True)
+    return json.loads(done.stdout)
 
 
 def unit(v):
@@ -65,6 +80,23 @@ class FractFromTimeline(unittest.TestCase):
         # (2 tan(56 degrees / 2)); its default is a 53.13-degree view, not our 56.
         (fov,) = ours.pop(("main_parameters", "fov"))
         self.assertAlmostEqual(fov, 2 * math.tan(math.radians(28)), places=6)
+        # The hand-made file left the light and the shadows at Mandelbulber2's defaults: its light
+        # relative to the camera, its shadows on (penetrating, a 1-degree cone). Ours: the
+        # timeline's light, whose shadows are whatever its default is.
+        self.assertEqual(reference.pop(("main_parameters", "shadows_enabled")), ["true"])
+        shadows = evaluated(SCENE)["light"]["shadows"]
+        self.assertEqual(ours.pop(("main_parameters", "shadows_enabled")), ["true" if shadows["enabled"] else "false"])
+        cone = ours.pop(("main_parameters", "shadows_cone_angle"), None)
+        self.assertEqual(cone, [shadows["softness"] / 2] if shadows["enabled"] else None)
+        lights = {key: ours.pop(("main_parameters", key)) for key in
+                  ("main_light_alpha", "main_light_beta", "main_light_colour", "main_light_intensity",
+                   "main_light_position_relative", "penetrating_lights")}
+        self.assertAlmostEqual(lights["main_light_alpha"][0], 135, places=6)  # from (1, 1, 1)
+        self.assertAlmostEqual(lights["main_light_beta"][0], math.degrees(math.asin(1 / math.sqrt(3))), places=6)
+        self.assertEqual(lights["main_light_colour"], ["ffff", "ffff", "ffff"])
+        self.assertEqual(lights["main_light_intensity"], [1.0])
+        self.assertEqual(lights["main_light_position_relative"], ["false"])
+        self.assertEqual(lights["penetrating_lights"], ["false"])
         self.assertEqual(sorted(ours), sorted(reference))
         for key, values in reference.items():
             self.assertEqual(len(ours[key]), len(values), key)
@@ -86,6 +118,113 @@ class FractFromTimeline(unittest.TestCase):
         self.assertEqual(entries[("main_parameters", "ambient_occlusion_mode")], [2.0])
         self.assertEqual(entries[("main_parameters", "image_width")], [1280.0])  # the timeline's
         self.assertEqual(entries[("main_parameters", "N")], [36.0])  # 12 iterations x 3 slots
+
+    def with_lights(self, lights, name="lights.yaml"):
+        """devils-axis.yaml with `lights` (YAML text) for its light."""
+        with open(SCENE) as f:
+            text = f.read()
+        self.assertIn(LIGHT, text)
+        timeline = os.path.join(self.dir.name, name)
+        with open(timeline, "w") as f:
+            f.write(text.replace(LIGHT, lights))
+        return timeline
+
+    def test_shadows_off(self):
+        done, path = self.generate(self.with_lights("light: {direction: [-1, -1, -1], shadows: false}\n"))
+        self.assertEqual(done.returncode, 0, done.stderr)
+        entries = parse_fract(path)
+        self.assertEqual(entries[("main_parameters", "shadows_enabled")], ["false"])
+        self.assertEqual(entries[("main_parameters", "penetrating_lights")], ["false"])
+        self.assertNotIn(("main_parameters", "shadows_cone_angle"), entries)
+        self.assertFalse([key for _, key in entries if key.startswith("aux_light")])
+
+    def test_shadows_one_light(self):
+        done, path = self.generate(SHADOWS)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        entries = parse_fract(path)
+        self.assertEqual(entries[("main_parameters", "shadows_enabled")], ["true"])
+        # Mandelbulber2's soft range is tan(cone angle), ours tan(softness / 2): half our 2 degrees.
+        self.assertEqual(entries[("main_parameters", "shadows_cone_angle")], [1.0])
+        self.assertEqual(entries[("main_parameters", "penetrating_lights")], ["false"])
+        self.assertEqual(entries[("main_parameters", "main_light_alpha")], [135.0])
+        self.assertFalse([key for _, key in entries if key.startswith("aux_light")])
+        done, path = self.generate(SHADOWS, "--set", "light.shadows.softness=5", out="softer.fract")
+        self.assertEqual(done.returncode, 0, done.stderr)
+        self.assertEqual(parse_fract(path)[("main_parameters", "shadows_cone_angle")], [2.5])
+
+    def test_shadows_two_lights(self):
+        done, path = self.generate(SHADOWS_2)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        entries = parse_fract(path)
+        main = {key: value for (section, key), value in entries.items() if section == "main_parameters"}
+        self.assertEqual(main["shadows_enabled"], ["true"])
+        self.assertEqual(main["shadows_cone_angle"], [1.0])
+        self.assertEqual(main["penetrating_lights"], ["false"])
+        self.assertEqual(main["aux_light_enabled_1"], ["true"])
+        self.assertEqual(main["aux_light_position_1"], [1.6, -1.2, 0.3])
+        self.assertEqual(main["aux_light_colour_1"], ["ffff", "ffff", "ffff"])
+        # 2.20 lights an auxiliary light by 100 I / d^2 / 24, ours by I / d^2: our 2 is its 0.48.
+        self.assertAlmostEqual(main["aux_light_intensity_1"][0], 0.48, places=9)
+        self.assertEqual(main["aux_light_visibility"], [0.0])  # no glowing sprite where it stands
+        self.assertEqual(sorted(key for key in main if key.startswith("aux_light")),
+                         ["aux_light_colour_1", "aux_light_enabled_1", "aux_light_intensity_1",
+                          "aux_light_position_1", "aux_light_visibility"])
+
+    def test_light_directions_and_colours(self):
+        # Mandelbulber2 lights along (sin a cos b, -cos a cos b, sin b); ours along minus `direction`.
+        timeline = self.with_lights(
+            "lights:\n  - {direction: [-1, 0, 0], color: [1, 0.5, 0], intensity: 0.5, shadows: false}\n"
+            "  - {position: [0, 0, 2], color: [0.5, 1, 1], shadows: false}\n"
+            "  - {position: [1, 2, 3], intensity: 0, shadows: false}\n")
+        done, path = self.generate(timeline)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        entries = parse_fract(path)
+        main = {key: value for (section, key), value in entries.items() if section == "main_parameters"}
+        self.assertEqual((main["main_light_alpha"], main["main_light_beta"]), ([90.0], [0.0]))
+        self.assertEqual(main["main_light_colour"], ["ffff", "8000", "0000"])
+        self.assertEqual(main["main_light_intensity"], [0.5])
+        self.assertEqual(main["aux_light_colour_1"], ["8000", "ffff", "ffff"])
+        self.assertEqual(main["aux_light_intensity_1"], [0.24])
+        self.assertEqual(main["aux_light_position_2"], [1.0, 2.0, 3.0])
+        self.assertEqual(main["aux_light_intensity_2"], [0.0])
+        self.assertEqual(main["shadows_enabled"], ["false"])
+        for i, (direction, alpha, beta) in enumerate((("[0, 1, 0]", 0, 0), ("[0, 0, -1]", 0, 90), ("[1, 1, 0]", -45, 0))):
+            timeline = self.with_lights("light: {direction: %s}\n" % direction, name="d%d.yaml" % i)
+            done, path = self.generate(timeline, out="d%d.fract" % i)
+            self.assertEqual(done.returncode, 0, done.stderr)
+            entries = parse_fract(path)
+            self.assertAlmostEqual(entries[("main_parameters", "main_light_alpha")][0], alpha, places=6, msg=direction)
+            self.assertAlmostEqual(entries[("main_parameters", "main_light_beta")][0], beta, places=6, msg=direction)
+
+    def test_refuses_lights_it_cannot_map(self):
+        point = "{position: [1.6, -1.2, 0.3], shadows: {enabled: %s, softness: %s}}"
+        sun = "{direction: [-1, -1, -1], shadows: {enabled: %s, softness: 2}}"
+        cases = [
+            ([sun % "false", point % ("true", 2)], "lights[1].shadows: on where light 0's are off: Mandelbulber2 has "
+             "one shadows switch (shadows_enabled) for all its lights"),
+            ([sun % "true", point % ("false", 2)], "lights[1].shadows: off where light 0's are on: Mandelbulber2 has "
+             "one shadows switch (shadows_enabled) for all its lights"),
+            ([sun % "true", point % ("true", 2), point % ("true", 4)], "lights[2].shadows.softness: 4 degrees where "
+             "light 0's is 2: Mandelbulber2 has one soft-shadow cone (shadows_cone_angle) for all its lights"),
+            ([sun % "true", sun % "true"], "lights[1]: a second directional light: Mandelbulber2's auxiliary lights "
+             "are point lights"),
+            ([point % ("true", 2), point % ("true", 2)], "lights[0]: a point light first: Mandelbulber2's main light "
+             "is directional"),
+            ([sun % "false"] + [point % ("false", 2)] * 5, "lights: 6 lights; Mandelbulber2 2.20 has a main light and "
+             "4 auxiliary lights"),
+        ]
+        for i, (lights, message) in enumerate(cases):
+            with self.subTest(message=message):
+                timeline = self.with_lights("lights:\n" + "".join("  - %s\n" % light for light in lights),
+                                            name="refused%d.yaml" % i)
+                done, path = self.generate(timeline, out="refused%d.fract" % i)
+                self.assertEqual(done.returncode, 2)
+                self.assertEqual(done.stderr, timeline + ": error: " + message + "\n")
+                self.assertFalse(os.path.exists(path))
+        # Without shadows a softness is never used: lights may differ in it.
+        timeline = self.with_lights("lights:\n  - %s\n  - %s\n" % (sun % "false", point % ("false", 7)))
+        done, path = self.generate(timeline)
+        self.assertEqual(done.returncode, 0, done.stderr)
 
     def test_moonflake_radii_are_square_roots(self):
         done, path = self.generate(os.path.join(SOURCE, "tools", "bench", "scenes", "moonflake.yaml"))
@@ -133,6 +272,15 @@ class FractFromTimeline(unittest.TestCase):
         self.assertIn("exists (never overwritten)", done.stderr)
         with open(path) as f:
             self.assertEqual(f.read(), "mine\n")
+
+    def test_fracaleido_that_does_not_run(self):
+        path = os.path.join(self.dir.name, "out.fract")
+        missing = os.path.join(self.dir.name, "no-fracaleido")
+        done = subprocess.run([TOOL, SCENE, path, "--fracaleido", missing], capture_output=True, text=True)
+        self.assertEqual(done.returncode, 2)
+        self.assertEqual(done.stderr, "fract-from-timeline: error: --fracaleido: cannot run %s: No such file or "
+                         "directory\n" % missing)
+        self.assertFalse(os.path.exists(path))
 
     def test_bad_resolution_flag(self):
         done, path = self.generate(SCENE, "--resolution", "64by36")

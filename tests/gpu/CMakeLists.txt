@@ -2,7 +2,7 @@
 # validation error. Keep images small: lavapipe does ~40M DE evaluations per second.
 fracaleido_test(gpu_tests
   SOURCES context_test.cpp device_selection_test.cpp driver_filter_test.cpp tiles_test.cpp distance_probe_test.cpp frame_renderer_test.cpp
-    ao_pass_test.cpp shading_test.cpp sample_pattern_test.cpp pass_binding_test.cpp
+    ao_pass_test.cpp shading_test.cpp sample_pattern_test.cpp pass_binding_test.cpp shadow_test.cpp glow_test.cpp
   LIBS fracaleido_render
   LABEL gpu)
 # The frame's memory budget against made-up device limits, and the fault hook's values: no device needed.

@@ -52,15 +52,9 @@ std::vector<ReferencePixel> cpuMarch(const scene::FrameState& frame) {
   return pixels;
 }
 
-bool gpuHit(const FrameBuffers& f, size_t i) { return f.rgba[4 * i + 3] == 1.0f; }
-glm::vec3 gpuNormal(const FrameBuffers& f, size_t i) {
-  const std::vector<float>& normal = f.aovs[aov::kNormal];
-  return {normal[3 * i], normal[3 * i + 1], normal[3 * i + 2]};
-}
-glm::vec3 gpuPosition(const FrameBuffers& f, size_t i) {
-  const std::vector<float>& position = f.aovs[aov::kPosition];
-  return {position[3 * i], position[3 * i + 1], position[3 * i + 2]};
-}
+using testing::gpuHit;
+using testing::gpuNormal;
+using testing::gpuPosition;
 
 // The output contract (docs/output.md) for every pixel: A exactly 1 or 0; a miss has
 // RGB 0, normal 0 and depth +inf; a hit a unit normal and a finite positive depth.

@@ -85,6 +85,16 @@ inline FrameBuffers renderOnce(const scene::FrameState& frame, render::RendererO
   return renderer.render(frame);
 }
 
+// Whether pixel i of a one-sample frame is a hit (A is the coverage), and its normal and
+// position from the N and P AOVs.
+inline bool gpuHit(const FrameBuffers& f, size_t i) { return f.rgba[4 * i + 3] == 1.0f; }
+inline glm::vec3 aovVector(const FrameBuffers& f, size_t row, size_t i) {
+  const std::vector<float>& plane = f.aovs[row];
+  return {plane[3 * i], plane[3 * i + 1], plane[3 * i + 2]};
+}
+inline glm::vec3 gpuNormal(const FrameBuffers& f, size_t i) { return aovVector(f, aov::kNormal, i); }
+inline glm::vec3 gpuPosition(const FrameBuffers& f, size_t i) { return aovVector(f, aov::kPosition, i); }
+
 // Every plane bit for bit: the colour, each AOV of core/aovs.h's table, the background.
 inline bool sameBuffers(const FrameBuffers& a, const FrameBuffers& b) {
   const auto same = [](const std::vector<float>& x, const std::vector<float>& y) {

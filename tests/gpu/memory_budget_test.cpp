@@ -24,12 +24,12 @@ gpu::DeviceLimits lavapipeLike() {
 TEST(MemoryBudget, CountsEveryImageAndTheStagingBufferOfTheRenderer) {
   const FrameMemory m = frameMemory({1920, 1080}, kTiles512);
   EXPECT_EQ(m.planeBytes, 1920u * 1080u * 16u);     // rgba32f
-  EXPECT_EQ(m.images, 8);                           // surface, trap and the 6 outputs
+  EXPECT_EQ(m.images, 9);                           // surface, trap, glow and the 6 outputs
   EXPECT_EQ(m.halfPlaneBytes, 1920u * 1080u * 8u);  // rgba16f
-  EXPECT_EQ(m.halfImages, 3);                       // normal, AO and the blur's scratch
+  EXPECT_EQ(m.halfImages, 5);                       // normal, AO, the blur's scratch and two of shadows
   EXPECT_EQ(m.outputImages, 6);
   EXPECT_EQ(m.coneBytes, 480u * 270u * 16u);  // a texel per 4x4 block
-  EXPECT_EQ(m.imageBytes(), 8u * 33177600u + 3u * 16588800u + m.coneBytes);
+  EXPECT_EQ(m.imageBytes(), 9u * 33177600u + 5u * 16588800u + m.coneBytes);
   // A band of 182 rows of 6 outputs (184320 bytes a row) is the most that fits 32 MiB.
   EXPECT_EQ(m.bandRows, 182);
   EXPECT_EQ(m.stagingBytes, 182u * 184320u);
@@ -54,7 +54,7 @@ TEST(MemoryBudget, CountsEveryImageAndTheStagingBufferOfTheRenderer) {
   // Tiles larger than FRAC_CONTINUATION_PITCH march in one part.
   EXPECT_EQ(frameMemory({1920, 1080}, {.tileSize = 2048, .marchRays = 8}).continuationBytes, 0u);
   EXPECT_GT(frameMemory({1920, 1080}, {.tileSize = 1024, .marchRays = 8}).continuationBytes, 0u);
-  EXPECT_EQ(m.totalBytes(), 8u * 33177600u + 3u * 16588800u + m.coneBytes + 182u * 184320u + m.hitListBytes +
+  EXPECT_EQ(m.totalBytes(), 9u * 33177600u + 5u * 16588800u + m.coneBytes + 182u * 184320u + m.hitListBytes +
                                 m.blockListBytes + m.fixedBytes);
   EXPECT_GT(m.fixedBytes, 0u);  // the uniform block
   // Beyond kHitListBudgetBytes or one storage buffer, one 512x512 (or smaller) tile's.
@@ -63,13 +63,29 @@ TEST(MemoryBudget, CountsEveryImageAndTheStagingBufferOfTheRenderer) {
   EXPECT_EQ(frameMemory({7680, 4320}, kTiles512).hitListBytes, (8u + 512u * 512u) * 4u);
   EXPECT_EQ(frameMemory({7680, 4320}, {.tileSize = 100}).hitListBytes, (8u + 100u * 100u) * 4u);
   EXPECT_EQ(frameMemory({5120, 2880}, kTiles512).hitListBytes, (8u + 5120u * 2880u) * 4u);
-  // 4K: each plane 126.6 MiB, 8 of them and 3 half planes 1.17 GiB; 8K four times the images, the same staging.
+  // 4K: each plane 126.6 MiB, 9 of them and 5 half planes 1.42 GiB; 8K four times the images, the same staging.
   const FrameMemory uhd = frameMemory({3840, 2160}, kTiles512);
   EXPECT_EQ(uhd.planeBytes, 132710400u);
   EXPECT_EQ(uhd.bandRows, 91);
   const FrameMemory eightK = frameMemory({7680, 4320}, kTiles512);
-  EXPECT_EQ(eightK.imageBytes(), uint64_t{8} * 530841600u + uint64_t{3} * 265420800u + 1920u * 1080u * 16u);
+  EXPECT_EQ(eightK.imageBytes(), uint64_t{9} * 530841600u + uint64_t{5} * 265420800u + 1920u * 1080u * 16u);
   EXPECT_EQ(eightK.stagingBytes, uint64_t{45} * 7680u * 16u * 6u);
+}
+
+// The shadows' and the glow's images only where the frames need them (RendererOptions::shadows,
+// shadowsBeyondFourLights, glow): else a texel each stands in.
+TEST(MemoryBudget, TheShadowAndGlowImagesOnlyWhereWanted) {
+  const FrameMemory all = frameMemory({1920, 1080}, kTiles512);
+  const FrameMemory none =
+      frameMemory({1920, 1080}, {.tileSize = 512, .shadows = false, .shadowsBeyondFourLights = false, .glow = false});
+  EXPECT_EQ(none.images, 8);
+  EXPECT_EQ(none.halfImages, 3);
+  EXPECT_EQ(none.standInBytes, 16u + 8u + 8u);
+  EXPECT_EQ(all.imageBytes() - none.imageBytes(), 33177600u + 2u * 16588800u - 32u);
+  const FrameMemory shadows =
+      frameMemory({1920, 1080}, {.tileSize = 512, .shadowsBeyondFourLights = false, .glow = false});
+  EXPECT_EQ(shadows.halfImages, 4);
+  EXPECT_EQ(shadows.images, 8);
 }
 
 // The automatic tile size (0) is the device's to choose (render::resolvedOptions): counting
@@ -82,9 +98,9 @@ TEST(MemoryBudget, RefusesATileSizeLeftToTheDevice) {
 
 TEST(MemoryBudget, WithoutAovsOnlyTheColourOutputIsAllocatedAndCopied) {
   const FrameMemory m = frameMemory({3840, 2160}, {.tileSize = 512, .aovs = false});
-  EXPECT_EQ(m.images, 3);  // surface, trap and the colour; normal, AO and the blur's scratch are half floats
+  EXPECT_EQ(m.images, 4);  // surface, trap, glow and the colour; normal, AO, the blur's scratch, shadows: half
   EXPECT_EQ(m.outputImages, 1);
-  EXPECT_EQ(m.imageBytes(), 3u * 132710400u + 3u * 66355200u + 960u * 540u * 16u);  // and the cone pass's image
+  EXPECT_EQ(m.imageBytes(), 4u * 132710400u + 5u * 66355200u + 960u * 540u * 16u);  // and the cone pass's image
   EXPECT_EQ(m.bandRows, 546);                                                       // 61440 bytes a row
   EXPECT_EQ(m.stagingBytes, 546u * 61440u);
   EXPECT_EQ(frameMemory({1280, 720}, {.tileSize = 512, .aovs = false}).bandRows, 720);  // all of it in 14 MiB
@@ -119,7 +135,7 @@ TEST(MemoryBudget, APlaneBeyondOneAllocationIsRefused) {
             "16384x16384 needs 4 GiB per image, more than the 2 GiB llvmpipe allocates at once");
   // 16384x8192 is exactly 2 GiB per image: allowed by that rule, but 19 GiB in all.
   EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 8192}, kTiles512), lavapipeLike(), "llvmpipe"),
-            "16384x8192 needs 19 GiB of device memory (8 images of 2 GiB, 3 of 1 GiB and a 32 MiB read-back buffer), "
+            "16384x8192 needs 23 GiB of device memory (9 images of 2 GiB, 5 of 1 GiB and a 32 MiB read-back buffer), "
             "llvmpipe "
             "has 16 GiB");
 }
@@ -132,13 +148,13 @@ TEST(MemoryBudget, SeparateHeapsAreCheckedEachForItsOwnAllocations) {
   // 7680x4320: 8 images of 506 MiB and 3 of 253 MiB = 4.7 GiB of VRAM, fine; 16384x8192: 19 GiB, not.
   EXPECT_EQ(whyFrameDoesNotFit(frameMemory({7680, 4320}, kTiles512), limits, "gpu0"), std::nullopt);
   EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 8192}, kTiles512), limits, "gpu0"),
-            "16384x8192 needs 19 GiB of device memory (8 images of 2 GiB, 3 of 1 GiB and a 32 MiB read-back buffer), "
+            "16384x8192 needs 23 GiB of device memory (9 images of 2 GiB, 5 of 1 GiB and a 32 MiB read-back buffer), "
             "gpu0 has "
             "8 GiB for images");
   limits.imageHeapBytes = 64 * kGiB;
   limits.bufferHeapBytes = 16 << 20;  // a 16 MiB window of host-visible memory: less than the staging buffer
   EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 8192}, kTiles512), limits, "gpu0"),
-            "16384x8192 needs 19 GiB of device memory (8 images of 2 GiB, 3 of 1 GiB and a 32 MiB read-back buffer), "
+            "16384x8192 needs 23 GiB of device memory (9 images of 2 GiB, 5 of 1 GiB and a 32 MiB read-back buffer), "
             "gpu0 has "
             "16 MiB for host-visible buffers");
   EXPECT_EQ(whyFrameDoesNotFit(frameMemory({16384, 8192}, {.tileSize = 512, .readbackRows = 8}), limits, "gpu0"),
@@ -150,7 +166,7 @@ TEST(MemoryBudget, ASharedHeapHoldsImagesAndBuffersTogether) {
   limits.imageHeapBytes = limits.bufferHeapBytes = 2 * kGiB;  // the heap lavapipe reports, taken literally
   EXPECT_EQ(whyFrameDoesNotFit(frameMemory({3840, 2160}, kTiles512), limits, "llvmpipe"), std::nullopt);  // 1.24 GiB
   EXPECT_EQ(whyFrameDoesNotFit(frameMemory({5760, 3240}, kTiles512), limits, "llvmpipe"),
-            "5760x3240 needs 2.7 GiB of device memory (8 images of 285 MiB, 3 of 142 MiB and a 32 MiB read-back "
+            "5760x3240 needs 3.2 GiB of device memory (9 images of 285 MiB, 5 of 142 MiB and a 32 MiB read-back "
             "buffer), llvmpipe has 2 GiB");
 }
 

@@ -16,12 +16,16 @@ TEST(PackFrameUniforms, LightsAndGradientStopsInTheirSlotsAndNoMoreThanTheyHold)
   point.position = {1, 2, 3};
   point.color = {0.5f, 1, 0.25f};
   point.intensity = 2;
+  point.shadows = true;
+  point.shadowSoftnessDegrees = 90;  // tan(45 degrees) = 1
   frame.lights = {scene::LightState{}, point};
   frame.coloring.gradient = {{0, {0, 0, 0}}, {1, {1, 0.5f, 0}}};
   const abi::FrameUniforms u = packFrameUniforms(frame);
   EXPECT_EQ(u.lightColor.w, 2.0f);
+  EXPECT_EQ(u.lights[1].w, -1.0f) << "no shadows";
   EXPECT_EQ(u.lights[2], glm::vec4(1, 2, 3, 1));
-  EXPECT_EQ(u.lights[3], glm::vec4(1, 2, 0.5f, 0));
+  EXPECT_EQ(glm::vec3(u.lights[3]), glm::vec3(1, 2, 0.5f));
+  EXPECT_NEAR(u.lights[3].w, 1.0f, 1e-6f) << "tan(softness / 2)";
   EXPECT_EQ(u.paletteC.w, 2.0f);
   EXPECT_EQ(u.gradientStops[1], glm::vec4(1, 0.5f, 0, 1));
 

@@ -136,7 +136,8 @@ TEST(RenderJob, AnExrStillHasEveryChannel) {
   auto input = OIIO::ImageInput::open(still.output.string());
   ASSERT_TRUE(input);
   EXPECT_EQ(input->spec().channelnames,
-            (std::vector<std::string>{"R", "G", "B", "A", "Z", "AO", "steps", "N.X", "N.Y", "N.Z", "P.X", "P.Y", "P.Z",
+            (std::vector<std::string>{"R",        "G",        "B",        "A",      "Z",      "AO",    "shadow",
+                                      "steps",    "N.X",      "N.Y",      "N.Z",    "P.X",    "P.Y",   "P.Z",
                                       "albedo.R", "albedo.G", "albedo.B", "trap.X", "trap.Y", "trap.Z"}));
 }
 

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <fstream>
 #include <iterator>
+#include <numeric>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -60,6 +61,7 @@ constexpr ChannelRule kChannels[] = {
     {"N.Y", 0.02f, false},
     {"N.Z", 0.02f, false},
     {"AO", 0.02f, false},
+    {"shadow", 0.02f, false},
     {"albedo.R", 0.01f, false},
     {"albedo.G", 0.01f, false},
     {"albedo.B", 0.01f, false},
@@ -92,22 +94,20 @@ Image readImage(const std::filesystem::path& path) {
   return image;
 }
 
-}  // namespace
-
-class ReferenceImage : public ::testing::TestWithParam<Reference> {};
-
-TEST_P(ReferenceImage, EveryChannelMatchesWithinItsTolerance) {
-  const Reference ref = GetParam();
-  const std::string name = ref.timeline + "-" + std::to_string(ref.frame) + ".exr";
-  const Image expected = readImage(std::string(FRACALEIDO_SOURCE_DIR) + "/tests/reference/images/" + name);
-  ASSERT_GT(expected.spec.width, 0) << "tests/reference/images/" << name << " (tools/reference-images makes it)";
-
+// Renders frame `frame` of timelines/`timeline`.yaml at 64x36 (or `resolution`) as an EXR, with `flags`.
+Image renderReference(const std::string& timeline, int frame, const std::string& flags = "",
+                      const std::string& resolution = "64x36") {
   TempDir dir;
-  const std::string timeline = std::string(FRACALEIDO_SOURCE_DIR) + "/timelines/" + ref.timeline + ".yaml";
-  const CommandResult result = runFracaleido("still " + timeline + " --frame " + std::to_string(ref.frame) +
-                                             " --resolution 64x36 -o " + (dir / "frame.exr").string());
-  ASSERT_EQ(result.exitCode, 0) << result.err;
-  const Image actual = readImage(dir / "frame.exr");
+  const std::string path = std::string(FRACALEIDO_SOURCE_DIR) + "/timelines/" + timeline + ".yaml";
+  const CommandResult result = runFracaleido("still " + path + " --frame " + std::to_string(frame) + " --resolution " +
+                                             resolution + " " + flags + " -o " + (dir / "frame.exr").string());
+  EXPECT_EQ(result.exitCode, 0) << result.err;
+  return readImage(dir / "frame.exr");
+}
+
+// Every channel of `actual` against `expected` (`name`) by kChannels' rules.
+void expectMatches(const Image& actual, const Image& expected, const std::string& name) {
+  ASSERT_GT(expected.spec.width, 0) << "tests/reference/images/" << name << " (tools/reference-images makes it)";
   ASSERT_EQ(actual.spec.width, expected.spec.width);
   ASSERT_EQ(actual.spec.height, expected.spec.height);
 
@@ -146,6 +146,64 @@ TEST_P(ReferenceImage, EveryChannelMatchesWithinItsTolerance) {
     if (bothHit > 0) {
       EXPECT_LE(sum / double(bothHit), 0.1 * rule.tolerance) << "mean difference";
     }
+  }
+}
+
+}  // namespace
+
+class ReferenceImage : public ::testing::TestWithParam<Reference> {};
+
+TEST_P(ReferenceImage, EveryChannelMatchesWithinItsTolerance) {
+  const Reference ref = GetParam();
+  const std::string name = ref.timeline + "-" + std::to_string(ref.frame) + ".exr";
+  expectMatches(renderReference(ref.timeline, ref.frame),
+                readImage(std::string(FRACALEIDO_SOURCE_DIR) + "/tests/reference/images/" + name), name);
+}
+
+// The seed's bare look is one snippet away from the defaults (docs/shading.md, "Defaults"):
+// with it, the seed's presets are the pictures they were before the defaults changed
+// (images/seed-look/, the references of that time).
+TEST(SeedLook, TheSnippetGivesThePresetsTheirFormerPictures) {
+  const std::string seedLook =
+      "--set render.samples=1 --set light.shadows.enabled=false --set sky.enabled=false --set shading.ambient=0.2 "
+      "--set shading.specular=0 --set shading.shininess=4 --set ao.radius=0.1 --set ao.strength=1";
+  for (const std::string timeline : {"devils-hedron", "moonflake"}) {
+    const std::string name = "seed-look/" + timeline + "-0.exr";
+    expectMatches(renderReference(timeline, 0, seedLook),
+                  readImage(std::string(FRACALEIDO_SOURCE_DIR) + "/tests/reference/images/" + name), name);
+  }
+}
+
+// AO that reads (docs/shading.md, "Defaults"): on the seed's presets at every default, 640x360,
+// the AO channel's 10th percentile over the hit pixels is at most 0.75, and the darkest
+// quartile of those pixels is at least 10 % darker with AO than without.
+TEST(DefaultLook, AoDarkensTheCrevicesVisibly) {
+  for (const std::string timeline : {"devils-hedron", "moonflake"}) {
+    SCOPED_TRACE(timeline);
+    const Image on = renderReference(timeline, 0, "", "640x360");
+    const Image off = renderReference(timeline, 0, "--set ao.enabled=false", "640x360");
+    ASSERT_EQ(on.spec.image_pixels(), off.spec.image_pixels());
+    const int r = on.spec.channelindex("R"), g = on.spec.channelindex("G"), b = on.spec.channelindex("B");
+    const int a = on.spec.channelindex("A"), ao = on.spec.channelindex("AO");
+    const auto luminance = [&](const Image& image, size_t p) {
+      return 0.2126 * image.at(p, r) + 0.7152 * image.at(p, g) + 0.0722 * image.at(p, b);
+    };
+    std::vector<size_t> hits;
+    for (size_t p = 0; p < on.spec.image_pixels(); ++p)
+      if (on.at(p, a) == 1.0f && off.at(p, a) == 1.0f) hits.push_back(p);
+    ASSERT_GT(hits.size(), 10000u);
+    std::vector<float> occlusion;
+    for (const size_t p : hits) occlusion.push_back(on.at(p, ao));
+    const auto tenth = occlusion.begin() + static_cast<std::ptrdiff_t>(occlusion.size() / 10);
+    std::nth_element(occlusion.begin(), tenth, occlusion.end());
+    EXPECT_LE(*tenth, 0.75f) << "the AO channel's 10th percentile";
+    std::sort(hits.begin(), hits.end(), [&](size_t x, size_t y) { return luminance(on, x) < luminance(on, y); });
+    hits.resize(hits.size() / 4);
+    const double withAo =
+        std::accumulate(hits.begin(), hits.end(), 0.0, [&](double sum, size_t p) { return sum + luminance(on, p); });
+    const double withoutAo =
+        std::accumulate(hits.begin(), hits.end(), 0.0, [&](double sum, size_t p) { return sum + luminance(off, p); });
+    EXPECT_LE(withAo, 0.9 * withoutAo) << "the darkest quartile, with AO against without";
   }
 }
 

@@ -40,7 +40,7 @@ TEST(EvalJson, MirrorsTheTimelineWithEveryDefaultResolved) {
       "  \"time\": 1.5,\n"
       "  \"frame\": 36,\n"
       "  \"output\": {\"resolution\": [1280, 720], \"fps\": 24, \"frames\": 48, \"duration\": 2},\n"
-      "  \"render\": {\"max_steps\": 200, \"max_distance\": 30, \"detail\": 1, \"samples\": 1, \"over_relaxation\": "
+      "  \"render\": {\"max_steps\": 200, \"max_distance\": 30, \"detail\": 1, \"samples\": 4, \"over_relaxation\": "
       "1},\n"
       "  \"fractal\": {\n"
       "    \"iterations\": 25,\n"
@@ -54,30 +54,35 @@ TEST(EvalJson, MirrorsTheTimelineWithEveryDefaultResolved) {
       "    ]\n"
       "  },\n"
       "  \"camera\": {\"position\": [0, 3, 4], \"look_at\": [0, 0, 0], \"up\": [0, 1, 0], \"fov\": 60, \"roll\": 0},\n"
-      "  \"light\": {\"direction\": [-0.57735026, -0.57735026, -0.57735026], \"color\": [1, 1, 1], \"intensity\": 1},\n"
-      "  \"shading\": {\"ambient\": 0.2, \"diffuse\": 0.8, \"specular\": 0, \"shininess\": 4},\n"
+      "  \"light\": {\"direction\": [-0.57735026, -0.57735026, -0.57735026], \"color\": [1, 1, 1], \"intensity\": 1, "
+      "\"shadows\": {\"enabled\": true, \"softness\": 2}},\n"
+      "  \"shading\": {\"ambient\": 0.4, \"diffuse\": 0.8, \"specular\": 0.3, \"shininess\": 32},\n"
       "  \"coloring\": {\"mode\": \"orbit_trap\", \"colors\": [[1, 0.3, 0.1], [0.2, 0.8, 0.3], [0.1, 0.3, 1]], "
       "\"color\": [0.8, 0.8, 0.8], \"point\": [1, 1, 1], \"plane\": {\"normal\": [0, 0, 1], \"distance\": 0}, "
       "\"palette\": {\"a\": [0.55, 0.5, 0.45], \"b\": [0.4, 0.35, 0.3], \"c\": [1, 1, 1], \"d\": [0, 0.15, 0.3]}, "
       "\"palette_frequency\": 1, \"palette_offset\": 0},\n"
-      "  \"ao\": {\"enabled\": true, \"mode\": \"hbao\", \"radius\": 0.1, \"directions\": 8, \"steps\": 6, "
-      "\"strength\": 1, \"angle_bias\": 10, \"blur_radius\": 4, \"blur_sharpness\": 25},\n"
+      "  \"ao\": {\"enabled\": true, \"mode\": \"hbao\", \"radius\": 0.2, \"directions\": 8, \"steps\": 6, "
+      "\"strength\": 2, \"angle_bias\": 10, \"blur_radius\": 4, \"blur_sharpness\": 25},\n"
       "  \"background\": [0, 0, 0],\n"
       "  \"fog\": {\"enabled\": false, \"density\": 0.1},\n"
       "  \"color_management\": {\"config\": \"builtin\", \"display\": \"sRGB\", \"view\": \"Standard\", \"exposure\": "
       "0},\n"
-      "  \"sky\": {\"enabled\": false, \"top\": [0.65, 0.7, 0.8], \"bottom\": [0.2, 0.18, 0.16], \"intensity\": 1}\n"
+      "  \"sky\": {\"enabled\": true, \"top\": [0.65, 0.7, 0.8], \"bottom\": [0.2, 0.18, 0.16], \"intensity\": 1},\n"
+      "  \"glow\": {\"enabled\": false, \"color\": [0.4, 0.6, 1], \"strength\": 0.5, \"falloff\": 20}\n"
       "}\n");
 }
 
 TEST(EvalJson, ALightListPrintsAsAList) {
   const Timeline t = parseTimeline(
       "version: 1\nfractal:\n  operators: [box_fold: {}]\ncamera:\n  position: [0, 0, 4]\n"
-      "lights: [{direction: [0, 0, -1]}, {position: [1, 2, 3], color: [1, 0.5, 0], intensity: 3}]\n",
+      "lights: [{direction: [0, 0, -1], shadows: true},\n"
+      "         {position: [1, 2, 3], color: [1, 0.5, 0], intensity: 3, shadows: {enabled: true, softness: 0}}]\n",
       "t.yaml");
   const std::string json = evaluatedJson(t, 0);
-  EXPECT_NE(json.find("  \"lights\": [{\"direction\": [0, 0, -1], \"color\": [1, 1, 1], \"intensity\": 1}, "
-                      "{\"position\": [1, 2, 3], \"color\": [1, 0.5, 0], \"intensity\": 3}],\n"),
+  EXPECT_NE(json.find("  \"lights\": [{\"direction\": [0, 0, -1], \"color\": [1, 1, 1], \"intensity\": 1, "
+                      "\"shadows\": {\"enabled\": true, \"softness\": 2}}, "
+                      "{\"position\": [1, 2, 3], \"color\": [1, 0.5, 0], \"intensity\": 3, "
+                      "\"shadows\": {\"enabled\": true, \"softness\": 0}}],\n"),
             std::string::npos)
       << json;
   EXPECT_EQ(json.find("\"light\":"), std::string::npos);
@@ -90,7 +95,7 @@ TEST(EvalJson, TheSkyAsWrittenAndAnimated) {
       "sky: {enabled: true, top: [1, 0.5, 0], intensity: {keys: [{time: 0s, value: 0}, {time: 1s, value: 2}]}}\n",
       "t.yaml");
   EXPECT_NE(evaluatedJson(t, 0.5).find("  \"sky\": {\"enabled\": true, \"top\": [1, 0.5, 0], \"bottom\": [0.2, 0.18, "
-                                       "0.16], \"intensity\": 1}\n"),
+                                       "0.16], \"intensity\": 1},\n"),
             std::string::npos)
       << evaluatedJson(t, 0.5);
   // The frame's colours are linear: sRGB 0.5 is 0.214.

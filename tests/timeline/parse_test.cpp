@@ -58,17 +58,20 @@ TEST(TimelineParse, MinimalTimelineResolvesEveryFrameStateField) {
   EXPECT_EQ(s.march.maxSteps, 200);
   EXPECT_FLOAT_EQ(s.march.maxDistance, 29.0f);  // auto: |(0,0,4)| + 25
   EXPECT_EQ(s.march.detail, 1.0f);
-  EXPECT_EQ(s.march.samples, 1);
+  EXPECT_EQ(s.march.samples, 4);
   EXPECT_EQ(s.march.overRelaxation, 1.0f);  // the seed's plain march unless asked
 
   expectVec3(s.lights[0].direction, {-0.577350269f, -0.577350269f, -0.577350269f});
   expectVec3(s.lights[0].color, {1, 1, 1});
   EXPECT_EQ(s.lights[0].intensity, 1.0f);
+  EXPECT_TRUE(s.lights[0].shadows);
+  EXPECT_EQ(s.lights[0].shadowSoftnessDegrees, 2.0f);
+  EXPECT_TRUE(s.sky.enabled);
 
-  EXPECT_FLOAT_EQ(s.shading.ambient, 0.2f);
+  EXPECT_FLOAT_EQ(s.shading.ambient, 0.4f);
   EXPECT_FLOAT_EQ(s.shading.diffuse, 0.8f);
-  EXPECT_FLOAT_EQ(s.shading.specular, 0.0f);
-  EXPECT_FLOAT_EQ(s.shading.shininess, 4.0f);
+  EXPECT_FLOAT_EQ(s.shading.specular, 0.3f);
+  EXPECT_FLOAT_EQ(s.shading.shininess, 32.0f);
 
   EXPECT_EQ(s.coloring.mode, scene::ColoringMode::OrbitTrap);
   expectVec3(s.coloring.colors[0], {1, kLinear03, kLinear01});
@@ -77,10 +80,10 @@ TEST(TimelineParse, MinimalTimelineResolvesEveryFrameStateField) {
   expectVec3(s.coloring.solid, {kLinear08, kLinear08, kLinear08});
 
   EXPECT_TRUE(s.ao.enabled);
-  EXPECT_FLOAT_EQ(s.ao.radius, 0.1f);
+  EXPECT_FLOAT_EQ(s.ao.radius, 0.2f);
   EXPECT_EQ(s.ao.directions, 8);
   EXPECT_EQ(s.ao.steps, 6);
-  EXPECT_FLOAT_EQ(s.ao.strength, 1.0f);
+  EXPECT_FLOAT_EQ(s.ao.strength, 2.0f);
 
   expectVec3(s.background, {0, 0, 0});
   EXPECT_EQ(s.exposure, 0.0f);
@@ -114,12 +117,16 @@ TEST(TimelineParse, WrittenValuesKeepTheirLineAndColumn) {
   EXPECT_EQ(t.displayPath, file);
   EXPECT_EQ(t.output.resolution.loc.toString(), file + ":4:15");
   EXPECT_EQ(t.camera.fovDegrees.loc.toString(), file + ":26:8");
-  EXPECT_EQ(t.coloring.colors[1].loc.toString(), file + ":39:23");
+  EXPECT_EQ(t.coloring.colors[1].loc.toString(), file + ":40:23");
   EXPECT_EQ(t.fractal.operators[1].loc.toString(), file + ":19:7");
   EXPECT_EQ(t.fractal.operators[1].number("angle").loc.toString(), file + ":19:42");
-  EXPECT_EQ(t.colorManagement.exposure.loc.toString(), file + ":53:13");
+  EXPECT_EQ(t.colorManagement.exposure.loc.toString(), file + ":54:13");
   EXPECT_EQ(t.render.overRelaxation.loc.toString(), file + ":12:20");
-  EXPECT_EQ(t.sky.intensity.loc.toString(), file + ":58:14");
+  EXPECT_EQ(t.sky.intensity.loc.toString(), file + ":59:14");
+  EXPECT_EQ(t.lights[0].shadowSoftness.loc.toString(), file + ":32:38");
+  EXPECT_TRUE(t.lights[0].shadows.value);
+  EXPECT_EQ(t.glow.falloff.loc.toString(), file + ":64:12");
+  EXPECT_TRUE(t.glow.enabled.value);
   EXPECT_TRUE(t.sky.enabled.value);
   EXPECT_EQ(t.sky.top.value, glm::vec3(0.9f, 0.9f, 1));
 }

@@ -160,13 +160,64 @@ TEST(ShadingKeys, ALightListWithAPointLight) {
             "t.yaml:7:9: error: lights: write one light (light) or a list of them (lights), not both");
   EXPECT_EQ(errorOf("lights: []\n"), "t.yaml:6:9: error: lights: expected 1 to 8 lights, got 0");
   EXPECT_EQ(errorOf("light: {position: [1, 1, 1]}\n"),
-            "t.yaml:6:9: error: light.position: unknown key (valid keys: direction, color, intensity)");
+            "t.yaml:6:9: error: light.position: unknown key (valid keys: direction, color, intensity, shadows)");
+}
+
+TEST(ShadingKeys, ShadowsPerLightWithAnAnimatableSoftness) {
+  const scene::FrameState defaults = evaluateText("");
+  EXPECT_TRUE(defaults.lights[0].shadows);
+  EXPECT_FLOAT_EQ(defaults.lights[0].shadowSoftnessDegrees, 2.0f);
+  const Timeline t = parseTimeline(kBase +
+                                       "output: {fps: 10, duration: 1s}\n"
+                                       "lights:\n"
+                                       "  - {direction: [0, 0, -1], shadows: {enabled: true, softness: "
+                                       "{keys: [{time: 0s, value: 0}, {time: 1s, value: 8}]}}}\n"
+                                       "  - {position: [1, 2, 3], shadows: true}\n"
+                                       "  - {position: [1, 2, 3], shadows: {enabled: false, softness: 5}}\n",
+                                   "t.yaml");
+  const scene::FrameState s = evaluate(t, 0.5);
+  EXPECT_TRUE(s.lights[0].shadows);
+  EXPECT_FLOAT_EQ(s.lights[0].shadowSoftnessDegrees, 4.0f);
+  EXPECT_TRUE(s.lights[1].shadows) << "shadows: true is {enabled: true}";
+  EXPECT_FLOAT_EQ(s.lights[1].shadowSoftnessDegrees, 2.0f);
+  EXPECT_FALSE(s.lights[2].shadows);
+  EXPECT_FLOAT_EQ(s.lights[2].shadowSoftnessDegrees, 5.0f);
+  EXPECT_FALSE(evaluateText("light: {shadows: false}\n").lights[0].shadows);
+  // A --set reaches them as `eval` names them.
+  const std::vector<Override> sets = {parseOverride("light.shadows.enabled=false"),
+                                      parseOverride("light.shadows.softness=0")};
+  const scene::FrameState set = evaluate(parseTimeline(kBase, "t.yaml", sets), 0);
+  EXPECT_FALSE(set.lights[0].shadows);
+  EXPECT_EQ(set.lights[0].shadowSoftnessDegrees, 0.0f);
+  EXPECT_EQ(errorOf("light: {shadows: {softness: 95}}\n"),
+            "t.yaml:6:29: error: light.shadows.softness: must be between 0 and 90, got 95");
+  EXPECT_EQ(errorOf("light: {shadows: {enabeld: true}}\n"),
+            "t.yaml:6:19: error: light.shadows.enabeld: unknown key (did you mean 'enabled'?)");
+  EXPECT_EQ(errorOf("light: {shadows: sometimes}\n"),
+            "t.yaml:6:18: error: light.shadows: expected true or false, got 'sometimes'");
+}
+
+TEST(ShadingKeys, GlowDefaultsWrittenValuesAndMistakes) {
+  EXPECT_FALSE(evaluateText("").glow.enabled);
+  const scene::FrameState s = evaluateText(
+      "output: {fps: 10, duration: 1s}\n"
+      "glow: {enabled: true, color: [1, 0.5, 0], strength: {keys: [{time: 0s, value: 0}, {time: 1s, value: 2}]}, "
+      "falloff: 8}\n",
+      0.5);
+  EXPECT_TRUE(s.glow.enabled);
+  EXPECT_NEAR(s.glow.color.g, 0.21404f, 1e-4f) << "sRGB 0.5, decoded";
+  EXPECT_FLOAT_EQ(s.glow.strength, 1.0f);
+  EXPECT_FLOAT_EQ(s.glow.falloff, 8.0f);
+  EXPECT_EQ(errorOf("glow: {falloff: 0}\n"), "t.yaml:6:17: error: glow.falloff: must be greater than 0, got 0");
+  EXPECT_EQ(errorOf("glow: {strength: -1}\n"), "t.yaml:6:18: error: glow.strength: must be at least 0, got -1");
+  EXPECT_EQ(errorOf("glow: {colour: [1, 1, 1]}\n"),
+            "t.yaml:6:8: error: glow.colour: unknown key (did you mean 'color'?)");
 }
 
 TEST(ShadingKeys, SkyDefaultsAndWrittenValues) {
-  const scene::FrameState off = evaluateText("");
-  EXPECT_FALSE(off.sky.enabled);
-  const scene::FrameState s = evaluateText("sky: {enabled: true, bottom: [1, 1, 1], intensity: 0.5}\n");
+  EXPECT_TRUE(evaluateText("").sky.enabled);
+  EXPECT_FALSE(evaluateText("sky: {enabled: false}\n").sky.enabled);
+  const scene::FrameState s = evaluateText("sky: {bottom: [1, 1, 1], intensity: 0.5}\n");
   EXPECT_TRUE(s.sky.enabled);
   EXPECT_EQ(s.sky.bottom, glm::vec3(1));
   EXPECT_NEAR(s.sky.top.b, 0.60383f, 1e-4f) << "the default top, decoded from sRGB 0.8";

@@ -66,9 +66,10 @@ std::string sceneJson(const SceneBench& r, double peak) {
     << ", \"frames\": " << r.frames << ", \"wall_ms\": " << num(r.wallSeconds * ms)
     << ", \"wall_sum_ms\": " << num(r.wallSumSeconds * ms) << ", \"gpu_ms\": {\"cone\": " << num(r.gpu.cone * ms)
     << ", \"march\": " << num((r.gpu.march + r.gpu.marchRest) * ms) << ", \"march_rest\": " << num(r.gpu.marchRest * ms)
-    << ", \"surface\": " << num(r.gpu.surface * ms) << ", \"hbao\": " << num(r.gpu.hbao * ms)
-    << ", \"blur\": " << num(r.gpu.blur * ms) << ", \"shade\": " << num(r.gpu.shade * ms)
-    << ", \"copy\": " << num(r.gpu.copy * ms) << ", \"total\": " << num(r.gpuTotalSeconds * ms) << "}"
+    << ", \"surface\": " << num(r.gpu.surface * ms) << ", \"shadow\": " << num(r.gpu.shadow * ms)
+    << ", \"hbao\": " << num(r.gpu.hbao * ms) << ", \"blur\": " << num(r.gpu.blur * ms)
+    << ", \"shade\": " << num(r.gpu.shade * ms) << ", \"copy\": " << num(r.gpu.copy * ms)
+    << ", \"total\": " << num(r.gpuTotalSeconds * ms) << "}"
     << ", \"gpu_frames_per_second\": " << num(r.gpuTotalSeconds > 0 ? 1 / r.gpuTotalSeconds : 0)
     << ", \"de_per_frame\": {\"march\": " << num(r.de.march / r.frames)
     << ", \"normal\": " << num(r.de.normal / r.frames) << ", \"trap\": " << num(r.de.trap / r.frames)
@@ -156,22 +157,23 @@ int run(int argc, char** argv) {
                 context.device().name.c_str(), options.frames, options.warmUp);
     if (!noPeak) std::printf("FMA peak: %.1f GFLOP/s\n", peak.flopsPerSecond * 1e-9);
     std::printf(
-        "| scene | resolution | cone | march | rest | surface | hbao | blur | shade | copy | total | frames/s | wall "
-        "ms | DE/s | "
-        "march GFLOP/s | of peak |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+        "| scene | resolution | cone | march | rest | surface | shadow | hbao | blur | shade | copy | total | frames/s "
+        "| "
+        "wall ms | DE/s | march GFLOP/s | of peak "
+        "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const std::string& t : timelines)
       for (const glm::ivec2 size : sizes) {
         options.resolution = size;
         const SceneBench r = benchScene(context, compiler, t, options);
         results.push_back(r);
         std::printf(
-            "| %s | %dx%d | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.1f | %.1f | %.3g | %.2f | "
-            "%.1f %% |\n",
+            "| %s | %dx%d | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.1f | %.1f | %.3g | "
+            "%.2f | %.1f %% |\n",
             r.scene.c_str(), size.x, size.y, r.gpu.cone * 1e3, (r.gpu.march + r.gpu.marchRest) * 1e3,
-            r.gpu.marchRest * 1e3, r.gpu.surface * 1e3, r.gpu.hbao * 1e3, r.gpu.blur * 1e3, r.gpu.shade * 1e3,
-            r.gpu.copy * 1e3, r.gpuTotalSeconds * 1e3, r.gpuTotalSeconds > 0 ? 1 / r.gpuTotalSeconds : 0,
-            r.wallSeconds * 1e3, r.deRate(), r.marchFlopRate() * 1e-9,
-            peak.flopsPerSecond > 0 ? 100 * r.marchFlopRate() / peak.flopsPerSecond : 0);
+            r.gpu.marchRest * 1e3, r.gpu.surface * 1e3, r.gpu.shadow * 1e3, r.gpu.hbao * 1e3, r.gpu.blur * 1e3,
+            r.gpu.shade * 1e3, r.gpu.copy * 1e3, r.gpuTotalSeconds * 1e3,
+            r.gpuTotalSeconds > 0 ? 1 / r.gpuTotalSeconds : 0, r.wallSeconds * 1e3, r.deRate(),
+            r.marchFlopRate() * 1e-9, peak.flopsPerSecond > 0 ? 100 * r.marchFlopRate() / peak.flopsPerSecond : 0);
         std::fflush(stdout);
       }
     const std::vector<SceneCeiling> ceilings =

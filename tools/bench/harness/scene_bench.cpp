@@ -46,7 +46,7 @@ SceneBench benchScene(gpu::Context& context, const shader::ShaderCompiler& compi
   result.scene = path.filename().string();
   result.resolution = options.resolution;
   result.frames = options.frames;
-  std::vector<double> wall, total, cone, march, marchRest, surface, hbao, blur, shade, copy;
+  std::vector<double> wall, total, cone, march, marchRest, surface, shadow, hbao, blur, shade, copy;
   for (int i = 0; i < options.warmUp + options.frames; ++i) {
     const int frame = std::max(0, i - options.warmUp) % frameCount;
     const scene::FrameState state = timeline::evaluate(timeline, timeline::frameTime(timeline, frame));
@@ -67,7 +67,7 @@ SceneBench benchScene(gpu::Context& context, const shader::ShaderCompiler& compi
     result.wallSumSeconds += seconds;
     total.push_back(g.total());
     cone.push_back(g.cone), march.push_back(g.march), marchRest.push_back(g.marchRest), surface.push_back(g.surface),
-        hbao.push_back(g.hbao), blur.push_back(g.blur), shade.push_back(g.shade);
+        shadow.push_back(g.shadow), hbao.push_back(g.hbao), blur.push_back(g.blur), shade.push_back(g.shade);
     copy.push_back(g.copy);
     const DeCount& count = counts[frame];
     result.de.march += count.march, result.de.normal += count.normal, result.de.trap += count.trap;
@@ -87,6 +87,7 @@ SceneBench benchScene(gpu::Context& context, const shader::ShaderCompiler& compi
                 .march = median(march),
                 .marchRest = median(marchRest),
                 .surface = median(surface),
+                .shadow = median(shadow),
                 .hbao = median(hbao),
                 .blur = median(blur),
                 .shade = median(shade),

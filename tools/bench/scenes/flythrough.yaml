@@ -1,8 +1,10 @@
 # Benchmark scene (tools/bench/run): timelines/devils-hedron-flythrough.yaml as 24 frames at 320x180
 # (3 fps over its 8 s), HBAO on: the animation figures (end-to-end time vs pure render time).
+# The seed's look but for the shadows stated (docs/shading.md, "Defaults"), pinned so that the figures
+# stay comparable with those measured before the defaults changed.
 version: 1
 output: {resolution: [320, 180], fps: 3, duration: 8s}
-render: {max_steps: 200, max_distance: auto, detail: 1.0, over_relaxation: 1.2}
+render: {max_steps: 200, max_distance: auto, detail: 1.0, over_relaxation: 1.2, samples: 1}
 fractal:
   iterations: 25
   scale: 2
@@ -30,6 +32,8 @@ camera:
       - {time: 8s, value: [0.6, 0.6, 0.6]}
   up: [0, 0, 1]
   fov: {keys: [{time: 0s, value: 56}, {time: 5s, value: 56}, {time: 8s, value: 70}], interpolation: smooth}
-light: {direction: [-1, 1, -1]}
+light: {direction: [-1, 1, -1], shadows: {enabled: false}}
 coloring: {mode: orbit_trap}
-ao: {enabled: true, mode: hbao}
+ao: {enabled: true, mode: hbao, radius: 0.1, strength: 1}
+sky: {enabled: false}
+shading: {ambient: 0.2, specular: 0, shininess: 4}
