@@ -103,8 +103,8 @@ void main() {
     bool sky = perPixel.skyTop.w != 0.0;
     int lights = int(perPixel.lightColor.w);
     // Each light's shadow, where it has shadows (lights[2k + 1].w >= 0; shadow.comp wrote it).
-    vec4 shadowLow = imageLoad(gShadow, pixel);
-    vec4 shadowHigh = lights > 4 ? imageLoad(gShadowMore, pixel) : vec4(1.0);
+    vec4 shadowLow = perPixel.shadowImages.x != 0.0 ? imageLoad(gShadow, pixel) : vec4(1.0);
+    vec4 shadowHigh = perPixel.shadowImages.y != 0.0 ? imageLoad(gShadowMore, pixel) : vec4(1.0);
     if (perPixel.lights[1].w >= 0.0) shadowOfLight0 = shadowLow.x;
     vec3 rgb;
     if (!sky && lights == 1 && perPixel.lights[0].w == 0.0 && perPixel.lights[1].w < 0.0) {

@@ -79,7 +79,7 @@ void main() {
   if (hasC) imageStore(gShadow, c.pixel, lowC);
   if (hasD) imageStore(gShadow, d.pixel, lowD);
 #endif
-  if (lights > 4) {
+  if (perPixel.shadowImages.y != 0.0) {  // else gShadowMore may be a texel (RendererOptions)
     imageStore(gShadowMore, a.pixel, highA);
     if (hasB) imageStore(gShadowMore, b.pixel, highB);
 #if FRAC_SHADOW_RAYS == 4

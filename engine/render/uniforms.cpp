@@ -40,7 +40,8 @@ static_assert(offsetof(FrameUniforms, aoCounts) == slot(22));
 static_assert(offsetof(FrameUniforms, fog) == slot(23));
 static_assert(offsetof(FrameUniforms, skyTop) == slot(24));
 static_assert(offsetof(FrameUniforms, glow) == slot(27));
-static_assert(offsetof(FrameUniforms, extension) == slot(29));
+static_assert(offsetof(FrameUniforms, shadowImages) == slot(29));
+static_assert(offsetof(FrameUniforms, extension) == slot(30));
 static_assert(offsetof(FrameUniforms, operatorData) == slot(24 + FRAC_EXTENSION_SLOTS));
 static_assert(sizeof(FrameUniforms::operatorData) == slot(FRAC_MAX_OPERATORS * FRAC_OPERATOR_SLOTS));
 static_assert(offsetof(FrameUniforms, operatorIterations) ==
@@ -129,6 +130,7 @@ abi::FrameUniforms packFrameUniforms(const scene::FrameState& frame) {
     const scene::LightState& light = frame.lights[k];
     u.lights[2 * k] = light.point ? vec4(light.position, 1) : vec4(light.direction, 0);
     u.lights[2 * k + 1] = vec4(light.color * light.intensity, light.shadows ? shadowTanHalf(light) : -1.0f);
+    if (light.shadows) (k < 4 ? u.shadowImages.x : u.shadowImages.y) = 1.0f;
   }
   u.shading = {frame.shading.ambient, frame.shading.diffuse, frame.shading.specular, frame.shading.shininess};
   u.albedo = vec4(frame.coloring.solid, 0);

@@ -90,12 +90,14 @@ struct FrameUniforms {
   // Room to grow: a new camera, light or shading field takes the next of the extension slots
   // (and renames it, as the sky's three did), so adding one never moves the operator data or
   // any field before it.
-  vec4 skyTop;     // rgb: linear top colour times intensity; w: 1 with the sky light, 0 without
-  vec4 skyBottom;  // rgb: linear bottom colour times intensity; w: unused
-  vec4 skyUp;      // xyz: the camera's unit up (the gradient's axis); w: unused
-  vec4 glow;       // rgb: linear glow colour times strength; w: falloff (0: no glow)
-  vec4 glowReach;  // x: the DE beyond which there is no glow (FRAC_GLOW_REACH / falloff); yzw: unused
-  vec4 extension[FRAC_EXTENSION_SLOTS - 5];
+  vec4 skyTop;        // rgb: linear top colour times intensity; w: 1 with the sky light, 0 without
+  vec4 skyBottom;     // rgb: linear bottom colour times intensity; w: unused
+  vec4 skyUp;         // xyz: the camera's unit up (the gradient's axis); w: unused
+  vec4 glow;          // rgb: linear glow colour times strength; w: falloff (0: no glow)
+  vec4 glowReach;     // x: the DE beyond which there is no glow (FRAC_GLOW_REACH / falloff); yzw: unused
+  vec4 shadowImages;  // x: 1 when one of lights 0-3 has shadows (gShadow holds them), y: 1 when one of
+                      // lights 4-7 has (gShadowMore); zw: unused. Else the image may be a texel: not read.
+  vec4 extension[FRAC_EXTENSION_SLOTS - 6];
   vec4 operatorData[FRAC_MAX_OPERATORS * FRAC_OPERATOR_SLOTS];
   // x, y: the first and last iteration operator k applies in (fractal::IterationRange; read only
   // for the operators with a range, shader::operatorCalls); zw unused.

@@ -26,6 +26,10 @@ TEST(PackFrameUniforms, LightsAndGradientStopsInTheirSlotsAndNoMoreThanTheyHold)
   EXPECT_EQ(u.lights[2], glm::vec4(1, 2, 3, 1));
   EXPECT_EQ(glm::vec3(u.lights[3]), glm::vec3(1, 2, 0.5f));
   EXPECT_NEAR(u.lights[3].w, 1.0f, 1e-6f) << "tan(softness / 2)";
+  EXPECT_EQ(u.shadowImages, glm::vec4(1, 0, 0, 0)) << "a light of 0-3 has shadows, none of 4-7";
+  frame.lights = {scene::LightState{}, scene::LightState{}, scene::LightState{}, scene::LightState{}, point};
+  EXPECT_EQ(packFrameUniforms(frame).shadowImages, glm::vec4(0, 1, 0, 0));
+  frame.lights = {point};
   EXPECT_EQ(u.paletteC.w, 2.0f);
   EXPECT_EQ(u.gradientStops[1], glm::vec4(1, 0.5f, 0, 1));
 
