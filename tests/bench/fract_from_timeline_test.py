@@ -118,6 +118,13 @@ class FractFromTimeline(unittest.TestCase):
         self.assertEqual(entries[("main_parameters", "ambient_occlusion_mode")], [2.0])
         self.assertEqual(entries[("main_parameters", "image_width")], [1280.0])  # the timeline's
         self.assertEqual(entries[("main_parameters", "N")], [36.0])  # 12 iterations x 3 slots
+        done, path = self.generate(SCENE, "--ao-rays", out="rays.fract")
+        self.assertEqual(done.returncode, 0, done.stderr)
+        entries = parse_fract(path)
+        self.assertEqual(entries[("main_parameters", "ambient_occlusion_enabled")], ["true"])
+        self.assertEqual(entries[("main_parameters", "ambient_occlusion_mode")], [0.0])
+        done, _ = self.generate(SCENE, "--ssao", "--ao-rays", out="both.fract")
+        self.assertEqual(done.returncode, 2)
 
     def with_lights(self, lights, name="lights.yaml"):
         """devils-axis.yaml with `lights` (YAML text) for its light."""
