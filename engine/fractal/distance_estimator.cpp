@@ -95,7 +95,6 @@ float boundingRadius(const FractalParams& params, float maxThreshold) {
   return radius * 1.01f + 1e-3f;  // a margin for float rounding in the orbit
 }
 
-// [t0, t1] of the ray inside the bounding sphere (t0 = 0 from inside); false if it misses.
 bool insideBound(glm::vec3 origin, glm::vec3 direction, float radius, float& t0, float& t1) {
   const float b = glm::dot(origin, direction);
   const float disc = b * b - (glm::dot(origin, origin) - radius * radius);

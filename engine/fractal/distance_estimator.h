@@ -80,6 +80,10 @@ struct MarchResult {
 // |p_n| - R0 >= |s|^n (|p| - R0), while dr_n <= |s|^(n+1) / (|s| - 1): DE >= (|p| - R0) (|s| - 1) / |s|.
 float boundingRadius(const FractalParams& params, float maxThreshold);
 
+// [t0, t1] of the ray inside the sphere of `radius` about the origin (t0 = 0 from inside);
+// false if it misses or lies behind. march and softShadow march only that stretch.
+bool insideBound(glm::vec3 origin, glm::vec3 direction, float radius, float& t0, float& t1);
+
 // Sphere tracing from t = 0 with the seed's stop rules (docs/shading.md); with omega > 1
 // over-relaxed (Keinert et al. 2014) with its fallback: when the DE spheres of two samples do
 // not overlap by the hit threshold t * coneFactor, back to the plain step from the previous

@@ -29,9 +29,8 @@ float softShadow(const DistanceEstimator& de, const ShadowRay& ray, const Shadow
   float end = ray.end;
   if (settings.boundingRadius > 0.0f) {
     // Where the ray leaves the sphere nothing can shadow it any more (from outside, moving away: at once).
-    const float b = glm::dot(ray.origin, ray.toLight);
-    const float disc = b * b - (glm::dot(ray.origin, ray.origin) - settings.boundingRadius * settings.boundingRadius);
-    end = disc < 0.0f ? 0.0f : std::min(end, -b + std::sqrt(disc));
+    float enter = 0.0f, exit = 0.0f;
+    end = insideBound(ray.origin, ray.toLight, settings.boundingRadius, enter, exit) ? std::min(end, exit) : 0.0f;
   }
   float s = 1.0f, t = 0.0f;
   for (int step = 0; step < settings.maxSteps && t < end; ++step) {

@@ -488,17 +488,17 @@ FrameRenderer::FrameRenderer(gpu::Context& context, const shader::ShaderCompiler
   r.blockList = context.createBuffer(memory.blockListBytes, gpu::BufferUsage::StorageAndIndirect);
   for (gpu::Image* image : {&r.surface, &r.trap}) *image = context.createImage(width, height);
   // What only some frames need, or a texel to bind in its place (RendererOptions::shadows, glow).
-  const auto sized = [&](bool needed) { return needed ? std::pair(width, height) : std::pair(1u, 1u); };
-  r.glow = context.createImage(sized(options.glow).first, sized(options.glow).second);
+  const auto imageIf = [&](bool needed, gpu::ImagePrecision precision) {
+    return needed ? context.createImage(width, height, precision) : context.createImage(1, 1, precision);
+  };
+  r.glow = imageIf(options.glow, gpu::ImagePrecision::Float32);
   // Half floats where they are plenty: the unit normal (within 2.5e-4 a component, and EXR
   // keeps normals as half anyway); AO, depth and an octahedral normal for the blur and shade.
   // Each plane fewer is fresh memory a CPU device need not fault in (docs/performance.md).
   for (gpu::Image* image : {&r.normal, &r.ao, &r.aoBlurred})
     *image = context.createImage(width, height, gpu::ImagePrecision::Float16);
-  r.shadow =
-      context.createImage(sized(options.shadows).first, sized(options.shadows).second, gpu::ImagePrecision::Float16);
-  r.shadowMore = context.createImage(sized(options.shadowsBeyondFourLights).first,
-                                     sized(options.shadowsBeyondFourLights).second, gpu::ImagePrecision::Float16);
+  r.shadow = imageIf(options.shadows, gpu::ImagePrecision::Float16);
+  r.shadowMore = imageIf(options.shadowsBeyondFourLights, gpu::ImagePrecision::Float16);
   for (gpu::Image* output : r.outputs) *output = context.createImage(width, height);
   const glm::ivec2 blocks = coneBlocks(resolution);
   r.coneStart = context.createImage(static_cast<uint32_t>(blocks.x), static_cast<uint32_t>(blocks.y));
