@@ -2,12 +2,14 @@
 """tools/bench/fract-from-timeline against the matched pair (fixtures/devils-axis.mandelbulber.fract,
 a copy of ../shared/bench/devils-axis.fract, whose shape was checked against ours by eye), its lights
 and shadows (the scenes devils-axis-shadows and -shadows-2, whose renders were checked against
-Mandelbulber2's by eye) and its refusals.
+Mandelbulber2's by eye), the background, glow, sky and gradient (docs/shading.md's pictures) and its
+refusals.
 
     fract_from_timeline_test.py SOURCE_DIR FRACALEIDO_BINARY
 """
 import json
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -23,8 +25,11 @@ LIGHT = "light: {direction: [-1, -1, -1], shadows: {enabled: false}}\n"  # devil
 REFERENCE = os.path.join(SOURCE, "tests", "bench", "fixtures", "devils-axis.mandelbulber.fract")
 
 
+COLOUR_KEY = re.compile(r"(colou?r(_\d+)?|_gradient)$")  # values in hex words: main_light_colour, glow_color_1
+
+
 def parse_fract(path):
-    """{(section, key): [values]} with numbers as floats, but colours' hex words as they are."""
+    """{(section, key): [values]} with numbers as floats, but colours' and gradients' hex words as they are."""
     entries, section = {}, None
     with open(path) as f:
         for line in f:
@@ -37,7 +42,7 @@ def parse_fract(path):
             key, _, value = line.rstrip(";").partition(" ")
             parsed = []
             for word in value.split():
-                if "colour" in key:
+                if COLOUR_KEY.search(key):
                     parsed.append(word)
                     continue
                 try:
@@ -97,6 +102,11 @@ class FractFromTimeline(unittest.TestCase):
         self.assertEqual(lights["main_light_intensity"], [1.0])
         self.assertEqual(lights["main_light_position_relative"], ["false"])
         self.assertEqual(lights["penetrating_lights"], ["false"])
+        # The hand-made file kept Mandelbulber2's sky-blue background; ours is the timeline's black.
+        background = {key: ours.pop(("main_parameters", key)) for key in
+                      ("background_3_colors_enable", "background_color_1", "background_color_2", "background_color_3")}
+        self.assertEqual(background, {"background_3_colors_enable": ["true"], "background_color_1": ["0000"] * 3,
+                                      "background_color_2": ["0000"] * 3, "background_color_3": ["0000"] * 3})
         self.assertEqual(sorted(ours), sorted(reference))
         for key, values in reference.items():
             self.assertEqual(len(ours[key]), len(values), key)
@@ -232,6 +242,79 @@ class FractFromTimeline(unittest.TestCase):
         timeline = self.with_lights("lights:\n  - %s\n  - %s\n" % (sun % "false", point % ("false", 7)))
         done, path = self.generate(timeline)
         self.assertEqual(done.returncode, 0, done.stderr)
+
+    def main_parameters(self, *flags, out="look.fract"):
+        done, path = self.generate(SCENE, *flags, out=out)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        return {key: value for (section, key), value in parse_fract(path).items() if section == "main_parameters"}
+
+    def test_background(self):
+        main = self.main_parameters("--set", "background={top: [1, 0.5, 0], bottom: [0, 0.5, 1]}")
+        self.assertEqual(main["background_color_1"], ["ffff", "8000", "0000"])  # straight up: our top row
+        self.assertEqual(main["background_color_2"], ["8000", "8000", "8000"])  # the horizon: their mean
+        self.assertEqual(main["background_color_3"], ["0000", "8000", "ffff"])
+
+    def test_glow(self):
+        self.assertEqual(self.main_parameters()["glow_enabled"], ["false"])
+        main = self.main_parameters("--set", "glow.enabled=true", "--set", "glow.color=[1, 0.5, 0]",
+                                    "--set", "glow.strength=0.25", out="glow.fract")
+        self.assertEqual(main["glow_enabled"], ["true"])
+        self.assertEqual(main["glow_color_1"], ["ffff", "8000", "0000"])
+        self.assertEqual(main["glow_color_2"], ["ffff", "8000", "0000"])
+        self.assertEqual(main["glow_intensity"], [1.0])  # our strength x 4
+
+    def test_sky_is_the_light_map_of_the_multi_ray_ao(self):
+        main = self.main_parameters("--set", "sky.enabled=true", "--set", "shading.ambient=0.3",
+                                    "--set", "sky.top=[1, 1, 1]", "--set", "sky.bottom=[0, 0, 0]", out="sky.fract")
+        self.assertEqual(main["ambient_occlusion_enabled"], ["true"])
+        self.assertEqual(main["ambient_occlusion_mode"], [0.0])  # multi-ray, though no flag asked for it
+        self.assertAlmostEqual(main["ambient_occlusion"][0], 0.6, places=9)  # half its rays escape a face
+        (lightmap,) = main["file_lightmap"]
+        self.assertEqual(lightmap, os.path.join(self.dir.name, "sky-sky.ppm"))
+        with open(lightmap, "rb") as f:
+            header = [f.readline() for _ in range(3)]
+            pixels = f.read()
+        self.assertEqual(header, [b"P6\n", b"8 180\n", b"255\n"])
+        self.assertEqual(len(pixels), 8 * 180 * 3)
+        row = lambda y: list(pixels[y * 24:y * 24 + 3])
+        self.assertEqual(row(0), [0, 0, 0])  # the top row looks straight down: the bottom colour
+        self.assertEqual(row(179), [255, 255, 255])
+        # The horizon: half of each in linear light, 0.5 encoded as sRGB (188 of 255).
+        self.assertEqual(row(90), [188] * 3)
+        self.assertEqual(pixels[24 * 90:24 * 91], bytes(row(90)) * 8)  # every column alike
+        done, path = self.generate(SCENE, "--set", "sky.enabled=true", "--ssao", out="refused.fract")
+        self.assertEqual(done.returncode, 2)
+        self.assertEqual(done.stderr, SCENE + ": error: sky: Mandelbulber2 lights its ambient by direction only "
+                         "with its multi-ray AO, not with --ssao\n")
+        self.assertFalse(os.path.exists(path))
+        self.assertFalse(os.path.exists(os.path.join(self.dir.name, "refused-sky.ppm")))
+        # Neither file is replaced: the light map existing stops the settings file too.
+        with open(os.path.join(self.dir.name, "again-sky.ppm"), "w") as f:
+            f.write("mine\n")
+        done, path = self.generate(SCENE, "--set", "sky.enabled=true", out="again.fract")
+        self.assertEqual(done.returncode, 2)
+        self.assertIn("again-sky.ppm exists (never overwritten)", done.stderr)
+        self.assertFalse(os.path.exists(path))
+
+    def test_gradient_through_the_origin_trap(self):
+        main = self.main_parameters("--set", "coloring.mode=origin_trap", "--set", "coloring.palette_frequency=2",
+                                    "--set", "coloring.palette_offset=1.25", "--set",
+                                    "coloring.gradient=[{at: 0.5, color: [1, 0, 0]}, {at: 1, color: [0, 0, 1]}]")
+        # A stop at 0 added with the first colour: before the first stop ours is its colour.
+        self.assertEqual(main["mat1_surface_color_gradient"], ["0", "ff0000", "5000", "ff0000", "10000", "0000ff"])
+        self.assertEqual(main["mat1_surface_gradient_enable"], ["true"])
+        self.assertEqual(main["mat1_fractal_coloring_algorithm"], [0.0])  # standard: min |z| over the orbit
+        self.assertEqual(main["mat1_fractal_coloring_extra_color_options_false"], ["true"])
+        self.assertEqual(main["mat1_fractal_coloring_orbit_trap_scale1"], [1.0])
+        self.assertEqual(main["mat1_fractal_coloring_aux_color_scale1"], [0.0])
+        self.assertEqual(main["mat1_fractal_coloring_rad_div_de_scale1"], [0.0])
+        # Its position min |z| x 1000 / 2560 x speed: our frequency 2 is its speed 5.12.
+        self.assertAlmostEqual(main["mat1_coloring_speed"][0], 5.12, places=9)
+        self.assertEqual(main["mat1_coloring_palette_offset"], [0.25])
+        # Without a gradient, or in orbit_trap, Mandelbulber2 keeps its own colouring.
+        self.assertFalse([key for key in self.main_parameters(out="plain.fract") if key.startswith("mat1_")])
+        self.assertFalse([key for key in self.main_parameters("--set", "coloring.gradient=fire", out="orbit.fract")
+                          if key.startswith("mat1_")])
 
     def test_moonflake_radii_are_square_roots(self):
         done, path = self.generate(os.path.join(SOURCE, "tools", "bench", "scenes", "moonflake.yaml"))
