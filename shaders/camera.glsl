@@ -3,14 +3,18 @@
 // centre of the top-left pixel; y points down.
 
 // The pinhole's ray through a film point, scaled so that its component along the view axis is
-// 1: a point at camera-space depth z lies at cameraPosition + z * viewRay(point).
+// 1: a point at camera-space depth z lies at cameraPosition + z * viewRay(point). With a thin
+// lens, each sample's pinhole sits at its point of the lens and its rays are sheared to meet
+// the centre's at the focus plane (lensShear; scene::throughLens): every ray of a sample still
+// leaves one origin, so the cone pass and the march's shared origin hold unchanged.
 vec3 viewRay(vec2 filmPoint) {
   vec2 size = vec2(u.sizes.xy);
   float sx = filmPoint.x / size.x * 2.0 - 1.0;
   float sy = 1.0 - filmPoint.y / size.y * 2.0;
   float tanHalfFov = perPixel.cameraForward.w;
   float aspect = perPixel.cameraRight.w;
-  return perPixel.cameraForward.xyz + sx * tanHalfFov * aspect * perPixel.cameraRight.xyz + sy * tanHalfFov * perPixel.cameraUp.xyz;
+  return perPixel.cameraForward.xyz + sx * tanHalfFov * aspect * perPixel.cameraRight.xyz +
+         sy * tanHalfFov * perPixel.cameraUp.xyz + perPixel.lensShear.xyz;
 }
 
 // The pinhole's unit direction through a film point. Only the cone pass (march_cone.comp)
@@ -28,9 +32,7 @@ struct CameraRay {
 // The ray of `pixel` for the anti-aliasing sample `aaSample` (PassPush.jitter: xy its position
 // inside the pixel, z its index, w the count). Every pass that marches a pixel's ray or
 // rebuilds its hit point from the G-buffer (the march, the surface pass, HBAO, shade) asks
-// here, so each rebuilds the point the march found, bit for bit. A lens (depth of field)
-// changes this function, and the two places that take one origin for a block's or an
-// invocation's rays: the cone pass and march.comp's march loops.
+// here, so each rebuilds the point the march found, bit for bit.
 CameraRay cameraRay(ivec2 pixel, vec4 aaSample) {
   CameraRay r;
   r.origin = perPixel.cameraPosition.xyz;

@@ -53,9 +53,16 @@ void addSetOption(CLI::App& command, SetOptions& options) {
       ->allow_extra_args(false);
 }
 
+void addShutterOption(CLI::App& command, SetOptions& options) {
+  command.add_option("--shutter", options.shutter,
+                     "Motion blur: the fraction of the frame interval the shutter is open, 0..1 (0.5 a 180-degree "
+                     "shutter), centred on each frame's time; render.shutter for this run");
+}
+
 std::vector<timeline::Override> SetOptions::overrides() const {
   std::vector<timeline::Override> result;
   for (const std::string& argument : arguments) result.push_back(timeline::parseOverride(argument));
+  if (!shutter.empty()) result.push_back({"render.shutter", shutter, "--shutter " + shutter});
   return result;
 }
 

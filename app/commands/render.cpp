@@ -161,6 +161,7 @@ Command addRenderCommand(CLI::App& app) {
   options->crfOption = command->add_option("--crf", options->crf, "H.264 quality, 0 (lossless) .. 51 (default 18)");
   options->presetOption = command->add_option("--preset", options->preset, "H.264 preset, ultrafast .. placebo");
   addSetOption(*command, options->set);
+  addShutterOption(*command, options->set);
   command->add_flag("--resume", options->resume, "Render only the frames not in the folder yet");
   command->add_flag("--overwrite", options->overwrite, "Replace frames already in the folder");
   command->add_option("--resolution", options->resolution, "Override the timeline's resolution, WIDTHxHEIGHT");

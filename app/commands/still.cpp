@@ -52,6 +52,7 @@ Command addStillCommand(CLI::App& app) {
   command->add_option("timeline", options->timeline, "Timeline YAML file")->required();
   addTimeOrFrameOptions(*command, options->when, "Time to render");
   addSetOption(*command, options->set);
+  addShutterOption(*command, options->set);
   command
       ->add_option("-o,--output", options->output,
                    "Output image: " + output::supportedImageExtensions() +

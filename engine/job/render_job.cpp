@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <future>
 #include <memory>
 #include <system_error>
 
@@ -10,6 +11,7 @@
 #include "job/frame_plan.h"
 #include "job/frame_sink.h"
 #include "job/frame_spec.h"
+#include "job/frame_states.h"
 #include "job/later_threads_cpu.h"
 #include "job/render_session.h"
 #include "job/stop_signals.h"
@@ -199,14 +201,25 @@ RenderResult renderSequence(const RenderRequest& request, const RenderCallbacks&
 
   double inlineOutputCpu = 0;
   std::vector<int> handedOver;  // to the writer: written unless writing fails
-  for (const int frame : result.plan.frames) {
+  // The next frame's states are evaluated on a thread of their own while this frame renders (a
+  // shutter evaluates the timeline once per sample), so the device never waits on the timeline.
+  // One evaluation runs at a time, as before.
+  const auto evaluateLater = [&timeline](int frame) {
+    return std::async(std::launch::async,
+                      [&timeline, frame] { return evaluateFrame(timeline, timeline::frameTime(timeline, frame)); });
+  };
+  std::future<FrameStates> upcoming = evaluateLater(result.plan.frames.front());
+  for (size_t i = 0; i < result.plan.frames.size(); ++i) {
     if ((result.stoppedBySignal = StopSignals::received()) != 0) break;
+    const int frame = result.plan.frames[i];
     const double t = timeline::frameTime(timeline, frame);
-    const scene::FrameState state = timeline::evaluate(timeline, t);
+    const FrameStates states = upcoming.get();
+    if (i + 1 < result.plan.frames.size()) upcoming = evaluateLater(result.plan.frames[i + 1]);
+    const scene::FrameState& state = states.frame;
     const Clock::time_point renderStart = Clock::now();
     FrameBuffers buffers;
     try {
-      buffers = renderer.render(state);
+      buffers = renderer.render(state, states.atSamples);
     } catch (const Failure& error) {
       throw failureAtFrame(frame, error, writer, handedOver, pattern.has_value());
     }

@@ -7,6 +7,7 @@
 #include "core/errors.h"
 #include "core/version.h"
 #include "gpu/device_selection.h"
+#include "job/frame_states.h"
 #include "job/render_session.h"
 #include "output/atomic_file.h"
 #include "output/image_writer.h"
@@ -27,12 +28,12 @@ void checkOutputPath(const std::filesystem::path& output, int displayBits) {
 
 // The frame on a device of its own, released on return: its images (0.8 GB at 4K, 1.3 GB
 // with AOVs) are gone before the file's own buffers are allocated, not under them.
-FrameBuffers renderOnDevice(const StillRequest& request, const timeline::Timeline& timeline,
-                            const scene::FrameState& state, double& renderSeconds) {
+FrameBuffers renderOnDevice(const StillRequest& request, const timeline::Timeline& timeline, const FrameStates& states,
+                            double& renderSeconds) {
   RenderSession session(request.device, {.aovs = output::writesAovs(*output::imageFormatForPath(request.output))});
-  render::FrameRenderer& renderer = session.rendererFor(timeline, request.resolution.has_value(), state);
+  render::FrameRenderer& renderer = session.rendererFor(timeline, request.resolution.has_value(), states.frame);
   const Clock::time_point renderStart = Clock::now();
-  FrameBuffers frame = renderer.render(state);
+  FrameBuffers frame = renderer.render(states.frame, states.atSamples);
   renderSeconds = secondsSince(renderStart);
   return frame;
 }
@@ -59,11 +60,12 @@ StillResult renderStill(const StillRequest& request) {
   } else {
     result.timeSeconds = *request.timeSeconds;
   }
-  const scene::FrameState state = timeline::evaluate(timeline, result.timeSeconds);
+  const FrameStates states = evaluateFrame(timeline, result.timeSeconds);
+  const scene::FrameState& state = states.frame;
   result.frame = request.frame.value_or(state.frame);
   result.resolution = state.resolution;
 
-  FrameBuffers frame = renderOnDevice(request, timeline, state, result.renderSeconds);
+  FrameBuffers frame = renderOnDevice(request, timeline, states, result.renderSeconds);
   colors.toWorkingSpace(frame);
 
   const output::ImageWriteSettings settings =

@@ -12,6 +12,7 @@
 #include "job/frame_plan.h"
 #include "job/frame_sink.h"
 #include "job/frame_spec.h"
+#include "job/frame_states.h"
 #include "job/render_session.h"
 #include "job/stop_signals.h"
 #include "job/sweep_manifest.h"
@@ -64,7 +65,7 @@ std::vector<timeline::Override> overridesOf(const SweepFile& sweep, const SweepV
                                             const std::vector<timeline::Override>& common) {
   std::vector<timeline::Override> overrides = common;
   for (size_t a = 0; a < sweep.axes.size(); ++a)
-    overrides.push_back({sweep.axes[a].param, timeline::sweepValueYaml(v.values[a])});
+    overrides.push_back({sweep.axes[a].param, timeline::sweepValueYaml(v.values[a]), {}});
   return overrides;
 }
 
@@ -81,7 +82,7 @@ std::string describeVariant(const SweepFile& sweep, const SweepVariant& v) {
 [[noreturn]] void failVariant(const SweepFile& sweep, const SweepVariant& v, const InputError& e) {
   if (e.loc().fromFlag()) {
     for (size_t a = 0; a < sweep.axes.size(); ++a) {
-      const timeline::Override axisOverride{sweep.axes[a].param, timeline::sweepValueYaml(v.values[a])};
+      const timeline::Override axisOverride{sweep.axes[a].param, timeline::sweepValueYaml(v.values[a]), {}};
       if (e.loc().flag != timeline::flagText(axisOverride)) continue;
       const std::string key = e.key() == axisOverride.path || e.key().empty() ? "" : e.key() + ": ";
       throw InputError(sweep.axes[a].loc, sweep.axes[a].key,
@@ -344,11 +345,12 @@ SweepResult runSweep(const SweepRequest& request, const SweepCallbacks& callback
         for (const int f : w.frames) {
           if ((result.stoppedBySignal = StopSignals::received()) != 0) break;
           const double seconds = timeline::frameTime(t, f);
-          const scene::FrameState state = timeline::evaluate(t, seconds);
-          sink.consume({f, seconds, state.background, state.exposure}, renderer->render(state));
+          const FrameStates states = evaluateFrame(t, seconds);
+          const scene::FrameState& state = states.frame;
+          sink.consume({f, seconds, state.background, state.exposure}, renderer->render(state, states.atSamples));
         }
       } else if ((result.stoppedBySignal = StopSignals::received()) == 0) {
-        FrameBuffers frame = renderer->render(still);
+        FrameBuffers frame = renderer->render(still, evaluateFrame(t, sweep.timeSeconds).atSamples);
         colors.toWorkingSpace(frame);
         output::writeImage(
             files.stills().pathFor(w.index), frame,

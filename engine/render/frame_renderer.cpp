@@ -148,8 +148,8 @@ struct FrameRenderer::Impl {
   }
 
   // The frame block, and the surface pass for the frame's colouring and AO if it has others.
-  void upload(const scene::FrameState& frame) {
-    abi::FrameUniforms u = packFrameUniforms(frame);
+  void upload(const scene::FrameState& frame, std::optional<glm::vec2> lensPoint = {}) {
+    abi::FrameUniforms u = packFrameUniforms(frame, lensPoint);
     u.cameraUp.w = options.coneMarch ? 1.0f : 0.0f;
     std::memcpy(uniforms.bytes().data(), &u, sizeof u);
     buildSurfacePass(u.flags.y, u.flags.z == FRAC_AO_DE);
@@ -525,7 +525,7 @@ FrameRenderer::~FrameRenderer() = default;
 FrameRenderer::FrameRenderer(FrameRenderer&&) noexcept = default;
 FrameRenderer& FrameRenderer::operator=(FrameRenderer&&) noexcept = default;
 
-FrameBuffers FrameRenderer::render(const scene::FrameState& frame) {
+FrameBuffers FrameRenderer::render(const scene::FrameState& frame, std::span<const scene::FrameState> atSamples) {
   Impl& r = *impl_;
   if (frame.resolution != r.resolution)
     throw InternalError("FrameRenderer for " + std::to_string(r.resolution.x) + "x" + std::to_string(r.resolution.y) +
@@ -535,9 +535,27 @@ FrameBuffers FrameRenderer::render(const scene::FrameState& frame) {
     throw InternalError("FrameRenderer for the operator stack " + describeStack(r.stack) + " was given a frame with " +
                         describeStack(frameStack));
   checkCounts(frame);
-  if (r.fault && r.fault->frame == frame.frame) r.context.injectFault(r.fault->fault);
   const int samples = frame.march.samples;
-  r.upload(frame);
+  if (!atSamples.empty() && atSamples.size() != static_cast<size_t>(samples))
+    throw InternalError("FrameRenderer: " + std::to_string(atSamples.size()) + " sample states for a frame of " +
+                        std::to_string(samples) + " samples");
+  for (const scene::FrameState& state : atSamples)
+    if (state.resolution != r.resolution || operatorStack(state.fractal) != r.stack || state.march.samples != samples)
+      throw InternalError("FrameRenderer: a sample's state differs from its frame in resolution, operators or samples");
+  if (r.fault && r.fault->frame == frame.frame) r.context.injectFault(r.fault->fault);
+  // A frame whose samples differ (a lens, a shutter) uploads each sample's numbers before it;
+  // any other uploads its frame's once, as it always has.
+  const bool lens = frame.camera.aperture > 0 ||
+                    std::ranges::any_of(atSamples, [](const scene::FrameState& s) { return s.camera.aperture > 0; });
+  const bool perSample = lens || !atSamples.empty();
+  const std::vector<glm::vec2> lensPoints = lensPositions(samples);
+  const auto sampleState = [&](int s) -> const scene::FrameState& {
+    return atSamples.empty() ? frame : atSamples[static_cast<size_t>(s)];
+  };
+  const auto uploadSample = [&](int s) {
+    r.upload(sampleState(s), lens ? std::optional(lensPoints[static_cast<size_t>(s)]) : std::nullopt);
+  };
+  if (!perSample) r.upload(frame);
 
   r.timings = RenderTimings{};
   r.timings.samples = samples;
@@ -548,6 +566,7 @@ FrameBuffers FrameRenderer::render(const scene::FrameState& frame) {
   for (int s = 0; s < samples; ++s) {
     const glm::vec4 jitter(positions[static_cast<size_t>(s)], static_cast<float>(s), static_cast<float>(samples));
     auto start = Clock::now();
+    if (perSample) uploadSample(s);
     r.startSample(frame.ao.enabled && frame.ao.mode == scene::AoMode::Hbao);
     for (const glm::ivec4& tile : tiles) r.marchTile(r.passPush(tile, jitter));
     r.timings.marchSeconds += secondsSince(start);

@@ -9,6 +9,7 @@
 // included) goes through the uniform buffer and push constants, so a new frame never recompiles.
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -151,7 +152,13 @@ class FrameRenderer {
   // `frame` must have this renderer's resolution and operator kinds in this order, 1..64
   // samples, 1..32 AO directions and steps and a blur radius of 0..16 (InternalError
   // otherwise). Blocks until the frame is in host memory.
-  FrameBuffers render(const scene::FrameState& frame);
+  //
+  // `atSamples`: for motion blur, the state at each sample's time (as many as frame.march.samples,
+  // with the frame's resolution, operator kinds and sample count), each sample rendered with its
+  // own; empty, every sample renders `frame`. The rest of what a frame is (its background plane,
+  // which passes and images it needs) comes from `frame`. With camera.aperture > 0 each sample
+  // looks through its point of the lens (render::lensPositions, scene::throughLens).
+  FrameBuffers render(const scene::FrameState& frame, std::span<const scene::FrameState> atSamples = {});
 
   // Runs each pipeline once on one pixel: lavapipe compiles a shader to machine code at its
   // first dispatch (0.1-0.2 s each), so call this before timing frames. Optional. The surface

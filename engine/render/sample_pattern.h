@@ -13,4 +13,17 @@ namespace fracaleido::render {
 // is also one sample per cell of a sqrt(n) x sqrt(n) grid. count = 1 is the pixel centre.
 std::vector<glm::vec2> samplePositions(int count);
 
+// When sample i of `count` happens, as a fraction of the shutter interval in (0, 1): the
+// centres of `count` equal strata, one each, in an order chosen to be unrelated to the samples'
+// places in their pixels (of 256 fixed shuffles, the least correlated with samplePositions' x
+// and y). count = 1 is the middle, the frame's own time.
+std::vector<float> shutterPositions(int count);
+
+// Where sample i of `count` looks through a thin lens: a point of the unit disk. Vogel's
+// sunflower spiral (point k at radius sqrt((k + 1/2) / count), the golden angle from the one
+// before: as many points in every ring of equal area, evenly round), in an order chosen as
+// shutterPositions' is, unrelated to the pixel's places and to the times. count = 1 is the
+// lens's centre: the pinhole.
+std::vector<glm::vec2> lensPositions(int count);
+
 }  // namespace fracaleido::render

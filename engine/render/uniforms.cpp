@@ -41,7 +41,8 @@ static_assert(offsetof(FrameUniforms, fog) == slot(23));
 static_assert(offsetof(FrameUniforms, skyTop) == slot(24));
 static_assert(offsetof(FrameUniforms, glow) == slot(27));
 static_assert(offsetof(FrameUniforms, shadowImages) == slot(29));
-static_assert(offsetof(FrameUniforms, extension) == slot(30));
+static_assert(offsetof(FrameUniforms, lensShear) == slot(30));
+static_assert(offsetof(FrameUniforms, extension) == slot(31));
 static_assert(offsetof(FrameUniforms, operatorData) == slot(24 + FRAC_EXTENSION_SLOTS));
 static_assert(sizeof(FrameUniforms::operatorData) == slot(FRAC_MAX_OPERATORS * FRAC_OPERATOR_SLOTS));
 static_assert(offsetof(FrameUniforms, operatorIterations) ==
@@ -91,14 +92,15 @@ int aoFlag(const scene::AoState& ao) {
 
 }  // namespace
 
-abi::FrameUniforms packFrameUniforms(const scene::FrameState& frame) {
+abi::FrameUniforms packFrameUniforms(const scene::FrameState& frame, std::optional<glm::vec2> lensPoint) {
   const auto& operators = frame.fractal.operators;
   if (operators.size() > FRAC_MAX_OPERATORS)
     throw InternalError("the operator stack has " + std::to_string(operators.size()) +
                         " operators; the renderer holds " + std::to_string(FRAC_MAX_OPERATORS) +
                         " (the timeline should have rejected this)");
 
-  const scene::CameraBasis basis = scene::cameraBasis(frame.camera, frame.resolution);
+  const scene::CameraBasis pinhole = scene::cameraBasis(frame.camera, frame.resolution);
+  const scene::CameraBasis basis = lensPoint ? scene::throughLens(pinhole, frame.camera, *lensPoint) : pinhole;
   const float maxDistance =
       frame.march.maxDistance > 0 ? frame.march.maxDistance : glm::length(frame.camera.position) + 25.0f;
 
@@ -109,6 +111,7 @@ abi::FrameUniforms packFrameUniforms(const scene::FrameState& frame) {
   u.cameraForward = vec4(basis.forward, basis.tanHalfFov);
   u.cameraRight = vec4(basis.right, basis.aspect);
   u.cameraUp = vec4(basis.up, 0);
+  u.lensShear = vec4(basis.shear, 0);
   const float focalPixels = 0.5f * static_cast<float>(frame.resolution.y) / basis.tanHalfFov;
   u.march = {cone, maxDistance, focalPixels, frame.march.overRelaxation};
   u.sizes = {frame.resolution.x, frame.resolution.y, frame.march.maxSteps, frame.fractal.iterations};

@@ -25,7 +25,14 @@ CameraBasis cameraBasis(const CameraState& camera, glm::ivec2 resolution) {
 glm::vec3 primaryRay(const CameraBasis& b, glm::ivec2 resolution, float px, float py) {
   const float sx = px / static_cast<float>(resolution.x) * 2.0f - 1.0f;
   const float sy = 1.0f - py / static_cast<float>(resolution.y) * 2.0f;
-  return glm::normalize(b.forward + sx * b.tanHalfFov * b.aspect * b.right + sy * b.tanHalfFov * b.up);
+  return glm::normalize(b.forward + sx * b.tanHalfFov * b.aspect * b.right + sy * b.tanHalfFov * b.up + b.shear);
+}
+
+CameraBasis throughLens(CameraBasis basis, const CameraState& camera, glm::vec2 diskPoint) {
+  const glm::vec3 offset = camera.aperture * (diskPoint.x * basis.right + diskPoint.y * basis.up);
+  basis.position += offset;
+  basis.shear = -offset / camera.focusDistance;
+  return basis;
 }
 
 float pixelAngle(const CameraBasis& b, int height) { return 2.0f * b.tanHalfFov / static_cast<float>(height); }

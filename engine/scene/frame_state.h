@@ -21,8 +21,10 @@ struct CameraState {
   glm::vec3 position{0, 0, 4};
   glm::vec3 lookAt{0, 0, 0};
   glm::vec3 up{0, 1, 0};
-  float fovDegrees = 60;  // vertical field of view, 0 < fov < 180
-  float rollDegrees = 0;  // about the view axis, counter-clockwise as seen by the camera
+  float fovDegrees = 60;    // vertical field of view, 0 < fov < 180
+  float rollDegrees = 0;    // about the view axis, counter-clockwise as seen by the camera
+  float aperture = 0;       // thin lens radius, world units; 0 is a pinhole
+  float focusDistance = 4;  // resolved: the depth along the view axis that the lens keeps sharp (> 0)
 };
 
 struct MarchState {
@@ -34,6 +36,8 @@ struct MarchState {
   // 1 = the seed's plain steps (the march of docs/shading.md, the default); fractal::kOverRelaxation is
   // the measured best: the same image within a pixel cone, fewer DE evaluations (docs/shading.md).
   float overRelaxation = 1.0f;
+  // render.shutter: the fraction of the frame interval the samples spread over (0: none).
+  float shutter = 0;
 };
 
 // A directional light (travelling along `direction`) or, with `point`, a point light at

@@ -63,7 +63,8 @@ std::string evaluatedJson(const Timeline& timeline, double t) {
                           {"max_distance", number(s.march.maxDistance)},
                           {"detail", number(s.march.detail)},
                           {"samples", number(s.march.samples)},
-                          {"over_relaxation", number(s.march.overRelaxation)}};
+                          {"over_relaxation", number(s.march.overRelaxation)},
+                          {"shutter", number(s.march.shutter)}};
   std::string operators = "[\n";
   for (size_t i = 0; i < s.fractal.operators.size(); ++i)
     operators += "      " + operatorJson(s.fractal.operators[i]) + (i + 1 < s.fractal.operators.size() ? ",\n" : "\n");
@@ -77,7 +78,10 @@ std::string evaluatedJson(const Timeline& timeline, double t) {
                           {"look_at", vector(s.camera.lookAt)},
                           {"up", vector(c.up.at(t))},
                           {"fov", number(s.camera.fovDegrees)},
-                          {"roll", number(s.camera.rollDegrees)}};
+                          {"roll", number(s.camera.rollDegrees)},
+                          {"aperture", number(s.camera.aperture)},
+                          // Resolved, whichever way the file gives it (auto, a number, a point).
+                          {"focus_distance", number(s.camera.focusDistance)}};
   // `light` for a file that writes one (or none), `lights` for a file that writes the list.
   const auto lightJson = [&](size_t i) {
     const LightSettings& l = timeline.lights[i];

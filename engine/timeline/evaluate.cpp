@@ -140,6 +140,20 @@ static scene::CameraState evaluateCamera(const CameraSettings& c, double t) {
   camera.up = glm::vec3(upUnit);
   camera.fovDegrees = c.fovDegrees.at(t);
   camera.rollDegrees = c.rollDegrees.at(t);
+  camera.aperture = c.aperture.at(t);
+  if (c.focusPoint) {
+    // The focus plane passes through the point: its depth along the view axis.
+    const glm::vec3 point = c.focusPoint->at(t);
+    const double depth = glm::dot(glm::dvec3(point) - glm::dvec3(camera.position), forward);
+    if (!(depth > kDegenerateLength))
+      throw InputError(c.focusPoint->loc, "camera.focus.point",
+                       formatVector(point) + " is not ahead of the camera (depth " +
+                           formatNumber(static_cast<float>(depth)) + " along the view axis)" +
+                           (moving || c.focusPoint->animated() ? " at " + formatNumber(t) + " s" : ""));
+    camera.focusDistance = static_cast<float>(depth);
+  } else {
+    camera.focusDistance = c.focusDistance ? c.focusDistance->at(t) : static_cast<float>(glm::length(view));
+  }
   return camera;
 }
 
@@ -157,6 +171,7 @@ scene::FrameState evaluate(const Timeline& timeline, double t) {
   s.march.detail = r.detail.at(t);
   s.march.samples = r.samples.at(t);
   s.march.overRelaxation = r.overRelaxation.at(t);
+  s.march.shutter = r.shutter.at(t);
 
   s.lights.clear();
   for (const LightSettings& l : timeline.lights) {

@@ -65,7 +65,7 @@ Override parseOverride(std::string_view argument) {
   const size_t equals = argument.find('=');
   if (equals == std::string_view::npos)
     throw UsageError("--set", "expected PATH=VALUE (e.g. fractal.scale=2.1), got '" + std::string(argument) + "'");
-  Override result{std::string(argument.substr(0, equals)), std::string(argument.substr(equals + 1))};
+  Override result{std::string(argument.substr(0, equals)), std::string(argument.substr(equals + 1)), {}};
   if (result.path.empty())
     throw UsageError("--set", "expected PATH=VALUE (e.g. fractal.scale=2.1), got no path before '=' in '" +
                                   std::string(argument) + "'");
@@ -73,7 +73,9 @@ Override parseOverride(std::string_view argument) {
   return result;
 }
 
-std::string flagText(const Override& override) { return "--set " + override.path + "=" + override.value; }
+std::string flagText(const Override& override) {
+  return override.flag.empty() ? "--set " + override.path + "=" + override.value : override.flag;
+}
 
 namespace detail {
 namespace {

@@ -15,6 +15,7 @@ namespace fracaleido::timeline {
 struct Override {
   std::string path;
   std::string value;
+  std::string flag;  // how messages name it, for a flag that stands for one (--shutter 0.5); empty: --set PATH=VALUE
 };
 
 // Parses the argument of --set ("PATH=VALUE", split at the first '='). UsageError naming --set

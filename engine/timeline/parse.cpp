@@ -31,9 +31,12 @@ constexpr std::string_view kTopKeys[] = {"version", "output",   "render", "fract
                                          "shading", "coloring", "ao",     "background", "color_management", "fog",
                                          "sky",     "lights",   "glow"};
 constexpr std::string_view kOutputKeys[] = {"resolution", "fps", "duration", "frames"};
-constexpr std::string_view kRenderKeys[] = {"max_steps", "max_distance", "detail", "samples", "over_relaxation"};
+constexpr std::string_view kRenderKeys[] = {"max_steps", "max_distance",    "detail",
+                                            "samples",   "over_relaxation", "shutter"};
 constexpr std::string_view kFractalKeys[] = {"iterations", "scale", "offset", "operators"};
-constexpr std::string_view kCameraKeys[] = {"position", "look_at", "up", "fov", "roll", "path"};
+constexpr std::string_view kCameraKeys[] = {"position", "look_at",        "up",   "fov", "roll", "path",
+                                            "aperture", "focus_distance", "focus"};
+constexpr std::string_view kFocusKeys[] = {"point"};
 constexpr std::string_view kLightKeys[] = {"direction", "color", "intensity", "shadows"};
 constexpr std::string_view kListedLightKeys[] = {"direction", "position", "color", "intensity", "shadows"};
 constexpr std::string_view kShadowKeys[] = {"enabled", "softness"};
@@ -194,7 +197,7 @@ static OutputSettings readOutput(const Field& map) {
 
 static RenderSettings readRender(const Field& map) {
   RenderSettings render;
-  locateDefaults(map.loc, render.maxSteps, render.detail, render.samples, render.overRelaxation);
+  locateDefaults(map.loc, render.maxSteps, render.detail, render.samples, render.overRelaxation, render.shutter);
   forEachEntry(map, kRenderKeys, [&](std::string_view key, const Field& value) {
     if (key == "max_steps") {
       render.maxSteps = readIntegerParam(value, 1, 100000);
@@ -212,6 +215,8 @@ static RenderSettings readRender(const Field& map) {
       render.samples = readIntegerParam(value, 1, 64);
     } else if (key == "over_relaxation") {
       render.overRelaxation = readNumberParam(value, ValueRule::between(1, 2));
+    } else if (key == "shutter") {
+      render.shutter = readNumberParam(value, ValueRule::between(0, 1));
     }
   });
   return render;
@@ -446,9 +451,12 @@ static FractalSettings readFractal(const Field& map) {
   return fractal;
 }
 
+static constexpr std::string_view kOneFocus =
+    "the lens focuses at focus_distance or at focus: {point}, not both: give one";
+
 static CameraSettings readCamera(const Field& map) {
   CameraSettings camera;
-  locateDefaults(map.loc, camera.lookAt, camera.up, camera.fovDegrees, camera.rollDegrees);
+  locateDefaults(map.loc, camera.lookAt, camera.up, camera.fovDegrees, camera.rollDegrees, camera.aperture);
   bool hasPosition = false;
   CameraPath path;
   forEachEntry(map, kCameraKeys, [&](std::string_view key, const Field& value) {
@@ -466,8 +474,24 @@ static CameraSettings readCamera(const Field& map) {
       camera.rollDegrees = readNumberParam(value, ValueRule::any());
     } else if (key == "path") {
       path = readCameraPath(value);
+    } else if (key == "aperture") {
+      camera.aperture = readNumberParam(value, ValueRule::atLeast(0));
+    } else if (key == "focus_distance") {
+      if (isWord(value, "auto")) return;
+      if (!isNumberScalar(value) && !value.node.IsMap())
+        fail(value, "expected a number or 'auto', got " + describe(value.node) + suggestWord(value, "auto"));
+      if (camera.focusPoint) fail(value, std::string(kOneFocus));
+      camera.focusDistance = readNumberParam(value, ValueRule::greater(0));
+    } else if (key == "focus") {
+      if (camera.focusDistance) fail(value, std::string(kOneFocus));
+      if (!value.node.IsMap()) fail(value, "expected {point: [x, y, z]}, got " + describe(value.node));
+      forEachEntry(value, kFocusKeys, [&](std::string_view, const Field& point) {
+        camera.focusPoint = readVectorParam(point, /*point=*/true);
+      });
+      if (!camera.focusPoint) failMissingKey(value, "point");
     }
   });
+
   if (!hasPosition) failMissingKey(map, "position");
   applyCameraPath(camera.position, path);
   return camera;

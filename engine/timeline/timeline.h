@@ -85,6 +85,9 @@ struct RenderSettings {
   std::optional<Param<float>> maxDistance;
   Param<float> detail{1.0f};  // > 0; higher = finer (the hit threshold is pixel_angle / detail)
   Param<int> samples{4};      // 1..64 per pixel
+  // The shutter: the fraction of the frame interval, centred on the frame's time, that the
+  // samples spread over (0..1; 0.5 a 180-degree shutter). 0: every sample sees the frame's time.
+  Param<float> shutter{0.0f};
   // Over-relaxed sphere tracing's omega, 1..2. 1 is the seed's march (`t += dist`); above 1
   // the march steps omega*dist with Keinert et al.'s fallback: fewer steps, nearly the same
   // image (docs/shading.md, Performance).
@@ -124,6 +127,12 @@ struct CameraSettings {
   Param<glm::vec3> up{{0, 1, 0}};  // non-zero, not parallel to the view direction (checked per time)
   Param<float> fovDegrees{60.0f};  // vertical, 0 < fov < 180
   Param<float> rollDegrees{0.0f};  // about the view axis, counter-clockwise as seen by the camera
+  Param<float> aperture{0.0f};     // the thin lens's radius, world units, >= 0; 0 a pinhole
+  // Where the lens focuses: `focus_distance` (> 0, a depth along the view axis) or `focus:
+  // {point}` (the depth of that point, which must lie ahead), at most one of them; neither is
+  // `auto`, the distance from position to look_at.
+  std::optional<Param<float>> focusDistance;
+  std::optional<Param<glm::vec3>> focusPoint;
 };
 
 struct LightSettings {

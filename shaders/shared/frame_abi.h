@@ -97,7 +97,9 @@ struct FrameUniforms {
   vec4 glowReach;     // x: the DE beyond which there is no glow (FRAC_GLOW_REACH / falloff); yzw: unused
   vec4 shadowImages;  // x: 1 when one of lights 0-3 has shadows (gShadow holds them), y: 1 when one of
                       // lights 4-7 has (gShadowMore); zw: unused. Else the image may be a texel: not read.
-  vec4 extension[FRAC_EXTENSION_SLOTS - 6];
+  vec4 lensShear;     // xyz: added to every view ray (camera.glsl viewRay): a thin lens's sample,
+                      // scene::throughLens (cameraPosition is then the lens point); 0 for a pinhole
+  vec4 extension[FRAC_EXTENSION_SLOTS - 7];
   vec4 operatorData[FRAC_MAX_OPERATORS * FRAC_OPERATOR_SLOTS];
   // x, y: the first and last iteration operator k applies in (fractal::IterationRange; read only
   // for the operators with a range, shader::operatorCalls); zw unused.

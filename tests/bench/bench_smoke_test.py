@@ -105,6 +105,21 @@ class QuickRun(unittest.TestCase):
         self.assertTrue(positive(a["end_to_end_s"]) and positive(a["pure_render_s"]))
         self.assertAlmostEqual(a["ratio"], a["end_to_end_s"] / a["pure_render_s"], places=9)
 
+    def test_camera(self):
+        camera = self.report["animation"]["camera"]
+        flicker = camera["flicker"]
+        self.assertEqual([row["samples"] for row in flicker["rows"]], [1, 4])
+        for row in flicker["rows"]:
+            self.assertTrue(positive(row["flicker_rms"]) and positive(row["error_rms"]))
+        # More samples are closer to the reference and flicker less.
+        self.assertLess(flicker["rows"][1]["error_rms"], flicker["rows"][0]["error_rms"])
+        self.assertLess(flicker["rows"][1]["flicker_rms"], flicker["rows"][0]["flicker_rms"])
+        self.assertEqual([row["mode"] for row in camera["cost"]["rows"]],
+                         ["pinhole", "lens", "shutter", "lens and shutter"])
+        for row in camera["cost"]["rows"]:
+            self.assertTrue(positive(row["render_s"]), row["mode"])
+        self.assertIn("temporal flicker (slow-orbit", self.done.stdout)
+
     def test_targets(self):
         keys = [t["key"] for t in self.report["targets"]]
         self.assertEqual(keys, ["mandelbulber2_ratio", "march_share_of_peak", "warm_first_frame_s", "peak_memory_4k_gib"])

@@ -35,7 +35,7 @@ TEST(EvalCli, PrintsTheValuesAtATimeAsJson) {
   // u = 0.25, smoothstep 0.15625 of the way from [0, 0, 3.2] to [0.8, 0, 3].
   EXPECT_NE(
       result.out.find("\"camera\": {\"position\": [0.125, 0, 3.16875], \"look_at\": [0, 0, 0], \"up\": [0, 1, 0], "
-                      "\"fov\": 60, \"roll\": 22.5}"),
+                      "\"fov\": 60, \"roll\": 22.5, \"aperture\": 0, \"focus_distance\": 3.17"),
       std::string::npos)
       << result.out;
   const CommandResult byFrame = runFracaleido("eval " + kAnimated + " --frame 12");

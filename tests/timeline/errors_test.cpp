@@ -62,7 +62,8 @@ const BadInput kBadInputs[] = {
     {"CameraTypo", kHead + kOperator + "camera:\n  positon: [0, 0, 4]\n",
      "t.yaml:6:3: error: camera.positon: unknown key (did you mean 'position'?)"},
     {"UnknownKeyListsValidKeys", withCamera("  zoom: 2"),
-     "t.yaml:7:3: error: camera.zoom: unknown key (valid keys: position, look_at, up, fov, roll, path)"},
+     "t.yaml:7:3: error: camera.zoom: unknown key (valid keys: position, look_at, up, fov, roll, path, aperture, "
+     "focus_distance, focus)"},
     {"OperatorParameterTypo", withOperator("    - plane_fold: {norml: [1, 0, 0]}"),
      "t.yaml:4:20: error: fractal.operators[0].plane_fold.norml: unknown key (did you mean 'normal'?)"},
     {"UnknownOperator", withOperator("    - plane_fol: {normal: [1, 0, 0]}"),
@@ -224,6 +225,21 @@ const BadInput kBadInputs[] = {
      "t.yaml:6:3: error: camera.up: must not be parallel to the view direction [0, -1, 0] (from position to look_at), "
      "got [0, 1, 0] (the default)"},
     {"ZeroUp", withCamera("  up: [0, 0, 0]"), "t.yaml:7:7: error: camera.up: must be a non-zero vector, got [0, 0, 0]"},
+
+    // The lens and the shutter.
+    {"NegativeAperture", withCamera("  aperture: -0.1"),
+     "t.yaml:7:13: error: camera.aperture: must be at least 0, got -0.1"},
+    {"FocusDistanceZero", withCamera("  focus_distance: 0"),
+     "t.yaml:7:19: error: camera.focus_distance: must be greater than 0, got 0"},
+    {"FocusDistanceTypo", withCamera("  focus_distance: atuo"),
+     "t.yaml:7:19: error: camera.focus_distance: expected a number or 'auto', got 'atuo' (did you mean 'auto'?)"},
+    {"FocusTwice", withCamera("  focus_distance: 2\n  focus: {point: [0, 0, 0]}"),
+     "t.yaml:8:10: error: camera.focus: the lens focuses at focus_distance or at focus: {point}, not both: give one"},
+    {"FocusWithoutPoint", withCamera("  focus: {}"), "t.yaml:7:10: error: camera.focus: missing required key 'point'"},
+    {"FocusBehindTheCamera", withCamera("  focus: {point: [0, 0, 9]}"),
+     "t.yaml:7:18: error: camera.focus.point: [0, 0, 9] is not ahead of the camera (depth -5 along the view axis)"},
+    {"ShutterAboveOne", kBase + "render: {shutter: 2}\n",
+     "t.yaml:7:19: error: render.shutter: must be between 0 and 1, got 2"},
 
     // The first problem in document order is the one reported.
     {"FirstErrorWins", withCamera("  fov: 190\n  zoom: 2"),
