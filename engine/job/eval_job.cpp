@@ -19,6 +19,7 @@ std::string evaluateTimelineFile(const EvalRequest& request) {
     return out + "]\n";
   }
   double t = request.timeSeconds.value_or(0);
+  if (request.timeSeconds) checkTimeFlag(timeline, t);
   if (request.frame) {
     const int last = timeline::frameCount(timeline) - 1;
     if (*request.frame > last)

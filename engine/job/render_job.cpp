@@ -203,17 +203,28 @@ RenderResult renderSequence(const RenderRequest& request, const RenderCallbacks&
   std::vector<int> handedOver;  // to the writer: written unless writing fails
   // The next frame's states are evaluated on a thread of their own while this frame renders (a
   // shutter evaluates the timeline once per sample), so the device never waits on the timeline.
-  // One evaluation runs at a time, as before.
-  const auto evaluateLater = [&timeline](int frame) {
-    return std::async(std::launch::async,
-                      [&timeline, frame] { return evaluateFrame(timeline, timeline::frameTime(timeline, frame)); });
+  // One evaluation runs at a time, as before. Those threads start after outputCpu's snapshot:
+  // their CPU time is the timeline's, taken back out of the output's below.
+  struct Evaluated {
+    FrameStates states;
+    double cpuSeconds;
   };
-  std::future<FrameStates> upcoming = evaluateLater(result.plan.frames.front());
+  double evaluationCpu = 0;
+  const auto evaluateLater = [&timeline](int frame) {
+    return std::async(std::launch::async, [&timeline, frame] {
+      const double before = thisThreadCpuSeconds();
+      FrameStates states = evaluateFrame(timeline, timeline::frameTime(timeline, frame));
+      return Evaluated{std::move(states), thisThreadCpuSeconds() - before};
+    });
+  };
+  std::future<Evaluated> upcoming = evaluateLater(result.plan.frames.front());
   for (size_t i = 0; i < result.plan.frames.size(); ++i) {
     if ((result.stoppedBySignal = StopSignals::received()) != 0) break;
     const int frame = result.plan.frames[i];
     const double t = timeline::frameTime(timeline, frame);
-    const FrameStates states = upcoming.get();
+    const Evaluated evaluated = upcoming.get();
+    const FrameStates& states = evaluated.states;
+    evaluationCpu += evaluated.cpuSeconds;
     if (i + 1 < result.plan.frames.size()) upcoming = evaluateLater(result.plan.frames[i + 1]);
     const scene::FrameState& state = states.frame;
     const Clock::time_point renderStart = Clock::now();
@@ -238,7 +249,7 @@ RenderResult renderSequence(const RenderRequest& request, const RenderCallbacks&
   result.framesSeconds = secondsBetween(renderingBegan, Clock::now());
   result.tailSeconds = secondsBetween(lastRendered, Clock::now());
   result.stallSeconds = writer.blockedSeconds();
-  result.outputCpuSeconds = outputCpu.seconds() + inlineOutputCpu;
+  result.outputCpuSeconds = std::max(0.0, outputCpu.seconds() + inlineOutputCpu - evaluationCpu);
   result.validationErrors = session.validationErrors();
   result.totalSeconds = secondsBetween(start, Clock::now());
   return result;

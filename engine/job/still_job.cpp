@@ -7,6 +7,7 @@
 #include "core/errors.h"
 #include "core/version.h"
 #include "gpu/device_selection.h"
+#include "job/frame_spec.h"
 #include "job/frame_states.h"
 #include "job/render_session.h"
 #include "output/atomic_file.h"
@@ -59,6 +60,7 @@ StillResult renderStill(const StillRequest& request) {
     result.timeSeconds = timeline::frameTime(timeline, *request.frame);
   } else {
     result.timeSeconds = *request.timeSeconds;
+    checkTimeFlag(timeline, result.timeSeconds);
   }
   const FrameStates states = evaluateFrame(timeline, result.timeSeconds);
   const scene::FrameState& state = states.frame;

@@ -106,9 +106,10 @@ timeline::Timeline loadVariant(const SweepFile& sweep, const SweepRequest& reque
         throw InputError(sweep.frames->loc, "frame_range",
                          "frame " + std::to_string(sweep.frames->last) + " is past the last frame of the timeline (" +
                              std::to_string(last) + ")");
-      for (int f = sweep.frames->first; f <= sweep.frames->last; ++f) timeline::evaluate(t, timeline::frameTime(t, f));
+      for (int f = sweep.frames->first; f <= sweep.frames->last; ++f)
+        timeline::evaluateWithSamples(t, timeline::frameTime(t, f));
     } else {
-      timeline::evaluate(t, sweep.timeSeconds);
+      timeline::evaluateWithSamples(t, sweep.timeSeconds);
     }
   } catch (const InputError& e) {
     if (e.loc().file == sweep.displayPath) throw;

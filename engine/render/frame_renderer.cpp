@@ -548,7 +548,7 @@ FrameBuffers FrameRenderer::render(const scene::FrameState& frame, std::span<con
   const bool lens = frame.camera.aperture > 0 ||
                     std::ranges::any_of(atSamples, [](const scene::FrameState& s) { return s.camera.aperture > 0; });
   const bool perSample = lens || !atSamples.empty();
-  const std::vector<glm::vec2> lensPoints = lensPositions(samples);
+  const std::vector<glm::vec2> lensPoints = lens ? lensPositions(samples) : std::vector<glm::vec2>{};
   const auto sampleState = [&](int s) -> const scene::FrameState& {
     return atSamples.empty() ? frame : atSamples[static_cast<size_t>(s)];
   };

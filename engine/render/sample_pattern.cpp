@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <map>
+#include <mutex>
 #include <numbers>
 #include <numeric>
 
@@ -86,9 +88,7 @@ glm::vec2 sunflowerPoint(int k, int count) {
   return {static_cast<float>(radius * std::cos(angle)), static_cast<float>(radius * std::sin(angle))};
 }
 
-}  // namespace
-
-std::vector<float> shutterPositions(int count) {
+std::vector<float> computeShutterPositions(int count) {
   const auto times = [count](const std::vector<int>& order) {
     std::vector<double> t;
     for (const int stratum : order) t.push_back((stratum + 0.5) / count);
@@ -100,7 +100,7 @@ std::vector<float> shutterPositions(int count) {
   return positions;
 }
 
-std::vector<glm::vec2> lensPositions(int count) {
+std::vector<glm::vec2> computeLensPositions(int count) {
   if (count == 1) return {glm::vec2(0.0f)};
   std::vector<glm::vec2> disk;
   for (int k = 0; k < count; ++k) disk.push_back(sunflowerPoint(k, count));
@@ -112,12 +112,31 @@ std::vector<glm::vec2> lensPositions(int count) {
   };
   Coordinates others = pixelCoordinates(count);
   std::vector<double> times;
-  for (const float t : shutterPositions(count)) times.push_back(t);
+  for (const float t : computeShutterPositions(count)) times.push_back(t);
   others.push_back(times);
   std::vector<glm::vec2> positions;
   for (const int i : decorrelatedOrder(count, 3, others, points)) positions.push_back(disk[static_cast<size_t>(i)]);
   return positions;
 }
+
+// The patterns of each sample count, made once (choosing the shuffles takes a few milliseconds
+// for 64 samples) and shared by the threads that ask: the renderer and the timeline's evaluation
+// of the next frame.
+template <class Pattern>
+const Pattern& cached(int count, Pattern (*compute)(int)) {
+  static std::mutex mutex;
+  static std::map<int, Pattern> patterns;
+  const std::scoped_lock lock(mutex);
+  auto it = patterns.find(count);
+  if (it == patterns.end()) it = patterns.emplace(count, compute(count)).first;
+  return it->second;
+}
+
+}  // namespace
+
+std::vector<float> shutterPositions(int count) { return cached(count, computeShutterPositions); }
+
+std::vector<glm::vec2> lensPositions(int count) { return cached(count, computeLensPositions); }
 
 std::vector<glm::vec2> samplePositions(int count) {
   if (count < 1) throw InternalError("samplePositions: " + std::to_string(count) + " samples");

@@ -14,6 +14,7 @@
 namespace fracaleido::timeline {
 
 using detail::formatNumber;
+using detail::formatSeconds;
 using detail::formatVector;
 
 // `auto` max distance: the original program's rule.
@@ -66,6 +67,10 @@ const Param<glm::vec3>& OperatorItem::vector(std::string_view key) const {
 
 // The frame showing time t. The 1e-9 keeps frameTime(f) in frame f despite rounding
 // (frame 3 at 30 fps is 0.1 s, and 0.1 * 30 is 2.9999999999999996).
+bool isPastTheLastFrame(const Timeline& timeline, double timeSeconds) {
+  return std::floor(timeSeconds * timeline.output.fps.value + 1e-9) > frameCount(timeline) - 1;
+}
+
 static int frameAt(const Timeline& timeline, double t) {
   const double frame = std::floor(t * timeline.output.fps.value + 1e-9);
   const int last = frameCount(timeline) - 1;
@@ -86,7 +91,7 @@ static void checkAtMostAt(const OperatorItem& item, const fractal::Operator& op,
                              "." + std::string(spec.key);
     throw InputError(item.number(spec.key).loc, path,
                      "must be at most " + std::string(spec.atMost) + " (" + formatNumber(high) + "), got " +
-                         formatNumber(low) + " at " + formatNumber(t) + " s");
+                         formatNumber(low) + " at " + formatSeconds(t));
   }
 }
 
@@ -125,7 +130,7 @@ static scene::CameraState evaluateCamera(const CameraSettings& c, double t) {
   camera.position = c.position.at(t);
   camera.lookAt = c.lookAt.at(t);
   const bool moving = c.position.animated() || c.lookAt.animated() || c.up.animated();
-  const std::string when = moving ? " at " + formatNumber(t) + " s" : "";
+  const std::string when = moving ? " at " + formatSeconds(t) : "";
   const glm::dvec3 view = glm::dvec3(camera.lookAt) - glm::dvec3(camera.position);
   if (glm::length(view) < kDegenerateLength)
     throw InputError(c.position.loc, "camera.position",
@@ -149,7 +154,7 @@ static scene::CameraState evaluateCamera(const CameraSettings& c, double t) {
       throw InputError(c.focusPoint->loc, "camera.focus.point",
                        formatVector(point) + " is not ahead of the camera (depth " +
                            formatNumber(static_cast<float>(depth)) + " along the view axis)" +
-                           (moving || c.focusPoint->animated() ? " at " + formatNumber(t) + " s" : ""));
+                           (moving || c.focusPoint->animated() ? " at " + formatSeconds(t) : ""));
     camera.focusDistance = static_cast<float>(depth);
   } else {
     camera.focusDistance = c.focusDistance ? c.focusDistance->at(t) : static_cast<float>(glm::length(view));
@@ -221,11 +226,25 @@ scene::FrameState evaluate(const Timeline& timeline, double t) {
   return s;
 }
 
+double shutterTime(const Timeline& timeline, double timeSeconds, float shutter, double u) {
+  return timeSeconds + shutter * (u - 0.5) / timeline.output.fps.value;
+}
+
+scene::FrameState evaluateWithSamples(const Timeline& timeline, double timeSeconds) {
+  scene::FrameState state = evaluate(timeline, timeSeconds);
+  const int samples = state.march.samples;
+  if (state.march.shutter > 0)
+    for (int k = 0; k < samples; ++k)
+      evaluate(timeline, shutterTime(timeline, timeSeconds, state.march.shutter, (k + 0.5) / samples));
+  return state;
+}
+
 void validateTimeline(const Timeline& timeline) {
   // Every frame, not a sample of them: a track can make a value bad at a single frame. A
-  // timeline has at most kMaxFrames frames; a million static frames validate in about 0.2 s.
+  // timeline has at most kMaxFrames frames; a million static frames validate in about 0.2 s
+  // (with a shutter, times its samples).
   const int frames = frameCount(timeline);
-  for (int frame = 0; frame < frames; ++frame) evaluate(timeline, frameTime(timeline, frame));
+  for (int frame = 0; frame < frames; ++frame) evaluateWithSamples(timeline, frameTime(timeline, frame));
 }
 
 }  // namespace fracaleido::timeline

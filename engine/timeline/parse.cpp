@@ -457,7 +457,7 @@ static constexpr std::string_view kOneFocus =
 static CameraSettings readCamera(const Field& map) {
   CameraSettings camera;
   locateDefaults(map.loc, camera.lookAt, camera.up, camera.fovDegrees, camera.rollDegrees, camera.aperture);
-  bool hasPosition = false;
+  bool hasPosition = false, hasFocusDistance = false;
   CameraPath path;
   forEachEntry(map, kCameraKeys, [&](std::string_view key, const Field& value) {
     if (key == "position") {
@@ -477,13 +477,14 @@ static CameraSettings readCamera(const Field& map) {
     } else if (key == "aperture") {
       camera.aperture = readNumberParam(value, ValueRule::atLeast(0));
     } else if (key == "focus_distance") {
+      if (camera.focusPoint) fail(value, std::string(kOneFocus));
+      hasFocusDistance = true;  // `auto` too: it says where to focus as much as a number does
       if (isWord(value, "auto")) return;
       if (!isNumberScalar(value) && !value.node.IsMap())
         fail(value, "expected a number or 'auto', got " + describe(value.node) + suggestWord(value, "auto"));
-      if (camera.focusPoint) fail(value, std::string(kOneFocus));
       camera.focusDistance = readNumberParam(value, ValueRule::greater(0));
     } else if (key == "focus") {
-      if (camera.focusDistance) fail(value, std::string(kOneFocus));
+      if (hasFocusDistance) fail(value, std::string(kOneFocus));
       if (!value.node.IsMap()) fail(value, "expected {point: [x, y, z]}, got " + describe(value.node));
       forEachEntry(value, kFocusKeys, [&](std::string_view, const Field& point) {
         camera.focusPoint = readVectorParam(point, /*point=*/true);

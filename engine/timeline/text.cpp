@@ -79,6 +79,11 @@ std::string formatNumber(float value) {
   return std::string(buffer, result.ptr);
 }
 
+std::string formatSeconds(double seconds) {
+  const double rounded = std::round(seconds * 1000.0) / 1000.0;
+  return formatNumber(rounded == 0.0 ? 0.0 : rounded) + " s";  // never "-0 s"
+}
+
 std::string formatVector(glm::vec3 v) {
   return "[" + formatNumber(v.x) + ", " + formatNumber(v.y) + ", " + formatNumber(v.z) + "]";
 }

@@ -28,6 +28,8 @@ std::optional<double> parseSignedSeconds(std::string_view text);
 std::string formatNumber(double value);
 std::string formatNumber(float value);
 std::string formatVector(glm::vec3 v);  // "[x, y, z]"
+// A time in messages, to the millisecond: "0.033 s" for frame 1 at 30 fps, not 0.03333333333333333.
+std::string formatSeconds(double seconds);
 
 // "a, b or c" for lists in messages.
 std::string joinAlternatives(std::span<const std::string_view> names, std::string_view lastSeparator = " or ");

@@ -265,6 +265,10 @@ int frameCount(const Timeline& timeline);
 // The time frame `frame` shows: frame / fps (not clamped).
 double frameTime(const Timeline& timeline, int frame);
 
+// Whether time t lies after the last frame's interval (it would show frame frameCount or
+// later): what `still --time` and `eval --time` refuse, as `--frame` refuses such a frame.
+bool isPastTheLastFrame(const Timeline& timeline, double timeSeconds);
+
 // Which operators, in order: fixed for a timeline (changing it recompiles the shader).
 fractal::OperatorStack operatorStack(const Timeline& timeline);
 
@@ -274,8 +278,17 @@ fractal::OperatorStack operatorStack(const Timeline& timeline);
 // to look_at (at camera.position), up parallel to the view direction (at camera.up).
 scene::FrameState evaluate(const Timeline& timeline, double timeSeconds);
 
-// evaluate() at every frame time, so `fracaleido validate` reports problems that only appear
-// at some times. Throws the first InputError.
+// When the sample at u (0..1) of the shutter interval of a frame at t happens, for a shutter of
+// `shutter` (render.shutter at t): t + shutter (u - 1/2) / fps.
+double shutterTime(const Timeline& timeline, double timeSeconds, float shutter, double u);
+
+// evaluate() at t and, where render.shutter > 0 there, at the time of each sample of a frame at
+// t (the centres of render.samples equal strata of the shutter interval: the times motion blur
+// renders). Returns the state at t; throws what evaluate() throws at any of those times.
+scene::FrameState evaluateWithSamples(const Timeline& timeline, double timeSeconds);
+
+// evaluateWithSamples() at every frame time, so `fracaleido validate` reports problems that only
+// appear at some times (or at some samples' times). Throws the first InputError.
 void validateTimeline(const Timeline& timeline);
 
 // "2.5s" or "2.5" -> 2.5 seconds. nullopt for anything else: negative, not finite, a space

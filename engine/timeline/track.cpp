@@ -14,6 +14,17 @@ namespace fracaleido::timeline {
 namespace {
 
 using detail::formatNumber;
+using detail::formatSeconds;
+
+// Why a curve left the range of its keys on the segment from `key` (keys[index]): an ease
+// that overshoots (back, elastic) whatever the interpolation, or the interpolation itself.
+std::string overshootCause(const TrackKey& key, size_t index) {
+  const bool easeOvershoots = key.ease.curve == EaseCurve::Back || key.ease.curve == EaseCurve::Elastic;
+  if (easeOvershoots)
+    return "where keys[" + std::to_string(index) + "]'s ease " + easeName(key.ease) +
+           " overshoots (back and elastic eases do; the other eases never leave the keys' range)";
+  return "where the curve overshoots its keys (linear and monotone never do)";
+}
 
 // The space a number is interpolated in, and back.
 struct Space {
@@ -155,13 +166,12 @@ void Track::check(const glm::dvec3& v, double t) const {
     size_t i = 0;
     while (i + 2 < keys_.size() && keys_[i + 1].timeSeconds <= t) ++i;
     at = &keys_[i];
-    where = "between keys[" + std::to_string(i) + "] at " + formatNumber(keys_[i].timeSeconds) + " s and keys[" +
-            std::to_string(i + 1) + "] at " + formatNumber(keys_[i + 1].timeSeconds) +
-            " s, where the curve overshoots its keys (linear and monotone never do)";
+    where = "between keys[" + std::to_string(i) + "] at " + formatSeconds(keys_[i].timeSeconds) + " and keys[" +
+            std::to_string(i + 1) + "] at " + formatSeconds(keys_[i + 1].timeSeconds) + ", " + overshootCause(*at, i);
   }
   const std::string value =
       settings_.rule.kind == ValueRule::Kind::NonZeroVector ? detail::formatVector(glm::vec3(v)) : formatNumber(got);
-  throw InputError(at->loc, path, problem + ", got " + value + " at " + formatNumber(t) + " s, " + where);
+  throw InputError(at->loc, path, problem + ", got " + value + " at " + formatSeconds(t) + ", " + where);
 }
 
 }  // namespace fracaleido::timeline

@@ -54,6 +54,8 @@ TEST(Cli, BadFlagValuesNameTheFlag) {
       {"--time soon", "fracaleido: error: --time: expected seconds such as 2.5s or 2.5 (not negative), got 'soon'\n"},
       {"--time -1s", "fracaleido: error: --time: expected seconds such as 2.5s or 2.5 (not negative), got '-1s'\n"},
       {"--frame 48", "fracaleido: error: --frame: frame 48 is past the last frame of the timeline (47)\n"},
+      {"--time 1.99 --shutter 2", "fracaleido: error: --shutter 2: render.shutter: must be between 0 and 1, got 2\n"},
+      {"--time 0 --shutter half", "fracaleido: error: --shutter half: render.shutter: expected a number, got 'half'\n"},
       {"--time 0 --resolution 64by36",
        "fracaleido: error: --resolution: expected WIDTHxHEIGHT, e.g. 1280x720, got '64by36'\n"},
       {"--time 0 --resolution 0x36",

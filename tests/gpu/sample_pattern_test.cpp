@@ -123,8 +123,8 @@ TEST(SamplePattern, PixelLensAndTimeAreUncorrelated) {
     for (const float u : shutterPositions(n)) t.push_back(u);
     // Across the patterns (within one, x and y are the Hammersley set's, related as it has them).
     for (const auto* a : {&px, &py})
-      for (const auto* b : {&lx, &ly, &t}) EXPECT_LT(std::abs(correlation(*a, *b)), 0.25) << n << " samples";
-    for (const auto* a : {&lx, &ly}) EXPECT_LT(std::abs(correlation(*a, t)), 0.25) << n << " samples";
+      for (const auto* b : {&lx, &ly, &t}) EXPECT_LT(std::abs(correlation(*a, *b)), n < 16 ? 0.25 : 0.15) << n;
+    for (const auto* a : {&lx, &ly}) EXPECT_LT(std::abs(correlation(*a, t)), n < 16 ? 0.25 : 0.15) << n;
   }
 }
 

@@ -3,6 +3,7 @@
 // distance to the point, and a hit is the ball of the pixel cone's radius around it, a dot a few
 // pixels wide), and the front face of the Menger sponge. Each renders through the timeline and
 // job::evaluateFrame, as `still` and `render` do.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -105,6 +106,8 @@ TEST(CameraBlur, ApertureAndShutterZeroAreBitIdenticalToThePinhole) {
   EXPECT_TRUE(sameBits(
       pinhole,
       renderAt(dotTimeline("position: [0.3, 0.2, 4], aperture: 0, focus_distance: 1.5", "samples: 4, shutter: 0"), 0)));
+  // A shutter on a timeline where nothing moves: each sample uploads its own state, the same numbers.
+  EXPECT_TRUE(sameBits(pinhole, renderAt(dotTimeline("position: [0.3, 0.2, 4]", "samples: 4, shutter: 0.5"), 1.0)));
   // The same frame with a lens is another image (the test can fail).
   EXPECT_FALSE(sameBits(
       pinhole, renderAt(dotTimeline("position: [0.3, 0.2, 4], aperture: 0.1, focus_distance: 2", "samples: 4"), 0)));
@@ -118,8 +121,9 @@ TEST(CameraBlur, APointOutOfFocusBlursIntoTheCircleOfConfusion) {
   const double aperture = 0.27, focus = kDotDepth / 2;
   const std::string render = "samples: 64";
   const Moments sharp = momentsOf(renderAt(dotTimeline("position: [0, 0, 4]", render), 0));
+  // Focused on a point off the axis at the dot's depth (4; its distance, 5.8, would blur the dot by 8 px).
   const Moments focused =
-      momentsOf(renderAt(dotTimeline("position: [0, 0, 4], aperture: 0.27, focus: {point: [0, 0, 0]}", render), 0));
+      momentsOf(renderAt(dotTimeline("position: [0, 0, 4], aperture: 0.27, focus: {point: [3, 3, 0]}", render), 0));
   const Moments blurred =
       momentsOf(renderAt(dotTimeline("position: [0, 0, 4], aperture: 0.27, focus_distance: 2", render), 0));
   EXPECT_GT(sharp.rr, 4.0);  // the dot: about 4 px in radius, r^2 / 2 = 8
@@ -215,18 +219,26 @@ TEST(CameraBlur, AnEdgeAtTheFocusDistanceStaysSharp) {
   EXPECT_NEAR(edgeWidth(nearer), 0.687 * coc, 0.2 * 0.687 * coc);
 }
 
-// A shutter evaluates the whole timeline at each sample's time, spread evenly over the
-// interval around the frame's; without one there is nothing to evaluate twice.
+// A shutter evaluates the whole timeline at each sample's time, one in each eighth of the
+// interval around the frame's: the camera (24 units a second) is where it is at that time.
+// Without a shutter there is nothing to evaluate twice.
 TEST(CameraBlur, EachSampleIsAFrameStateAtItsOwnTime) {
-  const timeline::Timeline t = dotTimeline("position: [0, 0, 4]", "samples: 8, shutter: 0.5");
+  const timeline::Timeline t = dotTimeline(
+      "position: {interpolation: linear, keys: [{time: 0s, value: [-24, 0, 4]}, {time: 2s, value: [24, 0, 4]}]}",
+      "samples: 8, shutter: 0.5");
   const FrameStates states = evaluateFrame(t, 1.0);
   ASSERT_EQ(states.atSamples.size(), 8u);
-  const std::vector<float> u = render::shutterPositions(8);
-  for (size_t k = 0; k < 8; ++k) {
-    EXPECT_DOUBLE_EQ(states.atSamples[k].timeSeconds, 1.0 + 0.5 / 24 * (u[k] - 0.5));
-    EXPECT_EQ(states.atSamples[k].frame, states.frame.frame);
-    EXPECT_EQ(states.atSamples[k].march.samples, 8);
+  std::vector<int> strata;
+  for (const scene::FrameState& sample : states.atSamples) {
+    // The shutter is open 0.5 / 24 s around 1 s.
+    const double u = (sample.timeSeconds - 1.0) / (0.5 / 24) + 0.5;
+    strata.push_back(static_cast<int>(std::floor(u * 8)));
+    EXPECT_NEAR(u * 8 - std::floor(u * 8), 0.5, 1e-6);  // a stratum's centre
+    EXPECT_NEAR(sample.camera.position.x, 24 * (sample.timeSeconds - 1.0), 1e-5);
+    EXPECT_EQ(sample.frame, states.frame.frame);
   }
+  std::ranges::sort(strata);
+  EXPECT_EQ(strata, (std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7}));
   EXPECT_TRUE(evaluateFrame(dotTimeline("position: [0, 0, 4]", "samples: 8"), 1.0).atSamples.empty());
 }
 

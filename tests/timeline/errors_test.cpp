@@ -235,6 +235,11 @@ const BadInput kBadInputs[] = {
      "t.yaml:7:19: error: camera.focus_distance: expected a number or 'auto', got 'atuo' (did you mean 'auto'?)"},
     {"FocusTwice", withCamera("  focus_distance: 2\n  focus: {point: [0, 0, 0]}"),
      "t.yaml:8:10: error: camera.focus: the lens focuses at focus_distance or at focus: {point}, not both: give one"},
+    {"FocusTwiceTheOtherWay", withCamera("  focus: {point: [0, 0, 0]}\n  focus_distance: 2"),
+     "t.yaml:8:19: error: camera.focus_distance: the lens focuses at focus_distance or at focus: {point}, not both: "
+     "give one"},
+    {"FocusAndAutoFocusDistance", withCamera("  focus_distance: auto\n  focus: {point: [0, 0, 0]}"),
+     "t.yaml:8:10: error: camera.focus: the lens focuses at focus_distance or at focus: {point}, not both: give one"},
     {"FocusWithoutPoint", withCamera("  focus: {}"), "t.yaml:7:10: error: camera.focus: missing required key 'point'"},
     {"FocusBehindTheCamera", withCamera("  focus: {point: [0, 0, 9]}"),
      "t.yaml:7:18: error: camera.focus.point: [0, 0, 9] is not ahead of the camera (depth -5 along the view axis)"},

@@ -167,6 +167,18 @@ TEST(Tracks, OvershootOutsideTheRuleIsAnErrorAtThatTime) {
             "keys[1] at 1 s, where the curve overshoots its keys (linear and monotone never do)");
 }
 
+// A linear segment leaves its keys' range only through its ease: the message blames the ease,
+// and prints the frame's time to the millisecond (frame 1 at 30 fps), not 0.03333333333333333.
+TEST(Tracks, AnEaseThatOvershootsIsBlamedForLeavingTheRule) {
+  const Timeline t = parse(kFractal + kCamera +
+                           "output: {fps: 30, frames: 40}\nlight:\n  intensity:\n"
+                           "    keys:\n      - {time: 0, value: 0, ease: in_back}\n      - {time: 1, value: 1}\n");
+  EXPECT_EQ(errorOf([&] { validateTimeline(t); }),
+            "t.yaml:10:9: error: light.intensity: must be at least 0, got -0.0017905859 at 0.033 s, between keys[0] at "
+            "0 s and keys[1] at 1 s, where keys[0]'s ease in_back overshoots (back and elastic eases do; the other "
+            "eases never leave the keys' range)");
+}
+
 TEST(Tracks, LinearExtrapolationLeavingTheRuleIsAnError) {
   const Timeline t = parse(kFractal + kCamera +
                            "output: {fps: 1, frames: 5}\nlight:\n  intensity:\n    extrapolate: linear\n"
@@ -174,6 +186,21 @@ TEST(Tracks, LinearExtrapolationLeavingTheRuleIsAnError) {
   EXPECT_EQ(
       errorOf([&] { validateTimeline(t); }),
       "t.yaml:10:33: error: light.intensity: must be at least 0, got -1 at 3 s, after the last key (extrapolated)");
+}
+
+// With a shutter, the samples' times are validated too: frame 0's earlier samples fall before
+// the first key, where the linear extrapolation is below 0 (at frame 0 itself it is 0).
+TEST(Tracks, ValuesAtTheSamplesTimesAreValidatedWithAShutter) {
+  const std::string track =
+      "light:\n  intensity:\n    extrapolate: linear\n"
+      "    keys: [{time: 0, value: 0}, {time: 1, value: 1}]\n";
+  EXPECT_NO_THROW(validateTimeline(parse(kFractal + kCamera + "output: {fps: 10, frames: 5}\n" + track)));
+  const Timeline shutter =
+      parse(kFractal + kCamera + "output: {fps: 10, frames: 5}\nrender: {samples: 2, shutter: 0.5}\n" + track);
+  // Sample 0 of 2 at 0 + 0.5 x (1/4 - 1/2) / 10 s.
+  EXPECT_EQ(errorOf([&] { validateTimeline(shutter); }),
+            "t.yaml:11:12: error: light.intensity: must be at least 0, got -0.0125 at -0.013 s, before the first key "
+            "(extrapolated)");
 }
 
 TEST(Tracks, CrossingSphereFoldRadiiAreAnErrorAtThatTime) {
