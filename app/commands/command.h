@@ -65,11 +65,14 @@ void addTimeOrFrameOptions(CLI::App& command, TimeOrFrame& options, const std::s
 struct SetOptions {
   std::vector<std::string> arguments;
   std::string shutter;  // --shutter, where the command has it: render.shutter, after every --set
+  std::string fps;      // --fps of render: output.fps, after every --set
   std::vector<timeline::Override> overrides() const;  // in the order given
 };
 void addSetOption(CLI::App& command, SetOptions& options);
 // --shutter FRACTION: render.shutter for this run (motion blur; docs/camera.md).
 void addShutterOption(CLI::App& command, SetOptions& options);
+// --fps N of render: output.fps for this run.
+void addFpsOption(CLI::App& command, SetOptions& options);
 
 // "1280x720" -> (1280, 720); each side 1..16384; UsageError("--resolution", ...) otherwise.
 glm::ivec2 parseResolution(const std::string& text);

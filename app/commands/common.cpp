@@ -59,10 +59,16 @@ void addShutterOption(CLI::App& command, SetOptions& options) {
                      "shutter), centred on each frame's time; render.shutter for this run");
 }
 
+void addFpsOption(CLI::App& command, SetOptions& options) {
+  command.add_option("--fps", options.fps,
+                     "Frames per second: output.fps for this run (a duration keeps its length in seconds)");
+}
+
 std::vector<timeline::Override> SetOptions::overrides() const {
   std::vector<timeline::Override> result;
   for (const std::string& argument : arguments) result.push_back(timeline::parseOverride(argument));
   if (!shutter.empty()) result.push_back({"render.shutter", shutter, "--shutter " + shutter});
+  if (!fps.empty()) result.push_back({"output.fps", fps, "--fps " + fps});
   return result;
 }
 

@@ -13,7 +13,9 @@ Command addEncodeCommand(CLI::App& app) {
       ->required();
   command->add_option("-o,--output", request->output, "The video: .mp4 (H.264), .mov (ProRes), .mkv (FFV1)")
       ->required();
-  command->add_option("--fps", request->fps, "Frames per second (default 30)");
+  command->add_option("--fps", request->fps,
+                      "Frames per second (default: the frames' own, which Fracaleido's images carry; else 30)");
+  command->add_flag("--overwrite", request->overwrite, "Replace the video if it exists (else refused)");
   command->add_option("--codec", request->codec, "h264, prores_hq, prores_4444 or ffv1 (default: by container)");
   command->add_option("--crf", request->crf, "H.264 quality: 0 (lossless) .. 51, lower is better (default 18)");
   command->add_option("--preset", request->preset, "H.264 speed: ultrafast .. placebo (default medium)");

@@ -55,7 +55,10 @@ class Progress {
   void frameDone(const job::FrameProgress& p) {
     if (p.done == 1) firstFrameSeconds_ = p.frameSeconds;
     if (!terminal_) {
-      std::printf("frame %d done (%d/%d) %.2f s\n", p.frame, p.done, p.total, p.frameSeconds);
+      // What the frame cost the device, and the job's pace so far: writing overlaps rendering, so
+      // the gap between two finished frames says neither.
+      std::printf("frame %d done (%d/%d) render %.3f s, %.2f frames/s\n", p.frame, p.done, p.total, p.renderSeconds,
+                  p.elapsedSeconds > 0 ? p.done / p.elapsedSeconds : 0.0);
       std::fflush(stdout);
       return;
     }
@@ -162,6 +165,7 @@ Command addRenderCommand(CLI::App& app) {
   options->presetOption = command->add_option("--preset", options->preset, "H.264 preset, ultrafast .. placebo");
   addSetOption(*command, options->set);
   addShutterOption(*command, options->set);
+  addFpsOption(*command, options->set);
   command->add_flag("--resume", options->resume, "Render only the frames not in the folder yet");
   command->add_flag("--overwrite", options->overwrite, "Replace frames already in the folder");
   command->add_option("--resolution", options->resolution, "Override the timeline's resolution, WIDTHxHEIGHT");

@@ -1,5 +1,6 @@
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -20,6 +21,7 @@ struct StillOptions {
   job::ColorRequest color;
   int bitDepth = 0;
   SetOptions set;
+  bool overwrite = false;
 };
 
 int runStill(const StillOptions& options) {
@@ -34,7 +36,14 @@ int runStill(const StillOptions& options) {
   request.displayBits = options.bitDepth;
   options.when.resolve(request.timeSeconds, request.frame);
   if (!options.resolution.empty()) request.resolution = parseResolution(options.resolution);
+  // A still replaces its file (the authoring loop renders the same name again and again), but
+  // says so unless --overwrite asked for it: every other command refuses to replace.
+  std::error_code error;
+  const bool replacing = std::filesystem::exists(options.output, error);
   const job::StillResult result = job::renderStill(request);
+  if (replacing && !options.overwrite)
+    std::fprintf(stderr, "fracaleido: replaced the existing %s (--overwrite says you meant to)\n",
+                 options.output.c_str());
   std::printf("wrote %s (%dx%d, frame %d, t=%g s) in %.2f s (render %.2f s)\n", options.output.c_str(),
               result.resolution.x, result.resolution.y, result.frame, result.timeSeconds, result.totalSeconds,
               result.renderSeconds);
@@ -51,6 +60,7 @@ Command addStillCommand(CLI::App& app) {
   CLI::App* command = app.add_subcommand("still", "Render one frame of a timeline to an image");
   command->add_option("timeline", options->timeline, "Timeline YAML file")->required();
   addTimeOrFrameOptions(*command, options->when, "Time to render");
+  command->footer("Give exactly one of --time and --frame.");
   addSetOption(*command, options->set);
   addShutterOption(*command, options->set);
   command
@@ -62,6 +72,8 @@ Command addStillCommand(CLI::App& app) {
   addDeviceOptions(*command, options->device);
   addColorOptions(*command, options->color);
   addBitDepthOption(*command, options->bitDepth);
+  command->add_flag("--overwrite", options->overwrite,
+                    "Replace the file without a note on stderr (a still replaces its file either way)");
   return {command, [options] { return runStill(*options); }};
 }
 

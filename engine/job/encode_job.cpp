@@ -78,6 +78,8 @@ EncodeResult encodeSequence(const EncodeRequest& request) {
   if (request.codec) options.codec = output::parseVideoCodec(*request.codec);
   output::chosenVideoCodec(request.output, options);  // a video extension
   output::checkOutputFolder(request.output.parent_path(), "-o");
+  if (std::filesystem::exists(request.output) && !request.overwrite)
+    throw UsageError("-o", "'" + request.output.string() + "' already exists: give --overwrite to replace it");
 
   const output::FramePattern pattern = parsePattern(request.pattern);
   const std::vector<int> frames = sequenceFrames(pattern);
@@ -103,7 +105,8 @@ EncodeResult encodeSequence(const EncodeRequest& request) {
 
   options.width = first.width;
   options.height = first.height;
-  options.fps = request.fps.value_or(kDefaultFps);
+  // The frames' own rate (our images carry their timeline's), so 24 fps frames make a 24 fps video.
+  options.fps = request.fps.value_or(first.fps > 0 ? first.fps : kDefaultFps);
   options.crf = request.crf;
   options.preset = request.preset;
   options.encoding = encoding;

@@ -13,13 +13,14 @@
 namespace fracaleido::job {
 
 struct EncodeRequest {
-  std::string pattern;                // "frames/f_####.exr" or "frames/f_%04d.png"
-  std::filesystem::path output;       // .mp4, .mov or .mkv
-  std::optional<double> fps;          // --fps; nullopt: 30 (a timeline's default)
-  std::optional<std::string> codec;   // --codec: h264, prores_hq, prores_4444, ffv1
-  std::optional<int> crf;             // --crf (H.264)
+  std::string pattern;               // "frames/f_####.exr" or "frames/f_%04d.png"
+  std::filesystem::path output;      // .mp4, .mov or .mkv
+  std::optional<double> fps;         // --fps; nullopt: the first frame's fracaleido:fps, else 30 (a timeline's default)
+  std::optional<std::string> codec;  // --codec: h264, prores_hq, prores_4444, ffv1
+  std::optional<int> crf;            // --crf (H.264)
   std::optional<std::string> preset;  // --preset (H.264)
   ColorRequest color;                 // EXR frames only
+  bool overwrite = false;             // --overwrite: replace an existing video (else refused, as render refuses it)
 };
 
 struct EncodeResult {

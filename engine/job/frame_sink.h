@@ -20,6 +20,7 @@ struct FrameInfo {
   double timeSeconds = 0;
   glm::vec3 backgroundLinear{0};  // scene-linear Rec.709, as the renderer shades
   float exposureStops = 0;
+  double renderSeconds = 0;  // what the frame cost the device (its passes' GPU time; wall time without timestamps)
 };
 
 class FrameSink {
@@ -41,6 +42,7 @@ class ImageSequenceSink : public FrameSink {
     std::string toolVersion;  // written into every image
     std::string timelineHash;
     std::string timelinePath;
+    double fps = 0;  // the timeline's, into every image (encode plays the frames at it)
   };
   // `colors` must outlive the sink.
   ImageSequenceSink(output::FramePattern pattern, const ColorSetup& colors, Settings settings);

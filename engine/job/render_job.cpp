@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <future>
 #include <memory>
 #include <system_error>
@@ -111,6 +112,33 @@ output::VideoOptions videoOptions(const RenderRequest& request, const timeline::
   return options;
 }
 
+// A video of every k-th frame plays at fps / k, so that it lasts as long as the timeline (a
+// stepped preview at full speed would be k times too fast); frames that are not evenly spaced
+// have no frame rate, and are refused.
+void keepTheDuration(output::VideoOptions& video, const std::vector<int>& frames, const std::string& path,
+                     const RenderCallbacks& callbacks) {
+  if (frames.size() < 2) return;
+  const int step = frames[1] - frames[0];
+  for (size_t i = 2; i < frames.size(); ++i)
+    if (frames[i] - frames[i - 1] != step)
+      throw UsageError("--frames", "a video needs evenly spaced frames, got " + describeFrames(frames) +
+                                       ": give one step (0-47:4) or render an image sequence");
+  if (step == 1) return;
+  const double timelineFps = video.fps;
+  video.fps = timelineFps / step;
+  if (callbacks.warning) {
+    const auto number = [](double value) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%g", value);
+      return std::string(text);
+    };
+    const int tens = step % 100 / 10, units = step % 10;
+    const char* suffix = tens == 1 || units > 3 || units == 0 ? "th" : units == 1 ? "st" : units == 2 ? "nd" : "rd";
+    callbacks.warning(path + ": every " + std::to_string(step) + suffix + " frame, encoded at " + number(video.fps) +
+                      " fps so that the video lasts as long as the timeline at " + number(timelineFps) + " fps");
+  }
+}
+
 // A device or driver failure while rendering `frame`. The frames already handed to the writer
 // are still written (each atomically), so an image sequence keeps every finished frame and
 // `--resume` renders the rest; a video is abandoned (the writer's destructor drains it and the
@@ -150,6 +178,7 @@ RenderResult renderSequence(const RenderRequest& request, const RenderCallbacks&
     if (std::filesystem::exists(request.output) && request.existing != ExistingFrames::Overwrite)
       throw UsageError("-o", "'" + request.output + "' already exists: give --overwrite to replace it");
     video = videoOptions(request, timeline, colors);
+    keepTheDuration(*video, asked, request.output, callbacks);
   }
   if (callbacks.warning)
     for (const timeline::Warning& w : timeline::cameraPathWarnings(timeline)) callbacks.warning(w.text());
@@ -181,7 +210,8 @@ RenderResult renderSequence(const RenderRequest& request, const RenderCallbacks&
   if (pattern)
     sink = std::make_unique<ImageSequenceSink>(
         *pattern, colors,
-        ImageSequenceSink::Settings{request.displayBits, kVersion, timeline.contentHash, timeline.displayPath});
+        ImageSequenceSink::Settings{request.displayBits, kVersion, timeline.contentHash, timeline.displayPath,
+                                    timeline.output.fps.value});
   else
     sink = std::make_unique<VideoSink>(request.output, *video, colors);
   // Progress is reported from the writer thread; `result` is read back only after finish().
@@ -195,7 +225,7 @@ RenderResult renderSequence(const RenderRequest& request, const RenderCallbacks&
     ++result.written;
     if (callbacks.frameDone)
       callbacks.frameDone({info.frame, result.written, total, secondsBetween(previousWritten, now),
-                           secondsBetween(renderingBegan, now)});
+                           secondsBetween(renderingBegan, now), info.renderSeconds});
     previousWritten = now;
   });
 
@@ -234,10 +264,13 @@ RenderResult renderSequence(const RenderRequest& request, const RenderCallbacks&
     } catch (const Failure& error) {
       throw failureAtFrame(frame, error, writer, handedOver, pattern.has_value());
     }
-    result.renderSeconds += secondsBetween(renderStart, Clock::now());
+    const double renderWall = secondsBetween(renderStart, Clock::now());
+    result.renderSeconds += renderWall;
     // Inline, the frame is written on this thread, which LaterThreadsCpu leaves out.
     const double cpuBefore = request.writeInline ? thisThreadCpuSeconds() : 0;
-    writer.consume({frame, t, state.background, state.exposure}, std::move(buffers));
+    const double gpuSeconds = renderer.lastTimings().gpu.total();
+    const double frameRenderSeconds = gpuSeconds > 0 ? gpuSeconds : renderWall;
+    writer.consume({frame, t, state.background, state.exposure, frameRenderSeconds}, std::move(buffers));
     if (request.writeInline) inlineOutputCpu += thisThreadCpuSeconds() - cpuBefore;
     handedOver.push_back(frame);
   }

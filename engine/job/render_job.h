@@ -72,6 +72,7 @@ struct FrameProgress {
   int total = 0;              // frames this job writes
   double frameSeconds = 0;    // since the previous frame was written (the first: since rendering began)
   double elapsedSeconds = 0;  // since rendering began (device start and shader compile included)
+  double renderSeconds = 0;   // what this frame cost the device to render (FrameInfo::renderSeconds)
 };
 
 struct RenderCallbacks {

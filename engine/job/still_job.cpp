@@ -72,7 +72,8 @@ StillResult renderStill(const StillRequest& request) {
 
   const output::ImageWriteSettings settings =
       imageWriteSettings(colors, state.background, state.exposure, request.displayBits,
-                         {kVersion, timeline.contentHash, timeline.displayPath, result.frame, result.timeSeconds});
+                         {kVersion, timeline.contentHash, timeline.displayPath, result.frame, result.timeSeconds,
+                          timeline.output.fps.value});
   output::writeImage(request.output, frame, settings);
   result.totalSeconds = secondsSince(start);
   return result;

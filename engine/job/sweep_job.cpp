@@ -342,7 +342,9 @@ SweepResult runSweep(const SweepRequest& request, const SweepCallbacks& callback
         const output::FramePattern pattern = files.clip(w.index);
         fs::create_directory(pattern.folder(), ec);
         if (ec) throw Failure("cannot create the folder '" + pattern.folder().string() + "': " + ec.message());
-        ImageSequenceSink sink(pattern, colors, ImageSequenceSink::Settings{0, kVersion, t.contentHash, t.displayPath});
+        ImageSequenceSink sink(
+            pattern, colors,
+            ImageSequenceSink::Settings{0, kVersion, t.contentHash, t.displayPath, t.output.fps.value});
         for (const int f : w.frames) {
           if ((result.stoppedBySignal = StopSignals::received()) != 0) break;
           const double seconds = timeline::frameTime(t, f);

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdlib>
 #include <memory>
 #include <vector>
 
@@ -56,7 +58,13 @@ ImageInfo readImageInfo(const fs::path& path) {
   const std::array<int, 4> channels = colorChannels(spec);
   if (channels[0] < 0 || channels[1] < 0 || channels[2] < 0)
     throw InputError(FileLoc{path.string()}, "", "cannot read image: it has no R, G and B channels");
-  return {spec.width, spec.height, *imageFormatForPath(path), spec.get_string_attribute("fracaleido:colorSpace")};
+  // EXR holds it as a double, PNG's text chunks as text.
+  const OIIO::ParamValue* fps = spec.find_attribute("fracaleido:fps");
+  double rate = 0;
+  if (fps && fps->type() == TypeDesc::DOUBLE) rate = fps->get<double>();
+  if (fps && fps->type() == TypeDesc::STRING) rate = std::atof(fps->get_string().c_str());
+  return {spec.width, spec.height, *imageFormatForPath(path), spec.get_string_attribute("fracaleido:colorSpace"),
+          std::isfinite(rate) && rate > 0 ? rate : 0.0};
 }
 
 FrameBuffers readSceneLinearImage(const fs::path& path) {

@@ -16,6 +16,7 @@ struct ImageInfo {
   int height = 0;
   ImageFormat format = ImageFormat::Exr;
   std::string colorSpace;  // the file's fracaleido:colorSpace attribute, "" when it has none
+  double fps = 0;          // its fracaleido:fps (the timeline's frame rate), 0 when it has none
 };
 
 // Opens the file's header only. InputError(FileLoc{path}, "", ...) for an unsupported extension,

@@ -97,6 +97,7 @@ void addTypedMetadata(ImageSpec& spec, const ImageMetadata& metadata) {
   spec.attribute("fracaleido:timeline", metadata.timelinePath);
   spec.attribute("fracaleido:frame", metadata.frame);
   spec.attribute("fracaleido:timeSeconds", TypeDesc::DOUBLE, &metadata.timeSeconds);
+  if (metadata.fps > 0) spec.attribute("fracaleido:fps", TypeDesc::DOUBLE, &metadata.fps);
 }
 
 // PNG writes string attributes as text chunks; TIFF and JPEG drop unknown names, hence
@@ -111,6 +112,7 @@ void addTextMetadata(ImageSpec& spec, const ImageMetadata& metadata, const char*
   spec.attribute("fracaleido:timeline", metadata.timelinePath);
   spec.attribute("fracaleido:frame", std::to_string(metadata.frame));
   spec.attribute("fracaleido:timeSeconds", shortestText(metadata.timeSeconds));
+  if (metadata.fps > 0) spec.attribute("fracaleido:fps", shortestText(metadata.fps));
 }
 
 // ---- EXR: scene-linear, with AOVs --------------------------------------------------------

@@ -30,6 +30,7 @@ struct ImageMetadata {
   std::string timelinePath;  // as the user named it
   int frame = 0;
   double timeSeconds = 0;
+  double fps = 0;  // the timeline's output.fps (encode plays frames at it); 0: not written
 };
 
 // What EXR's scene-linear numbers are: the colour config's working space. The default is the

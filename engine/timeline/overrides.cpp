@@ -190,6 +190,9 @@ YAML::Node applyOverrides(const YAML::Node& root, const FileLoc& rootLoc, std::s
   YAML::Node document = root;
   for (const Override& override : overrides) {
     if (!document.IsMap() && !document.IsNull()) return document;
+    // The length is output.frames or output.duration, never both: setting one replaces the other.
+    for (const auto& [given, other] : {std::pair{"output.frames", "duration"}, std::pair{"output.duration", "frames"}})
+      if (override.path == given && document.IsMap() && document["output"].IsMap()) document["output"].remove(other);
     Setting s{parsePathOrThrow(override.path), YAML::Node(), FileLoc{}};
     s.flag.flag = flagText(override);
     s.value = parseValue(override, s.flag);

@@ -134,4 +134,21 @@ TEST(Cli, SecondRunTakesShadersFromTheSpirvCache) {
     EXPECT_EQ(entry.last_write_time(), times.at(entry.path().string())) << "cache entry rewritten: " << entry.path();
 }
 
+// A still replaces its file, and says so on stderr; --overwrite says it was meant, and the note goes.
+TEST(Cli, AStillReplacingAFileSaysSo) {
+  TempDir dir;
+  const std::string still = "still " + kTiny + " --time 0 -o " + (dir / "a.png").string();
+  const CommandResult first = runFracaleido(still);
+  ASSERT_EQ(first.exitCode, 0) << first.err;
+  EXPECT_EQ(first.err, "");
+  const CommandResult again = runFracaleido(still);
+  ASSERT_EQ(again.exitCode, 0) << again.err;
+  EXPECT_EQ(again.err,
+            "fracaleido: replaced the existing " + (dir / "a.png").string() + " (--overwrite says you meant to)\n");
+  const CommandResult meant = runFracaleido(still + " --overwrite");
+  ASSERT_EQ(meant.exitCode, 0) << meant.err;
+  EXPECT_EQ(meant.err, "");
+  EXPECT_EQ(fileCount(dir.path()), 1u);
+}
+
 }  // namespace fracaleido::testing

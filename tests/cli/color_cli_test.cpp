@@ -62,8 +62,9 @@ std::vector<float> ocioconvertView(const TempDir& dir, const std::string& config
   return readRgb(dir / "ocio.exr");
 }
 
+// --overwrite: some tests render to one name twice, and a render here must leave stderr empty.
 std::string stillTo(const std::filesystem::path& output, const std::string& flags = "") {
-  return "still " + kTiny + " --time 0.5 -o " + shellQuoted(output) + (flags.empty() ? "" : " " + flags);
+  return "still " + kTiny + " --time 0.5 --overwrite -o " + shellQuoted(output) + (flags.empty() ? "" : " " + flags);
 }
 
 void writeText(const std::filesystem::path& path, const std::string& text) { std::ofstream(path) << text; }

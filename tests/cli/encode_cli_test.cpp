@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
 #include "../output/video_test_support.h"
 #include "run_command.h"
@@ -22,11 +23,12 @@ std::string shellQuoted(const std::filesystem::path& path) { return "'" + path.s
 
 // A flat scene-linear frame as our EXRs hold it: premultiplied RGBA plus the colour-space tag.
 void writeExr(const std::filesystem::path& path, float linear, float alpha = 1.0f,
-              const std::string& colorSpace = "lin_rec709", int width = kWidth) {
+              const std::string& colorSpace = "lin_rec709", int width = kWidth, double fps = 0) {
   OIIO::ImageSpec spec(width, kHeight, 4, OIIO::TypeDesc::HALF);
   spec.channelnames = {"R", "G", "B", "A"};
   spec.alpha_channel = 3;
   if (!colorSpace.empty()) spec.attribute("fracaleido:colorSpace", colorSpace);
+  if (fps > 0) spec.attribute("fracaleido:fps", OIIO::TypeDesc::DOUBLE, &fps);
   std::vector<float> rgba;
   for (size_t i = 0; i < spec.image_pixels(); ++i)
     rgba.insert(rgba.end(), {linear * alpha, linear * alpha, linear * alpha, alpha});
@@ -36,9 +38,10 @@ void writeExr(const std::filesystem::path& path, float linear, float alpha = 1.0
 }
 
 // A flat display-referred 8-bit PNG, tagged as our PNGs are.
-void writePng(const std::filesystem::path& path, uint8_t code) {
+void writePng(const std::filesystem::path& path, uint8_t code, const std::string& fps = "") {
   OIIO::ImageSpec spec(kWidth, kHeight, 3, OIIO::TypeDesc::UINT8);
   spec.attribute("fracaleido:colorSpace", "sRGB - Display");
+  if (!fps.empty()) spec.attribute("fracaleido:fps", fps);
   const std::vector<uint8_t> pixels(spec.image_pixels() * 3, code);
   auto out = OIIO::ImageOutput::create(path.string());
   ASSERT_TRUE(out && out->open(path.string(), spec) && out->write_image(OIIO::TypeDesc::UINT8, pixels.data()) &&
@@ -130,6 +133,46 @@ TEST(Encode, AStudioConfigReadsFramesInTheirOwnWorkingSpace) {
   EXPECT_EQ(unknown.err, (dir / "g_0000.exr").string() +
                              ": error: fracaleido:colorSpace: colour space 'ACEScct' is not in the built-in config "
                              "(use the config the frames were rendered with: --ocio FILE)\n");
+}
+
+// Our frames carry their timeline's frame rate (EXR as a double, PNG as text): encode plays
+// them at it, --fps overrides it, and frames without it play at 30.
+TEST(Encode, TheFramesOwnRateUnlessFpsSaysOtherwise) {
+  TempDir dir;
+  for (int i = 0; i < 3; ++i) {
+    writeExr(dir / ("e_000" + std::to_string(i) + ".exr"), 0.18f, 1.0f, "lin_rec709", kWidth, 24);
+    writePng(dir / ("p_000" + std::to_string(i) + ".png"), 128, "12.5");
+    writePng(dir / ("n_000" + std::to_string(i) + ".png"), 128);
+  }
+  const auto encodedRate = [&](const std::string& pattern, const std::string& name, const std::string& flags) {
+    const CommandResult result =
+        runFracaleido("encode " + shellQuoted(dir / pattern) + " -o " + shellQuoted(dir / name) + flags, kNoOcio);
+    EXPECT_EQ(result.exitCode, 0) << result.err;
+    return output::testing::probe(dir / name)["r_frame_rate"];
+  };
+  EXPECT_EQ(encodedRate("e_####.exr", "e.mp4", ""), "24/1");
+  EXPECT_EQ(encodedRate("p_####.png", "p.mp4", ""), "25/2");
+  EXPECT_EQ(encodedRate("n_####.png", "n.mp4", ""), "30/1");
+  EXPECT_EQ(encodedRate("e_####.exr", "f.mp4", " --fps 30"), "30/1");
+}
+
+// As render refuses to replace a video, encode does: --overwrite replaces it.
+TEST(Encode, AnExistingVideoIsReplacedOnlyWithOverwrite) {
+  TempDir dir;
+  writePng(dir / "f_0000.png", 128);
+  {
+    std::ofstream mine(dir / "film.mp4");
+    mine << "mine";
+  }
+  const std::string command = "encode " + shellQuoted(dir / "f_####.png") + " -o " + shellQuoted(dir / "film.mp4");
+  const CommandResult refused = runFracaleido(command, kNoOcio);
+  EXPECT_EQ(refused.exitCode, 2);
+  EXPECT_EQ(refused.err, "fracaleido: error: -o: '" + (dir / "film.mp4").string() +
+                             "' already exists: give --overwrite to replace it\n");
+  EXPECT_EQ(readWholeFile(dir / "film.mp4"), "mine");
+  const CommandResult replaced = runFracaleido(command + " --overwrite", kNoOcio);
+  EXPECT_EQ(replaced.exitCode, 0) << replaced.err;
+  EXPECT_EQ(output::testing::probe(dir / "film.mp4")["nb_read_frames"], "1");
 }
 
 TEST(Encode, BadSequencesExitTwoAndWriteNothing) {

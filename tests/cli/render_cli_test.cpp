@@ -1,6 +1,7 @@
 // `fracaleido render` and `fracaleido eval` as a user meets them, `validate`'s path warnings,
 // and a 48-frame 320x180 fly-through rendered to a sequence.
 #include <chrono>
+#include <cstdio>
 #include <regex>
 #include <sstream>
 
@@ -71,12 +72,15 @@ TEST(RenderCli, WritesASequenceWithOneLinePerFinishedFrame) {
   const std::vector<std::string> lines = linesOf(result.out);
   ASSERT_EQ(lines.size(), 5u) << result.out;
   EXPECT_EQ(lines[0], "rendering 3 frames (0-2) of " + pattern + " at 64x36");
-  const std::regex frameLine(R"(frame (\d+) done \((\d+)/3\) \d+\.\d\d s)");
+  const std::regex frameLine(R"(frame (\d+) done \((\d+)/3\) render (\d+\.\d{3}) s, (\d+\.\d\d) frames/s)");
   for (int i = 0; i < 3; ++i) {
     std::smatch m;
     ASSERT_TRUE(std::regex_match(lines[static_cast<size_t>(i) + 1], m, frameLine)) << lines[static_cast<size_t>(i) + 1];
     EXPECT_EQ(std::stoi(m[1]), i);
     EXPECT_EQ(std::stoi(m[2]), i + 1);
+    EXPECT_GT(std::stod(m[3]), 0.0);  // the frame's GPU time: a 64x36 frame takes some
+    EXPECT_LT(std::stod(m[3]), 5.0);
+    EXPECT_GT(std::stod(m[4]), 0.0);
   }
   EXPECT_TRUE(lines[4].starts_with("wrote 3 frames in ")) << lines[4];
   EXPECT_EQ(fileCount(dir.path()), 3u);
@@ -109,11 +113,15 @@ TEST(RenderCli, BadFlagsExitTwoAndWriteNothing) {
       {out + " --resume --overwrite", "fracaleido: error: --resume: give --resume or --overwrite, not both\n"},
       {out + " --frames 40-50", "fracaleido: error: --frames: frame 50 is past the last frame of the timeline (47)\n"},
       {out + " --frames 5-2", "fracaleido: error: --frames: the range '5-2' runs backwards (write 2-5)\n"},
+      {out + " --fps 0", "fracaleido: error: --fps 0: output.fps: must be greater than 0 and at most 1000, got 0\n"},
       {" -o " + (dir / "f.png").string(),
        "fracaleido: error: -o: an image sequence needs a frame number in the file name (#### or %04d), got '" +
            (dir / "f.png").string() + "'\n"},
       {" -o " + (dir / "f_##.gif").string(),
        "fracaleido: error: -o: unsupported output extension '.gif' (expected .exr, .png, .tif or .jpg)\n"},
+      {" -o " + (dir / "uneven.mp4").string() + " --frames 1,5,10-20",
+       "fracaleido: error: --frames: a video needs evenly spaced frames, got 1,5,10-20: give one step (0-47:4) or "
+       "render an image sequence\n"},
       {" -o " + (dir / "missing" / "f_##.png").string(),
        "fracaleido: error: -o: the folder '" + (dir / "missing").string() + "' does not exist\n"},
   };
@@ -123,6 +131,44 @@ TEST(RenderCli, BadFlagsExitTwoAndWriteNothing) {
     EXPECT_EQ(result.err, c.message) << c.arguments;
   }
   EXPECT_EQ(fileCount(dir.path()), 0u);
+}
+
+// --fps is output.fps for the run: the 2 s timeline at 12 fps is 24 frames, and they say so.
+TEST(RenderCli, FpsSetsTheFrameRateAndTheDurationKeepsItsSeconds) {
+  TempDir dir;
+  const CommandResult result =
+      runFracaleido("render " + kAnimated + " -o " + (dir / "f_####.exr").string() + " --fps 12 --frames 23");
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_TRUE(result.out.starts_with("rendering 1 frame (23) of ")) << result.out;
+  const auto in = OIIO::ImageInput::open((dir / "f_0023.exr").string());
+  ASSERT_TRUE(in);
+  EXPECT_EQ(in->spec().get_float_attribute("fracaleido:fps"), 12.0f);
+  EXPECT_NEAR(in->spec().get_float_attribute("fracaleido:timeSeconds"), 23.0 / 12, 1e-6);
+  const CommandResult past =
+      runFracaleido("render " + kAnimated + " -o " + (dir / "g_####.exr").string() + " --fps 12 --frames 24");
+  EXPECT_EQ(past.err, "fracaleido: error: --frames: frame 24 is past the last frame of the timeline (23)\n");
+}
+
+// A stepped preview keeps the timeline's duration: every 4th frame of 48 at 24 fps is 12 frames
+// at 6 fps, 2 s, and stderr says so.
+TEST(RenderCli, AVideoOfEveryKthFramePlaysAtTheTimelinesSpeed) {
+  TempDir dir;
+  const std::filesystem::path film = dir / "preview.mp4";
+  const CommandResult result = runFracaleido("render " + kAnimated + " -o " + film.string() + " --frames 0-47:4");
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_EQ(result.err, film.string() +
+                            ": every 4th frame, encoded at 6 fps so that the video lasts as long as the timeline at "
+                            "24 fps\n");
+  FILE* pipe = popen(("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                      "stream=r_frame_rate,nb_read_frames -of default=noprint_wrappers=1 '" +
+                      film.string() + "'")
+                         .c_str(),
+                     "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string probed;
+  for (char buffer[256]; fgets(buffer, sizeof buffer, pipe);) probed += buffer;
+  pclose(pipe);
+  EXPECT_EQ(probed, "r_frame_rate=6/1\nnb_read_frames=12\n");
 }
 
 // FRACALEIDO_TIMINGS=1 (tools/bench/overlap reads it): one JSON line of the job's timings; the

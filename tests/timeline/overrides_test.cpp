@@ -282,10 +282,6 @@ const BadSet kBadSets[] = {
      {"fractal.scale=1\n---\n2"},
      "fracaleido: error: --set fractal.scale=1\n---\n2: fractal.scale: expected one value, found a second YAML "
      "document (after '---')"},
-    {"FramesBesideDuration",
-     {"output.frames=10"},
-     "fracaleido: error: --set output.frames=10: output.frames: give either duration or frames, not both (duration "
-     "is set at line 4)"},
     {"UnsupportedVersion",
      {"version=2"},
      "fracaleido: error: --set version=2: version: unsupported version 2 (this Fracaleido reads version 1)"},
@@ -326,4 +322,13 @@ TEST(Overrides, AValueLeftAsTheFileHasItIsUnchanged) {
 }
 
 }  // namespace
+// The length is frames or duration: --set of one replaces the other the file gives.
+TEST(Overrides, FramesReplaceDurationAndDurationReplacesFrames) {
+  EXPECT_EQ(frameCount(withSets({"output.frames=10"})), 10);  // kBase: duration 2s
+  std::string withFrames = kBase;
+  withFrames.replace(withFrames.find("  duration: 2s\n"), 15, "  frames: 48\n");
+  EXPECT_EQ(frameCount(withSets({"output.duration=1s"}, withFrames)), 24);
+  EXPECT_EQ(frameCount(withSets({"output.frames=10", "output.duration=3s"})), 72);  // the later one
+}
+
 }  // namespace fracaleido::timeline
