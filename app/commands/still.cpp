@@ -41,6 +41,7 @@ int runStill(const StillOptions& options) {
   std::error_code error;
   const bool replacing = std::filesystem::exists(options.output, error);
   const job::StillResult result = job::renderStill(request);
+  for (const std::string& warning : result.warnings) std::fprintf(stderr, "%s\n", warning.c_str());
   if (replacing && !options.overwrite)
     std::fprintf(stderr, "fracaleido: replaced the existing %s (--overwrite says you meant to)\n",
                  options.output.c_str());

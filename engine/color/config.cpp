@@ -114,6 +114,15 @@ std::string ColorConfig::colorSpaceDescription(const std::string& name) const {
   return space ? space->getDescription() : "";
 }
 
+std::string ColorConfig::viewDescription(const std::string& display, const std::string& view) const {
+  const char* transformName = impl_->config->getDisplayViewTransformName(display.c_str(), view.c_str());
+  if (transformName && *transformName) {
+    const OCIO::ConstViewTransformRcPtr transform = impl_->config->getViewTransform(transformName);
+    if (transform && transform->getDescription() && *transform->getDescription()) return transform->getDescription();
+  }
+  return colorSpaceDescription(displayColorSpace(display, view));
+}
+
 std::string ColorConfig::displayColorSpace(const std::string& display, const std::string& view) const {
   const char* name = impl_->config->getDisplayViewColorSpaceName(display.c_str(), view.c_str());
   const OCIO::ConstColorSpaceRcPtr space = impl_->config->getColorSpace(name);

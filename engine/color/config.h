@@ -76,6 +76,9 @@ class ColorConfig {
   std::vector<std::string> looks() const;
   bool hasColorSpace(const std::string& name) const;  // also accepts aliases and role names
   std::string colorSpaceDescription(const std::string& name) const;
+  // What a display's view is for: its view transform's description (the colour space's for a
+  // view without one, such as Raw); "" when the config says nothing.
+  std::string viewDescription(const std::string& display, const std::string& view) const;
   // The colour space a display/view pair ends in: "sRGB - Display", or "raw" for the Raw view.
   std::string displayColorSpace(const std::string& display, const std::string& view) const;
 

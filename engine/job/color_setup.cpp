@@ -1,5 +1,6 @@
 #include "job/color_setup.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 
@@ -164,6 +165,19 @@ std::vector<std::string> describeColors(const ColorRequest& request) {
   lines.push_back("displays and views (the first is the default):");
   for (const std::string& display : config.displays())
     lines.push_back("  " + display + ": " + joined(config.views(display)));
+  // Which view suits what: each view once, as the config describes it.
+  std::vector<std::string> described;
+  bool header = false;
+  for (const std::string& display : config.displays())
+    for (const std::string& view : config.views(display)) {
+      if (std::ranges::find(described, view) != described.end()) continue;
+      described.push_back(view);
+      const std::string description = config.viewDescription(display, view);
+      if (description.empty()) continue;
+      if (!header) lines.push_back("views:");
+      header = true;
+      lines.push_back("  " + view + ": " + description);
+    }
   const std::vector<std::string> looks = config.looks();
   lines.push_back("looks:" + std::string(looks.empty() ? " none" : ""));
   for (const std::string& look : looks) lines.push_back("  " + look);

@@ -2,6 +2,7 @@
 
 #include "core/errors.h"
 #include "job/frame_spec.h"
+#include "job/time_flag.h"
 #include "timeline/timeline.h"
 
 namespace fracaleido::job {

@@ -8,8 +8,6 @@
 #include <string>
 #include <vector>
 
-#include "timeline/timeline.h"
-
 namespace fracaleido::job {
 
 // The frames SPEC names, sorted, each once. UsageError("--frames", ...) for a malformed spec
@@ -18,9 +16,5 @@ std::vector<int> parseFrameSpec(const std::string& spec, int frameCount);
 
 // "0-47", "0-230:10" or "1,5,10-20": the frames as short as they go, for messages.
 std::string describeFrames(const std::vector<int>& frames);
-
-// `--time T` of still and eval: UsageError("--time", ...) for a time past the last frame
-// (timeline::isPastTheLastFrame), as `--frame` refuses a frame past it.
-void checkTimeFlag(const timeline::Timeline& timeline, double timeSeconds);
 
 }  // namespace fracaleido::job

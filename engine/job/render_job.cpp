@@ -180,8 +180,10 @@ RenderResult renderSequence(const RenderRequest& request, const RenderCallbacks&
     video = videoOptions(request, timeline, colors);
     keepTheDuration(*video, asked, request.output, callbacks);
   }
-  if (callbacks.warning)
+  if (callbacks.warning) {
+    for (const timeline::Warning& w : timeline.warnings) callbacks.warning(w.text());
     for (const timeline::Warning& w : timeline::cameraPathWarnings(timeline)) callbacks.warning(w.text());
+  }
 
   RenderResult result;
   result.plan.frames = pattern ? framesToRender(*pattern, asked, request.existing) : asked;

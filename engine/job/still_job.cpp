@@ -10,6 +10,7 @@
 #include "job/frame_spec.h"
 #include "job/frame_states.h"
 #include "job/render_session.h"
+#include "job/time_flag.h"
 #include "output/atomic_file.h"
 #include "output/image_writer.h"
 #include "timeline/timeline.h"
@@ -52,6 +53,7 @@ StillResult renderStill(const StillRequest& request) {
   const ColorSetup colors(request.color, &timeline, OutputKind::Image);
 
   StillResult result;
+  for (const timeline::Warning& warning : timeline.warnings) result.warnings.push_back(warning.text());
   if (request.frame) {
     const int last = timeline::frameCount(timeline) - 1;
     if (*request.frame > last)
@@ -86,6 +88,7 @@ ValidationSummary validateTimelineFile(const std::filesystem::path& path,
   // The colour keys name things in an OCIO config: check them against the one a render would use.
   const ColorSetup colors({}, &timeline, OutputKind::Image);
   ValidationSummary summary;
+  for (const timeline::Warning& warning : timeline.warnings) summary.warnings.push_back(warning.text());
   for (const timeline::Warning& warning : timeline::cameraPathWarnings(timeline))
     summary.warnings.push_back(warning.text());
   summary.frames = timeline::frameCount(timeline);

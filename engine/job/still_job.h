@@ -36,8 +36,9 @@ struct StillResult {
   glm::ivec2 resolution{0, 0};
   double timeSeconds = 0;
   int frame = 0;
-  double renderSeconds = 0;  // device work, from the first dispatch to the read-back
-  double totalSeconds = 0;   // including device start, shader compile and writing the file
+  double renderSeconds = 0;           // device work, from the first dispatch to the read-back
+  double totalSeconds = 0;            // including device start, shader compile and writing the file
+  std::vector<std::string> warnings;  // the timeline's (timeline::Timeline::warnings), for stderr
 };
 
 StillResult renderStill(const StillRequest& request);

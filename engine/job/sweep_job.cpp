@@ -297,6 +297,8 @@ SweepResult runSweep(const SweepRequest& request, const SweepCallbacks& callback
     shardVariants.push_back(v.index);
     timelines.emplace(v.index, std::move(t));
   }
+  if (callbacks.warning)
+    for (const timeline::Warning& w : base.warnings) callbacks.warning(w.text());
   // As render warns about a sequence (a still has no path to fly).
   if (callbacks.warning && sweep.frames)
     for (const timeline::Warning& w : timeline::cameraPathWarnings(base)) callbacks.warning(w.text());

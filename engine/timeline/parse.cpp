@@ -1,6 +1,9 @@
 // YAML text -> Timeline: one reader per section of the timeline (docs/timeline-format.md), each
 // walking its map in document order so the first error in the file is the one reported.
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <map>
 #include <optional>
 
 #include <yaml-cpp/depthguard.h>
@@ -108,6 +111,87 @@ static std::string tabHint(std::string_view text, int zeroBasedLine) {
   return "";
 }
 
+// The shape of one line for indentation hints: where its key starts and whether it opens a
+// block ("key:" with nothing after it) or is a list item ("- key: ...").
+struct LineShape {
+  bool hasKey = false;
+  bool item = false;
+  bool opensBlock = false;
+  int indent = 0;     // 0-based column of the first non-space character
+  int keyColumn = 0;  // 0-based column of the key (after "- " for an item)
+  std::string key;
+};
+
+static LineShape shapeOf(std::string_view line) {
+  LineShape shape;
+  size_t i = line.find_first_not_of(' ');
+  if (i == std::string_view::npos || line[i] == '#') return shape;
+  shape.indent = static_cast<int>(i);
+  if (line.substr(i, 2) == "- ") {
+    shape.item = true;
+    i = line.find_first_not_of(' ', i + 2);
+    if (i == std::string_view::npos) return shape;
+  }
+  size_t end = i;
+  while (end < line.size() && (std::isalnum(static_cast<unsigned char>(line[end])) || line[end] == '_')) ++end;
+  if (end == i || end >= line.size() || line[end] != ':') return shape;
+  const std::string_view rest = line.substr(end + 1);
+  const size_t next = rest.find_first_not_of(' ');
+  if (!rest.empty() && rest[0] != ' ') return shape;  // "a:b" is a scalar, not a key
+  shape.hasKey = true;
+  shape.keyColumn = static_cast<int>(i);
+  shape.key = std::string(line.substr(i, end - i));
+  shape.opensBlock = next == std::string_view::npos || rest[next] == '#';
+  return shape;
+}
+
+static std::vector<std::string_view> linesOf(std::string_view text) {
+  std::vector<std::string_view> lines;
+  for (size_t begin = 0; begin <= text.size();) {
+    const size_t end = std::min(text.find('\n', begin), text.size());
+    lines.push_back(text.substr(begin, end - begin));
+    begin = end + 1;
+  }
+  return lines;
+}
+
+// yaml-cpp says "end of map not found" or "end of sequence not found" at a key whose indentation
+// fits no map above it; say which, and where the key belongs (docs/timeline-format.md). Columns
+// in the hint are 1-based, as in the message's location.
+static std::string indentationHint(std::string_view text, int zeroBasedLine) {
+  const std::vector<std::string_view> lines = linesOf(text);
+  if (zeroBasedLine < 1 || zeroBasedLine >= static_cast<int>(lines.size())) return "";
+  const LineShape bad = shapeOf(lines[static_cast<size_t>(zeroBasedLine)]);
+  if (!bad.hasKey) return "";
+  int previous = zeroBasedLine - 1;
+  while (previous >= 0 && !shapeOf(lines[static_cast<size_t>(previous)]).hasKey) --previous;
+  if (previous < 0) return "";
+  const LineShape above = shapeOf(lines[static_cast<size_t>(previous)]);
+  const std::string key = "'" + bad.key + "'", aboveKey = "'" + above.key + "'";
+  const std::string line = "line " + std::to_string(previous + 1);
+  if (above.item && above.opensBlock && bad.keyColumn >= above.indent && bad.keyColumn <= above.keyColumn)
+    return " (" + key + " is indented like the list item above it, " + line + ": indent it under " + aboveKey +
+           ", deeper than column " + std::to_string(above.keyColumn + 1) + ")";
+  if (!above.opensBlock && bad.keyColumn > above.keyColumn)
+    return " (" + key + " is indented deeper than " + aboveKey + " above it, " + line +
+           ", which has its value already: line it up with " + aboveKey + ", column " +
+           std::to_string(above.keyColumn + 1) + ")";
+  // The columns of the keys it could belong beside: the chain of maps above it.
+  std::vector<std::string> beside;
+  int column = 1 << 30;
+  for (int l = zeroBasedLine - 1; l >= 0 && beside.size() < 3; --l) {
+    const LineShape shape = shapeOf(lines[static_cast<size_t>(l)]);
+    if (!shape.hasKey || shape.keyColumn >= column) continue;
+    column = shape.keyColumn;
+    beside.push_back("column " + std::to_string(column + 1) + " beside '" + shape.key + "'");
+    if (shape.item) break;
+  }
+  if (beside.empty()) return "";
+  std::string choices;
+  for (size_t i = 0; i < beside.size(); ++i) choices += (i ? i + 1 == beside.size() ? " or " : ", " : "") + beside[i];
+  return " (" + key + " lines up with no key above it: put it at " + choices + ")";
+}
+
 // yaml-cpp quotes the offending character as it is: a control byte or a stray byte of a
 // binary file would reach the terminal raw. Shows such bytes as \xNN.
 static std::string printable(const std::string& message) {
@@ -139,7 +223,10 @@ YAML::Node detail::loadDocument(std::string_view text, const std::string& displa
       throw InputError(loc, "",
                        "sequences and maps nested more than " + std::to_string(deep->depth()) +
                            " levels deep (the YAML reader's limit)");
-    throw InputError(loc, "", printable(e.msg) + (e.mark.line >= 0 ? tabHint(text, e.mark.line) : ""));
+    std::string hint = e.mark.line >= 0 ? tabHint(text, e.mark.line) : "";
+    if (hint.empty() && e.mark.line >= 0 && (e.msg == "end of map not found" || e.msg == "end of sequence not found"))
+      hint = indentationHint(text, e.mark.line);
+    throw InputError(loc, "", printable(e.msg) + hint);
   }
   if (second) {
     const FileLoc loc =
@@ -626,12 +713,49 @@ static std::vector<ColoringSettings::GradientStop> readGradient(const Field& fie
   return stops;
 }
 
-static ColoringSettings readColoring(const Field& map) {
+// The keys of `coloring` that its mode (and a gradient) make no use of, each with what the
+// mode takes instead: a warning each, at the key.
+static void warnIgnoredColoringKeys(const ColoringSettings& coloring, const std::map<std::string, Field>& written,
+                                    std::vector<Warning>& warnings) {
+  using scene::ColoringMode;
+  const ColoringMode mode = coloring.mode.value;
+  const bool gradient = !coloring.gradient.empty();
+  const std::string modeText = "mode: " + std::string(detail::coloringModeName(mode));
+  std::vector<std::pair<std::string, std::string>> ignored;  // key, what is used instead
+  const bool trap = mode != ColoringMode::Solid && mode != ColoringMode::OrbitTrap;
+  const std::string colours = gradient                          ? "coloring.gradient"
+                              : mode == ColoringMode::OrbitTrap ? "coloring.colors"
+                              : mode == ColoringMode::Solid     ? "coloring.color"
+                                                                : "the cosine palette";
+  if (mode != ColoringMode::OrbitTrap || gradient) ignored.push_back({"colors", colours});
+  if (mode != ColoringMode::Solid) ignored.push_back({"color", colours});
+  if (mode != ColoringMode::PointTrap) ignored.push_back({"point", colours});
+  if (mode != ColoringMode::PlaneTrap) ignored.push_back({"plane", colours});
+  if (!trap || gradient) ignored.push_back({"palette", colours});
+  if (!trap) {
+    ignored.push_back({"palette_frequency", colours});
+    ignored.push_back({"palette_offset", colours});
+  }
+  if (mode == ColoringMode::Solid) ignored.push_back({"gradient", colours});
+  for (const auto& [key, instead] : ignored) {
+    const auto it = written.find(key);
+    if (it == written.end()) continue;
+    const std::string why = key == "palette" && gradient && trap ? "coloring.gradient replaces the cosine palette"
+                            : key == "colors" && gradient && mode == ColoringMode::OrbitTrap
+                                ? "coloring.gradient replaces the colours' mix"
+                                : modeText + " takes " + instead;
+    warnings.push_back({it->second.loc, it->second.path, "has no effect: " + why});
+  }
+}
+
+static ColoringSettings readColoring(const Field& map, std::vector<Warning>& warnings) {
   ColoringSettings coloring;
+  std::map<std::string, Field> written;
   locateDefaults(map.loc, coloring.mode, coloring.colors[0], coloring.colors[1], coloring.colors[2], coloring.color,
                  coloring.point, coloring.planeNormal, coloring.planeDistance, coloring.paletteA, coloring.paletteB,
                  coloring.paletteC, coloring.paletteD, coloring.paletteFrequency, coloring.paletteOffset);
   forEachEntry(map, kColoringKeys, [&](std::string_view key, const Field& value) {
+    written.emplace(std::string(key), value);
     if (key == "mode") {
       coloring.mode = given(kColoringModeValues[readChoice(value, kColoringModes)], value);
     } else if (key == "colors") {
@@ -666,6 +790,7 @@ static ColoringSettings readColoring(const Field& map) {
       coloring.gradient = readGradient(value);
     }
   });
+  warnIgnoredColoringKeys(coloring, written, warnings);
   return coloring;
 }
 
@@ -830,7 +955,7 @@ static void readTimeline(const Field& top, Timeline& timeline) {
     } else if (key == "shading")
       timeline.shading = readShading(value);
     else if (key == "coloring")
-      timeline.coloring = readColoring(value);
+      timeline.coloring = readColoring(value, timeline.warnings);
     else if (key == "ao")
       timeline.ao = readAo(value);
     else if (key == "color_management")
@@ -876,6 +1001,22 @@ static std::string timelineHash(std::string_view yamlText, std::span<const Overr
   return toHex(hash);
 }
 
+// A keyframe after the timeline's end is never shown; it only shapes the curve before it (a
+// spline's tangent at the last frame), which is seldom what a key at frame 60 of 48 meant. Keys before 0
+// are documented as the way to shape the start, and are not warned about.
+static void warnKeysAfterTheEnd(const ReadContext& context, Timeline& timeline) {
+  // The end is the last frame's interval's end (frames / fps): a key there, the usual last key
+  // of a loop or a move, sets where the last frame's value comes from, and is no mistake.
+  const int frames = frameCount(timeline);
+  const double end = frames / timeline.output.fps.value;
+  for (const ReadContext::KeyTime& key : context.keyTimes)
+    if (key.timeSeconds > end + 1e-9)
+      timeline.warnings.push_back({key.loc, key.path,
+                                   "at " + detail::formatSeconds(key.timeSeconds) + ", after the timeline's end (" +
+                                       detail::formatSeconds(end) + ", frames 0-" + std::to_string(frames - 1) +
+                                       "): it is never shown, only shapes the curve before it"});
+}
+
 Timeline parseTimeline(std::string_view yamlText, const std::string& displayPath, std::span<const Override> overrides) {
   Timeline timeline;
   timeline.displayPath = displayPath;
@@ -886,6 +1027,7 @@ Timeline parseTimeline(std::string_view yamlText, const std::string& displayPath
   if (!overrides.empty()) root = applyOverrides(root, locate(root, start, nullptr), overrides, context);
   context.fps = peekReadContext(root).fps;  // after the overrides: --set output.fps changes it
   readTimeline(Field{root, "", locate(root, start, &context), &context}, timeline);
+  warnKeysAfterTheEnd(context, timeline);
   return timeline;
 }
 

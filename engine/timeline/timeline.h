@@ -225,6 +225,15 @@ struct ColorManagementSettings {
   Param<float> exposure{0.0f};  // stops
 };
 
+// A problem worth knowing that stops nothing: "PATH:LINE:COL: warning: KEY: message" (or
+// "fracaleido: warning: FLAG: KEY: message" about a value from --set).
+struct Warning {
+  FileLoc loc;
+  std::string key;
+  std::string message;
+  std::string text() const;
+};
+
 struct Timeline {
   std::string displayPath;  // as given to parseTimeline; starts every message
   std::string contentHash;  // fnv1a64 of the YAML text and the overrides as 16 hex digits, for output metadata
@@ -246,6 +255,9 @@ struct Timeline {
   ColorManagementSettings colorManagement;
   SkySettings sky;
   GlowSettings glow;
+  // What the file says that has no effect: keys the colouring mode ignores, keyframes after the
+  // last frame. `still`, `render` and `validate` print them; they stop nothing.
+  std::vector<Warning> warnings;
 };
 
 // Parses and checks everything that does not depend on time; the first problem in document
@@ -300,15 +312,6 @@ std::optional<double> parseTimeSeconds(std::string_view text);
 // plain numbers in the units a timeline is written in (degrees, sRGB-encoded colours, unit
 // directions, seconds), with "time" and "frame" first. Throws what evaluate() throws.
 std::string evaluatedJson(const Timeline& timeline, double timeSeconds);
-
-// A problem worth knowing that stops nothing: "PATH:LINE:COL: warning: KEY: message" (or
-// "fracaleido: warning: FLAG: KEY: message" about a value from --set).
-struct Warning {
-  FileLoc loc;
-  std::string key;
-  std::string message;
-  std::string text() const;
-};
 
 // Path safety: the CPU distance estimator at the camera, at every frame and between frames
 // where the camera could have crossed a wall, against the width of a pixel's cone at the

@@ -160,6 +160,7 @@ std::vector<WrittenKey> readKeys(const Field& field, const ValueReading& reading
   for (size_t i = 0; i < field.node.size(); ++i) {
     const Field item = element(field, i);
     WrittenKey key = readKey(item, reading);
+    if (item.context) item.context->keyTimes.push_back({item.loc, item.path, key.key.timeSeconds});
     if (i > 0) {
       checkOrder(key, keys.back(), i - 1);
       if (reading.value == TrackValue::Direction) checkNotOpposite(key, keys.back(), i - 1);

@@ -31,6 +31,14 @@ struct PlacedNode {
 struct ReadContext {
   double fps = 30;
   std::vector<PlacedNode> placed;
+  // Every keyframe read, for the warning about keys after the last frame (parse.cpp): what the
+  // track readers note as they go (they see the context through const Fields).
+  struct KeyTime {
+    FileLoc loc;
+    std::string path;  // "camera.position.keys[3]"
+    double timeSeconds;
+  };
+  mutable std::vector<KeyTime> keyTimes;
 };
 
 // One value being read: its node, its dotted path for messages ("camera.fov"), and where it

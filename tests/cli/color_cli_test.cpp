@@ -87,6 +87,12 @@ TEST(ColorsCommand, ListsTheBuiltinConfig) {
   for (const char* line :
        {"\n  ACEScg: ACEScg (AP1 primaries, ACES white), the ACES working space\n",
         "\n  sRGB: Standard, ACES 1.0 - SDR Video, Raw\n", "\n  Rec.1886: Standard, ACES 1.0 - SDR Video, Raw\n",
+        // Which view suits what (issue 31): each view once, from its view transform's description.
+        "\nviews:\n  Standard: Scene-linear light shown as display light, values above 1 clipped; the colours as "
+        "written (a dark background stays as dark as its numbers); for matching other renderers and exact colours\n"
+        "  ACES 1.0 - SDR Video: The ACES 1.0 RRT + SDR video ODT, a filmic tone curve; highlights roll off instead of "
+        "clipping and shadows deepen (a background of 0.098 shows as 0.012); for bright scenes, glow and strong "
+        "lights\n  Raw: Not colour (depth, normals, step counts); never transformed\n",
         "\nlooks:\n  ACES 1.3 Reference Gamut Compression\n"})
     EXPECT_NE(result.out.find(line), std::string::npos) << line;
 }

@@ -168,6 +168,20 @@ const BadInput kBadInputs[] = {
     // YAML itself.
     {"TabIndentation", kHead + kOperator + "camera:\n\tposition: [0, 0, 4]\n",
      "t.yaml:6:10: error: illegal map value (this line is indented with a tab; YAML needs spaces)"},
+    // Indentation slips: what is wrong and where the key belongs.
+    {"KeyAtTheColumnOfTheDash", kHead + "    - rotation:\n    axis: [0, 0, 1]\n      angle: 15\n" + kCamera,
+     "t.yaml:5:5: error: end of map not found ('axis' is indented like the list item above it, line 4: indent it "
+     "under 'rotation', deeper than column 7)"},
+    {"KeyOneSpaceShortOfTheItem", kHead + "    - rotation:\n     axis: [0, 0, 1]\n     angle: 15\n" + kCamera,
+     "t.yaml:5:6: error: end of sequence not found ('axis' is indented like the list item above it, line 4: indent "
+     "it under 'rotation', deeper than column 7)"},
+    {"KeyDeeperThanItsSibling",
+     "version: 1\ncamera:\n  position: [0, 0, 4]\n   fov: 40\n" + kHead.substr(11) + kOperator,
+     "t.yaml:4:4: error: end of map not found ('fov' is indented deeper than 'position' above it, line 3, which has "
+     "its value already: line it up with 'position', column 3)"},
+    {"KeyBetweenTwoMaps", "version: 1\ncamera:\n  position: [0, 0, 4]\n fov: 40\n" + kHead.substr(11) + kOperator,
+     "t.yaml:4:2: error: end of map not found ('fov' lines up with no key above it: put it at column 3 beside "
+     "'position' or column 1 beside 'camera')"},
     {"UnclosedFlowSequence", kHead + kOperator + "camera:\n  position: [0, 0, 4\n",
      "t.yaml:7:1: error: end of sequence flow not found"},
     {"SecondDocument", kBase + "---\nfoo: 1\n",
