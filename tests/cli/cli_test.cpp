@@ -21,6 +21,8 @@ TEST(Cli, VersionAndHelpExitZero) {
   const CommandResult help = runFracaleido("still --help");
   EXPECT_EQ(help.exitCode, 0);
   EXPECT_NE(help.out.find("--time"), std::string::npos);
+  // That one of --time and --frame is required is said, not left to the first error.
+  EXPECT_TRUE(help.out.ends_with("\nGive exactly one of --time and --frame.\n")) << help.out;
 }
 
 TEST(Cli, UsageErrorsExitTwoWithOurPrefix) {
