@@ -335,9 +335,11 @@ SweepResult runSweep(const SweepRequest& request, const SweepCallbacks& callback
     Clock::time_point previous = renderingBegan;
     for (const Work& w : work) {
       const timeline::Timeline& t = timelines.at(w.index);
-      // The still's frame, and what a new renderer warms up for (a clip's colouring and AO
-      // mode are the same at every time).
-      const scene::FrameState still = timeline::evaluate(t, sweep.timeSeconds);
+      // The still's frame (with its samples' states, for a still under a shutter), and what a new
+      // renderer warms up for (a clip's colouring and AO mode are the same at every time).
+      const FrameStates stillStates =
+          files.clips ? FrameStates{timeline::evaluate(t, sweep.timeSeconds), {}} : evaluateFrame(t, sweep.timeSeconds);
+      const scene::FrameState& still = stillStates.frame;
       render::FrameRenderer* renderer = &session.rendererFor(t, request.resolution.has_value(), still);
       result.renderers = session.renderersMade();
       if (files.clips) {
@@ -355,7 +357,7 @@ SweepResult runSweep(const SweepRequest& request, const SweepCallbacks& callback
           sink.consume({f, seconds, state.background, state.exposure}, renderer->render(state, states.atSamples));
         }
       } else if ((result.stoppedBySignal = StopSignals::received()) == 0) {
-        FrameBuffers frame = renderer->render(still, evaluateFrame(t, sweep.timeSeconds).atSamples);
+        FrameBuffers frame = renderer->render(still, stillStates.atSamples);
         colors.toWorkingSpace(frame);
         output::writeImage(
             files.stills().pathFor(w.index), frame,

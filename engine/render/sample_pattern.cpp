@@ -119,9 +119,8 @@ std::vector<glm::vec2> computeLensPositions(int count) {
   return positions;
 }
 
-// The patterns of each sample count, made once (choosing the shuffles takes a few milliseconds
-// for 64 samples) and shared by the threads that ask: the renderer and the timeline's evaluation
-// of the next frame.
+// The patterns of each sample count, made once (choosing among the shuffles is the costly part)
+// and shared by the threads that ask: the renderer and the timeline's evaluation of the next frame.
 template <class Pattern>
 const Pattern& cached(int count, Pattern (*compute)(int)) {
   static std::mutex mutex;
