@@ -207,8 +207,12 @@ TEST(CameraBlur, AnEdgeAtTheFocusDistanceStaysSharp) {
   const FrameBuffers nearer = renderAt(menger(", aperture: 0.1, focus_distance: 1.5"), 0);
   EXPECT_LE(edgeWidth(pinhole), 1.5);
   EXPECT_LE(edgeWidth(focused), 1.5);
+  // The coverage as the pinhole's, to within one of the 16 samples: the surface lies a hit
+  // threshold in front of the focus plane, so a sample a hair from the edge may fall either way
+  // on another device's rounding (lavapipe's agree bit for bit).
   for (const int x : {57, 58, 59, 60, 61, 62})
-    for (const int y : {26, 27}) EXPECT_EQ(alphaAt(focused, x, y), alphaAt(pinhole, x, y)) << x << ", " << y;
+    for (const int y : {26, 27})
+      EXPECT_NEAR(alphaAt(focused, x, y), alphaAt(pinhole, x, y), 1.0 / 16 + 1e-6) << x << ", " << y;
   // Focused at half its depth: a circle of confusion c = 2 x 0.1 x (1/1.5 - 1/3) / (2 tan(10
   // degrees) / 54) = 10.2 px; an edge blurred by a uniform disk of diameter c rises from 10 % to
   // 90 % over 0.687 c (where a disk's segment holds 10 % of its area: 0.687 of its radius from the
