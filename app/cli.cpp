@@ -63,9 +63,10 @@ int run(int argc, char** argv) {
   app.require_subcommand(1);
 
   // One file per command under app/commands/.
-  const std::vector<Command> commands = {addStillCommand(app),  addValidateCommand(app), addDevicesCommand(app),
-                                         addColorsCommand(app), addEncodeCommand(app),   addRenderCommand(app),
-                                         addEvalCommand(app),   addSweepCommand(app)};
+  std::vector<Command> commands = {addStillCommand(app),  addValidateCommand(app), addDevicesCommand(app),
+                                   addColorsCommand(app), addEncodeCommand(app),   addRenderCommand(app),
+                                   addEvalCommand(app),   addSweepCommand(app)};
+  for (Command& command : addExportCommands(app)) commands.push_back(std::move(command));
 
   try {
     app.parse(argc, argv);

@@ -16,7 +16,7 @@ void ImageSequenceSink::consume(const FrameInfo& info, FrameBuffers&& buffers) {
   output::writeImage(path, buffers,
                      imageWriteSettings(colors_, info.backgroundLinear, info.exposureStops, settings_.displayBits,
                                         {settings_.toolVersion, settings_.timelineHash, settings_.timelinePath,
-                                         info.frame, info.timeSeconds, settings_.fps}));
+                                         info.frame, info.timeSeconds, settings_.fps, info.camera}));
   // Exit 0 promises every frame is there and readable (a farm checks files, then trusts
   // them): read the header back from its final name, with the size it must have.
   output::ImageInfo written;

@@ -3,6 +3,7 @@
 // sequence and a video (the libav encoder, plugged in by the job) are interchangeable.
 // Frames arrive in increasing frame order, one call per frame.
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include <glm/vec3.hpp>
@@ -21,6 +22,7 @@ struct FrameInfo {
   glm::vec3 backgroundLinear{0};  // scene-linear Rec.709, as the renderer shades
   float exposureStops = 0;
   double renderSeconds = 0;  // what the frame cost the device (its passes' GPU time; wall time without timestamps)
+  std::optional<output::CameraMetadata> camera{};  // written into EXR frames
 };
 
 class FrameSink {

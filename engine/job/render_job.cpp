@@ -9,6 +9,7 @@
 
 #include "core/errors.h"
 #include "core/version.h"
+#include "job/camera_metadata.h"
 #include "job/frame_plan.h"
 #include "job/frame_sink.h"
 #include "job/frame_spec.h"
@@ -272,7 +273,8 @@ RenderResult renderSequence(const RenderRequest& request, const RenderCallbacks&
     const double cpuBefore = request.writeInline ? thisThreadCpuSeconds() : 0;
     const double gpuSeconds = renderer.lastTimings().gpu.total();
     const double frameRenderSeconds = gpuSeconds > 0 ? gpuSeconds : renderWall;
-    writer.consume({frame, t, state.background, state.exposure, frameRenderSeconds}, std::move(buffers));
+    writer.consume({frame, t, state.background, state.exposure, frameRenderSeconds, cameraMetadata(state)},
+                   std::move(buffers));
     if (request.writeInline) inlineOutputCpu += thisThreadCpuSeconds() - cpuBefore;
     handedOver.push_back(frame);
   }

@@ -7,6 +7,7 @@
 #include "core/errors.h"
 #include "core/version.h"
 #include "gpu/device_selection.h"
+#include "job/camera_metadata.h"
 #include "job/frame_spec.h"
 #include "job/frame_states.h"
 #include "job/render_session.h"
@@ -75,7 +76,7 @@ StillResult renderStill(const StillRequest& request) {
   const output::ImageWriteSettings settings =
       imageWriteSettings(colors, state.background, state.exposure, request.displayBits,
                          {kVersion, timeline.contentHash, timeline.displayPath, result.frame, result.timeSeconds,
-                          timeline.output.fps.value});
+                          timeline.output.fps.value, cameraMetadata(state)});
   output::writeImage(request.output, frame, settings);
   result.totalSeconds = secondsSince(start);
   return result;

@@ -9,6 +9,7 @@
 
 #include "core/errors.h"
 #include "core/version.h"
+#include "job/camera_metadata.h"
 #include "job/frame_plan.h"
 #include "job/frame_sink.h"
 #include "job/frame_spec.h"
@@ -354,15 +355,16 @@ SweepResult runSweep(const SweepRequest& request, const SweepCallbacks& callback
           const double seconds = timeline::frameTime(t, f);
           const FrameStates states = evaluateFrame(t, seconds);
           const scene::FrameState& state = states.frame;
-          sink.consume({f, seconds, state.background, state.exposure}, renderer->render(state, states.atSamples));
+          sink.consume({f, seconds, state.background, state.exposure, 0, cameraMetadata(state)},
+                       renderer->render(state, states.atSamples));
         }
       } else if ((result.stoppedBySignal = StopSignals::received()) == 0) {
         FrameBuffers frame = renderer->render(still, stillStates.atSamples);
         colors.toWorkingSpace(frame);
-        output::writeImage(
-            files.stills().pathFor(w.index), frame,
-            imageWriteSettings(colors, still.background, still.exposure, 0,
-                               {kVersion, t.contentHash, t.displayPath, still.frame, sweep.timeSeconds}));
+        output::writeImage(files.stills().pathFor(w.index), frame,
+                           imageWriteSettings(colors, still.background, still.exposure, 0,
+                                              {kVersion, t.contentHash, t.displayPath, still.frame, sweep.timeSeconds,
+                                               0, cameraMetadata(still)}));
       }
       if (result.stoppedBySignal) break;
       ++result.written;

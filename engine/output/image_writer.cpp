@@ -16,6 +16,7 @@
 #include <cstring>
 #include <ctime>
 #include <functional>
+#include <glm/gtc/type_ptr.hpp>
 #include <limits>
 #include <vector>
 
@@ -100,6 +101,19 @@ void addTypedMetadata(ImageSpec& spec, const ImageMetadata& metadata) {
   if (metadata.fps > 0) spec.attribute("fracaleido:fps", TypeDesc::DOUBLE, &metadata.fps);
 }
 
+// glm's column-major memory is the row-vector matrix that Imath's m44f stores (camera_matrices.h).
+void addCameraMetadata(ImageSpec& spec, const CameraMetadata& camera) {
+  spec.attribute("worldToCamera", TypeDesc::TypeMatrix44, glm::value_ptr(camera.worldToCamera));
+  spec.attribute("worldToNDC", TypeDesc::TypeMatrix44, glm::value_ptr(camera.worldToNdc));
+  spec.attribute("fracaleido:camera.position", TypeDesc::TypeVector, glm::value_ptr(camera.position));
+  spec.attribute("fracaleido:camera.look_at", TypeDesc::TypeVector, glm::value_ptr(camera.lookAt));
+  spec.attribute("fracaleido:camera.up", TypeDesc::TypeVector, glm::value_ptr(camera.up));
+  spec.attribute("fracaleido:camera.fov", camera.fovDegrees);
+  spec.attribute("fracaleido:camera.roll", camera.rollDegrees);
+  spec.attribute("fracaleido:camera.aperture", camera.aperture);
+  spec.attribute("fracaleido:camera.focus_distance", camera.focusDistance);
+}
+
 // PNG writes string attributes as text chunks; TIFF and JPEG drop unknown names, hence
 // ImageDescription as well.
 void addTextMetadata(ImageSpec& spec, const ImageMetadata& metadata, const char* colorSpace) {
@@ -165,6 +179,7 @@ ImageSpec exrSpec(const FrameBuffers& frame, const std::vector<ExrChannel>& chan
     spec.attribute("chromaticities", TypeDesc(TypeDesc::FLOAT, 8), colorSpace.chromaticities->data());
   spec.attribute("fracaleido:colorSpace", colorSpace.name);
   addTypedMetadata(spec, metadata);
+  if (metadata.camera) addCameraMetadata(spec, *metadata.camera);
   return spec;
 }
 

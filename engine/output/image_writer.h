@@ -15,6 +15,7 @@
 #include <optional>
 #include <string>
 
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
 #include "core/frame_buffers.h"
@@ -23,6 +24,21 @@
 
 namespace fracaleido::output {
 
+// The frame's camera, written into EXR only: OpenEXR's standard worldToCamera and worldToNDC
+// (m44f, for row vectors; scene/camera_matrices.h makes them) and fracaleido:camera.* with the
+// timeline's key names and values (docs/export.md).
+struct CameraMetadata {
+  glm::mat4 worldToCamera{1.0f};
+  glm::mat4 worldToNdc{1.0f};
+  glm::vec3 position{0};
+  glm::vec3 lookAt{0};
+  glm::vec3 up{0};
+  float fovDegrees = 0;
+  float rollDegrees = 0;
+  float aperture = 0;
+  float focusDistance = 0;
+};
+
 // Written into every image (as typed attributes in EXR, as text where the format allows).
 struct ImageMetadata {
   std::string toolVersion;   // empty: this build's version
@@ -30,7 +46,8 @@ struct ImageMetadata {
   std::string timelinePath;  // as the user named it
   int frame = 0;
   double timeSeconds = 0;
-  double fps = 0;  // the timeline's output.fps (encode plays frames at it); 0: not written
+  double fps = 0;                          // the timeline's output.fps (encode plays frames at it); 0: not written
+  std::optional<CameraMetadata> camera{};  // EXR only; nullopt: not written
 };
 
 // What EXR's scene-linear numbers are: the colour config's working space. The default is the

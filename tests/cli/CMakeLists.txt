@@ -8,6 +8,9 @@ add_dependencies(cli_tests fracaleido)
 # `encode` needs no device: its sequences are written by the tests; ffprobe and libav read the result.
 fracaleido_test(encode_cli_tests SOURCES encode_cli_test.cpp LIBS fracaleido_core OpenImageIO::OpenImageIO PkgConfig::AV)
 add_dependencies(encode_cli_tests fracaleido)
+# `export camera` needs no device either.
+fracaleido_test(export_cli_tests SOURCES export_cli_test.cpp LIBS fracaleido_core)
+add_dependencies(export_cli_tests fracaleido)
 # The bad-input corpus (bad_inputs/): runs the executable with no Vulkan driver at all.
 fracaleido_test(bad_input_corpus_tests SOURCES bad_input_corpus_test.cpp)
 add_dependencies(bad_input_corpus_tests fracaleido)

@@ -1,1 +1,1 @@
-fracaleido_test(scene_tests SOURCES camera_test.cpp LIBS fracaleido_scene)
+fracaleido_test(scene_tests SOURCES camera_test.cpp camera_matrices_test.cpp LIBS fracaleido_scene)

@@ -7,6 +7,7 @@ find_package(yaml-cpp CONFIG REQUIRED)          # target: yaml-cpp (0.7 has no n
 find_package(fmt CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED PATHS /usr/share/cmake)
 find_package(OpenImageIO CONFIG REQUIRED)
+find_package(TinyGLTF CONFIG REQUIRED)        # glTF files (engine/export)
 find_package(PkgConfig REQUIRED)
 # OCIO's CMake config is installed where find_package does not look and computes a wrong prefix.
 pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)
