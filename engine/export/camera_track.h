@@ -27,7 +27,7 @@ struct CameraTrack {
   std::vector<CameraSample> samples;  // in frame order, at least one
   double fps = 24;
   glm::ivec2 resolution{1280, 720};
-  float farClip = 100;  // the march's max_distance at the first sample
+  float farClip = 0;  // the largest of the samples' march max_distance
   UpAxis up = UpAxis::Y;
   std::string toolVersion;   // "Fracaleido 0.1.0"
   std::string timelinePath;  // as the user named it

@@ -1,6 +1,6 @@
 // The camera as a Nuke .chan file.
+#include "core/number_text.h"
 #include "export/camera_files.h"
-#include "export/number_text.h"
 #include "output/atomic_file.h"
 
 namespace fracaleido::exporting {
@@ -14,7 +14,7 @@ void writeChanCamera(const std::filesystem::path& path, const CameraTrack& track
     previous = eulerZxyDegrees(glm::mat3(m), previous);
     text += std::to_string(sample.frame);
     for (const float value : {m[3].x, m[3].y, m[3].z, previous.x, previous.y, previous.z, sample.fovYDegrees})
-      text += ' ' + numberText(value);
+      text += ' ' + shortestNumber(value);
     text += '\n';
   }
   output::writeTextFileAtomically(path, text);

@@ -7,6 +7,7 @@
 #include <glm/trigonometric.hpp>
 
 #include "core/errors.h"
+#include "core/utf8.h"
 #include "export/camera_files.h"
 #include "output/atomic_file.h"
 
@@ -51,9 +52,9 @@ tinygltf::Value text(const std::string& s) { return tinygltf::Value(s); }
 void writeGltfCamera(const std::filesystem::path& path, const CameraTrack& track) {
   tinygltf::Model model;
   model.asset.version = "2.0";
-  model.asset.generator = track.toolVersion;
+  model.asset.generator = validUtf8(track.toolVersion);
   tinygltf::Value::Object extras;
-  extras["timeline"] = text(track.timelinePath);
+  extras["timeline"] = text(validUtf8(track.timelinePath));
   extras["timelineHash"] = text(track.timelineHash);
   extras["fps"] = tinygltf::Value(track.fps);
   extras["firstFrame"] = tinygltf::Value(track.samples.front().frame);

@@ -78,8 +78,7 @@ EncodeResult encodeSequence(const EncodeRequest& request) {
   if (request.codec) options.codec = output::parseVideoCodec(*request.codec);
   output::chosenVideoCodec(request.output, options);  // a video extension
   output::checkOutputFolder(request.output.parent_path(), "-o");
-  if (std::filesystem::exists(request.output) && !request.overwrite)
-    throw UsageError("-o", "'" + request.output.string() + "' already exists: give --overwrite to replace it");
+  output::refuseToReplace(request.output, request.overwrite);
 
   const output::FramePattern pattern = parsePattern(request.pattern);
   const std::vector<int> frames = sequenceFrames(pattern);

@@ -1,5 +1,6 @@
 #include "job/export_camera_job.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -36,9 +37,9 @@ exporting::CameraTrack bake(const timeline::Timeline& timeline, const std::vecto
     const scene::FrameState state = timeline::evaluate(timeline, t);
     if (track.samples.empty()) {
       track.resolution = state.resolution;
-      track.farClip = state.march.maxDistance;
       track.up = exporting::upAxisOf(state.camera.up);
     }
+    track.farClip = std::max(track.farClip, state.march.maxDistance);  // every frame's march inside it
     const scene::CameraBasis basis = scene::cameraBasis(state.camera, state.resolution);
     track.samples.push_back({.frame = frame,
                              .timeSeconds = t,
@@ -76,9 +77,7 @@ std::vector<std::string> formatWarnings(CameraFormat format, const exporting::Ca
 
 CameraExportResult exportCamera(const CameraExportRequest& request) {
   const CameraFormat format = formatOf(request.output);
-  std::error_code error;
-  if (!request.overwrite && std::filesystem::exists(request.output, error))
-    throw UsageError("-o", "'" + request.output.string() + "' already exists: give --overwrite to replace it");
+  output::refuseToReplace(request.output, request.overwrite);
   output::checkOutputFolder(request.output.parent_path(), "-o");
 
   const timeline::Timeline timeline = timeline::loadTimelineFile(request.timeline, request.overrides);

@@ -176,8 +176,7 @@ RenderResult renderSequence(const RenderRequest& request, const RenderCallbacks&
     output::checkOutputFolder(std::filesystem::path(request.output).parent_path(), "-o");
     if (request.existing == ExistingFrames::Resume)
       throw UsageError("--resume", "a video is written in one go; --resume is for image sequences");
-    if (std::filesystem::exists(request.output) && request.existing != ExistingFrames::Overwrite)
-      throw UsageError("-o", "'" + request.output + "' already exists: give --overwrite to replace it");
+    output::refuseToReplace(request.output, request.existing == ExistingFrames::Overwrite);
     video = videoOptions(request, timeline, colors);
     keepTheDuration(*video, asked, request.output, callbacks);
   }

@@ -135,6 +135,13 @@ void AtomicFile::removeTemp() noexcept {
   tempPath_.clear();
 }
 
+void refuseToReplace(const std::filesystem::path& path, bool overwrite) {
+  std::error_code error;
+  const std::filesystem::file_status status = std::filesystem::symlink_status(path, error);
+  if (!overwrite && !error && std::filesystem::exists(status))
+    throw UsageError("-o", "'" + path.string() + "' already exists: give --overwrite to replace it");
+}
+
 void writeTextFileAtomically(const std::filesystem::path& finalPath, std::string_view text) {
   AtomicFile file(finalPath);
   {

@@ -45,6 +45,11 @@ class AtomicFile {
 // /proc refuse files whatever the bits say. An empty `folder` is the current one.
 void checkOutputFolder(const std::filesystem::path& folder, const std::string& flag);
 
+// Refuses, before any work, to replace `path` unless `overwrite`: UsageError("-o", "'PATH'
+// already exists: give --overwrite to replace it"). A dangling symbolic link counts as there
+// (the write would follow it); a path that cannot be looked at is left to the write to report.
+void refuseToReplace(const std::filesystem::path& path, bool overwrite);
+
 // Writes `text` to finalPath through an AtomicFile (a manifest, a config). Failure on I/O errors.
 void writeTextFileAtomically(const std::filesystem::path& finalPath, std::string_view text);
 

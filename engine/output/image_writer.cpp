@@ -22,6 +22,7 @@
 
 #include "core/aovs.h"
 #include "core/errors.h"
+#include "core/number_text.h"
 #include "core/version.h"
 #include "output/atomic_file.h"
 
@@ -55,12 +56,7 @@ std::string toolVersion(const ImageMetadata& metadata) {
   return metadata.toolVersion.empty() ? std::string(kVersion) : metadata.toolVersion;
 }
 
-// Shortest text that reads back as the same double ("0.5", not "0.500000").
-std::string shortestText(double value) {
-  std::array<char, 32> buffer{};
-  auto [end, ec] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  return ec == std::errc() ? std::string(buffer.data(), end) : std::to_string(value);
-}
+std::string shortestText(double value) { return shortestNumber(value); }
 
 // One human-readable line for formats that only keep standard tags (TIFF, JPEG).
 std::string description(const ImageMetadata& metadata) {

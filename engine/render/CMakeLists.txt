@@ -3,7 +3,7 @@
 # uniform block.
 add_library(fracaleido_render STATIC
   frame_renderer.cpp ao_pass.cpp passes.cpp uniforms.cpp tiles.cpp sample_pattern.cpp pass_clock.cpp readback.cpp background.cpp
-  distance_probe.cpp memory_budget.cpp fault_injection.cpp)
+  distance_probe.cpp distance_sampler.cpp memory_budget.cpp fault_injection.cpp)
 target_link_libraries(fracaleido_render
   PUBLIC fracaleido_core fracaleido_scene fracaleido_shader fracaleido_gpu fracaleido_shader_abi
   PRIVATE fracaleido_warnings)

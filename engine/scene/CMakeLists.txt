@@ -1,2 +1,2 @@
-add_library(fracaleido_scene STATIC camera.cpp camera_matrices.cpp)
+add_library(fracaleido_scene STATIC camera.cpp camera_matrices.cpp albedo.cpp)
 target_link_libraries(fracaleido_scene PUBLIC fracaleido_core fracaleido_fractal PRIVATE fracaleido_warnings)

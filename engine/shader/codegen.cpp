@@ -323,4 +323,8 @@ ShaderSource generateDistanceProbeShader(fractal::OperatorStackView stack) {
   return expandTemplate("distance_probe.comp", operatorInjections(stack));
 }
 
+ShaderSource generateDistanceGridShader(fractal::OperatorStackView stack) {
+  return expandTemplate("de_grid.comp", operatorInjections(stack));
+}
+
 }  // namespace fracaleido::shader

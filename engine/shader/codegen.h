@@ -73,6 +73,9 @@ ShaderSource generateAoBlurShader();
 // A test/diagnostic kernel: the distance estimator and orbit-trap weights at given points.
 ShaderSource generateDistanceProbeShader(fractal::OperatorStackView stack);
 
+// de_grid.comp for the stack: the DE at voxel-block corners or points (mesh export).
+ShaderSource generateDistanceGridShader(fractal::OperatorStackView stack);
+
 // A benchmark kernel (tools/bench/harness/de_ceiling.h): the march's DE in chains of
 // `raysPerInvocation` (2, 4 or 8) with no march logic around it.
 ShaderSource generateDeThroughputShader(fractal::OperatorStackView stack, int raysPerInvocation);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <system_error>
 
+#include "core/number_text.h"
 #include "timeline/timeline.h"
 
 namespace fracaleido::timeline::detail {
@@ -67,17 +68,9 @@ std::optional<double> parseSignedSeconds(std::string_view text) {
   return parseNumber(text);
 }
 
-std::string formatNumber(double value) {
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
-}
+std::string formatNumber(double value) { return shortestNumber(value); }
 
-std::string formatNumber(float value) {
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
-}
+std::string formatNumber(float value) { return shortestNumber(value); }
 
 std::string formatSeconds(double seconds) {
   const double rounded = std::round(seconds * 1000.0) / 1000.0;

@@ -1,8 +1,8 @@
 # End-to-end tests of the fracaleido executable: exit codes, messages, files written.
 fracaleido_test(cli_tests SOURCES cli_test.cpp render_timelines_test.cpp fuzz_regressions_test.cpp color_cli_test.cpp
                           render_cli_test.cpp render_farm_flags_test.cpp render_kill_resume_test.cpp disk_full_test.cpp
-                          set_cli_test.cpp faults_test.cpp driver_filter_cli_test.cpp
-                LIBS fracaleido_core fracaleido_gpu OpenImageIO::OpenImageIO
+                          set_cli_test.cpp faults_test.cpp driver_filter_cli_test.cpp export_mesh_cli_test.cpp
+                LIBS fracaleido_core fracaleido_gpu fracaleido_timeline OpenImageIO::OpenImageIO
                 LABEL gpu)
 add_dependencies(cli_tests fracaleido)
 # `encode` needs no device: its sequences are written by the tests; ffprobe and libav read the result.

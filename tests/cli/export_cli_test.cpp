@@ -66,10 +66,13 @@ TEST(ExportCamera, RefusesWhatItCannotWriteAndWritesNothing) {
   EXPECT_EQ(frames.exitCode, 2);
   EXPECT_NE(frames.err.find("fracaleido: error: --frames: "), std::string::npos) << frames.err;
 
-  std::ofstream(folder.timeline) << kTimeline << "light: {direction: [0, 0, 0]}\n";
+  // The camera reaches its look_at point at the last frame only: found before anything is written.
+  std::string reaching = kTimeline;
+  reaching.replace(reaching.find("[1, 0, 4]"), 9, "[0, 0, 0]");
+  std::ofstream(folder.timeline) << reaching;
   const CommandResult bad = runFracaleido(folder.exportTo("cam.usda"));
   EXPECT_EQ(bad.exitCode, 2);
-  EXPECT_NE(bad.err.find(folder.timeline.string() + ":10:"), std::string::npos) << "located: " << bad.err;
+  EXPECT_NE(bad.err.find(folder.timeline.string() + ":7:"), std::string::npos) << "located: " << bad.err;
   EXPECT_FALSE(fs::exists(folder.dir / "cam.usda"));
   EXPECT_EQ(std::distance(fs::directory_iterator(folder.dir.path()), fs::directory_iterator()), 1)
       << "nothing but the timeline in the folder";

@@ -73,6 +73,23 @@ TEST(CameraTrack, EulerZxyRebuildsTheRotation) {
   expectSameRotation(zxy(up), zxy({90, 30, 10}));
 }
 
+TEST(CameraTrack, EulerAnglesContinuePastStraightUp) {
+  // Pitching from 80 to 100 degrees: X keeps growing, Y and Z do not turn half round.
+  glm::vec3 previous(0, 20, 5);
+  for (int f = 0; f <= 20; ++f) {
+    const glm::vec3 truth(80.0f + static_cast<float>(f), 20, 5);
+    const glm::vec3 angles = eulerZxyDegrees(zxy(truth), previous);
+    expectSameRotation(zxy(angles), zxy(truth));
+    EXPECT_NEAR(angles.x, truth.x, 1e-2f) << f;
+    EXPECT_NEAR(angles.y, 20.0f, 1e-2f) << f;
+    EXPECT_NEAR(angles.z, 5.0f, 1e-2f) << f;
+    previous = angles;
+  }
+  // Just short of straight down, the rotation is still rebuilt exactly.
+  const glm::vec3 steep(-89.95f, 40, 12);
+  expectSameRotation(zxy(eulerZxyDegrees(zxy(steep), {-89, 40, 50})), zxy(steep));
+}
+
 TEST(CameraTrack, EulerAnglesContinueAcrossAFullTurn) {
   // A camera yawing round by 15 degrees a frame: Y grows past 180 instead of jumping to -180.
   glm::vec3 previous(0);

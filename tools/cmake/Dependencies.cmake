@@ -8,6 +8,10 @@ find_package(fmt CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED PATHS /usr/share/cmake)
 find_package(OpenImageIO CONFIG REQUIRED)
 find_package(TinyGLTF CONFIG REQUIRED)        # glTF files (engine/export)
+find_package(meshoptimizer CONFIG REQUIRED)   # mesh simplification (engine/export)
+# OpenVDB 10 ships only a find module, beside its package; it needs Boost's iostreams headers.
+list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
+find_package(OpenVDB REQUIRED)                 # level-set volumes (engine/export)
 find_package(PkgConfig REQUIRED)
 # OCIO's CMake config is installed where find_package does not look and computes a wrong prefix.
 pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)
