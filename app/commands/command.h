@@ -30,6 +30,7 @@ Command addEncodeCommand(CLI::App& app);
 Command addRenderCommand(CLI::App& app);
 Command addEvalCommand(CLI::App& app);
 Command addSweepCommand(CLI::App& app);
+Command addPreviewCommand(CLI::App& app);
 // `export camera` (and the export commands to come): one Command per export subcommand.
 std::vector<Command> addExportCommands(CLI::App& app);
 

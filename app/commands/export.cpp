@@ -2,10 +2,10 @@
 
 #include <cstdio>
 #include <memory>
-#include <sstream>
 
 #include "commands/command.h"
 #include "core/errors.h"
+#include "core/number_text.h"
 #include "job/export_camera_job.h"
 #include "job/export_mesh_job.h"
 
@@ -56,16 +56,24 @@ float parseNumber(const std::string& text, const std::string& flag) {
 }
 
 std::array<float, 6> parseBounds(const std::string& text) {
-  std::array<float, 6> b{};
-  std::stringstream in(text);
-  std::string part;
-  size_t n = 0;
-  while (std::getline(in, part, ',')) {
-    if (n == 6) break;
-    b[n++] = parseNumber(part, "--bounds");
+  const UsageError bad("--bounds", "expected auto or six numbers x0,y0,z0,x1,y1,z1, got '" + text + "'");
+  std::vector<std::string> parts{""};
+  for (const char c : text) {
+    if (c == ',') {
+      parts.emplace_back();
+    } else {
+      parts.back() += c;
+    }
   }
-  if (n != 6 || in.rdbuf()->in_avail() > 0)
-    throw UsageError("--bounds", "expected auto or six numbers x0,y0,z0,x1,y1,z1, got '" + text + "'");
+  if (parts.size() != 6) throw bad;
+  std::array<float, 6> b{};
+  for (size_t i = 0; i < 6; ++i) {
+    try {
+      b[i] = parseNumber(parts[i], "--bounds");
+    } catch (const UsageError&) {
+      throw bad;
+    }
+  }
   return b;
 }
 
@@ -108,7 +116,7 @@ int runExportMesh(MeshOptions& options) {
   for (const job::MeshFileResult& f : result.files) {
     const size_t edges = f.edges.shared + f.edges.border + f.edges.crowded;
     const std::string what =
-        request.volume ? "a level set " + std::to_string(static_cast<int>(request.bandVoxels)) +
+        request.volume ? "a level set " + shortestNumber(request.bandVoxels) +
                              " voxels each side of a surface of " + std::to_string(f.triangles) + " triangles"
                        : std::to_string(f.triangles) + " triangles, " + std::to_string(f.vertices) + " vertices";
     std::printf(

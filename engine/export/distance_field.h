@@ -12,9 +12,12 @@ namespace fracaleido::exporting {
 class DistanceField {
  public:
   virtual ~DistanceField() = default;
-  // For each block (xyz its first corner, w the voxel size), the DE at its side^3 corners
-  // (corner (i, j, k) at origin + (i, j, k) w), x fastest, blocks one after the other.
-  virtual std::vector<float> atBlockCorners(std::span<const glm::vec4> blocks, int side) = 0;
+  // For each block (integer coordinates b, in blocks of side - 1 voxels), the DE at its side^3
+  // corners, corner (i, j, k) at origin + (b (side - 1) + (i, j, k)) voxel, x fastest, blocks
+  // one after the other. A position comes from its lattice index alone: a corner two blocks
+  // share is the same point in both, so the two agree on its sign.
+  virtual std::vector<float> atBlockCorners(glm::vec3 origin, float voxel, std::span<const glm::ivec3> blocks,
+                                            int side) = 0;
   virtual std::vector<float> atPoints(std::span<const glm::vec3> points) = 0;
 };
 

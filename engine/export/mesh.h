@@ -25,6 +25,12 @@ struct EdgeCounts {
 };
 EdgeCounts countEdges(const std::vector<uint32_t>& indices);
 
+// Merges vertices at the same point (where two voxels' vertices met on a crease of the fractal's
+// folds) and removes the triangles that collapse with them; the neighbours of a collapsed
+// triangle then share its remaining edge, so the mesh stays closed. Keeps each merged vertex's
+// first normal and colour; unused vertices are dropped.
+void weldCoincidentVertices(Mesh& mesh);
+
 // The smallest box holding every vertex (min, max); (0, 0) for an empty mesh.
 std::pair<glm::vec3, glm::vec3> bounds(const Mesh& mesh);
 

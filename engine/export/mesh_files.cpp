@@ -46,9 +46,14 @@ uint8_t srgbByte(float linear) {
   return static_cast<uint8_t>(std::lround(std::clamp(linearToSrgb(linear), 0.0f, 1.0f) * 255.0f));
 }
 
+// One line of a file's header: no control characters (a path with a newline would end a PLY
+// header or an OBJ comment early).
 std::string header(const MeshFileInfo& info) {
-  return info.toolVersion + "; timeline " + info.timelinePath + "; time " +
-         shortestNumber(static_cast<float>(info.timeSeconds)) + " s; voxel " + shortestNumber(info.voxel);
+  std::string text = info.toolVersion + "; timeline " + info.timelinePath + "; time " +
+                     shortestNumber(static_cast<float>(info.timeSeconds)) + " s; voxel " + shortestNumber(info.voxel);
+  for (char& c : text)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F) c = '?';
+  return text;
 }
 
 }  // namespace
@@ -79,11 +84,13 @@ void writePlyMesh(const std::filesystem::path& path, const Mesh& mesh, const Mes
 void writeObjMesh(const std::filesystem::path& path, const Mesh& mesh, const MeshFileInfo& info) {
   const glm::mat4 yUp = toYUp(info.up);
   writeAtomically(path, [&](std::ostream& out) {
-    out << "# " << header(info) << "\n# Y-up, world units; v x y z r g b (linear colour)\n";
+    out << "# " << header(info) << "\n# Y-up, world units; v x y z r g b (sRGB-encoded colour 0..1)\n";
     for (size_t v = 0; v < mesh.positions.size(); ++v) {
       const glm::vec3 p = yUp * glm::vec4(mesh.positions[v], 1.0f);
       out << "v " << shortestNumber(p.x) << ' ' << shortestNumber(p.y) << ' ' << shortestNumber(p.z);
-      for (int k = 0; k < 3; ++k) out << ' ' << shortestNumber(mesh.colors[v][k]);
+      // Blender's and MeshLab's OBJ readers take these as sRGB-encoded, as PLY's bytes are.
+      for (int k = 0; k < 3; ++k)
+        out << ' ' << shortestNumber(std::clamp(linearToSrgb(mesh.colors[v][k]), 0.0f, 1.0f));
       out << '\n';
     }
     for (const glm::vec3& normal : mesh.normals) {

@@ -21,7 +21,7 @@ struct MeshFileInfo {
 // faces as uchar-counted int lists; the version, timeline and voxel size as comments.
 void writePlyMesh(const std::filesystem::path& path, const Mesh& mesh, const MeshFileInfo& info);
 
-// Wavefront OBJ: `v x y z r g b` (colour in 0..1, linear, the common extension Blender reads),
+// Wavefront OBJ: `v x y z r g b` (colour 0..1 sRGB-encoded, the common extension Blender reads),
 // `vn`, `f a//a b//b c//c`; Y-up; a comment header.
 void writeObjMesh(const std::filesystem::path& path, const Mesh& mesh, const MeshFileInfo& info);
 

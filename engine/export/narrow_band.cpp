@@ -47,26 +47,33 @@ Band sampleBand(DistanceField& field, const VoxelGrid& grid, float iso, std::vec
                 const std::function<void(size_t)>& progress, size_t batchBlocks) {
   Band band{grid, iso, std::move(blocks), {}};
   band.corners.reserve(band.blocks.size() * kCornersPerBlock);
-  const float blockSide = static_cast<float>(kBlockCells) * grid.voxel;
   for (size_t first = 0; first < band.blocks.size(); first += batchBlocks) {
     const size_t count = std::min(batchBlocks, band.blocks.size() - first);
-    std::vector<glm::vec4> origins;
-    origins.reserve(count);
-    for (size_t i = first; i < first + count; ++i)
-      origins.emplace_back(grid.origin + glm::vec3(band.blocks[i]) * blockSide, grid.voxel);
-    const std::vector<float> de = field.atBlockCorners(origins, kBlockCorners);
+    const std::vector<float> de = field.atBlockCorners(
+        grid.origin, grid.voxel, std::span(band.blocks).subspan(first, count), kBlockCorners);
     for (const float d : de) band.corners.push_back(d - iso);
     if (progress) progress(first + count);
   }
   return band;
 }
 
+namespace {
+constexpr uint64_t kCells = kBlockCells * kBlockCells * kBlockCells;
+constexpr uint64_t kVerticesPerBlock = kCells / 4;
+constexpr uint64_t kMeshPerVertex = 3 * sizeof(glm::vec3) + 2 * 3 * sizeof(uint32_t);
+}  // namespace
+
 uint64_t bandBytes(size_t blocks) {
-  constexpr uint64_t kCells = kBlockCells * kBlockCells * kBlockCells;
-  constexpr uint64_t kMeshPerVertex = 3 * sizeof(glm::vec3) + 2 * 3 * sizeof(uint32_t);
   constexpr uint64_t perBlock =
-      kCornersPerBlock * sizeof(float) + kCells * sizeof(int32_t) + kCells / 4 * kMeshPerVertex;
+      kCornersPerBlock * sizeof(float) + kCells * sizeof(int32_t) + kVerticesPerBlock * kMeshPerVertex;
   return blocks * perBlock;
+}
+
+uint64_t writerCopyBytes(size_t blocks, bool gltf, bool gltfText) {
+  if (!gltf) return 0;
+  // The writer's converted streams, then tinygltf's buffer of all of them and the indices.
+  const uint64_t perVertex = 3 * sizeof(glm::vec3) + kMeshPerVertex + (gltfText ? kMeshPerVertex * 4 / 3 * 2 : 0);
+  return blocks * kVerticesPerBlock * perVertex;
 }
 
 }  // namespace fracaleido::exporting

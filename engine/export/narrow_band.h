@@ -59,4 +59,8 @@ Band sampleBand(DistanceField& field, const VoxelGrid& grid, float iso, std::vec
 // shipped surface, has one in seven).
 uint64_t bandBytes(size_t blocks);
 
+// What a glTF writer adds on top for such a mesh (tinygltf's model holds its own copy of every
+// stream, and a .gltf its text in base64 as well); PLY and OBJ stream theirs: 0.
+uint64_t writerCopyBytes(size_t blocks, bool gltf, bool gltfText);
+
 }  // namespace fracaleido::exporting

@@ -1,7 +1,10 @@
 #include "export/surface_nets.h"
 
+#include "core/errors.h"
+
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <unordered_map>
 
 #include <glm/geometric.hpp>
@@ -64,6 +67,8 @@ class Extractor {
             sum += pa + (pb - pa) * (fa / (fa - fb));
             ++crossings;
           }
+          if (mesh_.positions.size() >= static_cast<size_t>(std::numeric_limits<int32_t>::max()))
+            throw UsageError("--voxel", "the surface has more than 2^31 vertices at this voxel size: give a larger one");
           const glm::vec3 local = glm::vec3(x, y, z) + sum / static_cast<float>(crossings);
           vertexOf_[block * kCellsPerBlock + static_cast<size_t>(cellIndex(x, y, z))] =
               static_cast<int32_t>(mesh_.positions.size());

@@ -61,8 +61,9 @@ class DeviceField : public exporting::DistanceField {
  public:
   DeviceField(gpu::Context& context, const shader::ShaderCompiler& compiler, const fractal::FractalParams& params)
       : sampler_(context, compiler, params) {}
-  std::vector<float> atBlockCorners(std::span<const glm::vec4> blocks, int side) override {
-    return sampler_.atBlockCorners(blocks, side);
+  std::vector<float> atBlockCorners(glm::vec3 origin, float voxel, std::span<const glm::ivec3> blocks,
+                                    int side) override {
+    return sampler_.atBlockCorners(origin, voxel, blocks, side);
   }
   std::vector<float> atPoints(std::span<const glm::vec3> points) override { return sampler_.atPoints(points); }
 
@@ -126,6 +127,8 @@ Box automaticBounds(exporting::DistanceField& field, const fractal::FractalParam
 
 Box requestedBounds(const std::array<float, 6>& b) {
   const Box box{{b[0], b[1], b[2]}, {b[3], b[4], b[5]}};
+  if (!std::all_of(b.begin(), b.end(), [](float v) { return std::isfinite(v); }))
+    throw UsageError("--bounds", "expected six finite numbers");
   if (!glm::all(glm::lessThan(box.low, box.high)))
     throw UsageError("--bounds", "each of x0, y0, z0 must be below x1, y1, z1");
   return box;
@@ -144,10 +147,12 @@ VoxelGrid gridFor(const Box& box, float voxel) {
   return {box.low, voxel, blocks};
 }
 
-// Onto the surface DE = iso along the DE's gradient (one Newton step, at most half a voxel), the
-// gradient's direction as the normal, the colouring's albedo as the colour.
-void finishVertices(exporting::DistanceField& field, const scene::FrameState& state, float voxel, float iso, Mesh& mesh,
-                    const std::function<void(double)>& progress) {
+// Onto the surface DE = iso along the DE's gradient (one Newton step, kept inside the vertex's
+// own voxel: a vertex that left it could land on a neighbour's, which folds the triangles
+// between them), the gradient's direction as the normal, the colouring's albedo as the colour.
+void finishVertices(exporting::DistanceField& field, const scene::FrameState& state, const VoxelGrid& grid, float iso,
+                    Mesh& mesh, const std::function<void(double)>& progress) {
+  const float voxel = grid.voxel;
   const float h = voxel * 0.25f;
   const glm::vec3 steps[6] = {{h, 0, 0}, {-h, 0, 0}, {0, h, 0}, {0, -h, 0}, {0, 0, h}, {0, 0, -h}};
   mesh.normals.resize(mesh.positions.size());
@@ -165,9 +170,9 @@ void finishVertices(exporting::DistanceField& field, const scene::FrameState& st
       const glm::vec3 g = glm::vec3(d[1] - d[2], d[3] - d[4], d[5] - d[6]) / (2 * h);
       const float slope2 = glm::dot(g, g);
       if (slope2 <= 0) continue;  // a flat spot: the mass point stays, the normal is found below
-      glm::vec3 move = -(d[0] - iso) / slope2 * g;
-      if (glm::length(move) > 0.5f * voxel) move *= 0.5f * voxel / glm::length(move);
-      mesh.positions[first + i] += move;
+      glm::vec3& p = mesh.positions[first + i];
+      const glm::vec3 cell = grid.origin + glm::floor((p - grid.origin) / voxel) * voxel;  // the mass point's voxel
+      p = glm::clamp(p - (d[0] - iso) / slope2 * g, cell, cell + voxel);
       mesh.normals[first + i] = g / std::sqrt(slope2);
     }
     if (progress) progress(static_cast<double>(first + count) / static_cast<double>(mesh.positions.size()));
@@ -223,6 +228,9 @@ MeshExportResult exportMesh(const MeshExportRequest& request) {
   const timeline::Timeline timeline = timeline::loadTimelineFile(request.timeline, request.overrides);
   Plan plan{meshFormatOf(request.output, request.volume), {}, {}, 0};
   if (request.frames) {
+    if (request.output.find('#') == std::string::npos && request.output.find('%') == std::string::npos)
+      throw UsageError("-o", "with --frames, -o is a pattern with #### for the frame number, e.g. 'shape_####" +
+                                 fs::path(request.output).extension().string() + "'");
     plan.pattern = output::FramePattern::parse(request.output);
     plan.frames = parseFrameSpec(*request.frames, timeline::frameCount(timeline));
   } else if (request.frame) {
@@ -274,24 +282,36 @@ MeshExportResult exportMesh(const MeshExportRequest& request) {
     std::vector<glm::ivec3> blocks = exporting::findBandBlocks(field, grid, iso, [&](const exporting::BandProgress& p) {
       report("finding the surface", p.level == 0 ? 1.0 : 0.0);
     });
-    const uint64_t bytes = exporting::bandBytes(blocks.size());
+    const uint64_t bytes = exporting::bandBytes(blocks.size()) +
+                           exporting::writerCopyBytes(blocks.size(), plan.format == MeshFormat::Gltf,
+                                                      fs::path(request.output).extension() == ".gltf");
     if (bytes > memoryLimit) {
       // The band's memory follows the surface's area: it falls with the voxel size squared.
       const float suggested = voxel * std::sqrt(static_cast<float>(bytes) / static_cast<float>(memoryLimit)) * 1.1f;
-      throw UsageError("--voxel", "the surface at voxel " + number(voxel) + " needs " + gib(bytes) + " (" +
+      throw UsageError(request.voxel ? "--voxel" : "--voxels", "the surface at voxel " + number(voxel) + " needs " + gib(bytes) + " (" +
                                       std::to_string(blocks.size()) + " blocks of 8^3 voxels), more than the " +
                                       gib(memoryLimit) + " allowed: give --voxel " + number(suggested) + " or larger");
     }
     const size_t bandBlocks = blocks.size();
     Mesh mesh;
+    exporting::SurfaceStats surfaceStats;
     {  // the samples go as soon as the surface is out of them
       const Band band = exporting::sampleBand(field, grid, iso, std::move(blocks), [&](size_t done) {
         report("sampling the distance estimator", static_cast<double>(done) / static_cast<double>(bandBlocks));
       });
-      mesh = exporting::extractSurface(band);
+      mesh = exporting::extractSurface(band, &surfaceStats);
     }
     report("extracting the surface", 1.0);
-    finishVertices(field, state, voxel, iso, mesh, [&](double f) { report("normals and colours", f); });
+    if (surfaceStats.openQuads > 0)
+      result.warnings.push_back("fracaleido: warning: --bounds: the bounds cut the surface at frame " +
+                                std::to_string(files[i].first) + ": the mesh is open there (" +
+                                std::to_string(surfaceStats.openQuads) + " quads left out)" +
+                                (request.volume ? ", and an open surface has no inside for the level set's sign" : ""));
+    finishVertices(field, state, grid, iso, mesh, [&](double f) { report("normals and colours", f); });
+    exporting::weldCoincidentVertices(mesh);
+    if (mesh.indices.empty())
+      throw UsageError("export mesh", "no surface inside the bounds at frame " + std::to_string(files[i].first) +
+                                          (request.bounds ? " (--bounds)" : ""));
     if (request.simplify) exporting::simplifyMesh(mesh, *request.simplify, 2 * voxel);
 
     const exporting::MeshFileInfo info{std::string("Fracaleido ") + kVersion, timeline.displayPath, state.timeSeconds,

@@ -38,20 +38,26 @@ DistanceSampler::DistanceSampler(gpu::Context& context, const shader::ShaderComp
   std::memcpy(uniforms_.bytes().data(), &u, sizeof u);
 }
 
-std::vector<float> DistanceSampler::atBlockCorners(std::span<const glm::vec4> blocks, int side) {
-  if (side < 1) throw InternalError("DistanceSampler: " + std::to_string(side) + " corners a side");
-  return run(blocks, static_cast<size_t>(side) * static_cast<size_t>(side) * static_cast<size_t>(side), side);
+std::vector<float> DistanceSampler::atBlockCorners(glm::vec3 origin, float voxel, std::span<const glm::ivec3> blocks,
+                                                   int side) {
+  if (side < 2) throw InternalError("DistanceSampler: " + std::to_string(side) + " corners a side");
+  std::vector<glm::vec4> inputs{glm::vec4(origin, voxel)};
+  inputs.reserve(blocks.size() + 1);
+  for (const glm::ivec3& b : blocks) inputs.emplace_back(glm::vec3(b), 0.0f);
+  return run(inputs, 1, static_cast<size_t>(side) * static_cast<size_t>(side) * static_cast<size_t>(side), side);
 }
 
 std::vector<float> DistanceSampler::atPoints(std::span<const glm::vec3> points) {
   std::vector<glm::vec4> inputs;
   inputs.reserve(points.size());
   for (const glm::vec3& p : points) inputs.emplace_back(p, 0.0f);
-  return run(inputs, 1, 0);
+  return run(inputs, 0, 1, 0);
 }
 
-std::vector<float> DistanceSampler::run(std::span<const glm::vec4> inputs, size_t resultsPerInput, int side) {
+std::vector<float> DistanceSampler::run(std::span<const glm::vec4> all, size_t header, size_t resultsPerInput,
+                                        int side) {
   std::vector<float> results;
+  const std::span<const glm::vec4> inputs = all.subspan(header);
   if (inputs.empty()) return results;
   results.reserve(inputs.size() * resultsPerInput);
   // Chunks of whole inputs within the workgroup-count and storage-buffer limits, at most 16 M
@@ -61,13 +67,14 @@ std::vector<float> DistanceSampler::run(std::span<const glm::vec4> inputs, size_
       std::min({size_t{limits.maxWorkGroupCount[0]} * kWorkgroupSize,
                 static_cast<size_t>(limits.maxStorageBufferBytes / sizeof(float)), size_t{1} << 24});
   const size_t chunk = std::min(inputs.size(), std::max<size_t>(1, maxResults / resultsPerInput));
-  gpu::Buffer input = context_.createBuffer(chunk * sizeof(glm::vec4), gpu::BufferUsage::Storage);
+  gpu::Buffer input = context_.createBuffer((header + chunk) * sizeof(glm::vec4), gpu::BufferUsage::Storage);
+  std::memcpy(input.bytes().data(), all.data(), header * sizeof(glm::vec4));
   gpu::Buffer output = context_.createBuffer(chunk * resultsPerInput * sizeof(float), gpu::BufferUsage::Storage);
   const gpu::Resource resources[] = {&uniforms_, &input, &output};
   const gpu::BindGroup bindings = context_.createBindGroup(pipeline_, resources);
   for (size_t first = 0; first < inputs.size(); first += chunk) {
     const size_t count = std::min(chunk, inputs.size() - first);
-    std::memcpy(input.bytes().data(), inputs.data() + first, count * sizeof(glm::vec4));
+    std::memcpy(input.bytes().data() + header * sizeof(glm::vec4), inputs.data() + first, count * sizeof(glm::vec4));
     const size_t resultCount = count * resultsPerInput;
     const abi::TilePush push{{static_cast<int>(resultCount), side, 0, 0}};
     const auto groups = static_cast<uint32_t>((resultCount + kWorkgroupSize - 1) / kWorkgroupSize);

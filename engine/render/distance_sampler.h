@@ -18,15 +18,17 @@ class DistanceSampler {
  public:
   DistanceSampler(gpu::Context& context, const shader::ShaderCompiler& compiler, const fractal::FractalParams& params);
 
-  // For each block (xyz its first corner, w the voxel size), the DE at its side^3 corners
-  // (corner (i, j, k) at origin + (i, j, k) w), x fastest, blocks one after the other.
-  std::vector<float> atBlockCorners(std::span<const glm::vec4> blocks, int side);
+  // For each block (integer coordinates b, in blocks of side - 1 voxels), the DE at its side^3
+  // corners, corner (i, j, k) at origin + (b (side - 1) + (i, j, k)) voxel, x fastest, blocks
+  // one after the other.
+  std::vector<float> atBlockCorners(glm::vec3 origin, float voxel, std::span<const glm::ivec3> blocks, int side);
 
   // The DE at each point.
   std::vector<float> atPoints(std::span<const glm::vec3> points);
 
  private:
-  std::vector<float> run(std::span<const glm::vec4> inputs, size_t resultsPerInput, int side);
+  // inputs[0..header) are shared by every chunk (the lattice); the rest are chunked.
+  std::vector<float> run(std::span<const glm::vec4> inputs, size_t header, size_t resultsPerInput, int side);
 
   gpu::Context& context_;
   gpu::Pipeline pipeline_;

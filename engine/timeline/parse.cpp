@@ -1027,6 +1027,8 @@ Timeline parseTimeline(std::string_view yamlText, const std::string& displayPath
   if (!overrides.empty()) root = applyOverrides(root, locate(root, start, nullptr), overrides, context);
   context.fps = peekReadContext(root).fps;  // after the overrides: --set output.fps changes it
   readTimeline(Field{root, "", locate(root, start, &context), &context}, timeline);
+  for (const ReadContext::KeyTime& key : context.keyTimes)  // "camera.position.keys[3]" -> camera.position
+    timeline.keys.push_back({key.path.substr(0, key.path.rfind(".keys[")), key.timeSeconds});
   warnKeysAfterTheEnd(context, timeline);
   return timeline;
 }

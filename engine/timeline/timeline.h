@@ -258,6 +258,13 @@ struct Timeline {
   // What the file says that has no effect: keys the colouring mode ignores, keyframes after the
   // last frame. `still`, `render` and `validate` print them; they stop nothing.
   std::vector<Warning> warnings;
+  // Every keyframe, in document order: the track's path ("camera.position") and the key's time
+  // (`fracaleido preview` marks them on its time bar).
+  struct KeyMark {
+    std::string track;
+    double timeSeconds = 0;
+  };
+  std::vector<KeyMark> keys;
 };
 
 // Parses and checks everything that does not depend on time; the first problem in document

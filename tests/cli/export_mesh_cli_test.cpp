@@ -127,6 +127,14 @@ TEST(ExportMesh, RefusesBeforeAnyWork) {
        "fracaleido: error: --bounds: expected auto or six numbers x0,y0,z0,x1,y1,z1, got '1,2,3'\n"},
       {"--time 0 --bounds 1,-1,-1,-1,1,1", out,
        "fracaleido: error: --bounds: each of x0, y0, z0 must be below x1, y1, z1\n"},
+      {"--time 0 --bounds 1,2,3,4,5,6,7", out,
+       "fracaleido: error: --bounds: expected auto or six numbers x0,y0,z0,x1,y1,z1, got '1,2,3,4,5,6,7'\n"},
+      {"--time 0 --bounds -inf,-1,-1,1,1,1", out, "fracaleido: error: --bounds: expected six finite numbers\n"},
+      {"--time 0 --bounds 5,5,5,6,6,6", out,
+       "fracaleido: error: export mesh: no surface inside the bounds at frame 0 (--bounds)\n"},
+      {"--frames 0", out,
+       "fracaleido: error: -o: with --frames, -o is a pattern with #### for the frame number, e.g. "
+       "'shape_####.ply'\n"},
       {"--time 0 --voxel 0.002 --max-memory 0.01", out, ""},
       {"", out, "fracaleido: error: export mesh: give exactly one of --time, --frame or --frames\n"},
   };
@@ -150,7 +158,9 @@ TEST(ExportMesh, AMeshPerFrameByPattern) {
   ASSERT_EQ(result.exitCode, 0) << result.err;
   EXPECT_TRUE(fs::exists(dir / "shape_0000.obj"));
   EXPECT_TRUE(fs::exists(dir / "shape_0005.obj"));
-  EXPECT_NE(readWholeFile(dir / "shape_0000.obj"), readWholeFile(dir / "shape_0005.obj")) << "the shape morphs";
+  const auto vertexLines = [](const std::string& text) { return text.substr(text.find("\nv ")); };
+  EXPECT_NE(vertexLines(readWholeFile(dir / "shape_0000.obj")), vertexLines(readWholeFile(dir / "shape_0005.obj")))
+      << "the shape morphs";
   const CommandResult again = runFracaleido("export mesh " + std::string(FRACALEIDO_SOURCE_DIR) +
                                             "/timelines/sphere-fold-morph.yaml --frames 0,5 --voxel 0.05 -o " +
                                             (dir / "shape_####.obj").string());

@@ -51,8 +51,11 @@ for path in request["files"]:
         info = {"grids": grids, "is_level_set": [g.data_type for g in obj.data.grids]}
     else:
         corners = [obj.matrix_world @ Vector(v.co) for v in obj.data.vertices]
+        attributes = obj.data.color_attributes
         info = {"vertices": len(obj.data.vertices), "faces": len(obj.data.polygons),
-                "color_attributes": [a.name for a in obj.data.color_attributes]}
+                "color_attributes": [a.name for a in attributes],
+                # linear RGB, whatever the attribute stores
+                "first_color": list(attributes[0].data[0].color)[:3] if len(attributes) else None}
     info["low"] = [min(c[k] for c in corners) for k in range(3)]
     info["high"] = [max(c[k] for c in corners) for k in range(3)]
     result[path] = info

@@ -4,7 +4,7 @@
 Exports the Menger sponge as .ply, .obj and .glb meshes and a .vdb volume, and imports each with
 Blender's own importer headless: the bounds Blender reports must be ours (as the export printed
 them), in Blender's Z-up world: PLY and VDB as they are, glTF and OBJ (Y-up files) turned by the
-importer from a Y-up timeline's (x, y, z) to (x, -z, y). Each mesh carries a colour attribute;
+importer from a Y-up timeline's (x, y, z) to (x, -z, y). Each mesh carries a colour attribute that Blender reads as the timeline's colour;
 the volume is one grid, "surface", whose band reaches 3 voxels beyond the mesh.
 
 usage: blender_mesh_test.py SOURCE_DIR FRACALEIDO [--picture OUT.png]
@@ -23,6 +23,8 @@ CHECK = os.path.join(SOURCE, "tests", "export", "blender_mesh_check.py")
 SPONGE = os.path.join(SOURCE, "timelines", "menger-sponge.yaml")
 TOLERANCE = 1e-4
 VOXEL = "0.05"
+# The sponge's coloring: {mode: solid, color: [0.9, 0.84, 0.74]} (sRGB-encoded), in linear light.
+SOLID_LINEAR = [((c + 0.055) / 1.055) ** 2.4 for c in (0.9, 0.84, 0.74)]
 BLENDER_ENV = {k: v for k, v in os.environ.items() if not k.startswith("PYENV")}
 BLENDER_ENV["PATH"] = "/usr/local/bin:/usr/bin:/bin"  # Blender's Python from the system's python3
 
@@ -98,6 +100,9 @@ with tempfile.TemporaryDirectory() as folder:
             continue
         if not got["color_attributes"]:
             failures.append("%s: no colour attribute in Blender" % os.path.basename(path))
+        elif any(abs(a - b) > 0.01 for a, b in zip(got["first_color"], SOLID_LINEAR)):
+            failures.append("%s: Blender reads the colour as linear %s, ours is %s"
+                            % (os.path.basename(path), got["first_color"], SOLID_LINEAR))
         print("%s: %d vertices, %d faces in Blender, bounds %s..%s" % (os.path.basename(path), got["vertices"],
                                                                        got["faces"], got["low"], got["high"]))
 if failures:

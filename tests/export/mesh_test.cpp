@@ -23,12 +23,14 @@ namespace {
 class CpuField : public DistanceField {
  public:
   explicit CpuField(std::function<float(glm::vec3)> f) : f_(std::move(f)) {}
-  std::vector<float> atBlockCorners(std::span<const glm::vec4> blocks, int side) override {
+  std::vector<float> atBlockCorners(glm::vec3 origin, float voxel, std::span<const glm::ivec3> blocks,
+                                    int side) override {
     std::vector<float> out;
-    for (const glm::vec4& b : blocks)
+    for (const glm::ivec3& b : blocks)
       for (int z = 0; z < side; ++z)
         for (int y = 0; y < side; ++y)
-          for (int x = 0; x < side; ++x) out.push_back(f_(glm::vec3(b) + glm::vec3(x, y, z) * b.w));
+          for (int x = 0; x < side; ++x)
+            out.push_back(f_(origin + glm::vec3(b * (side - 1) + glm::ivec3(x, y, z)) * voxel));
     evaluations += out.size();
     return out;
   }

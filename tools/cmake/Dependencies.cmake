@@ -15,6 +15,9 @@ find_package(OpenVDB REQUIRED)                 # level-set volumes (engine/expor
 find_package(PkgConfig REQUIRED)
 # OCIO's CMake config is installed where find_package does not look and computes a wrong prefix.
 pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)
+# Debian builds cpp-httplib as a library with TLS, zlib and brotli: its .pc carries the defines
+# the header's classes depend on (`fracaleido preview`).
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 # FFmpeg's libraries (video output); one target for all four.
 pkg_check_modules(AV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 if(FRACALEIDO_JEMALLOC)

@@ -1,0 +1,44 @@
+#pragma once
+// The timeline the preview shows: the file on disk as last read well, the page's overrides on
+// top (as --set), and what went wrong with the last read, if anything. Every change bumps the
+// generation the page polls for.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "timeline/timeline.h"
+
+namespace fracaleido::preview {
+
+class PreviewDocument {
+ public:
+  // Reads the file; a bad one is an error to show (the page starts without a picture).
+  explicit PreviewDocument(std::filesystem::path file);
+
+  // Reads the file again (after a save): a good read replaces the timeline, a bad one keeps the
+  // last good timeline and sets error().
+  void reload();
+
+  // Sets (or, with nullopt, removes) the override of `path`, as --set PATH=VALUE would. The
+  // timeline is read again with it; when that fails the override is not kept and the message
+  // (a located InputError or UsageError) is thrown.
+  void setOverride(const std::string& path, const std::optional<std::string>& value);
+  void clearOverrides();
+
+  const timeline::Timeline* timeline() const { return timeline_ ? &*timeline_ : nullptr; }
+  const std::string& error() const { return error_; }  // "" when the last read was good
+  uint64_t generation() const { return generation_; }
+  const std::vector<timeline::Override>& overrides() const { return overrides_; }
+  const std::filesystem::path& file() const { return file_; }
+
+ private:
+  std::filesystem::path file_;
+  std::vector<timeline::Override> overrides_;
+  std::optional<timeline::Timeline> timeline_;
+  std::string error_;
+  uint64_t generation_ = 0;
+};
+
+}  // namespace fracaleido::preview

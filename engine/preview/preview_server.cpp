@@ -1,0 +1,214 @@
+#include "preview/preview_server.h"
+
+#include <httplib.h>
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <optional>
+
+#include "core/errors.h"
+#include "core/json_text.h"
+#include "core/number_text.h"
+#include "preview/file_watch.h"
+#include "preview/page_html.h"
+#include "preview/preview_document.h"
+#include "preview/preview_renderer.h"
+#include "preview/request_guard.h"
+
+namespace fracaleido::preview {
+namespace {
+
+constexpr int kQuarter = 4;  // level 0 is a quarter of the preview size each way
+
+std::optional<double> timeParam(const httplib::Request& request) {
+  if (!request.has_param("t")) return 0.0;
+  try {
+    size_t used = 0;
+    const std::string text = request.get_param_value("t");
+    const double t = std::stod(text, &used);
+    if (used == text.size() && std::isfinite(t) && t >= 0) return t;
+  } catch (const std::exception&) {
+  }
+  return std::nullopt;
+}
+
+void refuse(httplib::Response& response, int status, const std::string& message) {
+  response.status = status;
+  response.set_content("{\"error\": " + jsonString(message) + "}\n", "application/json");
+}
+
+std::string verdictText(Verdict verdict) {
+  switch (verdict) {
+    case Verdict::NoToken: return "no valid token: open the URL fracaleido preview printed";
+    case Verdict::ForeignHost: return "the Host header does not name this server";
+    case Verdict::ForeignOrigin: return "a request from another origin";
+    case Verdict::TooLarge: return "the request is too large";
+    case Verdict::Allow: break;
+  }
+  return "";
+}
+
+}  // namespace
+
+struct PreviewServer::State {
+  PreviewOptions options;
+  GuardSettings guard;
+  std::mutex mutex;  // the document and the device: one request at a time touches them
+  PreviewDocument document;
+  PreviewRenderer renderer;
+  httplib::Server server;
+  int port = 0;
+  std::optional<FileWatch> watch;
+
+  explicit State(PreviewOptions o)
+      : options(std::move(o)), document(options.timeline), renderer(options.device) {}
+
+  std::string stateJson(double t) {
+    std::string json = "{\n";
+    json += "  \"generation\": " + std::to_string(document.generation()) + ",\n";
+    json += "  \"file\": " + jsonString(document.file().string()) + ",\n";
+    json += "  \"error\": " + jsonString(document.error()) + ",\n";
+    json += "  \"preview\": [" + std::to_string(options.resolution.x) + ", " + std::to_string(options.resolution.y) +
+            "],\n";
+    json += "  \"overrides\": [";
+    for (size_t i = 0; i < document.overrides().size(); ++i) {
+      const timeline::Override& o = document.overrides()[i];
+      json += std::string(i ? ", " : "") + "{\"path\": " + jsonString(o.path) + ", \"value\": " + jsonString(o.value) +
+              "}";
+    }
+    json += "],\n";
+    const timeline::Timeline* timeline = document.timeline();
+    if (!timeline) return json + "  \"values\": null\n}\n";
+    json += "  \"fps\": " + shortestNumber(timeline->output.fps.value) + ",\n";
+    json += "  \"frames\": " + std::to_string(timeline::frameCount(*timeline)) + ",\n";
+    json += "  \"samples\": " + std::to_string(timeline->render.samples.value) + ",\n";
+    json += "  \"keys\": [";
+    for (size_t i = 0; i < timeline->keys.size(); ++i)
+      json += std::string(i ? ", " : "") + "{\"track\": " + jsonString(timeline->keys[i].track) +
+              ", \"time\": " + shortestNumber(timeline->keys[i].timeSeconds) + "}";
+    json += "],\n";
+    try {
+      json += "  \"values\": " + timeline::evaluatedJson(*timeline, t) + "}\n";
+    } catch (const InputError& e) {
+      json += "  \"values\": null,\n  \"timeError\": " + jsonString(e.what()) + "\n}\n";
+    }
+    return json;
+  }
+
+  void routes() {
+    server.set_payload_max_length(kMaxBodyBytes);
+    server.set_pre_routing_handler([this](const httplib::Request& request, httplib::Response& response) {
+      const std::string host = request.get_header_value("Host");
+      const std::string origin = request.get_header_value("Origin");
+      const std::string cookies = request.get_header_value("Cookie");
+      const std::string token = request.get_param_value("token");
+      const Verdict verdict =
+          checkRequest({request.method, host, origin, token, cookies, request.body.size()}, guard);
+      if (verdict == Verdict::Allow) return httplib::Server::HandlerResponse::Unhandled;
+      refuse(response, verdict == Verdict::TooLarge ? 413 : 403, verdictText(verdict));
+      return httplib::Server::HandlerResponse::Handled;
+    });
+    server.Get("/", [this](const httplib::Request&, httplib::Response& response) {
+      response.set_header("Set-Cookie", std::string(kTokenCookie) + "=" + guard.token +
+                                            "; Path=/; HttpOnly; SameSite=Strict");
+      response.set_header("Cache-Control", "no-store");
+      response.set_header("Content-Security-Policy",
+                          "default-src 'none'; script-src 'unsafe-inline'; style-src 'unsafe-inline'; "
+                          "connect-src 'self'; img-src 'self' data:");
+      response.set_content(std::string(pageHtml()), "text/html; charset=utf-8");
+    });
+    server.Get("/api/version", [this](const httplib::Request&, httplib::Response& response) {
+      std::lock_guard lock(mutex);
+      response.set_content("{\"generation\": " + std::to_string(document.generation()) + "}\n", "application/json");
+    });
+    server.Get("/api/state", [this](const httplib::Request& request, httplib::Response& response) {
+      const std::optional<double> t = timeParam(request);
+      if (!t) return refuse(response, 400, "t: expected seconds, a number >= 0");
+      std::lock_guard lock(mutex);
+      response.set_content(stateJson(*t), "application/json");
+    });
+    server.Get("/api/frame", [this](const httplib::Request& request, httplib::Response& response) {
+      const std::optional<double> t = timeParam(request);
+      if (!t) return refuse(response, 400, "t: expected seconds, a number >= 0");
+      const std::string level = request.get_param_value("level");
+      if (level != "0" && level != "1" && level != "2") return refuse(response, 400, "level: expected 0, 1 or 2");
+      std::lock_guard lock(mutex);
+      if (request.has_param("generation") &&
+          request.get_param_value("generation") != std::to_string(document.generation()))
+        return refuse(response, 409, "the timeline changed since");
+      const timeline::Timeline* timeline = document.timeline();
+      if (!timeline) return refuse(response, 409, document.error());
+      const glm::ivec2 size = level == "0" ? glm::max(options.resolution / kQuarter, glm::ivec2(1)) : options.resolution;
+      const int samples = level == "2" ? std::clamp(timeline->render.samples.value, 1, 64) : 1;
+      try {
+        PreviewImage image = renderer.render(*timeline, *t, size, samples);
+        response.set_header("X-Width", std::to_string(image.width));
+        response.set_header("X-Height", std::to_string(image.height));
+        response.set_header("X-Render-Ms", shortestNumber(std::round(image.renderSeconds * 1e4) / 10));
+        response.set_header("X-Compiled", image.compiled ? "1" : "0");
+        response.set_header("X-Generation", std::to_string(document.generation()));
+        response.set_content(std::string(image.rgb.begin(), image.rgb.end()), "application/octet-stream");
+      } catch (const InputError& e) {
+        refuse(response, 422, e.what());
+      } catch (const Failure& e) {
+        refuse(response, 500, e.what());
+      }
+    });
+    server.Post("/api/override", [this](const httplib::Request& request, httplib::Response& response) {
+      if (!request.has_param("path")) return refuse(response, 400, "path: missing");
+      const std::string path = request.get_param_value("path");
+      std::optional<std::string> value;
+      if (request.has_param("value")) value = request.get_param_value("value");
+      std::lock_guard lock(mutex);
+      try {
+        document.setOverride(path, value);
+      } catch (const InputError& e) {
+        return refuse(response, 400, e.what());
+      } catch (const UsageError& e) {
+        return refuse(response, 400, e.what());
+      }
+      response.set_content("{\"generation\": " + std::to_string(document.generation()) + "}\n", "application/json");
+    });
+    server.Post("/api/reset", [this](const httplib::Request&, httplib::Response& response) {
+      std::lock_guard lock(mutex);
+      document.clearOverrides();
+      response.set_content("{\"generation\": " + std::to_string(document.generation()) + "}\n", "application/json");
+    });
+  }
+};
+
+PreviewServer::PreviewServer(PreviewOptions options) : state_(std::make_unique<State>(std::move(options))) {
+  State& s = *state_;
+  s.guard.token = s.options.token.empty() ? newToken() : s.options.token;
+  s.routes();
+  if (s.options.port == 0) {
+    s.port = s.server.bind_to_any_port(s.options.bind);
+  } else {
+    s.port = s.server.bind_to_port(s.options.bind, s.options.port) ? s.options.port : -1;
+  }
+  if (s.port < 0)
+    throw UsageError(s.options.port == 0 ? "--bind" : "--port",
+                     "cannot listen on " + s.options.bind + ":" + std::to_string(s.options.port) +
+                         " (taken, or not an address of this machine)");
+  s.guard.hosts = {s.options.bind + ":" + std::to_string(s.port)};
+  if (s.options.bind == "127.0.0.1") s.guard.hosts.push_back("localhost:" + std::to_string(s.port));
+  s.watch.emplace(s.options.timeline, [&s] {
+    std::lock_guard lock(s.mutex);
+    s.document.reload();
+  });
+}
+
+PreviewServer::~PreviewServer() = default;
+
+int PreviewServer::port() const { return state_->port; }
+
+std::string PreviewServer::url() const {
+  return "http://" + state_->options.bind + ":" + std::to_string(state_->port) + "/?token=" + state_->guard.token;
+}
+
+void PreviewServer::run() { state_->server.listen_after_bind(); }
+
+void PreviewServer::stop() { state_->server.stop(); }
+
+}  // namespace fracaleido::preview
