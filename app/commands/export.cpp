@@ -116,8 +116,8 @@ int runExportMesh(MeshOptions& options) {
   for (const job::MeshFileResult& f : result.files) {
     const size_t edges = f.edges.shared + f.edges.border + f.edges.crowded;
     const std::string what =
-        request.volume ? "a level set " + shortestNumber(request.bandVoxels) +
-                             " voxels each side of a surface of " + std::to_string(f.triangles) + " triangles"
+        request.volume ? "a level set " + shortestNumber(request.bandVoxels) + " voxels each side of a surface of " +
+                             std::to_string(f.triangles) + " triangles"
                        : std::to_string(f.triangles) + " triangles, " + std::to_string(f.vertices) + " vertices";
     std::printf(
         "wrote %s (frame %d: %s; %.3f %% of edges shared by two triangles; bounds [%g, %g, %g]..[%g, %g, %g])\n",

@@ -41,8 +41,7 @@ Command addPreviewCommand(CLI::App& app) {
       app.add_subcommand("preview", "A local page that renders the timeline as you edit it (docs/preview.md)");
   command->add_option("timeline", options->server.timeline, "Timeline YAML file")->required();
   command->add_option("--port", options->server.port, "TCP port (default 8023; 0: any free one)");
-  command->add_option("--bind", options->server.bind,
-                      "Address to listen on (default 127.0.0.1: this machine only)");
+  command->add_option("--bind", options->server.bind, "Address to listen on (default 127.0.0.1: this machine only)");
   command->add_option("--resolution", options->resolution, "Preview size, WIDTHxHEIGHT (default 480x270)");
   addDeviceOptions(*command, options->device);
   return {command, [options] { return runPreview(*options); }};

@@ -89,8 +89,7 @@ void writeObjMesh(const std::filesystem::path& path, const Mesh& mesh, const Mes
       const glm::vec3 p = yUp * glm::vec4(mesh.positions[v], 1.0f);
       out << "v " << shortestNumber(p.x) << ' ' << shortestNumber(p.y) << ' ' << shortestNumber(p.z);
       // Blender's and MeshLab's OBJ readers take these as sRGB-encoded, as PLY's bytes are.
-      for (int k = 0; k < 3; ++k)
-        out << ' ' << shortestNumber(std::clamp(linearToSrgb(mesh.colors[v][k]), 0.0f, 1.0f));
+      for (int k = 0; k < 3; ++k) out << ' ' << shortestNumber(std::clamp(linearToSrgb(mesh.colors[v][k]), 0.0f, 1.0f));
       out << '\n';
     }
     for (const glm::vec3& normal : mesh.normals) {

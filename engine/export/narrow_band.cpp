@@ -49,8 +49,8 @@ Band sampleBand(DistanceField& field, const VoxelGrid& grid, float iso, std::vec
   band.corners.reserve(band.blocks.size() * kCornersPerBlock);
   for (size_t first = 0; first < band.blocks.size(); first += batchBlocks) {
     const size_t count = std::min(batchBlocks, band.blocks.size() - first);
-    const std::vector<float> de = field.atBlockCorners(
-        grid.origin, grid.voxel, std::span(band.blocks).subspan(first, count), kBlockCorners);
+    const std::vector<float> de =
+        field.atBlockCorners(grid.origin, grid.voxel, std::span(band.blocks).subspan(first, count), kBlockCorners);
     for (const float d : de) band.corners.push_back(d - iso);
     if (progress) progress(first + count);
   }

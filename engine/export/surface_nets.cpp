@@ -68,7 +68,8 @@ class Extractor {
             ++crossings;
           }
           if (mesh_.positions.size() >= static_cast<size_t>(std::numeric_limits<int32_t>::max()))
-            throw UsageError("--voxel", "the surface has more than 2^31 vertices at this voxel size: give a larger one");
+            throw UsageError("--voxel",
+                             "the surface has more than 2^31 vertices at this voxel size: give a larger one");
           const glm::vec3 local = glm::vec3(x, y, z) + sum / static_cast<float>(crossings);
           vertexOf_[block * kCellsPerBlock + static_cast<size_t>(cellIndex(x, y, z))] =
               static_cast<int32_t>(mesh_.positions.size());

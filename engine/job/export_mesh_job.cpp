@@ -288,9 +288,10 @@ MeshExportResult exportMesh(const MeshExportRequest& request) {
     if (bytes > memoryLimit) {
       // The band's memory follows the surface's area: it falls with the voxel size squared.
       const float suggested = voxel * std::sqrt(static_cast<float>(bytes) / static_cast<float>(memoryLimit)) * 1.1f;
-      throw UsageError(request.voxel ? "--voxel" : "--voxels", "the surface at voxel " + number(voxel) + " needs " + gib(bytes) + " (" +
-                                      std::to_string(blocks.size()) + " blocks of 8^3 voxels), more than the " +
-                                      gib(memoryLimit) + " allowed: give --voxel " + number(suggested) + " or larger");
+      throw UsageError(request.voxel ? "--voxel" : "--voxels",
+                       "the surface at voxel " + number(voxel) + " needs " + gib(bytes) + " (" +
+                           std::to_string(blocks.size()) + " blocks of 8^3 voxels), more than the " + gib(memoryLimit) +
+                           " allowed: give --voxel " + number(suggested) + " or larger");
     }
     const size_t bandBlocks = blocks.size();
     Mesh mesh;

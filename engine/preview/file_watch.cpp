@@ -17,8 +17,7 @@ FileWatch::FileWatch(const std::filesystem::path& file, std::function<void()> ch
   const std::filesystem::path folder = file.parent_path().empty() ? "." : file.parent_path();
   inotify_ = ::inotify_init1(IN_CLOEXEC | IN_NONBLOCK);
   stop_ = ::eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK);
-  if (inotify_ < 0 || stop_ < 0 ||
-      ::inotify_add_watch(inotify_, folder.c_str(), IN_CLOSE_WRITE | IN_MOVED_TO) < 0) {
+  if (inotify_ < 0 || stop_ < 0 || ::inotify_add_watch(inotify_, folder.c_str(), IN_CLOSE_WRITE | IN_MOVED_TO) < 0) {
     const std::string reason = std::strerror(errno);
     if (inotify_ >= 0) ::close(inotify_);
     if (stop_ >= 0) ::close(stop_);

@@ -57,7 +57,7 @@ PreviewImage PreviewRenderer::render(const timeline::Timeline& timeline, double 
   image.renderSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   d.colors->toWorkingSpace(frame);
   const output::DisplayFrame display = output::toDisplayFrame(frame, d.colors->toWorkingSpace(state.background),
-                                                               d.colors->displayTransform(state.exposure));
+                                                              d.colors->displayTransform(state.exposure));
   output::DisplayCodes codes = output::quantiseDisplayFrame(display, 8);
   image.width = codes.width;
   image.height = codes.height;

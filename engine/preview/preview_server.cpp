@@ -40,11 +40,16 @@ void refuse(httplib::Response& response, int status, const std::string& message)
 
 std::string verdictText(Verdict verdict) {
   switch (verdict) {
-    case Verdict::NoToken: return "no valid token: open the URL fracaleido preview printed";
-    case Verdict::ForeignHost: return "the Host header does not name this server";
-    case Verdict::ForeignOrigin: return "a request from another origin";
-    case Verdict::TooLarge: return "the request is too large";
-    case Verdict::Allow: break;
+    case Verdict::NoToken:
+      return "no valid token: open the URL fracaleido preview printed";
+    case Verdict::ForeignHost:
+      return "the Host header does not name this server";
+    case Verdict::ForeignOrigin:
+      return "a request from another origin";
+    case Verdict::TooLarge:
+      return "the request is too large";
+    case Verdict::Allow:
+      break;
   }
   return "";
 }
@@ -61,8 +66,7 @@ struct PreviewServer::State {
   int port = 0;
   std::optional<FileWatch> watch;
 
-  explicit State(PreviewOptions o)
-      : options(std::move(o)), document(options.timeline), renderer(options.device) {}
+  explicit State(PreviewOptions o) : options(std::move(o)), document(options.timeline), renderer(options.device) {}
 
   std::string stateJson(double t) {
     std::string json = "{\n";
@@ -74,8 +78,8 @@ struct PreviewServer::State {
     json += "  \"overrides\": [";
     for (size_t i = 0; i < document.overrides().size(); ++i) {
       const timeline::Override& o = document.overrides()[i];
-      json += std::string(i ? ", " : "") + "{\"path\": " + jsonString(o.path) + ", \"value\": " + jsonString(o.value) +
-              "}";
+      json +=
+          std::string(i ? ", " : "") + "{\"path\": " + jsonString(o.path) + ", \"value\": " + jsonString(o.value) + "}";
     }
     json += "],\n";
     const timeline::Timeline* timeline = document.timeline();
@@ -103,15 +107,14 @@ struct PreviewServer::State {
       const std::string origin = request.get_header_value("Origin");
       const std::string cookies = request.get_header_value("Cookie");
       const std::string token = request.get_param_value("token");
-      const Verdict verdict =
-          checkRequest({request.method, host, origin, token, cookies, request.body.size()}, guard);
+      const Verdict verdict = checkRequest({request.method, host, origin, token, cookies, request.body.size()}, guard);
       if (verdict == Verdict::Allow) return httplib::Server::HandlerResponse::Unhandled;
       refuse(response, verdict == Verdict::TooLarge ? 413 : 403, verdictText(verdict));
       return httplib::Server::HandlerResponse::Handled;
     });
     server.Get("/", [this](const httplib::Request&, httplib::Response& response) {
-      response.set_header("Set-Cookie", std::string(kTokenCookie) + "=" + guard.token +
-                                            "; Path=/; HttpOnly; SameSite=Strict");
+      response.set_header("Set-Cookie",
+                          std::string(kTokenCookie) + "=" + guard.token + "; Path=/; HttpOnly; SameSite=Strict");
       response.set_header("Cache-Control", "no-store");
       response.set_header("Content-Security-Policy",
                           "default-src 'none'; script-src 'unsafe-inline'; style-src 'unsafe-inline'; "
@@ -139,7 +142,8 @@ struct PreviewServer::State {
         return refuse(response, 409, "the timeline changed since");
       const timeline::Timeline* timeline = document.timeline();
       if (!timeline) return refuse(response, 409, document.error());
-      const glm::ivec2 size = level == "0" ? glm::max(options.resolution / kQuarter, glm::ivec2(1)) : options.resolution;
+      const glm::ivec2 size =
+          level == "0" ? glm::max(options.resolution / kQuarter, glm::ivec2(1)) : options.resolution;
       const int samples = level == "2" ? std::clamp(timeline->render.samples.value, 1, 64) : 1;
       try {
         PreviewImage image = renderer.render(*timeline, *t, size, samples);
@@ -188,9 +192,9 @@ PreviewServer::PreviewServer(PreviewOptions options) : state_(std::make_unique<S
     s.port = s.server.bind_to_port(s.options.bind, s.options.port) ? s.options.port : -1;
   }
   if (s.port < 0)
-    throw UsageError(s.options.port == 0 ? "--bind" : "--port",
-                     "cannot listen on " + s.options.bind + ":" + std::to_string(s.options.port) +
-                         " (taken, or not an address of this machine)");
+    throw UsageError(s.options.port == 0 ? "--bind" : "--port", "cannot listen on " + s.options.bind + ":" +
+                                                                    std::to_string(s.options.port) +
+                                                                    " (taken, or not an address of this machine)");
   s.guard.hosts = {s.options.bind + ":" + std::to_string(s.port)};
   if (s.options.bind == "127.0.0.1") s.guard.hosts.push_back("localhost:" + std::to_string(s.port));
   s.watch.emplace(s.options.timeline, [&s] {

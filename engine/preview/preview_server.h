@@ -24,7 +24,7 @@ namespace fracaleido::preview {
 struct PreviewOptions {
   std::filesystem::path timeline;
   std::string bind = "127.0.0.1";
-  int port = 8023;                   // 0: any free port
+  int port = 8023;                  // 0: any free port
   glm::ivec2 resolution{480, 270};  // the full preview size
   job::DeviceChoice device;
   std::string token;  // "": a new random one

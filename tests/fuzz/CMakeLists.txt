@@ -15,3 +15,5 @@ fracaleido_fuzzer(frame_spec_fuzz SOURCES frame_spec_fuzz.cpp ${PROJECT_SOURCE_D
 # --set arguments applied to the shipped timelines, which it reads from the source tree.
 fracaleido_fuzzer(set_fuzz SOURCES set_fuzz.cpp LIBS fracaleido_timeline)
 target_compile_definitions(set_fuzz PRIVATE FRACALEIDO_TIMELINES_DIR="${PROJECT_SOURCE_DIR}/timelines")
+# The preview server's door: token, Host, Origin and size rules on any request.
+fracaleido_fuzzer(request_guard_fuzz SOURCES request_guard_fuzz.cpp LIBS fracaleido_preview_guard)

@@ -1,0 +1,179 @@
+// `fracaleido preview`'s server on lavapipe, driven through its HTTP API as the page drives it:
+// the refusals (token, Host, Origin, size), pictures at each refinement level, overrides, a
+// save re-read, a broken file reported with its location while the last good picture stays.
+#include "preview/preview_server.h"
+
+#include <httplib.h>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <fstream>
+#include <thread>
+
+#include "../output/scratch_dir.h"
+
+namespace fracaleido::preview {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kTimeline = R"(version: 1
+output: {resolution: [64, 36], fps: 4, frames: 8}
+render: {max_steps: 60, samples: 2}
+fractal:
+  iterations: 8
+  operators:
+    - plane_fold: {normal: [0.71, 0.71, 0]}
+    - plane_fold: {normal: [0.71, 0, 0.71]}
+    - plane_fold: {normal: [0, 0.71, 0.71]}
+    - sphere_fold: {min_radius2: {keys: [{time: 0, value: 0.25}, {time: 2, value: 0.6}]}, fixed_radius2: 1.0}
+camera: {position: [-1.32, -2.15, 1.15], up: [0, 0, 1], fov: 56}
+)";
+
+struct Session {
+  output::testing::ScratchDir dir;
+  fs::path file = dir / "t.yaml";
+  std::unique_ptr<PreviewServer> server;
+  std::thread thread;
+  std::string token = "00112233445566778899aabbccddeeff";
+
+  Session() {
+    std::ofstream(file) << kTimeline;
+    PreviewOptions options;
+    options.timeline = file;
+    options.port = 0;
+    options.resolution = {64, 36};
+    options.device.validation = true;
+    options.token = token;
+    server = std::make_unique<PreviewServer>(options);
+    thread = std::thread([this] { server->run(); });
+  }
+  ~Session() {
+    server->stop();
+    thread.join();
+  }
+  std::string host() const { return "127.0.0.1:" + std::to_string(server->port()); }
+
+  httplib::Client client() const {
+    httplib::Client c("127.0.0.1", server->port());
+    c.set_read_timeout(60, 0);
+    return c;
+  }
+  httplib::Result get(const std::string& path, httplib::Headers headers = {}) const {
+    return client().Get(path + (path.find('?') == std::string::npos ? "?" : "&") + "token=" + token, headers);
+  }
+  httplib::Result post(const std::string& path, const std::string& body, httplib::Headers headers = {}) const {
+    headers.emplace("Origin", "http://" + host());
+    return client().Post(path + "?token=" + token, headers, body, "application/x-www-form-urlencoded");
+  }
+  int generation() const {
+    const auto r = get("/api/version");
+    return std::stoi(r->body.substr(r->body.find(':') + 1));
+  }
+  // Waits (bounded) for the generation to move past `before`: a save is seen by inotify.
+  bool waitForGeneration(int before) const {
+    for (int i = 0; i < 200; ++i) {
+      if (generation() != before) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(25));
+    }
+    return false;
+  }
+};
+
+}  // namespace
+
+TEST(PreviewServer, RefusesWithoutTokenForeignHostOrForeignOrigin) {
+  Session s;
+  httplib::Client c = s.client();
+  EXPECT_EQ(c.Get("/api/version")->status, 403) << "no token";
+  EXPECT_EQ(c.Get("/?token=ffffffffffffffffffffffffffffffff")->status, 403) << "a wrong token";
+  EXPECT_EQ(s.get("/api/version", {{"Host", "evil.example:" + std::to_string(s.server->port())}})->status, 403)
+      << "DNS rebinding";
+  const auto foreign = c.Post("/api/override?token=" + s.token, {{"Origin", "http://evil.example"}},
+                              "path=fractal.scale&value=2", "application/x-www-form-urlencoded");
+  EXPECT_EQ(foreign->status, 403);
+  EXPECT_NE(foreign->body.find("another origin"), std::string::npos);
+  const auto large = s.post("/api/override", "path=fractal.scale&value=" + std::string(70000, '1'));
+  EXPECT_EQ(large->status, 413);
+  EXPECT_EQ(s.generation(), 1) << "nothing refused changed anything";
+  EXPECT_EQ(c.Get("/../../etc/passwd?token=" + s.token)->status, 404) << "no request names a path";
+}
+
+TEST(PreviewServer, ThePageSetsTheCookieThatLetsTheApiIn) {
+  Session s;
+  const auto page = s.get("/");
+  ASSERT_EQ(page->status, 200);
+  EXPECT_NE(page->body.find("<title>Fracaleido preview</title>"), std::string::npos);
+  const std::string cookie = page->get_header_value("Set-Cookie");
+  EXPECT_EQ(cookie, "fracaleido_token=" + s.token + "; Path=/; HttpOnly; SameSite=Strict");
+  httplib::Client c = s.client();
+  EXPECT_EQ(c.Get("/api/version", {{"Cookie", "fracaleido_token=" + s.token}})->status, 200);
+}
+
+TEST(PreviewServer, PicturesAtEachLevelAndStaleRequestsRefused) {
+  Session s;
+  const auto quarter = s.get("/api/frame?t=0&level=0");
+  ASSERT_EQ(quarter->status, 200) << quarter->body;
+  EXPECT_EQ(quarter->get_header_value("X-Width"), "16");
+  EXPECT_EQ(quarter->get_header_value("X-Height"), "9");
+  EXPECT_EQ(quarter->body.size(), 16u * 9 * 3);
+  const auto full = s.get("/api/frame?t=0&level=1&generation=1");
+  ASSERT_EQ(full->status, 200);
+  EXPECT_EQ(full->body.size(), 64u * 36 * 3);
+  const auto later = s.get("/api/frame?t=1.5&level=1");
+  EXPECT_NE(later->body, full->body) << "the sphere fold is animated";
+  const auto refined = s.get("/api/frame?t=0&level=2");
+  EXPECT_NE(refined->body, full->body) << "two samples smooth the edges";
+  EXPECT_EQ(s.get("/api/frame?t=0&level=1&generation=7")->status, 409);
+  EXPECT_EQ(s.get("/api/frame?t=x&level=1")->status, 400);
+  EXPECT_EQ(s.get("/api/frame?t=0&level=3")->status, 400);
+}
+
+TEST(PreviewServer, AnOverrideChangesThePictureAndABadOneIsLocated) {
+  Session s;
+  const std::string before = s.get("/api/frame?t=0&level=1")->body;
+  const auto set = s.post("/api/override", "path=fractal.scale&value=2.3");
+  ASSERT_EQ(set->status, 200) << set->body;
+  EXPECT_EQ(s.generation(), 2);
+  EXPECT_NE(s.get("/api/frame?t=0&level=1")->body, before);
+  const auto state = s.get("/api/state?t=0");
+  EXPECT_NE(state->body.find(R"("overrides": [{"path": "fractal.scale", "value": "2.3"}])"), std::string::npos);
+  EXPECT_NE(state->body.find(R"("scale": 2.3)"), std::string::npos) << state->body.substr(0, 600);
+
+  const auto bad = s.post("/api/override", "path=fractal.scale&value=abc");
+  EXPECT_EQ(bad->status, 400);
+  EXPECT_NE(bad->body.find("--set fractal.scale=abc: fractal.scale: expected a number, got 'abc'"), std::string::npos)
+      << bad->body;
+  EXPECT_EQ(s.generation(), 2) << "a refused override changes nothing";
+  ASSERT_EQ(s.post("/api/reset", "")->status, 200);
+  EXPECT_EQ(s.get("/api/frame?t=0&level=1")->body, before);
+}
+
+TEST(PreviewServer, ASaveIsReadAgainAndABrokenFileKeepsTheLastPicture) {
+  Session s;
+  const std::string before = s.get("/api/frame?t=0&level=1")->body;
+  int generation = s.generation();
+  {
+    std::string changed = kTimeline;
+    changed.replace(changed.find("fov: 56"), 7, "fov: 40");
+    std::ofstream(s.file) << changed;
+  }
+  ASSERT_TRUE(s.waitForGeneration(generation)) << "the save was not seen";
+  EXPECT_NE(s.get("/api/frame?t=0&level=1")->body, before);
+
+  generation = s.generation();
+  std::ofstream(s.file) << kTimeline << "camera: {fov: [1, 2]}\n";  // a second camera key: a YAML error
+  ASSERT_TRUE(s.waitForGeneration(generation));
+  const auto state = s.get("/api/state?t=0");
+  EXPECT_NE(state->body.find(s.file.string() + ":"), std::string::npos) << "located: " << state->body.substr(0, 400);
+  EXPECT_EQ(s.get("/api/frame?t=0&level=1")->status, 200) << "the last good timeline still renders";
+
+  generation = s.generation();
+  std::ofstream(s.file) << kTimeline;
+  ASSERT_TRUE(s.waitForGeneration(generation));
+  EXPECT_NE(s.get("/api/state?t=0")->body.find(R"("error": "")"), std::string::npos);
+  EXPECT_EQ(s.get("/api/frame?t=0&level=1")->body, before);
+}
+
+}  // namespace fracaleido::preview
