@@ -1,3 +1,5 @@
+#include <atomic>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <memory>
@@ -23,14 +25,20 @@ int runPreview(PreviewCommandOptions& options) {
   std::printf("fracaleido preview: open %s\n(Ctrl-C stops it)\n", server.url().c_str());
   std::fflush(stdout);
   // Ctrl-C or SIGTERM: the server stops and the process ends as killed by the signal.
+  // stop() does nothing until the server runs, so the watcher asks until run() has returned.
   const job::StopSignals signals;
-  std::thread watcher([&server] {
-    while (job::StopSignals::received() == 0) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    server.stop();
+  std::atomic<bool> finished = false;
+  std::thread watcher([&] {
+    while (!finished) {
+      if (job::StopSignals::received() != 0) server.stop();
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
   });
   server.run();
+  finished = true;
   watcher.join();
-  job::dieBy(job::StopSignals::received());
+  if (job::StopSignals::received() != 0) job::dieBy(job::StopSignals::received());
+  return 0;
 }
 
 }  // namespace

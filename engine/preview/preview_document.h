@@ -5,12 +5,19 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "timeline/timeline.h"
 
 namespace fracaleido::preview {
+
+// The file changed on disk since the page read it: nothing was written (the server says 409).
+class Conflict : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 class PreviewDocument {
  public:
@@ -27,6 +34,15 @@ class PreviewDocument {
   void setOverride(const std::string& path, const std::optional<std::string>& value);
   void clearOverrides();
 
+  // Writes the overrides into the file (timeline/text_edit.h: only their values' text changes),
+  // atomically, then reads it again without them. Refused, with nothing written: a file changed
+  // on disk since it was read (Conflict; it is read again), an edit the text cannot take
+  // (InputError), or an edited text whose values differ from the preview's (Failure: a bug).
+  void writeOverridesToFile();
+  // Adds a key at `timeSeconds` to the track at `path` in the file (makeTrack: a constant
+  // becomes a track), written as writeOverridesToFile writes; the override of `path` goes.
+  void addKeyToFile(const std::string& path, double timeSeconds, const std::string& value, bool makeTrack);
+
   const timeline::Timeline* timeline() const { return timeline_ ? &*timeline_ : nullptr; }
   const std::string& error() const { return error_; }  // "" when the last read was good
   uint64_t generation() const { return generation_; }
@@ -34,7 +50,11 @@ class PreviewDocument {
   const std::filesystem::path& file() const { return file_; }
 
  private:
+  // Checks that the file is still the text read last, writes `edited` in its place and reads it.
+  void replaceFile(const std::string& edited, const std::vector<timeline::Override>& remaining);
+
   std::filesystem::path file_;
+  std::string text_;  // the file's bytes as last read
   std::vector<timeline::Override> overrides_;
   std::optional<timeline::Timeline> timeline_;
   std::string error_;

@@ -3,7 +3,9 @@
 #include <httplib.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <functional>
 #include <mutex>
 #include <optional>
 
@@ -65,6 +67,7 @@ struct PreviewServer::State {
   httplib::Server server;
   int port = 0;
   std::optional<FileWatch> watch;
+  std::atomic<uint64_t> frameRequests{0};
 
   explicit State(PreviewOptions o) : options(std::move(o)), document(options.timeline), renderer(options.device) {}
 
@@ -83,7 +86,10 @@ struct PreviewServer::State {
     }
     json += "],\n";
     const timeline::Timeline* timeline = document.timeline();
-    if (!timeline) return json + "  \"values\": null\n}\n";
+    if (!timeline) return json + "  \"fps\": 0,\n  \"frames\": 0,\n  \"values\": null\n}\n";
+    // A save can shorten the timeline under the page's feet: the last frame then.
+    if (timeline::isPastTheLastFrame(*timeline, t))
+      t = timeline::frameTime(*timeline, timeline::frameCount(*timeline) - 1);
     json += "  \"fps\": " + shortestNumber(timeline->output.fps.value) + ",\n";
     json += "  \"frames\": " + std::to_string(timeline::frameCount(*timeline)) + ",\n";
     json += "  \"samples\": " + std::to_string(timeline->render.samples.value) + ",\n";
@@ -100,6 +106,22 @@ struct PreviewServer::State {
     return json;
   }
 
+  // Runs an edit of the file; its refusals become the page's messages.
+  void editFile(httplib::Response& response, const std::function<void()>& edit) {
+    try {
+      edit();
+    } catch (const Conflict& e) {
+      return refuse(response, 409, e.what());
+    } catch (const InputError& e) {
+      return refuse(response, 400, e.what());
+    } catch (const UsageError& e) {
+      return refuse(response, 400, e.what());
+    } catch (const Failure& e) {
+      return refuse(response, 500, e.what());
+    }
+    response.set_content("{\"generation\": " + std::to_string(document.generation()) + "}\n", "application/json");
+  }
+
   void routes() {
     server.set_payload_max_length(kMaxBodyBytes);
     server.set_pre_routing_handler([this](const httplib::Request& request, httplib::Response& response) {
@@ -107,18 +129,24 @@ struct PreviewServer::State {
       const std::string origin = request.get_header_value("Origin");
       const std::string cookies = request.get_header_value("Cookie");
       const std::string token = request.get_param_value("token");
-      const Verdict verdict = checkRequest({request.method, host, origin, token, cookies, request.body.size()}, guard);
+      // The guard runs before the body is read: its size is the one the client announces.
+      size_t length = 0;
+      try {
+        length = request.has_header("Content-Length") ? std::stoull(request.get_header_value("Content-Length")) : 0;
+      } catch (const std::exception&) {
+        length = kMaxBodyBytes + 1;  // a length that is no number is refused as too large
+      }
+      const Verdict verdict = checkRequest({request.method, host, origin, token, cookies, length}, guard);
       if (verdict == Verdict::Allow) return httplib::Server::HandlerResponse::Unhandled;
       refuse(response, verdict == Verdict::TooLarge ? 413 : 403, verdictText(verdict));
       return httplib::Server::HandlerResponse::Handled;
     });
     server.Get("/", [this](const httplib::Request&, httplib::Response& response) {
-      response.set_header("Set-Cookie",
-                          std::string(kTokenCookie) + "=" + guard.token + "; Path=/; HttpOnly; SameSite=Strict");
+      response.set_header("Set-Cookie", guard.cookie + "=" + guard.token + "; Path=/; HttpOnly; SameSite=Strict");
       response.set_header("Cache-Control", "no-store");
       response.set_header("Content-Security-Policy",
                           "default-src 'none'; script-src 'unsafe-inline'; style-src 'unsafe-inline'; "
-                          "connect-src 'self'; img-src 'self' data:");
+                          "connect-src 'self'; img-src 'self' data:; frame-ancestors 'none'");
       response.set_content(std::string(pageHtml()), "text/html; charset=utf-8");
     });
     server.Get("/api/version", [this](const httplib::Request&, httplib::Response& response) {
@@ -136,12 +164,16 @@ struct PreviewServer::State {
       if (!t) return refuse(response, 400, "t: expected seconds, a number >= 0");
       const std::string level = request.get_param_value("level");
       if (level != "0" && level != "1" && level != "2") return refuse(response, 400, "level: expected 0, 1 or 2");
+      const uint64_t ticket = ++frameRequests;
       std::lock_guard lock(mutex);
+      // Scrubbing asks faster than pictures come: only the newest request is worth its render.
+      if (ticket != frameRequests) return refuse(response, 409, "superseded by a newer request");
       if (request.has_param("generation") &&
           request.get_param_value("generation") != std::to_string(document.generation()))
         return refuse(response, 409, "the timeline changed since");
       const timeline::Timeline* timeline = document.timeline();
       if (!timeline) return refuse(response, 409, document.error());
+      if (timeline::isPastTheLastFrame(*timeline, *t)) return refuse(response, 400, "t: past the last frame");
       const glm::ivec2 size =
           level == "0" ? glm::max(options.resolution / kQuarter, glm::ivec2(1)) : options.resolution;
       const int samples = level == "2" ? std::clamp(timeline->render.samples.value, 1, 64) : 1;
@@ -174,6 +206,20 @@ struct PreviewServer::State {
       }
       response.set_content("{\"generation\": " + std::to_string(document.generation()) + "}\n", "application/json");
     });
+    server.Post("/api/write", [this](const httplib::Request&, httplib::Response& response) {
+      std::lock_guard lock(mutex);
+      editFile(response, [&] { document.writeOverridesToFile(); });
+    });
+    server.Post("/api/key", [this](const httplib::Request& request, httplib::Response& response) {
+      const std::optional<double> t = timeParam(request);
+      if (!t || !request.has_param("path") || !request.has_param("value"))
+        return refuse(response, 400, "expected path, value and t");
+      std::lock_guard lock(mutex);
+      editFile(response, [&] {
+        document.addKeyToFile(request.get_param_value("path"), *t, request.get_param_value("value"),
+                              request.get_param_value("make_track") == "1");
+      });
+    });
     server.Post("/api/reset", [this](const httplib::Request&, httplib::Response& response) {
       std::lock_guard lock(mutex);
       document.clearOverrides();
@@ -186,6 +232,12 @@ PreviewServer::PreviewServer(PreviewOptions options) : state_(std::make_unique<S
   State& s = *state_;
   s.guard.token = s.options.token.empty() ? newToken() : s.options.token;
   s.routes();
+  // SO_REUSEADDR alone: httplib's default adds SO_REUSEPORT, with which a second preview on the
+  // same port binds too and the kernel shares the connections between them.
+  s.server.set_socket_options([](socket_t sock) {
+    int yes = 1;
+    ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
   if (s.options.port == 0) {
     s.port = s.server.bind_to_any_port(s.options.bind);
   } else {
@@ -195,8 +247,13 @@ PreviewServer::PreviewServer(PreviewOptions options) : state_(std::make_unique<S
     throw UsageError(s.options.port == 0 ? "--bind" : "--port", "cannot listen on " + s.options.bind + ":" +
                                                                     std::to_string(s.options.port) +
                                                                     " (taken, or not an address of this machine)");
-  s.guard.hosts = {s.options.bind + ":" + std::to_string(s.port)};
-  if (s.options.bind == "127.0.0.1") s.guard.hosts.push_back("localhost:" + std::to_string(s.port));
+  const std::string port = std::to_string(s.port);
+  const std::string& bind = s.options.bind;
+  const bool anyAddress = bind == "0.0.0.0" || bind == "::";
+  s.guard.hosts = {(bind.find(':') != std::string::npos ? "[" + bind + "]" : bind) + ":" + port};
+  if (bind == "127.0.0.1" || bind == "::1" || anyAddress) s.guard.hosts.push_back("localhost:" + port);
+  if (anyAddress) s.guard.anyAddressPort = s.port;
+  s.guard.cookie = "fracaleido_token_" + port;
   s.watch.emplace(s.options.timeline, [&s] {
     std::lock_guard lock(s.mutex);
     s.document.reload();
@@ -208,7 +265,12 @@ PreviewServer::~PreviewServer() = default;
 int PreviewServer::port() const { return state_->port; }
 
 std::string PreviewServer::url() const {
-  return "http://" + state_->options.bind + ":" + std::to_string(state_->port) + "/?token=" + state_->guard.token;
+  // Any address: the page is opened on this machine; an IPv6 address goes in brackets.
+  const std::string& bind = state_->options.bind;
+  const std::string host = bind == "0.0.0.0" || bind == "::"     ? "127.0.0.1"
+                           : bind.find(':') != std::string::npos ? "[" + bind + "]"
+                                                                 : bind;
+  return "http://" + host + ":" + std::to_string(state_->port) + "/?token=" + state_->guard.token;
 }
 
 void PreviewServer::run() { state_->server.listen_after_bind(); }

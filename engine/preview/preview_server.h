@@ -11,6 +11,9 @@
 //                            timeline's samples; 409 when N is not the current generation
 //   POST /api/override       form path=P&value=V (no value: remove it); 400 with the message
 //   POST /api/reset          every override removed
+//   POST /api/write          the overrides written into the file (only their values' text), then
+//                            removed; 409 when the file changed on disk since it was read
+//   POST /api/key            form path=P&value=V&t=S[&make_track=1]: a key at S in the file's track
 #include <filesystem>
 #include <memory>
 #include <string>

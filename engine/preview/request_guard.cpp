@@ -23,27 +23,58 @@ std::string_view trim(std::string_view s) {
 
 }  // namespace
 
-std::string_view cookieToken(std::string_view cookies) {
+std::string_view cookieToken(std::string_view cookies, std::string_view name) {
   while (!cookies.empty()) {
     const size_t end = std::min(cookies.find(';'), cookies.size());
     const std::string_view pair = trim(cookies.substr(0, end));
     const size_t equals = pair.find('=');
-    if (equals != std::string_view::npos && pair.substr(0, equals) == kTokenCookie) return pair.substr(equals + 1);
+    if (equals != std::string_view::npos && pair.substr(0, equals) == name) return pair.substr(equals + 1);
     cookies.remove_prefix(std::min(end + 1, cookies.size()));
   }
   return {};
 }
 
+bool isAddressWithPort(std::string_view host, int port) {
+  const std::string suffix = ":" + std::to_string(port);
+  if (host.size() <= suffix.size() || host.substr(host.size() - suffix.size()) != suffix) return false;
+  const std::string_view address = host.substr(0, host.size() - suffix.size());
+  if (address.size() > 2 && address.front() == '[' && address.back() == ']')
+    return address.substr(1, address.size() - 2).find_first_not_of("0123456789abcdefABCDEF:.") ==
+           std::string_view::npos;
+  int dots = 0, digits = 0;
+  for (const char c : address) {
+    if (c == '.') {
+      if (digits == 0) return false;
+      ++dots;
+      digits = 0;
+    } else if (c >= '0' && c <= '9' && ++digits <= 3) {
+    } else {
+      return false;
+    }
+  }
+  return dots == 3 && digits > 0;
+}
+
+namespace {
+
+bool knownHost(std::string_view host, const GuardSettings& settings) {
+  if (std::find(settings.hosts.begin(), settings.hosts.end(), host) != settings.hosts.end()) return true;
+  return settings.anyAddressPort > 0 && isAddressWithPort(host, settings.anyAddressPort);
+}
+
+}  // namespace
+
 Verdict checkRequest(const RequestFacts& request, const GuardSettings& settings) {
   if (request.bodyBytes > kMaxBodyBytes) return Verdict::TooLarge;
-  if (std::find(settings.hosts.begin(), settings.hosts.end(), request.host) == settings.hosts.end())
-    return Verdict::ForeignHost;
-  if (!sameSecret(request.queryToken, settings.token) && !sameSecret(cookieToken(request.cookies), settings.token))
+  if (!knownHost(request.host, settings)) return Verdict::ForeignHost;
+  if (!sameSecret(request.queryToken, settings.token) &&
+      !sameSecret(cookieToken(request.cookies, settings.cookie), settings.token))
     return Verdict::NoToken;
+  // A POST from the page itself: its origin is the host it was loaded from, this request's.
   if (request.method != "GET" && request.method != "HEAD") {
-    const bool own = std::any_of(settings.hosts.begin(), settings.hosts.end(),
-                                 [&](const std::string& host) { return request.origin == "http://" + host; });
-    if (!own) return Verdict::ForeignOrigin;
+    const std::string_view prefix = "http://";
+    if (request.origin.substr(0, prefix.size()) != prefix || request.origin.substr(prefix.size()) != request.host)
+      return Verdict::ForeignOrigin;
   }
   return Verdict::Allow;
 }

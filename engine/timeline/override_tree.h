@@ -1,6 +1,10 @@
 #pragma once
 // Applying --set overrides to the YAML document (overrides.cpp). Internal to engine/timeline.
+#include <optional>
 #include <span>
+#include <string>
+#include <string_view>
+#include <vector>
 
 #include <yaml-cpp/yaml.h>
 
@@ -8,6 +12,16 @@
 #include "timeline/yaml_reader.h"
 
 namespace fracaleido::timeline::detail {
+
+// One step of a --set path: a map key ("sphere_fold") or an index into a sequence ("[3]").
+struct PathStep {
+  std::string key;
+  std::optional<size_t> index;
+};
+
+// name ('[' digits ']')* ('.' name ('[' digits ']')*)*, e.g. fractal.operators[3].sphere_fold.min_radius2;
+// nullopt for anything else.
+std::optional<std::vector<PathStep>> parsePath(std::string_view path);
 
 // The document (root, located at rootLoc) with each override applied in order, so a later
 // one of the same path wins. A missing map key is created; a value that is a keyframe track

@@ -13,18 +13,16 @@ namespace fracaleido::timeline {
 
 namespace {
 
-// One step of a path: a map key ("sphere_fold") or an index into a sequence ("[3]").
-struct PathStep {
-  std::string key;
-  std::optional<size_t> index;
-};
+using detail::PathStep;
 
 bool isNameChar(char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
 }
 
+}  // namespace
+
 // name ('[' digits ']')* ('.' name ('[' digits ']')*)*, e.g. fractal.operators[3].sphere_fold.min_radius2.
-std::optional<std::vector<PathStep>> parsePath(std::string_view path) {
+std::optional<std::vector<PathStep>> detail::parsePath(std::string_view path) {
   std::vector<PathStep> steps;
   size_t i = 0;
   while (true) {
@@ -49,12 +47,14 @@ std::optional<std::vector<PathStep>> parsePath(std::string_view path) {
   }
 }
 
+namespace {
+
 const std::string kPathForm =
     "names joined by '.', each followed by any [INDEX]es, as `eval` prints them "
     "(fractal.operators[3].sphere_fold.min_radius2)";
 
 std::vector<PathStep> parsePathOrThrow(std::string_view path) {
-  std::optional<std::vector<PathStep>> steps = parsePath(path);
+  std::optional<std::vector<PathStep>> steps = detail::parsePath(path);
   if (!steps) throw UsageError("--set", "malformed path '" + std::string(path) + "': expected " + kPathForm);
   return *steps;
 }

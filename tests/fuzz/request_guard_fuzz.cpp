@@ -30,7 +30,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const bool hostKnown = request.host == settings.hosts[0] || request.host == settings.hosts[1];
     const bool tokenGiven = request.queryToken == settings.token || cookieToken(request.cookies) == settings.token;
     const bool safe = request.method == "GET" || request.method == "HEAD";
-    const bool ownOrigin = request.origin == "http://127.0.0.1:8023" || request.origin == "http://localhost:8023";
+    const bool ownOrigin = request.origin == "http://" + std::string(request.host);
     if (!hostKnown || !tokenGiven || (!safe && !ownOrigin) || body > kMaxBodyBytes) std::abort();
   }
   return 0;

@@ -4,8 +4,9 @@
 Starts the server on a copy of timelines/sphere-fold-morph.yaml, opens the URL it printed in
 headless Chromium (Selenium with Debian's chromedriver), and checks what a user would see: a
 picture appears; scrubbing the time bar changes it; dragging a value's slider changes it and
-shows the override; saving a broken file shows its file:line:col error over the last picture;
-fixing it brings the picture back. Then, outside the browser: without the token, with a
+shows the override; "Write" puts it into the file, changing that value's line and no other byte;
+saving a broken file shows its file:line:col error over the last picture; fixing it brings the
+picture back. Then, outside the browser: without the token, with a
 foreign Host, or a POST from a foreign Origin, the server answers 403.
 
 usage: browser_preview_test.py SOURCE_DIR FRACALEIDO [--screenshots DIR]
@@ -105,6 +106,18 @@ try:
     if SHOTS:
         os.makedirs(SHOTS, exist_ok=True)
         driver.save_screenshot(os.path.join(SHOTS, "preview-page.png"))
+
+    # Write: the file changes in that value's line only, byte for byte elsewhere.
+    driver.find_element("id", "write").click()
+    written = wait_for("the file to be written", lambda: (t := open(timeline).read()) != good and t)
+    old_lines, new_lines = good.split("\n"), written.split("\n")
+    changed = [i for i, (a, b) in enumerate(zip(old_lines, new_lines)) if a != b]
+    if len(old_lines) != len(new_lines) or len(changed) != 1 or "scale: %s" % moved not in new_lines[changed[0]]:
+        sys.exit("write changed more than fractal.scale's line: %s" % [(old_lines[i], new_lines[i]) for i in changed])
+    print("write: line %d '%s' -> '%s', every other byte the same" % (changed[0] + 1, old_lines[changed[0]].strip(),
+                                                                      new_lines[changed[0]].strip()))
+    wait_for("the overrides to go", lambda: driver.find_element("id", "overrides").text == "")
+    good = written
 
     # A broken save: its location is shown, the last picture stays.
     with open(timeline, "w") as f:

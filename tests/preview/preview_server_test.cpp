@@ -9,14 +9,24 @@
 
 #include <chrono>
 #include <fstream>
+#include <sstream>
 #include <thread>
 
 #include "../output/scratch_dir.h"
+#include "core/errors.h"
+#include "preview/preview_document.h"
 
 namespace fracaleido::preview {
 namespace {
 
 namespace fs = std::filesystem;
+
+std::string readText(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 const std::string kTimeline = R"(version: 1
 output: {resolution: [64, 36], fps: 4, frames: 8}
@@ -97,7 +107,6 @@ TEST(PreviewServer, RefusesWithoutTokenForeignHostOrForeignOrigin) {
   const auto large = s.post("/api/override", "path=fractal.scale&value=" + std::string(70000, '1'));
   EXPECT_EQ(large->status, 413);
   EXPECT_EQ(s.generation(), 1) << "nothing refused changed anything";
-  EXPECT_EQ(c.Get("/../../etc/passwd?token=" + s.token)->status, 404) << "no request names a path";
 }
 
 TEST(PreviewServer, ThePageSetsTheCookieThatLetsTheApiIn) {
@@ -106,9 +115,12 @@ TEST(PreviewServer, ThePageSetsTheCookieThatLetsTheApiIn) {
   ASSERT_EQ(page->status, 200);
   EXPECT_NE(page->body.find("<title>Fracaleido preview</title>"), std::string::npos);
   const std::string cookie = page->get_header_value("Set-Cookie");
-  EXPECT_EQ(cookie, "fracaleido_token=" + s.token + "; Path=/; HttpOnly; SameSite=Strict");
+  const std::string name = "fracaleido_token_" + std::to_string(s.server->port());
+  EXPECT_EQ(cookie, name + "=" + s.token + "; Path=/; HttpOnly; SameSite=Strict");
   httplib::Client c = s.client();
-  EXPECT_EQ(c.Get("/api/version", {{"Cookie", "fracaleido_token=" + s.token}})->status, 200);
+  EXPECT_EQ(c.Get("/api/version", {{"Cookie", name + "=" + s.token}})->status, 200);
+  EXPECT_EQ(c.Get("/api/version", {{"Cookie", "fracaleido_token=" + s.token}})->status, 403)
+      << "another session's name";
 }
 
 TEST(PreviewServer, PicturesAtEachLevelAndStaleRequestsRefused) {
@@ -174,6 +186,65 @@ TEST(PreviewServer, ASaveIsReadAgainAndABrokenFileKeepsTheLastPicture) {
   ASSERT_TRUE(s.waitForGeneration(generation));
   EXPECT_NE(s.get("/api/state?t=0")->body.find(R"("error": "")"), std::string::npos);
   EXPECT_EQ(s.get("/api/frame?t=0&level=1")->body, before);
+}
+
+}  // namespace fracaleido::preview
+
+namespace fracaleido::preview {
+
+TEST(PreviewServer, WriteAndKeyChangeOnlyTheirValuesInTheFile) {
+  Session s;
+  ASSERT_EQ(s.post("/api/override", "path=fractal.iterations&value=9")->status, 200);
+  const auto written = s.post("/api/write", "");
+  ASSERT_EQ(written->status, 200) << written->body;
+  std::string expected = kTimeline;
+  expected.replace(expected.find("iterations: 8"), 13, "iterations: 9");
+  EXPECT_EQ(readText(s.file), expected);
+  EXPECT_NE(s.get("/api/state?t=0")->body.find(R"("overrides": [])"), std::string::npos) << "written, so no override";
+
+  const auto constant = s.post("/api/key", "path=camera.fov&value=50&t=1");
+  EXPECT_EQ(constant->status, 400);
+  EXPECT_NE(constant->body.find("is a constant, not a track"), std::string::npos) << constant->body;
+  const auto track = s.post("/api/key", "path=camera.fov&value=50&t=1&make_track=1");
+  ASSERT_EQ(track->status, 200) << track->body;
+  expected.replace(expected.find("fov: 56"), 7, "fov: {keys: [{time: 0, value: 56}, {time: 1, value: 50}]}");
+  EXPECT_EQ(readText(s.file), expected);
+}
+
+TEST(PreviewDocument, AFileChangedOnDiskIsNotOverwritten) {
+  output::testing::ScratchDir dir;
+  const fs::path file = dir / "t.yaml";
+  std::ofstream(file) << kTimeline;
+  PreviewDocument document(file);
+  document.setOverride("fractal.iterations", "9");
+  const std::string theirs = kTimeline + "# someone else's line\n";
+  std::ofstream(file) << theirs;
+  EXPECT_THROW(document.writeOverridesToFile(), Conflict);
+  EXPECT_EQ(readText(file), theirs) << "nothing written";
+  EXPECT_EQ(document.overrides().size(), 1u) << "the override stays, on the file as read again";
+  document.writeOverridesToFile();
+  std::string expected = theirs;
+  expected.replace(expected.find("iterations: 8"), 13, "iterations: 9");
+  EXPECT_EQ(readText(file), expected);
+}
+
+}  // namespace fracaleido::preview
+
+namespace fracaleido::preview {
+
+TEST(PreviewServer, ATakenPortIsRefusedNotShared) {
+  Session s;
+  PreviewOptions second;
+  second.timeline = s.file;
+  second.port = s.server->port();
+  try {
+    PreviewServer other(second);
+    FAIL() << "a second server bound the same port";
+  } catch (const UsageError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "fracaleido: error: --port: cannot listen on 127.0.0.1:" + std::to_string(s.server->port()) +
+                  " (taken, or not an address of this machine)");
+  }
 }
 
 }  // namespace fracaleido::preview

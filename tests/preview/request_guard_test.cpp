@@ -64,7 +64,40 @@ TEST(RequestGuard, APostNeedsThePagesOwnOrigin) {
   post.origin = "http://127.0.0.1:8023";
   EXPECT_EQ(checkRequest(post, kSettings), Verdict::Allow);
   post.origin = "http://localhost:8023";
+  EXPECT_EQ(checkRequest(post, kSettings), Verdict::ForeignOrigin) << "the page's origin is the host it came from";
+  post.host = "localhost:8023";
   EXPECT_EQ(checkRequest(post, kSettings), Verdict::Allow);
+}
+
+TEST(RequestGuard, BoundToEveryAddressAnyIpWithThePortIsAHostButNoName) {
+  GuardSettings any = kSettings;
+  any.anyAddressPort = 8023;
+  for (const char* host : {"192.168.1.20:8023", "10.0.0.1:8023", "[fe80::1]:8023", "[::1]:8023"}) {
+    RequestFacts r = good();
+    r.host = host;
+    EXPECT_EQ(checkRequest(r, any), Verdict::Allow) << host;
+    r.method = "POST";
+    const std::string origin = std::string("http://") + host;  // RequestFacts only views it
+    r.origin = origin;
+    EXPECT_EQ(checkRequest(r, any), Verdict::Allow) << host;
+  }
+  for (const char* host : {"evil.example:8023", "192.168.1.20:8024", "192.168.1.256x:8023", "1.2.3:8023",
+                           "1.2.3.4.5:8023", "[evil]:8023", "192.168.1.20"}) {
+    RequestFacts r = good();
+    r.host = host;
+    EXPECT_EQ(checkRequest(r, any), Verdict::ForeignHost) << host;
+  }
+}
+
+TEST(RequestGuard, EachSessionHasItsOwnCookie) {
+  GuardSettings session = kSettings;
+  session.cookie = "fracaleido_token_8023";
+  RequestFacts r = good();
+  r.queryToken = "";
+  r.cookies = "fracaleido_token_8024=0123456789abcdef0123456789abcdef";
+  EXPECT_EQ(checkRequest(r, session), Verdict::NoToken) << "another port's session";
+  r.cookies = "fracaleido_token_8024=ffff; fracaleido_token_8023=0123456789abcdef0123456789abcdef";
+  EXPECT_EQ(checkRequest(r, session), Verdict::Allow);
 }
 
 TEST(RequestGuard, ALargeBodyIsRefusedFirst) {
