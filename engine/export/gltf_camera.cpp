@@ -9,7 +9,7 @@
 #include "core/errors.h"
 #include "core/utf8.h"
 #include "export/camera_files.h"
-#include "output/atomic_file.h"
+#include "export/gltf_file.h"
 
 namespace fracaleido::exporting {
 namespace {
@@ -114,12 +114,7 @@ void writeGltfCamera(const std::filesystem::path& path, const CameraTrack& track
   }
   model.animations.push_back(animation);
 
-  output::AtomicFile file(path);
-  const bool binary = path.extension() == ".glb";
-  tinygltf::TinyGLTF writer;
-  if (!writer.WriteGltfSceneToFile(&model, file.tempPath().string(), false, true, !binary, binary))
-    throw Failure("cannot write '" + path.string() + "' (disk full?)");
-  file.commit();
+  writeGltfFile(path, model);
 }
 
 }  // namespace fracaleido::exporting

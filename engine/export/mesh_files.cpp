@@ -16,6 +16,7 @@
 #include "core/errors.h"
 #include "core/number_text.h"
 #include "core/utf8.h"
+#include "export/gltf_file.h"
 #include "output/atomic_file.h"
 
 namespace fracaleido::exporting {
@@ -184,12 +185,7 @@ void writeGltfMesh(const std::filesystem::path& path, const Mesh& mesh, const Me
   model.scenes.push_back(scene);
   model.defaultScene = 0;
 
-  output::AtomicFile file(path);
-  const bool binary = path.extension() == ".glb";
-  tinygltf::TinyGLTF writer;
-  if (!writer.WriteGltfSceneToFile(&model, file.tempPath().string(), false, true, !binary, binary))
-    throw Failure("cannot write '" + path.string() + "' (disk full?)");
-  file.commit();
+  writeGltfFile(path, model);
 }
 
 }  // namespace fracaleido::exporting

@@ -40,10 +40,16 @@ void PreviewDocument::reload() {
 }
 
 void PreviewDocument::setOverride(const std::string& path, const std::optional<std::string>& value) {
+  setOverrides({{path, value}});
+}
+
+void PreviewDocument::setOverrides(const std::vector<std::pair<std::string, std::optional<std::string>>>& values) {
   std::vector<timeline::Override> next = overrides_;
-  next.erase(std::remove_if(next.begin(), next.end(), [&](const timeline::Override& o) { return o.path == path; }),
-             next.end());
-  if (value) next.push_back({path, *value, ""});
+  for (const auto& [path, value] : values) {
+    next.erase(std::remove_if(next.begin(), next.end(), [&](const timeline::Override& o) { return o.path == path; }),
+               next.end());
+    if (value) next.push_back({path, *value, ""});
+  }
   timeline::Timeline loaded = timeline::parseTimeline(text_, file_.string(), next);  // throws: nothing changes
   timeline::validateTimeline(loaded);
   overrides_ = std::move(next);

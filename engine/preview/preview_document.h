@@ -32,6 +32,8 @@ class PreviewDocument {
   // timeline is read again with it; when that fails the override is not kept and the message
   // (a located InputError or UsageError) is thrown.
   void setOverride(const std::string& path, const std::optional<std::string>& value);
+  // Several at once (the camera's position and look_at as it is dragged): one read, one generation.
+  void setOverrides(const std::vector<std::pair<std::string, std::optional<std::string>>>& values);
   void clearOverrides();
 
   // Writes the overrides into the file (timeline/text_edit.h: only their values' text changes),

@@ -9,9 +9,12 @@
 #include <mutex>
 #include <optional>
 
+#include <glm/geometric.hpp>
+
 #include "core/errors.h"
 #include "core/json_text.h"
 #include "core/number_text.h"
+#include "fractal/distance_estimator.h"
 #include "preview/file_watch.h"
 #include "preview/page_html.h"
 #include "preview/preview_document.h"
@@ -192,19 +195,43 @@ struct PreviewServer::State {
       }
     });
     server.Post("/api/override", [this](const httplib::Request& request, httplib::Response& response) {
-      if (!request.has_param("path")) return refuse(response, 400, "path: missing");
-      const std::string path = request.get_param_value("path");
-      std::optional<std::string> value;
-      if (request.has_param("value")) value = request.get_param_value("value");
+      // path=P&value=V, any number of times (path alone: remove that override).
+      const size_t paths = request.get_param_value_count("path");
+      if (paths == 0) return refuse(response, 400, "path: missing");
+      const size_t values = request.get_param_value_count("value");
+      if (values != paths && !(paths == 1 && values == 0))
+        return refuse(response, 400, "expected a value for each path");
+      std::vector<std::pair<std::string, std::optional<std::string>>> changes;
+      for (size_t i = 0; i < paths; ++i)
+        changes.emplace_back(request.get_param_value("path", i),
+                             values ? std::optional(request.get_param_value("value", i)) : std::nullopt);
       std::lock_guard lock(mutex);
       try {
-        document.setOverride(path, value);
+        document.setOverrides(changes);
       } catch (const InputError& e) {
         return refuse(response, 400, e.what());
       } catch (const UsageError& e) {
         return refuse(response, 400, e.what());
       }
       response.set_content("{\"generation\": " + std::to_string(document.generation()) + "}\n", "application/json");
+    });
+    // For the page's dolly: how far the camera is from the fractal (the CPU DE) and its target.
+    server.Get("/api/distance", [this](const httplib::Request& request, httplib::Response& response) {
+      const std::optional<double> t = timeParam(request);
+      if (!t) return refuse(response, 400, "t: expected seconds, a number >= 0");
+      std::lock_guard lock(mutex);
+      const timeline::Timeline* timeline = document.timeline();
+      if (!timeline) return refuse(response, 409, document.error());
+      try {
+        const scene::FrameState state = timeline::evaluate(
+            *timeline, std::min(*t, timeline::frameTime(*timeline, timeline::frameCount(*timeline) - 1)));
+        const float distance = fractal::DistanceEstimator(state.fractal)(state.camera.position);
+        response.set_content("{\"distance\": " + shortestNumber(distance) + ", \"target\": " +
+                                 shortestNumber(glm::distance(state.camera.position, state.camera.lookAt)) + "}\n",
+                             "application/json");
+      } catch (const InputError& e) {
+        refuse(response, 422, e.what());
+      }
     });
     server.Post("/api/write", [this](const httplib::Request&, httplib::Response& response) {
       std::lock_guard lock(mutex);

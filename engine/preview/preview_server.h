@@ -9,7 +9,9 @@
 //   GET  /api/frame?t=S&level=L&generation=N   8-bit RGB, X-Width and X-Height headers;
 //                            level 0 quarter size and 1 sample, 1 full size and 1 sample, 2 the
 //                            timeline's samples; 409 when N is not the current generation
-//   POST /api/override       form path=P&value=V (no value: remove it); 400 with the message
+//   POST /api/override       form path=P&value=V, repeatable (one path, no value: remove it); 400
+//                            with the message
+//   GET  /api/distance?t=S   {"distance": the DE at the camera, "target": |look_at - position|}
 //   POST /api/reset          every override removed
 //   POST /api/write          the overrides written into the file (only their values' text), then
 //                            removed; 409 when the file changed on disk since it was read

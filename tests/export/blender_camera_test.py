@@ -11,13 +11,15 @@ usage: blender_camera_test.py SOURCE_DIR FRACALEIDO [--picture OUT.png]
   --picture: also renders docs/export.md's picture: Blender's render through the imported .glb
   camera of markers at P-AOV points, over our frame (640x360; tools/docs-images passes it).
 """
-import json
 import math
 import os
 import re
-import subprocess
 import sys
 import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import blender_support  # noqa: E402
+from blender_support import run  # noqa: E402
 
 SOURCE, FRACALEIDO = sys.argv[1], sys.argv[2]
 CHECK = os.path.join(SOURCE, "tests", "export", "blender_camera_check.py")
@@ -51,18 +53,6 @@ camera:
   roll: {keys: [{time: 0, value: -10}, {time: 0.42, value: 35}]}
 """
 
-
-# Blender's Python takes its standard library from the first python3 on PATH: a pyenv one (this
-# machine's) has no numpy, which the glTF importer needs. Run it with the system's.
-BLENDER_ENV = {k: v for k, v in os.environ.items() if not k.startswith("PYENV")}
-BLENDER_ENV["PATH"] = "/usr/local/bin:/usr/bin:/bin"
-
-
-def run(*args, env=None):
-    done = subprocess.run(args, capture_output=True, text=True, env=env)
-    if done.returncode != 0:
-        sys.exit("%s failed (exit %d):\n%s%s" % (args[0], done.returncode, done.stdout, done.stderr))
-    return done.stdout
 
 
 def exr_channels(path, names):
@@ -108,13 +98,8 @@ def check(up_name, up, folder):
     for extension in ("glb", "chan"):
         camera = os.path.join(folder, "cam." + extension)
         run(FRACALEIDO, "export", "camera", timeline, "-o", camera)
-        request, answer = os.path.join(folder, "in.json"), os.path.join(folder, "out.json")
-        with open(request, "w") as f:
-            json.dump({"file": camera, "fps": FPS, "resolution": [WIDTH, HEIGHT], "frames": points}, f)
-        run("blender", "-b", "--factory-startup", "--python-exit-code", "1", "--python", CHECK, "--",
-            request, answer, env=BLENDER_ENV)
-        with open(answer) as f:
-            projected = json.load(f)
+        projected = blender_support.blender(
+            CHECK, {"file": camera, "fps": FPS, "resolution": [WIDTH, HEIGHT], "frames": points}, folder)
         for frame in FRAMES:
             for (x, y), (px, py) in zip(chosen[frame], projected[str(frame)]):
                 error = max(abs(px - (x + 0.5)), abs(py - (y + 0.5)))
@@ -143,12 +128,9 @@ def picture(path, folder):
     camera = os.path.join(folder, "cam.glb")
     run(FRACALEIDO, "export", "camera", timeline, "-o", camera)
     markers = os.path.join(folder, "markers.png")
-    request = os.path.join(folder, "in.json")
-    with open(request, "w") as f:
-        json.dump({"file": camera, "fps": FPS, "resolution": [width, height], "frames": {},
-                   "picture": {"path": markers, "frame": frame, "points": points, "radius": 0.02}}, f)
-    run("blender", "-b", "--factory-startup", "--python-exit-code", "1", "--python", CHECK, "--",
-        request, os.path.join(folder, "out.json"), env=BLENDER_ENV)
+    blender_support.blender(CHECK, {"file": camera, "fps": FPS, "resolution": [width, height], "frames": {},
+                                    "picture": {"path": markers, "frame": frame, "points": points, "radius": 0.02}},
+                            folder)
     run("oiiotool", markers, png, "--ch", "R,G,B,A=1.0", "--over", "--ch", "R,G,B", "-o", path)
     print("wrote %s (%d markers)" % (path, len(points)))
 

@@ -11,12 +11,14 @@ usage: blender_mesh_test.py SOURCE_DIR FRACALEIDO [--picture OUT.png]
   --picture: also renders docs/export.md's picture: our frame beside Blender's Cycles render of
   the exported .glb mesh through the exported camera.
 """
-import json
 import os
 import re
-import subprocess
 import sys
 import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import blender_support  # noqa: E402
+from blender_support import run  # noqa: E402
 
 SOURCE, FRACALEIDO = sys.argv[1], sys.argv[2]
 CHECK = os.path.join(SOURCE, "tests", "export", "blender_mesh_check.py")
@@ -25,25 +27,10 @@ TOLERANCE = 1e-4
 VOXEL = "0.05"
 # The sponge's coloring: {mode: solid, color: [0.9, 0.84, 0.74]} (sRGB-encoded), in linear light.
 SOLID_LINEAR = [((c + 0.055) / 1.055) ** 2.4 for c in (0.9, 0.84, 0.74)]
-BLENDER_ENV = {k: v for k, v in os.environ.items() if not k.startswith("PYENV")}
-BLENDER_ENV["PATH"] = "/usr/local/bin:/usr/bin:/bin"  # Blender's Python from the system's python3
-
-
-def run(*args, env=None):
-    done = subprocess.run(args, capture_output=True, text=True, env=env)
-    if done.returncode != 0:
-        sys.exit("%s failed (exit %d):\n%s%s" % (args[0], done.returncode, done.stdout, done.stderr))
-    return done.stdout
 
 
 def blender(request, folder):
-    request_path, answer = os.path.join(folder, "in.json"), os.path.join(folder, "out.json")
-    with open(request_path, "w") as f:
-        json.dump(request, f)
-    run("blender", "-b", "--factory-startup", "--python-exit-code", "1", "--python", CHECK, "--", request_path, answer,
-        env=BLENDER_ENV)
-    with open(answer) as f:
-        return json.load(f)
+    return blender_support.blender(CHECK, request, folder)
 
 
 def export(folder, name, *more):

@@ -6,7 +6,7 @@ headless Chromium (Selenium with Debian's chromedriver), and checks what a user 
 picture appears; scrubbing the time bar changes it; dragging a value's slider changes it and
 shows the override; "Write" puts it into the file, changing that value's line and no other byte;
 saving a broken file shows its file:line:col error over the last picture; fixing it brings the
-picture back. Then, outside the browser: without the token, with a
+picture back; dragging on the picture orbits the camera and the wheel dollies it. Then, outside the browser: without the token, with a
 foreign Host, or a POST from a foreign Origin, the server answers 403.
 
 usage: browser_preview_test.py SOURCE_DIR FRACALEIDO [--screenshots DIR]
@@ -25,6 +25,7 @@ import urllib.request
 from selenium import webdriver
 from selenium.webdriver.chrome.options import Options
 from selenium.webdriver.chrome.service import Service
+from selenium.webdriver.common.action_chains import ActionChains
 
 SOURCE, FRACALEIDO = sys.argv[1], sys.argv[2]
 SHOTS = sys.argv[sys.argv.index("--screenshots") + 1] if "--screenshots" in sys.argv else None
@@ -118,6 +119,25 @@ try:
                                                                       new_lines[changed[0]].strip()))
     wait_for("the overrides to go", lambda: driver.find_element("id", "overrides").text == "")
     good = written
+
+    # Drag on the picture: the camera orbits round look_at (an override of camera.position).
+    before = shown()
+    ActionChains(driver).drag_and_drop_by_offset(driver.find_element("id", "picture"), 120, 0).perform()
+    orbited = wait_for("the orbited picture",
+                       lambda: (s := shown()) and s["generation"] > before["generation"] and s["level"] >= 1 and s)
+    overrides = driver.find_element("id", "overrides").text
+    if orbited["checksum"] == before["checksum"] or "camera.position=" not in overrides:
+        sys.exit("dragging did not orbit the camera: %r" % overrides)
+    # The wheel: a step towards look_at of a fifth of the DE at the camera.
+    position = driver.execute_script("return window.fracaleidoPreview.info.values.camera.position")
+    driver.execute_script("document.getElementById('picture').dispatchEvent("
+                          "new WheelEvent('wheel', {deltaY: -100, cancelable: true}))")
+    wait_for("the dolly", lambda: driver.execute_script(
+        "return window.fracaleidoPreview.info.values.camera.position") != position)
+    moved_to = driver.execute_script("return window.fracaleidoPreview.info.values.camera.position")
+    print("camera: orbited by a drag, dollied by the wheel from %s to %s" % (position, moved_to))
+    driver.find_element("id", "reset").click()
+    wait_for("the overrides to go", lambda: driver.find_element("id", "overrides").text == "")
 
     # A broken save: its location is shown, the last picture stays.
     with open(timeline, "w") as f:

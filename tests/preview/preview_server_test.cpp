@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -245,6 +246,31 @@ TEST(PreviewServer, ATakenPortIsRefusedNotShared) {
               "fracaleido: error: --port: cannot listen on 127.0.0.1:" + std::to_string(s.server->port()) +
                   " (taken, or not an address of this machine)");
   }
+}
+
+}  // namespace fracaleido::preview
+
+namespace fracaleido::preview {
+
+TEST(PreviewServer, TheCameraMovesAsOneOverrideAndTheDollyKnowsTheDistance) {
+  Session s;
+  const auto moved =
+      s.post("/api/override", "path=camera.position&value=[0, -3, 1]&path=camera.look_at&value=[0, 0, 0.5]");
+  ASSERT_EQ(moved->status, 200) << moved->body;
+  EXPECT_EQ(s.generation(), 2) << "both values in one change";
+  const std::string state = s.get("/api/state?t=0")->body;
+  EXPECT_NE(state.find(R"("position": [0, -3, 1])"), std::string::npos);
+  EXPECT_NE(state.find(R"("look_at": [0, 0, 0.5])"), std::string::npos);
+  const auto distance = s.get("/api/distance?t=0");
+  ASSERT_EQ(distance->status, 200);
+  // {"distance": d, "target": |(0, -3, 1) - (0, 0, 0.5)|}
+  const double d = std::stod(distance->body.substr(distance->body.find(':') + 1));
+  const double target = std::stod(distance->body.substr(distance->body.rfind(':') + 1));
+  EXPECT_GT(d, 0.5) << "the camera is outside the fractal";
+  EXPECT_LT(d, 3.1);
+  EXPECT_NEAR(target, std::sqrt(9.25), 1e-5);
+  EXPECT_EQ(s.post("/api/override", "path=camera.position&path=camera.look_at&value=[0, 0, 0]")->status, 400)
+      << "a value for each path";
 }
 
 }  // namespace fracaleido::preview
