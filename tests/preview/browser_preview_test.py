@@ -121,13 +121,17 @@ try:
     good = written
 
     # Drag on the picture: the camera orbits round look_at (an override of camera.position).
-    before = shown()
+    # First the picture of the file as written (its save is read again: a new generation).
+    info = lambda: driver.execute_script("return window.fracaleidoPreview.info")
+    before = wait_for("the written file's picture",
+                      lambda: (s := shown()) and s["generation"] == info()["generation"] and s["level"] >= 1 and s)
     ActionChains(driver).drag_and_drop_by_offset(driver.find_element("id", "picture"), 120, 0).perform()
+    wait_for("the drag's override", lambda: "camera.position=" in driver.find_element("id", "overrides").text)
     orbited = wait_for("the orbited picture",
-                       lambda: (s := shown()) and s["generation"] > before["generation"] and s["level"] >= 1 and s)
-    overrides = driver.find_element("id", "overrides").text
-    if orbited["checksum"] == before["checksum"] or "camera.position=" not in overrides:
-        sys.exit("dragging did not orbit the camera: %r" % overrides)
+                       lambda: (s := shown()) and s["generation"] == info()["generation"] and s["level"] >= 1 and
+                       s["generation"] > before["generation"] and s)
+    if orbited["checksum"] == before["checksum"]:
+        sys.exit("dragging did not change the picture")
     # The wheel: a step towards look_at of a fifth of the DE at the camera.
     position = driver.execute_script("return window.fracaleidoPreview.info.values.camera.position")
     driver.execute_script("document.getElementById('picture').dispatchEvent("
