@@ -34,7 +34,7 @@ struct Band {
 };
 
 // How far a cell's centre DE may be below its half-diagonal and still prove the cell empty: the
-// estimators are not exactly 1-Lipschitz, so a margin (measured: docs/export.md).
+// estimators are not exactly 1-Lipschitz, so a margin (the band-versus-every-block test holds it).
 inline constexpr float kBandSafety = 1.5f;
 
 // Blocks kept and DE evaluations made, as the search goes (for the progress bar).
