@@ -1,5 +1,6 @@
 # One small library per module; dependencies point one way (see docs/architecture.md).
 add_subdirectory(core)
+add_subdirectory(audio)
 add_subdirectory(fractal)
 add_subdirectory(scene)
 add_subdirectory(timeline)

@@ -225,6 +225,21 @@ struct ColorManagementSettings {
   Param<float> exposure{0.0f};  // stops
 };
 
+// `audio: {file, offset, sha256}`: the soundtrack that drives values (`audio:` beside a value,
+// audio_drive.h) and that video output carries (docs/audio.md).
+struct AudioSettings {
+  Param<std::string> file;         // as written, relative to the timeline's folder
+  std::filesystem::path path;      // resolved against the timeline's folder
+  Param<double> offsetSeconds{0};  // the audio starts this long after the timeline's time 0 (may be negative)
+  // `sha256:` (written by bake-audio): the file's hash when it was baked. A baked timeline
+  // needs no audio file; when the file is there its hash must match.
+  std::optional<Param<std::string>> sha256;
+  bool available = false;  // the file is there (always, unless a baked timeline's file is missing)
+
+  // The audio's own time at timeline time t: t - offset.
+  double audioTime(double timelineSeconds) const { return timelineSeconds - offsetSeconds.value; }
+};
+
 // A problem worth knowing that stops nothing: "PATH:LINE:COL: warning: KEY: message" (or
 // "fracaleido: warning: FLAG: KEY: message" about a value from --set).
 struct Warning {
@@ -255,6 +270,7 @@ struct Timeline {
   ColorManagementSettings colorManagement;
   SkySettings sky;
   GlowSettings glow;
+  std::optional<AudioSettings> audio;
   // What the file says that has no effect: keys the colouring mode ignores, keyframes after the
   // last frame. `still`, `render` and `validate` print them; they stop nothing.
   std::vector<Warning> warnings;

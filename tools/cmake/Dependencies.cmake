@@ -18,8 +18,11 @@ pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)
 # Debian builds cpp-httplib as a library with TLS, zlib and brotli: its .pc carries the defines
 # the header's classes depend on (`fracaleido preview`).
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-# FFmpeg's libraries (video output); one target for all four.
-pkg_check_modules(AV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+# FFmpeg's libraries (video output, audio decoding and resampling); one target for all five.
+# FFTW (single precision) and aubio: audio drives (engine/audio).
+pkg_check_modules(AV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale libswresample)
+pkg_check_modules(FFTW REQUIRED IMPORTED_TARGET fftw3f)
+pkg_check_modules(AUBIO REQUIRED IMPORTED_TARGET aubio)
 if(FRACALEIDO_JEMALLOC)
   pkg_check_modules(JEMALLOC REQUIRED IMPORTED_TARGET jemalloc)  # the executable's allocator (app/allocator.cpp)
 endif()
