@@ -18,6 +18,7 @@ function(fracaleido_test name)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(audio)
 add_subdirectory(fractal)
 add_subdirectory(scene)
 add_subdirectory(timeline)

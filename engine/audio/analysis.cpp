@@ -174,10 +174,15 @@ std::vector<double> detectBeats(const std::vector<float>& mono, int sampleRate) 
   const std::unique_ptr<fvec_t, VecDelete> in(new_fvec(kHop)), out(new_fvec(1));
   std::vector<double> beats;
   if (!tempo || !in || !out) return beats;
+  // A beat is reported as its position within the hop, which is 0 for a beat on the hop's first
+  // sample: a new last-beat time is the reliable sign.
+  uint_t lastBeat = 0;
   for (size_t start = 0; start < mono.size(); start += kHop) {
     for (uint_t i = 0; i < kHop; ++i) in->data[i] = start + i < mono.size() ? mono[start + i] : 0.0f;
     aubio_tempo_do(tempo.get(), in.get(), out.get());
-    if (out->data[0] != 0) beats.push_back(static_cast<double>(aubio_tempo_get_last_s(tempo.get())));
+    const uint_t beat = aubio_tempo_get_last(tempo.get());
+    if (beat != lastBeat) beats.push_back(static_cast<double>(aubio_tempo_get_last_s(tempo.get())));
+    lastBeat = beat;
   }
   return beats;
 }

@@ -103,9 +103,15 @@ AudioClip decodeAudioFile(const std::filesystem::path& path) {
   AudioClip clip;
   clip.sampleRate = codec->sample_rate;
   clip.channels = codec->ch_layout.nb_channels;
+  // A WAV without a channel mask has no order ("2 channels"): take the usual one for its count.
+  AVChannelLayout named{};
+  if (codec->ch_layout.order == AV_CHANNEL_ORDER_UNSPEC)
+    av_channel_layout_default(&named, clip.channels);
+  else
+    av_channel_layout_copy(&named, &codec->ch_layout);
   std::array<char, 64> layout{};
-  if (av_channel_layout_describe(&codec->ch_layout, layout.data(), layout.size()) > 0)
-    clip.channelLayout = layout.data();
+  if (av_channel_layout_describe(&named, layout.data(), layout.size()) > 0) clip.channelLayout = layout.data();
+  av_channel_layout_uninit(&named);
 
   FloatConverter converter(*codec);
   const std::unique_ptr<AVPacket, PacketDeleter> packet(av_packet_alloc());

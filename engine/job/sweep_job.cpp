@@ -123,6 +123,7 @@ timeline::Timeline loadVariant(const SweepFile& sweep, const SweepRequest& reque
   if (sweep.samples) {
     t.render.samples.value = *sweep.samples;
     t.render.samples.track.reset();
+    t.render.samples.drive.reset();
   }
   return t;
 }

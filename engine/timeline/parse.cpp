@@ -13,6 +13,7 @@
 #include "core/hash.h"
 #include "core/suggest.h"
 #include "shaders/shared/frame_abi.h"
+#include "timeline/audio_reader.h"
 #include "timeline/enum_names.h"
 #include "timeline/override_tree.h"
 #include "timeline/text.h"
@@ -32,7 +33,7 @@ constexpr size_t kMaxOperators = FRAC_MAX_OPERATORS;
 // The keys each map may hold, in the order the documentation lists them.
 constexpr std::string_view kTopKeys[] = {"version", "output",   "render", "fractal",    "camera",           "light",
                                          "shading", "coloring", "ao",     "background", "color_management", "fog",
-                                         "sky",     "lights",   "glow"};
+                                         "sky",     "lights",   "glow",   "audio"};
 constexpr std::string_view kOutputKeys[] = {"resolution", "fps", "duration", "frames"};
 constexpr std::string_view kRenderKeys[] = {"max_steps", "max_distance",    "detail",
                                             "samples",   "over_relaxation", "shutter"};
@@ -968,6 +969,7 @@ static void readTimeline(const Field& top, Timeline& timeline) {
       timeline.sky = readSky(value);
     else if (key == "glow")
       timeline.glow = readGlow(value);
+    // `audio` is read first of all (parseTimeline): drives anywhere need it.
   };
   forEachEntry(top, kTopKeys, [&](std::string_view key, const Field& value) {
     for (size_t i = 0; i < std::size(kTopKeys); ++i)
@@ -1026,7 +1028,13 @@ Timeline parseTimeline(std::string_view yamlText, const std::string& displayPath
   ReadContext context;
   if (!overrides.empty()) root = applyOverrides(root, locate(root, start, nullptr), overrides, context);
   context.fps = peekReadContext(root).fps;  // after the overrides: --set output.fps changes it
-  readTimeline(Field{root, "", locate(root, start, &context), &context}, timeline);
+  const FileLoc rootLoc = locate(root, start, &context);
+  if (root.IsMap() && readVersionFirst(Field{root, "", rootLoc, &context}))
+    timeline.audio = readAudioFirst(root, rootLoc, displayPath, context);
+  readTimeline(Field{root, "", rootLoc, &context}, timeline);
+  timeline.driven = std::move(context.driven);
+  for (DrivenValue& driven : timeline.driven)  // camera.path re-timed the track after it was read
+    if (driven.path == "camera.position") driven.track = timeline.camera.position.track;
   for (const ReadContext::KeyTime& key : context.keyTimes)  // "camera.position.keys[3]" -> camera.position
     timeline.keys.push_back({key.path.substr(0, key.path.rfind(".keys[")), key.timeSeconds});
   warnKeysAfterTheEnd(context, timeline);

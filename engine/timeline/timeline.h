@@ -28,6 +28,7 @@
 #include "core/errors.h"
 #include "fractal/operator.h"
 #include "scene/frame_state.h"
+#include "timeline/audio_drive.h"
 #include "timeline/overrides.h"
 #include "timeline/track.h"
 
@@ -52,20 +53,36 @@ struct Param {
   // The keyframes when the value is animated; nullptr: `value` at every time. Shared, so a
   // Timeline copies cheaply; a track never changes once read.
   std::shared_ptr<const Track> track;
+  // `audio:` beside the value or track: adds a signal from the timeline's audio (audio_drive.h).
+  std::shared_ptr<const AudioDrive> drive;
 
-  bool animated() const { return track != nullptr; }
+  bool animated() const { return track != nullptr || drive != nullptr; }
 
-  // The value at timeSeconds. Throws InputError when a track's value breaks its rule there.
+  // The value at timeSeconds. Throws InputError when a track's value, or the drive's sum,
+  // breaks its rule there.
   T at(double timeSeconds) const {
-    if constexpr (std::is_same_v<T, float>) {
-      if (track) return static_cast<float>(track->at(timeSeconds).x);
-    } else if constexpr (std::is_same_v<T, int>) {
-      if (track) return static_cast<int>(track->at(timeSeconds).x);  // rounded by the track
-    } else if constexpr (std::is_same_v<T, glm::vec3>) {
-      if (track) return glm::vec3(track->at(timeSeconds));
+    if constexpr (std::is_same_v<T, float> || std::is_same_v<T, int> || std::is_same_v<T, glm::vec3>) {
+      if (!track && !drive) return value;
+      glm::dvec3 v = track ? track->at(timeSeconds) : glm::dvec3(value);
+      if (drive) v = drive->apply(v, timeSeconds);
+      if constexpr (std::is_same_v<T, glm::vec3>)
+        return glm::vec3(v);
+      else
+        return static_cast<T>(v.x);  // integers are rounded by the track and the drive
     }
     return value;
   }
+};
+
+// A value with an audio drive, for `bake-audio`: its path ("fractal.scale") and how to evaluate
+// it without the Timeline's typed field.
+struct DrivenValue {
+  std::string path;
+  std::shared_ptr<const Track> track;  // nullptr: `plain` at every time
+  glm::dvec3 plain{0};
+  std::shared_ptr<const AudioDrive> drive;
+
+  glm::dvec3 at(double timeSeconds) const { return drive->apply(track ? track->at(timeSeconds) : plain, timeSeconds); }
 };
 
 // The most frames one timeline may have (about 9 hours at 30 fps): keeps frame numbers in an
@@ -281,6 +298,8 @@ struct Timeline {
     double timeSeconds = 0;
   };
   std::vector<KeyMark> keys;
+  // Every value with an audio drive, in document order.
+  std::vector<DrivenValue> driven;
 };
 
 // Parses and checks everything that does not depend on time; the first problem in document

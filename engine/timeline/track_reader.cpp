@@ -7,13 +7,16 @@
 #include <glm/geometric.hpp>
 
 #include "core/suggest.h"
+#include "timeline/audio_reader.h"
 #include "timeline/spherical.h"
 #include "timeline/text.h"
 
 namespace fracaleido::timeline::detail {
 namespace {
 
-constexpr std::string_view kTrackKeys[] = {"keys", "interpolation", "ease", "extrapolate", "space"};
+// `audio` (a drive, audio_reader.h) may stand beside a track's keys or beside a plain `value`.
+constexpr std::string_view kTrackKeys[] = {"keys", "interpolation", "ease", "extrapolate", "space", "audio"};
+constexpr std::string_view kValueKeys[] = {"value", "audio"};
 constexpr std::string_view kKeyKeys[] = {"time", "frame", "value", "interpolation", "ease", "handles"};
 constexpr std::string_view kHandleKeys[] = {"in", "out"};
 constexpr std::string_view kPathKeys[] = {"speed", "ease"};
@@ -188,7 +191,7 @@ WrittenTrack readWrittenTrack(const Field& map, const ValueReading& reading) {
     } else if (key == "space") {
       track.space = static_cast<ValueSpace>(readChoice(value, kValueSpaceNames));
       track.spaceField = value;
-    }
+    }  // `audio` is the caller's (readParamOf)
   });
   if (!hasKeys) failMissingKey(map, "keys");
   return track;
@@ -278,13 +281,42 @@ std::shared_ptr<const Track> buildTrack(const Field& map, const WrittenTrack& wr
   return std::make_shared<const Track>(std::move(keys), std::move(settings));
 }
 
-// A plain value or a track, as a Param of T.
+std::optional<Field> entryOf(const Field& map, std::string_view key) {
+  for (const auto& entry : map.node)
+    if (entry.first.IsScalar() && entry.first.Scalar() == key) {
+      const FileLoc keyLoc = locate(entry.first, map.loc, map.context);
+      return Field{entry.second, childPath(map.path, key), locate(entry.second, keyLoc, map.context), map.context};
+    }
+  return std::nullopt;
+}
+
+// A plain value, a track, or either with an audio drive (`{value: 2, audio: {...}}`,
+// `{keys: [...], audio: {...}}`), as a Param of T.
 template <class T>
 Param<T> readParamOf(const Field& field, const ValueReading& reading, T (*convert)(const glm::dvec3&)) {
   if (!field.node.IsMap()) return Param<T>(convert(reading.readPlain(field)), field.loc);
-  std::shared_ptr<const Track> track = buildTrack(field, readWrittenTrack(field, reading), reading);
-  Param<T> param(convert(track->at(track->keys().front().timeSeconds)), field.loc);
-  param.track = std::move(track);
+  const std::optional<Field> valueField = entryOf(field, "value"), keysField = entryOf(field, "keys");
+  if (valueField && keysField)
+    fail(*valueField, "give either value (a constant) or keys (a track), not both (keys are written " +
+                          whereWritten(keysField->loc) + ")");
+  const std::optional<Field> audioField = entryOf(field, "audio");
+  if (audioField && !valueField && !keysField)
+    fail(field, "missing required key 'value' (what the audio drive adds to) or 'keys' (a track)");
+  Param<T> param;
+  glm::dvec3 plain(0);
+  if (valueField) {
+    forEachEntry(field, kValueKeys, [](std::string_view, const Field&) {});  // unknown and repeated keys
+    plain = reading.readPlain(*valueField);
+    param = Param<T>(convert(plain), valueField->loc);
+  } else {
+    std::shared_ptr<const Track> track = buildTrack(field, readWrittenTrack(field, reading), reading);
+    param = Param<T>(convert(track->at(track->keys().front().timeSeconds)), field.loc);
+    param.track = std::move(track);
+  }
+  if (audioField) {
+    param.drive = readAudioDrive(*audioField, reading.value, reading.rule, reading.components, field.path);
+    if (field.context) field.context->driven.push_back({field.path, param.track, plain, param.drive});
+  }
   return param;
 }
 

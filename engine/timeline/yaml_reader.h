@@ -4,6 +4,7 @@
 // engine/timeline (the only place yaml-cpp is seen).
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -15,6 +16,14 @@
 #include <glm/vec3.hpp>
 
 #include "core/errors.h"
+
+namespace fracaleido::audio {
+class LoadedAudio;
+}
+
+namespace fracaleido::timeline {
+struct DrivenValue;
+}
 
 namespace fracaleido::timeline::detail {
 
@@ -39,6 +48,17 @@ struct ReadContext {
     double timeSeconds;
   };
   mutable std::vector<KeyTime> keyTimes;
+  // The timeline's `audio:`, read before every value since drives read it (audio_reader.h).
+  struct Audio {
+    bool written = false;
+    std::shared_ptr<const audio::LoadedAudio> loaded;  // nullptr: a baked timeline's file is missing
+    double offsetSeconds = 0;
+    std::string file;  // as written
+    FileLoc loc;       // of `audio:`
+  };
+  Audio audio;
+  // Every value with an audio drive, as the readers find them (Timeline::driven).
+  mutable std::vector<DrivenValue> driven;
 };
 
 // One value being read: its node, its dotted path for messages ("camera.fov"), and where it
