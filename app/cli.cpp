@@ -65,7 +65,8 @@ int run(int argc, char** argv) {
   // One file per command under app/commands/.
   std::vector<Command> commands = {addStillCommand(app),  addValidateCommand(app), addDevicesCommand(app),
                                    addColorsCommand(app), addEncodeCommand(app),   addRenderCommand(app),
-                                   addEvalCommand(app),   addSweepCommand(app),    addPreviewCommand(app)};
+                                   addEvalCommand(app),   addSweepCommand(app),    addPreviewCommand(app),
+                                   addAudioCommand(app),  addBakeAudioCommand(app)};
   for (Command& command : addExportCommands(app)) commands.push_back(std::move(command));
 
   try {

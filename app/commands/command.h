@@ -31,6 +31,8 @@ Command addRenderCommand(CLI::App& app);
 Command addEvalCommand(CLI::App& app);
 Command addSweepCommand(CLI::App& app);
 Command addPreviewCommand(CLI::App& app);
+Command addAudioCommand(CLI::App& app);
+Command addBakeAudioCommand(CLI::App& app);
 // `export camera` (and the export commands to come): one Command per export subcommand.
 std::vector<Command> addExportCommands(CLI::App& app);
 

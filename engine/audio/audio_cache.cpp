@@ -21,6 +21,9 @@ FileIdentity identify(const std::filesystem::path& path) {
   std::error_code error;
   FileIdentity id;
   id.path = std::filesystem::canonical(path, error);
+  // A device or a pipe would block the decoder (or never end): only plain files are audio.
+  if (!error && !std::filesystem::is_regular_file(id.path, error) && !error)
+    throw AudioFileError("cannot open: not a regular file");
   if (!error) id.size = std::filesystem::file_size(id.path, error);
   if (!error) id.modified = std::filesystem::last_write_time(id.path, error);
   if (error) throw AudioFileError("cannot open: " + error.message());

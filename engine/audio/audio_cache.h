@@ -20,6 +20,7 @@ class LoadedAudio {
   explicit LoadedAudio(AudioClip clip);
 
   const AudioClip& clip() const { return clip_; }
+  const std::vector<float>& mono() const { return mono_; }
   double nyquistHz() const { return clip_.sampleRate / 2.0; }
 
   // bandAmplitude() of the band, computed once.

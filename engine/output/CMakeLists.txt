@@ -3,6 +3,6 @@
 # library; OIIO and libav stay inside this module's .cpp files: the headers speak core types.
 add_library(fracaleido_output STATIC atomic_file.cpp frame_pattern.cpp display_frame.cpp image_format.cpp
   image_writer.cpp image_reader.cpp contact_sheet_layout.cpp contact_sheet.cpp video_writer.cpp
-  video_writer_encoder.cpp)
+  video_writer_encoder.cpp envelope_plot.cpp)
 target_link_libraries(fracaleido_output PUBLIC fracaleido_core
   PRIVATE OpenImageIO::OpenImageIO PkgConfig::AV Threads::Threads fracaleido_warnings)

@@ -20,6 +20,11 @@ AudioDrive::AudioDrive(AudioDriveSettings settings, std::shared_ptr<const audio:
       path_(std::move(path)),
       loc_(std::move(loc)) {}
 
+const std::vector<double>& AudioDrive::events() const {
+  static const std::vector<double> none;
+  return events_ ? *events_ : none;
+}
+
 double AudioDrive::signal(double t) const {
   const double audioTime = t - settings_.offsetSeconds;
   if (settings_.source == AudioSource::Band) return audio::sampleAt(*envelope_, audioTime, settings_.releaseSeconds);

@@ -48,6 +48,8 @@ class AudioDrive {
   const std::string& path() const { return path_; }
   const FileLoc& loc() const { return loc_; }
   TrackValue value() const { return value_; }
+  // Onset or beat times in the audio's time (empty for a band).
+  const std::vector<double>& events() const;
 
  private:
   AudioDriveSettings settings_;

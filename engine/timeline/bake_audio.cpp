@@ -1,0 +1,98 @@
+#include "timeline/bake_audio.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include "audio/audio_file.h"
+#include "core/version.h"
+#include "timeline/override_tree.h"
+#include "timeline/text.h"
+#include "timeline/timeline.h"
+#include "timeline/yaml_reader.h"
+
+namespace fracaleido::timeline {
+namespace {
+
+// The node at a value path in the (overridden) document; the path was read from it, so it is there.
+YAML::Node nodeAt(YAML::Node root, const std::string& path) {
+  const std::optional<std::vector<detail::PathStep>> steps = detail::parsePath(path);
+  if (!steps) throw InternalError("bake-audio: cannot follow the value path '" + path + "'");
+  YAML::Node node = root;
+  for (const detail::PathStep& step : *steps) {
+    if (step.index)
+      node.reset(node[*step.index]);
+    else
+      node.reset(node[step.key]);
+  }
+  return node;
+}
+
+YAML::Node valueNode(const glm::dvec3& v, TrackValue kind) {
+  const bool number = kind == TrackValue::Number || kind == TrackValue::Integer || kind == TrackValue::FovDegrees;
+  if (number) return YAML::Node(detail::formatNumber(v.x));
+  YAML::Node vector(YAML::NodeType::Sequence);
+  for (int c = 0; c < 3; ++c) vector.push_back(detail::formatNumber(v[c]));
+  vector.SetStyle(YAML::EmitterStyle::Flow);
+  return vector;
+}
+
+// A linear track through the value at every frame; keys in flow style, one per line.
+YAML::Node bakedTrack(const DrivenValue& driven, const Timeline& timeline, int frames) {
+  YAML::Node track(YAML::NodeType::Map);
+  track["interpolation"] = "linear";
+  YAML::Node keys(YAML::NodeType::Sequence);
+  for (int f = 0; f < frames; ++f) {
+    YAML::Node key(YAML::NodeType::Map);
+    key["frame"] = f;
+    key["value"] = valueNode(driven.at(frameTime(timeline, f)), driven.drive->value());
+    key.SetStyle(YAML::EmitterStyle::Flow);
+    keys.push_back(key);
+  }
+  track["keys"] = keys;
+  track.SetStyle(YAML::EmitterStyle::Block);
+  return track;
+}
+
+}  // namespace
+
+BakedTimeline bakeAudio(const std::filesystem::path& path, std::span<const Override> overrides,
+                        const std::filesystem::path& output) {
+  const Timeline timeline = loadTimelineFile(path, overrides);
+  const FileLoc top{path.string(), 1, 1};
+  if (!timeline.audio) throw InputError(top, "audio", "nothing to bake: the timeline has no audio: {file: ...}");
+  if (timeline.driven.empty())
+    throw InputError(top, "audio", "nothing to bake: no value has an audio drive (`audio:` beside a value)");
+  if (!timeline.audio->available)
+    throw InputError(timeline.audio->file.loc, "audio.file",
+                     timeline.audio->file.value + " is not here, and baking reads it");
+  validateTimeline(timeline);
+
+  detail::ReadContext context;
+  YAML::Node root = detail::loadDocument(detail::readTextFile(path), path.string());
+  if (!overrides.empty()) root = detail::applyOverrides(root, top, overrides, context);
+
+  BakedTimeline baked;
+  baked.frames = frameCount(timeline);
+  for (const DrivenValue& driven : timeline.driven) {
+    YAML::Node node = nodeAt(root, driven.path);
+    node = bakedTrack(driven, timeline, baked.frames);
+    ++baked.drives;
+  }
+  YAML::Node audio = root["audio"];
+  std::filesystem::path folder = output.parent_path();
+  if (folder.empty()) folder = ".";
+  std::error_code error;
+  const std::filesystem::path relative = std::filesystem::relative(timeline.audio->path, folder, error);
+  audio["file"] = (error || relative.empty() ? std::filesystem::absolute(timeline.audio->path) : relative).string();
+  audio["sha256"] = audio::sha256OfFile(timeline.audio->path);
+
+  YAML::Emitter out;
+  out << root;
+  baked.text = "# Baked by Fracaleido " + std::string(kVersion) + " bake-audio from " + path.string() + ": " +
+               std::to_string(baked.drives) + " audio drive" + (baked.drives == 1 ? "" : "s") +
+               " as keys at every frame.\n# The audio file is needed only for a video's sound; its SHA-256 is checked "
+               "when it is there.\n" +
+               out.c_str() + "\n";
+  return baked;
+}
+
+}  // namespace fracaleido::timeline

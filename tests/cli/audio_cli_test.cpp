@@ -1,0 +1,141 @@
+// `fracaleido audio` and `fracaleido bake-audio` end to end, on audio made here: the plot shows
+// each drive's envelope where its burst is; the baked timeline evaluates and renders exactly as
+// the driven one, needs no audio file, and refuses a changed one.
+#include <OpenImageIO/imagebuf.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "../audio/test_tones.h"
+#include "run_command.h"
+
+namespace fracaleido::testing {
+namespace {
+
+constexpr int kRate = 22050;
+
+// 24 fps, 2 s: a bass burst at 0.5 s drives the scale, a high one at 1.25 s the rotation.
+const std::string kTimeline = R"(version: 1
+output: {resolution: [64, 36], fps: 24, duration: 2s}
+render: {samples: 1}
+audio: {file: song.wav}
+fractal:
+  iterations: 12
+  scale: {value: 2, audio: {band: [60, 250], gain: 0.4, attack: 0s, release: 0.1s}}
+  operators:
+    - box_fold: {limit: 1}
+    - rotation: {axis: [0, 0, 1], angle: {keys: [{time: 0s, value: 0}, {time: 2s, value: 30}], audio: {onset: [2000, 8000], gain: 20, release: 0.2s}}}
+    - sphere_fold: {min_radius2: 0.25, fixed_radius2: 1}
+camera: {position: [0, 0, 5]}
+)";
+
+class AudioCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    writeWav(dir_ / "song.wav", kRate, 1, toneBursts(kRate, 2.0, {{0.5, 0.3, 110, 0.5}, {1.25, 0.2, 4000, 0.5}}));
+    std::ofstream(dir_ / "t.yaml") << kTimeline;
+  }
+  std::string at(const std::string& name) const { return (dir_ / name).string(); }
+  TempDir dir_;
+};
+
+TEST_F(AudioCli, ThePlotShowsEachEnvelopeAtItsBurst) {
+  const CommandResult r = runFracaleido("audio " + at("t.yaml") + " -o " + at("env.png") + " --width 960");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.out, at("env.png") + ": 2 drives, frames 0-47\n");
+  OIIO::ImageBuf plot(at("env.png"));
+  ASSERT_TRUE(plot.read(0, 0, true, OIIO::TypeDesc::FLOAT)) << plot.geterror();
+  // Title 28, waveform 70 + 8, two lanes of 110 + 8, the axis 24.
+  ASSERT_EQ(plot.spec().width, 960);
+  ASSERT_EQ(plot.spec().height, 28 + 78 + 2 * 118 + 24);
+  // The scale lane (its curve is light blue: little red, much blue): the highest curve pixel in
+  // the column of a frame, as a fraction of the lane's plot height.
+  const auto height = [&](int laneTop, int frame, bool blue) {
+    const int x = 12 + static_cast<int>(std::lround(frame / 48.0 * (960 - 24)));
+    const int top = laneTop + 20, bottom = laneTop + 106;
+    for (int y = top; y <= bottom; ++y) {
+      float p[3];
+      plot.getpixel(x, y, p, 3);
+      const bool curve = blue ? (p[2] > 0.8f && p[0] < 0.5f) : (p[0] > 0.8f && p[1] < 0.6f && p[2] < 0.5f);
+      if (curve) return static_cast<double>(bottom - y) / (bottom - top);
+    }
+    return -1.0;
+  };
+  const int scaleLane = 28 + 78, angleLane = scaleLane + 118;
+  EXPECT_NEAR(height(scaleLane, 5, true), 0.0, 0.05);   // before the burst
+  EXPECT_NEAR(height(scaleLane, 15, true), 1.0, 0.05);  // on it (0.5-0.8 s)
+  EXPECT_NEAR(height(angleLane, 20, false), 0.0, 0.05);
+  EXPECT_GT(height(angleLane, 30, false), 0.8);  // the onset at 1.25 s, frame 30
+}
+
+TEST_F(AudioCli, TheBakedTimelineEvaluatesAndRendersAsTheDrivenOne) {
+  const CommandResult bake = runFracaleido("bake-audio " + at("t.yaml") + " -o " + at("baked.yaml"));
+  ASSERT_EQ(bake.exitCode, 0) << bake.err;
+  EXPECT_EQ(bake.out, at("baked.yaml") + ": 2 drives baked, 48 keys each\n");
+  const std::string baked = readWholeFile(dir_ / "baked.yaml");
+  EXPECT_NE(baked.find("sha256: "), std::string::npos);
+  EXPECT_EQ(baked.find("band:"), std::string::npos);  // no drive is left
+
+  // Every frame's values, to the last digit of eval's JSON.
+  const CommandResult driven = runFracaleido("eval " + at("t.yaml") + " --frames 0-47");
+  const CommandResult fromKeys = runFracaleido("eval " + at("baked.yaml") + " --frames 0-47");
+  ASSERT_EQ(driven.exitCode, 0) << driven.err;
+  ASSERT_EQ(fromKeys.exitCode, 0) << fromKeys.err;
+  EXPECT_EQ(fromKeys.out, driven.out);
+  // The drive did move it: 2 + 0.4 on the burst's plateau (float: 2.4 or 2.3999...).
+  EXPECT_TRUE(driven.out.find("\"scale\": 2.4") != std::string::npos ||
+              driven.out.find("\"scale\": 2.3999") != std::string::npos);
+
+  // The frame of the onset, rendered from both: the same pixels.
+  for (const char* name : {"t", "baked"}) {
+    const CommandResult still =
+        runFracaleido("still " + at(std::string(name) + ".yaml") + " --frame 31 -o " + at(std::string(name) + ".exr"));
+    ASSERT_EQ(still.exitCode, 0) << still.err;
+  }
+  OIIO::ImageBuf a(at("t.exr")), b(at("baked.exr"));
+  ASSERT_TRUE(a.read(0, 0, true, OIIO::TypeDesc::FLOAT) && b.read(0, 0, true, OIIO::TypeDesc::FLOAT));
+  std::vector<float> pa(a.spec().image_pixels() * 4), pb(pa.size());
+  a.get_pixels(OIIO::ROI(0, 64, 0, 36, 0, 1, 0, 4), OIIO::TypeDesc::FLOAT, pa.data());
+  b.get_pixels(OIIO::ROI(0, 64, 0, 36, 0, 1, 0, 4), OIIO::TypeDesc::FLOAT, pb.data());
+  EXPECT_EQ(pa, pb);
+
+  // On a node without the audio the baked timeline still reads; a changed file is refused.
+  std::filesystem::rename(dir_ / "song.wav", dir_ / "away.wav");
+  EXPECT_EQ(runFracaleido("validate " + at("baked.yaml")).exitCode, 0);
+  const CommandResult drivenAway = runFracaleido("validate " + at("t.yaml"));
+  EXPECT_EQ(drivenAway.exitCode, 2);
+  EXPECT_EQ(drivenAway.err,
+            at("t.yaml") + ":4:15: error: audio.file: song.wav: cannot open: No such file or directory\n");
+  writeWav(dir_ / "song.wav", kRate, 1, toneBursts(kRate, 2.0, {{0.6, 0.3, 110, 0.5}}));
+  const CommandResult changed = runFracaleido("validate " + at("baked.yaml"));
+  EXPECT_EQ(changed.exitCode, 2);
+  EXPECT_NE(changed.err.find("error: audio.sha256: song.wav has changed since this timeline was baked"),
+            std::string::npos)
+      << changed.err;
+}
+
+TEST_F(AudioCli, RefusalsExitTwoAndWriteNothing) {
+  std::ofstream(dir_ / "plain.yaml")
+      << "version: 1\nfractal: {operators: [{box_fold: {}}]}\ncamera: {position: [0, 0, 4]}\n";
+  const CommandResult noAudio = runFracaleido("audio " + at("plain.yaml") + " -o " + at("p.png"));
+  EXPECT_EQ(noAudio.exitCode, 2);
+  EXPECT_EQ(noAudio.err,
+            at("plain.yaml") + ":1:1: error: audio: nothing to show: the timeline has no audio: {file: ...}\n");
+  const CommandResult noBake = runFracaleido("bake-audio " + at("plain.yaml") + " -o " + at("b.yaml"));
+  EXPECT_EQ(noBake.exitCode, 2);
+  EXPECT_EQ(noBake.err,
+            at("plain.yaml") + ":1:1: error: audio: nothing to bake: the timeline has no audio: {file: ...}\n");
+  const CommandResult exr = runFracaleido("audio " + at("t.yaml") + " -o " + at("p.exr"));
+  EXPECT_EQ(exr.exitCode, 2);
+  EXPECT_EQ(exr.err, "fracaleido: error: -o: '" + at("p.exr") +
+                         "': the plot is a picture to look at: give a .png, .tif or .jpg path\n");
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "p.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "b.yaml"));
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "p.exr"));
+}
+
+}  // namespace
+}  // namespace fracaleido::testing
