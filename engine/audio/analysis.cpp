@@ -162,7 +162,11 @@ std::vector<double> detectOnsets(const Series& amplitude, double threshold) {
 }
 
 std::vector<double> detectBeats(const std::vector<float>& mono, int sampleRate) {
-  constexpr uint_t kWindow = 1024, kHop = 512;
+  // aubio's tempo model is tuned for 1024-sample windows at 44.1 kHz (about 23 ms): keep that
+  // duration at other rates, or its range of tempi shifts (at 22.05 kHz it locks on a third).
+  uint_t kWindow = 256;
+  while (kWindow < 0.02 * sampleRate) kWindow *= 2;
+  const uint_t kHop = kWindow / 2;
   struct TempoDelete {
     void operator()(aubio_tempo_t* t) const { del_aubio_tempo(t); }
   };
