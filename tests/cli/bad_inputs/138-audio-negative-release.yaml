@@ -1,0 +1,8 @@
+version: 1
+output: {resolution: [64, 36], fps: 24, duration: 1s}
+audio: {file: tiny.wav}
+fractal:
+  scale: {value: 2, audio: {band: [60, 250], release: -1s}}
+  operators:
+    - plane_fold: {normal: [0.71, 0.71, 0]}
+camera: {position: [0, 0, 3.2], fov: 60}
