@@ -98,6 +98,7 @@ TEST(BadInputCorpusSize, HoldsAtLeastSixtyCases) { EXPECT_GE(corpusCases().size(
 // case that never runs).
 TEST(BadInputCorpusSize, EveryFileBelongsToACase) {
   for (const fs::directory_entry& entry : fs::directory_iterator(kCorpus)) {
+    if (entry.path().extension() == ".wav") continue;  // audio that cases name (tiny.wav)
     const fs::path stem = entry.path().parent_path() / entry.path().stem();
     EXPECT_TRUE(fs::exists(stem.string() + ".expected")) << entry.path() << " has no .expected";
   }
