@@ -4,5 +4,6 @@
 add_library(fracaleido_output STATIC atomic_file.cpp frame_pattern.cpp display_frame.cpp image_format.cpp
   image_writer.cpp image_reader.cpp contact_sheet_layout.cpp contact_sheet.cpp video_writer.cpp
   video_writer_encoder.cpp)
+# fracaleido_audio decodes a video's soundtrack.
 target_link_libraries(fracaleido_output PUBLIC fracaleido_core
-  PRIVATE OpenImageIO::OpenImageIO PkgConfig::AV Threads::Threads fracaleido_warnings)
+  PRIVATE fracaleido_audio OpenImageIO::OpenImageIO PkgConfig::AV Threads::Threads fracaleido_warnings)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cmath>
 #include <condition_variable>
 #include <cstdio>
 #include <deque>
@@ -11,6 +12,7 @@
 #include <string_view>
 #include <thread>
 
+#include "audio/audio_file.h"
 #include "core/errors.h"
 #include "core/suggest.h"
 #include "output/atomic_file.h"
@@ -124,17 +126,19 @@ void checkVideoOptions(const fs::path& path, const VideoOptions& options) {
     throw UsageError("-o", "H.264 (4:2:0) needs an even width and height, got " + size);
   if (codec == VideoCodec::ProRes422Hq && options.width % 2 != 0)
     throw UsageError("-o", "ProRes 422 needs an even width, got " + size);
+  if (options.soundtrack && !std::isfinite(options.soundtrack->startSeconds))
+    throw UsageError("--audio-offset", "must be a finite number of seconds");
 }
 
 // ---- The writer: a queue in front of an encoder thread -----------------------------------------
 
 class VideoWriter::Impl {
  public:
-  Impl(const fs::path& path, const VideoOptions& options)
+  Impl(const fs::path& path, const VideoOptions& options, std::optional<audio::AudioClip> soundtrack)
       : options_(options),
         codec_(chosenVideoCodec(path, options)),
         file_(path),
-        encoder_(openVideoEncoder(file_.tempPath(), path.string(), codec_, options)) {
+        encoder_(openVideoEncoder(file_.tempPath(), path.string(), codec_, options, std::move(soundtrack))) {
     thread_ = std::thread([this] { encodeQueued(); });
   }
 
@@ -217,7 +221,10 @@ class VideoWriter::Impl {
 
 VideoWriter::VideoWriter(const fs::path& path, const VideoOptions& options) {
   checkVideoOptions(path, options);
-  impl_ = std::make_unique<Impl>(path, options);
+  // Decoded before the temporary file exists: a song that cannot be read leaves nothing behind.
+  std::optional<audio::AudioClip> soundtrack;
+  if (options.soundtrack) soundtrack = audio::decodeAudioFile(options.soundtrack->file);
+  impl_ = std::make_unique<Impl>(path, options, std::move(soundtrack));
 }
 
 VideoWriter::~VideoWriter() = default;

@@ -15,6 +15,10 @@
 // never more than three frames are held. The file is written under a temporary name beside the
 // final one and renamed by finish(); a failed or abandoned encode leaves nothing under the final
 // name.
+//
+// A soundtrack (VideoOptions::soundtrack) is decoded whole when the writer opens and muxed as a
+// second stream: AAC in .mp4, 24-bit PCM in .mov and .mkv, cut or padded with silence to the
+// video's length, encoded frame by frame alongside the video (docs/output.md, "Soundtrack").
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -34,6 +38,14 @@ bool isVideoPath(const std::filesystem::path& path);
 VideoCodec parseVideoCodec(const std::string& name);
 const char* videoCodecName(VideoCodec codec);
 
+// The audio under a video: `file` (anything libav decodes) from the audio's own time
+// `startSeconds` at the start of the first frame, so the sample at startSeconds + k / fps plays
+// with frame k. Negative: silence until the audio begins; past its end: silence.
+struct Soundtrack {
+  std::filesystem::path file;
+  double startSeconds = 0;
+};
+
 struct VideoOptions {
   int width = 0;  // pixels; frames pushed must have this size
   int height = 0;
@@ -44,6 +56,7 @@ struct VideoOptions {
   // What the frames are encoded for; sets the transfer tag (Other: unspecified).
   DisplayEncoding encoding = DisplayEncoding::Bt1886;
   std::string comment;  // the container's comment tag, e.g. the tool version and timeline hash
+  std::optional<Soundtrack> soundtrack;
 };
 
 // The codec that `path` and `options` give (the container's default unless options.codec).
@@ -59,8 +72,9 @@ void checkVideoOptions(const std::filesystem::path& path, const VideoOptions& op
 
 class VideoWriter {
  public:
-  // checkVideoOptions, then creates the temporary file and opens the encoder and muxer.
-  // Failure for I/O and encoder errors.
+  // checkVideoOptions, decodes the soundtrack, then creates the temporary file and opens the
+  // encoders and muxer. audio::AudioFileError when the soundtrack cannot be decoded (before
+  // anything is written: the caller names its flag or key); Failure for I/O and encoder errors.
   VideoWriter(const std::filesystem::path& path, const VideoOptions& options);
   // Without a successful finish(): stops the encoder and removes the temporary file.
   ~VideoWriter();

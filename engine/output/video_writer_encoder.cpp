@@ -3,14 +3,20 @@
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
+#include <libavutil/audio_fifo.h>
+#include <libavutil/channel_layout.h>
+#include <libavutil/mathematics.h>
 #include <libavutil/opt.h>
 #include <libavutil/pixdesc.h>
+#include <libswresample/swresample.h>
 #include <libswscale/swscale.h>
 }
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <vector>
 
 #include "core/errors.h"
 
@@ -61,6 +67,12 @@ AVColorTransferCharacteristic transferOf(DisplayEncoding encoding) {
   return AVCOL_TRC_UNSPECIFIED;
 }
 
+// AAC in MP4 (what every player takes); 24-bit PCM in MOV and Matroska, beside ProRes and FFV1,
+// where an edit wants the samples as they are.
+const char* audioEncoderFor(const AVOutputFormat& muxer) {
+  return std::strcmp(muxer.name, "mp4") == 0 ? "aac" : "pcm_s24le";
+}
+
 std::string averror(int code) {
   char text[AV_ERROR_MAX_STRING_SIZE] = {};
   av_strerror(code, text, sizeof text);
@@ -87,6 +99,19 @@ struct PacketDeleter {
 struct SwsDeleter {
   void operator()(SwsContext* context) const { sws_freeContext(context); }
 };
+struct ResamplerDeleter {
+  void operator()(SwrContext* context) const { swr_free(&context); }
+};
+struct FifoDeleter {
+  void operator()(AVAudioFifo* fifo) const { av_audio_fifo_free(fifo); }
+};
+struct ChannelLayout {
+  AVChannelLayout layout{};
+  ChannelLayout() = default;
+  ChannelLayout(const ChannelLayout&) = delete;
+  ChannelLayout& operator=(const ChannelLayout&) = delete;
+  ~ChannelLayout() { av_channel_layout_uninit(&layout); }
+};
 struct DictionaryOwner {
   AVDictionary* dictionary = nullptr;
   ~DictionaryOwner() { av_dict_free(&dictionary); }
@@ -97,7 +122,7 @@ struct DictionaryOwner {
 class LibavEncoder final : public VideoEncoder {
  public:
   LibavEncoder(const std::filesystem::path& file, const std::string& finalName, VideoCodec codec,
-               const VideoOptions& options);
+               const VideoOptions& options, std::optional<audio::AudioClip> soundtrack);
   ~LibavEncoder() override;
   LibavEncoder(const LibavEncoder&) = delete;
   LibavEncoder& operator=(const LibavEncoder&) = delete;
@@ -123,6 +148,23 @@ struct LibavEncoder::State {
   std::unique_ptr<AVFrame, FrameDeleter> encoded;  // in the codec's pixel format
   std::unique_ptr<AVPacket, PacketDeleter> packet;
   int64_t nextPts = 0;
+  AVRational videoRate{};
+
+  // The soundtrack: the clip read from `sourceNext` on (silence where it has no samples),
+  // converted by swresample to the encoder's rate, layout and format, queued in `fifo`, and
+  // encoded in the encoder's frame size up to the end of each video frame.
+  struct Audio {
+    audio::AudioClip clip;
+    std::unique_ptr<AVCodecContext, CodecContextDeleter> codec;
+    AVStream* stream = nullptr;  // owned by `format`
+    std::unique_ptr<SwrContext, ResamplerDeleter> resampler;
+    std::unique_ptr<AVAudioFifo, FifoDeleter> fifo;
+    std::vector<std::vector<uint8_t>> converted;  // swresample's output, one buffer per plane
+    int64_t sourceNext = 0;                       // the clip's next frame to convert (may be < 0)
+    int64_t sent = 0;                             // samples sent to the encoder: the next pts
+    int chunk = 0;                                // samples per frame sent
+  };
+  std::optional<Audio> audio;
 
   [[noreturn]] void fail(const std::string& what, int code) const {
     throw Failure(where + what + (code < 0 ? ": " + averror(code) : ""));
@@ -133,8 +175,13 @@ struct LibavEncoder::State {
 
   void openCodec(VideoCodec kind);
   void openScaler(const CodecSetup& setup);
-  void writePackets();
+  void openAudio(audio::AudioClip clip, double startSeconds);
+  void writePackets(AVCodecContext* from, AVStream* to);
   void send(AVFrame* frame);
+  int64_t audioSamplesFor(int64_t frames) const;
+  void convertAudio();
+  void sendAudio(int samples);
+  void encodeAudioUntil(int64_t samples, bool last);
 };
 
 void LibavEncoder::State::openCodec(VideoCodec kind) {
@@ -144,7 +191,7 @@ void LibavEncoder::State::openCodec(VideoCodec kind) {
   codec.reset(avcodec_alloc_context3(encoder));
   if (!codec) fail("out of memory", 0);
 
-  const AVRational rate = frameRate(options.fps);
+  const AVRational rate = videoRate = frameRate(options.fps);
   codec->width = options.width;
   codec->height = options.height;
   codec->pix_fmt = setup.pixelFormat;
@@ -216,24 +263,164 @@ void LibavEncoder::State::openScaler(const CodecSetup& setup) {
   encoded->color_range = codec->color_range;
 }
 
-void LibavEncoder::State::writePackets() {
+void LibavEncoder::State::writePackets(AVCodecContext* from, AVStream* to) {
   for (;;) {
-    const int result = avcodec_receive_packet(codec.get(), packet.get());
+    const int result = avcodec_receive_packet(from, packet.get());
     if (result == AVERROR(EAGAIN) || result == AVERROR_EOF) return;
     check(result, "encoding failed");
-    av_packet_rescale_ts(packet.get(), codec->time_base, stream->time_base);
-    packet->stream_index = stream->index;
+    av_packet_rescale_ts(packet.get(), from->time_base, to->time_base);
+    packet->stream_index = to->index;
+    // Interleaved by dts with the other stream's packets: a player reads them in step.
     check(av_interleaved_write_frame(format.get(), packet.get()), "cannot write a packet");  // unrefs it
   }
 }
 
 void LibavEncoder::State::send(AVFrame* frame) {
   check(avcodec_send_frame(codec.get(), frame), "encoding failed");
-  writePackets();
+  writePackets(codec.get(), stream);
+}
+
+// ---- The soundtrack -------------------------------------------------------------------------
+
+void LibavEncoder::State::openAudio(audio::AudioClip clip, double startSeconds) {
+  Audio& a = audio.emplace();
+  a.clip = std::move(clip);
+  const char* name = audioEncoderFor(*format->oformat);
+  const AVCodec* encoder = avcodec_find_encoder_by_name(name);
+  if (!encoder) fail(std::string("this libav has no '") + name + "' encoder", 0);
+
+  // The clip's layout, or the usual one for its channel count where the file names none.
+  ChannelLayout in;
+  if (av_channel_layout_from_string(&in.layout, a.clip.channelLayout.c_str()) < 0 ||
+      in.layout.nb_channels != a.clip.channels || in.layout.order == AV_CHANNEL_ORDER_UNSPEC) {
+    av_channel_layout_uninit(&in.layout);
+    av_channel_layout_default(&in.layout, a.clip.channels);  // unspecified order past 8 channels
+  }
+  // The file's rate where the encoder takes it (AAC: 7.35 to 96 kHz), else 48 kHz.
+  int rate = a.clip.sampleRate;
+  bool rateTaken = encoder->supported_samplerates == nullptr;
+  for (const int* r = encoder->supported_samplerates; r && *r; ++r) rateTaken = rateTaken || *r == rate;
+  if (!rateTaken) rate = 48000;
+
+  // The clip's layout where the encoder takes it (PCM takes any; FFmpeg 5.1's AAC lists none
+  // but refuses what it has no channel map for, such as 12 unnamed channels); else stereo,
+  // which swresample downmixes to.
+  const bool aac = std::strcmp(name, "aac") == 0;
+  const auto open = [&](const AVChannelLayout& layout) {
+    a.codec.reset(avcodec_alloc_context3(encoder));
+    if (!a.codec) fail("out of memory", 0);
+    AVCodecContext& c = *a.codec;
+    check(av_channel_layout_copy(&c.ch_layout, &layout), "cannot set the channel layout");
+    c.sample_rate = rate;
+    c.sample_fmt = encoder->sample_fmts ? encoder->sample_fmts[0] : AV_SAMPLE_FMT_S32;
+    c.time_base = {1, rate};                                 // one tick per sample: pts = samples before
+    if (aac) c.bit_rate = 96'000 * c.ch_layout.nb_channels;  // 192 kb/s for stereo
+    if (format->oformat->flags & AVFMT_GLOBALHEADER) c.flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+    return avcodec_open2(&c, encoder, nullptr);
+  };
+  ChannelLayout stereo;
+  av_channel_layout_default(&stereo.layout, 2);
+  if ((aac && in.layout.order == AV_CHANNEL_ORDER_UNSPEC) || open(in.layout) < 0)
+    check(open(stereo.layout), std::string("cannot open ") + name);
+  AVCodecContext& c = *a.codec;
+  // AAC takes 1024 samples a frame, and a shorter last one (AV_CODEC_CAP_SMALL_LAST_FRAME); PCM any.
+  a.chunk = c.frame_size > 0 ? c.frame_size : 1024;
+
+  a.stream = avformat_new_stream(format.get(), nullptr);
+  if (!a.stream) fail("out of memory", 0);
+  a.stream->time_base = c.time_base;
+  // After avcodec_open2: AAC's priming (initial_padding, 1024 samples) goes to the muxer, which
+  // writes the edit list that skips it, so the first sample heard is the first sent.
+  check(avcodec_parameters_from_context(a.stream->codecpar, &c), "cannot set the audio stream's parameters");
+
+  SwrContext* resampler = nullptr;
+  check(swr_alloc_set_opts2(&resampler, &c.ch_layout, c.sample_fmt, rate, &in.layout, AV_SAMPLE_FMT_FLT,
+                            a.clip.sampleRate, 0, nullptr),
+        "swresample cannot convert the soundtrack");
+  a.resampler.reset(resampler);
+  if (in.layout.order == AV_CHANNEL_ORDER_UNSPEC && av_channel_layout_compare(&in.layout, &c.ch_layout) != 0) {
+    // Unnamed channels have no standard downmix: each side gets their mean.
+    const int inputs = in.layout.nb_channels, outputs = c.ch_layout.nb_channels;
+    const std::vector<double> mean(static_cast<size_t>(inputs * outputs), 1.0 / inputs);
+    check(swr_set_matrix(resampler, mean.data(), inputs), "swresample cannot downmix the soundtrack");
+  }
+  check(swr_init(resampler), "swresample cannot convert the soundtrack");
+  a.fifo.reset(av_audio_fifo_alloc(c.sample_fmt, c.ch_layout.nb_channels, a.chunk));
+  if (!a.fifo) fail("out of memory", 0);
+  a.converted.resize(av_sample_fmt_is_planar(c.sample_fmt) ? static_cast<size_t>(c.ch_layout.nb_channels) : 1);
+  // swresample keeps its input's time: output sample 0 is at the clip's frame sourceNext.
+  a.sourceNext = std::llround(std::clamp(startSeconds * a.clip.sampleRate, -1e15, 1e15));
+}
+
+// The audio samples that last as long as `frames` video frames (rounded to the nearest).
+int64_t LibavEncoder::State::audioSamplesFor(int64_t frames) const {
+  return av_rescale_rnd(frames, static_cast<int64_t>(audio->codec->sample_rate) * videoRate.den, videoRate.num,
+                        AV_ROUND_NEAR_INF);
+}
+
+// Converts the next stretch of the clip (silence before its start and after its end) into the FIFO.
+void LibavEncoder::State::convertAudio() {
+  Audio& a = *audio;
+  constexpr int kFrames = 4096;
+  const auto channels = static_cast<size_t>(a.clip.channels);
+  std::vector<float> source(kFrames * channels, 0.0f);
+  const int64_t from = std::max<int64_t>(a.sourceNext, 0);
+  const int64_t to = std::min<int64_t>(a.sourceNext + kFrames, a.clip.frames());
+  if (from < to)
+    std::copy(a.clip.interleaved.begin() + static_cast<ptrdiff_t>(from * a.clip.channels),
+              a.clip.interleaved.begin() + static_cast<ptrdiff_t>(to * a.clip.channels),
+              source.begin() + static_cast<ptrdiff_t>((from - a.sourceNext) * a.clip.channels));
+  a.sourceNext += kFrames;
+
+  const int room = swr_get_out_samples(a.resampler.get(), kFrames);
+  check(room, "swresample cannot convert the soundtrack");
+  const int planeBytes = av_samples_get_buffer_size(
+      nullptr, a.converted.size() == 1 ? a.codec->ch_layout.nb_channels : 1, room, a.codec->sample_fmt, 1);
+  check(planeBytes, "swresample cannot convert the soundtrack");
+  std::vector<uint8_t*> planes;
+  for (std::vector<uint8_t>& plane : a.converted) {
+    plane.resize(static_cast<size_t>(planeBytes));
+    planes.push_back(plane.data());
+  }
+  const auto* input = reinterpret_cast<const uint8_t*>(source.data());
+  const int got = swr_convert(a.resampler.get(), planes.data(), room, &input, kFrames);
+  check(got, "swresample cannot convert the soundtrack");
+  if (got > 0 && av_audio_fifo_write(a.fifo.get(), reinterpret_cast<void**>(planes.data()), got) < got)
+    fail("out of memory", 0);
+}
+
+void LibavEncoder::State::sendAudio(int samples) {
+  Audio& a = *audio;
+  const std::unique_ptr<AVFrame, FrameDeleter> frame(av_frame_alloc());
+  if (!frame) fail("out of memory", 0);
+  frame->nb_samples = samples;
+  frame->format = a.codec->sample_fmt;
+  frame->sample_rate = a.codec->sample_rate;
+  check(av_channel_layout_copy(&frame->ch_layout, &a.codec->ch_layout), "cannot allocate an audio frame");
+  check(av_frame_get_buffer(frame.get(), 0), "cannot allocate an audio frame");
+  if (av_audio_fifo_read(a.fifo.get(), reinterpret_cast<void**>(frame->extended_data), samples) < samples)
+    fail("the soundtrack's queue ran short", 0);
+  frame->pts = a.sent;
+  a.sent += samples;
+  check(avcodec_send_frame(a.codec.get(), frame.get()), "encoding the soundtrack failed");
+  writePackets(a.codec.get(), a.stream);
+}
+
+// Encodes the soundtrack up to its sample `samples`: whole frames of the encoder's size, and
+// when `last`, the shorter rest too, then drains the encoder. Nothing past `samples` is sent, so
+// the track ends where the video does.
+void LibavEncoder::State::encodeAudioUntil(int64_t samples, bool last) {
+  Audio& a = *audio;
+  while (a.sent + av_audio_fifo_size(a.fifo.get()) < samples) convertAudio();
+  while (a.sent + a.chunk <= samples) sendAudio(a.chunk);
+  if (!last) return;
+  if (a.sent < samples) sendAudio(static_cast<int>(samples - a.sent));
+  check(avcodec_send_frame(a.codec.get(), nullptr), "encoding the soundtrack failed");
+  writePackets(a.codec.get(), a.stream);
 }
 
 LibavEncoder::LibavEncoder(const std::filesystem::path& file, const std::string& finalName, VideoCodec codec,
-                           const VideoOptions& options)
+                           const VideoOptions& options, std::optional<audio::AudioClip> soundtrack)
     : state_(std::make_unique<State>()) {
   State& s = *state_;
   s.where = "cannot write '" + finalName + "': ";
@@ -245,6 +432,7 @@ LibavEncoder::LibavEncoder(const std::filesystem::path& file, const std::string&
   s.format.reset(format);
   if (!options.comment.empty()) av_dict_set(&format->metadata, "comment", options.comment.c_str(), 0);
   s.openCodec(codec);
+  if (soundtrack) s.openAudio(std::move(*soundtrack), options.soundtrack ? options.soundtrack->startSeconds : 0.0);
   s.check(avio_open(&format->pb, file.c_str(), AVIO_FLAG_WRITE), "cannot open '" + file.string() + "'");
   DictionaryOwner muxer;
   // The index (moov atom) before the media, so a player can start before the whole file is
@@ -273,18 +461,22 @@ void LibavEncoder::encode(const DisplayFrame& frame) {
   sws_scale(s.scaler.get(), rgb->data, rgb->linesize, 0, frame.height, s.encoded->data, s.encoded->linesize);
   s.encoded->pts = s.nextPts++;
   s.send(s.encoded.get());
+  // The sound up to this frame's end, as it goes: no song-long burst of work in finish().
+  if (s.audio) s.encodeAudioUntil(s.audioSamplesFor(s.nextPts), false);
 }
 
 void LibavEncoder::finish() {
   State& s = *state_;
   s.send(nullptr);  // drain: B-frames and look-ahead come out now
+  if (s.audio) s.encodeAudioUntil(s.audioSamplesFor(s.nextPts), true);
   s.check(av_write_trailer(s.format.get()), "cannot write the trailer");
   s.check(avio_closep(&s.format->pb), "cannot close the file");
 }
 
 std::unique_ptr<VideoEncoder> openVideoEncoder(const std::filesystem::path& file, const std::string& finalName,
-                                               VideoCodec codec, const VideoOptions& options) {
-  return std::make_unique<LibavEncoder>(file, finalName, codec, options);
+                                               VideoCodec codec, const VideoOptions& options,
+                                               std::optional<audio::AudioClip> soundtrack) {
+  return std::make_unique<LibavEncoder>(file, finalName, codec, options, std::move(soundtrack));
 }
 
 }  // namespace fracaleido::output

@@ -5,8 +5,10 @@
 // this interface.
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
+#include "audio/audio_file.h"
 #include "output/video_writer.h"
 
 namespace fracaleido::output {
@@ -14,15 +16,18 @@ namespace fracaleido::output {
 class VideoEncoder {
  public:
   virtual ~VideoEncoder() = default;
-  // Converts (RGB -> the codec's pixel format) and encodes one frame of options.width x height.
+  // Converts (RGB -> the codec's pixel format) and encodes one frame of options.width x height,
+  // then the soundtrack up to that frame's end.
   virtual void encode(const DisplayFrame& frame) = 0;
-  // Drains the encoder, writes the trailer and closes the file.
+  // Drains the encoders (the soundtrack ends with the last frame), writes the trailer and closes
+  // the file.
   virtual void finish() = 0;
 };
 
-// Opens the muxer on `file` (the container follows its extension) and the encoder.
-// `finalName` is only for messages. Throws Failure.
+// Opens the muxer on `file` (the container follows its extension) and the encoders; `soundtrack`
+// is options.soundtrack's file, decoded. `finalName` is only for messages. Throws Failure.
 std::unique_ptr<VideoEncoder> openVideoEncoder(const std::filesystem::path& file, const std::string& finalName,
-                                               VideoCodec codec, const VideoOptions& options);
+                                               VideoCodec codec, const VideoOptions& options,
+                                               std::optional<audio::AudioClip> soundtrack);
 
 }  // namespace fracaleido::output
