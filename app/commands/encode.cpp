@@ -19,6 +19,11 @@ Command addEncodeCommand(CLI::App& app) {
   command->add_option("--codec", request->codec, "h264, prores_hq, prores_4444 or ffv1 (default: by container)");
   command->add_option("--crf", request->crf, "H.264 quality: 0 (lossless) .. 51, lower is better (default 18)");
   command->add_option("--preset", request->preset, "H.264 speed: ultrafast .. placebo (default medium)");
+  command->add_option("--audio", request->audio,
+                      "A soundtrack (any file FFmpeg decodes), cut or padded to the video's length: AAC in .mp4, "
+                      "PCM in .mov and .mkv");
+  command->add_option("--audio-offset", request->audioOffset,
+                      "When the audio starts after frame 0, e.g. 1.5s; negative skips into it (default 0)");
   addColorOptions(*command, request->color);
   return {command, [request] {
             const job::EncodeResult result = job::encodeSequence(*request);

@@ -3,12 +3,14 @@
 #include <chrono>
 #include <vector>
 
+#include "audio/audio_file.h"
 #include "core/errors.h"
 #include "core/version.h"
 #include "output/atomic_file.h"
 #include "output/frame_pattern.h"
 #include "output/image_reader.h"
 #include "output/video_writer.h"
+#include "timeline/timeline.h"
 
 namespace fracaleido::job {
 namespace {
@@ -69,11 +71,26 @@ void refuseColorFlagsForDisplayImages(const ColorRequest& color) {
       throw UsageError(flag, "is for EXR frames; PNG, TIFF and JPEG frames are already display-referred");
 }
 
+// --audio and --audio-offset: refused without a video output or without each other; the
+// offset in seconds (a sign, then what --time takes: "1.5s" or "1.5").
+double audioOffset(const EncodeRequest& request) {
+  if (request.audio && !output::isVideoPath(request.output))
+    throw UsageError("--audio", "is for a video output (.mp4, .mov or .mkv), not '" + request.output.string() + "'");
+  if (!request.audioOffset) return 0;
+  if (!request.audio) throw UsageError("--audio-offset", "needs --audio: it says when the soundtrack starts");
+  const std::string& text = *request.audioOffset;
+  const bool negative = text.starts_with('-');
+  const std::optional<double> seconds = timeline::parseTimeSeconds(std::string_view(text).substr(negative ? 1 : 0));
+  if (!seconds) throw UsageError("--audio-offset", "expected seconds such as 1.5s or -2s, got '" + text + "'");
+  return negative ? -*seconds : *seconds;
+}
+
 }  // namespace
 
 EncodeResult encodeSequence(const EncodeRequest& request) {
   const Clock::time_point start = Clock::now();
   // The flags first (cheap), then the sequence, then the colour names.
+  const double offset = audioOffset(request);
   output::VideoOptions options;
   if (request.codec) options.codec = output::parseVideoCodec(*request.codec);
   output::chosenVideoCodec(request.output, options);  // a video extension
@@ -110,9 +127,17 @@ EncodeResult encodeSequence(const EncodeRequest& request) {
   options.preset = request.preset;
   options.encoding = encoding;
   options.comment = std::string("Fracaleido ") + kVersion + "; encoded from " + pattern.text();
+  // The first frame plays at its own time (frame / fps), the audio at that time - offset.
+  if (request.audio) options.soundtrack = output::Soundtrack{*request.audio, frames.front() / options.fps - offset};
   output::checkVideoOptions(request.output, options);
 
-  output::VideoWriter writer(request.output, options);
+  std::optional<output::VideoWriter> opened;
+  try {
+    opened.emplace(request.output, options);
+  } catch (const audio::AudioFileError& error) {
+    throw UsageError("--audio", request.audio->string() + ": " + error.what());
+  }
+  output::VideoWriter& writer = *opened;
   const output::DisplayTransform transform = colors ? colors->displayTransform(0) : output::DisplayTransform{};
   for (const int frame : frames) {
     const fs::path path = pattern.pathFor(frame);

@@ -21,6 +21,10 @@ struct EncodeRequest {
   std::optional<std::string> preset;  // --preset (H.264)
   ColorRequest color;                 // EXR frames only
   bool overwrite = false;             // --overwrite: replace an existing video (else refused, as render refuses it)
+  // --audio: a soundtrack, cut or padded to the video's length. --audio-offset ("1.5s", "-2"):
+  // the audio starts that long after time 0 (frame 0), as a timeline's `audio: {offset}`.
+  std::optional<std::filesystem::path> audio;
+  std::optional<std::string> audioOffset;
 };
 
 struct EncodeResult {
@@ -35,7 +39,9 @@ struct EncodeResult {
 };
 
 // Checks everything first (exit 2, nothing written): the pattern, that its frames exist without
-// gaps and share one size, the video options, the colour names; then encodes. A failure while
+// gaps and share one size, the video options, the colour names, the soundtrack (decoded whole);
+// then encodes. Frame N plays at N / fps, so a sequence from frame 48 at 24 fps starts 2 s into
+// the timeline, and its audio 2 s - offset into the song. A failure while
 // encoding (exit 1) leaves nothing under the output's name.
 EncodeResult encodeSequence(const EncodeRequest& request);
 

@@ -6,7 +6,8 @@ fracaleido_test(cli_tests SOURCES cli_test.cpp render_timelines_test.cpp fuzz_re
                 LABEL gpu)
 add_dependencies(cli_tests fracaleido)
 # `encode` needs no device: its sequences are written by the tests; ffprobe and libav read the result.
-fracaleido_test(encode_cli_tests SOURCES encode_cli_test.cpp LIBS fracaleido_core OpenImageIO::OpenImageIO PkgConfig::AV)
+fracaleido_test(encode_cli_tests SOURCES encode_cli_test.cpp
+                LIBS fracaleido_core fracaleido_audio OpenImageIO::OpenImageIO PkgConfig::AV)
 add_dependencies(encode_cli_tests fracaleido)
 # `export camera` needs no device either.
 fracaleido_test(export_cli_tests SOURCES export_cli_test.cpp LIBS fracaleido_core)

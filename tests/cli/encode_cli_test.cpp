@@ -7,7 +7,9 @@
 #include <cmath>
 #include <fstream>
 
+#include "../audio/test_tones.h"
 #include "../output/video_test_support.h"
+#include "audio/audio_file.h"
 #include "run_command.h"
 
 namespace fracaleido::testing {
@@ -213,6 +215,113 @@ TEST(Encode, BadSequencesExitTwoAndWriteNothing) {
   EXPECT_EQ(codec.err,
             "fracaleido: error: --codec: unknown codec 'prores' (did you mean 'prores_hq' or 'prores_4444'?) "
             "(expected h264, prores_hq, prores_4444, ffv1)\n");
+}
+
+// ---- --audio: a soundtrack under the frames -----------------------------------------------------
+
+// A 4 s stereo song at 48 kHz with one 1 kHz burst at 1.0 s.
+std::filesystem::path writeSong(const TempDir& dir) {
+  const std::vector<float> mono = toneBursts(48000, 4.0, {{1.0, 0.1, 1000}});
+  std::vector<float> stereo;
+  for (const float s : mono) stereo.insert(stereo.end(), {s, s});
+  writeWav(dir / "song.wav", 48000, 2, stereo);
+  return dir / "song.wav";
+}
+
+// When the first sound is heard, in seconds from the video's start (-1: never).
+double firstSound(const std::filesystem::path& video) {
+  const audio::AudioClip clip = audio::decodeAudioFile(video);
+  const std::vector<float> mono = clip.mono();
+  for (size_t i = 0; i < mono.size(); ++i)
+    if (std::abs(mono[i]) > 0.1f) return static_cast<double>(i) / clip.sampleRate;
+  return -1;
+}
+
+// ffprobe's view of the first audio stream, as key -> value.
+std::map<std::string, std::string> probeAudio(const std::filesystem::path& file) {
+  const std::string command =
+      "ffprobe -v error -select_streams a:0 -show_entries stream=codec_name,sample_rate,channels,duration "
+      "-of default=noprint_wrappers=1 " +
+      shellQuoted(file);
+  std::map<std::string, std::string> entries;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (!pipe) return entries;
+  char line[256];
+  while (std::fgets(line, sizeof line, pipe)) {
+    std::string text(line);
+    if (!text.empty() && text.back() == '\n') text.pop_back();
+    const size_t equals = text.find('=');
+    if (equals != std::string::npos) entries[text.substr(0, equals)] = text.substr(equals + 1);
+  }
+  ::pclose(pipe);
+  return entries;
+}
+
+// Frames 24-47 at 24 fps are timeline time 1.0-2.0 s; with the audio starting 0.5 s after time
+// 0, the first frame is the song's 0.5 s and its burst at 1.0 s is heard 0.5 s into the video.
+// A negative offset skips into the song: from frame 0 with -0.25 s, the burst is at 0.75 s.
+TEST(Encode, AudioUnderTheFramesKeepsTheirTime) {
+  TempDir dir;
+  const std::filesystem::path song = writeSong(dir);
+  for (int i = 0; i < 24; ++i) {
+    writePng(dir / ("f_00" + std::to_string(24 + i) + ".png"), 128);
+    writePng(dir / ("g_00" + std::string(i < 10 ? "0" : "") + std::to_string(i) + ".png"), 128);
+  }
+  const CommandResult mp4 =
+      runFracaleido("encode " + shellQuoted(dir / "f_####.png") + " -o " + shellQuoted(dir / "film.mp4") +
+                        " --fps 24 --audio " + shellQuoted(song) + " --audio-offset 0.5s",
+                    kNoOcio);
+  ASSERT_EQ(mp4.exitCode, 0) << mp4.err;
+  std::map<std::string, std::string> sound = probeAudio(dir / "film.mp4");
+  EXPECT_EQ(sound["codec_name"], "aac");
+  EXPECT_EQ(sound["sample_rate"], "48000");
+  EXPECT_EQ(sound["channels"], "2");
+  EXPECT_NEAR(std::stod(sound["duration"]), 1.0, 1 / 24.0);
+  EXPECT_EQ(output::testing::probe(dir / "film.mp4")["nb_read_frames"], "24");
+  EXPECT_NEAR(firstSound(dir / "film.mp4"), 0.5, 0.002);  // a frame is 0.042 s
+
+  const CommandResult mov =
+      runFracaleido("encode " + shellQuoted(dir / "g_####.png") + " -o " + shellQuoted(dir / "film.mov") +
+                        " --fps 24 --audio " + shellQuoted(song) + " --audio-offset=-0.25s",
+                    kNoOcio);
+  ASSERT_EQ(mov.exitCode, 0) << mov.err;
+  sound = probeAudio(dir / "film.mov");
+  EXPECT_EQ(sound["codec_name"], "pcm_s24le");
+  EXPECT_EQ(sound["channels"], "2");
+  EXPECT_NEAR(std::stod(sound["duration"]), 1.0, 1 / 24.0);
+  EXPECT_NEAR(firstSound(dir / "film.mov"), 0.75, 0.002);
+}
+
+TEST(Encode, AudioMistakesExitTwoAndWriteNothing) {
+  TempDir dir;
+  writePng(dir / "f_0000.png", 128);
+  writePng(dir / "f_0001.png", 128);
+  const std::filesystem::path song = writeSong(dir);
+  const std::string frames = "encode " + shellQuoted(dir / "f_####.png");
+  const std::string toVideo = frames + " -o " + shellQuoted(dir / "film.mp4");
+  struct Case {
+    std::string arguments, message;
+  };
+  const Case cases[] = {
+      {toVideo + " --audio " + shellQuoted(dir / "song.flac"),
+       "fracaleido: error: --audio: " + (dir / "song.flac").string() + ": cannot open: No such file or directory\n"},
+      {toVideo + " --audio " + shellQuoted(dir / "f_0000.png"), ""},  // an image, no audio in it
+      {frames + " -o " + shellQuoted(dir / "still.png") + " --audio " + shellQuoted(song),
+       "fracaleido: error: --audio: is for a video output (.mp4, .mov or .mkv), not '" + (dir / "still.png").string() +
+           "'\n"},
+      {toVideo + " --audio-offset 1s",
+       "fracaleido: error: --audio-offset: needs --audio: it says when the soundtrack starts\n"},
+      {toVideo + " --audio " + shellQuoted(song) + " --audio-offset soon",
+       "fracaleido: error: --audio-offset: expected seconds such as 1.5s or -2s, got 'soon'\n"},
+  };
+  for (const Case& c : cases) {
+    const CommandResult result = runFracaleido(c.arguments, kNoOcio);
+    EXPECT_EQ(result.exitCode, 2) << c.arguments << ": " << result.err;
+    if (!c.message.empty()) {
+      EXPECT_EQ(result.err, c.message) << c.arguments;
+    }
+    EXPECT_EQ(fileCount(dir.path()), 3u) << c.arguments;  // the two frames and the song: nothing written
+  }
 }
 
 }  // namespace
