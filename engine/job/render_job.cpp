@@ -7,6 +7,7 @@
 #include <memory>
 #include <system_error>
 
+#include "audio/audio_file.h"
 #include "core/errors.h"
 #include "core/version.h"
 #include "job/camera_metadata.h"
@@ -140,6 +141,23 @@ void keepTheDuration(output::VideoOptions& video, const std::vector<int>& frames
   }
 }
 
+// The timeline's `audio:` under the video, from the audio's time at the first frame. A stepped
+// video (keepTheDuration) lasts as long as the timeline, so the sound at its own speed stays in
+// step. A baked timeline whose file is not on this node (a farm's) renders silent, with a warning.
+void addSoundtrack(output::VideoOptions& video, const timeline::Timeline& timeline, const std::vector<int>& frames,
+                   const RenderCallbacks& callbacks) {
+  if (!timeline.audio || frames.empty()) return;
+  const timeline::AudioSettings& audio = *timeline.audio;
+  if (!audio.available) {
+    if (callbacks.warning)
+      callbacks.warning(timeline::Warning{FileLoc{timeline.displayPath}, "audio.file",
+                                          audio.file.value + " is not here, so the video has no soundtrack"}
+                            .text());
+    return;
+  }
+  video.soundtrack = output::Soundtrack{audio.path, audio.audioTime(timeline::frameTime(timeline, frames.front()))};
+}
+
 // A device or driver failure while rendering `frame`. The frames already handed to the writer
 // are still written (each atomically), so an image sequence keeps every finished frame and
 // `--resume` renders the rest; a video is abandoned (the writer's destructor drains it and the
@@ -179,6 +197,7 @@ RenderResult renderSequence(const RenderRequest& request, const RenderCallbacks&
     output::refuseToReplace(request.output, request.existing == ExistingFrames::Overwrite);
     video = videoOptions(request, timeline, colors);
     keepTheDuration(*video, asked, request.output, callbacks);
+    addSoundtrack(*video, timeline, asked, callbacks);
   }
   if (callbacks.warning) {
     for (const timeline::Warning& w : timeline.warnings) callbacks.warning(w.text());
@@ -214,8 +233,13 @@ RenderResult renderSequence(const RenderRequest& request, const RenderCallbacks&
         *pattern, colors,
         ImageSequenceSink::Settings{request.displayBits, kVersion, timeline.contentHash, timeline.displayPath,
                                     timeline.output.fps.value});
-  else
-    sink = std::make_unique<VideoSink>(request.output, *video, colors);
+  else {
+    try {
+      sink = std::make_unique<VideoSink>(request.output, *video, colors);
+    } catch (const audio::AudioFileError& error) {  // the soundtrack, decoded before anything is written
+      throw InputError(timeline.audio->file.loc, "audio.file", timeline.audio->path.string() + ": " + error.what());
+    }
+  }
   // Progress is reported from the writer thread; `result` is read back only after finish().
   const Clock::time_point renderingBegan = Clock::now();
   Clock::time_point previousWritten = renderingBegan;
