@@ -19,7 +19,7 @@ add_dependencies(bad_input_corpus_tests fracaleido)
 fracaleido_test(sweep_cli_tests SOURCES sweep_cli_test.cpp LIBS fracaleido_core OpenImageIO::OpenImageIO LABEL gpu)
 add_dependencies(sweep_cli_tests fracaleido)
 # `fracaleido audio` and `bake-audio` (the baked render on lavapipe).
-fracaleido_test(audio_cli_tests SOURCES audio_cli_test.cpp LIBS fracaleido_core OpenImageIO::OpenImageIO LABEL gpu)
+fracaleido_test(audio_cli_tests SOURCES audio_cli_test.cpp LIBS fracaleido_core fracaleido_audio OpenImageIO::OpenImageIO LABEL gpu)
 add_dependencies(audio_cli_tests fracaleido)
 # app/allocator.cpp's jemalloc settings, linked here as the executable links them.
 if(FRACALEIDO_JEMALLOC)

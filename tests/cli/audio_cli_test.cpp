@@ -4,12 +4,14 @@
 #include <OpenImageIO/imagebuf.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "../audio/test_tones.h"
+#include "audio/audio_file.h"
 #include "run_command.h"
 
 namespace fracaleido::testing {
@@ -115,6 +117,55 @@ TEST_F(AudioCli, TheBakedTimelineEvaluatesAndRendersAsTheDrivenOne) {
   EXPECT_NE(changed.err.find("error: audio.sha256: song.wav has changed since this timeline was baked"),
             std::string::npos)
       << changed.err;
+}
+
+// The sync a user checks by ear: the audio sample of the bass burst plays with the frame where
+// the scale jumps. Frames 6-41 of a timeline whose audio starts 0.25 s in.
+TEST_F(AudioCli, TheVideoCarriesTheSoundtrackInSyncWithTheDrivenFrames) {
+  std::string text = kTimeline;
+  text.replace(text.find("audio: {file: song.wav}"), 23, "audio: {file: song.wav, offset: 0.25s}");
+  std::ofstream(dir_ / "offset.yaml") << text;
+  const CommandResult render = runFracaleido("render " + at("offset.yaml") + " --frames 6-41 -o " + at("film.mp4"));
+  ASSERT_EQ(render.exitCode, 0) << render.err;
+
+  // ffprobe: an AAC stream as long as the 36 frames (1.5 s), starting with the video.
+  const CommandResult probe = [&] {
+    CommandResult r;
+    const std::string out = at("probe.txt");
+    r.exitCode = std::system(("ffprobe -v error -select_streams a -show_entries stream=codec_name,start_time,duration "
+                              "-of default=nw=1 " +
+                              at("film.mp4") + " > " + out)
+                                 .c_str());
+    r.out = readWholeFile(out);
+    return r;
+  }();
+  ASSERT_EQ(probe.exitCode, 0);
+  EXPECT_NE(probe.out.find("codec_name=aac"), std::string::npos) << probe.out;
+  EXPECT_NE(probe.out.find("start_time=0.000000"), std::string::npos) << probe.out;
+  const size_t d = probe.out.find("duration=");
+  ASSERT_NE(d, std::string::npos) << probe.out;
+  EXPECT_NEAR(std::stod(probe.out.substr(d + 9)), 1.5, 1.0 / 24);
+
+  // The frame where the drive lifts the scale (eval, in the timeline's frame numbers).
+  int jump = -1;
+  for (int f = 6; f <= 41 && jump < 0; ++f) {
+    const CommandResult eval = runFracaleido("eval " + at("offset.yaml") + " --frame " + std::to_string(f));
+    ASSERT_EQ(eval.exitCode, 0) << eval.err;
+    const size_t at = eval.out.find("\"scale\": ");
+    if (std::stod(eval.out.substr(at + 9)) > 2.2) jump = f;
+  }
+  ASSERT_GE(jump, 0);
+  EXPECT_NEAR(jump, 18, 1);  // the burst at audio 0.5 s is timeline 0.75 s
+  // In the video, that frame is shown at (jump - 6) / 24 s; the burst's first loud sample must
+  // play within a frame of it.
+  const audio::AudioClip heard = audio::decodeAudioFile(dir_ / "film.mp4");
+  const std::vector<float> mono = heard.mono();
+  size_t first = 0;
+  while (first < mono.size() && std::abs(mono[first]) < 0.1f) ++first;
+  ASSERT_LT(first, mono.size());
+  const double burstInVideo = static_cast<double>(first) / heard.sampleRate;
+  EXPECT_NEAR(burstInVideo, 0.5, 0.005);
+  EXPECT_NEAR((jump - 6) / 24.0, burstInVideo, 1.0 / 24);
 }
 
 TEST_F(AudioCli, RefusalsExitTwoAndWriteNothing) {
