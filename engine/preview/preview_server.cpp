@@ -109,6 +109,45 @@ struct PreviewServer::State {
     return json;
   }
 
+  // The camera path for the page's views from above and from the side: the position and look_at
+  // at every frame (every n-th past 2000), the axis the camera's up points along at time 0, and
+  // the path-safety stretches. Made once per generation (the safety check costs a DE per sample).
+  std::optional<std::pair<uint64_t, std::string>> pathCache;
+
+  std::string pathJson() {
+    const timeline::Timeline* timeline = document.timeline();
+    if (!timeline) return "";
+    if (pathCache && pathCache->first == document.generation()) return pathCache->second;
+    const int frames = timeline::frameCount(*timeline);
+    const int step = std::max(1, (frames + 1999) / 2000);
+    const auto vec = [](const glm::vec3& v) {
+      return "[" + shortestNumber(v.x) + ", " + shortestNumber(v.y) + ", " + shortestNumber(v.z) + "]";
+    };
+    std::string positions, lookAts;
+    int up = 1;
+    for (int f = 0; f < frames; f += step) {
+      const scene::FrameState state = timeline::evaluate(*timeline, timeline::frameTime(*timeline, f));
+      if (f == 0) {
+        const glm::vec3 a = glm::abs(state.camera.up);
+        up = a.z >= a.x && a.z >= a.y ? 2 : a.y >= a.x ? 1 : 0;
+      }
+      positions += (f ? ", " : "") + vec(state.camera.position);
+      lookAts += (f ? ", " : "") + vec(state.camera.lookAt);
+    }
+    std::string warnings;
+    for (const timeline::PathStretch& p : timeline::cameraPathStretches(*timeline))
+      warnings += std::string(warnings.empty() ? "" : ", ") + "{\"first\": " + std::to_string(p.firstFrame) +
+                  ", \"last\": " + std::to_string(p.lastFrame) + ", \"closest\": " + shortestNumber(p.closestTime) +
+                  ", \"inside\": " + (p.inside ? "true" : "false") + ", \"text\": " + jsonString(p.warning.text()) +
+                  "}";
+    std::string json = "{\"generation\": " + std::to_string(document.generation()) +
+                       ", \"frames\": " + std::to_string(frames) + ", \"step\": " + std::to_string(step) +
+                       ", \"up\": " + std::to_string(up) + ",\n \"positions\": [" + positions + "],\n \"lookAts\": [" +
+                       lookAts + "],\n \"warnings\": [" + warnings + "]}\n";
+    pathCache = {document.generation(), json};
+    return json;
+  }
+
   // Runs an edit of the file; its refusals become the page's messages.
   void editFile(httplib::Response& response, const std::function<void()>& edit) {
     try {
@@ -229,6 +268,15 @@ struct PreviewServer::State {
         response.set_content("{\"distance\": " + shortestNumber(distance) + ", \"target\": " +
                                  shortestNumber(glm::distance(state.camera.position, state.camera.lookAt)) + "}\n",
                              "application/json");
+      } catch (const InputError& e) {
+        refuse(response, 422, e.what());
+      }
+    });
+    server.Get("/api/path", [this](const httplib::Request&, httplib::Response& response) {
+      std::lock_guard lock(mutex);
+      if (!document.timeline()) return refuse(response, 409, document.error());
+      try {
+        response.set_content(pathJson(), "application/json");
       } catch (const InputError& e) {
         refuse(response, 422, e.what());
       }

@@ -12,6 +12,8 @@
 //   POST /api/override       form path=P&value=V, repeatable (one path, no value: remove it); 400
 //                            with the message
 //   GET  /api/distance?t=S   {"distance": the DE at the camera, "target": |look_at - position|}
+//   GET  /api/path           the camera's position and look_at per frame, the up axis, and the
+//                            path-safety stretches {first, last, closest, inside, text}
 //   POST /api/reset          every override removed
 //   POST /api/write          the overrides written into the file (only their values' text), then
 //                            removed; 409 when the file changed on disk since it was read

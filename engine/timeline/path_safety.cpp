@@ -133,8 +133,12 @@ std::string Warning::text() const {
   return (where.empty() ? "" : where + ": ") + "warning: " + rest;
 }
 
-std::vector<Warning> cameraPathWarnings(const Timeline& timeline) {
-  std::vector<Warning> warnings;
+std::vector<PathStretch> cameraPathStretches(const Timeline& timeline) {
+  std::vector<PathStretch> stretches;
+  const auto close = [&](const Stretch& s) {
+    stretches.push_back({s.first.frame, s.last.frame, s.first.time, s.last.time, s.closest.time, s.closest.pixels() < 1,
+                         warningFor(timeline, s)});
+  };
   std::optional<Stretch> open;
   for (const Sample& sample : samplePath(timeline)) {
     if (sample.pixels() < kClosePixels) {
@@ -143,10 +147,16 @@ std::vector<Warning> cameraPathWarnings(const Timeline& timeline) {
       if (sample.pixels() < open->closest.pixels()) open->closest = sample;
       continue;
     }
-    if (open) warnings.push_back(warningFor(timeline, *open));
+    if (open) close(*open);
     open.reset();
   }
-  if (open) warnings.push_back(warningFor(timeline, *open));
+  if (open) close(*open);
+  return stretches;
+}
+
+std::vector<Warning> cameraPathWarnings(const Timeline& timeline) {
+  std::vector<Warning> warnings;
+  for (const PathStretch& s : cameraPathStretches(timeline)) warnings.push_back(s.warning);
   return warnings;
 }
 

@@ -363,4 +363,13 @@ std::string evaluatedJson(const Timeline& timeline, double timeSeconds);
 // throws (validate the timeline first).
 std::vector<Warning> cameraPathWarnings(const Timeline& timeline);
 
+// The stretches behind those warnings, for drawing them (`fracaleido preview`'s path views).
+struct PathStretch {
+  int firstFrame = 0, lastFrame = 0;
+  double firstTime = 0, lastTime = 0, closestTime = 0;
+  bool inside = false;  // closer than one pixel's cone width: the camera enters the fractal
+  Warning warning;
+};
+std::vector<PathStretch> cameraPathStretches(const Timeline& timeline);
+
 }  // namespace fracaleido::timeline

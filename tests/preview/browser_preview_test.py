@@ -69,7 +69,7 @@ try:
     options = Options()
     options.add_argument("--headless=new")
     options.add_argument("--no-sandbox")
-    options.add_argument("--window-size=1400,820")
+    options.add_argument("--window-size=1400,1000")
     driver = webdriver.Chrome(service=Service("/usr/bin/chromedriver"), options=options)
     driver.get(url)
     shown = lambda: driver.execute_script("return window.fracaleidoPreview && window.fracaleidoPreview.shown")
@@ -78,6 +78,22 @@ try:
     print("first picture: level %d, %dx%d" % (first["level"], first["width"], first["height"]))
     if (first["width"], first["height"]) != (320, 180):
         sys.exit("the picture is %dx%d, not the preview size" % (first["width"], first["height"]))
+
+    # The camera path from above and from the side: drawn, one position per frame, no warning.
+    painted = """
+        const c = document.getElementById(arguments[0]), d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+        let n = 0, red = 0;
+        for (let i = 0; i < d.length; i += 4) if (d[i + 3] > 0) { ++n; if (d[i] > 180 && d[i + 1] < 140) ++red; }
+        return [n, red];"""
+    path = wait_for("the camera path", lambda: driver.execute_script("return window.fracaleidoPreview.path"))
+    if len(path["positions"]) != driver.execute_script("return window.fracaleidoPreview.info.frames"):
+        sys.exit("the path has %d positions, not one per frame" % len(path["positions"]))
+    for view in ("above", "side"):
+        if driver.execute_script(painted, view)[0] < 30:
+            sys.exit("the camera path from %s is not drawn" % view)
+    if path["warnings"] or driver.find_element("id", "pathwarnings").text:
+        sys.exit("path warnings for a camera that stays clear: %r" % path["warnings"])
+    print("camera path: %d positions, drawn from above and from the side, no warning" % len(path["positions"]))
 
     # Scrub to frame 90 (3 s): the sphere fold's radius has moved, so has the picture.
     driver.execute_script("const t = document.getElementById('time'); t.value = 90;"
@@ -142,6 +158,21 @@ try:
     print("camera: orbited by a drag, dollied by the wheel from %s to %s" % (position, moved_to))
     driver.find_element("id", "reset").click()
     wait_for("the overrides to go", lambda: driver.find_element("id", "overrides").text == "")
+
+    # A camera inside the fractal: the path views mark it and say so.
+    driver.execute_script("""fetch('/api/override', {method: 'POST', credentials: 'same-origin',
+        headers: {'Content-Type': 'application/x-www-form-urlencoded'},
+        body: 'path=camera.position&value=' + encodeURIComponent('[0.5, 0.5, 0.5]')});""")
+    warning = wait_for("the path warning", lambda: "enters the fractal" in
+                       (t := driver.find_element("id", "pathwarnings").text) and t)
+    if driver.execute_script(painted, "above")[1] == 0 and driver.execute_script(painted, "side")[1] == 0:
+        sys.exit("the path views do not mark the warned stretch in red")
+    print("path warning shown: %s" % warning.splitlines()[0][:100])
+    if SHOTS:
+        driver.save_screenshot(os.path.join(SHOTS, "preview-path-warning.png"))
+    driver.find_element("id", "reset").click()
+    wait_for("the overrides to go", lambda: driver.find_element("id", "overrides").text == "")
+    wait_for("the warning to go", lambda: driver.find_element("id", "pathwarnings").text == "")
 
     # A broken save: its location is shown, the last picture stays.
     with open(timeline, "w") as f:

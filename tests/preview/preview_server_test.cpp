@@ -274,3 +274,34 @@ TEST(PreviewServer, TheCameraMovesAsOneOverrideAndTheDollyKnowsTheDistance) {
 }
 
 }  // namespace fracaleido::preview
+
+namespace fracaleido::preview {
+
+// The path views' data: a position and look_at per frame, the up axis, and the stretch where
+// a camera flown through the fractal's middle enters it (the same stretch `validate` warns of).
+TEST(PreviewServer, ThePathHasEveryFrameAndItsSafetyStretches) {
+  Session s;
+  const auto clear = s.get("/api/path");
+  ASSERT_EQ(clear->status, 200) << clear->body;
+  EXPECT_NE(clear->body.find(R"("frames": 8, "step": 1, "up": 2)"), std::string::npos) << clear->body;
+  EXPECT_NE(clear->body.find(R"("warnings": []})"), std::string::npos) << clear->body;
+  size_t positions = 0;
+  const std::string list = clear->body.substr(clear->body.find("\"positions\""));
+  for (size_t at = list.find('['); at < list.find("]]"); at = list.find('[', at + 1)) ++positions;
+  EXPECT_EQ(positions, 1u + 8u) << "the list's own bracket and one per frame";
+
+  // Through the middle: from (-3, 0, 0) to (3, 0, 0), looking ahead.
+  ASSERT_EQ(
+      s.post("/api/override",
+             "path=camera.position&value={keys: [{frame: 0, value: [-3, 0, 0]}, {frame: 7, value: [3, 0, "
+             "0]}]}&path=camera.look_at&value={keys: [{frame: 0, value: [0, 0, 0]}, {frame: 7, value: [6, 0, 0]}]}")
+          ->status,
+      200);
+  const auto through = s.get("/api/path");
+  ASSERT_EQ(through->status, 200) << through->body;
+  EXPECT_NE(through->body.find(R"("inside": true)"), std::string::npos) << through->body;
+  EXPECT_NE(through->body.find("the camera enters the fractal"), std::string::npos) << through->body;
+  EXPECT_NE(through->body.find(R"("positions": [[-3, 0, 0], )"), std::string::npos) << through->body;
+}
+
+}  // namespace fracaleido::preview
