@@ -2,31 +2,36 @@
 
 #include <fftw3.h>
 
+#include <pthread.h>
+
 extern "C" {
 #include <aubio/aubio.h>
+extern pthread_mutex_t aubio_fftw_mutex;
 }
 
 #include <algorithm>
 #include <cmath>
 #include <memory>
-#include <mutex>
 #include <numbers>
 
 namespace fracaleido::audio {
 namespace {
 
-// FFTW's planner is not thread-safe; execution of a plan is.
-std::mutex& plannerMutex() {
-  static std::mutex mutex;
-  return mutex;
-}
+// FFTW's planner is not thread-safe (execution of a plan is), and aubio plans on the same
+// library under its own mutex, which libaubio exports but no header declares: plan under that.
+struct PlannerLock {
+  PlannerLock() { pthread_mutex_lock(&aubio_fftw_mutex); }
+  ~PlannerLock() { pthread_mutex_unlock(&aubio_fftw_mutex); }
+  PlannerLock(const PlannerLock&) = delete;
+  PlannerLock& operator=(const PlannerLock&) = delete;
+};
 
 struct FftwfFree {
   void operator()(void* p) const { fftwf_free(p); }
 };
 struct PlanDestroy {
   void operator()(fftwf_plan_s* plan) const {
-    const std::lock_guard lock(plannerMutex());
+    const PlannerLock lock;
     fftwf_destroy_plan(plan);
   }
 };
@@ -51,9 +56,15 @@ std::pair<int, int> binsOf(double lowHz, double highHz, int sampleRate, int wind
 
 }  // namespace
 
+// The power of two nearest to `seconds` of samples (in log terms), at least 256.
+static int nearestPowerOfTwo(double seconds, int sampleRate) {
+  int size = 256;
+  while (size * 1.41421356 < seconds * sampleRate) size *= 2;
+  return size;
+}
+
 AnalysisGrid analysisGrid(int sampleRate) {
-  int window = 256;
-  while (window < 0.043 * sampleRate) window *= 2;
+  const int window = nearestPowerOfTwo(0.043, sampleRate);
   return {window, window / 8};
 }
 
@@ -66,7 +77,7 @@ Series bandAmplitude(const std::vector<float>& mono, int sampleRate, double lowH
       static_cast<fftwf_complex*>(fftwf_malloc(sizeof(fftwf_complex) * static_cast<size_t>(n / 2 + 1))));
   std::unique_ptr<fftwf_plan_s, PlanDestroy> plan;
   {
-    const std::lock_guard lock(plannerMutex());
+    const PlannerLock lock;
     plan.reset(fftwf_plan_dft_r2c_1d(n, in.get(), out.get(), FFTW_ESTIMATE));
   }
   const auto [first, last] = binsOf(lowHz, highHz, sampleRate, n);
@@ -145,7 +156,7 @@ std::vector<double> detectOnsets(const Series& amplitude, double threshold) {
   ptrdiff_t lastOnset = -gap;
   for (ptrdiff_t j = 1; j < n; ++j) {
     const double f = flux[static_cast<size_t>(j)];
-    if (f < threshold || j - lastOnset < gap) continue;
+    if (f <= 0 || f < threshold || j - lastOnset < gap) continue;
     bool isPeak = true;
     double sum = 0;
     ptrdiff_t count = 0;
@@ -164,8 +175,7 @@ std::vector<double> detectOnsets(const Series& amplitude, double threshold) {
 std::vector<double> detectBeats(const std::vector<float>& mono, int sampleRate) {
   // aubio's tempo model is tuned for 1024-sample windows at 44.1 kHz (about 23 ms): keep that
   // duration at other rates, or its range of tempi shifts (at 22.05 kHz it locks on a third).
-  uint_t kWindow = 256;
-  while (kWindow < 0.02 * sampleRate) kWindow *= 2;
+  const auto kWindow = static_cast<uint_t>(nearestPowerOfTwo(0.023, sampleRate));
   const uint_t kHop = kWindow / 2;
   struct TempoDelete {
     void operator()(aubio_tempo_t* t) const { del_aubio_tempo(t); }
@@ -180,12 +190,16 @@ std::vector<double> detectBeats(const std::vector<float>& mono, int sampleRate) 
   if (!tempo || !in || !out) return beats;
   // A beat is reported as its position within the hop, which is 0 for a beat on the hop's first
   // sample: a new last-beat time is the reliable sign.
-  uint_t lastBeat = 0;
+  uint_t lastBeat = 0, silentRun = 0;
   for (size_t start = 0; start < mono.size(); start += kHop) {
     for (uint_t i = 0; i < kHop; ++i) in->data[i] = start + i < mono.size() ? mono[start + i] : 0.0f;
     aubio_tempo_do(tempo.get(), in.get(), out.get());
     const uint_t beat = aubio_tempo_get_last(tempo.get());
-    if (beat != lastBeat) beats.push_back(static_cast<double>(aubio_tempo_get_last_s(tempo.get())));
+    // In a silent break aubio keeps its clock running: no beat is heard there. (The gaps between
+    // the hits of a beat are silent too, so only a second of silence counts as a break.)
+    silentRun = aubio_silence_detection(in.get(), aubio_tempo_get_silence(tempo.get())) != 0 ? silentRun + kHop : 0;
+    const bool inBreak = silentRun > static_cast<uint_t>(sampleRate);
+    if (beat != lastBeat && !inBreak) beats.push_back(static_cast<double>(aubio_tempo_get_last_s(tempo.get())));
     lastBeat = beat;
   }
   return beats;

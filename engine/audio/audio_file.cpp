@@ -4,6 +4,8 @@ extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
 #include <libavutil/channel_layout.h>
+#include <libavutil/dict.h>
+#include <libavutil/log.h>
 #include <libavutil/opt.h>
 #include <libavutil/sha.h>
 #include <libswresample/swresample.h>
@@ -14,6 +16,7 @@ extern "C" {
 #include <cstring>
 #include <fstream>
 #include <memory>
+#include <optional>
 
 namespace fracaleido::audio {
 namespace {
@@ -40,20 +43,36 @@ struct FrameDeleter {
   void operator()(AVFrame* frame) const { av_frame_free(&frame); }
 };
 
-// Converts each decoded frame to packed float with the same rate and layout.
+// Converts decoded frames to packed float at their own rate and layout, set by the first frame
+// (a decoder may learn the layout only from the stream's first packet).
 class FloatConverter {
  public:
-  explicit FloatConverter(AVCodecContext& codec) {
+  explicit FloatConverter(const AVFrame& first) {
+    format_ = first.format;
+    rate_ = first.sample_rate;
+    av_channel_layout_copy(&layout_, &first.ch_layout);
+    channels_ = layout_.nb_channels;
+    if (rate_ <= 0 || channels_ <= 0) throw AudioFileError("has no sample rate or no channels");
     SwrContext* context = nullptr;
     // libswresample 4.7 takes the layouts as non-const pointers; it only reads them.
-    const int status = swr_alloc_set_opts2(&context, &codec.ch_layout, AV_SAMPLE_FMT_FLT, codec.sample_rate,
-                                           &codec.ch_layout, codec.sample_fmt, codec.sample_rate, 0, nullptr);
+    const int status = swr_alloc_set_opts2(&context, &layout_, AV_SAMPLE_FMT_FLT, rate_, &layout_,
+                                           static_cast<AVSampleFormat>(format_), rate_, 0, nullptr);
     resampler_.reset(context);
     if (status < 0 || swr_init(context) < 0) throw AudioFileError("cannot convert its samples: " + averror(status));
-    channels_ = codec.ch_layout.nb_channels;
   }
+  ~FloatConverter() { av_channel_layout_uninit(&layout_); }
+  FloatConverter(const FloatConverter&) = delete;
+  FloatConverter& operator=(const FloatConverter&) = delete;
+
+  int rate() const { return rate_; }
+  const AVChannelLayout& layout() const { return layout_; }
 
   void append(const AVFrame& frame, std::vector<float>& out) {
+    // The converter reads the planes the stream began with: a stream that changes its format
+    // on the way (a capture going from 5.1 to stereo) would be read past its planes.
+    if (frame.format != format_ || frame.sample_rate != rate_ ||
+        av_channel_layout_compare(&frame.ch_layout, &layout_) != 0)
+      throw AudioFileError("changes its sample format, rate or channels part-way (convert it to one format first)");
     const size_t start = out.size();
     out.resize(start + static_cast<size_t>(frame.nb_samples) * static_cast<size_t>(channels_));
     auto* target = reinterpret_cast<uint8_t*>(out.data() + start);
@@ -66,7 +85,25 @@ class FloatConverter {
  private:
   std::unique_ptr<SwrContext, ResamplerDeleter> resampler_;
   int channels_ = 0;
+  int format_ = 0;
+  int rate_ = 0;
+  AVChannelLayout layout_{};
 };
+
+// libav's name of a layout; a WAV without a channel mask has no order ("2 channels"): the
+// usual one for its count then.
+std::string layoutName(const AVChannelLayout& layout) {
+  AVChannelLayout named{};
+  if (layout.order == AV_CHANNEL_ORDER_UNSPEC)
+    av_channel_layout_default(&named, layout.nb_channels);
+  else
+    av_channel_layout_copy(&named, &layout);
+  std::array<char, 64> text{};
+  std::string name;
+  if (av_channel_layout_describe(&named, text.data(), text.size()) > 0) name = text.data();
+  av_channel_layout_uninit(&named);
+  return name;
+}
 
 }  // namespace
 
@@ -82,9 +119,15 @@ std::vector<float> AudioClip::mono() const {
 }
 
 AudioClip decodeAudioFile(const std::filesystem::path& path) {
+  // Our messages say what went wrong; libav's own lines would only repeat them on stderr.
+  av_log_set_level(AV_LOG_QUIET);
   AVFormatContext* opened = nullptr;
-  if (const int status = avformat_open_input(&opened, path.c_str(), nullptr, nullptr); status < 0)
-    throw AudioFileError("cannot open: " + averror(status));
+  // Local files only: a playlist format (HLS, concat) must not reach out to other protocols.
+  AVDictionary* options = nullptr;
+  av_dict_set(&options, "protocol_whitelist", "file", 0);
+  const int openStatus = avformat_open_input(&opened, path.c_str(), nullptr, &options);
+  av_dict_free(&options);
+  if (openStatus < 0) throw AudioFileError("cannot open: " + averror(openStatus));
   const std::unique_ptr<AVFormatContext, InputDeleter> input(opened);
   if (const int status = avformat_find_stream_info(input.get(), nullptr); status < 0)
     throw AudioFileError("cannot read its streams: " + averror(status));
@@ -94,26 +137,12 @@ AudioClip decodeAudioFile(const std::filesystem::path& path) {
   if (stream < 0 || !decoder) throw AudioFileError("has no audio stream libav can decode");
   const std::unique_ptr<AVCodecContext, CodecDeleter> codec(avcodec_alloc_context3(decoder));
   if (!codec) throw AudioFileError("cannot allocate a decoder");
+  codec->pkt_timebase = input->streams[stream]->time_base;
   if (avcodec_parameters_to_context(codec.get(), input->streams[stream]->codecpar) < 0 ||
       avcodec_open2(codec.get(), decoder, nullptr) < 0)
     throw AudioFileError(std::string("cannot open its ") + decoder->name + " decoder");
-  if (codec->sample_rate <= 0 || codec->ch_layout.nb_channels <= 0)
-    throw AudioFileError("has no sample rate or no channels");
-
   AudioClip clip;
-  clip.sampleRate = codec->sample_rate;
-  clip.channels = codec->ch_layout.nb_channels;
-  // A WAV without a channel mask has no order ("2 channels"): take the usual one for its count.
-  AVChannelLayout named{};
-  if (codec->ch_layout.order == AV_CHANNEL_ORDER_UNSPEC)
-    av_channel_layout_default(&named, clip.channels);
-  else
-    av_channel_layout_copy(&named, &codec->ch_layout);
-  std::array<char, 64> layout{};
-  if (av_channel_layout_describe(&named, layout.data(), layout.size()) > 0) clip.channelLayout = layout.data();
-  av_channel_layout_uninit(&named);
-
-  FloatConverter converter(*codec);
+  std::optional<FloatConverter> converter;
   const std::unique_ptr<AVPacket, PacketDeleter> packet(av_packet_alloc());
   const std::unique_ptr<AVFrame, FrameDeleter> frame(av_frame_alloc());
   const auto drain = [&] {
@@ -121,7 +150,8 @@ AudioClip decodeAudioFile(const std::filesystem::path& path) {
       const int status = avcodec_receive_frame(codec.get(), frame.get());
       if (status == AVERROR(EAGAIN) || status == AVERROR_EOF) return;
       if (status < 0) throw AudioFileError("cannot decode: " + averror(status));
-      converter.append(*frame, clip.interleaved);
+      if (!converter) converter.emplace(*frame);
+      converter->append(*frame, clip.interleaved);
       av_frame_unref(frame.get());
     }
   };
@@ -140,6 +170,10 @@ AudioClip decodeAudioFile(const std::filesystem::path& path) {
   }
   avcodec_send_packet(codec.get(), nullptr);
   drain();
+  if (!converter) throw AudioFileError("holds no audio samples");
+  clip.sampleRate = converter->rate();
+  clip.channels = converter->layout().nb_channels;
+  clip.channelLayout = layoutName(converter->layout());
   if (clip.frames() == 0) throw AudioFileError("holds no audio samples");
   return clip;
 }

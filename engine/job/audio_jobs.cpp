@@ -88,20 +88,25 @@ AudioPlotResult plotAudioDrives(const AudioPlotRequest& request) {
                std::to_string(result.lastFrame) + " at " + number(plot.fps) +
                " fps; grid lines at frames, brighter at seconds";
   if (t.audio->available) {
-    const std::shared_ptr<const audio::LoadedAudio> loaded = audio::loadAudio(t.audio->path);
+    std::shared_ptr<const audio::LoadedAudio> loaded;
+    try {
+      loaded = audio::loadAudio(t.audio->path);
+    } catch (const audio::AudioFileError& e) {
+      throw InputError(t.audio->file.loc, "audio.file", t.audio->file.value + ": " + e.what());
+    }
     const timeline::AudioSettings settings = *t.audio;
     plot.waveform = [loaded, settings](double from, double to) {
       const std::vector<float>& mono = loaded->mono();
       const double rate = loaded->clip().sampleRate;
-      const auto index = [&](double seconds) {
-        return static_cast<int64_t>(
-            std::clamp(std::floor(settings.audioTime(seconds) * rate), 0.0, static_cast<double>(mono.size())));
-      };
-      const int64_t a = index(from), b = std::max(index(to), a + 1);
-      if (a >= static_cast<int64_t>(mono.size())) return std::pair<float, float>{0, 0};
-      const auto [low, high] =
-          std::minmax_element(mono.begin() + a, mono.begin() + std::min<int64_t>(b, static_cast<int64_t>(mono.size())));
-      return std::pair<float, float>{*low, *high};
+      const double a = settings.audioTime(from) * rate, b = settings.audioTime(to) * rate;
+      // Silence where the audio has not started or has ended.
+      if (b <= 0 || a >= static_cast<double>(mono.size())) return std::pair<float, float>{0, 0};
+      const auto first = static_cast<size_t>(std::max(0.0, std::floor(a)));
+      const auto last = std::min(mono.size(), std::max(first + 1, static_cast<size_t>(std::ceil(b))));
+      const auto [low, high] = std::minmax_element(mono.begin() + static_cast<ptrdiff_t>(first),
+                                                   mono.begin() + static_cast<ptrdiff_t>(last));
+      // A lossy decoder's overshoot past full scale stays inside the strip.
+      return std::pair<float, float>{std::max(*low, -1.0f), std::min(*high, 1.0f)};
     };
   } else {
     plot.waveform = [](double, double) { return std::pair<float, float>{0, 0}; };

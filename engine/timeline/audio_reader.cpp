@@ -93,14 +93,19 @@ std::optional<AudioSettings> readAudioFirst(const YAML::Node& root, const FileLo
     context.audio.offsetSeconds = settings.offsetSeconds.value;
     context.audio.file = settings.file.value;
     context.audio.loc = map.loc;
+    context.audio.fileLoc = fileField->loc;
+    context.audio.path = settings.path;
     if (!there && settings.sha256) return settings;  // a baked timeline on a node without the file
     try {
-      context.audio.loaded = audio::loadAudio(settings.path);
       if (settings.sha256) {
+        // The hash first: a replaced file is "changed", whatever it now holds. A baked timeline
+        // is decoded only where a drive or a video reads it.
         const std::string actual = audio::sha256OfFile(settings.path);
         if (actual != settings.sha256->value)
           fail(*shaField, settings.file.value + " has changed since this timeline was baked: its SHA-256 is " + actual +
                               " (bake again, or put back the file it was baked from)");
+      } else {
+        context.audio.loaded = audio::loadAudio(settings.path);
       }
     } catch (const audio::AudioFileError& e) {
       fail(*fileField, settings.file.value + ": " + e.what());
@@ -118,10 +123,19 @@ std::shared_ptr<const AudioDrive> readAudioDrive(const Field& field, TrackValue 
   if (!field.node.IsMap())
     fail(field, "expected a drive such as {band: [60, 250], gain: 0.3}, got " + describe(field.node));
   if (!audio.written) fail(field, "an audio drive needs the timeline's audio: {file: song.flac} (at the top level)");
-  if (!audio.loaded)
-    fail(field, "reads the audio, but " + audio.file +
-                    " is not here (this baked timeline needs it only for its sound: bake the drive too)");
-  const audio::LoadedAudio& loaded = *audio.loaded;
+  std::shared_ptr<const audio::LoadedAudio> loadedAudio = audio.loaded;
+  if (!loadedAudio) {
+    std::error_code error;
+    if (!std::filesystem::exists(audio.path, error))
+      fail(field, "reads the audio, but " + audio.file +
+                      " is not here (this baked timeline needs it only for its sound: bake the drive too)");
+    try {
+      loadedAudio = audio::loadAudio(audio.path);  // cached: the next drive finds it decoded
+    } catch (const audio::AudioFileError& e) {
+      fail(audio.fileLoc, "audio.file", audio.file + ": " + e.what());
+    }
+  }
+  const audio::LoadedAudio& loaded = *loadedAudio;
 
   AudioDriveSettings settings;
   settings.offsetSeconds = audio.offsetSeconds;

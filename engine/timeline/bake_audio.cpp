@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+
 #include "audio/audio_file.h"
 #include "core/version.h"
 #include "timeline/override_tree.h"
@@ -52,6 +54,27 @@ YAML::Node bakedTrack(const DrivenValue& driven, const Timeline& timeline, int f
   return track;
 }
 
+// The baked text must read back and give the driven timeline's values at every frame. A value
+// the keys cannot hold (a direction driven to its opposite from one frame to the next, which a
+// track refuses) is refused here, at the drive, before anything is written.
+void checkBaked(const Timeline& driven, const std::string& text, const std::filesystem::path& output) {
+  Timeline baked;
+  try {
+    baked = parseTimeline(text, output.string());
+  } catch (const InputError& e) {
+    const auto d = std::find_if(driven.driven.begin(), driven.driven.end(),
+                                [&](const DrivenValue& v) { return e.key().rfind(v.path, 0) == 0; });
+    if (d == driven.driven.end())
+      throw InternalError(std::string("bake-audio: the baked timeline does not read: ") + e.what());
+    throw InputError(d->drive->loc(), d->path, "cannot be baked into keys: " + e.message());
+  }
+  for (int f = 0; f < frameCount(driven); ++f) {
+    const double t = frameTime(driven, f);
+    if (evaluatedJson(baked, t) != evaluatedJson(driven, t))
+      throw InternalError("bake-audio: the baked timeline differs from the driven one at frame " + std::to_string(f));
+  }
+}
+
 }  // namespace
 
 BakedTimeline bakeAudio(const std::filesystem::path& path, std::span<const Override> overrides,
@@ -75,6 +98,9 @@ BakedTimeline bakeAudio(const std::filesystem::path& path, std::span<const Overr
   for (const DrivenValue& driven : timeline.driven) {
     YAML::Node node = nodeAt(root, driven.path);
     node = bakedTrack(driven, timeline, baked.frames);
+    // The keys are where the camera is at each frame: re-timing them by arc length again would
+    // move it (and one frame is too few keys for a path).
+    if (driven.path == "camera.position" && root["camera"].IsMap()) root["camera"].remove("path");
     ++baked.drives;
   }
   YAML::Node audio = root["audio"];
@@ -83,7 +109,11 @@ BakedTimeline bakeAudio(const std::filesystem::path& path, std::span<const Overr
   std::error_code error;
   const std::filesystem::path relative = std::filesystem::relative(timeline.audio->path, folder, error);
   audio["file"] = (error || relative.empty() ? std::filesystem::absolute(timeline.audio->path) : relative).string();
-  audio["sha256"] = audio::sha256OfFile(timeline.audio->path);
+  try {
+    audio["sha256"] = audio::sha256OfFile(timeline.audio->path);
+  } catch (const audio::AudioFileError& e) {
+    throw InputError(timeline.audio->file.loc, "audio.file", timeline.audio->file.value + ": " + e.what());
+  }
 
   YAML::Emitter out;
   out << root;
@@ -92,6 +122,7 @@ BakedTimeline bakeAudio(const std::filesystem::path& path, std::span<const Overr
                " as keys at every frame.\n# The audio file is needed only for a video's sound; its SHA-256 is checked "
                "when it is there.\n" +
                out.c_str() + "\n";
+  checkBaked(timeline, baked.text, output);
   return baked;
 }
 

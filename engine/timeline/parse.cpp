@@ -1029,8 +1029,10 @@ Timeline parseTimeline(std::string_view yamlText, const std::string& displayPath
   if (!overrides.empty()) root = applyOverrides(root, locate(root, start, nullptr), overrides, context);
   context.fps = peekReadContext(root).fps;  // after the overrides: --set output.fps changes it
   const FileLoc rootLoc = locate(root, start, &context);
-  if (root.IsMap() && readVersionFirst(Field{root, "", rootLoc, &context}))
+  if (root.IsMap()) {
+    readVersionFirst(Field{root, "", rootLoc, &context});  // an unsupported version says so first
     timeline.audio = readAudioFirst(root, rootLoc, displayPath, context);
+  }
   readTimeline(Field{root, "", rootLoc, &context}, timeline);
   timeline.driven = std::move(context.driven);
   for (DrivenValue& driven : timeline.driven)  // camera.path re-timed the track after it was read

@@ -303,11 +303,9 @@ Param<T> readParamOf(const Field& field, const ValueReading& reading, T (*conver
   if (audioField && !valueField && !keysField)
     fail(field, "missing required key 'value' (what the audio drive adds to) or 'keys' (a track)");
   Param<T> param;
-  glm::dvec3 plain(0);
   if (valueField) {
     forEachEntry(field, kValueKeys, [](std::string_view, const Field&) {});  // unknown and repeated keys
-    plain = reading.readPlain(*valueField);
-    param = Param<T>(convert(plain), valueField->loc);
+    param = Param<T>(convert(reading.readPlain(*valueField)), valueField->loc);
   } else {
     std::shared_ptr<const Track> track = buildTrack(field, readWrittenTrack(field, reading), reading);
     param = Param<T>(convert(track->at(track->keys().front().timeSeconds)), field.loc);
@@ -315,7 +313,9 @@ Param<T> readParamOf(const Field& field, const ValueReading& reading, T (*conver
   }
   if (audioField) {
     param.drive = readAudioDrive(*audioField, reading.value, reading.rule, reading.components, field.path);
-    if (field.context) field.context->driven.push_back({field.path, param.track, plain, param.drive});
+    // The base as Param::at sees it: the value already rounded to its type, so a baked key is
+    // the very number the driven value is.
+    if (field.context) field.context->driven.push_back({field.path, param.track, glm::dvec3(param.value), param.drive});
   }
   return param;
 }

@@ -54,7 +54,9 @@ struct ReadContext {
     std::shared_ptr<const audio::LoadedAudio> loaded;  // nullptr: a baked timeline's file is missing
     double offsetSeconds = 0;
     std::string file;  // as written
-    FileLoc loc;       // of `audio:`
+    std::filesystem::path path;  // resolved
+    FileLoc loc;                 // of `audio:`
+    FileLoc fileLoc;             // of its `file:`
   };
   Audio audio;
   // Every value with an audio drive, as the readers find them (Timeline::driven).

@@ -2,6 +2,7 @@
 // its burst's frame and stays flat for bursts in other bands; onsets and beats land within a
 // frame of where the tones start.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -58,6 +59,17 @@ TEST(BandEnvelope, RisesAtItsBurstsFrameAndStaysFlatForOtherBands) {
   EXPECT_LT(sampleAt(low, 1.3 + 0.5, 0.1), 0.02);
 }
 
+TEST(BandEnvelope, TheWindowIsAbout43MsAtEveryCommonRate) {
+  EXPECT_EQ(analysisGrid(44100).window, 2048);
+  EXPECT_EQ(analysisGrid(48000).window, 2048);
+  EXPECT_EQ(analysisGrid(22050).window, 1024);
+  EXPECT_EQ(analysisGrid(96000).window, 4096);
+  EXPECT_EQ(analysisGrid(48000).hop, 256);
+  // At 48 kHz too, a burst rises at its frame.
+  const std::vector<float> mono = fracaleido::testing::toneBursts(48000, 2.0, {{1.0, 0.3, 120, 0.5}});
+  EXPECT_NEAR(firstFrameAbove(follow(bandAmplitude(mono, 48000, 60, 250), 0.01, 0.1), 0.5, 0.1, 48), 24, 1);
+}
+
 TEST(BandEnvelope, AttackAndReleaseShapeTheFollower) {
   const Series step{0.01, std::vector<float>(200, 1.0f)};
   const Series slow = follow(step, 0.1, 0.0);
@@ -83,6 +95,9 @@ TEST(Onsets, LandWithinAFrameOfEachBurst) {
   ASSERT_EQ(onsets.size(), starts.size());
   for (size_t i = 0; i < starts.size(); ++i) EXPECT_NEAR(onsets[i], starts[i], kFrame) << "onset " << i;
 
+  // Silence has no onsets, whatever the threshold.
+  EXPECT_TRUE(detectOnsets(bandAmplitude(std::vector<float>(kRate, 0.0f), kRate, 1000, 4000), 0.0).empty());
+
   // A pulse: 1 at the onset, then exp(-dt / release).
   EXPECT_NEAR(pulseAt(onsets, onsets[1] + 0.2, 0.2), std::exp(-1.0), 1e-9);
   EXPECT_EQ(pulseAt(onsets, onsets[0] - 0.01, 0.2), 0.0);
@@ -106,6 +121,13 @@ TEST(Beats, FollowAClickTrackAt120Bpm) {
     EXPECT_NEAR(b, nearestClick, kFrame) << "beat at " << b;
   }
   for (size_t i = 1; i < locked.size(); ++i) EXPECT_NEAR(locked[i] - locked[i - 1], 0.5, kFrame);
+
+  // A silent break (4 s to 8 s) has no beats after its first second, though aubio's clock runs on.
+  std::vector<ToneBurst> withBreak;
+  for (const ToneBurst& c : clicks)
+    if (c.startSeconds < 4 || c.startSeconds >= 8) withBreak.push_back(c);
+  for (const double b : detectBeats(fracaleido::testing::toneBursts(kRate, 10.0, withBreak), kRate))
+    EXPECT_FALSE(b > 5.1 && b < 7.9) << "a beat in the silence at " << b;
 }
 
 TEST(AudioFile, DecodesAStereoWavAndHashesItsBytes) {
@@ -131,6 +153,12 @@ TEST(AudioFile, DecodesAStereoWavAndHashesItsBytes) {
   // The cache gives the same decode back until the file changes.
   const auto first = loadAudio(dir / "stereo.wav");
   EXPECT_EQ(loadAudio(dir / "stereo.wav"), first);
+  fracaleido::testing::writeWav(dir / "stereo.wav", 22050, 2, std::vector<float>(2 * 11025, 0.25f));
+  std::filesystem::last_write_time(dir / "stereo.wav",
+                                   std::filesystem::last_write_time(dir / "stereo.wav") + std::chrono::seconds(2));
+  const auto second = loadAudio(dir / "stereo.wav");
+  EXPECT_NE(second, first);
+  EXPECT_EQ(second->clip().frames(), 11025);
 
   // FIPS 180-2's "abc".
   {

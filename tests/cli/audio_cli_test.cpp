@@ -168,6 +168,38 @@ TEST_F(AudioCli, TheVideoCarriesTheSoundtrackInSyncWithTheDrivenFrames) {
   EXPECT_NEAR((jump - 6) / 24.0, burstInVideo, 1.0 / 24);
 }
 
+// Every kind of value a drive can move, with bases that are not exact in float, a --set, and a
+// camera on a constant-speed path: the baked file gives eval's very digits at every frame.
+TEST_F(AudioCli, EveryKindOfValueBakesToTheSameDigits) {
+  std::ofstream(dir_ / "kinds.yaml") << R"(version: 1
+output: {resolution: [64, 36], fps: 24, duration: 2s}
+audio: {file: song.wav, offset: 0.1s}
+fractal:
+  iterations: {value: 11, audio: {band: [60, 250], gain: 3.4}}
+  scale: {value: 2.1, audio: {band: [60, 250], gain: 0.3}}
+  offset: {value: [-1.1, -0.9, -1.3], audio: {onset: [2000, 8000], gain: [0.07, 0, -0.03], release: 0.3s}}
+  operators: [{box_fold: {limit: 1}}]
+camera:
+  position: {keys: [{time: 0s, value: [0, 0.3, 4.1]}, {time: 1s, value: [1.7, 0.2, 3.3]}, {time: 2s, value: [0.4, 1.1, 3.7]}],
+             audio: {band: [60, 250], gain: [0, 0.11, 0]}}
+  path: {speed: constant}
+  fov: {value: 52.7, audio: {band: [2000, 8000], gain: 9.3}}
+lights:
+  - {direction: [-1, 1, -1]}
+  - {direction: {value: [0.3, -1, 0.2], audio: {band: [60, 250], gain: [0.7, 0.4, 0]}}, intensity: {value: 0.7, audio: {beat: 1, gain: 0.45}}}
+)";
+  const std::string set = " --set 'lights[0].intensity={value: 1.3, audio: {band: [60, 250], gain: 0.21}}'";
+  const CommandResult bake = runFracaleido("bake-audio " + at("kinds.yaml") + " -o " + at("kinds-baked.yaml") + set);
+  ASSERT_EQ(bake.exitCode, 0) << bake.err;
+  EXPECT_EQ(bake.out, at("kinds-baked.yaml") + ": 8 drives baked, 48 keys each\n");
+  EXPECT_EQ(readWholeFile(dir_ / "kinds-baked.yaml").find("speed: constant"), std::string::npos);
+  const CommandResult driven = runFracaleido("eval " + at("kinds.yaml") + " --frames 0-47" + set);
+  const CommandResult fromKeys = runFracaleido("eval " + at("kinds-baked.yaml") + " --frames 0-47");
+  ASSERT_EQ(driven.exitCode, 0) << driven.err;
+  ASSERT_EQ(fromKeys.exitCode, 0) << fromKeys.err;
+  EXPECT_EQ(fromKeys.out, driven.out);
+}
+
 TEST_F(AudioCli, RefusalsExitTwoAndWriteNothing) {
   std::ofstream(dir_ / "plain.yaml")
       << "version: 1\nfractal: {operators: [{box_fold: {}}]}\ncamera: {position: [0, 0, 4]}\n";
