@@ -135,6 +135,21 @@ class LibavEncoder final : public VideoEncoder {
   std::unique_ptr<State> state_;
 };
 
+// The soundtrack: the clip read from `sourceNext` on (silence where it has no samples),
+// converted by swresample to the encoder's rate, layout and format, queued in `fifo`, and
+// encoded in the encoder's frame size up to the end of each video frame.
+struct SoundtrackStream {
+  audio::AudioClip clip;
+  std::unique_ptr<AVCodecContext, CodecContextDeleter> codec;
+  AVStream* stream = nullptr;  // owned by `format`
+  std::unique_ptr<SwrContext, ResamplerDeleter> resampler;
+  std::unique_ptr<AVAudioFifo, FifoDeleter> fifo;
+  std::vector<std::vector<uint8_t>> converted;  // swresample's output, one buffer per plane
+  int64_t sourceNext = 0;                       // the clip's next frame to convert (may be < 0)
+  int64_t sent = 0;                             // samples sent to the encoder: the next pts
+  int chunk = 0;                                // samples per frame sent
+};
+
 }  // namespace
 
 struct LibavEncoder::State {
@@ -150,21 +165,7 @@ struct LibavEncoder::State {
   int64_t nextPts = 0;
   AVRational videoRate{};
 
-  // The soundtrack: the clip read from `sourceNext` on (silence where it has no samples),
-  // converted by swresample to the encoder's rate, layout and format, queued in `fifo`, and
-  // encoded in the encoder's frame size up to the end of each video frame.
-  struct Audio {
-    audio::AudioClip clip;
-    std::unique_ptr<AVCodecContext, CodecContextDeleter> codec;
-    AVStream* stream = nullptr;  // owned by `format`
-    std::unique_ptr<SwrContext, ResamplerDeleter> resampler;
-    std::unique_ptr<AVAudioFifo, FifoDeleter> fifo;
-    std::vector<std::vector<uint8_t>> converted;  // swresample's output, one buffer per plane
-    int64_t sourceNext = 0;                       // the clip's next frame to convert (may be < 0)
-    int64_t sent = 0;                             // samples sent to the encoder: the next pts
-    int chunk = 0;                                // samples per frame sent
-  };
-  std::optional<Audio> audio;
+  std::optional<SoundtrackStream> audio;
 
   [[noreturn]] void fail(const std::string& what, int code) const {
     throw Failure(where + what + (code < 0 ? ": " + averror(code) : ""));
@@ -283,7 +284,7 @@ void LibavEncoder::State::send(AVFrame* frame) {
 // ---- The soundtrack -------------------------------------------------------------------------
 
 void LibavEncoder::State::openAudio(audio::AudioClip clip, double startSeconds) {
-  Audio& a = audio.emplace();
+  SoundtrackStream& a = audio.emplace();
   a.clip = std::move(clip);
   const char* name = audioEncoderFor(*format->oformat);
   const AVCodec* encoder = avcodec_find_encoder_by_name(name);
@@ -360,7 +361,7 @@ int64_t LibavEncoder::State::audioSamplesFor(int64_t frames) const {
 
 // Converts the next stretch of the clip (silence before its start and after its end) into the FIFO.
 void LibavEncoder::State::convertAudio() {
-  Audio& a = *audio;
+  SoundtrackStream& a = *audio;
   constexpr int kFrames = 4096;
   const auto channels = static_cast<size_t>(a.clip.channels);
   std::vector<float> source(kFrames * channels, 0.0f);
@@ -390,7 +391,7 @@ void LibavEncoder::State::convertAudio() {
 }
 
 void LibavEncoder::State::sendAudio(int samples) {
-  Audio& a = *audio;
+  SoundtrackStream& a = *audio;
   const std::unique_ptr<AVFrame, FrameDeleter> frame(av_frame_alloc());
   if (!frame) fail("out of memory", 0);
   frame->nb_samples = samples;
@@ -410,7 +411,7 @@ void LibavEncoder::State::sendAudio(int samples) {
 // when `last`, the shorter rest too, then drains the encoder. Nothing past `samples` is sent, so
 // the track ends where the video does.
 void LibavEncoder::State::encodeAudioUntil(int64_t samples, bool last) {
-  Audio& a = *audio;
+  SoundtrackStream& a = *audio;
   while (a.sent + av_audio_fifo_size(a.fifo.get()) < samples) convertAudio();
   while (a.sent + a.chunk <= samples) sendAudio(a.chunk);
   if (!last) return;

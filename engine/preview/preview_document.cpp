@@ -45,10 +45,11 @@ void PreviewDocument::setOverride(const std::string& path, const std::optional<s
 
 void PreviewDocument::setOverrides(const std::vector<std::pair<std::string, std::optional<std::string>>>& values) {
   std::vector<timeline::Override> next = overrides_;
-  for (const auto& [path, value] : values) {
+  for (const auto& change : values) {
+    const std::string& path = change.first;  // not a structured binding: clang 14's lambdas cannot capture one
     next.erase(std::remove_if(next.begin(), next.end(), [&](const timeline::Override& o) { return o.path == path; }),
                next.end());
-    if (value) next.push_back({path, *value, ""});
+    if (change.second) next.push_back({path, *change.second, ""});
   }
   timeline::Timeline loaded = timeline::parseTimeline(text_, file_.string(), next);  // throws: nothing changes
   timeline::validateTimeline(loaded);
@@ -90,7 +91,10 @@ void PreviewDocument::addKeyToFile(const std::string& path, double timeSeconds, 
     if (o.path != path) remaining.push_back(o);
   // The preview then shows the timeline with the key, whose values the check compares against.
   const std::string edited = timeline::addKeyframe(text_, path, timeSeconds, value, makeTrack, file_.string());
+  // Moving from an optional leaves it engaged with a moved-from timeline: empty it, so a failed
+  // parse below is seen as one (the request fuzzer found a key request that left it so).
   std::optional<timeline::Timeline> before = std::move(timeline_);
+  timeline_.reset();
   try {
     timeline_ = timeline::parseTimeline(edited, file_.string(), remaining);
     replaceFile(edited, remaining);

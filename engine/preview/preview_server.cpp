@@ -5,9 +5,12 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <condition_variable>
 #include <functional>
+#include <map>
 #include <mutex>
 #include <optional>
+#include <thread>
 
 #include <glm/geometric.hpp>
 
@@ -25,6 +28,8 @@ namespace fracaleido::preview {
 namespace {
 
 constexpr int kQuarter = 4;  // level 0 is a quarter of the preview size each way
+// Playback renders this many frames ahead of the one just played, while no request waits.
+constexpr int kFramesAhead = 3;
 
 std::optional<double> timeParam(const httplib::Request& request) {
   if (!request.has_param("t")) return 0.0;
@@ -72,7 +77,100 @@ struct PreviewServer::State {
   std::optional<FileWatch> watch;
   std::atomic<uint64_t> frameRequests{0};
 
-  explicit State(PreviewOptions o) : options(std::move(o)), document(options.timeline), renderer(options.device) {}
+  // Frames rendered ahead during playback (the page asks with play=1), at one size and
+  // generation; a thread renders them while no request is waiting for the mutex, so a request
+  // waits at most for one frame in progress.
+  struct Ahead {
+    uint64_t generation = 0;
+    glm::ivec2 size{0};
+    std::map<int, PreviewImage> frames;
+    int next = -1;  // the next frame to render ahead, -1: none
+    int last = -1;  // the last one
+  };
+  Ahead ahead;
+  std::atomic<int> waiting{0};  // requests waiting for the mutex
+  std::condition_variable aheadWake;
+  bool stopping = false;
+  std::thread aheadThread;
+
+  explicit State(PreviewOptions o) : options(std::move(o)), document(options.timeline), renderer(options.device) {
+    aheadThread = std::thread([this] { renderAhead(); });
+  }
+  ~State() {
+    {
+      const std::lock_guard lock(mutex);
+      stopping = true;
+    }
+    aheadWake.notify_all();
+    aheadThread.join();
+  }
+  State(const State&) = delete;
+  State& operator=(const State&) = delete;
+
+  // The mutex for a request: counted while it waits, so the ahead thread yields to it, and
+  // the ahead thread woken when it is done.
+  class RequestLock {
+   public:
+    explicit RequestLock(State& state) : state_(state) {
+      ++state_.waiting;
+      lock_ = std::unique_lock(state_.mutex);
+      --state_.waiting;
+    }
+    ~RequestLock() {
+      lock_.unlock();
+      state_.aheadWake.notify_all();
+    }
+    RequestLock(const RequestLock&) = delete;
+    RequestLock& operator=(const RequestLock&) = delete;
+
+   private:
+    State& state_;
+    std::unique_lock<std::mutex> lock_;
+  };
+
+  void renderAhead() {
+    std::unique_lock lock(mutex);
+    for (;;) {
+      aheadWake.wait(lock, [&] { return stopping || (ahead.next >= 0 && waiting == 0); });
+      if (stopping) return;
+      const timeline::Timeline* timeline = document.timeline();
+      if (!timeline || ahead.generation != document.generation()) {
+        ahead.next = -1;
+        continue;
+      }
+      const int frame = ahead.next;
+      ahead.next = frame == ahead.last ? -1 : (frame + 1) % timeline::frameCount(*timeline);
+      if (ahead.frames.count(frame)) continue;
+      try {
+        ahead.frames[frame] = renderer.render(*timeline, timeline::frameTime(*timeline, frame), ahead.size, 1);
+      } catch (const std::exception&) {
+        ahead.next = -1;  // the played request reports it when it gets there
+      }
+    }
+  }
+
+  // A played frame: from what was rendered ahead if it is there. Then the frames after it are
+  // queued (the oldest dropped), wrapping round at the end as playback does.
+  std::optional<PreviewImage> playedFrame(const timeline::Timeline& timeline, int frame, glm::ivec2 size) {
+    if (ahead.generation != document.generation() || ahead.size != size) {
+      ahead = Ahead{};
+      ahead.generation = document.generation();
+      ahead.size = size;
+    }
+    std::optional<PreviewImage> image;
+    if (const auto found = ahead.frames.find(frame); found != ahead.frames.end()) image = std::move(found->second);
+    const int count = timeline::frameCount(timeline);
+    std::map<int, PreviewImage> kept;
+    for (int k = 1; k <= kFramesAhead; ++k) {
+      const int f = (frame + k) % count;
+      if (const auto found = ahead.frames.find(f); found != ahead.frames.end()) kept[f] = std::move(found->second);
+    }
+    ahead.frames = std::move(kept);
+    ahead.next = (frame + 1) % count;
+    ahead.last = (frame + std::min(kFramesAhead, count - 1)) % count;
+    if (count == 1) ahead.next = -1;
+    return image;
+  }
 
   std::string stateJson(double t) {
     std::string json = "{\n";
@@ -192,13 +290,16 @@ struct PreviewServer::State {
       response.set_content(std::string(pageHtml()), "text/html; charset=utf-8");
     });
     server.Get("/api/version", [this](const httplib::Request&, httplib::Response& response) {
-      std::lock_guard lock(mutex);
-      response.set_content("{\"generation\": " + std::to_string(document.generation()) + "}\n", "application/json");
+      const RequestLock lock(*this);
+      const size_t ready = ahead.generation == document.generation() ? ahead.frames.size() : 0;
+      response.set_content(
+          "{\"generation\": " + std::to_string(document.generation()) + ", \"ahead\": " + std::to_string(ready) + "}\n",
+          "application/json");
     });
     server.Get("/api/state", [this](const httplib::Request& request, httplib::Response& response) {
       const std::optional<double> t = timeParam(request);
       if (!t) return refuse(response, 400, "t: expected seconds, a number >= 0");
-      std::lock_guard lock(mutex);
+      const RequestLock lock(*this);
       response.set_content(stateJson(*t), "application/json");
     });
     server.Get("/api/frame", [this](const httplib::Request& request, httplib::Response& response) {
@@ -206,8 +307,9 @@ struct PreviewServer::State {
       if (!t) return refuse(response, 400, "t: expected seconds, a number >= 0");
       const std::string level = request.get_param_value("level");
       if (level != "0" && level != "1" && level != "2") return refuse(response, 400, "level: expected 0, 1 or 2");
+      const bool played = request.get_param_value("play") == "1" && level == "1";
       const uint64_t ticket = ++frameRequests;
-      std::lock_guard lock(mutex);
+      const RequestLock lock(*this);
       // Scrubbing asks faster than pictures come: only the newest request is worth its render.
       if (ticket != frameRequests) return refuse(response, 409, "superseded by a newer request");
       if (request.has_param("generation") &&
@@ -220,7 +322,11 @@ struct PreviewServer::State {
           level == "0" ? glm::max(options.resolution / kQuarter, glm::ivec2(1)) : options.resolution;
       const int samples = level == "2" ? std::clamp(timeline->render.samples.value, 1, 64) : 1;
       try {
-        PreviewImage image = renderer.render(*timeline, *t, size, samples);
+        std::optional<PreviewImage> ready;
+        if (played)
+          ready = playedFrame(*timeline, static_cast<int>(std::lround(*t * timeline->output.fps.value)), size);
+        response.set_header("X-Ahead", ready ? "1" : "0");
+        PreviewImage image = ready ? std::move(*ready) : renderer.render(*timeline, *t, size, samples);
         response.set_header("X-Width", std::to_string(image.width));
         response.set_header("X-Height", std::to_string(image.height));
         response.set_header("X-Render-Ms", shortestNumber(std::round(image.renderSeconds * 1e4) / 10));
@@ -244,7 +350,7 @@ struct PreviewServer::State {
       for (size_t i = 0; i < paths; ++i)
         changes.emplace_back(request.get_param_value("path", i),
                              values ? std::optional(request.get_param_value("value", i)) : std::nullopt);
-      std::lock_guard lock(mutex);
+      const RequestLock lock(*this);
       try {
         document.setOverrides(changes);
       } catch (const InputError& e) {
@@ -258,7 +364,7 @@ struct PreviewServer::State {
     server.Get("/api/distance", [this](const httplib::Request& request, httplib::Response& response) {
       const std::optional<double> t = timeParam(request);
       if (!t) return refuse(response, 400, "t: expected seconds, a number >= 0");
-      std::lock_guard lock(mutex);
+      const RequestLock lock(*this);
       const timeline::Timeline* timeline = document.timeline();
       if (!timeline) return refuse(response, 409, document.error());
       try {
@@ -273,7 +379,7 @@ struct PreviewServer::State {
       }
     });
     server.Get("/api/path", [this](const httplib::Request&, httplib::Response& response) {
-      std::lock_guard lock(mutex);
+      const RequestLock lock(*this);
       if (!document.timeline()) return refuse(response, 409, document.error());
       try {
         response.set_content(pathJson(), "application/json");
@@ -282,21 +388,21 @@ struct PreviewServer::State {
       }
     });
     server.Post("/api/write", [this](const httplib::Request&, httplib::Response& response) {
-      std::lock_guard lock(mutex);
+      const RequestLock lock(*this);
       editFile(response, [&] { document.writeOverridesToFile(); });
     });
     server.Post("/api/key", [this](const httplib::Request& request, httplib::Response& response) {
       const std::optional<double> t = timeParam(request);
       if (!t || !request.has_param("path") || !request.has_param("value"))
         return refuse(response, 400, "expected path, value and t");
-      std::lock_guard lock(mutex);
+      const RequestLock lock(*this);
       editFile(response, [&] {
         document.addKeyToFile(request.get_param_value("path"), *t, request.get_param_value("value"),
                               request.get_param_value("make_track") == "1");
       });
     });
     server.Post("/api/reset", [this](const httplib::Request&, httplib::Response& response) {
-      std::lock_guard lock(mutex);
+      const RequestLock lock(*this);
       document.clearOverrides();
       response.set_content("{\"generation\": " + std::to_string(document.generation()) + "}\n", "application/json");
     });
@@ -330,7 +436,7 @@ PreviewServer::PreviewServer(PreviewOptions options) : state_(std::make_unique<S
   if (anyAddress) s.guard.anyAddressPort = s.port;
   s.guard.cookie = "fracaleido_token_" + port;
   s.watch.emplace(s.options.timeline, [&s] {
-    std::lock_guard lock(s.mutex);
+    const State::RequestLock lock(s);
     s.document.reload();
   });
 }

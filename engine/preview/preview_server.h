@@ -4,11 +4,14 @@
 // lists its values and takes overrides; the file is watched and re-read on every save
 // (docs/preview.md). The API the page uses:
 //   GET  /?token=T           the page (and the session cookie)
-//   GET  /api/version        {"generation": N}: changes on every save, reload or override
+//   GET  /api/version        {"generation": N, "ahead": K}: N changes on every save, reload or
+//                            override; K frames are rendered ahead for playback
 //   GET  /api/state?t=S      the file, its error, frames, fps, keys, overrides and eval's values at S
 //   GET  /api/frame?t=S&level=L&generation=N   8-bit RGB, X-Width and X-Height headers;
 //                            level 0 quarter size and 1 sample, 1 full size and 1 sample, 2 the
-//                            timeline's samples; 409 when N is not the current generation
+//                            timeline's samples; 409 when N is not the current generation;
+//                            &play=1 (level 1): playback, served from the frames rendered ahead
+//                            (X-Ahead: 1), and the next ones queued
 //   POST /api/override       form path=P&value=V, repeatable (one path, no value: remove it); 400
 //                            with the message
 //   GET  /api/distance?t=S   {"distance": the DE at the camera, "target": |look_at - position|}

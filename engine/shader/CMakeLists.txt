@@ -6,6 +6,6 @@ target_link_libraries(fracaleido_shader
           fracaleido_warnings)
 
 # glslang is built without RTTI, so UBSan's vptr check cannot see its classes' type info.
-if(FRACALEIDO_SANITIZE)
+if(FRACALEIDO_SANITIZE OR FRACALEIDO_FUZZ)
   set_source_files_properties(compiler.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
 endif()

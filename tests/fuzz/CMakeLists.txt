@@ -17,3 +17,5 @@ fracaleido_fuzzer(set_fuzz SOURCES set_fuzz.cpp LIBS fracaleido_timeline)
 target_compile_definitions(set_fuzz PRIVATE FRACALEIDO_TIMELINES_DIR="${PROJECT_SOURCE_DIR}/timelines")
 # The preview server's door: token, Host, Origin and size rules on any request.
 fracaleido_fuzzer(request_guard_fuzz SOURCES request_guard_fuzz.cpp LIBS fracaleido_preview_guard)
+# The preview server's request handlers through its socket (a server on lavapipe in the process).
+fracaleido_fuzzer(preview_request_fuzz SOURCES preview_request_fuzz.cpp LIBS fracaleido_preview)

@@ -305,3 +305,47 @@ TEST(PreviewServer, ThePathHasEveryFrameAndItsSafetyStretches) {
 }
 
 }  // namespace fracaleido::preview
+
+namespace fracaleido::preview {
+
+// Playback: after a played frame the next ones are rendered ahead while the client is idle,
+// served as they are (X-Ahead: 1), and they are the very pictures a plain request renders.
+TEST(PreviewServer, PlaybackServesFramesRenderedAhead) {
+  Session s;
+  const auto first = s.get("/api/frame?t=0&level=1&play=1");
+  ASSERT_EQ(first->status, 200);
+  EXPECT_EQ(first->get_header_value("X-Ahead"), "0") << "nothing was played before";
+  // Frames 1-3 at 4 fps, rendered while the client waits (bounded).
+  for (int i = 0; i < 400 && s.get("/api/version")->body.find(R"("ahead": 3)") == std::string::npos; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  ASSERT_NE(s.get("/api/version")->body.find(R"("ahead": 3)"), std::string::npos);
+  const auto second = s.get("/api/frame?t=0.25&level=1&play=1");
+  ASSERT_EQ(second->status, 200);
+  EXPECT_EQ(second->get_header_value("X-Ahead"), "1");
+  const auto third = s.get("/api/frame?t=0.5&level=1&play=1");
+  EXPECT_EQ(third->get_header_value("X-Ahead"), "1");
+  EXPECT_EQ(third->body, s.get("/api/frame?t=0.5&level=1")->body) << "the same picture as a plain render";
+  EXPECT_NE(third->body, second->body);
+  // An edit makes what was rendered ahead stale.
+  ASSERT_EQ(s.post("/api/override", "path=fractal.scale&value=1.9")->status, 200);
+  EXPECT_EQ(s.get("/api/frame?t=0.75&level=1&play=1")->get_header_value("X-Ahead"), "0");
+}
+
+}  // namespace fracaleido::preview
+
+namespace fracaleido::preview {
+
+// Found by tests/fuzz/preview_request_fuzz: a key whose value the timeline refuses left the
+// document holding a moved-from timeline (no lights), which the next state request read.
+TEST(PreviewServer, ARefusedKeyLeavesTheTimelineAsItWas) {
+  Session s;
+  const std::string before = s.get("/api/state?t=0.5")->body;
+  const auto key = s.post("/api/key", "path=fractal.operators[3].sphere_fold.min_radius2&value=abc&t=0.5");
+  EXPECT_EQ(key->status, 400) << key->body;
+  const auto after = s.get("/api/state?t=0.5");
+  ASSERT_EQ(after->status, 200);
+  EXPECT_EQ(after->body, before);
+  EXPECT_EQ(s.get("/api/frame?t=0.5&level=1")->status, 200);
+}
+
+}  // namespace fracaleido::preview
