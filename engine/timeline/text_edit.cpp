@@ -128,6 +128,10 @@ std::variant<Found, Missing> walk(std::string_view text, const YAML::Node& root,
   }
   if (node.IsMap() && node["keys"])
     throw InputError(locOf(node, displayPath), path, "is a keyframe track: add a key at this time instead");
+  if (node.IsMap() && node["value"]) {  // {value: 2, audio: {...}}: the value, its drive stays
+    if (node.Style() == YAML::EmitterStyle::Flow) inFlow = true;
+    node = node["value"];
+  }
   const size_t begin = posOf(node);
   if (usesAnchor(text, begin))
     throw InputError(locOf(node, displayPath), path, "is shared through a YAML anchor or alias: write it by hand");
@@ -269,6 +273,25 @@ std::string addKeyframe(std::string_view text, const std::string& path, double t
   if (usesAnchor(text, posOf(node)))
     throw InputError(locOf(node, displayPath), path, "is shared through a YAML anchor or alias: write it by hand");
   std::string out(text);
+  if (node.IsMap() && node["value"] && !node["keys"]) {
+    // A constant with an audio drive: `value: 2` becomes `keys: [...]`, the drive stays.
+    if (!makeTrack)
+      throw InputError(locOf(node, displayPath), path,
+                       "is a constant (with an audio drive), not a track: make it a track to add a key");
+    if (node.Style() == YAML::EmitterStyle::Flow) inFlow = true;
+    for (const auto& entry : node) {
+      if (!entry.first.IsScalar() || entry.first.Scalar() != "value") continue;
+      const size_t keyBegin = posOf(entry.first), valueBegin = posOf(entry.second);
+      const size_t end = valueEnd(text, valueBegin, inFlow);
+      const std::string old(text.substr(valueBegin, end - valueBegin));
+      const std::string keys = timeSeconds == 0
+                                   ? "value: " + value
+                                   : "keys: [{time: 0, value: " + old + "}, {time: " + timeText(timeSeconds, false) +
+                                         ", value: " + value + "}]";
+      out.replace(keyBegin, end - keyBegin, keys);
+    }
+    return out;
+  }
   if (!(node.IsMap() && node["keys"])) {
     if (!makeTrack)
       throw InputError(locOf(node, displayPath), path, "is a constant, not a track: make it a track to add a key");

@@ -137,6 +137,26 @@ TEST(TextEdit, AConstantBecomesATrackOnlyWhenAsked) {
             kHead + kFractal + "camera: {fov: {keys: [{time: 0, value: 40}, {time: 1, value: 50}]}}\n");
 }
 
+TEST(TextEdit, AValueWithAnAudioDriveKeepsItsDrive) {
+  const std::string flow = kHead + kFractal + "camera: {fov: {value: 40, audio: {band: [60, 250], gain: 5}}}\n";
+  EXPECT_EQ(write(flow, {{"camera.fov", "45", ""}}),
+            kHead + kFractal + "camera: {fov: {value: 45, audio: {band: [60, 250], gain: 5}}}\n");
+  EXPECT_EQ(refusal([&] { addKeyframe(flow, "camera.fov", 1, "50", false, "t.yaml"); }),
+            "t.yaml:10:15: error: camera.fov: is a constant (with an audio drive), not a track: make it a track to add "
+            "a key");
+  EXPECT_EQ(
+      addKeyframe(flow, "camera.fov", 1, "50", true, "t.yaml"),
+      kHead + kFractal +
+          "camera: {fov: {keys: [{time: 0, value: 40}, {time: 1, value: 50}], audio: {band: [60, 250], gain: 5}}}\n");
+  const std::string block = kHead + kFractal + "camera:\n  fov:\n    value: 40   # wide\n    audio: {beat: 1}\n";
+  EXPECT_EQ(write(block, {{"camera.fov", "45", ""}}),
+            kHead + kFractal + "camera:\n  fov:\n    value: 45   # wide\n    audio: {beat: 1}\n");
+  EXPECT_EQ(
+      addKeyframe(block, "camera.fov", 2, "50", true, "t.yaml"),
+      kHead + kFractal +
+          "camera:\n  fov:\n    keys: [{time: 0, value: 40}, {time: 2, value: 50}]   # wide\n    audio: {beat: 1}\n");
+}
+
 TEST(TextEdit, TheWrittenFileMeansWhatTheOverridesMeant) {
   // A shipped timeline, several overrides: the file with them written reads as the file with
   // them as --set, at every frame.
