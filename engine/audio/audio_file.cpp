@@ -142,6 +142,17 @@ AudioClip decodeAudioFile(const std::filesystem::path& path) {
       avcodec_open2(codec.get(), decoder, nullptr) < 0)
     throw AudioFileError(std::string("cannot open its ") + decoder->name + " decoder");
   AudioClip clip;
+  // Room for the whole stream as the container states its length (plus a second), so a long
+  // song is not copied while the vector doubles, nor held at twice its size.
+  const AVStream& audioStream = *input->streams[stream];
+  double seconds = 0;
+  if (audioStream.duration > 0)
+    seconds = static_cast<double>(audioStream.duration) * av_q2d(audioStream.time_base);
+  else if (input->duration > 0)
+    seconds = static_cast<double>(input->duration) / AV_TIME_BASE;
+  if (seconds > 0 && seconds < 6 * 3600)
+    clip.interleaved.reserve(static_cast<size_t>((seconds + 1) * codec->sample_rate) *
+                             static_cast<size_t>(codec->ch_layout.nb_channels));
   std::optional<FloatConverter> converter;
   const std::unique_ptr<AVPacket, PacketDeleter> packet(av_packet_alloc());
   const std::unique_ptr<AVFrame, FrameDeleter> frame(av_frame_alloc());
@@ -175,6 +186,7 @@ AudioClip decodeAudioFile(const std::filesystem::path& path) {
   clip.channels = converter->layout().nb_channels;
   clip.channelLayout = layoutName(converter->layout());
   if (clip.frames() == 0) throw AudioFileError("holds no audio samples");
+  clip.interleaved.shrink_to_fit();
   return clip;
 }
 
