@@ -314,8 +314,9 @@ void LibavEncoder::State::openAudio(audio::AudioClip clip, double startSeconds) 
     check(av_channel_layout_copy(&c.ch_layout, &layout), "cannot set the channel layout");
     c.sample_rate = rate;
     c.sample_fmt = encoder->sample_fmts ? encoder->sample_fmts[0] : AV_SAMPLE_FMT_S32;
-    c.time_base = {1, rate};                                 // one tick per sample: pts = samples before
-    if (aac) c.bit_rate = 96'000 * c.ch_layout.nb_channels;  // 192 kb/s for stereo
+    c.time_base = {1, rate};  // one tick per sample: pts = samples before
+    // 192 kb/s for stereo; below 16 kHz AAC holds at most 6144 bits per frame and channel.
+    if (aac) c.bit_rate = std::min<int64_t>(96'000, 6144LL * c.sample_rate / 1024) * c.ch_layout.nb_channels;
     if (format->oformat->flags & AVFMT_GLOBALHEADER) c.flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
     return avcodec_open2(&c, encoder, nullptr);
   };

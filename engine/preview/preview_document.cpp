@@ -89,17 +89,20 @@ void PreviewDocument::addKeyToFile(const std::string& path, double timeSeconds, 
   std::vector<timeline::Override> remaining;
   for (const timeline::Override& o : overrides_)
     if (o.path != path) remaining.push_back(o);
-  // The preview then shows the timeline with the key, whose values the check compares against.
   const std::string edited = timeline::addKeyframe(text_, path, timeSeconds, value, makeTrack, file_.string());
-  // Moving from an optional leaves it engaged with a moved-from timeline: empty it, so a failed
-  // parse below is seen as one (the request fuzzer found a key request that left it so).
+  // The preview shows the timeline with the key, whose values the check compares against; on
+  // any refusal but a file changed on disk (which reloads it) the timeline stays as it was.
+  // (Moving from an optional leaves it engaged with a moved-from timeline: the request fuzzer
+  // found a refused key that left it so.)
   std::optional<timeline::Timeline> before = std::move(timeline_);
   timeline_.reset();
   try {
     timeline_ = timeline::parseTimeline(edited, file_.string(), remaining);
     replaceFile(edited, remaining);
+  } catch (const Conflict&) {
+    throw;
   } catch (...) {
-    if (!timeline_ || text_ != readFile(file_)) timeline_ = std::move(before);
+    timeline_ = std::move(before);
     throw;
   }
 }

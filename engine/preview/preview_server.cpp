@@ -97,6 +97,7 @@ struct PreviewServer::State {
     aheadThread = std::thread([this] { renderAhead(); });
   }
   ~State() {
+    watch.reset();  // its thread locks and wakes through the members below
     {
       const std::lock_guard lock(mutex);
       stopping = true;
@@ -158,17 +159,19 @@ struct PreviewServer::State {
       ahead.size = size;
     }
     std::optional<PreviewImage> image;
-    if (const auto found = ahead.frames.find(frame); found != ahead.frames.end()) image = std::move(found->second);
+    if (auto node = ahead.frames.extract(frame); node && !node.mapped().rgb.empty()) image = std::move(node.mapped());
+    // Only the frames after this one stay (fewer than kFramesAhead in a short timeline: the
+    // played frame never comes round again in its own queue).
     const int count = timeline::frameCount(timeline);
+    const int queued = std::min(kFramesAhead, count - 1);
     std::map<int, PreviewImage> kept;
-    for (int k = 1; k <= kFramesAhead; ++k) {
+    for (int k = 1; k <= queued; ++k) {
       const int f = (frame + k) % count;
-      if (const auto found = ahead.frames.find(f); found != ahead.frames.end()) kept[f] = std::move(found->second);
+      if (auto node = ahead.frames.extract(f)) kept.insert(std::move(node));
     }
     ahead.frames = std::move(kept);
-    ahead.next = (frame + 1) % count;
-    ahead.last = (frame + std::min(kFramesAhead, count - 1)) % count;
-    if (count == 1) ahead.next = -1;
+    ahead.next = queued > 0 ? (frame + 1) % count : -1;
+    ahead.last = (frame + queued) % count;
     return image;
   }
 
@@ -323,8 +326,10 @@ struct PreviewServer::State {
       const int samples = level == "2" ? std::clamp(timeline->render.samples.value, 1, 64) : 1;
       try {
         std::optional<PreviewImage> ready;
-        if (played)
-          ready = playedFrame(*timeline, static_cast<int>(std::lround(*t * timeline->output.fps.value)), size);
+        // The frame showing t, as everywhere (floor); only a time on the frame grid is one of them.
+        const int frame = static_cast<int>(std::floor(*t * timeline->output.fps.value + 1e-9));
+        if (played && std::abs(timeline::frameTime(*timeline, frame) - *t) < 1e-9)
+          ready = playedFrame(*timeline, frame, size);
         response.set_header("X-Ahead", ready ? "1" : "0");
         PreviewImage image = ready ? std::move(*ready) : renderer.render(*timeline, *t, size, samples);
         response.set_header("X-Width", std::to_string(image.width));

@@ -160,7 +160,19 @@ YAML::Node setItem(const Setting& s, ReadContext& context, const YAML::Node& nod
 // node (at loc, named path; present: written in the document) with s.steps[step...] set.
 YAML::Node setAt(const Setting& s, ReadContext& context, const YAML::Node& node, bool present, const FileLoc& loc,
                  size_t step, const std::string& path) {
-  if (step == s.steps.size()) return s.value;
+  if (step == s.steps.size()) {
+    // A plain value for one written `{value: 2, audio: {...}}` replaces its `value:` and keeps
+    // the drive, as writing it in the file would; a map (a track, another drive) replaces all.
+    if (present && node.IsMap() && node["value"] && !node["keys"] && !s.value.IsMap()) {
+      YAML::Node map(YAML::NodeType::Map);
+      for (const auto& entry : node)
+        map.force_insert(entry.first,
+                         entry.first.IsScalar() && entry.first.Scalar() == "value" ? s.value : entry.second);
+      context.placed.push_back({map, loc});
+      return map;
+    }
+    return s.value;
+  }
   YAML::Node rebuilt = s.steps[step].index ? setItem(s, context, node, present, loc, step, path)
                                            : setKey(s, context, node, present, loc, step, path);
   // A map created for a missing key is the flag's; a rebuilt one stays where it was written.

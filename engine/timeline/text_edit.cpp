@@ -129,6 +129,8 @@ std::variant<Found, Missing> walk(std::string_view text, const YAML::Node& root,
   if (node.IsMap() && node["keys"])
     throw InputError(locOf(node, displayPath), path, "is a keyframe track: add a key at this time instead");
   if (node.IsMap() && node["value"]) {  // {value: 2, audio: {...}}: the value, its drive stays
+    if (usesAnchor(text, posOf(node)))
+      throw InputError(locOf(node, displayPath), path, "is shared through a YAML anchor or alias: write it by hand");
     if (node.Style() == YAML::EmitterStyle::Flow) inFlow = true;
     node = node["value"];
   }

@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <memory>
 #include <string>
 #include <thread>
@@ -110,6 +111,7 @@ extern "C" const char* __asan_default_options() { return "detect_leaks=0"; }
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   theServer = new Server();  // lives for the process: the fuzzer exits without unwinding it
+  std::atexit([] { std::filesystem::remove_all(theServer->folder); });
   // The first picture compiles the shaders: outside any input's time limit.
   exchange("GET /api/frame?t=0&level=1&token=" + kToken + " HTTP/1.1\r\nHost: " + theServer->host + "\r\n\r\n");
   return 0;
@@ -122,5 +124,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string answer = exchange(request);
   if (!answer.empty() && answer.rfind("HTTP/1.1 ", 0) != 0) std::abort();  // not HTTP
   if (request.find(kToken) == std::string::npos && answer.rfind("HTTP/1.1 200", 0) == 0) std::abort();
+  // Each input meets the same file and no overrides (a finding then reproduces from its input
+  // alone, and a costly value one input set does not slow every later one). Only a POST changes them.
+  if (request.find("POST") != std::string::npos) {
+    const std::filesystem::path file = theServer->folder / "t.yaml";
+    std::ifstream in(file);
+    const std::string now((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (now != kTimeline) std::ofstream(file) << kTimeline;
+    exchange("POST /api/reset?token=" + kToken + " HTTP/1.1\r\nHost: " + theServer->host + "\r\nOrigin: http://" +
+             theServer->host + "\r\nContent-Length: 0\r\n\r\n");  // re-reads the file, drops the overrides
+  }
   return 0;
 }

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <thread>
 
+#include "../audio/test_tones.h"
 #include "../output/scratch_dir.h"
 #include "core/errors.h"
 #include "preview/preview_document.h"
@@ -346,6 +347,47 @@ TEST(PreviewServer, ARefusedKeyLeavesTheTimelineAsItWas) {
   ASSERT_EQ(after->status, 200);
   EXPECT_EQ(after->body, before);
   EXPECT_EQ(s.get("/api/frame?t=0.5&level=1")->status, 200);
+}
+
+}  // namespace fracaleido::preview
+
+namespace fracaleido::preview {
+
+// A slider on a value with an audio drive, then Write: the file's value changes, its drive stays,
+// and the preview's check agrees with the file (the override kept the drive too).
+TEST(PreviewDocument, WritingADrivenValueKeepsItsDrive) {
+  output::testing::ScratchDir dir;
+  fracaleido::testing::writeWav(dir / "song.wav", 22050, 1,
+                                fracaleido::testing::toneBursts(22050, 2.0, {{0.5, 0.3, 110, 0.5}}));
+  const std::string text =
+      "version: 1\noutput: {resolution: [64, 36], fps: 4, frames: 8}\naudio: {file: song.wav}\n"
+      "fractal:\n  scale: {value: 2, audio: {band: [60, 250], gain: 0.3}}   # the kick\n"
+      "  operators: [{box_fold: {}}]\ncamera: {position: [0, 0, 4]}\n";
+  std::ofstream(dir / "t.yaml") << text;
+  PreviewDocument document(dir / "t.yaml");
+  document.setOverrides({{"fractal.scale", std::optional<std::string>("2.1")}});
+  document.writeOverridesToFile();
+  std::string expected = text;
+  expected.replace(expected.find("value: 2,"), 9, "value: 2.1,");
+  EXPECT_EQ(readText(dir / "t.yaml"), expected);
+}
+
+// Playback of a timeline shorter than the frames rendered ahead: every played frame is a
+// picture (the played frame never queues behind itself).
+TEST(PreviewServer, PlaybackOfATwoFrameTimeline) {
+  Session s;
+  ASSERT_EQ(s.post("/api/override", "path=output.frames&value=2")->status, 200);
+  const std::string zero = s.get("/api/frame?t=0&level=1")->body, one = s.get("/api/frame?t=0.25&level=1")->body;
+  ASSERT_FALSE(zero.empty());
+  for (int lap = 0; lap < 3; ++lap) {
+    for (const auto& [t, picture] : {std::pair{"0", &zero}, std::pair{"0.25", &one}}) {
+      for (int i = 0; i < 200 && s.get("/api/version")->body.find(R"("ahead": 1)") == std::string::npos; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      const auto played = s.get(std::string("/api/frame?level=1&play=1&t=") + t);
+      ASSERT_EQ(played->status, 200);
+      EXPECT_EQ(played->body, *picture) << "lap " << lap << ", t " << t;
+    }
+  }
 }
 
 }  // namespace fracaleido::preview

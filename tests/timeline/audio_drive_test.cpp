@@ -68,6 +68,20 @@ TEST_F(AudioDriveTest, AddsTheBandsEnvelopeAtEachFramesTime) {
   EXPECT_NE(evaluatedJson(t, 1.2).find("\"scale\": 2.49"), std::string::npos) << evaluatedJson(t, 1.2);
 }
 
+TEST_F(AudioDriveTest, APlainOverrideReplacesTheValueAndKeepsTheDrive) {
+  const std::string text =
+      "version: 1\noutput: {fps: 10, duration: 3s}\naudio: {file: song.wav}\nfractal:\n"
+      "  scale: {value: 2, audio: {band: [60, 250], gain: 0.5, attack: 0s, release: 0.1s}}\n"
+      "  operators: [{box_fold: {}}]\ncamera: {position: [0, 0, 4]}\n";
+  const Override plain{"fractal.scale", "2.2", ""};
+  const Timeline kept = parseTimeline(text, path(), std::span(&plain, 1));
+  EXPECT_NEAR(evaluate(kept, 1.2).fractal.scale, 2.7f, 0.01);  // 2.2 + the drive's 0.5
+  EXPECT_FLOAT_EQ(evaluate(kept, 0.5).fractal.scale, 2.2f);
+  const Override map{"fractal.scale", "{value: 2.2}", ""};
+  const Timeline replaced = parseTimeline(text, path(), std::span(&map, 1));
+  EXPECT_FLOAT_EQ(evaluate(replaced, 1.2).fractal.scale, 2.2f);  // a map replaces the whole
+}
+
 TEST_F(AudioDriveTest, TheOffsetStartsTheAudioLater) {
   const Timeline t = parse("audio: {file: song.wav, offset: 0.5s}",
                            "{value: 2, audio: {band: [60, 250], gain: 0.5, attack: 0s, release: 0.1s}}");
