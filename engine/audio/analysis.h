@@ -13,8 +13,8 @@ struct Series {
   std::vector<float> values;
 };
 
-// The analysis grid for a sample rate: a Hann window of about 43 ms (2048 samples at 44.1 and
-// 48 kHz) every 5 ms or so (a quarter of a millisecond's rounding: hop = window / 8).
+// The analysis grid for a sample rate: a Hann window of the power of two nearest to 43 ms
+// (2048 samples at 44.1 and 48 kHz), every eighth of a window (about 5 ms).
 struct AnalysisGrid {
   int window = 0;  // samples, a power of two
   int hop = 0;     // samples
@@ -39,7 +39,7 @@ double sampleAt(const Series& series, double t, double releaseSeconds);
 // at least 50 ms apart.
 std::vector<double> detectOnsets(const Series& amplitude, double threshold);
 
-// Beat times from aubio's tempo tracker over the whole signal.
+// Beat times from aubio's tempo tracker over the whole signal; none after a second of silence.
 std::vector<double> detectBeats(const std::vector<float>& mono, int sampleRate);
 
 // A decaying pulse train: exp(-(t - e) / release) for the latest event e <= t, 0 before the

@@ -92,8 +92,7 @@ void PreviewDocument::addKeyToFile(const std::string& path, double timeSeconds, 
   const std::string edited = timeline::addKeyframe(text_, path, timeSeconds, value, makeTrack, file_.string());
   // The preview shows the timeline with the key, whose values the check compares against; on
   // any refusal but a file changed on disk (which reloads it) the timeline stays as it was.
-  // (Moving from an optional leaves it engaged with a moved-from timeline: the request fuzzer
-  // found a refused key that left it so.)
+  // (Moving from an optional leaves it engaged, holding a moved-from timeline: hence the reset.)
   std::optional<timeline::Timeline> before = std::move(timeline_);
   timeline_.reset();
   try {
