@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "audio/audio_cache.h"
 #include "core/errors.h"
+#include "core/number_text.h"
 #include "job/frame_spec.h"
 #include "output/atomic_file.h"
 #include "output/contact_sheet.h"
@@ -17,19 +17,13 @@
 namespace fracaleido::job {
 namespace {
 
-std::string number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", v);
-  return text;
-}
-
 std::string gainText(const timeline::AudioDrive& drive) {
   const glm::dvec3 g = drive.settings().gain;
-  const bool number1 = drive.value() == timeline::TrackValue::Number ||
-                       drive.value() == timeline::TrackValue::Integer ||
-                       drive.value() == timeline::TrackValue::FovDegrees;
-  if (number1 || (g.x == g.y && g.y == g.z)) return number(g.x);
-  return "[" + number(g.x) + ", " + number(g.y) + ", " + number(g.z) + "]";
+  const bool oneNumber = drive.value() == timeline::TrackValue::Number ||
+                         drive.value() == timeline::TrackValue::Integer ||
+                         drive.value() == timeline::TrackValue::FovDegrees;
+  if (oneNumber || (g.x == g.y && g.y == g.z)) return shortestNumber(g.x);
+  return "[" + shortestNumber(g.x) + ", " + shortestNumber(g.y) + ", " + shortestNumber(g.z) + "]";
 }
 
 std::string laneLabel(const timeline::DrivenValue& driven) {
@@ -37,16 +31,16 @@ std::string laneLabel(const timeline::DrivenValue& driven) {
   std::string what;
   switch (s.source) {
     case timeline::AudioSource::Band:
-      what = "band " + number(s.lowHz) + "-" + number(s.highHz) + " Hz, attack " + number(s.attackSeconds) +
-             " s, release " + number(s.releaseSeconds) + " s";
+      what = "band " + shortestNumber(s.lowHz) + "-" + shortestNumber(s.highHz) + " Hz, attack " +
+             shortestNumber(s.attackSeconds) + " s, release " + shortestNumber(s.releaseSeconds) + " s";
       break;
     case timeline::AudioSource::Onset:
-      what = "onsets " + number(s.lowHz) + "-" + number(s.highHz) + " Hz, threshold " + number(s.threshold) +
-             ", release " + number(s.releaseSeconds) + " s";
+      what = "onsets " + shortestNumber(s.lowHz) + "-" + shortestNumber(s.highHz) + " Hz, threshold " +
+             shortestNumber(s.threshold) + ", release " + shortestNumber(s.releaseSeconds) + " s";
       break;
     case timeline::AudioSource::Beat:
       what = std::string(s.everyBeat == 1 ? "every beat" : "every " + std::to_string(s.everyBeat) + " beats") +
-             ", release " + number(s.releaseSeconds) + " s";
+             ", release " + shortestNumber(s.releaseSeconds) + " s";
       break;
   }
   return driven.path + ": " + what + ", gain " + gainText(*driven.drive);
@@ -85,7 +79,7 @@ AudioPlotResult plotAudioDrives(const AudioPlotRequest& request) {
   plot.firstFrame = result.firstFrame;
   plot.width = request.width;
   plot.title = t.audio->file.value + " in " + t.displayPath + ": frames " + std::to_string(result.firstFrame) + "-" +
-               std::to_string(result.lastFrame) + " at " + number(plot.fps) +
+               std::to_string(result.lastFrame) + " at " + shortestNumber(plot.fps) +
                " fps; grid lines at frames, brighter at seconds";
   if (t.audio->available) {
     std::shared_ptr<const audio::LoadedAudio> loaded;
